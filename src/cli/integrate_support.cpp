@@ -7,33 +7,18 @@
 #include <thread>
 
 #include "cli/command.h"
+#include "cli/number_parsing.h"
 #include "mc/estimators/importance.h"
 
 namespace ruleta::cli {
 
 namespace {
 
-double parse_double(const std::string& text, const std::string& option) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v))
-    throw UsageError(option + ": '" + text + "' is not a finite number");
-  return v;
-}
-
 std::vector<double> parse_list(const std::string& text, const std::string& option) {
   std::vector<double> out;
   std::stringstream s(text);
   std::string item;
-  while (std::getline(s, item, ',')) {
-    const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
-    out.push_back(parse_double(b == std::string::npos ? "" : item.substr(b, e - b + 1), option));
-  }
+  while (std::getline(s, item, ',')) out.push_back(parse_finite(trim(item), option));
   if (out.empty()) throw UsageError(option + ": no value");
   return out;
 }
@@ -56,18 +41,7 @@ mc::Box parse_box(const std::string& lower, const std::string& upper, std::size_
 }
 
 std::uint64_t parse_count(const std::string& text, const std::string& option) {
-  double v = 0.0;
-  const auto caret = text.find('^');
-  if (caret != std::string::npos) {
-    const double base = parse_double(text.substr(0, caret), option);
-    const double exponent = parse_double(text.substr(caret + 1), option);
-    v = std::pow(base, exponent);
-  } else {
-    v = parse_double(text, option);
-  }
-  if (!(v >= 1.0) || v != std::floor(v) || v > 9.0e18)
-    throw UsageError(option + " must be a positive whole number, got '" + text + "'");
-  return static_cast<std::uint64_t>(v);
+  return parse_whole(text, option, 1, std::uint64_t{1} << 62);
 }
 
 std::uint32_t parse_replicates(const std::string& text) {

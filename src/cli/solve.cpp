@@ -22,7 +22,6 @@
 // Output: the estimate ± standard error per point, walks per second and mean walk length;
 // --json: one object {method, estimate, stderr, walks, mean_length, seconds, ...}, with
 // arrays for estimate and stderr when there are several points. Bad input: one line, exit 2.
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -36,6 +35,7 @@
 #include "cli/command.h"
 #include "cli/expression.h"
 #include "cli/integrate_support.h"
+#include "cli/number_parsing.h"
 #include "mc/integral_equation/adjoint.h"
 #include "mc/integral_equation/functional.h"
 #include "mc/integral_equation/neumann_series.h"
@@ -60,43 +60,12 @@ struct SolveOptions {
 };
 
 double parse_double(const std::string& text, const std::string& what) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v))
-    throw UsageError("solve: " + what + ": '" + text + "' is not a finite number");
-  return v;
+  return parse_finite(text, "solve: " + what);
 }
 
 std::uint64_t parse_count(const std::string& text, const std::string& what, std::uint64_t lo,
                           std::uint64_t hi) {
-  std::uint64_t v = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc{} || end != text.data() + text.size())
-    throw UsageError("solve: " + what + ": '" + text + "' is not a whole number");
-  if (v < lo || v > hi)
-    throw UsageError("solve: " + what + " must be between " + std::to_string(lo) + " and " +
-                     std::to_string(hi) + ", got " + text);
-  return v;
-}
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> parts;
-  std::string cur;
-  std::istringstream in(s);
-  while (std::getline(in, cur, sep)) parts.push_back(cur);
-  if (!s.empty() && s.back() == sep) parts.emplace_back();
-  return parts;
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
+  return parse_whole(text, "solve: " + what, lo, hi);
 }
 
 std::vector<ie::Point> parse_points(const std::string& text, std::size_t dim) {

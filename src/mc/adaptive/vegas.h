@@ -29,6 +29,7 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -154,37 +155,48 @@ inline Plan plan(const VegasOptions& o, std::size_t dim) {
   return p;
 }
 
-// x^e for x ≥ 0 to ~0.5 % (bit-level log2/exp2 with quadratic corrections): the allocation
-// weights are a heuristic and need no more, and std::pow per hypercube costs more than the
-// integrand in low dimensions.
+// x^e for x ≥ 0 to ~0.5 % (log2 from the exponent bits and a quadratic in the mantissa, 2^r
+// by a quadratic): the allocation weights are a heuristic and need no more, and std::pow per
+// hypercube costs more than the integrand in low dimensions.
 inline double approx_pow(double x, double e) {
   if (!(x > 0.0)) return 0.0;
   if (!std::isfinite(x)) return x;
-  int ex;
-  const double m = std::frexp(x, &ex);  // x = m·2^ex, m ∈ [½, 1)
-  const double t = 2.0 * m - 1.0;       // log2(1 + t) for t ∈ [0, 1), max error ~4e-3
-  const double l = static_cast<double>(ex - 1) + t * (1.3465553 - 0.3465553 * t);
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  const int biased = static_cast<int>((bits >> 52) & 0x7ff);
+  if (biased == 0) return std::pow(x, e);  // subnormal
+  // x = (1 + t)·2^E, t ∈ [0, 1): log2(1 + t) ≈ t(1.3465553 − 0.3465553 t), max error ~4e-3.
+  const double t = std::bit_cast<double>((bits & 0x000fffffffffffffull) | 0x3ff0000000000000ull) - 1.0;
+  const double l = static_cast<double>(biased - 1023) + t * (1.3465553 - 0.3465553 * t);
   const double y = e * l;
-  const double fl = std::floor(y), r = y - fl;  // 2^r for r ∈ [0, 1)
-  return std::ldexp(1.0 + r * (0.6565 + 0.3435 * r), static_cast<int>(fl));
+  const double fl = std::floor(y), r = y - fl;  // 2^r ≈ 1 + r(0.6565 + 0.3435 r) for r ∈ [0, 1)
+  const double mantissa = 1.0 + r * (0.6565 + 0.3435 * r);
+  if (fl > -1022.0 && fl < 1023.0)
+    return mantissa * std::bit_cast<double>(static_cast<std::uint64_t>(static_cast<int>(fl) + 1023) << 52);
+  return std::ldexp(mantissa, static_cast<int>(fl));
 }
 
-// Per-hypercube running statistics of g = f·J (exact pairwise merge of segments).
+// One hypercube's samples in an iteration: sums shifted by the first sample (Chan, Golub &
+// LeVeque 1983), so a cube whose samples all lie near a large value keeps its variance:
+// ḡ = v₀ + S₁/n, M₂ = Σ(g − ḡ)² = S₂ − S₁²/n.
+struct CubeSums {
+  double shift = 0.0, s1 = 0.0, s2 = 0.0;
+  std::uint64_t n = 0;
+  void add(double v) {
+    if (n == 0) shift = v;
+    const double t = v - shift;
+    s1 += t;
+    s2 += t * t;
+    ++n;
+  }
+};
 struct CubeStat {
   double mean = 0.0, m2 = 0.0;
   std::uint64_t n = 0;
-  void merge(double seg_mean, double seg_m2, std::uint64_t seg_n) {
-    if (seg_n == 0) return;
-    if (n == 0) {
-      mean = seg_mean, m2 = seg_m2, n = seg_n;
-      return;
-    }
-    const double na = static_cast<double>(n), nb = static_cast<double>(seg_n), nt = na + nb;
-    const double delta = seg_mean - mean;
-    mean += delta * (nb / nt);
-    m2 += seg_m2 + delta * delta * (na * nb / nt);
-    n += seg_n;
-  }
+  CubeStat() = default;
+  explicit CubeStat(const CubeSums& s)
+      : mean(s.shift + s.s1 / static_cast<double>(s.n)),
+        m2(std::max(0.0, s.s2 - s.s1 * s.s1 / static_cast<double>(s.n))),
+        n(s.n) {}
 };
 
 // n_h = 2 + the share of the remaining points given by the weights (cumulative rounding, so
@@ -196,11 +208,12 @@ inline void allocate(std::span<const double> weight, std::uint64_t total,
   double sum = 0.0;
   for (double w : weight) sum += w;
   const bool uniform = !(sum > 0.0) || !std::isfinite(sum);
+  const double inv_sum = uniform ? 1.0 / static_cast<double>(m) : 1.0 / sum;
   double cum = 0.0;
   std::uint64_t given = 0;
   for (std::size_t h = 0; h < m; ++h) {
     cum += uniform ? 1.0 : weight[h];
-    const double share = uniform ? cum / static_cast<double>(m) : cum / sum;
+    const double share = cum * inv_sum;
     std::uint64_t upto = h + 1 == m ? extra
                                     : std::min<std::uint64_t>(
                                           extra, static_cast<std::uint64_t>(share * static_cast<double>(extra)));
@@ -209,6 +222,36 @@ inline void allocate(std::span<const double> weight, std::uint64_t total,
     given = upto;
   }
 }
+
+// Storage of one vegas() call, reused by the next call on the same thread (a nested call —
+// an integrand that itself calls vegas — gets a fresh one). Contents never carry over: every
+// vector is assigned before it is read.
+struct Workspace {
+  std::vector<double> sigf, pooled_m2, pooled_dof, m2_next, dof_next;
+  std::vector<std::uint64_t> count, chunk_begin;
+  std::vector<CubeStat> stat;
+  std::vector<VegasTraining> training;
+  bool busy = false;
+};
+
+// The calling thread's workspace for the duration of one call.
+class WorkspaceLease {
+ public:
+  WorkspaceLease() : workspace(cached().busy ? fresh_ : cached()) { workspace.busy = true; }
+  ~WorkspaceLease() { workspace.busy = false; }
+  WorkspaceLease(const WorkspaceLease&) = delete;
+  WorkspaceLease& operator=(const WorkspaceLease&) = delete;
+
+ private:
+  static Workspace& cached() {
+    static thread_local Workspace w;
+    return w;
+  }
+  Workspace fresh_;
+
+ public:
+  Workspace& workspace;
+};
 
 }  // namespace vegas_detail
 
@@ -232,14 +275,18 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
 
   std::size_t strata = 0;      // M of the current iteration
   std::uint64_t nh = 0;        // M^d
-  std::vector<double> sigf;    // (pooled s_h²)^{β/2}: the allocation weights
+  // Per-hypercube and per-chunk storage (several MB at 10⁶ evaluations) comes from a
+  // workspace kept per calling thread, so repeated calls do not fault fresh pages in.
+  WorkspaceLease lease;
+  Workspace& ws = lease.workspace;
+  std::vector<double>& sigf = ws.sigf;  // (pooled s_h²)^{β/2}: the allocation weights
   // Pooled within-hypercube sums of squares and degrees of freedom over past iterations, the
   // older ones halved per iteration (a 2-point variance alone is too noisy to allocate by).
-  std::vector<double> pooled_m2, pooled_dof;
-  std::vector<std::uint64_t> count;
-  std::vector<CubeStat> stat;
-  std::vector<std::uint64_t> chunk_begin;
-  std::vector<VegasTraining> training;  // per chunk
+  std::vector<double>&pooled_m2 = ws.pooled_m2, &pooled_dof = ws.pooled_dof;
+  std::vector<std::uint64_t>& count = ws.count;
+  std::vector<CubeStat>& stat = ws.stat;
+  std::vector<std::uint64_t>& chunk_begin = ws.chunk_begin;
+  std::vector<VegasTraining>& training = ws.training;  // per chunk
   VegasTraining total;
 
   AdaptiveResult result;
@@ -251,18 +298,31 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
       // holding its centre (nothing to inherit in the first iteration: uniform allocation).
       const std::size_t m_new = p.strata[static_cast<std::size_t>(k)];
       const std::uint64_t nh_new = ipow(m_new, d, max_hypercubes);
-      std::vector<double> m2_new(nh_new, 0.0), dof_new(nh_new, 0.0);
+      std::vector<double>&m2_new = ws.m2_next, &dof_new = ws.dof_next;
+      m2_new.assign(nh_new, 0.0);
+      dof_new.assign(nh_new, 0.0);
       if (nh > 0) {
+        // Per axis, new stratum i lies in old stratum ⌊(2i + 1)·M_old / (2M_new)⌋; walk the new
+        // cubes with a mixed-radix counter, keeping the old cube's index up to date.
+        std::vector<std::uint64_t> old_of(m_new), scale(d), digit(d, 0);
+        for (std::size_t i = 0; i < m_new; ++i) old_of[i] = (2 * i + 1) * strata / (2 * m_new);
+        std::uint64_t old = 0;
+        for (std::size_t a = 0; a < d; ++a) {
+          scale[a] = a == 0 ? 1 : scale[a - 1] * strata;
+          old += scale[a] * old_of[0];
+        }
         for (std::uint64_t h = 0; h < nh_new; ++h) {
-          std::uint64_t code = h, old = 0, scale = 1;
-          for (std::size_t a = 0; a < d; ++a) {
-            const std::uint64_t digit = code % m_new;
-            code /= m_new;
-            old += scale * ((2 * digit + 1) * strata / (2 * m_new));
-            scale *= strata;
-          }
           m2_new[h] = pooled_m2[old];
           dof_new[h] = pooled_dof[old];
+          for (std::size_t a = 0; a < d; ++a) {
+            old -= scale[a] * old_of[digit[a]];
+            if (++digit[a] < m_new) {
+              old += scale[a] * old_of[digit[a]];
+              break;
+            }
+            digit[a] = 0;
+            old += scale[a] * old_of[0];
+          }
         }
       }
       pooled_m2.swap(m2_new);
@@ -274,13 +334,12 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
         for (std::uint64_t h = 0; h < nh; ++h)
           if (pooled_dof[h] > 0.0) sigf[h] = approx_pow(pooled_m2[h] / pooled_dof[h], 0.5 * opt.beta);
       count.assign(nh, 0);
-      stat.assign(nh, CubeStat{});
+      stat.assign(nh, CubeStat());
     }
     const double cube_volume = 1.0 / static_cast<double>(nh);
     const double inv_strata = 1.0 / static_cast<double>(strata);
     const std::size_t group = opt.antithetic ? 2 : 1;  // evaluations per sample
     allocate(sigf, neval / group, count);  // samples per hypercube; all weights 0 → uniform
-    std::fill(stat.begin(), stat.end(), CubeStat{});
     chunk_begin.clear();
     std::uint64_t acc = 0;
     for (std::uint64_t h = 0; h < nh; ++h) {
@@ -292,90 +351,112 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
     const std::uint64_t chunks = chunk_begin.size() - 1;
     if (training.size() < chunks) training.resize(chunks);  // reused across iterations
 
+    // The grid is refined after every iteration but the last: the last one needs no training.
+    const bool train_grid = k + 1 < opt.iterations && opt.alpha > 0.0;
     parallel_for_index(chunks, opt.threads, [&](std::uint64_t c) {
-      constexpr std::size_t block = 256;
       RandomStream rng(opt.seed, hash_combine(static_cast<std::uint64_t>(k), c));
       VegasTraining& train = training[c];
-      train.reset(d, p.increments);
-      std::vector<double> xs(block * d), values(block), jac(block);
-      std::vector<std::uint32_t> bins(block * d);
+      if (train_grid) train.reset(d, p.increments);
+      // Mixed-radix digits of h (its stratum per axis) and the cube's lower corner in y.
       std::vector<std::size_t> digits(d);
-      struct Segment {
-        std::uint64_t cube;
-        std::size_t begin, end;
-      };
-      std::vector<Segment> segments;
-      segments.reserve(block);
-      std::size_t filled = 0;
-
-      auto flush = [&] {
-        evaluate_block(f, d, std::span<const double>(xs.data(), filled * d),
-                       std::span<double>(values.data(), filled));
-        for (std::size_t i = 0; i < filled; ++i) values[i] *= jac[i];
-        for (const Segment& s : segments) {
-          // Samples: single points, or the means of antithetic pairs (i, i+1).
-          const std::size_t m = (s.end - s.begin) / group;
-          auto sample = [&](std::size_t q) {
-            const std::size_t i = s.begin + q * group;
-            return group == 2 ? 0.5 * (values[i] + values[i + 1]) : values[i];
-          };
-          double sum = 0.0;
-          for (std::size_t q = 0; q < m; ++q) sum += sample(q);
-          const double inv_m = 1.0 / static_cast<double>(m);
-          const double mean = sum * inv_m;
-          double m2 = 0.0;
-          for (std::size_t q = 0; q < m; ++q) m2 += (sample(q) - mean) * (sample(q) - mean);
-          stat[s.cube].merge(mean, m2, m);
-          // Training weight V/(evaluations in the cube); the segment is usually the whole cube.
-          const double w = m == count[s.cube] ? cube_volume * inv_m / static_cast<double>(group)
-                                              : cube_volume / static_cast<double>(count[s.cube] * group);
-          for (std::size_t i = s.begin; i < s.end; ++i) {
-            const double t = w * values[i] * values[i];
-            for (std::size_t a = 0; a < d; ++a) train.add(a, bins[i * d + a], t);
-          }
-        }
-        segments.clear();
-        filled = 0;
-      };
-
+      std::vector<double> corner(d);
       {
-        std::uint64_t code = chunk_begin[c];  // mixed-radix digits of h: its stratum per axis
+        std::uint64_t code = chunk_begin[c];
         for (std::size_t a = 0; a < d; ++a) {
           digits[a] = static_cast<std::size_t>(code % strata);
+          corner[a] = static_cast<double>(digits[a]) * inv_strata;
           code /= strata;
         }
       }
-      for (std::uint64_t h = chunk_begin[c]; h < chunk_begin[c + 1];
-           ++h, [&] { for (std::size_t a = 0; a < d && ++digits[a] == strata; ++a) digits[a] = 0; }()) {
-        std::uint64_t left = count[h] * group;  // evaluations (block is a multiple of group)
-        while (left > 0) {
-          const std::size_t take =
-              static_cast<std::size_t>(std::min<std::uint64_t>(left, block - filled));
-          segments.push_back({h, filled, filled + take});
-          for (std::size_t i = filled; i < filled + take; i += group) {
-            double j0 = box_volume, j1 = box_volume;
-            for (std::size_t a = 0; a < d; ++a) {
-              const double u = rng.uniform();
-              std::size_t bin;
-              const double x = grid.map(a, (static_cast<double>(digits[a]) + u) * inv_strata, bin, j0);
-              bins[i * d + a] = static_cast<std::uint32_t>(bin);
-              xs[i * d + a] = box.lower(a) + box.width(a) * x;
-              if (group == 2) {  // the reflection through the hypercube's centre
-                const double xr =
-                    grid.map(a, (static_cast<double>(digits[a]) + 1.0 - u) * inv_strata, bin, j1);
-                bins[(i + 1) * d + a] = static_cast<std::uint32_t>(bin);
-                xs[(i + 1) * d + a] = box.lower(a) + box.width(a) * xr;
-              }
-            }
-            jac[i] = j0;
-            if (group == 2) jac[i + 1] = j1;
+      auto next_cube = [&] {
+        for (std::size_t a = 0; a < d; ++a) {
+          if (++digits[a] < strata) {
+            corner[a] = static_cast<double>(digits[a]) * inv_strata;
+            return;
           }
-          filled += take;
-          left -= take;
-          if (filled == block) flush();
+          digits[a] = 0;
+          corner[a] = 0.0;
         }
+      };
+      // One sample of the current hypercube: a uniform y in it (x = grid(y), its bins and J·vol)
+      // and, antithetic, the reflection 2c_h − y in the second slot.
+      auto draw = [&](double* x, std::uint32_t* bins, double* jac) {
+        double j0 = box_volume, j1 = box_volume;
+        for (std::size_t a = 0; a < d; ++a) {
+          const double u = rng.uniform();
+          std::size_t bin;
+          x[a] = box.lower(a) + box.width(a) * grid.map(a, corner[a] + u * inv_strata, bin, j0);
+          bins[a] = static_cast<std::uint32_t>(bin);
+          if (group == 2) {
+            x[d + a] = box.lower(a) + box.width(a) * grid.map(a, corner[a] + (1.0 - u) * inv_strata, bin, j1);
+            bins[d + a] = static_cast<std::uint32_t>(bin);
+          }
+        }
+        jac[0] = j0;
+        if (group == 2) jac[1] = j1;
+      };
+      // The values g = f·J of one sample's points: training Σ w g² per axis increment, with
+      // w = V/(evaluations in the cube), and the sample (the pair mean) into the cube's sums.
+      auto consume = [&](CubeSums& sums, double w, const double* g, const std::uint32_t* bins) {
+        for (std::size_t i = 0; train_grid && i < group; ++i) {
+          const double t = w * g[i] * g[i];
+          for (std::size_t a = 0; a < d; ++a) train.add(a, bins[i * d + a], t);
+        }
+        sums.add(group == 2 ? 0.5 * (g[0] + g[1]) : g[0]);
+      };
+      auto weight = [&](std::uint64_t h) { return cube_volume / static_cast<double>(count[h] * group); };
+
+      if constexpr (PointIntegrand<F>) {
+        // f inlined into the loop: no buffers.
+        std::vector<double> x(group * d);
+        std::vector<std::uint32_t> bins(group * d);
+        for (std::uint64_t h = chunk_begin[c]; h < chunk_begin[c + 1]; ++h, next_cube()) {
+          CubeSums sums;
+          const double w = weight(h);
+          for (std::uint64_t q = 0; q < count[h]; ++q) {
+            double jac[2] = {}, g[2] = {};
+            draw(x.data(), bins.data(), jac);
+            for (std::size_t i = 0; i < group; ++i)
+              g[i] = static_cast<double>(f(std::span<const double>(x.data() + i * d, d))) * jac[i];
+            consume(sums, w, g, bins.data());
+          }
+          stat[h] = CubeStat(sums);
+        }
+      } else {
+        // Batched: samples are generated in blocks, evaluated in one call, then consumed in
+        // generation order — the same arithmetic as the point path, bit for bit.
+        constexpr std::size_t block_samples = 128;
+        std::vector<double> xs(block_samples * group * d), values(block_samples * group),
+            jac(block_samples * group);
+        std::vector<std::uint32_t> bins(block_samples * group * d);
+        std::vector<std::uint64_t> cube_of(block_samples);
+        std::size_t filled = 0;  // samples in the block
+        CubeSums sums;
+        std::uint64_t current = chunk_begin[c];
+        auto flush = [&] {
+          evaluate_block(f, d, std::span<const double>(xs.data(), filled * group * d),
+                         std::span<double>(values.data(), filled * group));
+          for (std::size_t q = 0; q < filled; ++q) {
+            if (cube_of[q] != current) {
+              stat[current] = CubeStat(sums);
+              sums = CubeSums{};
+              current = cube_of[q];
+            }
+            double g[2] = {};
+            for (std::size_t i = 0; i < group; ++i) g[i] = values[q * group + i] * jac[q * group + i];
+            consume(sums, weight(current), g, &bins[q * group * d]);
+          }
+          filled = 0;
+        };
+        for (std::uint64_t h = chunk_begin[c]; h < chunk_begin[c + 1]; ++h, next_cube())
+          for (std::uint64_t q = 0; q < count[h]; ++q) {
+            cube_of[filled] = h;
+            draw(&xs[filled * group * d], &bins[filled * group * d], &jac[filled * group]);
+            if (++filled == block_samples) flush();
+          }
+        if (filled > 0) flush();
+        stat[current] = CubeStat(sums);
       }
-      if (filled > 0) flush();
     });
 
     // Iteration estimate (serial, in hypercube order) and the next allocation.
@@ -393,9 +474,11 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
     result.per_iteration.push_back(
         {value, std::sqrt(variance), neval / group * group, k < opt.warmup});
 
-    total.reset(d, p.increments);
-    for (std::uint64_t c = 0; c < chunks; ++c) total.merge(training[c]);
-    if (k + 1 < opt.iterations && opt.alpha > 0.0) grid.refine(total, opt.alpha);
+    if (train_grid) {
+      total.reset(d, p.increments);
+      for (std::uint64_t c = 0; c < chunks; ++c) total.merge(training[c]);
+      grid.refine(total, opt.alpha);
+    }
   }
   result.iterations = opt.iterations;
   if (trained) *trained = grid;

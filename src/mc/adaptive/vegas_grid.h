@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -71,13 +72,15 @@ class VegasGrid {
 
   // Maps y ∈ [0,1) on `axis` to x; sets the increment index and multiplies `jacobian` by n·Δx.
   double map(std::size_t axis, double y, std::size_t& increment, double& jacobian) const {
-    const double t = y * static_cast<double>(increments_);
-    std::size_t i = static_cast<std::size_t>(t);
-    if (i >= increments_) i = increments_ - 1;
+    // Signed conversions: double ↔ unsigned costs a branch on x86-64.
+    const auto n = static_cast<std::int64_t>(increments_);
+    const double t = y * static_cast<double>(n);
+    std::int64_t i = static_cast<std::int64_t>(t);
+    if (i >= n) i = n - 1;
     const double* e = &edges_[axis * (increments_ + 1)];
     const double dx = e[i + 1] - e[i];
-    increment = i;
-    jacobian *= static_cast<double>(increments_) * dx;
+    increment = static_cast<std::size_t>(i);
+    jacobian *= static_cast<double>(n) * dx;
     return e[i] + (t - static_cast<double>(i)) * dx;
   }
 

@@ -131,8 +131,11 @@ Run run_gsl(GslMethod m, const TestFunction& f, std::uint64_t n, std::uint64_t s
 }
 #endif
 
+// Ruleta's VEGAS options for the run (defaults unless --alpha/--beta/... override them).
+mc::VegasOptions vegas_options;
+
 Run run_vegas(const TestFunction& f, std::uint64_t n, std::uint64_t seed) {
-  mc::VegasOptions o;
+  mc::VegasOptions o = vegas_options;
   o.evaluations = n;
   o.seed = seed;
   o.threads = 1;
@@ -200,9 +203,15 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--plot") plot_path = next();
     else if (a == "--methods") only = next();
+    else if (a == "--alpha") vegas_options.alpha = std::stod(next());
+    else if (a == "--beta") vegas_options.beta = std::stod(next());
+    else if (a == "--iterations") vegas_options.iterations = std::atoi(next().c_str());
+    else if (a == "--warmup") vegas_options.warmup = std::atoi(next().c_str());
+    else if (a == "--increments") vegas_options.increments = std::stoul(next());
     else {
       std::fprintf(stderr, "usage: adaptive_compare [--seeds N] [--dims 2,4,8] [--evals 1e4,1e5,1e6] "
-                           "[--families all|a,b] [--methods a,b] [--plot out.png]\n");
+                           "[--families all|a,b] [--methods a,b] [--plot out.png]\n"
+                           "       [--alpha A] [--beta B] [--iterations K] [--warmup W] [--increments N]  (Ruleta VEGAS)\n");
       return 2;
     }
   }
@@ -231,6 +240,10 @@ int main(int argc, char** argv) {
   std::printf("| integrand | d | N | method | median abs error | median sigma | cov (flagged) | median time [ms] | Meval/s |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   std::map<std::string, std::vector<std::pair<double, double>>> curves;  // method/family → (N, err)
+  std::map<std::string, Summary> cells;  // "family|d|N|method"
+  auto key = [](const std::string& fam, std::size_t d, std::uint64_t n, const std::string& m) {
+    return fam + "|" + std::to_string(d) + "|" + std::to_string(n) + "|" + m;
+  };
   for (TestFamily fam : families)
     for (std::size_t d : dims) {
       const TestFunction f(fam, d);
@@ -243,11 +256,80 @@ int main(int argc, char** argv) {
                       static_cast<double>(n), m.name.c_str(), sm.median_error, sm.median_sigma, sm.coverage, sm.flagged,
                       sm.median_seconds * 1e3, sm.evals_per_second / 1e6);
           std::fflush(stdout);
+          cells[key(f.name(), d, n, m.name)] = sm;
           curves[m.name + "|" + f.name() + "|" + std::to_string(d)].push_back(
               {static_cast<double>(n), sm.median_error / std::abs(f.exact())});
         }
       }
     }
+  // Summary tables (the ones docs/adaptive.md quotes): error ratios against GSL per cell, the
+  // cells with coverage below 90 %, and the median evaluation rate per method.
+  auto has = [&](const std::string& k) { return cells.count(k) > 0; };
+  for (const auto& [ours, theirs] : {std::pair<std::string, std::string>{"ruleta vegas", "gsl vegas"},
+                                     std::pair<std::string, std::string>{"ruleta miser", "gsl miser"}}) {
+    std::printf("\n**%s: median |error| of Ruleta ÷ GSL** (≤ 1: Ruleta at least as accurate; bold where > 1)\n\n",
+                ours == "ruleta vegas" ? "VEGAS+" : "MISER");
+    std::printf("| d | N |");
+    for (TestFamily fam : families) std::printf(" %s |", bench::family_name(fam));
+    std::printf(" Genz ≤ GSL |\n|---|---|");
+    for (std::size_t i = 0; i <= families.size(); ++i) std::printf("---|");
+    std::printf("\n");
+    for (std::size_t d : dims)
+      for (std::uint64_t n : budgets) {
+        std::printf("| %zu | %.0e |", d, static_cast<double>(n));
+        int wins = 0, genz = 0;
+        for (TestFamily fam : families) {
+          const TestFunction f(fam, d);
+          const std::string a = key(f.name(), d, n, ours), b = key(f.name(), d, n, theirs);
+          if (!has(a) || !has(b)) {
+            std::printf(" – |");
+            continue;
+          }
+          const double r = cells[a].median_error / cells[b].median_error;
+          const bool is_genz = fam != TestFamily::diagonal && fam != TestFamily::corners;
+          genz += is_genz;
+          wins += is_genz && r <= 1.0;
+          std::printf(r > 1.0 ? " **%.2f** |" : " %.2f |", r);
+        }
+        std::printf(" %d/%d |\n", wins, genz);
+      }
+  }
+  std::printf("\n**Coverage below 90 %% (runs within 2σ̂ among unflagged runs):**\n\n");
+  for (const Method& m : methods) {
+    std::string list;
+    int misses = 0, total = 0;
+    for (TestFamily fam : families)
+      for (std::size_t d : dims)
+        for (std::uint64_t n : budgets) {
+          const TestFunction f(fam, d);
+          const std::string k = key(f.name(), d, n, m.name);
+          if (!has(k)) continue;
+          ++total;
+          const Summary& sm = cells[k];
+          if (sm.kept > 0 && sm.coverage < 0.9) {
+            ++misses;
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "%s%s d=%zu N=%.0e: %.2f (%d)", list.empty() ? "" : "; ", f.name().c_str(),
+                          d, static_cast<double>(n), sm.coverage, sm.flagged);
+            list += buf;
+          }
+        }
+    std::printf("- %s (%d of %d cells): %s\n", m.name.c_str(), misses, total, list.empty() ? "none" : list.c_str());
+  }
+  std::printf("\n| method |");
+  for (const Method& m : methods) std::printf(" %s |", m.name.c_str());
+  std::printf("\n|---|");
+  for (std::size_t i = 0; i < methods.size(); ++i) std::printf("---|");
+  std::printf("\n| median Meval/s |");
+  for (const Method& m : methods) {
+    std::vector<double> rates;
+    for (const auto& [k, sm] : cells)
+      if (k.size() > m.name.size() && k.compare(k.size() - m.name.size(), m.name.size(), m.name) == 0)
+        rates.push_back(sm.evals_per_second / 1e6);
+    std::printf(" %.1f |", rates.empty() ? 0.0 : median(rates));
+  }
+  std::printf("\n");
+
   if (!plot_path.empty()) {
     if (!bench::plot_error_curves(plot_path, curves)) {
       std::fprintf(stderr, "adaptive_compare: could not write %s\n", plot_path.c_str());

@@ -22,24 +22,41 @@ std::string size_text(const Image& image) { return std::to_string(image.width) +
 
 ImageComparison compare_images(const Image& image, const Image& reference) {
   check_consistent(image, "image");
+  return compare_images(image, reference, whole(image));
+}
+
+namespace {
+void check_rect(const Image& image, const Image& reference, const PixelRect& r) {
+  check_consistent(image, "image");
   check_consistent(reference, "reference");
   if (image.width != reference.width || image.height != reference.height)
     throw std::invalid_argument("image sizes differ: " + size_text(image) + " vs reference " + size_text(reference));
+  if (!(0 <= r.x0 && r.x0 < r.x1 && r.x1 <= image.width && 0 <= r.y0 && r.y0 < r.y1 && r.y1 <= image.height))
+    throw std::invalid_argument("region [" + std::to_string(r.x0) + "," + std::to_string(r.x1) + ")×[" +
+                                std::to_string(r.y0) + "," + std::to_string(r.y1) + ") is empty or not inside the " +
+                                size_text(image) + " image");
+}
+}  // namespace
+
+ImageComparison compare_images(const Image& image, const Image& reference, const PixelRect& rect) {
+  check_rect(image, reference, rect);
   double sum_a = 0, sum_b = 0, sum_sq = 0, sum_rel = 0, sum_abs = 0;
   std::uint64_t nonfinite = 0;
-  for (std::size_t i = 0; i < image.rgb.size(); ++i) {
-    const double a = image.rgb[i], b = reference.rgb[i], d = a - b;
-    nonfinite += !(std::isfinite(a) && std::isfinite(b));
-    sum_a += a;
-    sum_b += b;
-    sum_sq += d * d;
-    sum_rel += d * d / (b * b + relmse_epsilon);
-    sum_abs += std::fabs(d);
-  }
-  const double n = static_cast<double>(image.rgb.size());
+  for (int y = rect.y0; y < rect.y1; ++y)
+    for (int x = rect.x0; x < rect.x1; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const double a = image.at(x, y, c), b = reference.at(x, y, c), d = a - b;
+        nonfinite += !(std::isfinite(a) && std::isfinite(b));
+        sum_a += a;
+        sum_b += b;
+        sum_sq += d * d;
+        sum_rel += d * d / (b * b + relmse_epsilon);
+        sum_abs += std::fabs(d);
+      }
+  const double n = 3.0 * (rect.x1 - rect.x0) * (rect.y1 - rect.y0);
   ImageComparison r;
-  r.width = image.width;
-  r.height = image.height;
+  r.width = rect.x1 - rect.x0;
+  r.height = rect.y1 - rect.y0;
   r.mean = sum_a / n;
   r.mean_reference = sum_b / n;
   r.mse = sum_sq / n;
@@ -48,6 +65,19 @@ ImageComparison compare_images(const Image& image, const Image& reference) {
   r.mae = sum_abs / n;
   r.nonfinite = nonfinite;
   return r;
+}
+
+double expected_relmse(const Image& variance, const Image& reference, const PixelRect& rect) {
+  check_rect(variance, reference, rect);
+  double sum = 0;
+  for (int y = rect.y0; y < rect.y1; ++y)
+    for (int x = rect.x0; x < rect.x1; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const double v = variance.at(x, y, c), b = reference.at(x, y, c);
+        if (v < 0) throw std::invalid_argument("expected_relmse: negative variance at pixel " + std::to_string(x) + "," + std::to_string(y));
+        sum += v / (b * b + relmse_epsilon);
+      }
+  return sum / (3.0 * (rect.x1 - rect.x0) * (rect.y1 - rect.y0));
 }
 
 double image_mean(const Image& image) {

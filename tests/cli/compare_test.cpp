@@ -102,5 +102,67 @@ TEST(CompareCli, MissingOrUnreadableFileIsExitCode2) {
   EXPECT_EQ(ruleta("compare " + quoted(dir.file("a.exr"))).exit_code, 2);  // REFERENCE missing
 }
 
+// The number after "key": inside the region object named `name` of a --json answer.
+double region_number(const std::string& json, const std::string& name, const std::string& key) {
+  const auto at = json.find("\"name\": \"" + name + "\"");
+  if (at == std::string::npos) return std::nan("");
+  return json_number(json.substr(at), key);
+}
+
+TEST(CompareCli, RegionsDownsampledReferenceAndNoise) {
+  ScratchDir dir;
+  // Image 4 × 2: left half 1, right half 3. Reference 8 × 4 (twice the size): all 1, except the
+  // top-right 2 × 2 block is 0 and 2 (mean 1) so only a box filter gives back 1 there.
+  io::Image a = constant(4, 2, 1.0f);
+  for (int y = 0; y < 2; ++y)
+    for (int x = 2; x < 4; ++x)
+      for (int c = 0; c < 3; ++c) a.at(x, y, c) = 3.0f;
+  io::Image ref = constant(8, 4, 1.0f);
+  for (int c = 0; c < 3; ++c) ref.at(6, 0, c) = 0.0f, ref.at(7, 0, c) = 2.0f, ref.at(6, 1, c) = 2.0f, ref.at(7, 1, c) = 0.0f;
+  io::Image var = constant(4, 2, 0.0101f);  // σ² with σ²/(1 + ε) = 0.01
+  io::write_image(dir.file("a.pfm"), a);
+  io::write_image(dir.file("ref.exr"), ref);
+  io::write_image(dir.file("var.pfm"), var);
+  const std::string files = quoted(dir.file("a.pfm")) + " " + quoted(dir.file("ref.exr"));
+
+  // Without --downsample-reference the sizes differ.
+  EXPECT_EQ(ruleta("compare " + files).exit_code, 2);
+
+  const auto r = ruleta("compare " + files + " --downsample-reference --json --variance " + quoted(dir.file("var.pfm")) +
+                        " --region left=0,0,2,2 --region right=2,0,4,2 --region corner=3,0,4,1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(test::count_lines(r.out), 1);
+  EXPECT_NEAR(json_number(r.out, "mean"), 2.0, 1e-15);
+  EXPECT_NEAR(json_number(r.out, "mean_reference"), 1.0, 1e-7);
+  EXPECT_NEAR(json_number(r.out, "relmse_noise"), 0.01, 1e-7);
+  EXPECT_NEAR(region_number(r.out, "left", "relmse"), 0.0, 1e-12);
+  EXPECT_NEAR(region_number(r.out, "left", "ratio"), 1.0, 1e-12);
+  EXPECT_NEAR(region_number(r.out, "right", "mean"), 3.0, 1e-15);
+  EXPECT_NEAR(region_number(r.out, "right", "ratio"), 3.0, 1e-6);
+  EXPECT_NEAR(region_number(r.out, "right", "relmse"), 4.0 / 1.01, 1e-6);
+  EXPECT_NEAR(region_number(r.out, "right", "relmse_noise"), 0.01, 1e-7);
+  EXPECT_NEAR(region_number(r.out, "corner", "mean_reference"), 1.0, 1e-7);  // the box-filtered 0, 2, 2, 0
+  EXPECT_EQ(region_number(r.out, "corner", "x0"), 3);
+  EXPECT_EQ(region_number(r.out, "corner", "y1"), 1);
+
+  const auto human = ruleta("compare " + files + " --downsample-reference --region right=2,0,4,2");
+  ASSERT_EQ(human.exit_code, 0) << human.err;
+  EXPECT_NE(human.out.find("right"), std::string::npos) << human.out;
+  EXPECT_NE(human.out.find("ratio 3"), std::string::npos) << human.out;
+
+  // Bad regions, a reference that is no integer multiple, a variance of the wrong size: one line, exit 2.
+  io::write_image(dir.file("odd.exr"), constant(6, 3, 1.0f));
+  for (const std::string& bad : {files + " --downsample-reference --region r=0,0,5,2",
+                                 files + " --downsample-reference --region r=1,1,1,2",
+                                 files + " --downsample-reference --region 0,0,1,1",
+                                 files + " --downsample-reference --region r=0,0,1",
+                                 quoted(dir.file("a.pfm")) + " " + quoted(dir.file("odd.exr")) + " --downsample-reference",
+                                 files + " --downsample-reference --variance " + quoted(dir.file("odd.exr"))}) {
+    const auto e = ruleta("compare " + bad);
+    EXPECT_EQ(e.exit_code, 2) << bad;
+    EXPECT_EQ(test::count_lines(e.err), 1) << bad << "\n" << e.err;
+  }
+}
+
 }  // namespace
 }  // namespace ruleta

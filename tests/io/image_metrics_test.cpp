@@ -102,5 +102,65 @@ TEST(ImageMetrics, DownsampleBoxAveragesBlocks) {
   EXPECT_NEAR(image_mean(downsample_box(even, 2)), image_mean(even), 1e-6);
 }
 
+TEST(ImageMetrics, RegionComparisonUsesOnlyThePixelsOfTheRectangle) {
+  // 4 × 2 image: a = 3 on column 2 of row 1, 1 elsewhere; reference all 1.
+  Image a = make_image(4, 2), b = make_image(4, 2);
+  for (float& v : a.rgb) v = 1.0f;
+  for (float& v : b.rgb) v = 1.0f;
+  for (int c = 0; c < 3; ++c) a.at(2, 1, c) = 3.0f;
+  const ImageComparison inside = compare_images(a, b, PixelRect{1, 1, 3, 2});  // pixels (1,1), (2,1)
+  EXPECT_EQ(inside.width, 2);
+  EXPECT_EQ(inside.height, 1);
+  EXPECT_DOUBLE_EQ(inside.mean, 2.0);
+  EXPECT_DOUBLE_EQ(inside.mean_reference, 1.0);
+  EXPECT_DOUBLE_EQ(inside.mse, 2.0);                    // ½·2²
+  EXPECT_NEAR(inside.relmse, 0.5 * 4.0 / 1.01, 1e-12);  // ½·4/(1 + ε)
+  EXPECT_DOUBLE_EQ(inside.mae, 1.0);
+  const ImageComparison outside = compare_images(a, b, PixelRect{0, 0, 4, 1});
+  EXPECT_EQ(outside.mse, 0.0);
+  // The whole rectangle is the plain comparison.
+  const ImageComparison all = compare_images(a, b, whole(a)), plain = compare_images(a, b);
+  EXPECT_EQ(all.relmse, plain.relmse);
+  EXPECT_EQ(all.mean, plain.mean);
+  EXPECT_DOUBLE_EQ(plain.mean, (7.0 + 3.0) / 8.0);
+  for (const PixelRect r : {PixelRect{0, 0, 0, 1}, PixelRect{2, 0, 1, 1}, PixelRect{-1, 0, 2, 1}, PixelRect{0, 0, 5, 2},
+                            PixelRect{0, 1, 4, 3}})
+    EXPECT_THROW(compare_images(a, b, r), std::invalid_argument) << r.x0 << "," << r.y0 << "," << r.x1 << "," << r.y1;
+}
+
+TEST(ImageMetrics, ExpectedRelmseFromAVarianceImage) {
+  // ⟨σ²/(b² + ε)⟩: σ² = 0.04 on every value, b = 0 on pixel 0 and 1 on pixel 1.
+  Image var = grey_pixels(2, 1, {0.04f, 0.04f}), ref = grey_pixels(2, 1, {0.0f, 1.0f});
+  const double want = 0.5 * (0.04f / 0.01 + 0.04f / 1.01);
+  EXPECT_NEAR(expected_relmse(var, ref, whole(var)), want, 1e-12);
+  EXPECT_NEAR(expected_relmse(var, ref, PixelRect{1, 0, 2, 1}), 0.04f / 1.01, 1e-12);
+  // And it predicts the measured relmse of noisy images: a = b + σ·g per value, g ~ N(0, 1).
+  // The relmse is then Σ w g² / N with w = σ²/(b² + ε), of mean Σw/N and (Var g² = 2)
+  // relative standard error √(2 Σw²)/Σw ≈ 0.3 % here: a 5σ test (false alarm 5.7e-7).
+  Image big_ref = make_image(400, 500), big_var = make_image(400, 500), noisy = make_image(400, 500);
+  std::uint64_t state = 12345;
+  const auto uniform = [&state] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return ((state >> 11) + 0.5) * 0x1.0p-53;
+  };
+  double sum_w = 0, sum_w2 = 0;
+  for (std::size_t i = 0; i < big_ref.rgb.size(); ++i) {
+    const double b = 0.5 + (i % 7) * 0.1, sigma = 0.05 * (1 + i % 3);
+    const double g = std::sqrt(-2.0 * std::log(uniform())) * std::cos(2.0 * 3.14159265358979 * uniform());
+    big_ref.rgb[i] = float(b);
+    big_var.rgb[i] = float(sigma * sigma);
+    noisy.rgb[i] = float(b + sigma * g);
+    const double w = double(big_var.rgb[i]) / (double(big_ref.rgb[i]) * big_ref.rgb[i] + relmse_epsilon);
+    sum_w += w, sum_w2 += w * w;
+  }
+  const double measured = compare_images(noisy, big_ref).relmse;
+  const double relative_se = std::sqrt(2.0 * sum_w2) / sum_w;
+  EXPECT_LT(relative_se, 0.005);
+  EXPECT_NEAR(measured / expected_relmse(big_var, big_ref, whole(big_ref)), 1.0, 5.0 * relative_se);
+  big_var.rgb[5] = -1.0f;
+  EXPECT_THROW(expected_relmse(big_var, big_ref, whole(big_ref)), std::invalid_argument);
+  EXPECT_THROW(expected_relmse(var, big_ref, whole(var)), std::invalid_argument);  // sizes differ
+}
+
 }  // namespace
 }  // namespace ruleta::io

@@ -157,6 +157,9 @@ int Accel::add_mesh(TriangleMeshShape mesh) {
   throw_on_error(device_, "add_mesh");
   if (id != entries_.size()) throw std::logic_error("Accel: unexpected Embree geometry id");
   entries_.push_back({GeometryKind::triangle_mesh, meshes_.size() - 1});
+  std::vector<TriangleFrame> frames(m.triangle_count());
+  for (std::size_t i = 0; i < frames.size(); ++i) frames[i] = triangle_frame(m, i);
+  frames_.push_back(std::move(frames));
   return static_cast<int>(id);
 }
 
@@ -208,6 +211,10 @@ const SphereShape& Accel::sphere(int geometry) const {
 }
 
 std::optional<SurfaceInteraction> Accel::intersect(const Ray& ray) const {
+  if (log_) [[unlikely]] {
+    log_->rays.push_back(ray);
+    log_->shadow.push_back(false);
+  }
   QueryContext qc;
   rtcInitIntersectContext(&qc.context);
   qc.ray = &ray;
@@ -224,7 +231,8 @@ std::optional<SurfaceInteraction> Accel::intersect(const Ray& ray) const {
   if (e.kind == GeometryKind::triangle_mesh) {
     // Embree: p = (1 − u − v) v0 + u v1 + v v2.
     const double u = rh.hit.u, v = rh.hit.v;
-    si = triangle_interaction(meshes_[e.index], rh.hit.primID, Vec2{1.0 - u - v, u}, ray);
+    si = triangle_interaction(meshes_[e.index], frames_[e.index][rh.hit.primID], rh.hit.primID, Vec2{1.0 - u - v, u},
+                              ray);
   } else {
     si = sphere_interaction(spheres_[e.index], ray, qc.sphere_t);
   }
@@ -233,6 +241,10 @@ std::optional<SurfaceInteraction> Accel::intersect(const Ray& ray) const {
 }
 
 bool Accel::occluded(const Ray& ray) const {
+  if (log_) [[unlikely]] {
+    log_->rays.push_back(ray);
+    log_->shadow.push_back(true);
+  }
   QueryContext qc;
   rtcInitIntersectContext(&qc.context);
   qc.ray = &ray;

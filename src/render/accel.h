@@ -45,6 +45,15 @@ class Accel {
   // Whether anything is hit in (0, ray.tmax) (shadow rays).
   bool occluded(const Ray& ray) const;
 
+  // Benchmarks only (bench/render_bench.cpp): while a log is set, every query appends its ray
+  // and kind, so a render pass can be replayed through raw Embree. Not synchronised: log
+  // from one thread at a time. nullptr (the default) stops logging.
+  struct RayLog {
+    std::vector<Ray> rays;
+    std::vector<bool> shadow;  // occluded() query (else intersect())
+  };
+  void set_ray_log(RayLog* log) { log_ = log; }
+
   // Bounding sphere of all geometry (center of the bounding box, half its diagonal).
   Vec3 bounds_center() const { return center_; }
   double bounds_radius() const { return radius_; }
@@ -65,11 +74,13 @@ class Accel {
   RTCSceneTy* scene_ = nullptr;
   bool committed_ = false;
   std::deque<TriangleMeshShape> meshes_;
+  std::vector<std::vector<TriangleFrame>> frames_;  // per mesh, per triangle (triangle_frame)
   std::deque<SphereShape> spheres_;
   std::vector<Entry> entries_;
   Vec3 lo_{kInfinity, kInfinity, kInfinity}, hi_{-kInfinity, -kInfinity, -kInfinity};
   Vec3 center_;
   double radius_ = 0.0;
+  RayLog* log_ = nullptr;
 };
 
 }  // namespace ruleta::render

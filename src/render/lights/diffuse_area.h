@@ -56,6 +56,10 @@ class DiffuseAreaLight final : public Light {
   Rgb Le_;
   bool twosided_;
   double area_;
+  // One-sided triangle whose emitting side is the same at every point (no shading normals, or
+  // vertex normals all on one side of the plane): that side's unit normal, so sample_li can
+  // return at once for a reference point behind the light. Zero otherwise.
+  Vec3 emitting_side_{};
 };
 
 }  // namespace ruleta::render

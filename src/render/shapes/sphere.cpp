@@ -8,6 +8,14 @@
 
 namespace ruleta::render {
 
+namespace {
+// a/|a| by one division (hits and light samples); the zero vector stays zero.
+Vec3 unit(Vec3 a) {
+  const double l2 = dot(a, a);
+  return l2 > 0.0 ? a * (1.0 / std::sqrt(l2)) : a;
+}
+}  // namespace
+
 Vec3 SphereShape::normal_at(Vec3 p) const {
   const Vec3 n = normalize(p - center);
   return reverse_orientation ? -n : n;
@@ -31,7 +39,9 @@ std::optional<double> intersect(const SphereShape& s, const Ray& ray) {
   const double a = dot(ray.d, ray.d);
   const double h = dot(f, ray.d);
   const Vec3 m = f - ray.d * (h / a);
-  const double lm = length(m);
+  const double m2 = dot(m, m);
+  if (m2 > s.radius * s.radius) return std::nullopt;  // the line misses the sphere
+  const double lm = std::sqrt(m2);
   const double disc = a * (s.radius - lm) * (s.radius + lm);
   if (disc < 0.0) return std::nullopt;
   const double lf = length(f);
@@ -53,13 +63,13 @@ std::optional<double> intersect(const SphereShape& s, const Ray& ray) {
 
 SurfaceInteraction sphere_interaction(const SphereShape& s, const Ray& ray, double t) {
   SurfaceInteraction si;
-  const Vec3 outward = normalize(ray.at(t) - s.center);
+  const Vec3 outward = unit(ray.at(t) - s.center);
   si.p = s.center + outward * s.radius;
   si.ng = s.reverse_orientation ? -outward : outward;
   si.ns = si.ng;
-  const double dd = dot(ray.d, ray.d);
-  si.t = dot(si.p - ray.o, ray.d) / dd;
-  si.wo = -ray.d / std::sqrt(dd);
+  const double inv_len = 1.0 / std::sqrt(dot(ray.d, ray.d));
+  si.t = dot(si.p - ray.o, ray.d) * (inv_len * inv_len);
+  si.wo = -ray.d * inv_len;
   double phi = std::atan2(outward.y, outward.x);
   if (phi < 0.0) phi += 2.0 * kPi;
   const double theta = std::acos(std::clamp(outward.z, -1.0, 1.0));
@@ -110,12 +120,12 @@ std::optional<ShapeSample> sphere_sample_solid_angle(const SphereShape& s, Vec3 
   const double cmax = cos_theta_max(s, d2);
   const Frame frame = Frame::from_normal(axis / dist);
   const Vec3 local = mc::square_to_uniform_cone(u, cmax);
-  const Vec3 w = normalize(frame.to_world(local));
+  const Vec3 w = unit(frame.to_world(local));
   // Near intersection along w: ds = d cos θ − √(r² − d² sin²θ), sin²θ = x² + y² (accurate).
   const double sin2 = local.x * local.x + local.y * local.y;
   const double under = std::max(0.0, (s.radius - dist * std::sqrt(sin2)) * (s.radius + dist * std::sqrt(sin2)));
   const double ds = dist * local.z - std::sqrt(under);
-  const Vec3 outward = normalize(ref + w * ds - s.center);
+  const Vec3 outward = unit(ref + w * ds - s.center);
   const Vec3 p = s.center + outward * s.radius;
   return ShapeSample{p, s.reverse_orientation ? -outward : outward, s.offset(),
                      mc::uniform_cone_pdf_solid_angle(Vec3{0.0, 0.0, 1.0}, cmax)};

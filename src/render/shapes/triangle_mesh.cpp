@@ -29,6 +29,17 @@ namespace {
 Vec3 vertex(const std::vector<float>& v, std::uint32_t i) {
   return {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
 }
+// a/|a| by one division (the hot paths: hits and light samples); the zero vector stays zero.
+Vec3 unit(Vec3 a) {
+  const double l2 = dot(a, a);
+  return l2 > 0.0 ? a * (1.0 / std::sqrt(l2)) : a;
+}
+// Frame::from_normal_tangent with unit().
+Frame frame_from_tangent(Vec3 n, Vec3 dpdu) {
+  const Vec3 s = unit(dpdu - n * dot(n, dpdu));
+  if (!(length_squared(s) > 0.5)) return Frame::from_normal(n);
+  return {s, cross(n, s), n};
+}
 }  // namespace
 
 Triangle triangle(const TriangleMeshShape& mesh, std::size_t i) {
@@ -53,9 +64,13 @@ Vec3 Triangle::shading_normal(Vec2 b) const {
 }
 
 Vec3 Triangle::geometric_normal(Vec2 b) const {
-  Vec3 n = normalize(cross(p0 - p2, p1 - p2));
+  return oriented_normal(normalize(cross(p0 - p2, p1 - p2)), b);
+}
+
+Vec3 Triangle::oriented_normal(Vec3 n, Vec2 b) const {
   if (has_normals) {
-    const Vec3 ns = shading_normal(b);
+    // Only the sign of n·N matters: the interpolated N need not be normalised.
+    const Vec3 ns = n0 * b.x + n1 * b.y + n2 * (1.0 - b.x - b.y);
     if (dot(n, ns) < 0.0) n = -n;
   } else if (flip_normals) {
     n = -n;
@@ -86,66 +101,72 @@ std::optional<TriangleHit> intersect(const Triangle& tri, const Ray& ray) {
   return TriangleHit{t, {1.0 - u - v, u}};
 }
 
-SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, std::size_t i, Vec2 b,
-                                        const Ray& ray) {
+TriangleFrame triangle_frame(const TriangleMeshShape& mesh, std::size_t i) {
   const Triangle tri = triangle(mesh, i);
-  SurfaceInteraction si;
-  si.p = tri.point(b);
-  si.ng = tri.geometric_normal(b);
-  si.ns = si.ng;
-  if (tri.has_normals) {
-    const Vec3 ns = tri.shading_normal(b);
-    if (length_squared(ns) > 0.5) si.ns = face_forward(ns, si.ng);
-  }
-  const double dd = dot(ray.d, ray.d);
-  si.t = dot(si.p - ray.o, ray.d) / dd;
-  si.wo = -ray.d / std::sqrt(dd);
-
-  const std::uint32_t i0 = mesh.indices[3 * i], i1 = mesh.indices[3 * i + 1], i2 = mesh.indices[3 * i + 2];
+  TriangleFrame f;
+  f.n = normalize(cross(tri.p0 - tri.p2, tri.p1 - tri.p2));
+  f.offset = tri.offset();
   if (!mesh.uvs.empty()) {
+    const std::uint32_t i0 = mesh.indices[3 * i], i1 = mesh.indices[3 * i + 1], i2 = mesh.indices[3 * i + 2];
     const Vec2 uv0{mesh.uvs[2 * i0], mesh.uvs[2 * i0 + 1]};
     const Vec2 uv1{mesh.uvs[2 * i1], mesh.uvs[2 * i1 + 1]};
     const Vec2 uv2{mesh.uvs[2 * i2], mesh.uvs[2 * i2 + 1]};
-    si.uv = uv0 * b.x + uv1 * b.y + uv2 * (1.0 - b.x - b.y);
     // dp/du from p − p2 = (u − u2) dp/du + (v − v2) dp/dv at p0 and p1 (Cramer's rule).
     const Vec2 d02 = uv0 - uv2, d12 = uv1 - uv2;
     const double det = d02.x * d12.y - d02.y * d12.x;
     if (std::abs(det) > 1e-12) {
-      const Vec3 dpdu = ((tri.p0 - tri.p2) * d12.y - (tri.p1 - tri.p2) * d02.y) / det;
-      si.shading = Frame::from_normal_tangent(si.ns, dpdu);
-    } else {
-      si.shading = Frame::from_normal(si.ns);
+      f.dpdu = ((tri.p0 - tri.p2) * d12.y - (tri.p1 - tri.p2) * d02.y) / det;
+      f.has_dpdu = true;
     }
+  }
+  return f;
+}
+
+SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, std::size_t i, Vec2 b,
+                                        const Ray& ray) {
+  return triangle_interaction(mesh, triangle_frame(mesh, i), i, b, ray);
+}
+
+SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const TriangleFrame& frame, std::size_t i,
+                                        Vec2 b, const Ray& ray) {
+  const std::uint32_t i0 = mesh.indices[3 * i], i1 = mesh.indices[3 * i + 1], i2 = mesh.indices[3 * i + 2];
+  const double b2 = 1.0 - b.x - b.y;
+  SurfaceInteraction si;
+  si.p = vertex(mesh.positions, i0) * b.x + vertex(mesh.positions, i1) * b.y + vertex(mesh.positions, i2) * b2;
+  si.ng = frame.n;
+  si.ns = si.ng;
+  if (!mesh.normals.empty()) {
+    // Interpolated N, normalised once: it orients ng (pbrt-v4) and is the shading normal.
+    const Vec3 ns = unit(vertex(mesh.normals, i0) * b.x + vertex(mesh.normals, i1) * b.y +
+                         vertex(mesh.normals, i2) * b2);
+    if (dot(si.ng, ns) < 0.0) si.ng = -si.ng;
+    si.ns = si.ng;
+    if (length_squared(ns) > 0.5) si.ns = face_forward(ns, si.ng);
+  } else if (mesh.flip_normals) {
+    si.ng = -si.ng;
+    si.ns = si.ng;
+  }
+  const double inv_len = 1.0 / std::sqrt(dot(ray.d, ray.d));
+  si.t = dot(si.p - ray.o, ray.d) * (inv_len * inv_len);
+  si.wo = -ray.d * inv_len;
+
+  if (!mesh.uvs.empty()) {
+    const Vec2 uv0{mesh.uvs[2 * i0], mesh.uvs[2 * i0 + 1]};
+    const Vec2 uv1{mesh.uvs[2 * i1], mesh.uvs[2 * i1 + 1]};
+    const Vec2 uv2{mesh.uvs[2 * i2], mesh.uvs[2 * i2 + 1]};
+    si.uv = uv0 * b.x + uv1 * b.y + uv2 * b2;
+    si.shading = frame.has_dpdu ? frame_from_tangent(si.ns, frame.dpdu) : Frame::from_normal(si.ns);
   } else {
     // pbrt's default parameterisation: uv (0,0), (1,0), (1,1) at p0, p1, p2.
-    const double b2 = 1.0 - b.x - b.y;
     si.uv = {b.y + b2, b2};
     si.shading = Frame::from_normal(si.ns);
   }
-  si.offset = tri.offset();
+  si.offset = frame.offset;
   si.material = mesh.material;
   si.area_light = mesh.emitters.empty() ? nullptr : mesh.emitters[i];
   si.primitive = static_cast<int>(i);
   return si;
 }
-
-namespace {
-
-// Barycentrics (b0, b1) of a point p in the triangle's plane, clamped into the triangle.
-Vec2 barycentrics_of(const Triangle& tri, Vec3 p) {
-  const Vec3 n = cross(tri.p1 - tri.p0, tri.p2 - tri.p0);
-  const double inv = 1.0 / dot(n, n);
-  double b0 = dot(cross(tri.p1 - p, tri.p2 - p), n) * inv;
-  double b1 = dot(cross(tri.p2 - p, tri.p0 - p), n) * inv;
-  b0 = std::clamp(b0, 0.0, 1.0);
-  b1 = std::clamp(b1, 0.0, 1.0 - b0);
-  return {b0, b1};
-}
-
-// Angle between two vectors, accurate near 0 and π.
-double angle_between(Vec3 a, Vec3 b) { return std::atan2(length(cross(a, b)), dot(a, b)); }
-
-}  // namespace
 
 ShapeSample triangle_sample_area(const Triangle& tri, Vec2 u) {
   const Vec2 b = mc::square_to_uniform_triangle(u);
@@ -155,7 +176,7 @@ ShapeSample triangle_sample_area(const Triangle& tri, Vec2 u) {
 double triangle_pdf_area(const Triangle& tri) { return 1.0 / tri.area(); }
 
 double triangle_solid_angle(const Triangle& tri, Vec3 ref) {
-  const Vec3 a = normalize(tri.p0 - ref), b = normalize(tri.p1 - ref), c = normalize(tri.p2 - ref);
+  const Vec3 a = unit(tri.p0 - ref), b = unit(tri.p1 - ref), c = unit(tri.p2 - ref);
   const double num = std::abs(dot(a, cross(b, c)));
   const double den = 1.0 + dot(a, b) + dot(b, c) + dot(c, a);
   return 2.0 * std::atan2(num, den);
@@ -182,41 +203,54 @@ bool use_spherical(double omega) {
 }  // namespace
 
 std::optional<ShapeSample> triangle_sample_solid_angle(const Triangle& tri, Vec3 ref, Vec2 u) {
-  const double omega = triangle_solid_angle(tri, ref);
+  // A, B, C: the unit vectors toward p0, p1, p2 (as triangle_solid_angle forms them).
+  const Vec3 A = unit(tri.p0 - ref), B = unit(tri.p1 - ref), C = unit(tri.p2 - ref);
+  const double triple = std::abs(dot(A, cross(B, C)));
+  const double omega = 2.0 * std::atan2(triple, 1.0 + dot(A, B) + dot(B, C) + dot(C, A));
   if (!(omega > 0.0)) return std::nullopt;
   if (!use_spherical(omega)) return area_as_solid_angle(tri, ref, u);
 
   // Arvo 1995, "Stratified sampling of spherical triangles": choose the sub-triangle
   // (A, B, C') of area Â = u₁ Ω, then a point on the arc B–C' with z = cos ∠(P, B) uniform in
-  // [C'·B, 1]. A, B, C are the unit vectors toward p0, p1, p2; α, β, γ their angles.
-  const Vec3 A = normalize(tri.p0 - ref), B = normalize(tri.p1 - ref), C = normalize(tri.p2 - ref);
-  const double alpha = angle_between(cross(A, B), cross(A, C));
-  const double beta = angle_between(cross(B, C), cross(B, A));
-  const double gamma = angle_between(cross(C, A), cross(C, B));
-  const double area = alpha + beta + gamma - kPi;
-
-  const double a_hat = u.x * area;
-  const double s = std::sin(a_hat - alpha), t = std::cos(a_hat - alpha);
-  const double cos_alpha = std::cos(alpha), sin_alpha = std::sin(alpha);
+  // [C'·B, 1]. α is the angle at A between the arcs AB and AC, i.e. between the planes' normals
+  // A×B and A×C: cos α ∝ (A×B)·(A×C), sin α ∝ |(A×B)×(A×C)| (no trigonometric call; the
+  // spherical excess α + β + γ − π is Ω itself). sin/cos(Â − α) by the angle-difference rule.
+  const Vec3 nab = cross(A, B), nac = cross(A, C);
+  const double ca = dot(nab, nac), sa = length(cross(nab, nac));
+  const double r = std::sqrt(ca * ca + sa * sa);
+  if (!(r > 0.0)) return std::nullopt;
+  const double cos_alpha = ca / r, sin_alpha = sa / r;
+  const double a_hat = u.x * omega;
+  const double sin_a = std::sin(a_hat), cos_a = std::cos(a_hat);
+  const double s = sin_a * cos_alpha - cos_a * sin_alpha;  // sin(Â − α)
+  const double t = cos_a * cos_alpha + sin_a * sin_alpha;  // cos(Â − α)
   const double uu = t - cos_alpha;
   const double vv = s + sin_alpha * dot(A, B);  // cos c, c the arc A–B
   const double den = (vv * s + uu * t) * sin_alpha;
   double q = den != 0.0 ? ((vv * t - uu * s) * cos_alpha - vv) / den : 1.0;
   q = std::clamp(q, -1.0, 1.0);
-  const Vec3 c_perp = normalize(C - A * dot(C, A));
+  const Vec3 c_perp = unit(C - A * dot(C, A));
   const Vec3 C_hat = A * q + c_perp * std::sqrt(std::max(0.0, 1.0 - q * q));
   const double z = 1.0 - u.y * (1.0 - dot(C_hat, B));
-  const Vec3 b_perp = normalize(C_hat - B * dot(C_hat, B));
-  const Vec3 w = normalize(B * z + b_perp * std::sqrt(std::max(0.0, 1.0 - z * z)));
+  const Vec3 b_perp = unit(C_hat - B * dot(C_hat, B));
+  const Vec3 w = unit(B * z + b_perp * std::sqrt(std::max(0.0, 1.0 - z * z)));
 
-  // The point where ref + s w meets the triangle's plane.
+  // The point where ref + s w meets the triangle's plane, and its barycentrics (b0, b1) —
+  // clamped into the triangle — from the same (unnormalised) plane normal.
   const Vec3 n_raw = cross(tri.p1 - tri.p0, tri.p2 - tri.p0);
   const double dn = dot(w, n_raw);
   if (dn == 0.0) return std::nullopt;
   const double dist = dot(tri.p0 - ref, n_raw) / dn;
   if (!(dist > 0.0)) return std::nullopt;
-  const Vec2 b = barycentrics_of(tri, ref + w * dist);
-  return ShapeSample{tri.point(b), tri.geometric_normal(b), tri.offset(), 1.0 / omega};
+  const Vec3 p = ref + w * dist;
+  const double inv = 1.0 / dot(n_raw, n_raw);
+  double b0 = dot(cross(tri.p1 - p, tri.p2 - p), n_raw) * inv;
+  double b1 = dot(cross(tri.p2 - p, tri.p0 - p), n_raw) * inv;
+  b0 = std::clamp(b0, 0.0, 1.0);
+  b1 = std::clamp(b1, 0.0, 1.0 - b0);
+  const Vec2 b{b0, b1};
+  // cross(p0 − p2, p1 − p2) = cross(p1 − p0, p2 − p0): the same plane normal, unit length.
+  return ShapeSample{tri.point(b), tri.oriented_normal(n_raw * std::sqrt(inv), b), tri.offset(), 1.0 / omega};
 }
 
 double triangle_pdf_solid_angle(const Triangle& tri, Vec3 ref, Vec3 p_on) {

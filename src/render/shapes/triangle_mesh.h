@@ -57,6 +57,8 @@ struct Triangle {
   Vec3 shading_normal(Vec2 b) const;
   // The oriented unit geometric normal at barycentrics b (see the top of this file).
   Vec3 geometric_normal(Vec2 b) const;
+  // n (a unit normal of the triangle's plane) oriented as geometric_normal orients it at b.
+  Vec3 oriented_normal(Vec3 n, Vec2 b) const;
   // Self-intersection offset for points of this triangle: 2⁻²⁰ · max |coordinate| of its
   // vertices (16 float ulps at that magnitude; see accel.cpp for the error analysis).
   double offset() const;
@@ -78,6 +80,22 @@ std::optional<TriangleHit> intersect(const Triangle& tri, const Ray& ray);
 // area_light, primitive and offset; geometry stays −1 (the accelerator sets it).
 SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, std::size_t i, Vec2 b,
                                         const Ray& ray);
+
+// What a hit on triangle i needs that depends on the triangle only, computed once per triangle
+// by the accelerator (Accel::add_mesh) so a hit does not redo it: the unit normal
+// normalize(cross(p0 − p2, p1 − p2)) before orientation, the offset, and dp/du (when the mesh
+// has uvs and their parameterisation is not degenerate).
+struct TriangleFrame {
+  Vec3 n;
+  Vec3 dpdu;
+  double offset = 0.0;
+  bool has_dpdu = false;
+};
+TriangleFrame triangle_frame(const TriangleMeshShape& mesh, std::size_t i);
+// The same interaction as above (which computes the frame and calls this), from the frame of
+// triangle i precomputed.
+SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const TriangleFrame& frame, std::size_t i,
+                                        Vec2 b, const Ray& ray);
 
 // A point sampled on a shape.
 struct ShapeSample {

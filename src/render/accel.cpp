@@ -227,16 +227,14 @@ std::optional<SurfaceInteraction> Accel::intersect(const Ray& ray) const {
   rtcIntersect1(scene_, &qc.context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   const Entry& e = entries_[rh.hit.geomID];
-  SurfaceInteraction si;
-  if (e.kind == GeometryKind::triangle_mesh) {
-    // Embree: p = (1 − u − v) v0 + u v1 + v v2.
-    const double u = rh.hit.u, v = rh.hit.v;
-    si = triangle_interaction(meshes_[e.index], frames_[e.index][rh.hit.primID], rh.hit.primID, Vec2{1.0 - u - v, u},
-                              ray);
-  } else {
-    si = sphere_interaction(spheres_[e.index], ray, qc.sphere_t);
-  }
-  si.geometry = static_cast<int>(rh.hit.geomID);
+  // Initialised from the interaction itself (no default construction, no extra copy).
+  std::optional<SurfaceInteraction> si(
+      e.kind == GeometryKind::triangle_mesh
+          // Embree: p = (1 − u − v) v0 + u v1 + v v2.
+          ? triangle_interaction(meshes_[e.index], frames_[e.index][rh.hit.primID], rh.hit.primID,
+                                 Vec2{1.0 - double(rh.hit.u) - double(rh.hit.v), double(rh.hit.u)}, ray)
+          : sphere_interaction(spheres_[e.index], ray, qc.sphere_t));
+  si->geometry = static_cast<int>(rh.hit.geomID);
   return si;
 }
 

@@ -78,7 +78,7 @@ std::optional<LightLiSample> DiffuseAreaLight::sample_li(const LightSampleContex
   Vec3 wi = s->p - ref.p;
   const double dist = length(wi);
   if (!(dist > 0.0)) return std::nullopt;
-  wi = wi / dist;
+  wi = wi * (1.0 / dist);
   const Rgb L = emitted(s->n, -wi);
   if (L.is_black()) return std::nullopt;
   LightLiSample ls;

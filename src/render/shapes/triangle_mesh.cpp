@@ -213,13 +213,14 @@ std::optional<ShapeSample> triangle_sample_solid_angle(const Triangle& tri, Vec3
   // Arvo 1995, "Stratified sampling of spherical triangles": choose the sub-triangle
   // (A, B, C') of area Â = u₁ Ω, then a point on the arc B–C' with z = cos ∠(P, B) uniform in
   // [C'·B, 1]. α is the angle at A between the arcs AB and AC, i.e. between the planes' normals
-  // A×B and A×C: cos α ∝ (A×B)·(A×C), sin α ∝ |(A×B)×(A×C)| (no trigonometric call; the
+  // A×B and A×C: cos α ∝ (A×B)·(A×C), sin α ∝ |(A×B)×(A×C)| (no inverse trigonometry; the
   // spherical excess α + β + γ − π is Ω itself). sin/cos(Â − α) by the angle-difference rule.
-  const Vec3 nab = cross(A, B), nac = cross(A, C);
-  const double ca = dot(nab, nac), sa = length(cross(nab, nac));
+  // (|A| = 1: |(A×B)×(A×C)| = |A·(B×C)|, the triple product already at hand.)
+  const double ca = dot(cross(A, B), cross(A, C)), sa = triple;
   const double r = std::sqrt(ca * ca + sa * sa);
   if (!(r > 0.0)) return std::nullopt;
-  const double cos_alpha = ca / r, sin_alpha = sa / r;
+  const double inv_r = 1.0 / r;
+  const double cos_alpha = ca * inv_r, sin_alpha = sa * inv_r;
   const double a_hat = u.x * omega;
   const double sin_a = std::sin(a_hat), cos_a = std::cos(a_hat);
   const double s = sin_a * cos_alpha - cos_a * sin_alpha;  // sin(Â − α)
@@ -233,7 +234,8 @@ std::optional<ShapeSample> triangle_sample_solid_angle(const Triangle& tri, Vec3
   const Vec3 C_hat = A * q + c_perp * std::sqrt(std::max(0.0, 1.0 - q * q));
   const double z = 1.0 - u.y * (1.0 - dot(C_hat, B));
   const Vec3 b_perp = unit(C_hat - B * dot(C_hat, B));
-  const Vec3 w = unit(B * z + b_perp * std::sqrt(std::max(0.0, 1.0 - z * z)));
+  // Unit up to rounding (B ⊥ b_perp); only its direction matters below.
+  const Vec3 w = B * z + b_perp * std::sqrt(std::max(0.0, 1.0 - z * z));
 
   // The point where ref + s w meets the triangle's plane, and its barycentrics (b0, b1) —
   // clamped into the triangle — from the same (unnormalised) plane normal.

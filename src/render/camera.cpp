@@ -51,23 +51,23 @@ Ray PerspectiveCamera::generate_ray(Vec2 raster) const {
   return Ray{origin_, normalize(world_from_camera_.vector(d_cam)), kInfinity};
 }
 
-std::optional<Vec2> PerspectiveCamera::raster_of_direction(Vec3 w) const {
+std::optional<Vec2> PerspectiveCamera::raster_of_direction(Vec3 w, Vec2 margin) const {
   const Vec3 d = camera_from_world_.vector(w);
   if (!(d.z > 0.0)) return std::nullopt;
   const double sx = d.x / (d.z * tan_half_), sy = d.y / (d.z * tan_half_);
   const double x = (sx - sx0_) / (sx1_ - sx0_) * width_, y = (sy1_ - sy) / (sy1_ - sy0_) * height_;
-  if (!(x >= 0.0 && x < width_ && y >= 0.0 && y < height_)) return std::nullopt;
+  if (!(x >= -margin.x && x < width_ + margin.x && y >= -margin.y && y < height_ + margin.y)) return std::nullopt;
   return Vec2{x, y};
 }
 
-double PerspectiveCamera::importance(Vec3 w) const {
-  if (!raster_of_direction(w)) return 0.0;
+double PerspectiveCamera::importance(Vec3 w, Vec2 margin) const {
+  if (!raster_of_direction(w, margin)) return 0.0;
   const double c = dot(normalize(w), forward_);
   return 1.0 / (image_area_ * c * c * c * c);
 }
 
-double PerspectiveCamera::pdf_direction(Vec3 w) const {
-  if (!raster_of_direction(w)) return 0.0;
+double PerspectiveCamera::pdf_direction(Vec3 w, Vec2 margin) const {
+  if (!raster_of_direction(w, margin)) return 0.0;
   const double c = dot(normalize(w), forward_);
   return 1.0 / (image_area_ * c * c * c);
 }

@@ -34,12 +34,14 @@ class PerspectiveCamera {
   Ray generate_ray(Vec2 raster) const;
 
   // Light tracing: the raster point a world-space direction from the pinhole reaches, or
-  // nullopt when it leaves the image (or points backwards).
-  std::optional<Vec2> raster_of_direction(Vec3 w) const;
-  // W_e of the direction w (leaving the camera), 0 outside the image.
-  double importance(Vec3 w) const;
+  // nullopt when it leaves the image (or points backwards). `margin` (raster pixels) widens
+  // the image on every side: a splat that far outside still reaches edge pixels through the
+  // pixel filter (margin = filter radius − ½), as camera samples of edge pixels do.
+  std::optional<Vec2> raster_of_direction(Vec3 w, Vec2 margin = {0, 0}) const;
+  // W_e of the direction w (leaving the camera), 0 outside the (widened) image.
+  double importance(Vec3 w, Vec2 margin = {0, 0}) const;
   // pdf (per solid angle) that generate_ray of a uniform raster point has direction w.
-  double pdf_direction(Vec3 w) const;
+  double pdf_direction(Vec3 w, Vec2 margin = {0, 0}) const;
   // Area of the image plane at unit distance, A above.
   double image_plane_area() const { return image_area_; }
 

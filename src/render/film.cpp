@@ -1,5 +1,7 @@
 #include "render/film.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace ruleta::render {
@@ -9,6 +11,18 @@ Film::Film(int width, int height) : width_(width), height_(height) {
     throw std::invalid_argument("film: resolution must be positive and at most 2^28 pixels");
   pixels_.resize(static_cast<std::size_t>(width) * height);
   splats_.resize(pixels_.size());
+}
+
+void Film::add_splat(Vec2 raster, const Rgb& value, const Filter& filter, int y0, int y1) {
+  const Vec2 r = filter.radius();
+  // Pixels j with |raster − (j + ½)| ≤ r per axis.
+  const int xa = std::max(0, int(std::ceil(raster.x - 0.5 - r.x))), xb = std::min(width_ - 1, int(std::floor(raster.x - 0.5 + r.x)));
+  const int ya = std::max(y0, int(std::ceil(raster.y - 0.5 - r.y))), yb = std::min(y1 - 1, int(std::floor(raster.y - 0.5 + r.y)));
+  for (int y = ya; y <= yb; ++y)
+    for (int x = xa; x <= xb; ++x) {
+      const double w = filter.pdf({raster.x - (x + 0.5), raster.y - (y + 0.5)});
+      if (w > 0.0) splats_[index(x, y)] += value * w;
+    }
 }
 
 Rgb Film::mean(int x, int y) const {

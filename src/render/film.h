@@ -4,6 +4,14 @@
 // A separate splat buffer collects light-tracing contributions (issue 4), normalised by the
 // number of light paths per pixel, so brightness does not depend on spp.
 //
+// Splats and the pixel filter: a camera sample of pixel j lands at c_j + δ with δ ~ p_f (the
+// filter's normalised density, filter.h), so pixel j estimates ∫ p_f(x − c_j) L(x) dx. A light
+// path reaching raster point x with contribution C (measured with the camera importance W_e of
+// camera.h, normalised over the whole image) estimates the same integral for every pixel j as
+// N_pixels·p_f(x − c_j)·C; with N light paths in all, pixel j gets Σ p_f(x − c_j) C / (N/N_pixels).
+// add_splat(raster, …) adds p_f(x − c_j)·C to each pixel j whose filter covers x, and
+// set_splat_normalisation(N/N_pixels) divides by the light paths per pixel.
+//
 // Every pixel is written by the one task that owns its tile, in sample-index order, so the
 // sums are bit-identical for any thread count. Sums are in double.
 #pragma once
@@ -11,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "render/filter.h"
 #include "render/spectrum.h"
 
 namespace ruleta::render {
@@ -31,6 +40,9 @@ class Film {
   }
   // Adds a splat (light tracing) to pixel (x, y).
   void add_splat(int x, int y, const Rgb& value) { splats_[index(x, y)] += value; }
+  // Adds value·p_f(raster − c_j) to every pixel j of rows [y0, y1) whose filter covers the raster
+  // point (c_j = (x_j + ½, y_j + ½)); the driver splits rows between threads.
+  void add_splat(Vec2 raster, const Rgb& value, const Filter& filter, int y0, int y1);
   // Number of light sub-paths (per pixel) the splats are the sum over.
   void set_splat_normalisation(double paths_per_pixel) { splat_scale_ = paths_per_pixel > 0 ? 1.0 / paths_per_pixel : 0.0; }
 

@@ -22,20 +22,52 @@ struct TileStats {
   std::uint64_t samples = 0, nan = 0;
 };
 
-// One camera sample of pixel (x, y) with index `sample`.
+// One camera sample of pixel (x, y) with index `sample`; splats go to the tile's buffer.
 inline void render_sample(const Scene& scene, const Integrator& integrator, Film& film, int x, int y,
-                          std::uint64_t sample, std::uint64_t seed, TileStats& stats) {
+                          std::uint64_t sample, std::uint64_t seed, TileStats& stats, SplatBuffer& splats,
+                          const RenderOptions& options) {
   const std::uint64_t pixel = static_cast<std::uint64_t>(y) * film.width() + x;
   PixelSampler sampler(seed, pixel, sample);
   const Vec2 offset = scene.filter.sample(sampler.get2d());
-  const Ray ray = scene.camera->generate_ray({x + 0.5 + offset.x, y + 0.5 + offset.y});
-  const Rgb L = integrator.li(ray, sampler, stats.path);
+  const Vec2 raster{x + 0.5 + offset.x, y + 0.5 + offset.y};
+  const Ray ray = scene.camera->generate_ray(raster);
+  const CameraSample cs{x, y, sample, raster};
+  const Rgb L = integrator.li_with_splats(cs, ray, sampler, stats.path, splats);
+  if (options.on_sample) options.on_sample(cs, ray, L);
   ++stats.samples;
   if (!L.is_finite()) {
     ++stats.nan;
     return;
   }
   film.add_sample(x, y, L);
+}
+// The pass's splats, in tile order and in each tile in the order they were made, so every
+// pixel sums its splats in an order that does not depend on the threads. Rows are split into
+// fixed bands, one task each; every band reads all splats and keeps the rows it owns.
+void add_splats(const Scene& scene, Film& film, const std::vector<Tile>& tiles, std::vector<SplatBuffer>& splats,
+                std::vector<TileStats>& stats, bool serial) {
+  std::size_t count = 0;
+  for (std::size_t t = 0; t < tiles.size(); ++t) {
+    for (Splat& s : splats[t])
+      if (!s.value.is_finite()) {
+        s.value = Rgb{};
+        ++stats[t].nan;
+      }
+    count += splats[t].size();
+  }
+  if (count == 0) return;
+  const int bands = serial ? 1 : std::min(film.height(), 16);
+  auto band = [&](int b) {
+    const int y0 = film.height() * b / bands, y1 = film.height() * (b + 1) / bands;
+    for (const SplatBuffer& buffer : splats)
+      for (const Splat& s : buffer)
+        if (!s.value.is_black()) film.add_splat(s.raster, s.value, scene.filter, y0, y1);
+  };
+  if (bands == 1) {
+    band(0);
+    return;
+  }
+  tbb::parallel_for(0, bands, band);
 }
 }  // namespace
 
@@ -62,6 +94,11 @@ RenderStats render(const Scene& scene, const Integrator& integrator, Film& film,
   }
 
   std::vector<TileStats> tile_stats(tiles.size());
+  std::vector<SplatBuffer> tile_splats(tiles.size());
+  std::uint64_t pixels_per_pass = 0;
+  for (const Tile& t : tiles) pixels_per_pass += std::uint64_t(t.x1 - t.x0) * (t.y1 - t.y0);
+  std::uint64_t light_paths = 0;  // one per camera sample
+  const double n_pixels = double(film.width()) * film.height();
   const int target = options.spp;
   // One arena for the whole render: passes are short, and an arena per pass costs more
   // than a pass of a small image.
@@ -78,9 +115,10 @@ RenderStats render(const Scene& scene, const Integrator& integrator, Film& film,
       const std::uint64_t sample = options.only_sample ? std::uint64_t(*options.only_sample) : std::uint64_t(pass);
       auto run_tile = [&](std::size_t t) {
         const Tile& tile = tiles[t];
+        tile_splats[t].clear();
         for (int y = tile.y0; y < tile.y1; ++y)
           for (int x = tile.x0; x < tile.x1; ++x)
-            render_sample(scene, integrator, film, x, y, sample, options.seed, tile_stats[t]);
+            render_sample(scene, integrator, film, x, y, sample, options.seed, tile_stats[t], tile_splats[t], options);
       };
       if (tiles.size() == 1 || options.threads == 1) {
         for (std::size_t t = 0; t < tiles.size(); ++t) run_tile(t);
@@ -90,6 +128,9 @@ RenderStats render(const Scene& scene, const Integrator& integrator, Film& film,
                             for (std::size_t t = r.begin(); t != r.end(); ++t) run_tile(t);
                           });
       }
+      add_splats(scene, film, tiles, tile_splats, tile_stats, options.threads == 1);
+      light_paths += pixels_per_pass;
+      film.set_splat_normalisation(double(light_paths) / n_pixels);
       ++total.spp;
       if (options.progress) options.progress(total.spp, target, clock.seconds());
     }

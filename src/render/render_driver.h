@@ -29,6 +29,8 @@ struct RenderOptions {
   const std::atomic<bool>* cancel = nullptr;       // set by a signal handler; checked between passes
   // Called after every pass with (spp done, spp target or 0, seconds so far).
   std::function<void(int, int, double)> progress;
+  // Debugging (--verbose): called with every camera sample, its ray and estimate.
+  std::function<void(const CameraSample&, const Ray&, const Rgb&)> on_sample;
 };
 
 struct RenderStats {

@@ -4,6 +4,12 @@
 //
 // Adding an integrator: one file in src/render/integrators/ with a class derived from
 // Integrator, and one line in registry.cpp.
+//
+// Splatting (light tracing, BDPT): an integrator whose paths reach arbitrary pixels overrides
+// li_with_splats and appends Splats — a value at a raster point, before the pixel filter. The
+// driver keeps one buffer per tile and adds them to the film after each pass in tile order
+// (so the image does not depend on thread scheduling), spread over the pixels whose filter
+// covers the point (Film::add_splat) and divided by the number of light paths per pixel.
 #pragma once
 
 #include <cstdint>
@@ -30,11 +36,32 @@ struct PathStats {
 
 enum class Strategy { bsdf, light, mis };
 
+// A light path's contribution to the film at a raster point (see Film::add_splat).
+struct Splat {
+  Vec2 raster;
+  Rgb value;
+};
+using SplatBuffer = std::vector<Splat>;
+
+// The camera sample being estimated: pixel, sample index and the raster point of its ray.
+struct CameraSample {
+  int x = 0, y = 0;
+  std::uint64_t index = 0;
+  Vec2 raster;
+};
+
+class BdptRecorder;  // integrators/bdpt_recorder.h: per-strategy images, --verbose
+
 struct IntegratorSettings {
   int maxdepth = 5;           // pbrt's maxdepth: 1 = direct lighting only
   Strategy strategy = Strategy::mis;
   mc::mis::Heuristic heuristic = mc::mis::power(2.0);
   int roulette_depth = 1;     // Russian roulette from this depth on (pbrt: depth > 1)
+  // bdpt: strategies with at most this many light vertices (s ≤ max_light_vertices) are used
+  // and weighted; 1 makes bdpt a path tracer with NEE (tests). Negative: no limit.
+  int max_light_vertices = -1;
+  // bdpt / lighttracer: told about every connection (strategy images, --verbose); may be null.
+  BdptRecorder* recorder = nullptr;
 };
 
 class Integrator {
@@ -42,6 +69,12 @@ class Integrator {
   virtual ~Integrator() = default;
   // Estimate of L arriving at the camera along `ray`.
   virtual Rgb li(const Ray& ray, PixelSampler& sampler, PathStats& stats) const = 0;
+  // What the driver calls: the estimate for camera sample `cs` (its ray `ray`), and any splats
+  // to other pixels appended to `splats`. Integrators that do not splat keep this default.
+  virtual Rgb li_with_splats(const CameraSample& cs, const Ray& ray, PixelSampler& sampler, PathStats& stats,
+                             SplatBuffer& splats) const {
+    return li(ray, sampler, stats);
+  }
 };
 
 // The registry: "randomwalk", "path", … → a new integrator for `scene`; throws

@@ -1,0 +1,91 @@
+// Light tracing and BDPT against answers:
+// - white furnace (a closed diffuse sphere of albedo ρ emitting L_e; every pixel sees
+//   L_e/(1 − ρ)): the image mean of 40 replicate renders agrees with the exact value by a
+//   t-test (39 degrees of freedom) at a false-alarm rate of 1e-6, and its standard error is
+//   asserted below a bound, so the test also bounds the error: for bdpt at ρ = 0.5 the bound is
+//   0.1 % (the 5σ band then lies within 0.5 %, as for path in furnace_test.cpp); light tracing
+//   (a vertex reaches the image with probability ~1/6 and carries 1/cos³θ) affords 0.25 %
+//   (ρ = 0.5) and 0.4 % (ρ = 0.9) in a few seconds, so its band is ~1.5–2.5 %. bdpt at ρ = 0.9
+//   (~100 connections per sample) would need minutes for a useful bound and is not run;
+// - brightness does not depend on spp (splats are normalised per light path per pixel);
+// - bit-identical images with 1 and 2 threads, splats included.
+#include <gtest/gtest.h>
+
+#include "render/bidir_scenes.h"
+#include "render/replicates.h"
+
+namespace ruleta::test {
+namespace {
+
+std::string furnace_scene(double albedo, double Le) {
+  const std::string a = std::to_string(albedo), l = std::to_string(Le);
+  // A wide field of view: a light path's vertices then reach the image more often.
+  return "LookAt 0 0 0  0 0 1  0 1 0\nCamera \"perspective\" \"float fov\" [ 90 ]\n"
+         "Film \"rgb\" \"integer xresolution\" [ 4 ] \"integer yresolution\" [ 4 ]\n"
+         "PixelFilter \"box\"\nWorldBegin\n"
+         "Material \"diffuse\" \"rgb reflectance\" [ " + a + " " + a + " " + a + " ]\n"
+         "AreaLightSource \"diffuse\" \"rgb L\" [ " + l + " " + l + " " + l + " ] \"bool twosided\" true\n"
+         "Shape \"sphere\" \"float radius\" [ 3 ]\n";
+}
+
+struct FurnaceCase {
+  const char* integrator;
+  double albedo;
+  int spp;  // per replicate, 40 replicates
+  mc::mis::Heuristic heuristic;
+  double max_relative_error;  // asserted bound on the standard error / exact
+};
+
+class BidirFurnace : public ::testing::TestWithParam<FurnaceCase> {};
+
+TEST_P(BidirFurnace, SeesLeOverOneMinusRho) {
+  const FurnaceCase c = GetParam();
+  const double Le = 0.7, exact = Le / (1.0 - c.albedo);
+  const auto scene = scene_from_text(furnace_scene(c.albedo, Le));
+  render::IntegratorSettings s;
+  s.maxdepth = 400;  // ρ^401 < 1e-18
+  s.heuristic = c.heuristic;
+  const int replicates = 40;
+  const auto r = replicate_regions(*scene, c.integrator, s, c.spp, replicates, 1, 1);
+  const double t = mc::student_t_quantile(1.0 - 0.5e-6, replicates - 1);
+  EXPECT_LT(std::abs(r.mean.back() - exact), t * r.standard_error.back())
+      << c.integrator << " ρ=" << c.albedo << ": " << r.mean.back() << " ± " << r.standard_error.back();
+  EXPECT_LT(r.standard_error.back(), c.max_relative_error * exact) << c.integrator << " ρ=" << c.albedo;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Integrators, BidirFurnace,
+    ::testing::Values(FurnaceCase{"lighttracer", 0.5, 3000, mc::mis::power(), 0.0025},
+                      FurnaceCase{"lighttracer", 0.9, 1500, mc::mis::power(), 0.004},
+                      FurnaceCase{"bdpt", 0.5, 300, mc::mis::power(), 0.001},
+                      FurnaceCase{"bdpt", 0.5, 300, mc::mis::balance(), 0.001}));
+
+TEST(LightTracer, BrightnessDoesNotDependOnSpp) {
+  // The same total light paths as 2 spp × 24 replicates and 16 spp × 3: the means agree
+  // within a Bonferroni t-test over the 5 regions at 1e-6.
+  const auto scene = scene_from_text(bidir_scene(BidirLight::area, BidirObject::diffuse, 16, 16));
+  render::IntegratorSettings s;
+  const auto a = replicate_regions(*scene, "lighttracer", s, 2, 24, 2, 2, 300);
+  const auto b = replicate_regions(*scene, "lighttracer", s, 16, 12, 2, 2, 400);
+  const double z = replicate_critical_value(1e-6, 5, a.replicates, b.replicates);
+  for (std::size_t k = 0; k < a.mean.size(); ++k)
+    EXPECT_LT(std::abs(a.mean[k] - b.mean[k]), z * std::hypot(a.standard_error[k], b.standard_error[k]))
+        << "region " << k << ": " << a.mean[k] << " vs " << b.mean[k];
+  EXPECT_GT(a.mean.back(), 0.0);
+}
+
+TEST(Bidirectional, SameImageWithOneAndTwoThreads) {
+  const auto scene = scene_from_text(bidir_scene(BidirLight::sphere, BidirObject::glass, 40, 30));
+  for (const char* integrator : {"lighttracer", "bdpt"}) {
+    render::IntegratorSettings s;
+    s.maxdepth = 6;
+    const auto a = render_scene(*scene, integrator, 3, s, 42, 1);
+    const auto b = render_scene(*scene, integrator, 3, s, 42, 2);
+    EXPECT_EQ(a.film->image(), b.film->image()) << integrator;
+    const auto d = render_scene(*scene, integrator, 3, s, 43, 2);
+    EXPECT_NE(a.film->image(), d.film->image()) << "the seed must matter";
+  }
+}
+
+}  // namespace
+}  // namespace ruleta::test

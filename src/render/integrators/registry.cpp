@@ -9,12 +9,16 @@ namespace ruleta::render {
 
 std::unique_ptr<Integrator> make_random_walk_integrator(const Scene&, const IntegratorSettings&);
 std::unique_ptr<Integrator> make_path_integrator(const Scene&, const IntegratorSettings&);
+std::unique_ptr<Integrator> make_light_tracer(const Scene&, const IntegratorSettings&);
+std::unique_ptr<Integrator> make_bdpt_integrator(const Scene&, const IntegratorSettings&);
 
 namespace {
 using Factory = std::unique_ptr<Integrator> (*)(const Scene&, const IntegratorSettings&);
 const std::pair<const char*, Factory> kIntegrators[] = {
     {"randomwalk", make_random_walk_integrator},
     {"path", make_path_integrator},
+    {"lighttracer", make_light_tracer},
+    {"bdpt", make_bdpt_integrator},
 };
 }  // namespace
 

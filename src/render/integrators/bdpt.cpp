@@ -1,0 +1,79 @@
+// Bidirectional path tracing (`--integrator bdpt`, Veach 1997 ch. 10; Veach & Guibas 1995).
+//
+// Per camera sample: a camera sub-path z_0 … (up to maxdepth + 2 vertices) and a light
+// sub-path y_0 … (up to maxdepth + 1), bdpt_subpaths.h; then every strategy (s, t) with
+// s + t − 2 ≤ maxdepth is evaluated (bdpt_connect.h) and weighted by the balance or power
+// heuristic over all strategies that could have made the same path (bdpt_mis.h). Strategies
+// with t ≥ 2 add to the camera sample's pixel; t = 1 strategies are splatted. With
+// IntegratorSettings::max_light_vertices = 1 only s = 0 and s = 1 are used and weighted: a path
+// tracer with next-event estimation and MIS (the tests compare it with `path`).
+#include <memory>
+
+#include "render/integrators/bdpt_connect.h"
+#include "render/integrators/bdpt_recorder.h"
+#include "render/integrators/camera_connection.h"
+#include "render/integrators/integrator.h"
+
+namespace ruleta::render {
+namespace {
+
+thread_local bdpt::Scratch t_scratch;  // sub-paths and densities, reused sample after sample
+
+class BdptIntegrator final : public Integrator {
+ public:
+  BdptIntegrator(const Scene& scene, const IntegratorSettings& s)
+      : scene_(scene), s_(s), ctx_{scene_, s_, splat_margin(scene.filter)} {}
+
+  Rgb li(const Ray&, PixelSampler&, PathStats&) const override { return {}; }
+
+  Rgb li_with_splats(const CameraSample& cs, const Ray& ray, PixelSampler& sampler, PathStats& stats,
+                     SplatBuffer& splats) const override {
+    bdpt::Scratch& scratch = t_scratch;
+    bdpt::camera_subpath(ctx_, ray, sampler, stats, scratch.camera);
+    bdpt::light_subpath(ctx_, sampler, stats, scratch.light);
+    const int nc = int(scratch.camera.size()), nl = int(scratch.light.size());
+    const int smax = s_.max_light_vertices >= 0 ? std::min(s_.max_light_vertices, std::max(nl, 1)) : std::max(nl, 1);
+    Rgb L;
+    for (int t = 1; t <= nc; ++t) {
+      for (int s = 0; s <= smax; ++s) {
+        const int depth = s + t - 2;
+        if (depth < 0 || depth > s_.maxdepth) continue;
+        if (s >= 2 && s > nl) break;
+        const bdpt::PathVertex& pt = scratch.camera[t - 1];
+        if (s == 0 && pt.at_infinity()) {
+          for (const Light* inf : scene_.infinite_lights) add(connect(s, t, inf, sampler, stats, cs), L, splats);
+          continue;
+        }
+        if (pt.at_infinity()) break;
+        add(connect(s, t, nullptr, sampler, stats, cs), L, splats);
+      }
+    }
+    return L;
+  }
+
+ private:
+  std::optional<bdpt::Contribution> connect(int s, int t, const Light* inf, PixelSampler& sampler, PathStats& stats,
+                                            const CameraSample& cs) const {
+    bdpt::Scratch& scratch = t_scratch;
+    return bdpt::connect(ctx_, scratch.light, s, scratch.camera, t, inf, sampler, stats, scratch, s_.recorder, cs);
+  }
+
+  static void add(const std::optional<bdpt::Contribution>& c, Rgb& L, SplatBuffer& splats) {
+    if (!c || !(c->weight > 0.0)) return;
+    const Rgb v = c->unweighted * c->weight;
+    if (c->splat) splats.push_back({c->raster, v});
+    else L += v;
+  }
+
+  const Scene& scene_;
+  IntegratorSettings s_;
+  bdpt::Context ctx_;
+};
+
+}  // namespace
+
+std::unique_ptr<Integrator> make_bdpt_integrator(const Scene& scene, const IntegratorSettings& settings) {
+  return std::make_unique<BdptIntegrator>(scene, settings);
+}
+
+}  // namespace ruleta::render

@@ -1,0 +1,49 @@
+// BDPT's multiple importance sampling weights (Veach 1997, §10.2–10.3), by the ratio recurrence.
+//
+// A full path x_0 (on a light) … x_{n−1} (the camera) can be made by the strategies s = 0 … n−1
+// (s light vertices, t = n − s camera vertices; t = 0 is impossible with a pinhole). With
+//   pL_i  density of x_i generated from the light side (from x_{i−1}, x_{i−2}),
+//   pE_i  density of x_i generated from the camera side (from x_{i+1}, x_{i+2}),
+//   pO    density of x_0 as a light sub-path origin (light pmf × area density),
+//   pN    density of x_0 by next-event estimation from x_1 (light pmf × Light::pdf_li, to area),
+// the densities of the strategies are
+//   p_0 = Π_{i≥0} pE_i,   p_1 = pN Π_{i≥1} pE_i,   p_s = pO Π_{1≤i<s} pL_i Π_{i≥s} pE_i (s ≥ 2),
+// and the heuristic's weight of strategy s is  w_s = p_s^β / Σ_j p_j^β  (β = 1: balance) over
+// the strategies j that can make the path. Only ratios r_j = p_j/p_s are formed, one factor at a
+// time — Veach's recurrence p_{j+1}/p_j = pL_j/pE_j for j ≥ 2, and pN/pE_0, pO pL_1/(pN pE_1)
+// at the light end — and carried as logarithms, so no product of densities overflows or
+// underflows however long the path; w_s = 1/Σ_j exp(β log r_j), 0 (never NaN) if that is +∞.
+//
+// A strategy j cannot make the path (and is left out of the sum) when it would connect at a
+// delta vertex (x_{j−1} or x_j specular), when j = 0 and x_0 is a delta light, when x_0 is at
+// infinity and j ≥ 2 (light sub-paths never start on infinite or distant lights), when j exceeds
+// the max_light_vertices restriction, or when one of its densities is 0.
+#pragma once
+
+#include <span>
+
+#include "mc/mis.h"
+
+namespace ruleta::render::bdpt {
+
+struct MisVertex {
+  double pdf_light = 0.0;   // pL_i
+  double pdf_camera = 0.0;  // pE_i
+  bool delta = false;       // a specular vertex: no connection may use it
+};
+
+struct MisPath {
+  std::span<const MisVertex> vertices;  // x_0 … x_{n−1}
+  double pdf_origin = 0.0;              // pO
+  double pdf_nee = 0.0;                 // pN
+  bool delta_light = false;             // x_0 a delta position or direction
+  bool light_at_infinity = false;       // x_0 on an infinite or distant light
+  int max_light_vertices = -1;          // strategies s ≤ this only (< 0: all)
+};
+
+// Whether strategy s can make the path (by the rules above, not counting zero densities).
+bool strategy_allowed(const MisPath& path, int s);
+// The weight of strategy s (which made the path) under heuristic h (balance or power β).
+double strategy_weight(const MisPath& path, int s, const mc::mis::Heuristic& h);
+
+}  // namespace ruleta::render::bdpt

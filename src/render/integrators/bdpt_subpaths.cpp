@@ -1,0 +1,156 @@
+#include "render/integrators/bdpt_subpaths.h"
+
+#include "mc/russian_roulette.h"
+#include "render/integrators/camera_connection.h"
+
+namespace ruleta::render::bdpt {
+
+namespace {
+LightSampleContext context_of(const PathVertex& v) {
+  if (v.kind == VertexKind::surface) return {v.si.p, v.si.ng, v.si.ns};
+  return {v.p(), {}, {}};
+}
+
+// Extends `path` (whose last vertex emitted `ray` with solid-angle density pdf_dir) by BSDF
+// sampling until it has max_vertices vertices, a ray escapes, or roulette ends it.
+void random_walk(const Context& ctx, Ray ray, Rgb beta, double pdf_dir, TransportMode mode, std::size_t max_vertices,
+                 PixelSampler& sampler, PathStats& stats, std::vector<PathVertex>& path) {
+  const Scene& scene = ctx.scene;
+  const double beta0 = beta.max_component();
+  bool through_delta = false;  // the last vertex sampled a delta lobe: densities through it are 1
+  while (path.size() < max_vertices) {
+    const auto hit = scene.intersect(ray);
+    ++stats.rays;
+    if (!hit) {
+      if (mode == TransportMode::radiance && !scene.infinite_lights.empty()) {
+        PathVertex e;
+        e.kind = VertexKind::escaped;
+        e.infinite = true;
+        e.si.p = ray.o;
+        e.w = ray.d;
+        e.beta = beta;
+        e.pdf_fwd = through_delta ? 1.0 : pdf_dir;
+        path.push_back(e);
+      }
+      return;
+    }
+    PathVertex v;
+    v.kind = VertexKind::surface;
+    v.si = *hit;
+    v.bsdf = &hit->material->bsdf();
+    v.light = hit->area_light;
+    v.beta = beta;
+    v.pdf_fwd = through_delta ? 1.0 : to_area_density(pdf_dir, path.back(), v);
+    path.push_back(v);
+    if (path.size() >= max_vertices) return;
+
+    PathVertex& cur = path.back();
+    const Vec3 wo = cur.si.shading.to_local(cur.si.wo);
+    const double u_lobe = sampler.get1d();
+    const auto bs = cur.bsdf->sample(wo, u_lobe, sampler.get2d(), mode);
+    if (!bs || bs->weight.is_black() || !(bs->pdf_solid_angle > 0.0)) return;
+    const Vec3 wi = cur.si.shading.to_world(bs->wi);
+    through_delta = cur.is_delta();
+    double pdf_rev = 1.0;
+    if (through_delta) {
+      pdf_dir = 1.0;
+    } else {
+      pdf_dir = bs->pdf_solid_angle;
+      const TransportMode other = mode == TransportMode::radiance ? TransportMode::importance : TransportMode::radiance;
+      pdf_rev = to_area_density(cur.bsdf->pdf_solid_angle(bs->wi, wo, other), cur, path[path.size() - 2]);
+    }
+    path[path.size() - 2].pdf_rev = pdf_rev;
+    beta *= bs->weight;
+    if (mode == TransportMode::importance) beta *= shading_normal_correction(cur.si, cur.si.wo, wi);
+    if (beta.is_black()) return;
+    ray = cur.si.spawn_ray(wi);
+    const double rr = beta.max_component() / beta0;
+    if (int(path.size()) - 2 >= ctx.settings.roulette_depth && rr < 1.0) {
+      if (!mc::roulette_survives(rr, sampler.get1d())) return;
+      beta *= 1.0 / rr;
+    }
+  }
+}
+}  // namespace
+
+void camera_subpath(const Context& ctx, const Ray& ray, PixelSampler& sampler, PathStats& stats,
+                    std::vector<PathVertex>& path) {
+  path.clear();
+  PathVertex z0;
+  z0.kind = VertexKind::camera;
+  z0.si.p = ctx.scene.camera->position();
+  z0.beta = Rgb(1.0);
+  z0.pdf_fwd = 1.0;  // a pinhole: the position is a delta
+  path.push_back(z0);
+  const double pdf_dir = ctx.scene.camera->pdf_direction(ray.d, ctx.margin);
+  if (!(pdf_dir > 0.0)) return;
+  random_walk(ctx, ray, Rgb(1.0), pdf_dir, TransportMode::radiance, std::size_t(ctx.settings.maxdepth) + 2, sampler,
+              stats, path);
+}
+
+void light_subpath(const Context& ctx, PixelSampler& sampler, PathStats& stats, std::vector<PathVertex>& path) {
+  path.clear();
+  const double u_light = sampler.get1d();
+  const Vec2 u_pos = sampler.get2d(), u_dir = sampler.get2d();
+  const auto chosen = ctx.scene.light_sampler->sample(u_light);
+  if (!chosen) return;
+  const Light& light = *chosen->light;
+  if (light.is_infinite()) return;
+  const auto le = light.sample_le(u_pos, u_dir);
+  if (!le || le->delta_direction || le->radiance.is_black() || !(le->pdf_area > 0.0) || !(le->pdf_direction > 0.0))
+    return;
+  PathVertex y0;
+  y0.kind = VertexKind::light;
+  y0.light = &light;
+  y0.si.p = le->ray.o;
+  y0.si.ng = y0.si.ns = le->n_light;
+  y0.delta_light = le->delta_position;
+  y0.w = le->ray.d;
+  y0.pdf_fwd = chosen->pmf * le->pdf_area;
+  y0.beta = le->radiance / y0.pdf_fwd;
+  path.push_back(y0);
+  const double cos0 = y0.on_surface() ? std::abs(dot(le->n_light, le->ray.d)) : 1.0;
+  random_walk(ctx, le->ray, y0.beta * (cos0 / le->pdf_direction), le->pdf_direction, TransportMode::importance,
+              std::size_t(ctx.settings.maxdepth) + 1, sampler, stats, path);
+  if (path.size() >= 2) path[0].pdf_nee = nee_density(ctx, path[0], path[1]);
+}
+
+double nee_density(const Context& ctx, const PathVertex& x0, const PathVertex& x1) {
+  const Light& light = *x0.light;
+  const double pmf = ctx.scene.light_sampler->pmf(light);
+  if (light.is_delta()) return pmf;
+  if (x0.at_infinity()) return pmf * light.pdf_li_escaped(context_of(x1), x0.w);
+  const Vec3 wi = direction(x1, x0);
+  const double pdf = light.pdf_li(context_of(x1), wi, x0.si);
+  // Solid angle at x1 → area at x0.
+  const Vec3 d = x0.p() - x1.p();
+  const double d2 = length_squared(d);
+  if (!(d2 > 0.0)) return 0.0;
+  return pmf * pdf * std::abs(dot(x0.si.ng, d)) / (std::sqrt(d2) * d2);
+}
+
+double origin_density(const Context& ctx, const PathVertex& x0, const PathVertex& x1) {
+  if (x0.at_infinity()) return 0.0;
+  const Light& light = *x0.light;
+  return ctx.scene.light_sampler->pmf(light) * light.pdf_le(Ray{x0.p(), direction(x0, x1), kInfinity}, x0.si.ng).area;
+}
+
+double emission_density(const Context& ctx, const PathVertex& x0, const PathVertex& x1) {
+  if (x0.at_infinity()) return 0.0;
+  const double pdf = x0.light->pdf_le(Ray{x0.p(), direction(x0, x1), kInfinity}, x0.si.ng).direction;
+  return to_area_density(pdf, x0, x1);
+}
+
+PathVertex as_light_vertex(const PathVertex& x, const Light* light) {
+  PathVertex v = x;
+  if (x.kind == VertexKind::surface) {
+    v.kind = VertexKind::light;
+    v.bsdf = nullptr;
+    v.light = light ? light : x.light;
+  } else if (x.kind == VertexKind::escaped) {
+    v.light = light;
+  }
+  return v;
+}
+
+}  // namespace ruleta::render::bdpt

@@ -1,0 +1,41 @@
+// BDPT sub-paths: the camera sub-path z_0 (pinhole) … and the light sub-path y_0 (on a light) …,
+// each a random walk by BSDF sampling (radiance from the camera, importance from the lights)
+// that stores, at every vertex, its density from its own side (pdf_fwd) and — once the walk
+// has gone one step further — from the other side (pdf_rev), both per unit area.
+//
+// Light sub-paths start on area and point lights (light ∝ power by the scene's light sampler,
+// Light::sample_le); when the sampler picks an infinite or distant light the light sub-path is
+// empty (those lights take part through s = 0 and s = 1 only; bdpt_mis.h).
+#pragma once
+
+#include <vector>
+
+#include "render/integrators/bdpt_vertex.h"
+#include "render/integrators/integrator.h"
+
+namespace ruleta::render::bdpt {
+
+struct Context {
+  const Scene& scene;
+  const IntegratorSettings& settings;
+  Vec2 margin;  // splat_margin of the scene's filter
+};
+
+// z_0 … : at most maxdepth + 2 vertices (escaped rays end it with an `escaped` vertex when the
+// scene has infinite lights).
+void camera_subpath(const Context& ctx, const Ray& ray, PixelSampler& sampler, PathStats& stats,
+                    std::vector<PathVertex>& path);
+// y_0 … : at most maxdepth + 1 vertices.
+void light_subpath(const Context& ctx, PixelSampler& sampler, PathStats& stats, std::vector<PathVertex>& path);
+
+// The density (area at x0, or solid angle when x0 is at infinity) of next-event estimation
+// choosing the light point x0 seen from x1 — light pmf × Light::pdf_li (1 for delta lights).
+double nee_density(const Context& ctx, const PathVertex& x0, const PathVertex& x1);
+// The light-sub-path origin density of x0 (pmf × area density) and the emission density from
+// x0 toward x1 (per area at x1). x0 is a light vertex or an emitting surface.
+double origin_density(const Context& ctx, const PathVertex& x0, const PathVertex& x1);
+double emission_density(const Context& ctx, const PathVertex& x0, const PathVertex& x1);
+// x as a light: the light vertex itself, or an emitting surface seen as a light vertex.
+PathVertex as_light_vertex(const PathVertex& x, const Light* light);
+
+}  // namespace ruleta::render::bdpt

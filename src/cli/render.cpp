@@ -4,9 +4,16 @@
 // until the time is up; Ctrl-C (SIGINT) or SIGTERM stops at the next pass boundary, writes
 // the image of the passes completed and exits with 130. A scene that does not parse is one
 // line `file:line:column: message` and exit code 2.
+//
+// Debugging bidirectional estimators: --write-strategies DIR writes, for bdpt, one image per
+// strategy (s, t) of its MIS-weighted contribution (DIR/s1_t2.exr) and of its unweighted one
+// (DIR/s1_t2_unweighted.exr); the weighted ones sum to the image. --verbose with --pixel X,Y
+// [--sample I] prints every camera sample (raster point, estimate) and, for bdpt, every
+// strategy's vertices, densities and MIS weights to stderr.
 #include <unistd.h>
 
 #include <atomic>
+#include <filesystem>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -24,6 +31,7 @@
 #include "io/pbrt/parser.h"
 #include "io/scene_builder.h"
 #include "render/film.h"
+#include "render/integrators/bdpt_recorder.h"
 #include "render/integrators/integrator.h"
 #include "render/render_driver.h"
 
@@ -63,6 +71,8 @@ struct Args {
   bool quiet = false;
   std::string pixel;
   std::optional<int> sample;
+  std::string write_strategies, strategies_format = "exr", png;
+  bool verbose = false;
 };
 
 std::pair<int, int> parse_resolution(const std::string& text) {
@@ -153,6 +163,27 @@ int run(const Args& a) {
   else if (a.heuristic == "power") settings.heuristic = mc::mis::power(2.0);
   else throw UsageError("--heuristic must be balance or power, got '" + a.heuristic + "'");
   const std::string integrator_name = a.integrator.empty() ? scene->settings.integrator : a.integrator;
+  std::unique_ptr<render::StrategyImages> strategy_images;
+  std::unique_ptr<render::PathPrinter> printer;
+  if (!a.write_strategies.empty()) {
+    if (integrator_name != "bdpt") throw UsageError("--write-strategies needs --integrator bdpt");
+    if (a.strategies_format != "exr" && a.strategies_format != "pfm" && a.strategies_format != "png")
+      throw UsageError("--strategies-format must be exr, pfm or png, got '" + a.strategies_format + "'");
+    if (!a.pixel.empty()) throw UsageError("--write-strategies renders the whole image: drop --pixel");
+    std::error_code ec;
+    std::filesystem::create_directories(a.write_strategies, ec);
+    if (ec || !std::filesystem::is_directory(a.write_strategies))
+      throw UsageError("--write-strategies: cannot create directory '" + a.write_strategies + "'");
+    strategy_images = std::make_unique<render::StrategyImages>(scene->camera->width(), scene->camera->height(),
+                                                               scene->filter);
+    settings.recorder = strategy_images.get();
+  }
+  if (a.verbose) {
+    if (a.pixel.empty()) throw UsageError("--verbose needs --pixel X,Y (it prints every path of that pixel)");
+    if (strategy_images) throw UsageError("--verbose and --write-strategies cannot be combined");
+    printer = std::make_unique<render::PathPrinter>(stderr);
+    settings.recorder = printer.get();
+  }
   std::unique_ptr<render::Integrator> integrator;
   try {
     integrator = render::make_integrator(integrator_name, *scene, settings);
@@ -176,9 +207,16 @@ int run(const Args& a) {
   }
   const std::string outfile = a.outfile.empty() ? scene->settings.outfile : a.outfile;
   if (!io::is_writable_image(outfile)) throw UsageError("--outfile '" + outfile + "': use .exr, .png or .pfm");
+  if (!a.png.empty() && !io::is_writable_image(a.png)) throw UsageError("--png '" + a.png + "': use .png");
   if (!a.variance.empty() && !io::is_writable_image(a.variance))
     throw UsageError("--variance '" + a.variance + "': use .exr, .png or .pfm");
 
+  if (a.verbose)
+    options.on_sample = [](const render::CameraSample& cs, const render::Ray& ray, const render::Rgb& L) {
+      std::fprintf(stderr, "camera sample: pixel %d,%d sample %llu raster (%.4f, %.4f) ray d (%.5f, %.5f, %.5f)  L (%.6g %.6g %.6g)\n",
+                   cs.x, cs.y, static_cast<unsigned long long>(cs.index), cs.raster.x, cs.raster.y, ray.d.x, ray.d.y,
+                   ray.d.z, L.r, L.g, L.b);
+    };
   render::Film film(scene->camera->width(), scene->camera->height());
   ProgressBar bar(!a.quiet && isatty(STDERR_FILENO));
   options.progress = [&bar](int done, int target, double s) { bar.update(done, target, s); };
@@ -193,7 +231,16 @@ int run(const Args& a) {
     }
   }
   write_output(outfile, film, false);
+  if (!a.png.empty()) write_output(a.png, film, false);
   if (!a.variance.empty()) write_output(a.variance, film, true);
+  if (strategy_images) {
+    const double paths_per_pixel = double(stats.camera_samples) / (double(film.width()) * film.height());
+    for (auto& [key, im] : strategy_images->images(paths_per_pixel)) {
+      const std::string base = a.write_strategies + "/s" + std::to_string(key.first) + "_t" + std::to_string(key.second);
+      write_output(base + "." + a.strategies_format, *im.weighted, false);
+      write_output(base + "_unweighted." + a.strategies_format, *im.unweighted, false);
+    }
+  }
 
   if (!a.stats_json.empty()) {
     JsonObject j;
@@ -228,7 +275,8 @@ void register_render(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("render", "Render a pbrt-v4 scene (default: the built-in scene)");
   cmd->add_option("SCENE", a->scene, "scene file in pbrt-v4 format");
   cmd->add_option("--spp", a->spp, "samples per pixel (overrides the scene's Sampler pixelsamples)");
-  cmd->add_option("--integrator", a->integrator, "randomwalk or path (default: the scene's Integrator)");
+  cmd->add_option("--integrator", a->integrator,
+                  "randomwalk, path, lighttracer or bdpt (default: the scene's Integrator)");
   cmd->add_option("--strategy", a->strategy, "path: bsdf, light or mis")->capture_default_str();
   cmd->add_option("--heuristic", a->heuristic, "MIS weights: balance or power (β = 2)")->capture_default_str();
   cmd->add_option("--maxdepth", a->maxdepth, "maximum path depth as pbrt counts it (1 = direct light)");
@@ -241,6 +289,12 @@ void register_render(CLI::App& app, int& exit_code) {
   cmd->add_option("--stats-json", a->stats_json, "write render statistics as one JSON object to this file");
   cmd->add_option("--pixel", a->pixel, "render only pixel X,Y");
   cmd->add_option("--sample", a->sample, "with --pixel: only sample I");
+  cmd->add_option("--write-strategies", a->write_strategies,
+                  "bdpt: write DIR/sS_tT.exr (MIS-weighted) and DIR/sS_tT_unweighted.exr per strategy");
+  cmd->add_option("--strategies-format", a->strategies_format, "--write-strategies images: exr, pfm or png")
+      ->capture_default_str();
+  cmd->add_option("--png", a->png, "also write the image to this file (any image format; for figures)");
+  cmd->add_flag("--verbose", a->verbose, "with --pixel: print camera samples and (bdpt) path vertices, pdfs, MIS weights");
   cmd->add_flag("--quiet", a->quiet, "no progress bar, warnings or summary");
   cmd->callback([a, &exit_code] { exit_code = run(*a); });
 }

@@ -12,6 +12,10 @@ foreach(src ${RULETA_BENCH_SOURCES})
   if(name MATCHES "^(embree|render)")  # ray-tracing benchmarks need Embree and ruleta_render
     target_link_libraries(${name} PRIVATE ruleta_render)
   endif()
+  if(name MATCHES "^render")  # and scene files: the pbrt parser and builder
+    target_link_libraries(${name} PRIVATE ruleta_io)
+    target_compile_definitions(${name} PRIVATE RULETA_SHARED_SCENES="${CMAKE_SOURCE_DIR}/../shared/scenes")
+  endif()
   if(GSL_FOUND)
     target_link_libraries(${name} PRIVATE PkgConfig::GSL)
     target_compile_definitions(${name} PRIVATE RULETA_HAVE_GSL=1)

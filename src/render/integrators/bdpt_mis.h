@@ -11,8 +11,9 @@
 // and the heuristic's weight of strategy s is  w_s = p_s^β / Σ_j p_j^β  (β = 1: balance) over
 // the strategies j that can make the path. Only ratios r_j = p_j/p_s are formed, one factor at a
 // time — Veach's recurrence p_{j+1}/p_j = pL_j/pE_j for j ≥ 2, and pN/pE_0, pO pL_1/(pN pE_1)
-// at the light end — and carried as logarithms, so no product of densities overflows or
-// underflows however long the path; w_s = 1/Σ_j exp(β log r_j), 0 (never NaN) if that is +∞.
+// at the light end. The plain ratios are tried first; if any comes within 1e±200 of the limits
+// of double, the recurrence is redone on log r_j, so no product of densities overflows or
+// underflows however long the path; w_s = 1/Σ_j r_j^β, 0 (never NaN) if that is +∞.
 //
 // A strategy j cannot make the path (and is left out of the sum) when it would connect at a
 // delta vertex (x_{j−1} or x_j specular), when j = 0 and x_0 is a delta light, when x_0 is at

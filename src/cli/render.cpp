@@ -183,6 +183,7 @@ int run(const Args& a) {
     if (strategy_images) throw UsageError("--verbose and --write-strategies cannot be combined");
     printer = std::make_unique<render::PathPrinter>(stderr);
     settings.recorder = printer.get();
+    settings.trace = stderr;
   }
   std::unique_ptr<render::Integrator> integrator;
   try {

@@ -76,6 +76,8 @@ TEST(RenderBidirCli, VerbosePrintsVerticesPdfsAndWeights) {
   const auto p = ruleta("render " + scene + " --integrator path --pixel 8,6 --sample 2 --verbose --quiet --outfile " + out);
   ASSERT_EQ(p.exit_code, 0) << p.err;
   EXPECT_NE(p.err.find("camera sample: pixel 8,6 sample 2"), std::string::npos) << p.err;
+  EXPECT_NE(p.err.find("path vertex 1 p ("), std::string::npos) << p.err;
+  EXPECT_NE(p.err.find("light sample: p ("), std::string::npos) << p.err;
   const auto bad = ruleta("render " + scene + " --verbose --quiet --outfile " + out);
   EXPECT_EQ(bad.exit_code, 2);
   const auto bad2 = ruleta("render " + scene + " --integrator path --write-strategies /tmp/x --quiet --outfile " + out);

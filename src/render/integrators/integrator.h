@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,6 +63,8 @@ struct IntegratorSettings {
   int max_light_vertices = -1;
   // bdpt / lighttracer: told about every connection (strategy images, --verbose); may be null.
   BdptRecorder* recorder = nullptr;
+  // path: --verbose prints each vertex, light sample and MIS weight here (null: silent).
+  std::FILE* trace = nullptr;
 };
 
 class Integrator {

@@ -8,6 +8,7 @@
 // non-specular vertices, "bsdf" only the second, "mis" both; all three are unbiased.
 // Depth is counted as pbrt-v4 counts it (maxdepth 1 = direct lighting); Russian roulette on
 // the throughput (scaled by η² so refraction does not bias the decision) from depth 2 on.
+#include <cstdio>
 #include <memory>
 
 #include "mc/russian_roulette.h"
@@ -44,6 +45,9 @@ class PathIntegrator final : public Integrator {
         break;
       }
       const SurfaceInteraction& si = *hit;
+      if (s_.trace)
+        std::fprintf(s_.trace, "  path vertex %d p (%.5g, %.5g, %.5g) ng (%.3f, %.3f, %.3f) pdf_bsdf %.6g%s\n", depth + 1,
+                     si.p.x, si.p.y, si.p.z, si.ng.x, si.ng.y, si.ng.z, pdf_bsdf, specular_bounce ? " (specular)" : "");
       if (si.area_light) {
         const Rgb Le = si.area_light->radiance(si, si.wo);
         if (!Le.is_black())
@@ -88,7 +92,9 @@ class PathIntegrator final : public Integrator {
     if (depth == 0 || specular) return 1.0;  // no other technique could have found it
     if (!use_bsdf) return 0.0;               // the light strategy estimates it by NEE
     if (!use_light) return 1.0;
-    return mis_weight(s_.heuristic, pdf_bsdf, light_pdf());
+    const double pdf_light = light_pdf(), w = mis_weight(s_.heuristic, pdf_bsdf, pdf_light);
+    if (s_.trace) std::fprintf(s_.trace, "  emission hit: pdf_bsdf %.6g pdf_light %.6g weight %.6g\n", pdf_bsdf, pdf_light, w);
+    return w;
   }
 
   // Next-event estimation: one light chosen ∝ power, one point on it.
@@ -111,6 +117,10 @@ class PathIntegrator final : public Integrator {
     double w = 1.0;
     if (!ls->delta && s_.strategy == Strategy::mis)
       w = mis_weight(s_.heuristic, p_light, bsdf.pdf_solid_angle(wo, wi, TransportMode::radiance));
+    if (s_.trace)
+      std::fprintf(s_.trace, "  light sample: p (%.5g, %.5g, %.5g) pdf_light %.6g pdf_bsdf %.6g weight %.6g%s\n",
+                   ls->p_light.x, ls->p_light.y, ls->p_light.z, p_light,
+                   bsdf.pdf_solid_angle(wo, wi, TransportMode::radiance), w, ls->delta ? " (delta light)" : "");
     return f * ls->radiance * (w / p_light);
   }
 

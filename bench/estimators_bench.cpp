@@ -2,18 +2,26 @@
 // d = 2, 4, 8, beside
 //   - the cost floor: RNG + evaluation in a tight loop (one PCG32 number per coordinate), and
 //   - GSL's gsl_monte_plain / miser / vegas at equal calls (mt19937, GSL defaults),
-// all single-threaded, in the same run. After the runs a table of ratios is printed:
-// method / floor and method / GSL plain (evaluations per second), plus the absolute error of
-// the last run of each. Usage:
-//   build/bench/estimators_bench [--benchmark_min_time=0.2] [--benchmark_filter=...]
+// in the same run. Every method evaluates the same compiled integrand: a concrete functor type
+// per family (GenzIntegrand<family>, constants precomputed, no dispatch per call); GSL gets it
+// through the best C callback its interface allows (gsl_callback<F>: one indirect call per
+// point, the functor inlined behind it). The floor and GSL are single-threaded; the Ruleta
+// estimators run on --ruleta_threads=T threads (default 1; 0 = the library default, all
+// hardware threads). After the runs a table of ratios is printed: method / floor and
+// method / GSL plain (evaluations per second; with --benchmark_repetitions, of the medians),
+// plus the absolute error of the last run of each. Usage:
+//   build/bench/estimators_bench [--ruleta_threads=T] [--benchmark_repetitions=5]
+//                                [--benchmark_min_time=0.05] [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 #include <gsl/gsl_monte_miser.h>
 #include <gsl/gsl_monte_plain.h>
 #include <gsl/gsl_monte_vegas.h>
 #include <gsl/gsl_rng.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <string>
 #include <vector>
@@ -31,11 +39,12 @@ using bench::TestFunction;
 namespace {
 
 constexpr std::uint64_t kCalls = 1 << 16;
+int ruleta_threads = 1;
 
-mc::RunOptions serial(std::uint64_t seed) {
+mc::RunOptions options(std::uint64_t seed) {
   mc::RunOptions o;
   o.seed = seed;
-  o.threads = 1;
+  o.threads = ruleta_threads;
   return o;
 }
 
@@ -45,8 +54,10 @@ void finish(benchmark::State& state, double value, double exact, double error) {
   state.counters["reported_error"] = error;
 }
 
-void floor_loop(benchmark::State& state, const TestFunction& f) {
-  std::vector<double> x(f.dim());
+template <class G>
+void floor_loop(benchmark::State& state, const G& f) {
+  std::array<double, G::max_dim> buffer{};
+  const std::span<double> x(buffer.data(), f.dim());
   std::uint64_t seed = 1;
   double sum = 0.0;
   for (auto _ : state) {
@@ -54,32 +65,30 @@ void floor_loop(benchmark::State& state, const TestFunction& f) {
     sum = 0.0;
     for (std::uint64_t i = 0; i < kCalls; ++i) {
       for (double& v : x) v = rng.uniform();
-      sum += f(x);
+      sum += f(std::span<const double>(x));
     }
     benchmark::DoNotOptimize(sum);
   }
   finish(state, sum / kCalls, f.exact(), 0.0);
 }
 
-template <class Run>
-void ruleta_method(benchmark::State& state, const TestFunction& f, Run run) {
+template <class G, class Run>
+void ruleta_method(benchmark::State& state, const G& f, Run run) {
   std::uint64_t seed = 1;
   mc::Estimate e;
+  const mc::Box box(f.dim());
   for (auto _ : state) {
-    e = run(f, mc::Box(f.dim()), serial(seed++));
+    e = run(f, box, options(seed++));
     benchmark::DoNotOptimize(e.value);
   }
   finish(state, e.value, f.exact(), e.standard_error);
 }
 
-double gsl_integrand(double* x, size_t d, void* p) {
-  return (*static_cast<const TestFunction*>(p))(std::span<const double>(x, d));
-}
-
 enum class Gsl { plain, miser, vegas };
-void gsl_method(benchmark::State& state, const TestFunction& f, Gsl method) {
+template <class G>
+void gsl_method(benchmark::State& state, const G& f, Gsl method) {
   const std::size_t d = f.dim();
-  gsl_monte_function g{gsl_integrand, d, const_cast<TestFunction*>(&f)};
+  gsl_monte_function g{bench::gsl_callback<G>, d, const_cast<G*>(&f)};
   std::vector<double> lo(d, 0.0), hi(d, 1.0);
   gsl_rng* r = gsl_rng_alloc(gsl_rng_mt19937);
   unsigned long seed = 1;
@@ -107,13 +116,17 @@ void gsl_method(benchmark::State& state, const TestFunction& f, Gsl method) {
   finish(state, value, f.exact(), err);
 }
 
-// Collects items/s per (integrand, method) and prints the ratio table at the end.
+// Collects items/s per (integrand, method) — the median when repetitions are asked for — and
+// prints the ratio table at the end.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs) {
-      const std::string name = r.benchmark_name();
+      // Single runs, or the median aggregate of repetitions (never the mean or the spread).
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name != "median") continue;
+      if (r.run_type == Run::RT_Iteration && r.repetitions > 1) continue;
+      std::string name = r.run_name.function_name;
       const auto slash = name.find('/');
       const auto it = r.counters.find("items_per_second");
       if (slash == std::string::npos || it == r.counters.end()) continue;
@@ -125,16 +138,17 @@ class RatioReporter : public benchmark::ConsoleReporter {
   void Finalize() override {
     ConsoleReporter::Finalize();
     const char* methods[] = {"crude", "stratified", "lhs", "sobol", "halton", "gsl_plain", "gsl_miser", "gsl_vegas"};
-    std::printf("\nEvaluations per second relative to the floor (RNG + f), and to GSL plain:\n\n");
-    std::printf("| integrand | floor Mevals/s |");
+    std::printf("\nEvaluations per second relative to the floor (RNG + f), and to GSL plain "
+                "(Ruleta threads: %d%s):\n\n", ruleta_threads, ruleta_threads == 0 ? " = all" : "");
+    std::printf("| integrand | floor Mevals/s | floor × GSL |");
     for (const char* m : methods) std::printf(" %s |", m);
-    std::printf("\n|---|---|");
+    std::printf("\n|---|---|---|");
     for (std::size_t i = 0; i < std::size(methods); ++i) std::printf("---|");
     std::printf("\n");
     for (const auto& [integrand, rates] : rates_) {
       const auto f = rates.find("floor"), g = rates.find("gsl_plain");
       if (f == rates.end() || g == rates.end()) continue;
-      std::printf("| %s | %.1f |", integrand.c_str(), f->second / 1e6);
+      std::printf("| %s | %.1f | %.1f× |", integrand.c_str(), f->second / 1e6, f->second / g->second);
       for (const char* m : methods) {
         const auto r = rates.find(m);
         if (r == rates.end()) std::printf(" — |");
@@ -162,46 +176,59 @@ class RatioReporter : public benchmark::ConsoleReporter {
   std::map<std::string, std::map<std::string, double>> rates_, errors_;
 };
 
+template <class G>
+void register_methods(const G& f, const std::string& tag) {
+  auto reg = [&](const char* method, auto body) {
+    benchmark::RegisterBenchmark((std::string(method) + "/" + tag).c_str(),
+                                 [f, body](benchmark::State& s) { body(s, f); });
+  };
+  reg("floor", [](benchmark::State& s, const G& g) { floor_loop(s, g); });
+  reg("crude", [](benchmark::State& s, const G& g) {
+    ruleta_method(s, g, [](const G& h, const mc::Box& b, mc::RunOptions o) { return mc::crude(h, b, kCalls, o); });
+  });
+  reg("stratified", [](benchmark::State& s, const G& g) {
+    ruleta_method(s, g, [](const G& h, const mc::Box& b, mc::RunOptions o) {
+      // k^d strata with m = kCalls/k^d ≥ 2 samples each.
+      const auto k = static_cast<std::uint32_t>(std::floor(std::pow(kCalls / 2.0, 1.0 / double(b.dim())) + 1e-9));
+      const auto m = static_cast<std::uint32_t>(kCalls / std::pow(double(k), double(b.dim())));
+      return mc::stratified(h, b, mc::StratifiedDesign{k, m, 0}, o);
+    });
+  });
+  reg("lhs", [](benchmark::State& s, const G& g) {
+    ruleta_method(s, g, [](const G& h, const mc::Box& b, mc::RunOptions o) {
+      return mc::latin_hypercube(h, b, kCalls / 16, 16, o);
+    });
+  });
+  reg("sobol", [](benchmark::State& s, const G& g) {
+    ruleta_method(s, g, [](const G& h, const mc::Box& b, mc::RunOptions o) {
+      return mc::quasi_monte_carlo(h, b, mc::QmcSequence::sobol, kCalls / 16, 16, o);
+    });
+  });
+  reg("halton", [](benchmark::State& s, const G& g) {
+    ruleta_method(s, g, [](const G& h, const mc::Box& b, mc::RunOptions o) {
+      return mc::quasi_monte_carlo(h, b, mc::QmcSequence::halton, kCalls / 16, 16, o);
+    });
+  });
+  reg("gsl_plain", [](benchmark::State& s, const G& g) { gsl_method(s, g, Gsl::plain); });
+  reg("gsl_miser", [](benchmark::State& s, const G& g) { gsl_method(s, g, Gsl::miser); });
+  reg("gsl_vegas", [](benchmark::State& s, const G& g) { gsl_method(s, g, Gsl::vegas); });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  static std::vector<TestFunction> functions;
-  for (std::size_t d : {2u, 4u, 8u})
-    for (TestFamily family : bench::genz_families) functions.emplace_back(family, d);
-  for (const TestFunction& f : functions) {
-    const std::string tag = f.name() + "_d" + std::to_string(f.dim());
-    const TestFunction* p = &f;
-    benchmark::RegisterBenchmark(("floor/" + tag).c_str(), [p](benchmark::State& s) { floor_loop(s, *p); });
-    benchmark::RegisterBenchmark(("crude/" + tag).c_str(), [p](benchmark::State& s) {
-      ruleta_method(s, *p, [](const TestFunction& g, const mc::Box& b, mc::RunOptions o) { return mc::crude(g, b, kCalls, o); });
-    });
-    benchmark::RegisterBenchmark(("stratified/" + tag).c_str(), [p](benchmark::State& s) {
-      ruleta_method(s, *p, [](const TestFunction& g, const mc::Box& b, mc::RunOptions o) {
-        // k^d strata with m = kCalls/k^d ≥ 2 samples each.
-        const auto k = static_cast<std::uint32_t>(std::floor(std::pow(kCalls / 2.0, 1.0 / double(b.dim())) + 1e-9));
-        const auto m = static_cast<std::uint32_t>(kCalls / std::pow(double(k), double(b.dim())));
-        return mc::stratified(g, b, mc::StratifiedDesign{k, m, 0}, o);
-      });
-    });
-    benchmark::RegisterBenchmark(("lhs/" + tag).c_str(), [p](benchmark::State& s) {
-      ruleta_method(s, *p, [](const TestFunction& g, const mc::Box& b, mc::RunOptions o) {
-        return mc::latin_hypercube(g, b, kCalls / 16, 16, o);
-      });
-    });
-    benchmark::RegisterBenchmark(("sobol/" + tag).c_str(), [p](benchmark::State& s) {
-      ruleta_method(s, *p, [](const TestFunction& g, const mc::Box& b, mc::RunOptions o) {
-        return mc::quasi_monte_carlo(g, b, mc::QmcSequence::sobol, kCalls / 16, 16, o);
-      });
-    });
-    benchmark::RegisterBenchmark(("halton/" + tag).c_str(), [p](benchmark::State& s) {
-      ruleta_method(s, *p, [](const TestFunction& g, const mc::Box& b, mc::RunOptions o) {
-        return mc::quasi_monte_carlo(g, b, mc::QmcSequence::halton, kCalls / 16, 16, o);
-      });
-    });
-    benchmark::RegisterBenchmark(("gsl_plain/" + tag).c_str(), [p](benchmark::State& s) { gsl_method(s, *p, Gsl::plain); });
-    benchmark::RegisterBenchmark(("gsl_miser/" + tag).c_str(), [p](benchmark::State& s) { gsl_method(s, *p, Gsl::miser); });
-    benchmark::RegisterBenchmark(("gsl_vegas/" + tag).c_str(), [p](benchmark::State& s) { gsl_method(s, *p, Gsl::vegas); });
+  // Our one flag, taken out before Google Benchmark parses the rest.
+  int kept = 1;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--ruleta_threads=", 17) == 0) ruleta_threads = std::atoi(argv[i] + 17);
+    else argv[kept++] = argv[i];
   }
+  argc = kept;
+  for (std::size_t d : {2u, 4u, 8u})
+    for (TestFamily family : bench::genz_families) {
+      const TestFunction f(family, d);
+      bench::with_genz_integrand(f, [&](const auto& g) { register_methods(g, f.name() + "_d" + std::to_string(d)); });
+    }
   benchmark::Initialize(&argc, argv);
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);

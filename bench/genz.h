@@ -246,4 +246,109 @@ class TestFunction {
   double norm_ = 1.0, inv_w2_ = 1.0;
 };
 
+
+// A compiled Genz integrand: one concrete functor type per family, its constants precomputed
+// (the phase 2πu₁, aᵢ⁻², the exponent d + 1), stored inline (no std::vector indirection), and
+// no dispatch per call. Same parameters as TestFunction(family, d, seed) and mathematically the
+// same f; `exact()` is the TestFunction's. This is what the benchmarks evaluate, for the floor,
+// for every estimator and, through gsl_callback below, for GSL.
+//   oscillatory   cos(φ + Σ aᵢxᵢ),  φ = 2πu₁
+//   product peak  1 / Πᵢ (aᵢ⁻² + (xᵢ − uᵢ)²)          (one division instead of d)
+//   corner peak   1 / s^(d+1),  s = 1 + Σ aᵢxᵢ      (integer power by squaring, no pow)
+//   gaussian      exp(−Σ (aᵢ(xᵢ − uᵢ))²)
+//   continuous    exp(−Σ aᵢ|xᵢ − uᵢ|)
+//   discontinuous exp(Σ aᵢxᵢ) if x₁ ≤ u₁ (and x₂ ≤ u₂ when d > 1), else 0
+template <TestFamily Family>
+class GenzIntegrand {
+ public:
+  static constexpr std::size_t max_dim = 16;
+
+  explicit GenzIntegrand(const TestFunction& f) : dim_(f.dim()), exact_(f.exact()) {
+    static_assert(Family != TestFamily::diagonal && Family != TestFamily::corners,
+                  "GenzIntegrand covers the six Genz families");
+    if (f.family() != Family) throw std::invalid_argument("GenzIntegrand: family mismatch");
+    if (dim_ > max_dim) throw std::invalid_argument("GenzIntegrand: at most 16 dimensions");
+    for (std::size_t i = 0; i < dim_; ++i) {
+      a_[i] = f.a()[i];
+      u_[i] = f.u()[i];
+      c_[i] = 1.0 / (a_[i] * a_[i]);
+    }
+    phase_ = 2.0 * std::numbers::pi * u_[0];
+  }
+
+  std::size_t dim() const { return dim_; }
+  double exact() const { return exact_; }
+
+  double operator()(std::span<const double> x) const {
+    const std::size_t d = dim_;
+    if constexpr (Family == TestFamily::oscillatory) {
+      double s = phase_;
+      for (std::size_t i = 0; i < d; ++i) s += a_[i] * x[i];
+      return std::cos(s);
+    } else if constexpr (Family == TestFamily::product_peak) {
+      double p = 1.0;
+      for (std::size_t i = 0; i < d; ++i) {
+        const double t = x[i] - u_[i];
+        p *= c_[i] + t * t;
+      }
+      return 1.0 / p;
+    } else if constexpr (Family == TestFamily::corner_peak) {
+      double s = 1.0;
+      for (std::size_t i = 0; i < d; ++i) s += a_[i] * x[i];
+      double p = 1.0;  // s^(d+1) by squaring
+      for (std::size_t e = d + 1;; ) {
+        if (e & 1) p *= s;
+        e >>= 1;
+        if (e == 0) break;
+        s *= s;
+      }
+      return 1.0 / p;
+    } else if constexpr (Family == TestFamily::gaussian) {
+      double s = 0.0;
+      for (std::size_t i = 0; i < d; ++i) {
+        const double t = a_[i] * (x[i] - u_[i]);
+        s += t * t;
+      }
+      return std::exp(-s);
+    } else if constexpr (Family == TestFamily::continuous) {
+      double s = 0.0;
+      for (std::size_t i = 0; i < d; ++i) s += a_[i] * std::abs(x[i] - u_[i]);
+      return std::exp(-s);
+    } else {
+      if (x[0] > u_[0] || (d > 1 && x[1] > u_[1])) return 0.0;
+      double s = 0.0;
+      for (std::size_t i = 0; i < d; ++i) s += a_[i] * x[i];
+      return std::exp(s);
+    }
+  }
+
+ private:
+  std::size_t dim_;
+  double exact_;
+  double phase_ = 0.0;
+  double a_[max_dim] = {}, u_[max_dim] = {}, c_[max_dim] = {};
+};
+
+// The best C callback GSL's gsl_monte_function can take for a compiled integrand F: params is
+// the F itself, and F::operator() inlines into this one function (one indirect call per point,
+// which GSL's interface imposes).
+template <class F>
+double gsl_callback(double* x, std::size_t dim, void* params) {
+  return (*static_cast<const F*>(params))(std::span<const double>(x, dim));
+}
+
+// Calls fn(GenzIntegrand<family>(f)) with the family fixed at compile time.
+template <class Fn>
+decltype(auto) with_genz_integrand(const TestFunction& f, Fn&& fn) {
+  switch (f.family()) {
+    case TestFamily::oscillatory: return fn(GenzIntegrand<TestFamily::oscillatory>(f));
+    case TestFamily::product_peak: return fn(GenzIntegrand<TestFamily::product_peak>(f));
+    case TestFamily::corner_peak: return fn(GenzIntegrand<TestFamily::corner_peak>(f));
+    case TestFamily::gaussian: return fn(GenzIntegrand<TestFamily::gaussian>(f));
+    case TestFamily::continuous: return fn(GenzIntegrand<TestFamily::continuous>(f));
+    case TestFamily::discontinuous: return fn(GenzIntegrand<TestFamily::discontinuous>(f));
+    default: throw std::invalid_argument("with_genz_integrand: not a Genz family");
+  }
+}
+
 }  // namespace ruleta::bench

@@ -9,6 +9,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include <tbb/blocked_range.h>
@@ -36,7 +39,24 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_;
 };
 
-// Runs `fn(index)` for index in [0, count) on `threads` threads (0 = all).
+namespace detail {
+
+// One task arena per requested thread count, created on first use and kept: creating an arena
+// costs tens of microseconds, which showed up on runs of a few hundred microseconds.
+inline tbb::task_arena& arena_for(int threads) {
+  // Never destroyed: no ordering problem with TBB's own teardown at exit.
+  static std::mutex* mutex = new std::mutex;
+  static auto* arenas = new std::map<int, std::unique_ptr<tbb::task_arena>>;
+  const std::lock_guard<std::mutex> lock(*mutex);
+  std::unique_ptr<tbb::task_arena>& a = (*arenas)[threads];
+  if (!a) a = std::make_unique<tbb::task_arena>(threads);
+  return *a;
+}
+
+}  // namespace detail
+
+// Runs `fn(index)` for index in [0, count) on `threads` threads (0 = all). Called from inside
+// a parallel region of the same width (nested loops), it joins that region's arena.
 template <class Fn>
 void parallel_for_index(std::uint64_t count, int threads, Fn&& fn) {
   if (count == 0) return;
@@ -44,13 +64,16 @@ void parallel_for_index(std::uint64_t count, int threads, Fn&& fn) {
     for (std::uint64_t i = 0; i < count; ++i) fn(i);
     return;
   }
-  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-  arena.execute([&] {
+  auto loop = [&] {
     tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, count, 1),
                       [&](const tbb::blocked_range<std::uint64_t>& r) {
                         for (std::uint64_t i = r.begin(); i != r.end(); ++i) fn(i);
                       });
-  });
+  };
+  if (threads <= 0 || tbb::this_task_arena::max_concurrency() == threads)
+    loop();  // the current arena: the default one has all hardware threads
+  else
+    detail::arena_for(threads).execute(loop);
 }
 
 // Reduces chunk partials: body(chunk_index, begin, end, Partial& out) fills one partial per

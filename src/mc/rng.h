@@ -52,8 +52,22 @@ class RandomStream {
     return u < one_minus_eps ? u : one_minus_eps;
   }
 
-  // Uniform integer in [0, bound), unbiased (rejection), bound > 0.
-  std::uint32_t bounded(std::uint32_t bound) { return engine_(bound); }
+  // Uniform integer in [0, bound), unbiased, bound > 0: Lemire's (2019) multiply-and-reject.
+  // m = r·bound for a 32-bit r; ⌊m/2³²⌋ is accepted unless the low word of m is below
+  // 2³² mod bound — a residue computed (one division) only when the low word is < bound, so
+  // the common case has no division (pcg's engine(bound) takes two).
+  std::uint32_t bounded(std::uint32_t bound) {
+    std::uint64_t m = std::uint64_t{engine_()} * bound;
+    auto low = static_cast<std::uint32_t>(m);
+    if (low < bound) [[unlikely]] {
+      const std::uint32_t threshold = (0u - bound) % bound;
+      while (low < threshold) {
+        m = std::uint64_t{engine_()} * bound;
+        low = static_cast<std::uint32_t>(m);
+      }
+    }
+    return static_cast<std::uint32_t>(m >> 32);
+  }
 
   void advance(std::uint64_t delta) { engine_.advance(delta); }
 

@@ -1,9 +1,12 @@
 #include "mc/rng.h"
 
+#include "mc/statistics.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
+#include <vector>
 
 namespace ruleta::mc {
 namespace {
@@ -48,6 +51,30 @@ TEST(RandomStream, NeighbouringStreamsUncorrelated) {
     const double cov = sxy / n - sx / n * sy / n;
     const double r = cov / std::sqrt((sxx / n - sx / n * sx / n) * (syy / n - sy / n * sy / n));
     EXPECT_LT(std::abs(r), 5.0 / std::sqrt(static_cast<double>(n)));
+  }
+}
+
+
+// bounded(b) is uniform on [0, b): a chi-square test of 2·10⁵ draws per bound, on the values
+// themselves for small b, and on v mod 3 for b = 3·2³⁰, where multiply-without-rejection
+// would give v ≡ 0 (mod 3) probability 1/2 (r ↦ ⌊3r/4⌋ hits every third value twice).
+// Four tests at significance 2.5e-7 each (Bonferroni): false alarm < 1e-6 in total.
+TEST(RandomStream, BoundedIsUniform) {
+  const int n = 200000;
+  for (std::uint32_t bound : {1u, 2u, 7u, 1000u, 3u << 30}) {
+    RandomStream r(5, bound);
+    const std::uint32_t cells = bound == (3u << 30) ? 3 : bound;
+    std::vector<double> count(cells, 0.0);
+    for (int i = 0; i < n; ++i) {
+      const std::uint32_t v = r.bounded(bound);
+      ASSERT_LT(v, bound);
+      count[v % cells] += 1.0;
+    }
+    if (cells == 1) continue;
+    const double expected = static_cast<double>(n) / cells;
+    double chi2 = 0.0;
+    for (double c : count) chi2 += (c - expected) * (c - expected) / expected;
+    EXPECT_GT(chi_square_survival(chi2, cells - 1.0), 2.5e-7) << "bound " << bound;
   }
 }
 

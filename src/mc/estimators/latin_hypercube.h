@@ -31,12 +31,16 @@ Estimate latin_hypercube(const F& f, const Box& box, std::uint64_t points_per_re
   const double volume = box.volume();
   std::vector<double> values(replicates);
   parallel_for_index(replicates, options.threads, [&](std::uint64_t r) {
+    // The permutations (4 bytes per coordinate, axis-major), then each point is jittered,
+    // mapped and evaluated at once: the same numbers as design.generate(), no n × d doubles.
     RandomStream rng(options.seed, r);
-    std::vector<double> points(points_per_replicate * d);
-    design.generate(rng, points);
+    std::vector<std::uint32_t> perm(points_per_replicate * d);
+    design.permutations(rng, perm);
+    std::vector<double> x(d);
     double sum = 0.0;
     for (std::uint64_t j = 0; j < points_per_replicate; ++j) {
-      const std::span<double> x(points.data() + j * d, d);
+      for (std::size_t k = 0; k < d; ++k)
+        x[k] = design.jitter(perm[k * points_per_replicate + j], rng);
       box.map(x);
       sum += static_cast<double>(f(std::span<const double>(x)));
     }

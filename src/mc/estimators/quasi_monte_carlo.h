@@ -25,6 +25,10 @@ namespace ruleta::mc {
 
 enum class QmcSequence { halton, sobol };
 
+// Replicates run in parallel, and the chunks of each replicate too (nested); each replicate's
+// sum is merged in chunk order, so the result does not depend on the thread count. Within a
+// chunk the points come from the sampler's Cursor (sequential generation: one XOR per
+// coordinate for Sobol, one table look-up for Halton), the same points point(j) gives.
 template <Integrand F>
 Estimate quasi_monte_carlo(const F& f, const Box& box, QmcSequence sequence,
                            std::uint64_t points_per_replicate, std::uint32_t replicates,
@@ -44,21 +48,24 @@ Estimate quasi_monte_carlo(const F& f, const Box& box, QmcSequence sequence,
         points_per_replicate, options.chunk, options.threads,
         [&](std::uint64_t, std::uint64_t begin, std::uint64_t end, Partial& out) {
           std::vector<double> x(d);
-          for (std::uint64_t j = begin; j < end; ++j) {
-            sampler.point(j, x);
+          auto cursor = sampler.cursor(begin);
+          double sum = 0.0;
+          for (std::uint64_t j = begin; j < end; ++j, cursor.next()) {
+            cursor.point(x);
             box.map(x);
-            out.sum += static_cast<double>(f(std::span<const double>(x)));
+            sum += static_cast<double>(f(std::span<const double>(x)));
           }
+          out.sum = sum;
         });
     return volume * p.sum / static_cast<double>(points_per_replicate);
   };
 
   std::vector<double> values(replicates);
-  for (std::uint32_t r = 0; r < replicates; ++r) {
+  parallel_for_index(replicates, options.threads, [&](std::uint64_t r) {
     const std::uint64_t seed = hash_combine(options.seed, r);
     values[r] = sequence == QmcSequence::halton ? replicate(HaltonSampler(d, seed))
                                                 : replicate(SobolSampler(d, seed));
-  }
+  });
   return combine_replicates(values, points_per_replicate, points_per_replicate * replicates,
                             clock.seconds());
 }

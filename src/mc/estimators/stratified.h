@@ -59,10 +59,12 @@ Estimate stratified(const F& f, const Box& box, const StratifiedDesign& design,
         [&](std::uint64_t c, std::uint64_t begin, std::uint64_t end, Partial& out) {
           RandomStream rng(seed, c);
           std::vector<double> x(box.dim());
-          for (std::uint64_t j = begin; j < end; ++j) {
+          std::vector<std::uint32_t> k(box.dim());  // digits of stratum j, stepped per stratum
+          sampler.cell(begin, k);
+          for (std::uint64_t j = begin; j < end; ++j, sampler.next_cell(k)) {
             ShiftedSum s;
             for (std::uint32_t i = 0; i < m; ++i) {
-              sampler.point(j, rng, x);
+              sampler.point_in_cell(k, rng, x);
               box.map(x);
               s.add(static_cast<double>(f(std::span<const double>(x))));
             }
@@ -79,8 +81,9 @@ Estimate stratified(const F& f, const Box& box, const StratifiedDesign& design,
   }
   require_replicates(design.replicates, "stratified");
   std::vector<double> values(design.replicates);
-  for (std::uint32_t r = 0; r < design.replicates; ++r)
+  parallel_for_index(design.replicates, options.threads, [&](std::uint64_t r) {
     values[r] = cell * pattern(hash_combine(options.seed, r)).sum_means;
+  });
   return combine_replicates(values, n, n * design.replicates, clock.seconds());
 }
 

@@ -118,6 +118,20 @@ HaltonSampler::HaltonSampler(std::size_t dim, std::uint64_t seed, HaltonRandomiz
   }
 }
 
+std::uint64_t HaltonSampler::upper_groups(std::uint64_t q, std::size_t d, bool& fits) const {
+  const Axis& a = axes_[d];
+  const std::uint16_t* table = tables_.data() + a.table_offset;
+  const std::uint64_t group_base = a.group.divisor;
+  std::uint64_t r = 0, n = q;
+  for (std::uint32_t j = 1; j < a.groups; ++j) {
+    const std::uint64_t next = a.group.quotient(n);
+    r = r * group_base + table[j * group_base + (n - next * group_base)];
+    n = next;
+  }
+  fits = n == 0;
+  return r;
+}
+
 double HaltonSampler::coordinate(std::uint64_t index, std::size_t d) const {
   const Axis& a = axes_[d];
   const std::uint16_t* table = tables_.data() + a.table_offset;

@@ -82,6 +82,10 @@ class HaltonSampler {
     return coordinate(index, d);
   }
 
+  class Cursor;
+  // Consecutive points from `index` on, incrementally (see Cursor).
+  Cursor cursor(std::uint64_t index) const;
+
  private:
   struct Axis {
     std::uint32_t base = 2;
@@ -95,11 +99,96 @@ class HaltonSampler {
   };
 
   double coordinate(std::uint64_t index, std::size_t d) const;
+  // digit_permutation: Σ_{j≥1} T_j[digit j of (q·B)] B^(G−1−j), the groups above the lowest,
+  // from q = index / B; `fits` is false when q has more than G − 1 groups (huge indices).
+  std::uint64_t upper_groups(std::uint64_t q, std::size_t d, bool& fits) const;
 
   std::size_t dim_;
   HaltonRandomization randomization_;
   std::vector<Axis> axes_;
   std::vector<std::uint16_t> tables_;
 };
+
+// Incremental radical inverse for consecutive indices. With digit_permutation the scrambled
+// coordinate of index i = q·B + l (l = lowest digit group) is
+//   x = (T_0[l] · B^(G−1) + U(q)) / B^G,   U(q) = Σ_{j≥1} T_j[digit j] B^(G−1−j),
+// the same integer numerator coordinate() builds by Horner's rule, so point() is bit-identical
+// to HaltonSampler::point(index()). Stepping increments l and recomputes U only when l wraps,
+// once every B ≥ 128 points (B = b^g, or b itself for b > 16): per coordinate one table
+// look-up, a multiply-add and the division by B^G. The other randomisations fall back to
+// coordinate() (correct, not faster). One allocation of dim() states per cursor.
+class HaltonSampler::Cursor {
+ public:
+  Cursor(const HaltonSampler& sampler, std::uint64_t index)
+      : sampler_(&sampler),
+        index_(index),
+        incremental_(sampler.randomization_ == HaltonRandomization::digit_permutation),
+        axes_(incremental_ ? sampler.dim_ : 0) {
+    for (std::size_t d = 0; d < axes_.size(); ++d) {
+      const Axis& a = sampler.axes_[d];
+      State& s = axes_[d];
+      s.group_base = static_cast<std::uint32_t>(a.group.divisor);
+      s.table = sampler.tables_.data() + a.table_offset;
+      s.weight = a.group_scale / a.group.divisor;
+      s.scale = static_cast<double>(a.group_scale);
+      s.upper_index = a.group.quotient(index);
+      s.lowest = static_cast<std::uint32_t>(index - s.upper_index * a.group.divisor);
+      s.upper = sampler.upper_groups(s.upper_index, d, s.fits);
+    }
+  }
+
+  std::uint64_t index() const { return index_; }
+
+  void point(std::span<double> out) const {
+    const std::size_t dim = sampler_->dim_;
+    detail::check_size(out.size(), dim, "HaltonSampler::Cursor::point");
+    if (!incremental_) {
+      for (std::size_t d = 0; d < dim; ++d) out[d] = sampler_->coordinate(index_, d);
+      return;
+    }
+    for (std::size_t d = 0; d < dim; ++d) {
+      const State& s = axes_[d];
+      if (s.fits) [[likely]] {
+        // numerator < B^G < 2^61: exact as a signed conversion.
+        const auto r = static_cast<std::int64_t>(s.table[s.lowest] * s.weight + s.upper);
+        const double x = static_cast<double>(r) / s.scale;
+        out[d] = x < kOneMinusEpsilon ? x : kOneMinusEpsilon;
+      } else {
+        out[d] = sampler_->coordinate(index_, d);
+      }
+    }
+  }
+
+  void next() {
+    ++index_;
+    for (std::size_t d = 0; d < axes_.size(); ++d) {
+      State& s = axes_[d];
+      if (++s.lowest == s.group_base) [[unlikely]] {
+        s.lowest = 0;
+        s.upper = sampler_->upper_groups(++s.upper_index, d, s.fits);
+      }
+    }
+  }
+
+ private:
+  struct State {
+    std::uint32_t lowest = 0;      // l: the lowest digit group of the index
+    std::uint32_t group_base = 1;  // B
+    std::uint64_t upper_index = 0; // q = index / B
+    std::uint64_t upper = 0;       // U(q)
+    std::uint64_t weight = 1;      // B^(G−1)
+    double scale = 1.0;            // B^G
+    const std::uint16_t* table = nullptr;  // T_0
+    bool fits = true;
+  };
+  const HaltonSampler* sampler_;
+  std::uint64_t index_;
+  bool incremental_;
+  std::vector<State> axes_;
+};
+
+inline HaltonSampler::Cursor HaltonSampler::cursor(std::uint64_t index) const {
+  return Cursor(*this, index);
+}
 
 }  // namespace ruleta::mc

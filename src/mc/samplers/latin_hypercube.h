@@ -33,8 +33,10 @@ class LatinHypercube {
   std::uint64_t size() const { return n_; }
 
   // Fills out (row-major, n × dim: point i is out[i·dim .. i·dim + dim)) with one Latin
-  // hypercube design. Allocation-free: each column is shuffled in place (Fisher–Yates, from
-  // the top), then jittered; axis by axis, n − 1 bounded draws then n uniforms per axis.
+  // hypercube design. Allocation-free. Randomness, in this order: each axis j in turn is
+  // shuffled (Fisher–Yates from the top, n − 1 bounded draws), then the points are jittered
+  // point by point (n·dim uniforms, coordinate order) — the same numbers, in the same order,
+  // as permutations() followed by jitter(), which the estimator uses.
   void generate(RandomStream& rng, std::span<double> out) const {
     detail::check_size(out.size(), static_cast<std::size_t>(n_) * dim_, "LatinHypercube::generate");
     const std::size_t n = static_cast<std::size_t>(n_);
@@ -44,11 +46,26 @@ class LatinHypercube {
         const std::size_t r = rng.bounded(static_cast<std::uint32_t>(i + 1));
         std::swap(out[i * dim_ + j], out[r * dim_ + j]);
       }
-      for (std::size_t i = 0; i < n; ++i) {
-        double& x = out[i * dim_ + j];
-        x = detail::jittered(static_cast<std::uint64_t>(x), rng.uniform(), n_);
-      }
     }
+    for (double& x : out) x = jitter(static_cast<std::uint32_t>(x), rng);
+  }
+
+  // The design's permutations, axis-major: perm[j·n + i] = π_j(i) (the shuffles of generate()).
+  void permutations(RandomStream& rng, std::span<std::uint32_t> perm) const {
+    detail::check_size(perm.size(), static_cast<std::size_t>(n_) * dim_,
+                       "LatinHypercube::permutations");
+    const std::size_t n = static_cast<std::size_t>(n_);
+    for (std::size_t j = 0; j < dim_; ++j) {
+      std::uint32_t* p = perm.data() + j * n;
+      for (std::size_t i = 0; i < n; ++i) p[i] = static_cast<std::uint32_t>(i);
+      for (std::size_t i = n - 1; i > 0; --i)
+        std::swap(p[i], p[rng.bounded(static_cast<std::uint32_t>(i + 1))]);
+    }
+  }
+
+  // x = (π + u)/n for interval π, u one uniform of rng.
+  double jitter(std::uint32_t interval, RandomStream& rng) const {
+    return detail::jittered(interval, rng.uniform(), n_);
   }
 
  private:

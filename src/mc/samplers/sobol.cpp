@@ -56,6 +56,14 @@ SobolSampler::SobolSampler(std::size_t dim, std::uint64_t seed, SobolScrambling 
                                 " outside [1, " + std::to_string(detail::kSobolMaxDim) + "]");
   if (s != SobolScrambling::none && s != SobolScrambling::owen)
     throw std::invalid_argument("SobolSampler: unknown scrambling");
+  prefix_.resize(static_cast<std::size_t>(detail::kSobolBits) * dim);
+  for (std::size_t j = 0; j < dim; ++j) {
+    std::uint64_t w = 0;
+    for (int t = 0; t < detail::kSobolBits; ++t) {
+      w ^= columns_[static_cast<std::size_t>(t) * detail::kSobolMaxDim + j];
+      prefix_[static_cast<std::size_t>(t) * dim + j] = w;
+    }
+  }
   if (s == SobolScrambling::owen) {
     seeds_.resize(dim);
     for (std::size_t j = 0; j < dim; ++j) {

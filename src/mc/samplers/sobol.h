@@ -139,13 +139,22 @@ class SobolSampler {
     if (d >= dim_) [[unlikely]]
       detail::throw_invalid("SobolSampler::component: dimension " + std::to_string(d) +
                             " out of range [0, " + std::to_string(dim_) + ")");
+    return finish(unscrambled(index, d), d);
+  }
+
+  class Cursor;
+  // Consecutive points from `index` on, one XOR per coordinate per step (see Cursor).
+  Cursor cursor(std::uint64_t index) const;
+
+ private:
+  // XOR of the (bit-reversed) columns selected by the bits of index, dimension d.
+  std::uint64_t unscrambled(std::uint64_t index, std::size_t d) const {
     std::uint64_t acc = 0;
     for (std::uint64_t bits = index; bits != 0; bits &= bits - 1)
       acc ^= columns_[static_cast<std::size_t>(__builtin_ctzll(bits)) * detail::kSobolMaxDim + d];
-    return finish(acc, d);
+    return acc;
   }
 
- private:
   // Bit-reversed XOR of columns → (scrambled) fraction in [0, 1).
   double finish(std::uint64_t acc, std::size_t d) const {
     if (scrambling_ == SobolScrambling::owen) acc = detail::owen_scramble_reversed(acc, seeds_[d]);
@@ -156,6 +165,57 @@ class SobolSampler {
   SobolScrambling scrambling_;
   const std::uint64_t* columns_;
   std::vector<detail::OwenSeeds> seeds_;
+  // Prefix XORs of the columns, [bit t][dimension j] = v_1 ⊕ … ⊕ v_(t+1) of dimension j + 1
+  // (bit-reversed), for Cursor: 64 · dim() words.
+  std::vector<std::uint64_t> prefix_;
 };
+
+// Sequential generation (Antonov & Saleev 1979 use the Gray code; this is the natural order):
+// going from index i to i + 1 flips the index bits 0..t, t = ctz(i + 1), so
+//   x(i + 1) = x(i) ⊕ w_t,   w_t = v_1 ⊕ … ⊕ v_(t+1),
+// one XOR per coordinate instead of one per set bit of the index. point() gives exactly what
+// SobolSampler::point(index()) gives (the scramble is applied to the XOR, as there). The
+// cursor owns dim() words of state (one allocation); valid for indices below 2^64 − 1.
+class SobolSampler::Cursor {
+ public:
+  Cursor(const SobolSampler& sampler, std::uint64_t index)
+      : sampler_(&sampler), index_(index), acc_(sampler.dim_) {
+    for (std::size_t d = 0; d < sampler.dim_; ++d) acc_[d] = sampler.unscrambled(index, d);
+  }
+
+  std::uint64_t index() const { return index_; }
+
+  void point(std::span<double> out) const {
+    const std::size_t dim = sampler_->dim_;
+    detail::check_size(out.size(), dim, "SobolSampler::Cursor::point");
+    const std::uint64_t* acc = acc_.data();
+    if (sampler_->scrambling_ == SobolScrambling::owen) {
+      const detail::OwenSeeds* seeds = sampler_->seeds_.data();
+      for (std::size_t d = 0; d < dim; ++d)
+        out[d] = detail::fraction_from_bits(
+            detail::reverse_bits(detail::owen_scramble_reversed(acc[d], seeds[d])));
+    } else {
+      for (std::size_t d = 0; d < dim; ++d)
+        out[d] = detail::fraction_from_bits(detail::reverse_bits(acc[d]));
+    }
+  }
+
+  void next() {
+    const std::size_t dim = sampler_->dim_;
+    const auto t = static_cast<std::size_t>(__builtin_ctzll(++index_));
+    const std::uint64_t* w = sampler_->prefix_.data() + t * dim;
+    std::uint64_t* acc = acc_.data();
+    for (std::size_t d = 0; d < dim; ++d) acc[d] ^= w[d];
+  }
+
+ private:
+  const SobolSampler* sampler_;
+  std::uint64_t index_;
+  std::vector<std::uint64_t> acc_;
+};
+
+inline SobolSampler::Cursor SobolSampler::cursor(std::uint64_t index) const {
+  return Cursor(*this, index);
+}
 
 }  // namespace ruleta::mc

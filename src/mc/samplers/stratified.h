@@ -52,6 +52,28 @@ class StratifiedSampler {
     }
   }
 
+  // Walking consecutive strata without division: cell() gives the digits k_i of a stratum
+  // (axis 0 fastest), next_cell() steps them to the following stratum like an odometer, and
+  // point_in_cell(k, …) is the point point(stratum, …) gives, from the same numbers.
+  void cell(std::uint64_t stratum, std::span<std::uint32_t> k) const {
+    detail::check_size(k.size(), dim_, "StratifiedSampler::cell");
+    if (stratum >= strata_) [[unlikely]]
+      detail::throw_invalid("StratifiedSampler::cell: stratum " + std::to_string(stratum) +
+                            " out of range [0, " + std::to_string(strata_) + ")");
+    for (std::size_t i = 0; i < dim_; ++i) {
+      k[i] = static_cast<std::uint32_t>(stratum % n_);
+      stratum /= n_;
+    }
+  }
+  void next_cell(std::span<std::uint32_t> k) const {
+    for (std::size_t i = 0; i < dim_ && ++k[i] == n_; ++i) k[i] = 0;
+  }
+  void point_in_cell(std::span<const std::uint32_t> k, RandomStream& rng,
+                     std::span<double> out) const {
+    detail::check_size(out.size(), dim_, "StratifiedSampler::point_in_cell");
+    for (std::size_t i = 0; i < dim_; ++i) out[i] = detail::jittered(k[i], rng.uniform(), n_);
+  }
+
  private:
   std::size_t dim_;
   std::uint32_t n_;

@@ -218,5 +218,25 @@ TEST(HaltonSampler, RandomisedIntegrationIsUnbiasedAndBeatsMonteCarlo) {
   }
 }
 
+// The incremental cursor gives point(i) bit for bit: across wraps of the lowest digit group
+// (every B points, B = 2⁸ for base 2, 3⁵ for base 3, b for b > 16), from any start, and for
+// the randomisations it does not speed up.
+TEST(HaltonSampler, CursorMatchesRandomAccess) {
+  for (HaltonRandomization r : kAll)
+    for (std::size_t dim : {1u, 4u, 40u}) {
+      HaltonSampler h(dim, 21, r);
+      std::vector<double> a(dim), b(dim);
+      for (std::uint64_t start : {0ull, 250ull, 123456ull, (1ull << 53) - 700, (1ull << 63) + 5}) {
+        auto cursor = h.cursor(start);
+        for (std::uint64_t i = start; i < start + 1000; ++i, cursor.next()) {
+          ASSERT_EQ(cursor.index(), i);
+          cursor.point(a);
+          h.point(i, b);
+          ASSERT_EQ(a, b) << "index " << i << " dim " << dim;
+        }
+      }
+    }
+}
+
 }  // namespace
 }  // namespace ruleta::mc

@@ -110,5 +110,21 @@ TEST(LatinHypercube, RejectsBadArguments) {
   EXPECT_THROW(lhs.generate(rng, wrong), std::invalid_argument);
 }
 
+// permutations() + jitter() point by point draw the same numbers as generate(), so the
+// estimator (which never stores the n × d doubles) evaluates exactly generate()'s design.
+TEST(LatinHypercube, PermutationsAndJitterReproduceGenerate) {
+  for (auto [dim, n] : {std::pair<std::size_t, std::uint64_t>{1, 1}, {2, 7}, {5, 300}}) {
+    const LatinHypercube lhs(dim, n);
+    std::vector<double> expected(n * dim), got(n * dim);
+    std::vector<std::uint32_t> perm(n * dim);
+    RandomStream ra(8, n), rb(8, n);
+    lhs.generate(ra, expected);
+    lhs.permutations(rb, perm);
+    for (std::uint64_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < dim; ++j) got[i * dim + j] = lhs.jitter(perm[j * n + i], rb);
+    EXPECT_EQ(got, expected);
+  }
+}
+
 }  // namespace
 }  // namespace ruleta::mc

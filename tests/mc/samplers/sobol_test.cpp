@@ -347,5 +347,24 @@ TEST(SobolSampler, OwenScrambledIntegrationIsUnbiasedAndBeatsMonteCarlo) {
   RecordProperty("variance_reduction", std::to_string(mc_variance / rep.variance));
 }
 
+// The cursor (x(i+1) = x(i) ⊕ prefix column) gives point(i) bit for bit, across carries into
+// high index bits, from any start, with and without scrambling, few and many dimensions.
+TEST(SobolSampler, CursorMatchesRandomAccess) {
+  for (SobolScrambling sc : {SobolScrambling::none, SobolScrambling::owen})
+    for (std::size_t dim : {1u, 3u, 8u, 70u}) {
+      SobolSampler s(dim, 11, sc);
+      std::vector<double> a(dim), b(dim);
+      for (std::uint64_t start : {0ull, 1ull, 1000ull, (1ull << 40) - 3, (1ull << 62) - 100}) {
+        auto cursor = s.cursor(start);
+        for (std::uint64_t i = start; i < start + 300; ++i, cursor.next()) {
+          ASSERT_EQ(cursor.index(), i);
+          cursor.point(a);
+          s.point(i, b);
+          ASSERT_EQ(a, b) << "index " << i << " dim " << dim;
+        }
+      }
+    }
+}
+
 }  // namespace
 }  // namespace ruleta::mc

@@ -101,5 +101,28 @@ TEST(StratifiedSampler, RejectsBadArguments) {
   EXPECT_NO_THROW(s.point(8, rng, p));
 }
 
+// cell() + next_cell() walk the strata in order (odometer, axis 0 fastest, wrapping at the
+// end) and point_in_cell() is point() from the same numbers.
+TEST(StratifiedSampler, CellWalkMatchesPoint) {
+  for (auto [dim, n] : {std::pair<std::size_t, std::uint32_t>{1, 5}, {3, 4}, {4, 7}}) {
+    const StratifiedSampler s(dim, n);
+    std::vector<std::uint32_t> k(dim);
+    std::vector<double> a(dim), b(dim);
+    s.cell(0, k);
+    for (std::uint64_t j = 0; j < 2 * s.strata(); ++j, s.next_cell(k)) {
+      const std::uint64_t stratum = j % s.strata();
+      RandomStream ra(3, j), rb(3, j);
+      s.point_in_cell(k, ra, a);
+      s.point(stratum, rb, b);
+      ASSERT_EQ(a, b) << "stratum " << stratum;
+      std::vector<std::uint32_t> direct(dim);
+      s.cell(stratum, direct);
+      ASSERT_EQ(k, direct);
+    }
+  }
+  std::vector<std::uint32_t> k(2);
+  EXPECT_THROW(StratifiedSampler(2, 3).cell(9, k), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace ruleta::mc

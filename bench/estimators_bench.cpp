@@ -1,15 +1,18 @@
 // Evaluations per second of the foundation estimators on the Genz family (bench/genz.h) at
 // d = 2, 4, 8, beside
-//   - the cost floor: RNG + evaluation in a tight loop (one PCG32 number per coordinate), and
+//   - the cost floor: RNG + evaluation (one PCG32 number per coordinate), drawn in blocks of
+//     kPointBlock points then evaluated, as the estimators do ("floor"); the one-point-at-a-
+//     time loop is shown beside it ("floor_fused"), and
 //   - GSL's gsl_monte_plain / miser / vegas at equal calls (mt19937, GSL defaults),
 // in the same run. Every method evaluates the same compiled integrand: a concrete functor type
 // per family (GenzIntegrand<family>, constants precomputed, no dispatch per call); GSL gets it
 // through the best C callback its interface allows (gsl_callback<F>: one indirect call per
 // point, the functor inlined behind it). The floor and GSL are single-threaded; the Ruleta
 // estimators run on --ruleta_threads=T threads (default 1; 0 = the library default, all
-// hardware threads). After the runs a table of ratios is printed: method / floor and
-// method / GSL plain (evaluations per second; with --benchmark_repetitions, of the medians),
-// plus the absolute error of the last run of each. Usage:
+// hardware threads; with T ≠ 1 every benchmark reports wall time instead of CPU time).
+// After the runs a table of ratios is printed: method / floor and method / GSL plain
+// (evaluations per second; with --benchmark_repetitions, of the medians), plus the absolute
+// error of the last run of each. Usage:
 //   build/bench/estimators_bench [--ruleta_threads=T] [--benchmark_repetitions=5]
 //                                [--benchmark_min_time=0.05] [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
@@ -51,9 +54,11 @@ mc::RunOptions options(std::uint64_t seed) {
 void finish(benchmark::State& state, double value, double exact, double error) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kCalls);
   state.counters["abs_error"] = std::abs(value - exact);
+  state.counters["value"] = value;
   state.counters["reported_error"] = error;
 }
 
+// The floor of issue 2 §6 taken literally: one point drawn, f evaluated, in a tight loop.
 template <class G>
 void floor_loop(benchmark::State& state, const G& f) {
   std::array<double, G::max_dim> buffer{};
@@ -72,6 +77,28 @@ void floor_loop(benchmark::State& state, const G& f) {
   finish(state, sum / kCalls, f.exact(), 0.0);
 }
 
+// The floor as the estimators run it: kPointBlock points drawn (d PCG32 numbers each), then
+// evaluated — the two loops pipeline separately, which beats floor_fused by up to 2× when f
+// calls exp/cos. This is the floor of the ratio table.
+template <class G>
+void floor_blocked(benchmark::State& state, const G& f) {
+  const std::size_t d = f.dim();
+  std::vector<double> points(mc::kPointBlock * d);
+  std::uint64_t seed = 1;
+  double sum = 0.0;
+  for (auto _ : state) {
+    mc::RandomStream rng(seed++, 0);
+    sum = 0.0;
+    for (std::uint64_t i0 = 0; i0 < kCalls; i0 += mc::kPointBlock) {
+      for (double& v : points) v = rng.uniform();
+      for (std::uint64_t j = 0; j < mc::kPointBlock; ++j)
+        sum += f(std::span<const double>(points.data() + j * d, d));
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  finish(state, sum / kCalls, f.exact(), 0.0);
+}
+
 template <class G, class Run>
 void ruleta_method(benchmark::State& state, const G& f, Run run) {
   std::uint64_t seed = 1;
@@ -79,7 +106,9 @@ void ruleta_method(benchmark::State& state, const G& f, Run run) {
   const mc::Box box(f.dim());
   for (auto _ : state) {
     e = run(f, box, options(seed++));
-    benchmark::DoNotOptimize(e.value);
+    // The whole struct (constraint "+m"): DoNotOptimize on the double alone ("+m,r") was
+    // miscompiled here by g++ 12 at -O3 (e.value read back as garbage).
+    benchmark::DoNotOptimize(e);
   }
   finish(state, e.value, f.exact(), e.standard_error);
 }
@@ -140,15 +169,17 @@ class RatioReporter : public benchmark::ConsoleReporter {
     const char* methods[] = {"crude", "stratified", "lhs", "sobol", "halton", "gsl_plain", "gsl_miser", "gsl_vegas"};
     std::printf("\nEvaluations per second relative to the floor (RNG + f), and to GSL plain "
                 "(Ruleta threads: %d%s):\n\n", ruleta_threads, ruleta_threads == 0 ? " = all" : "");
-    std::printf("| integrand | floor Mevals/s | floor × GSL |");
+    std::printf("| integrand | floor Mevals/s | floor × GSL | fused floor Mevals/s |");
     for (const char* m : methods) std::printf(" %s |", m);
-    std::printf("\n|---|---|---|");
+    std::printf("\n|---|---|---|---|");
     for (std::size_t i = 0; i < std::size(methods); ++i) std::printf("---|");
     std::printf("\n");
     for (const auto& [integrand, rates] : rates_) {
       const auto f = rates.find("floor"), g = rates.find("gsl_plain");
       if (f == rates.end() || g == rates.end()) continue;
-      std::printf("| %s | %.1f | %.1f× |", integrand.c_str(), f->second / 1e6, f->second / g->second);
+      const auto fused = rates.find("floor_fused");
+      std::printf("| %s | %.1f | %.1f× | %.1f |", integrand.c_str(), f->second / 1e6, f->second / g->second,
+                  fused == rates.end() ? 0.0 : fused->second / 1e6);
       for (const char* m : methods) {
         const auto r = rates.find(m);
         if (r == rates.end()) std::printf(" — |");
@@ -179,10 +210,14 @@ class RatioReporter : public benchmark::ConsoleReporter {
 template <class G>
 void register_methods(const G& f, const std::string& tag) {
   auto reg = [&](const char* method, auto body) {
-    benchmark::RegisterBenchmark((std::string(method) + "/" + tag).c_str(),
-                                 [f, body](benchmark::State& s) { body(s, f); });
+    benchmark::internal::Benchmark* b = benchmark::RegisterBenchmark(
+        (std::string(method) + "/" + tag).c_str(), [f, body](benchmark::State& s) { body(s, f); });
+    // Several threads: CPU time of the calling thread would miss the workers' time, so every
+    // benchmark of the run (floor and GSL too, for same-clock ratios) reports wall time.
+    if (ruleta_threads != 1) b->UseRealTime();
   };
-  reg("floor", [](benchmark::State& s, const G& g) { floor_loop(s, g); });
+  reg("floor", [](benchmark::State& s, const G& g) { floor_blocked(s, g); });
+  reg("floor_fused", [](benchmark::State& s, const G& g) { floor_loop(s, g); });
   reg("crude", [](benchmark::State& s, const G& g) {
     ruleta_method(s, g, [](const G& h, const mc::Box& b, mc::RunOptions o) { return mc::crude(h, b, kCalls, o); });
   });

@@ -33,13 +33,15 @@ class Box {
   void map(std::span<const double> u, std::span<double> x) const {
     for (std::size_t i = 0; i < dim(); ++i) x[i] = lower_[i] + (upper_[i] - lower_[i]) * u[i];
   }
-  // In place.
+  // In place. On the unit cube 0 + 1·u = u exactly, so the loop is skipped (hot paths).
   void map(std::span<double> ux) const {
+    if (unit_) return;
     for (std::size_t i = 0; i < dim(); ++i) ux[i] = lower_[i] + (upper_[i] - lower_[i]) * ux[i];
   }
+  bool is_unit_cube() const { return unit_; }
 
  private:
-  void check() const {
+  void check() {
     if (lower_.empty()) throw std::invalid_argument("box: dimension must be at least 1");
     if (lower_.size() != upper_.size())
       throw std::invalid_argument("box: lower and upper bounds differ in dimension");
@@ -47,9 +49,13 @@ class Box {
       if (!(upper_[i] > lower_[i]))
         throw std::invalid_argument("box: upper bound must exceed lower bound in dimension " +
                                     std::to_string(i + 1));
+    unit_ = true;
+    for (std::size_t i = 0; i < lower_.size(); ++i)
+      unit_ = unit_ && lower_[i] == 0.0 && upper_[i] == 1.0;
   }
 
   std::vector<double> lower_, upper_;
+  bool unit_ = false;
 };
 
 }  // namespace ruleta::mc

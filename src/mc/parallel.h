@@ -28,6 +28,9 @@ struct RunOptions {
   std::uint64_t chunk = 1u << 14;
 };
 
+// Points generated ahead of evaluation in the estimators' inner loops (see crude.h).
+inline constexpr std::uint64_t kPointBlock = 64;
+
 class Stopwatch {
  public:
   Stopwatch() : start_(std::chrono::steady_clock::now()) {}

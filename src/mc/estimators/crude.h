@@ -6,6 +6,7 @@
 // and standard error s/√N from the sample variance s² of the primaries.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -42,12 +43,20 @@ Estimate crude(const F& f, const Box& box, std::uint64_t n, const RunOptions& op
   const Accumulator total = reduce_chunks<Accumulator>(
       n, options.chunk, options.threads,
       [&](std::uint64_t c, std::uint64_t begin, std::uint64_t end, Accumulator& out) {
+        // Blocks of kPointBlock points: draw them all, then evaluate them all — the same
+        // numbers and sums as one point at a time, but the RNG loop and the f loop each
+        // pipeline (f calling exp/cos no longer waits on the generator, nor it on f).
         RandomStream rng(options.seed, c);
-        std::vector<double> x(box.dim());
+        const std::size_t d = box.dim();
+        std::vector<double> points(kPointBlock * d);
         ShiftedSum sum;
-        for (std::uint64_t i = begin; i < end; ++i) {
-          uniform_point(box, rng, x);
-          sum.add(volume * static_cast<double>(f(std::span<const double>(x))));
+        for (std::uint64_t i0 = begin; i0 < end; i0 += kPointBlock) {
+          const std::uint64_t nb = std::min<std::uint64_t>(kPointBlock, end - i0);
+          for (std::uint64_t j = 0; j < nb; ++j)
+            uniform_point(box, rng, std::span<double>(points.data() + j * d, d));
+          for (std::uint64_t j = 0; j < nb; ++j)
+            sum.add(volume *
+                    static_cast<double>(f(std::span<const double>(points.data() + j * d, d))));
         }
         out = sum.to_accumulator();
       });

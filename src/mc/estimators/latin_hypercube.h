@@ -5,6 +5,7 @@
 // The points are dependent, so the error comes from R independent replicates (replicates.h).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -31,18 +32,26 @@ Estimate latin_hypercube(const F& f, const Box& box, std::uint64_t points_per_re
   const double volume = box.volume();
   std::vector<double> values(replicates);
   parallel_for_index(replicates, options.threads, [&](std::uint64_t r) {
-    // The permutations (4 bytes per coordinate, axis-major), then each point is jittered,
-    // mapped and evaluated at once: the same numbers as design.generate(), no n × d doubles.
+    // The permutations (4 bytes per coordinate, axis-major); then blocks of points are
+    // jittered and mapped into a small buffer and evaluated: the same numbers, in the same
+    // order, as design.generate(), without its n × d doubles. Separating the RNG loop from
+    // the f loop lets both pipeline (measured faster than fusing them when f calls exp/cos).
     RandomStream rng(options.seed, r);
     std::vector<std::uint32_t> perm(points_per_replicate * d);
     design.permutations(rng, perm);
-    std::vector<double> x(d);
+    constexpr std::uint64_t block = kPointBlock;
+    std::vector<double> points(block * d);
     double sum = 0.0;
-    for (std::uint64_t j = 0; j < points_per_replicate; ++j) {
-      for (std::size_t k = 0; k < d; ++k)
-        x[k] = design.jitter(perm[k * points_per_replicate + j], rng);
-      box.map(x);
-      sum += static_cast<double>(f(std::span<const double>(x)));
+    for (std::uint64_t j0 = 0; j0 < points_per_replicate; j0 += block) {
+      const std::uint64_t nb = std::min(block, points_per_replicate - j0);
+      for (std::uint64_t j = 0; j < nb; ++j) {
+        const std::span<double> x(points.data() + j * d, d);
+        for (std::size_t k = 0; k < d; ++k)
+          x[k] = design.jitter(perm[k * points_per_replicate + j0 + j], rng);
+        box.map(x);
+      }
+      for (std::uint64_t j = 0; j < nb; ++j)
+        sum += static_cast<double>(f(std::span<const double>(points.data() + j * d, d)));
     }
     values[r] = volume * sum / static_cast<double>(points_per_replicate);
   });

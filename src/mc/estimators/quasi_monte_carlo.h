@@ -5,6 +5,7 @@
 // scrambling: O(n^{-3/2}) RMSE for smooth f) is measured from R independent randomisations.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <stdexcept>
@@ -47,13 +48,19 @@ Estimate quasi_monte_carlo(const F& f, const Box& box, QmcSequence sequence,
     const Partial p = reduce_chunks<Partial>(
         points_per_replicate, options.chunk, options.threads,
         [&](std::uint64_t, std::uint64_t begin, std::uint64_t end, Partial& out) {
-          std::vector<double> x(d);
+          // Blocks of points generated ahead of evaluation, as in crude.h.
+          std::vector<double> points(kPointBlock * d);
           auto cursor = sampler.cursor(begin);
           double sum = 0.0;
-          for (std::uint64_t j = begin; j < end; ++j, cursor.next()) {
-            cursor.point(x);
-            box.map(x);
-            sum += static_cast<double>(f(std::span<const double>(x)));
+          for (std::uint64_t j0 = begin; j0 < end; j0 += kPointBlock) {
+            const std::uint64_t nb = std::min<std::uint64_t>(kPointBlock, end - j0);
+            for (std::uint64_t j = 0; j < nb; ++j, cursor.next()) {
+              const std::span<double> x(points.data() + j * d, d);
+              cursor.point(x);
+              box.map(x);
+            }
+            for (std::uint64_t j = 0; j < nb; ++j)
+              sum += static_cast<double>(f(std::span<const double>(points.data() + j * d, d)));
           }
           out.sum = sum;
         });

@@ -45,7 +45,9 @@ Estimate stratified(const F& f, const Box& box, const StratifiedDesign& design,
   const double cell = box.volume() / static_cast<double>(strata);
   const std::uint64_t strata_per_chunk = std::max<std::uint64_t>(1, options.chunk / m);
 
-  // Σ_j μ̂_j and Σ_j s_j²/m over one pattern; `seed` addresses the pattern's streams.
+  // Σ_j μ̂_j and Σ_j s_j²/m over one pattern; `seed` addresses the pattern's streams. Per
+  // stratum, about the shift K = its first value: μ̂_j = K + S₁/m, M2_j = S₂ − S₁²/m and
+  // s_j²/m = M2_j/(m(m − 1)) — with the reciprocals precomputed, no division per stratum.
   struct Partial {
     double sum_means = 0.0, sum_variances = 0.0;
     void merge(const Partial& o) {
@@ -53,24 +55,45 @@ Estimate stratified(const F& f, const Box& box, const StratifiedDesign& design,
       sum_variances += o.sum_variances;
     }
   };
+  const double inv_m = 1.0 / m;
+  const double inv_mm1 = m > 1 ? 1.0 / (static_cast<double>(m) * (m - 1)) : 0.0;
   auto pattern = [&](std::uint64_t seed) {
     return reduce_chunks<Partial>(
         strata, strata_per_chunk, options.threads,
         [&](std::uint64_t c, std::uint64_t begin, std::uint64_t end, Partial& out) {
+          // Blocks of whole strata (≈ kPointBlock points) drawn ahead of evaluation, as in
+          // crude.h: the same numbers, in the same order, as stratum by stratum.
           RandomStream rng(seed, c);
-          std::vector<double> x(box.dim());
-          std::vector<std::uint32_t> k(box.dim());  // digits of stratum j, stepped per stratum
+          const std::size_t d = box.dim();
+          const std::uint64_t strata_per_block = std::max<std::uint64_t>(1, kPointBlock / m);
+          std::vector<double> points(strata_per_block * m * d);
+          std::vector<std::uint32_t> k(d);  // digits of the next stratum, stepped per stratum
           sampler.cell(begin, k);
-          for (std::uint64_t j = begin; j < end; ++j, sampler.next_cell(k)) {
-            ShiftedSum s;
-            for (std::uint32_t i = 0; i < m; ++i) {
-              sampler.point_in_cell(k, rng, x);
-              box.map(x);
-              s.add(static_cast<double>(f(std::span<const double>(x))));
+          double sum_means = 0.0, sum_variances = 0.0;
+          for (std::uint64_t j0 = begin; j0 < end; j0 += strata_per_block) {
+            const std::uint64_t nb = std::min(strata_per_block, end - j0);
+            double* y = points.data();
+            for (std::uint64_t j = 0; j < nb; ++j, sampler.next_cell(k))
+              for (std::uint32_t i = 0; i < m; ++i, y += d) {
+                sampler.point_in_cell(k, rng, std::span<double>(y, d));
+                box.map(std::span<double>(y, d));
+              }
+            const double* x = points.data();
+            for (std::uint64_t j = 0; j < nb; ++j) {
+              double shift = 0.0, s1 = 0.0, s2 = 0.0;
+              for (std::uint32_t i = 0; i < m; ++i, x += d) {
+                const double v = static_cast<double>(f(std::span<const double>(x, d)));
+                if (i == 0) shift = v;
+                const double dv = v - shift;
+                s1 += dv;
+                s2 += dv * dv;
+              }
+              sum_means += shift + s1 * inv_m;
+              sum_variances += std::max(0.0, s2 - s1 * s1 * inv_m) * inv_mm1;
             }
-            out.sum_means += s.mean();
-            if (m > 1) out.sum_variances += s.m2() / (m - 1) / m;
           }
+          out.sum_means = sum_means;
+          out.sum_variances = sum_variances;
         });
   };
 

@@ -139,7 +139,8 @@ class HaltonSampler::Cursor {
 
   std::uint64_t index() const { return index_; }
 
-  void point(std::span<double> out) const {
+  // Forced inline, as SobolSampler::Cursor's.
+  [[gnu::always_inline]] void point(std::span<double> out) const {
     const std::size_t dim = sampler_->dim_;
     detail::check_size(out.size(), dim, "HaltonSampler::Cursor::point");
     if (!incremental_) {
@@ -159,7 +160,7 @@ class HaltonSampler::Cursor {
     }
   }
 
-  void next() {
+  [[gnu::always_inline]] void next() {
     ++index_;
     for (std::size_t d = 0; d < axes_.size(); ++d) {
       State& s = axes_[d];

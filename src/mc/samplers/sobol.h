@@ -185,7 +185,8 @@ class SobolSampler::Cursor {
 
   std::uint64_t index() const { return index_; }
 
-  void point(std::span<double> out) const {
+  // Forced inline: the estimator's loop is this, f, and next(); g++ 12 kept it out of line.
+  [[gnu::always_inline]] void point(std::span<double> out) const {
     const std::size_t dim = sampler_->dim_;
     detail::check_size(out.size(), dim, "SobolSampler::Cursor::point");
     const std::uint64_t* acc = acc_.data();
@@ -200,7 +201,7 @@ class SobolSampler::Cursor {
     }
   }
 
-  void next() {
+  [[gnu::always_inline]] void next() {
     const std::size_t dim = sampler_->dim_;
     const auto t = static_cast<std::size_t>(__builtin_ctzll(++index_));
     const std::uint64_t* w = sampler_->prefix_.data() + t * dim;

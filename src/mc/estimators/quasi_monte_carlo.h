@@ -5,6 +5,7 @@
 // scrambling: O(n^{-3/2}) RMSE for smooth f) is measured from R independent randomisations.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <stdexcept>
@@ -25,6 +26,10 @@ namespace ruleta::mc {
 
 enum class QmcSequence { halton, sobol };
 
+// Replicates run in parallel, and the chunks of each replicate too (nested); each replicate's
+// sum is merged in chunk order, so the result does not depend on the thread count. Within a
+// chunk the points come from the sampler's Cursor (sequential generation: one XOR per
+// coordinate for Sobol, one table look-up for Halton), the same points point(j) gives.
 template <Integrand F>
 Estimate quasi_monte_carlo(const F& f, const Box& box, QmcSequence sequence,
                            std::uint64_t points_per_replicate, std::uint32_t replicates,
@@ -43,22 +48,31 @@ Estimate quasi_monte_carlo(const F& f, const Box& box, QmcSequence sequence,
     const Partial p = reduce_chunks<Partial>(
         points_per_replicate, options.chunk, options.threads,
         [&](std::uint64_t, std::uint64_t begin, std::uint64_t end, Partial& out) {
-          std::vector<double> x(d);
-          for (std::uint64_t j = begin; j < end; ++j) {
-            sampler.point(j, x);
-            box.map(x);
-            out.sum += static_cast<double>(f(std::span<const double>(x)));
+          // Blocks of points generated ahead of evaluation, as in crude.h.
+          std::vector<double> points(kPointBlock * d);
+          auto cursor = sampler.cursor(begin);
+          double sum = 0.0;
+          for (std::uint64_t j0 = begin; j0 < end; j0 += kPointBlock) {
+            const std::uint64_t nb = std::min<std::uint64_t>(kPointBlock, end - j0);
+            for (std::uint64_t j = 0; j < nb; ++j, cursor.next()) {
+              const std::span<double> x(points.data() + j * d, d);
+              cursor.point(x);
+              box.map(x);
+            }
+            for (std::uint64_t j = 0; j < nb; ++j)
+              sum += static_cast<double>(f(std::span<const double>(points.data() + j * d, d)));
           }
+          out.sum = sum;
         });
     return volume * p.sum / static_cast<double>(points_per_replicate);
   };
 
   std::vector<double> values(replicates);
-  for (std::uint32_t r = 0; r < replicates; ++r) {
+  parallel_for_index(replicates, options.threads, [&](std::uint64_t r) {
     const std::uint64_t seed = hash_combine(options.seed, r);
     values[r] = sequence == QmcSequence::halton ? replicate(HaltonSampler(d, seed))
                                                 : replicate(SobolSampler(d, seed));
-  }
+  });
   return combine_replicates(values, points_per_replicate, points_per_replicate * replicates,
                             clock.seconds());
 }

@@ -2,11 +2,13 @@
 // - white furnace (a closed diffuse sphere of albedo ρ emitting L_e; every pixel sees
 //   L_e/(1 − ρ)): the image mean of 40 replicate renders agrees with the exact value by a
 //   t-test (39 degrees of freedom) at a false-alarm rate of 1e-6, and its standard error is
-//   asserted below a bound, so the test also bounds the error: for bdpt at ρ = 0.5 the bound is
-//   0.1 % (the 5σ band then lies within 0.5 %, as for path in furnace_test.cpp); light tracing
-//   (a vertex reaches the image with probability ~1/6 and carries 1/cos³θ) affords 0.25 %
-//   (ρ = 0.5) and 0.4 % (ρ = 0.9) in a few seconds, so its band is ~1.5–2.5 %. bdpt at ρ = 0.9
-//   (~100 connections per sample) would need minutes for a useful bound and is not run;
+//   asserted below 0.08 % of the exact value, so the t-test's band (t = 6.0) lies within the
+//   issue's 0.5 %: lighttracer at ρ = 0.5 and 0.9 (a vertex reaches the image with probability
+//   ~1/6 and carries 1/cos³θ, hence 18000 and 18900 spp per replicate; measured standard errors
+//   0.063 % and 0.063 %), bdpt at ρ = 0.5 with both heuristics (630 spp; 0.055 %). bdpt at
+//   ρ = 0.9 (~100 connections per sample) would need minutes and is not run. Under
+//   AddressSanitizer (~10× slower) every case runs 1/9 of the samples against a 3× wider
+//   bound — the same test of unbiasedness, a weaker one of precision;
 // - brightness does not depend on spp (splats are normalised per light path per pixel);
 // - bit-identical images with 1 and 2 threads, splats included.
 #include <gtest/gtest.h>
@@ -28,6 +30,14 @@ std::string furnace_scene(double albedo, double Le) {
          "Shape \"sphere\" \"float radius\" [ 3 ]\n";
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kSampleDivisor = 9;      // standard error × 3 …
+constexpr double kBoundFactor = 3.0;   // … and the bound with it
+#else
+constexpr int kSampleDivisor = 1;
+constexpr double kBoundFactor = 1.0;
+#endif
+
 struct FurnaceCase {
   const char* integrator;
   double albedo;
@@ -46,19 +56,20 @@ TEST_P(BidirFurnace, SeesLeOverOneMinusRho) {
   s.maxdepth = 400;  // ρ^401 < 1e-18
   s.heuristic = c.heuristic;
   const int replicates = 40;
-  const auto r = replicate_regions(*scene, c.integrator, s, c.spp, replicates, 1, 1);
+  const auto r = replicate_regions(*scene, c.integrator, s, c.spp / kSampleDivisor, replicates, 1, 1);
   const double t = mc::student_t_quantile(1.0 - 0.5e-6, replicates - 1);
   EXPECT_LT(std::abs(r.mean.back() - exact), t * r.standard_error.back())
       << c.integrator << " ρ=" << c.albedo << ": " << r.mean.back() << " ± " << r.standard_error.back();
-  EXPECT_LT(r.standard_error.back(), c.max_relative_error * exact) << c.integrator << " ρ=" << c.albedo;
+  EXPECT_LT(r.standard_error.back(), kBoundFactor * c.max_relative_error * exact)
+      << c.integrator << " ρ=" << c.albedo;
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Integrators, BidirFurnace,
-    ::testing::Values(FurnaceCase{"lighttracer", 0.5, 3000, mc::mis::power(), 0.0025},
-                      FurnaceCase{"lighttracer", 0.9, 1500, mc::mis::power(), 0.004},
-                      FurnaceCase{"bdpt", 0.5, 300, mc::mis::power(), 0.001},
-                      FurnaceCase{"bdpt", 0.5, 300, mc::mis::balance(), 0.001}));
+    ::testing::Values(FurnaceCase{"lighttracer", 0.5, 18000, mc::mis::power(), 0.0008},
+                      FurnaceCase{"lighttracer", 0.9, 18900, mc::mis::power(), 0.0008},
+                      FurnaceCase{"bdpt", 0.5, 630, mc::mis::power(), 0.0008},
+                      FurnaceCase{"bdpt", 0.5, 630, mc::mis::balance(), 0.0008}));
 
 TEST(LightTracer, BrightnessDoesNotDependOnSpp) {
   // The same total light paths as 2 spp × 24 replicates and 16 spp × 3: the means agree

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <vector>
 
+#include "embree_ray.h"
 #include "mc/rng.h"
 #include "mc/warps.h"
 #include "render/accel.h"
@@ -155,18 +156,7 @@ std::vector<Ray> make_rays(bool spheres, bool shadow) {
   return rays;
 }
 
-RTCRay to_rtc(const Ray& r) {
-  RTCRay e;
-  e.org_x = float(r.o.x), e.org_y = float(r.o.y), e.org_z = float(r.o.z);
-  e.dir_x = float(r.d.x), e.dir_y = float(r.d.y), e.dir_z = float(r.d.z);
-  e.tnear = 0.0f;
-  e.tfar = std::isinf(r.tmax) ? INFINITY : float(r.tmax);
-  e.time = 0.0f;
-  e.mask = ~0u;
-  e.id = 0;
-  e.flags = 0;
-  return e;
-}
+using ruleta::bench::to_rtc;
 
 void raw(benchmark::State& state, bool spheres, bool shadow) {
   static RawScene* scenes[2] = {nullptr, nullptr};

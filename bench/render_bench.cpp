@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "embree_ray.h"
 #include "io/pbrt/parser.h"
 #include "io/scene_builder.h"
 #include "render/film.h"
@@ -150,18 +151,7 @@ struct RawScene {
   }
 };
 
-RTCRay to_rtc(const render::Ray& r) {
-  RTCRay e;
-  e.org_x = float(r.o.x), e.org_y = float(r.o.y), e.org_z = float(r.o.z);
-  e.dir_x = float(r.d.x), e.dir_y = float(r.d.y), e.dir_z = float(r.d.z);
-  e.tnear = 0.0f;
-  e.tfar = std::isinf(r.tmax) ? INFINITY : float(r.tmax);
-  e.time = 0.0f;
-  e.mask = ~0u;
-  e.id = 0;
-  e.flags = 0;
-  return e;
-}
+using ruleta::bench::to_rtc;
 
 // The rays of one 1-spp pass at 1 thread, in issue order.
 render::Accel::RayLog capture(const Case& c, const Variant& v) {

@@ -39,6 +39,7 @@
 #include "mc/adaptive/adaptive_result.h"
 #include "mc/adaptive/integrand.h"
 #include "mc/adaptive/vegas_grid.h"
+#include "mc/accumulator.h"
 #include "mc/box.h"
 #include "mc/parallel.h"
 #include "mc/rng.h"
@@ -175,28 +176,14 @@ inline double approx_pow(double x, double e) {
   return std::ldexp(mantissa, static_cast<int>(fl));
 }
 
-// One hypercube's samples in an iteration: sums shifted by the first sample (Chan, Golub &
-// LeVeque 1983), so a cube whose samples all lie near a large value keeps its variance:
-// ḡ = v₀ + S₁/n, M₂ = Σ(g − ḡ)² = S₂ − S₁²/n.
-struct CubeSums {
-  double shift = 0.0, s1 = 0.0, s2 = 0.0;
-  std::uint64_t n = 0;
-  void add(double v) {
-    if (n == 0) shift = v;
-    const double t = v - shift;
-    s1 += t;
-    s2 += t * t;
-    ++n;
-  }
-};
+// One hypercube's samples in an iteration: ḡ, Σ(g − ḡ)² and n, from sums shifted by the first
+// sample (ShiftedSum, accumulator.h), so a cube whose samples all lie near a large value keeps
+// its variance.
 struct CubeStat {
   double mean = 0.0, m2 = 0.0;
   std::uint64_t n = 0;
   CubeStat() = default;
-  explicit CubeStat(const CubeSums& s)
-      : mean(s.shift + s.s1 / static_cast<double>(s.n)),
-        m2(std::max(0.0, s.s2 - s.s1 * s.s1 / static_cast<double>(s.n))),
-        n(s.n) {}
+  explicit CubeStat(const ShiftedSum& s) : mean(s.mean()), m2(s.m2()), n(s.count()) {}
 };
 
 // n_h = 2 + the share of the remaining points given by the weights (cumulative rounding, so
@@ -397,7 +384,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
       };
       // The values g = f·J of one sample's points: training Σ w g² per axis increment, with
       // w = V/(evaluations in the cube), and the sample (the pair mean) into the cube's sums.
-      auto consume = [&](CubeSums& sums, double w, const double* g, const std::uint32_t* bins) {
+      auto consume = [&](ShiftedSum& sums, double w, const double* g, const std::uint32_t* bins) {
         for (std::size_t i = 0; train_grid && i < group; ++i) {
           const double t = w * g[i] * g[i];
           for (std::size_t a = 0; a < d; ++a) train.add(a, bins[i * d + a], t);
@@ -411,7 +398,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
         std::vector<double> x(group * d);
         std::vector<std::uint32_t> bins(group * d);
         for (std::uint64_t h = chunk_begin[c]; h < chunk_begin[c + 1]; ++h, next_cube()) {
-          CubeSums sums;
+          ShiftedSum sums;
           const double w = weight(h);
           for (std::uint64_t q = 0; q < count[h]; ++q) {
             double jac[2] = {}, g[2] = {};
@@ -431,7 +418,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
         std::vector<std::uint32_t> bins(block_samples * group * d);
         std::vector<std::uint64_t> cube_of(block_samples);
         std::size_t filled = 0;  // samples in the block
-        CubeSums sums;
+        ShiftedSum sums;
         std::uint64_t current = chunk_begin[c];
         auto flush = [&] {
           evaluate_block(f, d, std::span<const double>(xs.data(), filled * group * d),
@@ -439,7 +426,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
           for (std::size_t q = 0; q < filled; ++q) {
             if (cube_of[q] != current) {
               stat[current] = CubeStat(sums);
-              sums = CubeSums{};
+              sums = ShiftedSum{};
               current = cube_of[q];
             }
             double g[2] = {};

@@ -25,6 +25,7 @@
 #include "cli/command.h"
 #include "cli/integrate_support.h"
 #include "cli/json.h"
+#include "cli/number_parsing.h"
 #include "io/builtin_scenes.h"
 #include "io/image.h"
 #include "io/pbrt/diagnostics.h"
@@ -75,21 +76,27 @@ struct Args {
   bool verbose = false;
 };
 
+// "A<sep>B" with whole numbers in [lo, hi] (through parse_whole, so no overflow and no
+// trailing text); any other form is one UsageError that shows the expected form.
+std::pair<int, int> parse_int_pair(const std::string& text, const std::string& separators, const std::string& option,
+                                   int lo, int hi, const std::string& form) {
+  const auto fail = [&] { return UsageError(option + " must be " + form + ", got '" + text + "'"); };
+  const std::size_t at = text.find_first_of(separators);
+  if (at == std::string::npos || text.find_first_of(separators, at + 1) != std::string::npos) throw fail();
+  try {
+    return {static_cast<int>(parse_whole(text.substr(0, at), option, lo, hi)),
+            static_cast<int>(parse_whole(text.substr(at + 1), option, lo, hi))};
+  } catch (const UsageError&) {
+    throw fail();
+  }
+}
+
 std::pair<int, int> parse_resolution(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 1 || h < 1 ||
-      w > 32768 || h > 32768)
-    throw UsageError("--resolution must be WxH with 1 ≤ W, H ≤ 32768, got '" + text + "'");
-  return {w, h};
+  return parse_int_pair(text, "xX", "--resolution", 1, 32768, "WxH with 1 ≤ W, H ≤ 32768");
 }
 
 std::pair<int, int> parse_pixel(const std::string& text) {
-  int x = -1, y = -1;
-  char c = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &x, &c, &y, &extra) != 3 || c != ',' || x < 0 || y < 0)
-    throw UsageError("--pixel must be X,Y (non-negative integers), got '" + text + "'");
-  return {x, y};
+  return parse_int_pair(text, ",", "--pixel", 0, 1 << 30, "X,Y (non-negative integers)");
 }
 
 render::Strategy parse_strategy(const std::string& s) {

@@ -69,18 +69,28 @@ TEST(RenderCli, BadOptionsAreOneLineAndExitTwo) {
       {"--heuristic cutoff", "--heuristic"},
       {"--resolution 64", "--resolution"},
       {"--resolution 0x10", "--resolution"},
+      {"--resolution 99999999999x10", "--resolution"},
+      {"--resolution 16x9x2", "--resolution"},
+      {"--resolution 16x9junk", "--resolution"},
       {"--spp 0", "--spp"},
       {"--maxdepth -1", "--maxdepth"},
       {"--outfile picture.bmp", "--outfile"},
       {"--pixel 5", "--pixel"},
+      {"--pixel 1,2,3", "--pixel"},
+      {"--pixel -1,2", "--pixel"},
+      {"--pixel 16,0", "--pixel"},
       {"--sample 3", "--sample"},
       {"/nonexistent/scene.pbrt", "scene.pbrt"},
   };
   for (const auto& [args, needle] : cases) {
-    const auto r = ruleta("render --quiet --resolution 16x9 " + args);
+    // A second --resolution would fail in CLI11 for another reason (two values): the cases
+    // that test --resolution itself replace the default one.
+    const bool own_resolution = args.find("--resolution") != std::string::npos;
+    const auto r = ruleta("render --quiet " + std::string(own_resolution ? "" : "--resolution 16x9 ") + args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << args << "\n" << r.err;
     EXPECT_NE(r.err.find(needle), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.find("At Most"), std::string::npos) << args << "\n" << r.err;
   }
 }
 

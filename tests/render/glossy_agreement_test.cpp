@@ -103,17 +103,12 @@ TEST(GlossyAgreement, AllIntegratorsAndStrategiesConvergeToTheSameImage) {
     regions.push_back(rm);
   }
   // Bonferroni over (variants − 1) × (9 regions + the image) = 40 tests, z ≈ 5.6: two-sided 1e-6 in all.
-  const std::size_t tests = (regions.size() - 1) * regions[0].size();
-  const double z = mc::normal_quantile(1.0 - 0.5e-6 / double(tests));
-  for (std::size_t v = 1; v < regions.size(); ++v)
-    for (std::size_t k = 0; k < regions[0].size(); ++k) {
-      const RegionMean& a = regions[v][k];
-      const RegionMean& b = regions[0][k];
-      EXPECT_LT(std::abs(a.mean - b.mean), z * std::hypot(a.standard_error, b.standard_error))
-          << variants[v].name << " vs path mis power, " << (k == regions[0].size() - 1 ? "whole image" : "region ")
-          << (k < regions[0].size() - 1 ? std::to_string(k % grid) + "," + std::to_string(k / grid) : "") << ": "
-          << a.mean << " ± " << a.standard_error << " vs " << b.mean << " ± " << b.standard_error;
-    }
+  std::vector<std::string> names;
+  for (const auto& v : variants) names.push_back(v.name);
+  expect_regions_agree(regions, 0, names, [&](std::size_t k) {
+    return k == regions[0].size() - 1 ? std::string("whole image")
+                                      : "region " + std::to_string(k % grid) + "," + std::to_string(k / grid);
+  });
 }
 
 }  // namespace

@@ -5,10 +5,14 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
 
 #include "io/pbrt/parser.h"
 #include "io/scene_builder.h"
 #include "mc/mis.h"
+#include "mc/statistics.h"
 #include "render/film.h"
 #include "render/integrators/integrator.h"
 #include "render/render_driver.h"
@@ -67,6 +71,30 @@ inline RegionMean region_mean(const render::Film& film, int x0, int y0, int x1, 
       ++n;
     }
   return {s / n, std::sqrt(v) / n};
+}
+
+// Every variant's region means against the reference variant's: two-sided z-tests of the
+// differences (the variants are independent renders), Bonferroni-corrected over all
+// (variants − 1) × regions comparisons so the family's false-alarm rate is `alpha`.
+// regions[v][k] is region k of variant v; names[v] and region_name(k) label failures.
+template <typename RegionName>
+void expect_regions_agree(const std::vector<std::vector<RegionMean>>& regions, std::size_t reference,
+                          const std::vector<std::string>& names, RegionName region_name, double alpha = 1e-6) {
+  ASSERT_GE(regions.size(), 2u);
+  ASSERT_EQ(names.size(), regions.size());
+  const std::size_t tests = (regions.size() - 1) * regions[reference].size();
+  const double z = mc::normal_quantile(1.0 - 0.5 * alpha / double(tests));
+  for (std::size_t v = 0; v < regions.size(); ++v) {
+    if (v == reference) continue;
+    ASSERT_EQ(regions[v].size(), regions[reference].size());
+    for (std::size_t k = 0; k < regions[v].size(); ++k) {
+      const RegionMean& a = regions[v][k];
+      const RegionMean& b = regions[reference][k];
+      EXPECT_LT(std::abs(a.mean - b.mean), z * std::hypot(a.standard_error, b.standard_error))
+          << names[v] << " vs " << names[reference] << ", " << region_name(k) << ": " << a.mean << " ± "
+          << a.standard_error << " vs " << b.mean << " ± " << b.standard_error;
+    }
+  }
 }
 
 }  // namespace ruleta::test

@@ -63,20 +63,10 @@ TEST(SharedScenes, IntegratorsAgreeOnCornellBox) {
     rm.push_back(region_mean(*r.film, 0, 0, 32, 32));
     regions.push_back(rm);
   }
-  const std::size_t tests = (regions.size() - 1) * regions[0].size();
-  const double z = mc::normal_quantile(1.0 - 0.5e-6 / double(tests));
-  for (std::size_t v = 1; v < regions.size(); ++v)
-    for (std::size_t k = 0; k < regions[0].size(); ++k) {
-      const RegionMean& a = regions[v][k];
-      const RegionMean& b = regions[3][k];
-      if (v == 3) continue;
-      EXPECT_LT(std::abs(a.mean - b.mean), z * std::hypot(a.standard_error, b.standard_error))
-          << variants[v].integrator << " strategy " << int(variants[v].strategy) << " region " << k;
-    }
-  // randomwalk vs mis
-  for (std::size_t k = 0; k < regions[0].size(); ++k)
-    EXPECT_LT(std::abs(regions[0][k].mean - regions[3][k].mean),
-              z * std::hypot(regions[0][k].standard_error, regions[3][k].standard_error)) << "randomwalk region " << k;
+  // randomwalk, path bsdf and path light against path mis: 3 × 17 z-tests, 1e-6 in all.
+  expect_regions_agree(regions, 3, {"randomwalk", "path bsdf", "path light", "path mis"}, [](std::size_t k) {
+    return k == 16 ? std::string("whole image") : "region " + std::to_string(k % 4) + "," + std::to_string(k / 4);
+  });
 }
 
 TEST(SharedScenes, VeachScenesRenderWithoutNaN) {

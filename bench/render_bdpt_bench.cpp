@@ -1,18 +1,28 @@
-// Camera samples per second of path, lighttracer and bdpt on the shared Cornell box
-// (../shared/scenes/cornell-box, skipped when absent) at maxdepth 8, 128×128, all threads, and
-// the cost ratio bdpt/path per camera sample (target ≤ 3), measured in the same run.
-//   build/bench/render_bdpt_bench [--benchmark_min_time=2]
+// Cost per camera sample of lighttracer and bdpt against path on the shared Cornell box
+// (../shared/scenes/cornell-box, skipped when absent) at maxdepth 8, 128×128 (issue 4's speed
+// target: bdpt ≤ 3× path per sample).
+//
+// The machine is shared, so the three integrators are rendered *interleaved in the same
+// iterations* (the order reversed every other iteration, so a drift of the load weighs on all
+// alike), each with one thread and timed in process CPU time. Every iteration gives its own
+// ratios bdpt/path and lighttracer/path (CPU seconds per camera sample); the median over the
+// iterations and its spread (quartiles, min–max) are printed at the end — one figure per
+// command.
+//   build/bench/render_bdpt_bench [--rounds=15] [--spp=4]
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "io/pbrt/parser.h"
 #include "io/scene_builder.h"
-#include "mc/parallel.h"
 #include "render/film.h"
 #include "render/integrators/integrator.h"
 #include "render/render_driver.h"
@@ -22,6 +32,10 @@ namespace {
 using namespace ruleta;
 
 const std::string kCornell = std::string(RULETA_SHARED_SCENES) + "/cornell-box/scene-v4.pbrt";
+constexpr const char* kNames[] = {"path", "lighttracer", "bdpt"};
+constexpr int kCount = 3;
+
+int g_rounds = 15, g_spp = 4;
 
 const render::Scene* cornell() {
   static std::unique_ptr<render::Scene> scene = [] {
@@ -35,12 +49,27 @@ const render::Scene* cornell() {
   return scene.get();
 }
 
-std::map<std::string, double>& rates() {
-  static std::map<std::string, double> r;
+double process_cpu_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+struct Totals {
+  double cpu = 0, samples = 0, rays = 0, shadow = 0;
+};
+
+// Per-iteration figures, kept for the summary.
+struct Results {
+  std::vector<double> ratio[kCount];  // CPU per sample ÷ path's, per iteration
+  Totals total[kCount];
+};
+Results& results() {
+  static Results r;
   return r;
 }
 
-void render_integrator(benchmark::State& state, const char* name) {
+void interleaved(benchmark::State& state) {
   const render::Scene* scene = cornell();
   if (!scene) {
     state.SkipWithError("no ../shared/scenes/cornell-box");
@@ -48,36 +77,82 @@ void render_integrator(benchmark::State& state, const char* name) {
   }
   render::IntegratorSettings settings;
   settings.maxdepth = 8;
-  const auto integrator = render::make_integrator(name, *scene, settings);
-  std::uint64_t samples = 0, seed = 1;
-  double seconds = 0.0;
+  std::unique_ptr<render::Integrator> integ[kCount];
+  for (int k = 0; k < kCount; ++k) integ[k] = render::make_integrator(kNames[k], *scene, settings);
+  Results& res = results();
+  std::uint64_t seed = 1, iteration = 0;
   for (auto _ : state) {
-    render::Film film(scene->camera->width(), scene->camera->height());
-    render::RenderOptions o;
-    o.spp = 1;
-    o.seed = seed++;
-    const auto stats = render::render(*scene, *integrator, film, o);
-    samples += stats.camera_samples;
-    seconds += stats.seconds;
-    benchmark::DoNotOptimize(film.mean(0, 0));
+    double cost[kCount];
+    for (int j = 0; j < kCount; ++j) {
+      const int k = iteration % 2 == 0 ? j : kCount - 1 - j;
+      render::Film film(scene->camera->width(), scene->camera->height());
+      render::RenderOptions o;
+      o.spp = g_spp;
+      o.seed = seed;
+      o.threads = 1;
+      const double c0 = process_cpu_seconds();
+      const auto st = render::render(*scene, *integ[k], film, o);
+      const double cpu = process_cpu_seconds() - c0;
+      benchmark::DoNotOptimize(film.mean(0, 0));
+      Totals& t = res.total[k];
+      t.cpu += cpu, t.samples += double(st.camera_samples), t.rays += double(st.rays), t.shadow += double(st.shadow_rays);
+      cost[k] = cpu / double(st.camera_samples);
+    }
+    for (int k = 0; k < kCount; ++k) res.ratio[k].push_back(cost[k] / cost[0]);
+    ++seed, ++iteration;
   }
-  state.counters["camera_samples/s"] = benchmark::Counter(double(samples), benchmark::Counter::kIsRate);
-  if (seconds > 0) rates()[name] = double(samples) / seconds;
+  for (int k = 0; k < kCount; ++k) {
+    const Totals& t = res.total[k];
+    state.counters[std::string(kNames[k]) + "_ksamples/cpu_s"] = t.samples / t.cpu / 1e3;
+  }
 }
 
-BENCHMARK_CAPTURE(render_integrator, path, "path")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(render_integrator, lighttracer, "lighttracer")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(render_integrator, bdpt, "bdpt")->Unit(benchmark::kMillisecond)->UseRealTime();
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double x = q * double(v.size() - 1);
+  const auto i = std::size_t(x);
+  return i + 1 < v.size() ? v[i] + (x - double(i)) * (v[i + 1] - v[i]) : v[i];
+}
+
+// "--name=value" → value, removed from argv.
+bool take_flag(int& argc, char** argv, const char* name, int& value) {
+  const std::size_t len = std::strlen(name);
+  for (int i = 1; i < argc; ++i)
+    if (std::strncmp(argv[i], name, len) == 0 && argv[i][len] == '=') {
+      value = std::atoi(argv[i] + len + 1);
+      for (int j = i; j + 1 < argc; ++j) argv[j] = argv[j + 1];
+      --argc;
+      return true;
+    }
+  return false;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  take_flag(argc, argv, "--rounds", g_rounds);
+  take_flag(argc, argv, "--spp", g_spp);
+  g_rounds = std::max(1, g_rounds), g_spp = std::max(1, g_spp);
   benchmark::Initialize(&argc, argv);
+  benchmark::RegisterBenchmark("cornell_maxdepth8/interleaved", interleaved)
+      ->Iterations(g_rounds)
+      ->Unit(benchmark::kMillisecond)
+      ->MeasureProcessCPUTime();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  auto& r = rates();
-  if (r.count("path") && r.count("bdpt"))
-    std::printf("cost per camera sample: bdpt/path = %.2f (target <= 3), lighttracer/path = %.2f\n",
-                r["path"] / r["bdpt"], r.count("lighttracer") ? r["path"] / r["lighttracer"] : 0.0);
+  const Results& r = results();
+  if (r.ratio[0].empty()) return 0;
+  std::printf("\nCornell box 128x128, maxdepth 8, %d spp per render, 1 thread, %zu interleaved rounds, process CPU time\n",
+              g_spp, r.ratio[0].size());
+  std::printf("| integrator | k samples/CPU s | rays/sample (shadow) | cost/sample ÷ path: median [quartiles] (min–max) |\n");
+  std::printf("|---|---|---|---|\n");
+  for (int k = 0; k < kCount; ++k) {
+    const Totals& t = r.total[k];
+    const auto& v = r.ratio[k];
+    std::printf("| %s | %.1f | %.2f (%.2f) | %.2f [%.2f, %.2f] (%.2f–%.2f) |\n", kNames[k], t.samples / t.cpu / 1e3,
+                t.rays / t.samples, t.shadow / t.samples, quantile(v, 0.5), quantile(v, 0.25), quantile(v, 0.75),
+                quantile(v, 0.0), quantile(v, 1.0));
+  }
+  std::printf("target: bdpt/path <= 3\n");
   return 0;
 }

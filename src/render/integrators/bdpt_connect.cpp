@@ -13,39 +13,48 @@ LightSampleContext context_of(const PathVertex& v) {
   return {v.p(), {}, {}};
 }
 
-// f at a surface vertex toward `w` (world), with its shading cosine; importance transport adds
-// Veach's shading-normal correction.
-Rgb scatter(const PathVertex& v, Vec3 w, TransportMode mode) {
-  const Vec3 wo = v.si.shading.to_local(v.si.wo), wi = v.si.shading.to_local(w);
-  Rgb f = v.bsdf->f(wo, wi, mode) * std::abs(wi.z);
+// f at a surface vertex toward `w` (world; wi = w in its shading frame), with its shading cosine;
+// importance transport adds Veach's shading-normal correction.
+Rgb scatter(const PathVertex& v, Vec3 w, Vec3 wi, TransportMode mode) {
+  Rgb f = v.bsdf->f(v.wo_local, wi, mode) * std::abs(wi.z);
   if (mode == TransportMode::importance) f *= shading_normal_correction(v.si, v.si.wo, w);
   return f;
 }
 
-// A fresh next-event sample seen from vertex `from` (a surface, or the camera).
-std::optional<PathVertex> sample_light_vertex(const Context& ctx, const PathVertex& from, PixelSampler& sampler,
-                                              Rgb& Le_over_pdf, double& pdf_solid_angle) {
+// pdf_solid_angle → area density at `to` for a segment d = to − from (to not at infinity);
+// the same arithmetic as to_area_density.
+double area_density(double pdf, const PathVertex& to, Vec3 d, double d2) {
+  pdf /= d2;
+  if (to.on_surface()) pdf *= std::abs(dot(to.si.ng, d)) / std::sqrt(d2);
+  return pdf;
+}
+
+// A fresh next-event sample seen from vertex `from` (a surface, or the camera), written into `v`
+// (only the fields a light vertex uses). False when there is none.
+bool sample_light_vertex(const Context& ctx, const PathVertex& from, PixelSampler& sampler, PathVertex& v,
+                         Rgb& Le_over_pdf) {
   const double u_light = sampler.get1d();
   const Vec2 u = sampler.get2d();
   const auto chosen = ctx.scene.light_sampler->sample(u_light);
-  if (!chosen) return std::nullopt;
+  if (!chosen) return false;
   const auto ls = chosen->light->sample_li(context_of(from), u);
-  if (!ls || !(ls->pdf_solid_angle > 0.0) || ls->radiance.is_black()) return std::nullopt;
-  PathVertex v;
+  if (!ls || !(ls->pdf_solid_angle > 0.0) || ls->radiance.is_black()) return false;
   v.kind = VertexKind::light;
   v.light = chosen->light;
+  v.set_bsdf(nullptr);
   v.si.p = ls->p_light;
   v.si.ng = v.si.ns = ls->n_light;
   v.delta_light = ls->delta;
   v.infinite = std::isinf(ls->distance);
   v.w = ls->wi;
   v.pdf_fwd = chosen->pmf * ls->pdf_emit_area;
+  v.pdf_rev = 0.0;
   v.pdf_nee = chosen->pmf * ls->pdf_solid_angle;
   if (!ls->delta && !v.infinite && v.on_surface())
     v.pdf_nee *= std::abs(dot(ls->n_light, ls->wi)) / (ls->distance * ls->distance);
-  pdf_solid_angle = chosen->pmf * ls->pdf_solid_angle;
+  const double pdf_solid_angle = chosen->pmf * ls->pdf_solid_angle;
   Le_over_pdf = ls->radiance / pdf_solid_angle;
-  return v;
+  return true;
 }
 
 // The visibility ray between a (surface or camera) vertex and a light sample / other vertex.
@@ -54,6 +63,21 @@ Ray segment(const PathVertex& a, const PathVertex& b) {
   const Vec3 target = b.kind == VertexKind::surface ? b.si.offset_origin(a.p() - b.p()) : b.p();
   if (a.kind == VertexKind::surface) return a.si.spawn_ray_to(target);
   return Ray{a.p(), target - a.p(), 1.0 - 1e-6};
+}
+
+// The full path's densities in `mv` (x_0 … x_{n−1}, n = s + t), as stored by the sub-paths;
+// x_0 is `first` (the next-event sample when s = 1).
+void stored_densities(std::span<const PathVertex> light, int s, std::span<const PathVertex> camera, int t,
+                      const PathVertex* first, std::vector<MisVertex>& mv) {
+  mv.resize(std::size_t(s + t));
+  for (int i = 0; i < s; ++i) {
+    const PathVertex& v = i == 0 ? *first : light[i];
+    mv[i] = {v.pdf_fwd, v.pdf_rev, v.delta};
+  }
+  for (int k = 0; k < t; ++k) {
+    const PathVertex& v = camera[t - 1 - k];
+    mv[s + k] = {v.pdf_rev, v.pdf_fwd, v.delta};
+  }
 }
 }  // namespace
 
@@ -65,26 +89,34 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
   const PerspectiveCamera& cam = *scene.camera;
   const PathVertex& pt = camera[t - 1];
   const PathVertex* ptm = t >= 2 ? &camera[t - 2] : nullptr;
-  std::optional<PathVertex> sampled;  // s = 1
   const PathVertex* qs = nullptr;
   const PathVertex* qsm = s >= 2 ? &light[s - 2] : nullptr;
   Contribution c;
+  auto& mv = scratch.mis;
+  MisPath mis;
+  mis.max_light_vertices = ctx.settings.max_light_vertices;
 
   if (s == 0) {
-    if (pt.at_infinity()) {
-      c.unweighted = pt.beta * escaped_light->escaped_radiance(Ray{pt.p(), pt.w, kInfinity});
-    } else {
-      if (!pt.light) return std::nullopt;
-      c.unweighted = pt.beta * pt.light->radiance(pt.si, pt.si.wo);
-    }
+    // z_{t−1} as the light vertex x_0: an emitting surface, or an escaped ray.
+    const Light* emitter = pt.at_infinity() ? escaped_light : pt.light;
+    if (!emitter) return std::nullopt;
+    c.unweighted = pt.at_infinity() ? pt.beta * emitter->escaped_radiance(Ray{pt.p(), pt.w, kInfinity})
+                                    : pt.beta * emitter->radiance(pt.si, pt.si.wo);
+    if (c.unweighted.is_black()) return std::nullopt;
+    stored_densities(light, 0, camera, t, nullptr, mv);
+    mis.light_at_infinity = pt.at_infinity();
+    mis.pdf_origin = origin_density(ctx, *emitter, pt, *ptm);
+    mis.pdf_nee = nee_density(ctx, *emitter, pt, *ptm);
+    mv[0].delta = false;
+    if (t >= 2) mv[1].pdf_light = emission_density(ctx, *emitter, pt, *ptm);
   } else if (s == 1) {
     if (!pt.connectible() || pt.kind == VertexKind::light) return std::nullopt;
     Rgb Le_over_pdf;
-    double pdf = 0.0;
-    sampled = sample_light_vertex(ctx, pt, sampler, Le_over_pdf, pdf);
-    if (!sampled) return std::nullopt;
-    qs = &*sampled;
-    const Vec3 wi = sampled->w;  // unit, from pt toward the light
+    PathVertex& y0 = scratch.nee;
+    if (!sample_light_vertex(ctx, pt, sampler, y0, Le_over_pdf)) return std::nullopt;
+    qs = &y0;
+    const Vec3 wi = y0.w;  // unit, from pt toward the light
+    Vec3 wi_local;
     if (t == 1) {
       const auto raster = cam.raster_of_direction(wi, ctx.margin);
       if (!raster) return std::nullopt;
@@ -92,11 +124,39 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
       c.raster = *raster;
       c.unweighted = Le_over_pdf * (cam.importance(wi, ctx.margin) * dot(wi, cam.forward()));
     } else {
-      c.unweighted = pt.beta * scatter(pt, wi, TransportMode::radiance) * Le_over_pdf;
+      wi_local = pt.si.shading.to_local(wi);
+      c.unweighted = pt.beta * scatter(pt, wi, wi_local, TransportMode::radiance) * Le_over_pdf;
     }
     if (c.unweighted.is_black()) return std::nullopt;
     ++stats.rays, ++stats.shadow_rays;
-    if (scene.occluded(segment(pt, *sampled))) return std::nullopt;
+    if (scene.occluded(segment(pt, y0))) return std::nullopt;
+    stored_densities(light, 1, camera, t, &y0, mv);
+    mis.pdf_origin = y0.pdf_fwd;
+    mis.pdf_nee = y0.pdf_nee;
+    mis.delta_light = y0.delta_light;
+    mis.light_at_infinity = y0.at_infinity();
+    mv[0].delta = mv[1].delta = false;
+    if (y0.at_infinity()) {
+      mv[1].pdf_light = 0.0;
+      mv[0].pdf_camera = pdf_next(pt, ptm, y0, cam, ctx.margin, TransportMode::radiance);
+      if (ptm) mv[2].pdf_light = 0.0;
+    } else {
+      mv[1].pdf_light = pdf_next(y0, nullptr, pt, cam, ctx.margin, TransportMode::importance);
+      if (t == 1) {
+        mv[0].pdf_camera = pdf_next(pt, ptm, y0, cam, ctx.margin, TransportMode::radiance);
+      } else {
+        // pt → y_0 (radiance) and y_0 → pt → z_{t−2} (importance), with the light direction
+        // already in pt's frame; y_0's side: −wi toward pt.
+        const Vec3 d = y0.p() - pt.p();
+        const double d2 = length_squared(d);
+        const Vec3 wn_local = pt.si.shading.to_local(normalize(d));
+        mv[0].pdf_camera = pt.is_delta() ? 1.0
+                           : d2 > 0.0 ? area_density(pt.bsdf->pdf_solid_angle(pt.prev_local, wn_local,
+                                                                               TransportMode::radiance), y0, d, d2)
+                                      : 0.0;
+        mv[2].pdf_light = pdf_next(pt, &y0, *ptm, cam, ctx.margin, TransportMode::importance);
+      }
+    }
   } else {
     qs = &light[s - 1];
     if (!qs->connectible() || !pt.connectible() || pt.at_infinity()) return std::nullopt;
@@ -105,62 +165,58 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
       if (!cc) return std::nullopt;
       c.splat = true;
       c.raster = cc->raster;
-      c.unweighted = qs->beta * scatter(*qs, cc->wi, TransportMode::importance) *
+      c.unweighted = qs->beta * scatter(*qs, cc->wi, qs->si.shading.to_local(cc->wi), TransportMode::importance) *
                      (cc->importance * cc->cos_camera / (cc->distance * cc->distance));
+      if (c.unweighted.is_black()) return std::nullopt;
+      ++stats.rays, ++stats.shadow_rays;
+      if (scene.occluded(segment(*qs, pt))) return std::nullopt;
+      stored_densities(light, s, camera, t, &light[0], mv);
+      mv[s].pdf_light = pdf_next(*qs, qsm, pt, cam, ctx.margin, TransportMode::importance);
+      mv[s - 1].pdf_camera = pdf_next(pt, nullptr, *qs, cam, ctx.margin, TransportMode::radiance);
+      mv[s - 2].pdf_camera = pdf_next(*qs, &pt, *qsm, cam, ctx.margin, TransportMode::radiance);
     } else {
+      // One segment d = z_{t−1} − y_{s−1} serves the two BSDFs and the four densities the
+      // connection changes, each direction taken into each shading frame once.
       const Vec3 d = pt.p() - qs->p();
       const double d2 = length_squared(d);
       if (!(d2 > 0.0)) return std::nullopt;
-      const Vec3 w = d / std::sqrt(d2);  // qs → pt
-      c.unweighted = qs->beta * scatter(*qs, w, TransportMode::importance) * scatter(pt, -w, TransportMode::radiance) *
-                     pt.beta * (1.0 / d2);
+      const Vec3 w = d / std::sqrt(d2);  // qs → pt (= normalize(d))
+      const Vec3 wq = qs->si.shading.to_local(w), wp = pt.si.shading.to_local(-w);
+      c.unweighted = qs->beta * scatter(*qs, w, wq, TransportMode::importance) *
+                     scatter(pt, -w, wp, TransportMode::radiance) * pt.beta * (1.0 / d2);
+      if (c.unweighted.is_black()) return std::nullopt;
+      ++stats.rays, ++stats.shadow_rays;
+      if (scene.occluded(segment(*qs, pt))) return std::nullopt;
+      stored_densities(light, s, camera, t, &light[0], mv);
+      // y_{s−1} → z_{t−1} (importance) and z_{t−1} → y_{s−1} (radiance), per area at the end.
+      mv[s].pdf_light = qs->is_delta() ? 1.0
+                        : area_density(qs->bsdf->pdf_solid_angle(qs->prev_local, wq, TransportMode::importance), pt, d,
+                                       d2);
+      mv[s - 1].pdf_camera =
+          pt.is_delta() ? 1.0
+                        : area_density(pt.bsdf->pdf_solid_angle(pt.prev_local, wp, TransportMode::radiance), *qs, -d, d2);
+      // y_{s−1} → z_{t−1} → z_{t−2} (importance) and z_{t−1} → y_{s−1} → y_{s−2} (radiance).
+      const auto onward = [&](const PathVertex& v, Vec3 w_in, const PathVertex& next, TransportMode mode) {
+        if (v.is_delta()) return 1.0;
+        return to_area_density(v.bsdf->pdf_solid_angle(w_in, v.prev_local, mode), v, next);
+      };
+      mv[s + 1].pdf_light = onward(pt, wp, *ptm, TransportMode::importance);
+      mv[s - 2].pdf_camera = onward(*qs, wq, *qsm, TransportMode::radiance);
     }
-    if (c.unweighted.is_black()) return std::nullopt;
-    ++stats.rays, ++stats.shadow_rays;
-    if (scene.occluded(segment(*qs, pt))) return std::nullopt;
-  }
-  if (c.unweighted.is_black()) return std::nullopt;
-
-  // The full path's densities: stored ones, then the four the connection changes.
-  const int n = s + t;
-  auto& mv = scratch.mis;
-  mv.assign(std::size_t(n), MisVertex{});
-  for (int i = 0; i < s; ++i) {
-    const PathVertex& v = (i == 0 && s == 1) ? *sampled : light[i];
-    mv[i] = {v.pdf_fwd, v.pdf_rev, v.is_delta()};
-  }
-  for (int k = 0; k < t; ++k) {
-    const PathVertex& v = camera[t - 1 - k];
-    mv[s + k] = {v.pdf_rev, v.pdf_fwd, v.is_delta()};
-  }
-  MisPath mis;
-  mis.vertices = mv;
-  mis.max_light_vertices = ctx.settings.max_light_vertices;
-  if (s == 0) {
-    const PathVertex x0 = as_light_vertex(pt, escaped_light);
-    mis.light_at_infinity = x0.at_infinity();
-    mis.pdf_origin = origin_density(ctx, x0, *ptm);
-    mis.pdf_nee = nee_density(ctx, x0, *ptm);
-    mv[0].delta = false;
-    if (n >= 2) mv[1].pdf_light = emission_density(ctx, x0, *ptm);
-  } else {
-    const PathVertex& x0 = s == 1 ? *sampled : light[0];
+    const PathVertex& x0 = light[0];
     mis.pdf_origin = x0.pdf_fwd;
     mis.pdf_nee = x0.pdf_nee;
     mis.delta_light = x0.delta_light;
     mis.light_at_infinity = x0.at_infinity();
     mv[s - 1].delta = mv[s].delta = false;
-    mv[s].pdf_light = qs->at_infinity() ? 0.0 : pdf_next(*qs, qsm, pt, cam, ctx.margin, TransportMode::importance);
-    mv[s - 1].pdf_camera = pdf_next(pt, ptm, *qs, cam, ctx.margin, TransportMode::radiance);
-    if (ptm) mv[s + 1].pdf_light = qs->at_infinity() ? 0.0 : pdf_next(pt, qs, *ptm, cam, ctx.margin, TransportMode::importance);
-    if (qsm) mv[s - 2].pdf_camera = pdf_next(*qs, &pt, *qsm, cam, ctx.margin, TransportMode::radiance);
   }
+  mis.vertices = mv;
   c.weight = strategy_weight(mis, s, ctx.settings.heuristic);
 
   if (recorder) {
     auto& full = scratch.full;
     full.clear();
-    for (int i = 0; i < s; ++i) full.push_back((i == 0 && s == 1) ? *sampled : light[i]);
+    for (int i = 0; i < s; ++i) full.push_back((i == 0 && s == 1) ? *qs : light[i]);
     for (int k = 0; k < t; ++k) full.push_back(camera[t - 1 - k]);
     if (s == 0) full[0] = as_light_vertex(pt, escaped_light);
     StrategyRecord r;

@@ -33,6 +33,7 @@ struct Contribution {
 struct Scratch {
   std::vector<PathVertex> camera, light, full;
   std::vector<MisVertex> mis;
+  PathVertex nee;  // s = 1: the next-event sample of the current connection
 };
 
 // Strategy (s, t) for this pair of sub-paths; `escaped_light` picks the infinite light when

@@ -34,18 +34,20 @@ void random_walk(const Context& ctx, Ray ray, Rgb beta, double pdf_dir, Transpor
       }
       return;
     }
-    PathVertex v;
-    v.kind = VertexKind::surface;
-    v.si = *hit;
-    v.bsdf = &hit->material->bsdf();
-    v.light = hit->area_light;
-    v.beta = beta;
-    v.pdf_fwd = through_delta ? 1.0 : to_area_density(pdf_dir, path.back(), v);
-    path.push_back(v);
+    // Built in place (no copy of the large vertex): the hit, its BSDF's flags and the two
+    // directions every connection at this vertex needs in the shading frame.
+    PathVertex& cur = path.emplace_back();
+    cur.kind = VertexKind::surface;
+    cur.si = *hit;
+    cur.set_bsdf(&hit->material->bsdf());
+    cur.light = hit->area_light;
+    cur.beta = beta;
+    cur.pdf_fwd = through_delta ? 1.0 : to_area_density(pdf_dir, path[path.size() - 2], cur);
+    cur.wo_local = cur.si.shading.to_local(cur.si.wo);
+    cur.prev_local = cur.si.shading.to_local(direction(cur, path[path.size() - 2]));
     if (path.size() >= max_vertices) return;
 
-    PathVertex& cur = path.back();
-    const Vec3 wo = cur.si.shading.to_local(cur.si.wo);
+    const Vec3 wo = cur.wo_local;
     const double u_lobe = sampler.get1d();
     const auto bs = cur.bsdf->sample(wo, u_lobe, sampler.get2d(), mode);
     if (!bs || bs->weight.is_black() || !(bs->pdf_solid_angle > 0.0)) return;
@@ -115,8 +117,7 @@ void light_subpath(const Context& ctx, PixelSampler& sampler, PathStats& stats, 
   if (path.size() >= 2) path[0].pdf_nee = nee_density(ctx, path[0], path[1]);
 }
 
-double nee_density(const Context& ctx, const PathVertex& x0, const PathVertex& x1) {
-  const Light& light = *x0.light;
+double nee_density(const Context& ctx, const Light& light, const PathVertex& x0, const PathVertex& x1) {
   const double pmf = ctx.scene.light_sampler->pmf(light);
   if (light.is_delta()) return pmf;
   if (x0.at_infinity()) return pmf * light.pdf_li_escaped(context_of(x1), x0.w);
@@ -129,23 +130,32 @@ double nee_density(const Context& ctx, const PathVertex& x0, const PathVertex& x
   return pmf * pdf * std::abs(dot(x0.si.ng, d)) / (std::sqrt(d2) * d2);
 }
 
-double origin_density(const Context& ctx, const PathVertex& x0, const PathVertex& x1) {
+double origin_density(const Context& ctx, const Light& light, const PathVertex& x0, const PathVertex& x1) {
   if (x0.at_infinity()) return 0.0;
-  const Light& light = *x0.light;
   return ctx.scene.light_sampler->pmf(light) * light.pdf_le(Ray{x0.p(), direction(x0, x1), kInfinity}, x0.si.ng).area;
 }
 
-double emission_density(const Context& ctx, const PathVertex& x0, const PathVertex& x1) {
+double emission_density(const Context& ctx, const Light& light, const PathVertex& x0, const PathVertex& x1) {
   if (x0.at_infinity()) return 0.0;
-  const double pdf = x0.light->pdf_le(Ray{x0.p(), direction(x0, x1), kInfinity}, x0.si.ng).direction;
+  const double pdf = light.pdf_le(Ray{x0.p(), direction(x0, x1), kInfinity}, x0.si.ng).direction;
   return to_area_density(pdf, x0, x1);
+}
+
+double nee_density(const Context& ctx, const PathVertex& x0, const PathVertex& x1) {
+  return nee_density(ctx, *x0.light, x0, x1);
+}
+double origin_density(const Context& ctx, const PathVertex& x0, const PathVertex& x1) {
+  return origin_density(ctx, *x0.light, x0, x1);
+}
+double emission_density(const Context& ctx, const PathVertex& x0, const PathVertex& x1) {
+  return emission_density(ctx, *x0.light, x0, x1);
 }
 
 PathVertex as_light_vertex(const PathVertex& x, const Light* light) {
   PathVertex v = x;
   if (x.kind == VertexKind::surface) {
     v.kind = VertexKind::light;
-    v.bsdf = nullptr;
+    v.set_bsdf(nullptr);
     v.light = light ? light : x.light;
   } else if (x.kind == VertexKind::escaped) {
     v.light = light;

@@ -35,6 +35,11 @@ double nee_density(const Context& ctx, const PathVertex& x0, const PathVertex& x
 // x0 toward x1 (per area at x1). x0 is a light vertex or an emitting surface.
 double origin_density(const Context& ctx, const PathVertex& x0, const PathVertex& x1);
 double emission_density(const Context& ctx, const PathVertex& x0, const PathVertex& x1);
+// The same with the light given apart from x0's geometry (x0 then need not be a light vertex:
+// an emitting surface or an escaped vertex serves as it is, without a copy as a light vertex).
+double nee_density(const Context& ctx, const Light& light, const PathVertex& x0, const PathVertex& x1);
+double origin_density(const Context& ctx, const Light& light, const PathVertex& x0, const PathVertex& x1);
+double emission_density(const Context& ctx, const Light& light, const PathVertex& x0, const PathVertex& x1);
 // x as a light: the light vertex itself, or an emitting surface seen as a light vertex.
 PathVertex as_light_vertex(const PathVertex& x, const Light* light);
 

@@ -38,15 +38,25 @@ struct PathVertex {
   double pdf_fwd = 0.0;            // density of this vertex from the side its sub-path started
   double pdf_rev = 0.0;            // density from the other side
   double pdf_nee = 0.0;            // light sub-path origin: density of next-event sampling it from y_1
+  // Cached when a surface vertex is made (set_bsdf), so connections make no virtual calls for them:
+  bool delta = false;              // bsdf->is_specular()
+  bool smooth = false;             // bsdf->has_smooth_part()
+  Vec3 wo_local;                   // si.wo in the shading frame
+  Vec3 prev_local;                 // direction(*this, previous vertex of its own sub-path), shading frame
 
   Vec3 p() const { return si.p; }
   bool on_surface() const { return length_squared(si.ng) > 0.0; }
-  bool is_delta() const { return bsdf && bsdf->is_specular(); }
+  bool is_delta() const { return delta; }
   bool at_infinity() const { return infinite; }
   // Can a connection use this vertex (evaluate its BSDF or emission toward any point)?
   bool connectible() const {
-    if (kind == VertexKind::surface) return bsdf && bsdf->has_smooth_part();
+    if (kind == VertexKind::surface) return smooth;
     return kind == VertexKind::light || kind == VertexKind::camera;
+  }
+  void set_bsdf(const Bsdf* b) {
+    bsdf = b;
+    delta = b && b->is_specular();
+    smooth = b && b->has_smooth_part();
   }
 };
 

@@ -41,20 +41,20 @@ class BdptIntegrator final : public Integrator {
         if (s >= 2 && s > nl) break;
         const bdpt::PathVertex& pt = scratch.camera[t - 1];
         if (s == 0 && pt.at_infinity()) {
-          for (const Light* inf : scene_.infinite_lights) add(connect(s, t, inf, sampler, stats, cs), L, splats);
+          for (const Light* inf : scene_.infinite_lights)
+            add(connect(scratch, s, t, inf, sampler, stats, cs), L, splats);
           continue;
         }
         if (pt.at_infinity()) break;
-        add(connect(s, t, nullptr, sampler, stats, cs), L, splats);
+        add(connect(scratch, s, t, nullptr, sampler, stats, cs), L, splats);
       }
     }
     return L;
   }
 
  private:
-  std::optional<bdpt::Contribution> connect(int s, int t, const Light* inf, PixelSampler& sampler, PathStats& stats,
-                                            const CameraSample& cs) const {
-    bdpt::Scratch& scratch = t_scratch;
+  std::optional<bdpt::Contribution> connect(bdpt::Scratch& scratch, int s, int t, const Light* inf,
+                                            PixelSampler& sampler, PathStats& stats, const CameraSample& cs) const {
     return bdpt::connect(ctx_, scratch.light, s, scratch.camera, t, inf, sampler, stats, scratch, s_.recorder, cs);
   }
 

@@ -118,11 +118,11 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
     const Vec3 wi = y0.w;  // unit, from pt toward the light
     Vec3 wi_local;
     if (t == 1) {
-      const auto raster = cam.raster_of_direction(wi, ctx.margin);
-      if (!raster) return std::nullopt;
+      const auto dir = camera_direction(cam, wi, ctx.margin);
+      if (!dir) return std::nullopt;
       c.splat = true;
-      c.raster = *raster;
-      c.unweighted = Le_over_pdf * (cam.importance(wi, ctx.margin) * dot(wi, cam.forward()));
+      c.raster = dir->raster;
+      c.unweighted = Le_over_pdf * (dir->importance * dot(wi, cam.forward()));
     } else {
       wi_local = pt.si.shading.to_local(wi);
       c.unweighted = pt.beta * scatter(pt, wi, wi_local, TransportMode::radiance) * Le_over_pdf;
@@ -172,7 +172,8 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
       if (scene.occluded(segment(*qs, pt))) return std::nullopt;
       stored_densities(light, s, camera, t, &light[0], mv);
       mv[s].pdf_light = pdf_next(*qs, qsm, pt, cam, ctx.margin, TransportMode::importance);
-      mv[s - 1].pdf_camera = pdf_next(pt, nullptr, *qs, cam, ctx.margin, TransportMode::radiance);
+      // The camera's density of y_{s−1}: pdf_dir toward it (−wi, the direction of cc), per area.
+      mv[s - 1].pdf_camera = to_area_density(cc->pdf_direction, pt, *qs);
       mv[s - 2].pdf_camera = pdf_next(*qs, &pt, *qsm, cam, ctx.margin, TransportMode::radiance);
     } else {
       // One segment d = z_{t−1} − y_{s−1} serves the two BSDFs and the four densities the

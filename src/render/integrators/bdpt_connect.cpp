@@ -29,6 +29,14 @@ double area_density(double pdf, const PathVertex& to, Vec3 d, double d2) {
   return pdf;
 }
 
+// The density (area at `prev`, v's own previous sub-path vertex) with which the surface vertex v,
+// arrived at from the local direction w_in, generates `prev` — pdf_next(v, ·, prev) with both
+// directions already in v's shading frame.
+double pdf_onward(const PathVertex& v, Vec3 w_in, const PathVertex& prev, TransportMode mode) {
+  if (v.is_delta()) return 1.0;
+  return to_area_density(v.bsdf->pdf_solid_angle(w_in, v.prev_local, mode), v, prev);
+}
+
 // A fresh next-event sample seen from vertex `from` (a surface, or the camera), written into `v`
 // (only the fields a light vertex uses). False when there is none.
 bool sample_light_vertex(const Context& ctx, const PathVertex& from, PixelSampler& sampler, PathVertex& v,
@@ -154,7 +162,7 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
                            : d2 > 0.0 ? area_density(pt.bsdf->pdf_solid_angle(pt.prev_local, wn_local,
                                                                                TransportMode::radiance), y0, d, d2)
                                       : 0.0;
-        mv[2].pdf_light = pdf_next(pt, &y0, *ptm, cam, ctx.margin, TransportMode::importance);
+        mv[2].pdf_light = pdf_onward(pt, wn_local, *ptm, TransportMode::importance);
       }
     }
   } else {
@@ -165,16 +173,20 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
       if (!cc) return std::nullopt;
       c.splat = true;
       c.raster = cc->raster;
-      c.unweighted = qs->beta * scatter(*qs, cc->wi, qs->si.shading.to_local(cc->wi), TransportMode::importance) *
+      const Vec3 wq = qs->si.shading.to_local(cc->wi);  // toward the camera (= direction(qs, camera))
+      c.unweighted = qs->beta * scatter(*qs, cc->wi, wq, TransportMode::importance) *
                      (cc->importance * cc->cos_camera / (cc->distance * cc->distance));
       if (c.unweighted.is_black()) return std::nullopt;
       ++stats.rays, ++stats.shadow_rays;
       if (scene.occluded(segment(*qs, pt))) return std::nullopt;
       stored_densities(light, s, camera, t, &light[0], mv);
-      mv[s].pdf_light = pdf_next(*qs, qsm, pt, cam, ctx.margin, TransportMode::importance);
+      mv[s].pdf_light = qs->is_delta()
+                            ? 1.0
+                            : to_area_density(qs->bsdf->pdf_solid_angle(qs->prev_local, wq, TransportMode::importance),
+                                              *qs, pt);
       // The camera's density of y_{s−1}: pdf_dir toward it (−wi, the direction of cc), per area.
       mv[s - 1].pdf_camera = to_area_density(cc->pdf_direction, pt, *qs);
-      mv[s - 2].pdf_camera = pdf_next(*qs, &pt, *qsm, cam, ctx.margin, TransportMode::radiance);
+      mv[s - 2].pdf_camera = pdf_onward(*qs, wq, *qsm, TransportMode::radiance);
     } else {
       // One segment d = z_{t−1} − y_{s−1} serves the two BSDFs and the four densities the
       // connection changes, each direction taken into each shading frame once.
@@ -197,12 +209,8 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
           pt.is_delta() ? 1.0
                         : area_density(pt.bsdf->pdf_solid_angle(pt.prev_local, wp, TransportMode::radiance), *qs, -d, d2);
       // y_{s−1} → z_{t−1} → z_{t−2} (importance) and z_{t−1} → y_{s−1} → y_{s−2} (radiance).
-      const auto onward = [&](const PathVertex& v, Vec3 w_in, const PathVertex& next, TransportMode mode) {
-        if (v.is_delta()) return 1.0;
-        return to_area_density(v.bsdf->pdf_solid_angle(w_in, v.prev_local, mode), v, next);
-      };
-      mv[s + 1].pdf_light = onward(pt, wp, *ptm, TransportMode::importance);
-      mv[s - 2].pdf_camera = onward(*qs, wq, *qsm, TransportMode::radiance);
+      mv[s + 1].pdf_light = pdf_onward(pt, wp, *ptm, TransportMode::importance);
+      mv[s - 2].pdf_camera = pdf_onward(*qs, wq, *qsm, TransportMode::radiance);
     }
     const PathVertex& x0 = light[0];
     mis.pdf_origin = x0.pdf_fwd;

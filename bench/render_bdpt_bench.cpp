@@ -8,7 +8,7 @@
 // ratios bdpt/path and lighttracer/path (CPU seconds per camera sample); the median over the
 // iterations and its spread (quartiles, min–max) are printed at the end — one figure per
 // command.
-//   build/bench/render_bdpt_bench [--rounds=15] [--spp=4]
+//   build/bench/render_bdpt_bench [--rounds=21] [--spp=2]
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -35,7 +35,7 @@ const std::string kCornell = std::string(RULETA_SHARED_SCENES) + "/cornell-box/s
 constexpr const char* kNames[] = {"path", "lighttracer", "bdpt"};
 constexpr int kCount = 3;
 
-int g_rounds = 15, g_spp = 4;
+int g_rounds = 21, g_spp = 2;
 
 const render::Scene* cornell() {
   static std::unique_ptr<render::Scene> scene = [] {

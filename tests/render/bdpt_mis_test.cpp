@@ -7,7 +7,10 @@
 //   recomputed from the full path's vertices alone (bdpt::full_path_densities);
 // - the weight the integrator used equals p_s^β / Σ_j p_j^β computed here by plain products
 //   over the strategies that can make the path (an independent implementation);
-// - over all strategies that can make a path, strategy_weight sums to 1; no weight is NaN.
+// - over all strategies that can make a path, strategy_weight sums to 1; no weight is NaN;
+// - what a surface vertex caches for the connections (its BSDF's flags, ω_o and the direction
+//   to its own sub-path predecessor in the shading frame) is what it would recompute (exactly:
+//   the same expressions on the same stored positions).
 // Deterministic (fixed seeds, no statistics): tolerances are rounding only.
 #include <gtest/gtest.h>
 
@@ -111,6 +114,18 @@ TEST_P(BdptMis, WeightsOfEveryPathSumToOne) {
       const MisPath full = render::bdpt::full_path_densities(ctx, r.path, out);
       MisPath used = r.header;
       used.vertices = r.mis;
+      for (int i = 0; i < n; ++i) {
+        const PathVertex& v = r.path[i];
+        if (v.kind != render::bdpt::VertexKind::surface) continue;
+        ASSERT_NE(v.bsdf, nullptr);
+        EXPECT_EQ(v.is_delta(), v.bsdf->is_specular()) << c.label;
+        EXPECT_EQ(v.connectible(), v.bsdf->has_smooth_part()) << c.label;
+        EXPECT_TRUE(v.wo_local == v.si.shading.to_local(v.si.wo)) << c.label;
+        // Light-side vertices (i < s) came from x_{i−1}, camera-side ones from x_{i+1}.
+        const PathVertex& pred = i < r.s ? r.path[i - 1] : r.path[i + 1];
+        EXPECT_TRUE(v.prev_local == v.si.shading.to_local(render::bdpt::direction(v, pred)))
+            << c.label << " s=" << r.s << " t=" << r.t << " i=" << i;
+      }
       // Incremental densities = recomputed ones (where they enter a weight).
       for (int i = 0; i < n; ++i) {
         EXPECT_EQ(used.vertices[i].delta, full.vertices[i].delta) << c.label << " s=" << r.s << " t=" << r.t << " i=" << i;

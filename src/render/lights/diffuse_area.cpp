@@ -17,16 +17,10 @@ Rgb checked_radiance(Rgb L, double scale) {
 
 DiffuseAreaLight::DiffuseAreaLight(const Triangle& triangle, Rgb L, double scale, bool twosided,
                                    TriangleSampling sampling)
-    : is_sphere_(false), triangle_(triangle), sampling_(sampling), Le_(checked_radiance(L, scale)),
+    : is_sphere_(false), triangle_(prepare_triangle(triangle)), sampling_(sampling), Le_(checked_radiance(L, scale)),
       twosided_(twosided), area_(triangle.area()) {
   if (!(area_ > 0.0) || !std::isfinite(area_)) throw std::invalid_argument("diffuse area light: degenerate triangle");
-  const Vec3 n = normalize(cross(triangle.p0 - triangle.p2, triangle.p1 - triangle.p2));
-  bool constant = true;
-  if (triangle.has_normals) {
-    const double d0 = dot(n, triangle.n0), d1 = dot(n, triangle.n1), d2 = dot(n, triangle.n2);
-    constant = (d0 > 0 && d1 > 0 && d2 > 0) || (d0 < 0 && d1 < 0 && d2 < 0);
-  }
-  if (!twosided && constant) emitting_side_ = triangle.geometric_normal({1.0 / 3.0, 1.0 / 3.0});
+  if (!twosided && triangle_.constant_normal) emitting_side_ = triangle_.oriented;
 }
 
 DiffuseAreaLight::DiffuseAreaLight(const SphereShape& sphere, Rgb L, double scale, bool twosided)
@@ -53,7 +47,7 @@ double DiffuseAreaLight::pdf_solid_angle(Vec3 ref, Vec3 p_on) const {
   if (sampling_ == TriangleSampling::solid_angle) return triangle_pdf_solid_angle(triangle_, ref, p_on);
   const Vec3 d = p_on - ref;
   const double d2 = length_squared(d);
-  const Vec3 n = triangle_.geometric_normal({1.0 / 3.0, 1.0 / 3.0});
+  const Vec3 n = triangle_.normal_at({1.0 / 3.0, 1.0 / 3.0});
   const double cos_l = std::abs(dot(n, d)) / std::sqrt(d2);
   if (!(cos_l > 0.0)) return 0.0;
   const double pdf = d2 / (cos_l * area_);
@@ -72,7 +66,7 @@ double DiffuseAreaLight::pdf_direction(Vec3 n, Vec3 w) const {
 
 std::optional<LightLiSample> DiffuseAreaLight::sample_li(const LightSampleContext& ref, Vec2 u) const {
   // Behind a one-sided light no sample can emit toward ref (emitted() below would say so).
-  if (dot(ref.p - triangle_.p0, emitting_side_) < 0.0) return std::nullopt;
+  if (dot(ref.p - triangle_.tri.p0, emitting_side_) < 0.0) return std::nullopt;
   const std::optional<ShapeSample> s = sample_solid_angle(ref.p, u);
   if (!s || !(s->pdf > 0.0)) return std::nullopt;
   Vec3 wi = s->p - ref.p;

@@ -50,7 +50,7 @@ class DiffuseAreaLight final : public Light {
   double pdf_direction(Vec3 n, Vec3 w) const;
 
   bool is_sphere_;
-  Triangle triangle_{};
+  PreparedTriangle triangle_{};  // the triangle and what sampling it needs (prepare_triangle)
   SphereShape sphere_{};
   TriangleSampling sampling_ = TriangleSampling::solid_angle;
   Rgb Le_;

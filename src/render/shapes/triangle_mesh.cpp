@@ -119,6 +119,24 @@ TriangleFrame triangle_frame(const TriangleMeshShape& mesh, std::size_t i) {
       f.has_dpdu = true;
     }
   }
+  // Constant shading: no vertex normals, or three equal ones (then the interpolated N is N0).
+  const bool has_normals = !mesh.normals.empty();
+  if (!has_normals || (tri.n0.x == tri.n1.x && tri.n0.y == tri.n1.y && tri.n0.z == tri.n1.z &&
+                       tri.n0.x == tri.n2.x && tri.n0.y == tri.n2.y && tri.n0.z == tri.n2.z)) {
+    f.constant_shading = true;
+    f.ng = f.n;
+    f.ns = f.n;
+    if (has_normals) {  // as triangle_interaction does with N = N0
+      const Vec3 ns = unit(tri.n0);
+      if (dot(f.ng, ns) < 0.0) f.ng = -f.ng;
+      f.ns = f.ng;
+      if (length_squared(ns) > 0.5) f.ns = face_forward(ns, f.ng);
+    } else if (mesh.flip_normals) {
+      f.ng = -f.ng;
+      f.ns = f.ng;
+    }
+    f.shading = (!mesh.uvs.empty() && f.has_dpdu) ? frame_from_tangent(f.ns, f.dpdu) : Frame::from_normal(f.ns);
+  }
   return f;
 }
 
@@ -133,6 +151,25 @@ SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const Tri
   const double b2 = 1.0 - b.x - b.y;
   SurfaceInteraction si;
   si.p = vertex(mesh.positions, i0) * b.x + vertex(mesh.positions, i1) * b.y + vertex(mesh.positions, i2) * b2;
+  const double inv_len = 1.0 / std::sqrt(dot(ray.d, ray.d));
+  si.t = dot(si.p - ray.o, ray.d) * (inv_len * inv_len);
+  si.wo = -ray.d * inv_len;
+  si.offset = frame.offset;
+  si.material = mesh.material;
+  si.area_light = mesh.emitters.empty() ? nullptr : mesh.emitters[i];
+  si.primitive = static_cast<int>(i);
+  if (frame.constant_shading) {  // everything but p and uv is the triangle's (triangle_frame)
+    si.ng = frame.ng;
+    si.ns = frame.ns;
+    si.shading = frame.shading;
+    if (!mesh.uvs.empty()) {
+      si.uv = Vec2{mesh.uvs[2 * i0], mesh.uvs[2 * i0 + 1]} * b.x + Vec2{mesh.uvs[2 * i1], mesh.uvs[2 * i1 + 1]} * b.y +
+              Vec2{mesh.uvs[2 * i2], mesh.uvs[2 * i2 + 1]} * b2;
+    } else {
+      si.uv = {b.y + b2, b2};
+    }
+    return si;
+  }
   si.ng = frame.n;
   si.ns = si.ng;
   if (!mesh.normals.empty()) {
@@ -146,10 +183,6 @@ SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const Tri
     si.ng = -si.ng;
     si.ns = si.ng;
   }
-  const double inv_len = 1.0 / std::sqrt(dot(ray.d, ray.d));
-  si.t = dot(si.p - ray.o, ray.d) * (inv_len * inv_len);
-  si.wo = -ray.d * inv_len;
-
   if (!mesh.uvs.empty()) {
     const Vec2 uv0{mesh.uvs[2 * i0], mesh.uvs[2 * i0 + 1]};
     const Vec2 uv1{mesh.uvs[2 * i1], mesh.uvs[2 * i1 + 1]};
@@ -161,10 +194,6 @@ SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const Tri
     si.uv = {b.y + b2, b2};
     si.shading = Frame::from_normal(si.ns);
   }
-  si.offset = frame.offset;
-  si.material = mesh.material;
-  si.area_light = mesh.emitters.empty() ? nullptr : mesh.emitters[i];
-  si.primitive = static_cast<int>(i);
   return si;
 }
 
@@ -174,6 +203,36 @@ ShapeSample triangle_sample_area(const Triangle& tri, Vec2 u) {
 }
 
 double triangle_pdf_area(const Triangle& tri) { return 1.0 / tri.area(); }
+
+PreparedTriangle prepare_triangle(const Triangle& tri) {
+  PreparedTriangle t;
+  t.tri = tri;
+  const Vec3 n_raw = cross(tri.p1 - tri.p0, tri.p2 - tri.p0);
+  const double n2 = dot(n_raw, n_raw);
+  t.n = unit(n_raw);
+  // With e0 = p0 − p2, e1 = p1 − p2 and N = e0 × e1 (= n_raw): g0 = (e1 × N)/|N|²,
+  // g1 = (N × e0)/|N|² satisfy g_i·e_j = δ_ij, so (p − p2)·g_i are p's barycentrics on its plane.
+  if (n2 > 0.0) {
+    t.g0 = cross(tri.p1 - tri.p2, n_raw) / n2;
+    t.g1 = cross(n_raw, tri.p0 - tri.p2) / n2;
+  }
+  t.offset = tri.offset();
+  t.area = tri.area();
+  t.constant_normal = true;
+  if (tri.has_normals) {
+    const double d0 = dot(t.n, tri.n0), d1 = dot(t.n, tri.n1), d2 = dot(t.n, tri.n2);
+    t.constant_normal = (d0 > 0 && d1 > 0 && d2 > 0) || (d0 < 0 && d1 < 0 && d2 < 0);
+  }
+  // The interpolated N of a convex combination keeps the common sign: the orientation at the
+  // centroid is the orientation everywhere.
+  if (t.constant_normal) t.oriented = tri.oriented_normal(t.n, {1.0 / 3.0, 1.0 / 3.0});
+  return t;
+}
+
+ShapeSample triangle_sample_area(const PreparedTriangle& t, Vec2 u) {
+  const Vec2 b = mc::square_to_uniform_triangle(u);
+  return {t.point(b), t.normal_at(b), t.offset, 1.0 / t.area};
+}
 
 double triangle_solid_angle(const Triangle& tri, Vec3 ref) {
   const Vec3 a = unit(tri.p0 - ref), b = unit(tri.p1 - ref), c = unit(tri.p2 - ref);
@@ -185,7 +244,7 @@ double triangle_solid_angle(const Triangle& tri, Vec3 ref) {
 namespace {
 
 // Area sampling with its density converted to solid angle at ref: p_ω = p_A d²/|cos θ_l|.
-std::optional<ShapeSample> area_as_solid_angle(const Triangle& tri, Vec3 ref, Vec2 u) {
+std::optional<ShapeSample> area_as_solid_angle(const PreparedTriangle& tri, Vec3 ref, Vec2 u) {
   ShapeSample s = triangle_sample_area(tri, u);
   const Vec3 d = s.p - ref;
   const double d2 = length_squared(d);
@@ -203,12 +262,18 @@ bool use_spherical(double omega) {
 }  // namespace
 
 std::optional<ShapeSample> triangle_sample_solid_angle(const Triangle& tri, Vec3 ref, Vec2 u) {
+  return triangle_sample_solid_angle(prepare_triangle(tri), ref, u);
+}
+
+std::optional<ShapeSample> triangle_sample_solid_angle(const PreparedTriangle& pt, Vec3 ref, Vec2 u) {
+  const Triangle& tri = pt.tri;
   // A, B, C: the unit vectors toward p0, p1, p2 (as triangle_solid_angle forms them).
   const Vec3 A = unit(tri.p0 - ref), B = unit(tri.p1 - ref), C = unit(tri.p2 - ref);
   const double triple = std::abs(dot(A, cross(B, C)));
-  const double omega = 2.0 * std::atan2(triple, 1.0 + dot(A, B) + dot(B, C) + dot(C, A));
+  const double ab = dot(A, B), ac = dot(C, A);
+  const double omega = 2.0 * std::atan2(triple, 1.0 + ab + dot(B, C) + ac);
   if (!(omega > 0.0)) return std::nullopt;
-  if (!use_spherical(omega)) return area_as_solid_angle(tri, ref, u);
+  if (!use_spherical(omega)) return area_as_solid_angle(pt, ref, u);
 
   // Arvo 1995, "Stratified sampling of spherical triangles": choose the sub-triangle
   // (A, B, C') of area Â = u₁ Ω, then a point on the arc B–C' with z = cos ∠(P, B) uniform in
@@ -217,54 +282,59 @@ std::optional<ShapeSample> triangle_sample_solid_angle(const Triangle& tri, Vec3
   // spherical excess α + β + γ − π is Ω itself). sin/cos(Â − α) by the angle-difference rule.
   // (|A| = 1: |(A×B)×(A×C)| = |A·(B×C)|, the triple product already at hand.)
   const double ca = dot(cross(A, B), cross(A, C)), sa = triple;
-  const double r = std::sqrt(ca * ca + sa * sa);
-  if (!(r > 0.0)) return std::nullopt;
-  const double inv_r = 1.0 / r;
+  const double r2 = ca * ca + sa * sa;
+  if (!(r2 > 0.0)) return std::nullopt;
+  const double inv_r = 1.0 / std::sqrt(r2);
   const double cos_alpha = ca * inv_r, sin_alpha = sa * inv_r;
   const double a_hat = u.x * omega;
   const double sin_a = std::sin(a_hat), cos_a = std::cos(a_hat);
   const double s = sin_a * cos_alpha - cos_a * sin_alpha;  // sin(Â − α)
   const double t = cos_a * cos_alpha + sin_a * sin_alpha;  // cos(Â − α)
   const double uu = t - cos_alpha;
-  const double vv = s + sin_alpha * dot(A, B);  // cos c, c the arc A–B
+  const double vv = s + sin_alpha * ab;  // cos c, c the arc A–B
   const double den = (vv * s + uu * t) * sin_alpha;
   double q = den != 0.0 ? ((vv * t - uu * s) * cos_alpha - vv) / den : 1.0;
   q = std::clamp(q, -1.0, 1.0);
-  const Vec3 c_perp = unit(C - A * dot(C, A));
+  // c_perp (off the critical path: it does not depend on u).
+  const Vec3 c_perp = unit(C - A * ac);
   const Vec3 C_hat = A * q + c_perp * std::sqrt(std::max(0.0, 1.0 - q * q));
-  const double z = 1.0 - u.y * (1.0 - dot(C_hat, B));
-  const Vec3 b_perp = unit(C_hat - B * dot(C_hat, B));
-  // Unit up to rounding (B ⊥ b_perp); only its direction matters below.
-  const Vec3 w = B * z + b_perp * std::sqrt(std::max(0.0, 1.0 - z * z));
+  const double cb = dot(C_hat, B);
+  const double z = 1.0 - u.y * (1.0 - cb);
+  // w = z B + √(1 − z²) b̂ with b̂ the unit part of C' orthogonal to B: one square root and
+  // one division for the normalisation and the sine together.
+  const Vec3 b_perp = C_hat - B * cb;
+  const double lb2 = dot(b_perp, b_perp);
+  const double sz = lb2 > 0.0 ? std::sqrt(std::max(0.0, 1.0 - z * z) / lb2) : 0.0;
+  // Unit up to rounding; only its direction matters below.
+  const Vec3 w = B * z + b_perp * sz;
 
   // The point where ref + s w meets the triangle's plane, and its barycentrics (b0, b1) —
-  // clamped into the triangle — from the same (unnormalised) plane normal.
-  const Vec3 n_raw = cross(tri.p1 - tri.p0, tri.p2 - tri.p0);
-  const double dn = dot(w, n_raw);
+  // clamped into the triangle — from the precomputed plane and barycentric gradients.
+  const double dn = dot(w, pt.n);
   if (dn == 0.0) return std::nullopt;
-  const double dist = dot(tri.p0 - ref, n_raw) / dn;
+  const double dist = dot(tri.p0 - ref, pt.n) / dn;
   if (!(dist > 0.0)) return std::nullopt;
-  const Vec3 p = ref + w * dist;
-  const double inv = 1.0 / dot(n_raw, n_raw);
-  double b0 = dot(cross(tri.p1 - p, tri.p2 - p), n_raw) * inv;
-  double b1 = dot(cross(tri.p2 - p, tri.p0 - p), n_raw) * inv;
+  const Vec3 p = ref + w * dist - tri.p2;
+  double b0 = dot(p, pt.g0), b1 = dot(p, pt.g1);
   b0 = std::clamp(b0, 0.0, 1.0);
   b1 = std::clamp(b1, 0.0, 1.0 - b0);
   const Vec2 b{b0, b1};
-  // cross(p0 − p2, p1 − p2) = cross(p1 − p0, p2 − p0): the same plane normal, unit length.
-  return ShapeSample{tri.point(b), tri.oriented_normal(n_raw * std::sqrt(inv), b), tri.offset(), 1.0 / omega};
+  return ShapeSample{pt.point(b), pt.normal_at(b), pt.offset, 1.0 / omega};
 }
 
 double triangle_pdf_solid_angle(const Triangle& tri, Vec3 ref, Vec3 p_on) {
-  const double omega = triangle_solid_angle(tri, ref);
+  return triangle_pdf_solid_angle(prepare_triangle(tri), ref, p_on);
+}
+
+double triangle_pdf_solid_angle(const PreparedTriangle& pt, Vec3 ref, Vec3 p_on) {
+  const double omega = triangle_solid_angle(pt.tri, ref);
   if (!(omega > 0.0)) return 0.0;
   if (use_spherical(omega)) return 1.0 / omega;
   const Vec3 d = p_on - ref;
   const double d2 = length_squared(d);
-  const Vec3 n = normalize(cross(tri.p1 - tri.p0, tri.p2 - tri.p0));
-  const double cos_l = std::abs(dot(n, d)) / std::sqrt(d2);
+  const double cos_l = std::abs(dot(pt.n, d)) / std::sqrt(d2);
   if (!(cos_l > 0.0)) return 0.0;
-  const double pdf = d2 / (cos_l * tri.area());
+  const double pdf = d2 / (cos_l * pt.area);
   return std::isfinite(pdf) ? pdf : 0.0;
 }
 

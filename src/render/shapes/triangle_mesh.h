@@ -85,17 +85,43 @@ SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, std::size
 // by the accelerator (Accel::add_mesh) so a hit does not redo it: the unit normal
 // normalize(cross(p0 − p2, p1 − p2)) before orientation, the offset, and dp/du (when the mesh
 // has uvs and their parameterisation is not degenerate).
+//
+// When the shading normal is the same at every point of the triangle (the mesh has no vertex
+// normals, or its three vertex normals are equal — flat-shaded meshes such as the Cornell box),
+// the whole orientation and shading frame is a property of the triangle too: `constant_shading`
+// is set and ng, ns and `shading` hold what triangle_interaction would compute at any point
+// (the interpolated N is then the vertex normal itself), so a hit only interpolates p and uv.
 struct TriangleFrame {
   Vec3 n;
   Vec3 dpdu;
   double offset = 0.0;
   bool has_dpdu = false;
+  bool constant_shading = false;
+  Vec3 ng, ns;     // oriented geometric and shading normals (if constant_shading)
+  Frame shading;   // the shading frame (if constant_shading)
 };
 TriangleFrame triangle_frame(const TriangleMeshShape& mesh, std::size_t i);
 // The same interaction as above (which computes the frame and calls this), from the frame of
 // triangle i precomputed.
 SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const TriangleFrame& frame, std::size_t i,
                                         Vec2 b, const Ray& ray);
+
+// What sampling points of one triangle needs that depends on the triangle only, computed once
+// (each triangle light keeps one, DiffuseAreaLight): the plane, the barycentric gradients, the
+// offset, the area and — when it is the same at every point — the oriented normal.
+struct PreparedTriangle {
+  Triangle tri;
+  Vec3 n;             // unit normal of the plane, normalize(cross(p1 − p0, p2 − p0)), before orientation
+  Vec3 g0, g1;        // b0 = (p − p2)·g0, b1 = (p − p2)·g1 for a point p of the plane
+  double offset = 0;  // tri.offset()
+  double area = 0;    // tri.area()
+  bool constant_normal = false;  // no shading normals, or all three on one side of the plane
+  Vec3 oriented;      // tri.oriented_normal(n, b) for every b (if constant_normal)
+
+  Vec3 normal_at(Vec2 b) const { return constant_normal ? oriented : tri.oriented_normal(n, b); }
+  Vec3 point(Vec2 b) const { return tri.point(b); }
+};
+PreparedTriangle prepare_triangle(const Triangle& tri);
 
 // A point sampled on a shape.
 struct ShapeSample {
@@ -109,12 +135,17 @@ struct ShapeSample {
 ShapeSample triangle_sample_area(const Triangle& tri, Vec2 u);
 double triangle_pdf_area(const Triangle& tri);
 
+ShapeSample triangle_sample_area(const PreparedTriangle& tri, Vec2 u);
+
 // Uniform in solid angle seen from ref (with the area fallback described at the top);
 // pdf per unit solid angle at ref. nullopt when ref lies in the triangle's plane.
+// The Triangle overloads prepare the triangle and call the PreparedTriangle ones.
 std::optional<ShapeSample> triangle_sample_solid_angle(const Triangle& tri, Vec3 ref, Vec2 u);
+std::optional<ShapeSample> triangle_sample_solid_angle(const PreparedTriangle& tri, Vec3 ref, Vec2 u);
 // Density per unit solid angle at ref of the point p_on (a point of the triangle, e.g. a hit
 // found from ref), as drawn by triangle_sample_solid_angle.
 double triangle_pdf_solid_angle(const Triangle& tri, Vec3 ref, Vec3 p_on);
+double triangle_pdf_solid_angle(const PreparedTriangle& tri, Vec3 ref, Vec3 p_on);
 
 // Solid angle subtended by the triangle at ref (Van Oosterom & Strackee 1983):
 //   tan(Ω/2) = |a·(b×c)| / (1 + a·b + b·c + c·a) for the unit vectors a, b, c toward the vertices.

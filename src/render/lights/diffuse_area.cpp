@@ -69,10 +69,14 @@ std::optional<LightLiSample> DiffuseAreaLight::sample_li(const LightSampleContex
   if (dot(ref.p - triangle_.tri.p0, emitting_side_) < 0.0) return std::nullopt;
   const std::optional<ShapeSample> s = sample_solid_angle(ref.p, u);
   if (!s || !(s->pdf > 0.0)) return std::nullopt;
-  Vec3 wi = s->p - ref.p;
-  const double dist = length(wi);
-  if (!(dist > 0.0)) return std::nullopt;
-  wi = wi * (1.0 / dist);
+  Vec3 wi = s->wi;
+  double dist = s->distance;
+  if (!(dist > 0.0)) {  // the sampler did not give them
+    wi = s->p - ref.p;
+    dist = length(wi);
+    if (!(dist > 0.0)) return std::nullopt;
+    wi = wi * (1.0 / dist);
+  }
   const Rgb L = emitted(s->n, -wi);
   if (L.is_black()) return std::nullopt;
   LightLiSample ls;

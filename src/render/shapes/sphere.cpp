@@ -86,7 +86,7 @@ SurfaceInteraction sphere_interaction(const SphereShape& s, const Ray& ray, doub
 
 ShapeSample sphere_sample_area(const SphereShape& s, Vec2 u) {
   const Vec3 w = mc::square_to_uniform_sphere(u);
-  return {s.center + w * s.radius, s.reverse_orientation ? -w : w, s.offset(), 1.0 / s.area()};
+  return {s.center + w * s.radius, s.reverse_orientation ? -w : w, s.offset(), 1.0 / s.area(), {}, 0.0};
 }
 
 double sphere_pdf_area(const SphereShape& s) { return 1.0 / s.area(); }
@@ -127,8 +127,9 @@ std::optional<ShapeSample> sphere_sample_solid_angle(const SphereShape& s, Vec3 
   const double ds = dist * local.z - std::sqrt(under);
   const Vec3 outward = unit(ref + w * ds - s.center);
   const Vec3 p = s.center + outward * s.radius;
+  // w and ds: the direction and distance to p (up to the rounding of the reprojection).
   return ShapeSample{p, s.reverse_orientation ? -outward : outward, s.offset(),
-                     mc::uniform_cone_pdf_solid_angle(Vec3{0.0, 0.0, 1.0}, cmax)};
+                     mc::uniform_cone_pdf_solid_angle(Vec3{0.0, 0.0, 1.0}, cmax), w, ds > 0.0 ? ds : 0.0};
 }
 
 double sphere_pdf_solid_angle(const SphereShape& s, Vec3 ref, Vec3 p_on) {

@@ -199,7 +199,7 @@ SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const Tri
 
 ShapeSample triangle_sample_area(const Triangle& tri, Vec2 u) {
   const Vec2 b = mc::square_to_uniform_triangle(u);
-  return {tri.point(b), tri.geometric_normal(b), tri.offset(), 1.0 / tri.area()};
+  return {tri.point(b), tri.geometric_normal(b), tri.offset(), 1.0 / tri.area(), {}, 0.0};
 }
 
 double triangle_pdf_area(const Triangle& tri) { return 1.0 / tri.area(); }
@@ -231,14 +231,32 @@ PreparedTriangle prepare_triangle(const Triangle& tri) {
 
 ShapeSample triangle_sample_area(const PreparedTriangle& t, Vec2 u) {
   const Vec2 b = mc::square_to_uniform_triangle(u);
-  return {t.point(b), t.normal_at(b), t.offset, 1.0 / t.area};
+  return {t.point(b), t.normal_at(b), t.offset, 1.0 / t.area, {}, 0.0};
 }
 
+namespace {
+
+// The unit vectors a, b, c toward the vertices and the two arguments of Van Oosterom &
+// Strackee's formula, Ω = 2 atan2(num, den) (num ≥ 0, so Ω ∈ [0, 2π]); one function, so the
+// sampler, its pdf and triangle_solid_angle see bit-identical values.
+struct SolidAngleTerms {
+  Vec3 a, b, c;
+  double ab, ca, num, den;
+};
+inline SolidAngleTerms solid_angle_terms(const Triangle& tri, Vec3 ref) {
+  SolidAngleTerms t;
+  t.a = unit(tri.p0 - ref), t.b = unit(tri.p1 - ref), t.c = unit(tri.p2 - ref);
+  t.ab = dot(t.a, t.b), t.ca = dot(t.c, t.a);
+  t.num = std::abs(dot(t.a, cross(t.b, t.c)));
+  t.den = 1.0 + t.ab + dot(t.b, t.c) + t.ca;
+  return t;
+}
+
+}  // namespace
+
 double triangle_solid_angle(const Triangle& tri, Vec3 ref) {
-  const Vec3 a = unit(tri.p0 - ref), b = unit(tri.p1 - ref), c = unit(tri.p2 - ref);
-  const double num = std::abs(dot(a, cross(b, c)));
-  const double den = 1.0 + dot(a, b) + dot(b, c) + dot(c, a);
-  return 2.0 * std::atan2(num, den);
+  const SolidAngleTerms t = solid_angle_terms(tri, ref);
+  return 2.0 * std::atan2(t.num, t.den);
 }
 
 namespace {
@@ -255,8 +273,16 @@ std::optional<ShapeSample> area_as_solid_angle(const PreparedTriangle& tri, Vec3
   return s;
 }
 
-bool use_spherical(double omega) {
-  return omega >= kMinSphericalSolidAngle && omega <= kMaxSphericalSolidAngle;
+// Ω = 0 (ref in the triangle's plane, outside it) or undefined: nothing to sample.
+bool zero_solid_angle(const SolidAngleTerms& t) { return !(t.num > 0.0) && !(t.den < 0.0); }
+
+// kMinSphericalSolidAngle ≤ Ω ≤ kMaxSphericalSolidAngle without the arctangent: with
+// φ = Ω/2 = atan2(num, den), φ ≥ φ_min ⟺ den ≤ 0 or num ≥ tan(φ_min)·den, and (φ_max > π/2)
+// φ ≤ φ_max ⟺ den ≥ 0 or num ≥ tan(π − φ_max)·(−den). So the area fallback costs no atan2.
+const double kTanHalfMin = std::tan(0.5 * kMinSphericalSolidAngle);
+const double kTanHalfMaxSupplement = std::tan(kPi - 0.5 * kMaxSphericalSolidAngle);
+bool use_spherical(const SolidAngleTerms& t) {
+  return (t.den <= 0.0 || t.num >= kTanHalfMin * t.den) && (t.den >= 0.0 || t.num >= kTanHalfMaxSupplement * -t.den);
 }
 
 }  // namespace
@@ -268,12 +294,12 @@ std::optional<ShapeSample> triangle_sample_solid_angle(const Triangle& tri, Vec3
 std::optional<ShapeSample> triangle_sample_solid_angle(const PreparedTriangle& pt, Vec3 ref, Vec2 u) {
   const Triangle& tri = pt.tri;
   // A, B, C: the unit vectors toward p0, p1, p2 (as triangle_solid_angle forms them).
-  const Vec3 A = unit(tri.p0 - ref), B = unit(tri.p1 - ref), C = unit(tri.p2 - ref);
-  const double triple = std::abs(dot(A, cross(B, C)));
-  const double ab = dot(A, B), ac = dot(C, A);
-  const double omega = 2.0 * std::atan2(triple, 1.0 + ab + dot(B, C) + ac);
-  if (!(omega > 0.0)) return std::nullopt;
-  if (!use_spherical(omega)) return area_as_solid_angle(pt, ref, u);
+  const SolidAngleTerms terms = solid_angle_terms(tri, ref);
+  if (zero_solid_angle(terms)) return std::nullopt;
+  if (!use_spherical(terms)) return area_as_solid_angle(pt, ref, u);
+  const Vec3 A = terms.a, B = terms.b, C = terms.c;
+  const double triple = terms.num, ab = terms.ab, ac = terms.ca;
+  const double omega = 2.0 * std::atan2(terms.num, terms.den);
 
   // Arvo 1995, "Stratified sampling of spherical triangles": choose the sub-triangle
   // (A, B, C') of area Â = u₁ Ω, then a point on the arc B–C' with z = cos ∠(P, B) uniform in
@@ -319,7 +345,9 @@ std::optional<ShapeSample> triangle_sample_solid_angle(const PreparedTriangle& p
   b0 = std::clamp(b0, 0.0, 1.0);
   b1 = std::clamp(b1, 0.0, 1.0 - b0);
   const Vec2 b{b0, b1};
-  return ShapeSample{pt.point(b), pt.normal_at(b), pt.offset, 1.0 / omega};
+  // w and dist are the direction and distance to the point (up to rounding, and to the clamp,
+  // which only moves points that rounding put outside the triangle).
+  return ShapeSample{pt.point(b), pt.normal_at(b), pt.offset, 1.0 / omega, w, dist};
 }
 
 double triangle_pdf_solid_angle(const Triangle& tri, Vec3 ref, Vec3 p_on) {
@@ -327,9 +355,9 @@ double triangle_pdf_solid_angle(const Triangle& tri, Vec3 ref, Vec3 p_on) {
 }
 
 double triangle_pdf_solid_angle(const PreparedTriangle& pt, Vec3 ref, Vec3 p_on) {
-  const double omega = triangle_solid_angle(pt.tri, ref);
-  if (!(omega > 0.0)) return 0.0;
-  if (use_spherical(omega)) return 1.0 / omega;
+  const SolidAngleTerms terms = solid_angle_terms(pt.tri, ref);
+  if (zero_solid_angle(terms)) return 0.0;
+  if (use_spherical(terms)) return 1.0 / (2.0 * std::atan2(terms.num, terms.den));  // 1/Ω, as sampled
   const Vec3 d = p_on - ref;
   const double d2 = length_squared(d);
   const double cos_l = std::abs(dot(pt.n, d)) / std::sqrt(d2);

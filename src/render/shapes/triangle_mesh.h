@@ -129,6 +129,10 @@ struct ShapeSample {
   Vec3 n;              // oriented unit geometric normal there
   double offset = 0;   // self-intersection offset at p
   double pdf = 0;      // in the measure of the function that returned it
+  // The unit direction from the reference point to p and the distance, when the sampler has
+  // them at hand (triangle spherical sampling); distance = 0 when not filled.
+  Vec3 wi;
+  double distance = 0;
 };
 
 // Uniform by area: pdf = 1/A (per unit area).

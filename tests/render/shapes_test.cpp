@@ -54,6 +54,106 @@ TEST(TriangleMeshShape, InteractionRecomputesPointAndInterpolates) {
   EXPECT_GT(si->offset, 0.0);
 }
 
+// The per-triangle shortcut (TriangleFrame::constant_shading: no vertex normals, or three
+// equal ones) gives the interaction the general per-hit computation gives, for every
+// combination of normals, uvs and flip_normals, at random barycentrics.
+TEST(TriangleMeshShape, ConstantShadingFrameAgreesWithPerHitComputation) {
+  mc::RandomStream rng(17, 0);
+  int constant = 0;
+  for (int normals = 0; normals < 4; ++normals)
+    for (int uvs = 0; uvs < 2; ++uvs)
+      for (int flip = 0; flip < 2; ++flip) {
+        auto m = one_triangle_mesh({0.1, -0.2, 0.3}, {2.0, 0.1, -0.4}, {0.3, 1.7, 0.5}, flip == 1);
+        if (normals == 1) m.normals = {0.1f, 0.2f, 0.9f, 0.1f, 0.2f, 0.9f, 0.1f, 0.2f, 0.9f};     // equal, not unit
+        if (normals == 2) m.normals = {-0.1f, 0.2f, -0.9f, -0.1f, 0.2f, -0.9f, -0.1f, 0.2f, -0.9f};  // equal, flipped side
+        if (normals == 3) m.normals = {0.1f, 0.2f, 0.9f, 0.0f, 0.0f, 1.0f, 0.1f, 0.2f, 0.9f};     // varying
+        if (uvs == 1) m.uvs = {0.0f, 0.0f, 0.7f, 0.1f, 0.2f, 0.9f};
+        const render::TriangleFrame fast = render::triangle_frame(m, 0);
+        EXPECT_EQ(fast.constant_shading, normals != 3);
+        constant += fast.constant_shading;
+        render::TriangleFrame general = fast;
+        general.constant_shading = false;
+        for (int k = 0; k < 20; ++k) {
+          const Vec2 b = mc::square_to_uniform_triangle({rng.uniform(), rng.uniform()});
+          const Ray ray{{0.5, 0.4, 3.0}, {0.1, -0.2, -1.0}, render::kInfinity};
+          const SurfaceInteraction a = render::triangle_interaction(m, fast, 0, b, ray);
+          const SurfaceInteraction g = render::triangle_interaction(m, general, 0, b, ray);
+          for (const auto& [x, y] : {std::pair{a.p, g.p}, {a.ng, g.ng}, {a.ns, g.ns}, {a.wo, g.wo}, {a.shading.s, g.shading.s},
+                                     {a.shading.t, g.shading.t}, {a.shading.n, g.shading.n}})
+            EXPECT_LT(length(x - y), 1e-14) << "normals " << normals << " uvs " << uvs << " flip " << flip;
+          EXPECT_NEAR(a.uv.x, g.uv.x, 1e-15);
+          EXPECT_NEAR(a.uv.y, g.uv.y, 1e-15);
+          EXPECT_EQ(a.t, g.t);
+          EXPECT_EQ(a.offset, g.offset);
+        }
+      }
+  EXPECT_EQ(constant, 12);
+}
+
+// PreparedTriangle: barycentric gradients recover the barycentrics of points of the plane, and
+// the constant orientation is the one Triangle::oriented_normal gives at every point.
+TEST(TriangleMeshShape, PreparedTriangleBarycentricsAndOrientation) {
+  auto m = one_triangle_mesh({0.1, -0.2, 0.3}, {2.0, 0.1, -0.4}, {0.3, 1.7, 0.5}, true);
+  for (int normals = 0; normals < 3; ++normals) {
+    if (normals == 1) m.normals = {0.1f, 0.2f, 0.9f, 0.0f, 0.1f, 1.0f, 0.2f, 0.0f, 0.8f};   // one side
+    if (normals == 2) m.normals = {0.1f, 0.2f, 0.9f, 0.0f, 0.1f, -1.0f, 0.2f, 0.0f, 0.8f};  // both sides
+    const Triangle tri = render::triangle(m, 0);
+    const render::PreparedTriangle pt = render::prepare_triangle(tri);
+    EXPECT_EQ(pt.constant_normal, normals != 2);
+    EXPECT_NEAR(pt.area, tri.area(), 1e-15);
+    mc::RandomStream rng(5, normals);
+    for (int k = 0; k < 100; ++k) {
+      const Vec2 b = mc::square_to_uniform_triangle({rng.uniform(), rng.uniform()});
+      const Vec3 d = tri.point(b) - tri.p2;
+      EXPECT_NEAR(dot(d, pt.g0), b.x, 1e-14);
+      EXPECT_NEAR(dot(d, pt.g1), b.y, 1e-14);
+      EXPECT_LT(length(pt.normal_at(b) - tri.geometric_normal(b)), 1e-14);
+    }
+  }
+}
+
+// The spherical-vs-area decision is made from tan(Ω/2) without an arctangent; it must agree
+// with Ω itself away from the thresholds: pdf = 1/Ω (spherical) above kMinSphericalSolidAngle,
+// the converted area density below it, and the area density again near the plane (Ω → 2π).
+TEST(TriangleSampling, RegimeDecisionMatchesSolidAngleThresholds) {
+  const auto m = one_triangle_mesh({0, 0, 0}, {1, 0, 0}, {0.2, 0.9, 0});
+  const Triangle tri = render::triangle(m, 0);
+  const Vec3 c = (tri.p0 + tri.p1 + tri.p2) / 3.0;
+  int spherical = 0, area = 0;
+  for (double h : {0.0004, 0.001, 0.3, 1.0, 5.0, 20.0, 25.0, 30.0, 36.0, 40.0, 100.0}) {
+    const Vec3 ref{c.x, c.y, h};
+    const double omega = render::triangle_solid_angle(tri, ref);
+    const double pdf = render::triangle_pdf_solid_angle(tri, ref, c);
+    const double d2 = h * h;
+    const double area_pdf = d2 / (1.0 * tri.area());  // cos θ_l = 1 at the centroid below ref
+    if (omega > 1.001 * render::kMinSphericalSolidAngle && omega < 0.999 * render::kMaxSphericalSolidAngle) {
+      EXPECT_NEAR(pdf, 1.0 / omega, 1e-12 / omega) << "h " << h;
+      ++spherical;
+    } else if (omega < 0.999 * render::kMinSphericalSolidAngle || omega > 1.001 * render::kMaxSphericalSolidAngle) {
+      EXPECT_NEAR(pdf, area_pdf, 1e-9 * area_pdf) << "h " << h;
+      ++area;
+    }
+    // The sampler agrees with its pdf in both regimes.
+    const auto s = render::triangle_sample_solid_angle(tri, ref, {0.3, 0.6});
+    ASSERT_TRUE(s) << "h " << h;
+    const auto si = hit_triangle(m, ref, s->p - ref);
+    ASSERT_TRUE(si);
+    EXPECT_NEAR(s->pdf, render::triangle_pdf_solid_angle(tri, ref, si->p), 1e-9 * s->pdf) << "h " << h;
+    // Spherical samples carry their direction and distance (DiffuseAreaLight uses them).
+    if (s->distance > 0.0) {
+      EXPECT_NEAR(length(s->wi), 1.0, 1e-12);
+      EXPECT_LT(length(ref + s->wi * s->distance - s->p), 1e-12 * (1 + h)) << "h " << h;
+    }
+    const bool is_spherical = omega >= render::kMinSphericalSolidAngle && omega <= render::kMaxSphericalSolidAngle;
+    if (is_spherical && std::abs(std::log(omega / render::kMinSphericalSolidAngle)) > 1e-3 &&
+        std::abs(std::log(omega / render::kMaxSphericalSolidAngle)) > 1e-3) {
+      EXPECT_GT(s->distance, 0.0) << "h " << h;
+    }
+  }
+  EXPECT_GE(spherical, 6);
+  EXPECT_GE(area, 3);
+}
+
 TEST(TriangleMeshShape, ValidateRejectsBadMeshes) {
   auto m = one_triangle_mesh({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
   m.indices = {0, 1, 3};

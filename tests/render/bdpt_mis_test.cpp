@@ -3,11 +3,14 @@
 // point (delta position), distant (delta direction) and infinite lights, for the balance and
 // the power heuristic:
 // - the densities the integrator assembled incrementally from its two sub-paths equal those
-//   (the ones any weight uses: pL is unused when x_0 is at infinity)
-//   recomputed from the full path's vertices alone (bdpt::full_path_densities);
+//   recomputed from the full path's vertices alone (bdpt::full_path_densities), also when x_0
+//   is at infinity (infinite lights, constant and lat-long image, and distant lights: light
+//   sub-paths start there, so pO and pL_1 enter the weights);
 // - the weight the integrator used equals p_s^β / Σ_j p_j^β computed here by plain products
 //   over the strategies that can make the path (an independent implementation);
 // - over all strategies that can make a path, strategy_weight sums to 1; no weight is NaN;
+// - on scenes with an infinite or distant light, strategies s ≥ 2 from a light vertex at
+//   infinity are made and get weight > 0 (light sub-paths from those lights exist);
 // - what a surface vertex caches for the connections (its BSDF's flags, ω_o and the direction
 //   to its own sub-path predecessor in the shading frame) is what it would recompute (exactly:
 //   the same expressions on the same stored positions).
@@ -15,12 +18,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <mutex>
 
 #include "render/bidir_scenes.h"
 #include "render/integrators/bdpt_connect.h"
 #include "render/integrators/bdpt_recorder.h"
 #include "render/integrators/camera_connection.h"
+#include "io/image.h"
 #include "render/render_scene_util.h"
 
 namespace ruleta::test {
@@ -84,17 +89,46 @@ bool short_segment(const PathVertex& a, const PathVertex& b) {
 
 bool close(double a, double b, double rel) { return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b)) + 1e-300; }
 
+// Scenes lit by an infinite light alone (through the open front of the box): a constant one, or
+// a 2:1 lat-long image with a bright patch (so pdf_dir varies strongly with the direction).
+enum class Sky { none, constant, image };
+
+std::string sky_map_file() {
+  const std::string path = (std::filesystem::path(::testing::TempDir()) / "ruleta_bdpt_sky.pfm").string();
+  io::Image img = io::make_image(16, 8);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 16; ++x)
+      for (int c = 0; c < 3; ++c) img.at(x, y, c) = float(0.2 + 0.1 * c + ((x == 11 && y == 4) ? 40.0 : 0.0));
+  io::write_image(path, img);
+  return path;
+}
+
+// bidir_scene with its distant light replaced by an infinite light.
+std::string sky_scene(Sky sky, BidirObject object, int w, int h) {
+  std::string s = bidir_scene(BidirLight::distant, object, w, h);
+  const auto at = s.find("LightSource \"distant\"");
+  const auto end = s.find('\n', at);
+  const std::string light = sky == Sky::constant
+                                ? "LightSource \"infinite\" \"rgb L\" [ 0.5 0.6 0.8 ]"
+                                : "LightSource \"infinite\" \"string filename\" [ \"" + sky_map_file() + "\" ]";
+  return s.replace(at, end - at, light);
+}
+
 struct MisCase {
   BidirLight light;
   BidirObject object;
   const char* label;
+  Sky sky = Sky::none;
 };
 
 class BdptMis : public ::testing::TestWithParam<MisCase> {};
 
 TEST_P(BdptMis, WeightsOfEveryPathSumToOne) {
   const MisCase c = GetParam();
-  const auto scene = scene_from_text(bidir_scene(c.light, c.object, 12, 12));
+  const auto scene = scene_from_text(c.sky == Sky::none ? bidir_scene(c.light, c.object, 12, 12)
+                                                        : sky_scene(c.sky, c.object, 12, 12));
+  const bool light_at_infinity = c.sky != Sky::none || c.light == BidirLight::area_and_infinite ||
+                                 c.light == BidirLight::distant;
   for (const mc::mis::Heuristic h : {mc::mis::balance(), mc::mis::power(2.0)}) {
     const double beta = h.kind == mc::mis::Kind::balance ? 1.0 : h.parameter;
     Collector rec;
@@ -105,7 +139,7 @@ TEST_P(BdptMis, WeightsOfEveryPathSumToOne) {
     render_scene(*scene, "bdpt", 2, s, 9, 1);
     ASSERT_GT(rec.records.size(), 100u) << c.label;
     const render::bdpt::Context ctx{*scene, s, render::splat_margin(scene->filter)};
-    int with_delta = 0, long_paths = 0;
+    int with_delta = 0, long_paths = 0, from_infinity = 0;
     for (const Recorded& r : rec.records) {
       const int n = int(r.path.size());
       ASSERT_EQ(n, r.s + r.t);
@@ -129,7 +163,7 @@ TEST_P(BdptMis, WeightsOfEveryPathSumToOne) {
       // Incremental densities = recomputed ones (where they enter a weight).
       for (int i = 0; i < n; ++i) {
         EXPECT_EQ(used.vertices[i].delta, full.vertices[i].delta) << c.label << " s=" << r.s << " t=" << r.t << " i=" << i;
-        if (i >= 1 && !full.light_at_infinity && !short_segment(r.path[i], r.path[i - 1])) {
+        if (i >= 1 && !short_segment(r.path[i], r.path[i - 1])) {
           EXPECT_TRUE(close(used.vertices[i].pdf_light, full.vertices[i].pdf_light, kGeometryTolerance))
               << c.label << " pL s=" << r.s << " t=" << r.t << " i=" << i << ": " << used.vertices[i].pdf_light
               << " vs " << full.vertices[i].pdf_light;
@@ -140,9 +174,9 @@ TEST_P(BdptMis, WeightsOfEveryPathSumToOne) {
               << " vs " << full.vertices[i].pdf_camera;
         }
       }
-      if (!full.light_at_infinity) {
-        EXPECT_TRUE(close(used.pdf_origin, full.pdf_origin, 1e-6)) << c.label << " pO s=" << r.s << " t=" << r.t;
-      }
+      EXPECT_TRUE(close(used.pdf_origin, full.pdf_origin, 1e-6))
+          << c.label << " pO s=" << r.s << " t=" << r.t << ": " << used.pdf_origin << " vs " << full.pdf_origin;
+      from_infinity += r.s >= 2 && full.light_at_infinity && r.weight > 0.0;
       bool has_short = false;
       for (int i = 0; i + 1 < n; ++i) has_short = has_short || short_segment(r.path[i], r.path[i + 1]);
       if (!short_segment(r.path[0], r.path[1])) {
@@ -174,6 +208,9 @@ TEST_P(BdptMis, WeightsOfEveryPathSumToOne) {
       EXPECT_GT(with_delta, 0) << c.label;
     }
     EXPECT_GT(long_paths, 0) << c.label;
+    if (light_at_infinity) {
+      EXPECT_GT(from_infinity, 0) << c.label;
+    }
   }
 }
 
@@ -183,7 +220,11 @@ INSTANTIATE_TEST_SUITE_P(Scenes, BdptMis,
                                            MisCase{BidirLight::sphere, BidirObject::glass, "sphere glass"},
                                            MisCase{BidirLight::area, BidirObject::glossy, "area glossy"},
                                            MisCase{BidirLight::area_and_infinite, BidirObject::glass, "infinite glass"},
-                                           MisCase{BidirLight::distant, BidirObject::diffuse, "distant diffuse"}));
+                                           MisCase{BidirLight::distant, BidirObject::diffuse, "distant diffuse"},
+                                           MisCase{BidirLight::distant, BidirObject::glass, "distant glass"},
+                                           MisCase{BidirLight::area, BidirObject::diffuse, "sky diffuse", Sky::constant},
+                                           MisCase{BidirLight::area, BidirObject::glass, "sky glass", Sky::constant},
+                                           MisCase{BidirLight::area, BidirObject::glossy, "sky map glossy", Sky::image}));
 
 // Long paths do not overflow: a path of 200 vertices with densities spanning 1e±150 gives
 // finite weights that sum to 1.

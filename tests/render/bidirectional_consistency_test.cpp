@@ -9,9 +9,18 @@
 // MIS) is compared with path the same way. A point light in view is imaged by light tracing and
 // by BDPT's s = 1, t = 1 (a delta light seen by a pinhole gives a finite pixel value), never by
 // a path tracer: pixels within the filter radius of its image are left out of the comparisons.
+// Infinite and distant lights start light sub-paths too: on the scenes lit by them (an area
+// light plus a constant sky, a constant sky alone through the open front of the box, a distant
+// light) the strategies s ≥ 2 from the light vertex at infinity are shown to contribute (a
+// strategy recorder), so the agreement covers their MIS weights; and bdpt's image on the sky
+// scene is bit-identical across thread counts.
 #include <gtest/gtest.h>
 
+#include <mutex>
+
 #include "render/bidir_scenes.h"
+#include "render/integrators/bdpt_recorder.h"
+#include "render/render_scene_util.h"
 #include "render/replicates.h"
 
 namespace ruleta::test {
@@ -46,17 +55,44 @@ void mask_point_image(const render::Scene& scene, render::Vec3 p, std::vector<ch
         mask[std::size_t(y) * kRes + x] = 0;
 }
 
+// bidir_scene with its distant light replaced by a constant infinite light (the sky).
+std::string sky_scene(BidirObject object, int w, int h) {
+  std::string s = bidir_scene(BidirLight::distant, object, w, h);
+  const auto at = s.find("LightSource \"distant\"");
+  return s.replace(at, s.find('\n', at) - at, "LightSource \"infinite\" \"rgb L\" [ 0.5 0.6 0.8 ]");
+}
+
 struct ConsistencyCase {
   BidirLight light;
   BidirObject object;
   const char* label;
+  bool sky = false;  // sky_scene(object) instead of bidir_scene(light, object)
+};
+
+// Sums the MIS-weighted contributions (channel mean) of the strategies s ≥ 2 whose light vertex
+// is at infinity, and counts them.
+class FromInfinity final : public render::BdptRecorder {
+ public:
+  void record(const render::StrategyRecord& r) override {
+    if (r.s < 2 || !r.path[0].at_infinity() || !(r.weight > 0.0)) return;
+    const double v = (r.unweighted.r + r.unweighted.g + r.unweighted.b) / 3.0 * r.weight;
+    std::lock_guard<std::mutex> lock(m_);
+    ++count;
+    weighted += v;
+  }
+  long count = 0;
+  double weighted = 0.0;
+
+ private:
+  std::mutex m_;
 };
 
 class BidirConsistency : public ::testing::TestWithParam<ConsistencyCase> {};
 
 TEST_P(BidirConsistency, PathLightTracerAndBdptAgree) {
   const ConsistencyCase c = GetParam();
-  const auto scene = scene_from_text(bidir_scene(c.light, c.object, kRes, kRes));
+  const auto scene =
+      scene_from_text(c.sky ? sky_scene(c.object, kRes, kRes) : bidir_scene(c.light, c.object, kRes, kRes));
   render::IntegratorSettings s;
   s.maxdepth = 5;
   const bool specular = c.object == BidirObject::glass || c.object == BidirObject::mirror;
@@ -88,6 +124,17 @@ TEST_P(BidirConsistency, PathLightTracerAndBdptAgree) {
   check(light, path_masked, "lighttracer");
   check(bdpt1, path, "bdpt s≤1");
   EXPECT_GT(path.mean.back(), 0.01);
+  if (c.sky || c.light == BidirLight::area_and_infinite || c.light == BidirLight::distant) {
+    // Light sub-paths from the light at infinity take part: their s ≥ 2 strategies make a
+    // sizeable share of the image (not a vacuous agreement). Deterministic (fixed seed).
+    FromInfinity rec;
+    render::IntegratorSettings sr = s;
+    sr.recorder = &rec;
+    const auto r = render_scene(*scene, "bdpt", 2, sr, 5000, 1);
+    const double total = region_mean(*r.film, 0, 0, kRes, kRes).mean * kRes * kRes * 2;  // Σ over samples
+    EXPECT_GT(rec.count, 100) << c.label;
+    EXPECT_GT(rec.weighted, 0.01 * total) << c.label << ": s ≥ 2 from infinity " << rec.weighted << " of " << total;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -97,7 +144,25 @@ INSTANTIATE_TEST_SUITE_P(
                       ConsistencyCase{BidirLight::sphere, BidirObject::diffuse, "sphere light"},
                       ConsistencyCase{BidirLight::area, BidirObject::glossy, "glossy"},
                       ConsistencyCase{BidirLight::area, BidirObject::glass, "dielectric"},
-                      ConsistencyCase{BidirLight::area_and_infinite, BidirObject::diffuse, "infinite light"}));
+                      ConsistencyCase{BidirLight::area_and_infinite, BidirObject::diffuse, "infinite light"},
+                      ConsistencyCase{BidirLight::area, BidirObject::glossy, "sky alone", true},
+                      ConsistencyCase{BidirLight::distant, BidirObject::diffuse, "distant light"}));
+
+// bdpt with light sub-paths from the sky (splats included) is bit-identical across thread counts.
+TEST(BidirDeterminism, SkyBdptIdenticalAcrossThreads) {
+  const auto scene = scene_from_text(sky_scene(BidirObject::glass, kRes, kRes));
+  render::IntegratorSettings s;
+  s.maxdepth = 5;
+  const auto one = render_scene(*scene, "bdpt", 4, s, 77, 1, 4);
+  const auto two = render_scene(*scene, "bdpt", 4, s, 77, 2, 4);
+  const auto a = one.film->image(), b = two.film->image();
+  ASSERT_EQ(a.size(), b.size());
+  int differ = 0;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) differ += a[i] != b[i], sum += a[i];
+  EXPECT_EQ(differ, 0);
+  EXPECT_GT(sum, 0.0);
+}
 
 }  // namespace
 }  // namespace ruleta::test

@@ -55,7 +55,8 @@ bool sample_light_vertex(const Context& ctx, const PathVertex& from, PixelSample
   v.delta_light = ls->delta;
   v.infinite = std::isinf(ls->distance);
   v.w = ls->wi;
-  v.pdf_fwd = chosen->pmf * ls->pdf_emit_area;
+  // Origin density: per area on a light; per sr (the emitted direction) for a light at infinity.
+  v.pdf_fwd = chosen->pmf * (v.infinite ? ls->pdf_emit_direction : ls->pdf_emit_area);
   v.pdf_rev = 0.0;
   v.pdf_nee = chosen->pmf * ls->pdf_solid_angle;
   if (!ls->delta && !v.infinite && v.on_surface())
@@ -145,9 +146,10 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
     mis.light_at_infinity = y0.at_infinity();
     mv[0].delta = mv[1].delta = false;
     if (y0.at_infinity()) {
-      mv[1].pdf_light = 0.0;
+      // From infinity: the origin disk's area density × |cos| at pt; pt → y_0 per sr.
+      mv[1].pdf_light = pdf_next(y0, nullptr, pt, cam, ctx.margin, TransportMode::importance);
       mv[0].pdf_camera = pdf_next(pt, ptm, y0, cam, ctx.margin, TransportMode::radiance);
-      if (ptm) mv[2].pdf_light = 0.0;
+      if (ptm) mv[2].pdf_light = pdf_onward(pt, wi_local, *ptm, TransportMode::importance);
     } else {
       mv[1].pdf_light = pdf_next(y0, nullptr, pt, cam, ctx.margin, TransportMode::importance);
       if (t == 1) {

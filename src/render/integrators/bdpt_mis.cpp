@@ -12,7 +12,6 @@ bool strategy_allowed(const MisPath& path, int s) {
   if (s < 0 || s > n - 1) return false;
   if (path.max_light_vertices >= 0 && s > path.max_light_vertices) return false;
   if (s == 0) return !path.delta_light;
-  if (path.light_at_infinity && s >= 2) return false;
   return !path.vertices[s - 1].delta && !path.vertices[s].delta;
 }
 

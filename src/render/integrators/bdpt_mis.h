@@ -16,9 +16,13 @@
 // underflows however long the path; w_s = 1/Σ_j r_j^β, 0 (never NaN) if that is +∞.
 //
 // A strategy j cannot make the path (and is left out of the sum) when it would connect at a
-// delta vertex (x_{j−1} or x_j specular), when j = 0 and x_0 is a delta light, when x_0 is at
-// infinity and j ≥ 2 (light sub-paths never start on infinite or distant lights), when j exceeds
+// delta vertex (x_{j−1} or x_j specular), when j = 0 and x_0 is a delta light, when j exceeds
 // the max_light_vertices restriction, or when one of its densities is 0.
+//
+// x_0 at infinity (infinite or distant light; x_0 stands for the direction w toward the light):
+// x_0 is measured in solid angle — pE_0 and pN per sr at x_1, pO = light pmf × pdf_dir(w) (1 for
+// a distant light's delta direction, whose j = 0 is excluded as a delta light) — and pL_1 is the
+// area density 1/(πr²) of the origin disk of the bounding sphere × |cos θ_1|.
 #pragma once
 
 #include <span>

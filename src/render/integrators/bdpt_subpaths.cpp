@@ -97,24 +97,31 @@ void light_subpath(const Context& ctx, PixelSampler& sampler, PathStats& stats, 
   const auto chosen = ctx.scene.light_sampler->sample(u_light);
   if (!chosen) return;
   const Light& light = *chosen->light;
-  if (light.is_infinite()) return;
   const auto le = light.sample_le(u_pos, u_dir);
-  if (!le || le->delta_direction || le->radiance.is_black() || !(le->pdf_area > 0.0) || !(le->pdf_direction > 0.0))
-    return;
+  if (!le || le->radiance.is_black() || !(le->pdf_area > 0.0) || !(le->pdf_direction > 0.0)) return;
+  // Infinite and distant lights: the origin is on the disk of the bounding sphere ⊥ the direction
+  // w toward the light; the vertex stands for the direction w (at infinity), in solid angle.
+  const bool at_infinity = light.is_infinite() || le->delta_direction;
   PathVertex y0;
   y0.kind = VertexKind::light;
   y0.light = &light;
   y0.si.p = le->ray.o;
   y0.si.ng = y0.si.ns = le->n_light;
-  y0.delta_light = le->delta_position;
-  y0.w = le->ray.d;
-  y0.pdf_fwd = chosen->pmf * le->pdf_area;
-  y0.beta = le->radiance / y0.pdf_fwd;
+  y0.delta_light = le->delta_position || le->delta_direction;
+  y0.infinite = at_infinity;
+  y0.w = at_infinity ? -le->ray.d : le->ray.d;
+  y0.pdf_fwd = chosen->pmf * (at_infinity ? le->pdf_direction : le->pdf_area);
+  y0.beta = le->radiance / (chosen->pmf * le->pdf_area);
   path.push_back(y0);
+  // Throughput after the emission: L_e |cos θ_0| / (pmf · p_area · p_dir) (cos θ_0 = 1 on the disk).
   const double cos0 = y0.on_surface() ? std::abs(dot(le->n_light, le->ray.d)) : 1.0;
   random_walk(ctx, le->ray, y0.beta * (cos0 / le->pdf_direction), le->pdf_direction, TransportMode::importance,
               std::size_t(ctx.settings.maxdepth) + 1, sampler, stats, path);
-  if (path.size() >= 2) path[0].pdf_nee = nee_density(ctx, path[0], path[1]);
+  if (path.size() < 2) return;
+  path[0].pdf_nee = nee_density(ctx, path[0], path[1]);
+  // y_1 from a vertex at infinity: the disk's area density × |cos θ_1| (the walk converted a
+  // directional density by 1/d², which does not apply to parallel rays).
+  if (at_infinity) path[1].pdf_fwd = emission_density(ctx, path[0], path[1]);
 }
 
 double nee_density(const Context& ctx, const Light& light, const PathVertex& x0, const PathVertex& x1) {
@@ -131,12 +138,19 @@ double nee_density(const Context& ctx, const Light& light, const PathVertex& x0,
 }
 
 double origin_density(const Context& ctx, const Light& light, const PathVertex& x0, const PathVertex& x1) {
-  if (x0.at_infinity()) return 0.0;
-  return ctx.scene.light_sampler->pmf(light) * light.pdf_le(Ray{x0.p(), direction(x0, x1), kInfinity}, x0.si.ng).area;
+  const double pmf = ctx.scene.light_sampler->pmf(light);
+  // At infinity (x0.w toward the light; emitted rays travel −x0.w): the directional density.
+  if (x0.at_infinity()) return pmf * light.pdf_le(Ray{x0.p(), -x0.w, kInfinity}, x0.si.ng).direction;
+  return pmf * light.pdf_le(Ray{x0.p(), direction(x0, x1), kInfinity}, x0.si.ng).area;
 }
 
 double emission_density(const Context& ctx, const Light& light, const PathVertex& x0, const PathVertex& x1) {
-  if (x0.at_infinity()) return 0.0;
+  if (x0.at_infinity()) {
+    // The disk's area density 1/(πr²) → area at x1 by |cos θ_1| (parallel rays).
+    double pdf = light.pdf_le(Ray{x0.p(), -x0.w, kInfinity}, x0.si.ng).area;
+    if (x1.on_surface()) pdf *= std::abs(dot(x1.si.ng, x0.w));
+    return pdf;
+  }
   const double pdf = light.pdf_le(Ray{x0.p(), direction(x0, x1), kInfinity}, x0.si.ng).direction;
   return to_area_density(pdf, x0, x1);
 }

@@ -1,6 +1,10 @@
 // BDPT path vertices: what a vertex of a camera or light sub-path keeps, and the densities
 // between vertices in the measure BDPT's MIS uses — area at the vertex generated (solid angle
 // for a vertex at infinity) — with the directional density converted by |cos θ_next|/d².
+// A light vertex at infinity (infinite or distant light, origin on the disk of the scene's
+// bounding sphere ⊥ its direction w) is itself measured in solid angle (its origin density is
+// the directional one, light pmf × pdf_dir(w); 1 for a distant light's delta direction), and
+// generates the next vertex with the disk's area density × |cos θ_next|.
 //
 // Density through a delta vertex: a specular BSDF (or a delta light direction) has no density
 // to evaluate for a given pair of directions. Every density *through* such a vertex is taken
@@ -88,6 +92,14 @@ inline double pdf_next(const PathVertex& v, const PathVertex* prev, const PathVe
   switch (v.kind) {
     case VertexKind::camera: pdf = camera.pdf_direction(wn, margin); break;
     case VertexKind::light:
+      if (v.at_infinity()) {
+        // An infinite or distant light's origin lies on the disk ⊥ v.w (bounding sphere): rays
+        // are parallel, so the disk's area density becomes area density at `next` by |cos θ_next|
+        // alone (no 1/d²; pbrt-v4's BDPT, "infinite lights").
+        pdf = v.light->pdf_le(Ray{v.p(), -v.w, kInfinity}, v.si.ng).area;
+        if (next.on_surface()) pdf *= std::abs(dot(next.si.ng, v.w));
+        return pdf;
+      }
       pdf = v.light->pdf_le(Ray{v.p(), wn, kInfinity}, v.si.ng).direction;
       break;
     case VertexKind::surface:

@@ -27,6 +27,7 @@
 #include "render/integrators/camera_connection.h"
 #include "io/image.h"
 #include "render/render_scene_util.h"
+#include "support/param_name.h"
 
 namespace ruleta::test {
 namespace {
@@ -224,7 +225,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, BdptMis,
                                            MisCase{BidirLight::distant, BidirObject::glass, "distant glass"},
                                            MisCase{BidirLight::area, BidirObject::diffuse, "sky diffuse", Sky::constant},
                                            MisCase{BidirLight::area, BidirObject::glass, "sky glass", Sky::constant},
-                                           MisCase{BidirLight::area, BidirObject::glossy, "sky map glossy", Sky::image}));
+                                           MisCase{BidirLight::area, BidirObject::glossy, "sky map glossy", Sky::image}),
+                         [](const auto& info) { return test::name_part(info.param.label); });
 
 // Long paths do not overflow: a path of 200 vertices with densities spanning 1e±150 gives
 // finite weights that sum to 1.

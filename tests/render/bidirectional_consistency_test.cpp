@@ -22,6 +22,7 @@
 #include "render/integrators/bdpt_recorder.h"
 #include "render/render_scene_util.h"
 #include "render/replicates.h"
+#include "support/param_name.h"
 
 namespace ruleta::test {
 namespace {
@@ -146,7 +147,8 @@ INSTANTIATE_TEST_SUITE_P(
                       ConsistencyCase{BidirLight::area, BidirObject::glass, "dielectric"},
                       ConsistencyCase{BidirLight::area_and_infinite, BidirObject::diffuse, "infinite light"},
                       ConsistencyCase{BidirLight::area, BidirObject::glossy, "sky alone", true},
-                      ConsistencyCase{BidirLight::distant, BidirObject::diffuse, "distant light"}));
+                      ConsistencyCase{BidirLight::distant, BidirObject::diffuse, "distant light"}),
+    [](const auto& info) { return test::name_part(info.param.label); });
 
 // bdpt with light sub-paths from the sky (splats included) is bit-identical across thread counts.
 TEST(BidirDeterminism, SkyBdptIdenticalAcrossThreads) {

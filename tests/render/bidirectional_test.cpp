@@ -15,6 +15,7 @@
 
 #include "render/bidir_scenes.h"
 #include "render/replicates.h"
+#include "support/param_name.h"
 
 namespace ruleta::test {
 namespace {
@@ -69,7 +70,12 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(FurnaceCase{"lighttracer", 0.5, 18000, mc::mis::power(), 0.0008},
                       FurnaceCase{"lighttracer", 0.9, 18900, mc::mis::power(), 0.0008},
                       FurnaceCase{"bdpt", 0.5, 630, mc::mis::power(), 0.0008},
-                      FurnaceCase{"bdpt", 0.5, 630, mc::mis::balance(), 0.0008}));
+                      FurnaceCase{"bdpt", 0.5, 630, mc::mis::balance(), 0.0008}),
+    [](const auto& info) {
+      const FurnaceCase& c = info.param;
+      return test::name_parts(c.integrator, "rho", c.albedo,
+                              c.heuristic.kind == mc::mis::Kind::balance ? "balance" : "power");
+    });
 
 TEST(LightTracer, BrightnessDoesNotDependOnSpp) {
   // The same total light paths as 2 spp × 24 replicates and 16 spp × 3: the means agree

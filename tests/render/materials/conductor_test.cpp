@@ -12,6 +12,7 @@
 #include "bsdf_test_util.h"
 #include "render/materials/fresnel.h"
 #include "render/materials/material.h"
+#include "support/param_name.h"
 
 namespace ruleta::render {
 namespace {
@@ -48,7 +49,11 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Combine(::testing::Values(Roughness{0.01, 0.01}, Roughness{0.05, 0.05}, Roughness{0.1, 0.1},
                                          Roughness{0.3, 0.3}, Roughness{0.7, 0.7}, Roughness{0.1, 0.4}),
                        ::testing::Values(1.0, 45.0, 80.0, 150.0),
-                       ::testing::Values(TransportMode::radiance, TransportMode::importance)));
+                       ::testing::Values(TransportMode::radiance, TransportMode::importance)),
+    [](const auto& info) {
+      const auto r = std::get<0>(info.param); const auto deg = std::get<1>(info.param); const auto mode = std::get<2>(info.param);
+      return test::name_parts("ax", r.ax, "ay", r.ay, "deg", deg, mode == TransportMode::radiance ? "radiance" : "importance");
+    });
 
 TEST(RoughConductor, ReciprocityAndSides) {
   const ConductorBsdf bsdf(kGoldEta, kGoldK, TrowbridgeReitz(0.3, 0.15));

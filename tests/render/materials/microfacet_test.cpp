@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "bsdf_test_util.h"
+#include "support/param_name.h"
 
 namespace ruleta::render {
 namespace {
@@ -53,7 +54,9 @@ TEST_P(VisibleNormals, AreNormalised) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(All, VisibleNormals, ::testing::ValuesIn(kAlphas));
+INSTANTIATE_TEST_SUITE_P(All, VisibleNormals, ::testing::ValuesIn(kAlphas), [](const auto& info) {
+  return test::name_parts("ax", info.param.ax, "ay", info.param.ay);
+});
 
 TEST(TrowbridgeReitz, SmithLambdaClosedForm) {
   // α = 1: Λ = (1/cosθ − 1)/2; anisotropic Λ along x uses αx, along y αy.
@@ -87,7 +90,11 @@ TEST_P(VisibleNormalSampling, ChiSquare) {
 
 INSTANTIATE_TEST_SUITE_P(All, VisibleNormalSampling,
                          ::testing::Combine(::testing::ValuesIn(kAlphas),
-                                            ::testing::Values(1.0, 45.0, 80.0, 150.0)));
+                                            ::testing::Values(1.0, 45.0, 80.0, 150.0)),
+                         [](const auto& info) {
+                           const auto a = std::get<0>(info.param); const auto deg = std::get<1>(info.param);
+                           return test::name_parts("ax", a.ax, "ay", a.ay, "deg", deg);
+                         });
 
 // Single-scattering albedo of the microfacet BRDF with F = 1 from ωo (α = αx = αy).
 double furnace(double alpha, double deg) {
@@ -125,7 +132,8 @@ TEST_P(WhiteFurnace, OfSmithG) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Angles, WhiteFurnace, ::testing::Values(0.0, 45.0, 80.0));
+INSTANTIATE_TEST_SUITE_P(Angles, WhiteFurnace, ::testing::Values(0.0, 45.0, 80.0),
+                         [](const auto& info) { return test::name_parts("deg", info.param); });
 
 TEST(TrowbridgeReitz, RoughnessMappingAndSmoothness) {
   EXPECT_DOUBLE_EQ(roughness_to_alpha(0.25, true), 0.5);

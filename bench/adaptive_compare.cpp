@@ -133,6 +133,8 @@ Run run_gsl(GslMethod m, const TestFunction& f, std::uint64_t n, std::uint64_t s
 
 // Ruleta's VEGAS options for the run (defaults unless --alpha/--beta/... override them).
 mc::VegasOptions vegas_options;
+// --dump FILE: Ruleta VEGAS's per-iteration estimates of every run (to study combination rules).
+std::FILE* iteration_dump = nullptr;
 
 Run run_vegas(const TestFunction& f, std::uint64_t n, std::uint64_t seed) {
   mc::VegasOptions o = vegas_options;
@@ -141,6 +143,15 @@ Run run_vegas(const TestFunction& f, std::uint64_t n, std::uint64_t seed) {
   o.threads = 1;
   const mc::Box box(f.dim());
   const auto r = mc::vegas(f, box, o);
+  if (iteration_dump) {
+    // One line per run: integrand, d, N, seed, exact, then value σ evaluations warm-up per iteration.
+    std::fprintf(iteration_dump, "%s %zu %llu %llu %.17g", f.name().c_str(), f.dim(),
+                 static_cast<unsigned long long>(n), static_cast<unsigned long long>(seed), f.exact());
+    for (const auto& it : r.per_iteration)
+      std::fprintf(iteration_dump, " %.17g %.17g %llu %d", it.value, it.standard_error,
+                   static_cast<unsigned long long>(it.evaluations), it.warmup ? 1 : 0);
+    std::fprintf(iteration_dump, "\n");
+  }
   return {r.estimate.value - f.exact(), r.estimate.standard_error, r.estimate.seconds,
           r.estimate.evaluations, r.suspect};
 }
@@ -208,10 +219,30 @@ int main(int argc, char** argv) {
     else if (a == "--iterations") vegas_options.iterations = std::atoi(next().c_str());
     else if (a == "--warmup") vegas_options.warmup = std::atoi(next().c_str());
     else if (a == "--increments") vegas_options.increments = std::stoul(next());
+    else if (a == "--dump") {
+      const std::string path = next();
+      iteration_dump = std::fopen(path.c_str(), "w");
+      if (!iteration_dump) {
+        std::fprintf(stderr, "adaptive_compare: cannot write %s\n", path.c_str());
+        return 2;
+      }
+    } else if (a == "--nu") vegas_options.evaluations_per_hypercube = std::stod(next());
+    else if (a == "--gain") vegas_options.redistribution_gain = std::stod(next());
+    else if (a == "--warmup-share") vegas_options.warmup_share = std::stod(next());
+    else if (a == "--weighting") {
+      const std::string v = next();
+      if (v == "inverse_variance") vegas_options.weighting = mc::IterationWeighting::inverse_variance;
+      else if (v == "evaluations") vegas_options.weighting = mc::IterationWeighting::evaluations;
+      else {
+        std::fprintf(stderr, "adaptive_compare: unknown weighting %s\n", v.c_str());
+        return 2;
+      }
+    } else if (a == "--antithetic") vegas_options.antithetic = std::atoi(next().c_str()) != 0;
     else {
       std::fprintf(stderr, "usage: adaptive_compare [--seeds N] [--dims 2,4,8] [--evals 1e4,1e5,1e6] "
                            "[--families all|a,b] [--methods a,b] [--plot out.png]\n"
-                           "       [--alpha A] [--beta B] [--iterations K] [--warmup W] [--increments N]  (Ruleta VEGAS)\n");
+                           "       [--alpha A] [--beta B] [--iterations K] [--warmup W] [--increments N] [--nu NU] [--gain G]\n"
+                           "       [--warmup-share S] [--weighting inverse_variance|evaluations] [--antithetic 0|1] [--dump FILE]  (Ruleta VEGAS)\n");
       return 2;
     }
   }

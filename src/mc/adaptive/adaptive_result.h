@@ -9,7 +9,9 @@
 // When the σ_k are honest, χ² follows a χ² law with K − 1 degrees of freedom (mean 1); a value
 // ≥ 2 means the iterations disagree beyond their error bars — typically because the σ_k are
 // underestimated where the grid cannot fit the integrand (discontinuities, narrow peaks) — and
-// the result is flagged `suspect`.
+// the result is flagged `suspect`. For χ²/dof > 1 the reported σ̄ is multiplied by √(χ²/dof)
+// (the Birge ratio: the external scatter of the iterations, where it exceeds their internal
+// error bars).
 #pragma once
 
 #include <cmath>
@@ -29,6 +31,10 @@ struct IterationEstimate {
   double standard_error = 0.0;
   std::uint64_t evaluations = 0;
   bool warmup = false;  // discarded from the combined estimate
+  std::uint64_t hypercubes = 0;  // VEGAS+: hypercubes of the iteration's lattice (M^d)
+  // VEGAS+: Ĝ = n·Σσ̃_h²/(Σσ̃_h)² after this iteration (0 when not measured): the factor by
+  // which Neyman allocation would beat uniform allocation on this lattice.
+  double neyman_gain = 0.0;
 };
 
 struct AdaptiveResult {
@@ -101,6 +107,11 @@ inline void combine_iterations(AdaptiveResult& result, IterationWeighting weight
   }
   result.chi2_dof = kept > 1 ? chi2 / (kept - 1) : 0.0;
   result.suspect = !(result.chi2_dof < chi2_dof_warning);
+  // Birge ratio (the Particle Data Group's scale factor): when the iterations scatter more
+  // than their error bars allow (χ²/dof > 1), the σ_k are taken to be underestimated by a
+  // common factor, which √(χ²/dof) estimates, and σ̄ is scaled by it. Never scaled down.
+  if (result.chi2_dof > 1.0 && std::isfinite(result.chi2_dof))
+    e.standard_error *= std::sqrt(result.chi2_dof);
 }
 
 }  // namespace ruleta::mc

@@ -53,9 +53,15 @@ struct VegasOptions {
   double warmup_share = 0.1;              // of the evaluations, split evenly over the warm-up
   double alpha = 0.5;                     // grid damping α ≥ 0 (0: no grid adaptation)
   double beta = 0.75;                     // stratification damping β ∈ [0,1] (0: classic VEGAS)
-  std::size_t increments = 0;             // per axis; 0 = clamp(N_main/200, 20, 1000)
+  std::size_t increments = 0;             // per axis; 0 = clamp(1.4·N_main^{1/3}, 20, 1000)
   std::size_t hypercubes_per_axis = 0;    // M; 0 = ⌊(S_k/ν)^{1/d}⌋ per iteration (S_k samples)
   double evaluations_per_hypercube = 2.0; // ν: samples per hypercube for the automatic M (≥ 2)
+  // Adaptive lattice (VEGAS+, automatic M only): when the previous iteration's Neyman gain
+  // Ĝ = n_cubes·Σσ̃_h² / (Σσ̃_h)² exceeds this, the next iteration uses 2ν samples per
+  // hypercube — half the cubes, half the samples free to follow σ̃_h (Lepage 2021's N/4 rule).
+  // Below it, the finer lattice (ν) is kept: for smooth integrands stratification gains more
+  // than redistribution. 0 = never coarsen.
+  double redistribution_gain = 8.0;
   // Antithetic pairs: each draw u in a hypercube is used twice, at y and at its reflection
   // through the hypercube's centre; the pair mean is the sample (Hammersley & Morton 1956).
   // For smooth f·J the pair cancels the linear term, so the in-cube variance falls from
@@ -73,8 +79,13 @@ inline constexpr std::uint64_t min_per_hypercube = 2;  // for a variance estimat
 inline constexpr std::uint64_t max_hypercubes = 1u << 20;
 // Weight of the previous iterations' pooled hypercube variances in the next allocation.
 inline constexpr double allocation_memory = 0.5;
-// Automatic increments per axis: one per this many evaluations of a main iteration.
-inline constexpr std::uint64_t increments_divisor = 200;
+// Automatic increments per axis: c·N_main^{1/3}, clamped to [20, 1000]. The grid is a histogram
+// estimate of the optimal density, and N^{1/3} bins is Scott's rule for a histogram of N samples
+// (bias² ∝ h², variance ∝ 1/(N h)). More increments leave each one few samples, so their
+// widths — and the Jacobian, piecewise constant per increment — jitter from increment to
+// increment; that jitter does not shrink with the hypercube side and is a variance floor for
+// stratified antithetic sampling. c = 1.4 gives 20 at N_main = 3000, 43 at 3·10⁴, 94 at 3·10⁵.
+inline constexpr double increments_per_cbrt = 1.4;
 
 inline std::uint64_t ipow(std::uint64_t base, std::size_t e, std::uint64_t cap) {
   std::uint64_t r = 1;
@@ -90,10 +101,22 @@ inline std::uint64_t share(std::uint64_t a, std::uint64_t k, std::uint64_t K) {
   return static_cast<std::uint64_t>(static_cast<unsigned __int128>(a) * k / K);
 }
 
+// M = ⌊(n/ν)^{1/d}⌋ hypercubes per axis for n samples, ν per hypercube on average, within the
+// limits (≥ 2 samples per hypercube, at most max_hypercubes).
+inline std::size_t automatic_strata(std::uint64_t n, double nu, std::size_t dim) {
+  const double target = static_cast<double>(n) / nu;
+  auto m = static_cast<std::size_t>(
+      std::floor(std::pow(std::max(target, 1.0), 1.0 / static_cast<double>(dim)) + 1e-9));
+  m = std::max<std::size_t>(m, 1);
+  while (m > 1 && ipow(m, dim, max_hypercubes) * min_per_hypercube > std::min(n, max_hypercubes * 2)) --m;
+  return m;
+}
+
 // The schedule: evaluations and hypercubes per axis of every iteration, and the increments.
 struct Plan {
   std::vector<std::uint64_t> evaluations;  // per iteration; they sum to opt.evaluations
   std::vector<std::size_t> strata;         // M per iteration
+  std::vector<std::size_t> coarse_strata;  // M per iteration with 2ν samples per hypercube
   std::size_t increments = 1;
 };
 
@@ -112,6 +135,8 @@ inline Plan plan(const VegasOptions& o, std::size_t dim) {
   if (!(o.beta >= 0.0 && o.beta <= 1.0))
     bad("beta (stratification damping) must be in [0, 1] (got " + std::to_string(o.beta) + ")");
   if (!(o.evaluations_per_hypercube >= 2.0)) bad("evaluations per hypercube must be at least 2");
+  if (!(o.redistribution_gain >= 0.0))
+    bad("redistribution gain must be >= 0 (got " + std::to_string(o.redistribution_gain) + ")");
   if (o.chunk == 0) bad("chunk must be at least 1");
   Plan p;
   const auto K = static_cast<std::uint64_t>(o.iterations), W = static_cast<std::uint64_t>(o.warmup);
@@ -139,20 +164,18 @@ inline Plan plan(const VegasOptions& o, std::size_t dim) {
         bad("evaluations per iteration (" + std::to_string(p.evaluations[k]) + ") below " +
             std::to_string(min_per_hypercube) + (o.antithetic ? " pairs" : " points") +
             " per hypercube (" + std::to_string(cubes) + " hypercubes)");
+      p.coarse_strata.push_back(m);
     } else {
-      const double target = static_cast<double>(n) / o.evaluations_per_hypercube;
-      m = static_cast<std::size_t>(
-          std::floor(std::pow(std::max(target, 1.0), 1.0 / static_cast<double>(dim)) + 1e-9));
-      m = std::max<std::size_t>(m, 1);
-      while (m > 1 && ipow(m, dim, max_hypercubes) * min_per_hypercube > std::min(n, max_hypercubes * 2))
-        --m;
+      m = automatic_strata(n, o.evaluations_per_hypercube, dim);
+      p.coarse_strata.push_back(automatic_strata(n, 2.0 * o.evaluations_per_hypercube, dim));
     }
     p.strata.push_back(m);
   }
   const std::uint64_t n_main = p.evaluations.back();
   p.increments = o.increments > 0
                      ? o.increments
-                     : static_cast<std::size_t>(std::clamp<std::uint64_t>(n_main / increments_divisor, 20, 1000));
+                     : static_cast<std::size_t>(std::clamp<double>(
+                           std::round(increments_per_cbrt * std::cbrt(static_cast<double>(n_main))), 20.0, 1000.0));
   return p;
 }
 
@@ -276,14 +299,20 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
   std::vector<VegasTraining>& training = ws.training;  // per chunk
   VegasTraining total;
 
+  // Whether the next iteration uses the coarse lattice (see VegasOptions::redistribution_gain).
+  bool coarsen = false;
+  const bool may_coarsen = opt.beta > 0.0 && opt.redistribution_gain > 0.0 && opt.hypercubes_per_axis == 0;
+
   AdaptiveResult result;
   result.warmup_iterations = opt.warmup;
   for (int k = 0; k < opt.iterations; ++k) {
     const std::uint64_t neval = p.evaluations[static_cast<std::size_t>(k)];
-    if (p.strata[static_cast<std::size_t>(k)] != strata) {
+    const std::size_t m_k = coarsen ? p.coarse_strata[static_cast<std::size_t>(k)]
+                                    : p.strata[static_cast<std::size_t>(k)];
+    if (m_k != strata) {
       // New hypercube lattice: each new hypercube inherits the pooled variance of the old one
       // holding its centre (nothing to inherit in the first iteration: uniform allocation).
-      const std::size_t m_new = p.strata[static_cast<std::size_t>(k)];
+      const std::size_t m_new = m_k;
       const std::uint64_t nh_new = ipow(m_new, d, max_hypercubes);
       std::vector<double>&m2_new = ws.m2_next, &dof_new = ws.dof_next;
       m2_new.assign(nh_new, 0.0);
@@ -448,6 +477,8 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
 
     // Iteration estimate (serial, in hypercube order) and the next allocation.
     double value = 0.0, variance = 0.0;
+    double sum_sigma = 0.0, sum_var = 0.0;  // Σσ̃_h, Σσ̃_h² for the Neyman gain
+    const bool measure_gain = may_coarsen && k + 1 < opt.iterations;
     for (std::uint64_t h = 0; h < nh; ++h) {
       const CubeStat& s = stat[h];
       const double var_g = s.n > 1 ? s.m2 / static_cast<double>(s.n - 1) : 0.0;
@@ -457,9 +488,19 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
       pooled_dof[h] = allocation_memory * pooled_dof[h] + static_cast<double>(s.n - 1);
       if (opt.beta > 0.0 && k + 1 < opt.iterations)
         sigf[h] = approx_pow(pooled_m2[h] / pooled_dof[h], 0.5 * opt.beta);
+      if (measure_gain) {
+        const double v = pooled_m2[h] / pooled_dof[h];
+        sum_var += v;
+        sum_sigma += std::sqrt(v);
+      }
     }
+    // Ĝ = (uniform-allocation variance) / (Neyman-allocation variance) on this lattice.
+    const double gain = measure_gain && sum_sigma > 0.0
+                            ? static_cast<double>(nh) * sum_var / (sum_sigma * sum_sigma)
+                            : 0.0;
+    if (measure_gain) coarsen = gain > opt.redistribution_gain;
     result.per_iteration.push_back(
-        {value, std::sqrt(variance), neval / group * group, k < opt.warmup});
+        {value, std::sqrt(variance), neval / group * group, k < opt.warmup, nh, gain});
 
     if (train_grid) {
       total.reset(d, p.increments);

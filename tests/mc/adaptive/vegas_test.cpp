@@ -29,6 +29,27 @@ struct PeakedProduct {
   }
 };
 
+// Two narrow Gaussians in opposite corners, ½Πφ(xᵢ − 0.2) + ½Πφ(xᵢ − 0.8) with
+// φ(t) = e^{−t²/w²}/(w√π), w = 0.05: a separable grid cannot isolate both peaks, so most of the
+// variance sits in a few hypercubes (bench/genz.h "corners", narrower).
+struct TwoCorners {
+  static constexpr double w = 0.05;
+  double operator()(std::span<const double> x) const {
+    double a = 1.0, b = 1.0;
+    const double norm = 1.0 / (w * std::sqrt(std::numbers::pi));
+    for (double v : x) {
+      a *= norm * std::exp(-(v - 0.2) * (v - 0.2) / (w * w));
+      b *= norm * std::exp(-(v - 0.8) * (v - 0.8) / (w * w));
+    }
+    return 0.5 * (a + b);
+  }
+  // Each axis of each peak: ½[erf((1 − c)/w) + erf(c/w)], the same for c = 0.2 and 0.8.
+  static double exact(std::size_t d) {
+    const double one = 0.5 * (std::erf(0.8 / w) + std::erf(0.2 / w));
+    return std::pow(one, static_cast<double>(d));
+  }
+};
+
 VegasOptions small(std::uint64_t seed) {
   VegasOptions o;
   o.evaluations = 30000;
@@ -150,6 +171,54 @@ TEST(Vegas, BitIdenticalAcrossThreadCounts) {
   EXPECT_NE(one.estimate.value, other.estimate.value);
 }
 
+// Adaptive lattice: after an iteration whose Neyman gain Ĝ = n·Σσ̃²/(Σσ̃)² exceeds
+// redistribution_gain (8), the next one uses the coarse lattice (2ν samples per hypercube).
+// d = 3, 9000 evaluations per main iteration = 4500 pairs: fine lattice ⌊2250^{1/3}⌋³ = 13³ =
+// 2197, coarse ⌊1125^{1/3}⌋³ = 10³ = 1000. Deterministic (fixed seed). Measured Ĝ on the two
+// corners: 97, 24, 11 after iterations 1–3 (all above 8: every main iteration coarse); on the
+// gentle product 1.7, 2.1, 1.5 (never).
+TEST(Vegas, CoarsensTheLatticeOnlyWhenRedistributionPays) {
+  const Box box(3);
+  auto rule_holds = [](const AdaptiveResult& r) {
+    for (std::size_t k = 1; k < r.per_iteration.size(); ++k) {
+      const bool coarse = r.per_iteration[k - 1].neyman_gain > VegasOptions{}.redistribution_gain;
+      EXPECT_EQ(r.per_iteration[k].hypercubes, coarse ? 1000u : 2197u) << "iteration " << k;
+    }
+  };
+  const auto peaked = vegas(TwoCorners{}, box, small(21));
+  ASSERT_EQ(peaked.per_iteration.size(), 4u);
+  rule_holds(peaked);
+  for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(peaked.per_iteration[k].hypercubes, 1000u) << k;
+  auto gentle = [](std::span<const double> x) { return (1.0 + 0.2 * x[0]) * (1.0 + 0.1 * x[1]) * (1.0 + 0.3 * x[2]); };
+  const auto smooth = vegas(gentle, box, small(21));
+  rule_holds(smooth);
+  for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(smooth.per_iteration[k].hypercubes, 2197u) << k;
+  VegasOptions never = small(21);
+  never.redistribution_gain = 0.0;
+  const auto fixed = vegas(TwoCorners{}, box, never);
+  for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(fixed.per_iteration[k].hypercubes, 2197u) << k;
+}
+
+// With the coarse lattice in use (two corners, d = 3): unbiased with honest error bars, the
+// tests of UnbiasedWithHonestErrorBarsOnAPeakedProduct (|z| < 5: 5.7e-7; ≥ 25 of 40 within 2σ̂:
+// 5.9e-7 if the true coverage is ≥ 90 %). Measured: z = −1.2, 38 of 40.
+TEST(Vegas, UnbiasedWithHonestErrorBarsOnTwoCorners) {
+  const std::size_t d = 3;
+  const Box box(d);
+  const double exact = TwoCorners::exact(d);
+  double sum_err = 0.0, sum_var = 0.0;
+  int covered = 0;
+  for (int r = 0; r < 40; ++r) {
+    const auto res = vegas(TwoCorners{}, box, small(300 + r));
+    const double err = res.estimate.value - exact;
+    sum_err += err;
+    sum_var += res.estimate.variance_of_mean();
+    if (std::abs(err) < 2.0 * res.estimate.standard_error) ++covered;
+  }
+  EXPECT_LT(std::abs(sum_err / std::sqrt(sum_var)), 5.0);
+  EXPECT_GE(covered, 25);
+}
+
 // The batched form sees the same points and gives the same bits as the point form.
 TEST(Vegas, BatchedIntegrandMatchesPointIntegrand) {
   const Box box(3);
@@ -196,6 +265,9 @@ TEST(Vegas, RejectsBadParameters) {
   b.beta = -0.5;
   expect_bad(b, "beta");
   b = o;
+  b.redistribution_gain = -1.0;
+  expect_bad(b, "redistribution gain");
+  b = o;
   b.evaluations = 5;  // below 2 per iteration
   expect_bad(b, "per iteration");
   b = o;
@@ -222,9 +294,20 @@ TEST(AdaptiveResult, CombinesIterationsAndFlagsDisagreement) {
   EXPECT_DOUBLE_EQ(r.estimate.value, 5.0);
   EXPECT_NEAR(r.chi2_dof, 32.0, 1e-12);
   EXPECT_TRUE(r.suspect);
+  // χ²/dof = 32 > 1: σ̄ = (1/√2)·√32 = 4 (Birge ratio).
+  EXPECT_NEAR(r.estimate.standard_error, 4.0, 1e-12);
   combine_iterations(r, IterationWeighting::evaluations);
   EXPECT_DOUBLE_EQ(r.estimate.value, 5.0);
-  EXPECT_DOUBLE_EQ(r.estimate.standard_error, std::sqrt(2.0) / 2.0);
+  EXPECT_NEAR(r.estimate.standard_error, std::sqrt(2.0) / 2.0 * std::sqrt(32.0), 1e-12);
+  // Between 1 and 2 (not flagged) the scale factor applies too: 1 and 2.8 (σ = 1) give
+  // Ī = 1.9, χ² = 2·0.9² = 1.62 (1 dof), σ̄ = √(1/2)·√1.62.
+  r.per_iteration[1] = {1.0, 1.0, 10, false};
+  r.per_iteration[2] = {2.8, 1.0, 10, false};
+  combine_iterations(r, IterationWeighting::inverse_variance);
+  EXPECT_DOUBLE_EQ(r.estimate.value, 1.9);
+  EXPECT_NEAR(r.chi2_dof, 1.62, 1e-12);
+  EXPECT_FALSE(r.suspect);
+  EXPECT_NEAR(r.estimate.standard_error, std::sqrt(0.5 * 1.62), 1e-12);
 }
 
 }  // namespace

@@ -9,7 +9,9 @@
 // from (seed, index) through the SplitMix64 finaliser (Steele et al. 2014).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <span>
 
 #include <pcg_random.hpp>
 
@@ -33,6 +35,13 @@ class RandomStream {
       : engine_(hash_combine(seed, index), mix64(hash_combine(index, seed) + 1)) {}
 
   std::uint32_t next_u32() { return engine_(); }
+
+  // The next out.size() numbers of next_u32(), in order: the same numbers and the same final
+  // state as calling it out.size() times, several times
+  // faster. PCG32's state is an LCG,
+  // s' = a·s + c (mod 2⁶⁴), whose chain (multiply + add) bounds the one-at-a-time rate;
+  // independent lanes step s_(i+L) = a^L·s_i + (a^(L−1) + … + a + 1)·c (detail::pcg32_fill).
+  void fill_u32(std::span<std::uint32_t> out);
 
   // Uniform in [0, 1) from one 32-bit output: u = k · 2⁻³² (the resolution GSL's generators
   // give too). One PCG32 step per dimension keeps the cost floor of an estimator low.
@@ -74,5 +83,23 @@ class RandomStream {
  private:
   pcg32 engine_;
 };
+
+namespace detail {
+// pcg32's state and increment are protected members of its base; a derived class may name
+// them, and the pointers to members it forms apply to any pcg32.
+struct Pcg32State : pcg32 {
+  static std::uint64_t& state(pcg32& e) { return e.*(&Pcg32State::state_); }
+  static std::uint64_t increment(const pcg32& e) { return e.*(&Pcg32State::inc_); }
+};
+
+// Steps pcg32's state n times, writing the n outputs: 8 interleaved lanes (one AVX-512
+// vector), s_(i+8) = a⁸·s_i + (a⁷ + … + a + 1)·c; the remainder one at a time (rng.cpp).
+void pcg32_fill(std::uint64_t& state, std::uint64_t increment, std::uint32_t* out, std::size_t n);
+}  // namespace detail
+
+inline void RandomStream::fill_u32(std::span<std::uint32_t> out) {
+  detail::pcg32_fill(detail::Pcg32State::state(engine_), detail::Pcg32State::increment(engine_),
+                     out.data(), out.size());
+}
 
 }  // namespace ruleta::mc

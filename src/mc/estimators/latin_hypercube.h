@@ -12,6 +12,7 @@
 
 #include "mc/box.h"
 #include "mc/estimate.h"
+#include "mc/estimators/block_sum.h"
 #include "mc/estimators/replicates.h"
 #include "mc/estimators/require.h"
 #include "mc/integrand.h"
@@ -32,28 +33,28 @@ Estimate latin_hypercube(const F& f, const Box& box, std::uint64_t points_per_re
   const double volume = box.volume();
   std::vector<double> values(replicates);
   parallel_for_index(replicates, options.threads, [&](std::uint64_t r) {
-    // The permutations (4 bytes per coordinate, axis-major); then blocks of points are
-    // jittered and mapped into a small buffer and evaluated: the same numbers, in the same
-    // order, as design.generate(), without its n × d doubles. Separating the RNG loop from
-    // the f loop lets both pipeline (measured faster than fusing them when f calls exp/cos).
+    // The permutations (4 bytes per coordinate, axis-major); then blocks of points get their
+    // intervals gathered, are jittered (vectorised, numbers drawn in blocks), mapped and
+    // evaluated: the same numbers, in the same order, as design.generate(), without its
+    // n × d doubles. Separating the RNG loop from the f loop lets both pipeline.
     RandomStream rng(options.seed, r);
-    std::vector<std::uint32_t> perm(points_per_replicate * d);
+    const std::uint64_t n = points_per_replicate;
+    std::vector<std::uint32_t> perm(n * d);
     design.permutations(rng, perm);
     constexpr std::uint64_t block = kPointBlock;
     std::vector<double> points(block * d);
+    std::vector<std::uint32_t> cells(block * d);  // the block's intervals, point-major
     double sum = 0.0;
-    for (std::uint64_t j0 = 0; j0 < points_per_replicate; j0 += block) {
-      const std::uint64_t nb = std::min(block, points_per_replicate - j0);
-      for (std::uint64_t j = 0; j < nb; ++j) {
-        const std::span<double> x(points.data() + j * d, d);
-        for (std::size_t k = 0; k < d; ++k)
-          x[k] = design.jitter(perm[k * points_per_replicate + j0 + j], rng);
-        box.map(x);
-      }
-      for (std::uint64_t j = 0; j < nb; ++j)
-        sum += static_cast<double>(f(std::span<const double>(points.data() + j * d, d)));
+    for (std::uint64_t j0 = 0; j0 < n; j0 += block) {
+      const std::uint64_t nb = std::min(block, n - j0);
+      for (std::size_t k = 0; k < d; ++k)
+        for (std::uint64_t j = 0; j < nb; ++j) cells[j * d + k] = perm[k * n + j0 + j];
+      design.jitter(rng, std::span<const std::uint32_t>(cells.data(), nb * d),
+                    std::span<double>(points.data(), nb * d));
+      for (std::uint64_t j = 0; j < nb; ++j) box.map(std::span<double>(points.data() + j * d, d));
+      sum = add_values(f, points.data(), nb, d, sum);
     }
-    values[r] = volume * sum / static_cast<double>(points_per_replicate);
+    values[r] = volume * sum / static_cast<double>(n);
   });
   return combine_replicates(values, points_per_replicate, points_per_replicate * replicates,
                             clock.seconds());

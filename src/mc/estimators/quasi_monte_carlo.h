@@ -14,6 +14,7 @@
 #include "mc/accumulator.h"
 #include "mc/box.h"
 #include "mc/estimate.h"
+#include "mc/estimators/block_sum.h"
 #include "mc/estimators/replicates.h"
 #include "mc/estimators/require.h"
 #include "mc/integrand.h"
@@ -54,13 +55,17 @@ Estimate quasi_monte_carlo(const F& f, const Box& box, QmcSequence sequence,
           double sum = 0.0;
           for (std::uint64_t j0 = begin; j0 < end; j0 += kPointBlock) {
             const std::uint64_t nb = std::min<std::uint64_t>(kPointBlock, end - j0);
-            for (std::uint64_t j = 0; j < nb; ++j, cursor.next()) {
-              const std::span<double> x(points.data() + j * d, d);
-              cursor.point(x);
-              box.map(x);
+            if constexpr (requires { cursor.points(std::span<double>(points)); }) {
+              cursor.points(std::span<double>(points.data(), nb * d));  // block generation
+              for (std::uint64_t j = 0; j < nb; ++j) box.map(std::span<double>(points.data() + j * d, d));
+            } else {
+              for (std::uint64_t j = 0; j < nb; ++j, cursor.next()) {
+                const std::span<double> x(points.data() + j * d, d);
+                cursor.point(x);
+                box.map(x);
+              }
             }
-            for (std::uint64_t j = 0; j < nb; ++j)
-              sum += static_cast<double>(f(std::span<const double>(points.data() + j * d, d)));
+            sum = add_values(f, points.data(), nb, d, sum);
           }
           out.sum = sum;
         });

@@ -31,6 +31,37 @@ struct StratifiedDesign {
   std::uint32_t replicates = 0;  // 0: error from within-strata variances (needs m ≥ 2)
 };
 
+struct StrataSums {
+  double means = 0.0, variances = 0.0;  // Σ_j μ̂_j and Σ_j s_j²/m
+};
+
+namespace detail {
+
+// The sums over nb consecutive strata of m evaluated points each (row-major, d coordinates),
+// added to `sums` stratum by stratum. Per stratum, about the shift K = its first value:
+// μ̂_j = K + S₁/m, M2_j = S₂ − S₁²/m and s_j²/m = M2_j/(m(m − 1)), with the reciprocals
+// precomputed — no division per stratum. Out of line on purpose, like add_values()
+// (block_sum.h): the sums stay in registers.
+template <Integrand F>
+[[gnu::noinline]] StrataSums add_strata(const F& f, const double* x, std::uint64_t nb, std::uint32_t m,
+                                        std::size_t d, double inv_m, double inv_mm1, StrataSums sums) {
+  for (std::uint64_t j = 0; j < nb; ++j) {
+    double shift = 0.0, s1 = 0.0, s2 = 0.0;
+    for (std::uint32_t i = 0; i < m; ++i, x += d) {
+      const double v = static_cast<double>(f(std::span<const double>(x, d)));
+      if (i == 0) shift = v;
+      const double dv = v - shift;
+      s1 += dv;
+      s2 += dv * dv;
+    }
+    sums.means += shift + s1 * inv_m;
+    sums.variances += std::max(0.0, s2 - s1 * s1 * inv_m) * inv_mm1;
+  }
+  return sums;
+}
+
+}  // namespace detail
+
 template <Integrand F>
 Estimate stratified(const F& f, const Box& box, const StratifiedDesign& design,
                     const RunOptions& options = {}) {
@@ -45,9 +76,8 @@ Estimate stratified(const F& f, const Box& box, const StratifiedDesign& design,
   const double cell = box.volume() / static_cast<double>(strata);
   const std::uint64_t strata_per_chunk = std::max<std::uint64_t>(1, options.chunk / m);
 
-  // Σ_j μ̂_j and Σ_j s_j²/m over one pattern; `seed` addresses the pattern's streams. Per
-  // stratum, about the shift K = its first value: μ̂_j = K + S₁/m, M2_j = S₂ − S₁²/m and
-  // s_j²/m = M2_j/(m(m − 1)) — with the reciprocals precomputed, no division per stratum.
+  // Σ_j μ̂_j and Σ_j s_j²/m over one pattern (detail::add_strata); `seed` addresses the
+  // pattern's streams.
   struct Partial {
     double sum_means = 0.0, sum_variances = 0.0;
     void merge(const Partial& o) {
@@ -67,30 +97,24 @@ Estimate stratified(const F& f, const Box& box, const StratifiedDesign& design,
           const std::size_t d = box.dim();
           const std::uint64_t strata_per_block = std::max<std::uint64_t>(1, kPointBlock / m);
           std::vector<double> points(strata_per_block * m * d);
+          std::vector<std::uint32_t> cells(strata_per_block * m * d);  // each point's digits
           std::vector<std::uint32_t> k(d);  // digits of the next stratum, stepped per stratum
           sampler.cell(begin, k);
           double sum_means = 0.0, sum_variances = 0.0;
           for (std::uint64_t j0 = begin; j0 < end; j0 += strata_per_block) {
             const std::uint64_t nb = std::min(strata_per_block, end - j0);
-            double* y = points.data();
+            std::uint32_t* c = cells.data();
             for (std::uint64_t j = 0; j < nb; ++j, sampler.next_cell(k))
-              for (std::uint32_t i = 0; i < m; ++i, y += d) {
-                sampler.point_in_cell(k, rng, std::span<double>(y, d));
-                box.map(std::span<double>(y, d));
-              }
-            const double* x = points.data();
-            for (std::uint64_t j = 0; j < nb; ++j) {
-              double shift = 0.0, s1 = 0.0, s2 = 0.0;
-              for (std::uint32_t i = 0; i < m; ++i, x += d) {
-                const double v = static_cast<double>(f(std::span<const double>(x, d)));
-                if (i == 0) shift = v;
-                const double dv = v - shift;
-                s1 += dv;
-                s2 += dv * dv;
-              }
-              sum_means += shift + s1 * inv_m;
-              sum_variances += std::max(0.0, s2 - s1 * s1 * inv_m) * inv_mm1;
-            }
+              for (std::uint32_t i = 0; i < m; ++i, c += d)
+                for (std::size_t a = 0; a < d; ++a) c[a] = k[a];
+            // x = (k + u)/n coordinate by coordinate, u drawn in order: point_in_cell()'s
+            // values from the same numbers, with the generator and the division vectorised.
+            jitter_cells(rng, cells.data(), sampler.strata_per_axis(), points.data(), nb * m * d);
+            for (std::uint64_t j = 0; j < nb * m; ++j) box.map(std::span<double>(points.data() + j * d, d));
+            const StrataSums sums = detail::add_strata(f, points.data(), nb, m, d, inv_m, inv_mm1,
+                                                       StrataSums{sum_means, sum_variances});
+            sum_means = sums.means;
+            sum_variances = sums.variances;
           }
           out.sum_means = sum_means;
           out.sum_variances = sum_variances;

@@ -6,6 +6,7 @@
 // σ²/n − (additive part removed)/n + o(1/n) (Stein 1987), i.e. never much worse than crude.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -14,6 +15,7 @@
 #include <utility>
 
 #include "mc/rng.h"
+#include "mc/samplers/random_permutation.h"
 #include "mc/samplers/unit_interval.h"
 
 namespace ruleta::mc {
@@ -33,39 +35,39 @@ class LatinHypercube {
   std::uint64_t size() const { return n_; }
 
   // Fills out (row-major, n × dim: point i is out[i·dim .. i·dim + dim)) with one Latin
-  // hypercube design. Allocation-free. Randomness, in this order: each axis j in turn is
-  // shuffled (Fisher–Yates from the top, n − 1 bounded draws), then the points are jittered
-  // point by point (n·dim uniforms, coordinate order) — the same numbers, in the same order,
-  // as permutations() followed by jitter(), which the estimator uses.
+  // hypercube design. Allocation-free. Randomness, in this order: each axis j in turn gets
+  // its permutation (random_permutation: inside-out Fisher–Yates, n − 1 bounded draws plus
+  // rejections), then the points are jittered (n·dim uniforms, point by point in coordinate
+  // order) — the same numbers, in the same order, as permutations() followed by jitter(),
+  // which the estimator uses.
   void generate(RandomStream& rng, std::span<double> out) const {
     detail::check_size(out.size(), static_cast<std::size_t>(n_) * dim_, "LatinHypercube::generate");
     const std::size_t n = static_cast<std::size_t>(n_);
-    for (std::size_t j = 0; j < dim_; ++j) {
-      for (std::size_t i = 0; i < n; ++i) out[i * dim_ + j] = static_cast<double>(i);
-      for (std::size_t i = n - 1; i > 0; --i) {
-        const std::size_t r = rng.bounded(static_cast<std::uint32_t>(i + 1));
-        std::swap(out[i * dim_ + j], out[r * dim_ + j]);
-      }
+    for (std::size_t j = 0; j < dim_; ++j) random_permutation(rng, out.data() + j, n, dim_);
+    constexpr std::size_t block = 256;
+    std::uint32_t cells[block];
+    for (std::size_t t0 = 0; t0 < out.size(); t0 += block) {
+      const std::size_t nb = std::min(block, out.size() - t0);
+      for (std::size_t t = 0; t < nb; ++t) cells[t] = static_cast<std::uint32_t>(out[t0 + t]);
+      jitter_cells(rng, cells, n_, out.data() + t0, nb);
     }
-    for (double& x : out) x = jitter(static_cast<std::uint32_t>(x), rng);
   }
 
-  // The design's permutations, axis-major: perm[j·n + i] = π_j(i) (the shuffles of generate()).
+  // The design's permutations, axis-major: perm[j·n + i] = π_j(i) (those of generate(), from
+  // the same numbers; each axis's n entries contiguous, so the random moves stay in cache).
   void permutations(RandomStream& rng, std::span<std::uint32_t> perm) const {
     detail::check_size(perm.size(), static_cast<std::size_t>(n_) * dim_,
                        "LatinHypercube::permutations");
     const std::size_t n = static_cast<std::size_t>(n_);
-    for (std::size_t j = 0; j < dim_; ++j) {
-      std::uint32_t* p = perm.data() + j * n;
-      for (std::size_t i = 0; i < n; ++i) p[i] = static_cast<std::uint32_t>(i);
-      for (std::size_t i = n - 1; i > 0; --i)
-        std::swap(p[i], p[rng.bounded(static_cast<std::uint32_t>(i + 1))]);
-    }
+    for (std::size_t j = 0; j < dim_; ++j) random_permutation(rng, perm.data() + j * n, n, 1);
   }
 
-  // x = (π + u)/n for interval π, u one uniform of rng.
-  double jitter(std::uint32_t interval, RandomStream& rng) const {
-    return detail::jittered(interval, rng.uniform(), n_);
+  // x[t] = (interval[t] + u_t)/n for out.size() uniforms u_t of rng, in order: the jitter of
+  // generate(), which gives point i's coordinates intervals π_0(i), …, π_(dim−1)(i); called on
+  // consecutive stretches of those, it gives generate()'s points.
+  void jitter(RandomStream& rng, std::span<const std::uint32_t> interval, std::span<double> out) const {
+    detail::check_size(out.size(), interval.size(), "LatinHypercube::jitter");
+    jitter_cells(rng, interval.data(), n_, out.data(), out.size());
   }
 
  private:

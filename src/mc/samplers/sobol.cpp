@@ -47,6 +47,18 @@ const std::uint64_t* sobol_reversed_columns() {
   return columns.data();
 }
 
+RULETA_VECTOR_CLONES
+void owen_finish_block(const std::uint64_t* raw, const std::uint64_t* add,
+                       const std::uint64_t* multiply, double* out, std::size_t count) {
+  for (std::size_t t = 0; t < count; ++t)
+    out[t] = fraction_from_bits(reverse_bits(owen_scramble_reversed(raw[t], {add[t], multiply[t]})));
+}
+
+RULETA_VECTOR_CLONES
+void plain_finish_block(const std::uint64_t* raw, double* out, std::size_t count) {
+  for (std::size_t t = 0; t < count; ++t) out[t] = fraction_from_bits(reverse_bits(raw[t]));
+}
+
 }  // namespace detail
 
 SobolSampler::SobolSampler(std::size_t dim, std::uint64_t seed, SobolScrambling s)
@@ -71,6 +83,16 @@ SobolSampler::SobolSampler(std::size_t dim, std::uint64_t seed, SobolScrambling 
       seeds_[j] = detail::OwenSeeds{mix64(key ^ 0x736f626f6c616464ULL),      // "soboladd"
                                     mix64(key + 0x6f77656e6d756c74ULL) | 1};  // "owenmult"
     }
+  }
+  tile_points_ = dim < 64 ? 64 / dim : 1;
+  if (s == SobolScrambling::owen) {
+    tile_add_.resize(tile_points_ * dim);
+    tile_multiply_.resize(tile_points_ * dim);
+    for (std::size_t p = 0; p < tile_points_; ++p)
+      for (std::size_t j = 0; j < dim; ++j) {
+        tile_add_[p * dim + j] = seeds_[j].add;
+        tile_multiply_[p * dim + j] = seeds_[j].multiply;
+      }
   }
 }
 

@@ -86,6 +86,14 @@ inline double fraction_from_bits(std::uint64_t bits) {
   return static_cast<double>(bits >> 11) * 0x1p-53;
 }
 
+// The finishing step of count coordinates at once (elementwise, so the loop vectorises; built
+// for AVX-512/AVX2 beside the portable code, see RULETA_VECTOR_CLONES):
+//   out[t] = fraction_from_bits(reverse_bits(owen_scramble_reversed(raw[t], {add[t], multiply[t]}))),
+// or without the scramble — the values finish() gives one at a time, bit for bit.
+void owen_finish_block(const std::uint64_t* raw, const std::uint64_t* add,
+                       const std::uint64_t* multiply, double* out, std::size_t count);
+void plain_finish_block(const std::uint64_t* raw, double* out, std::size_t count);
+
 }  // namespace detail
 
 class SobolSampler {
@@ -146,6 +154,10 @@ class SobolSampler {
   // Consecutive points from `index` on, one XOR per coordinate per step (see Cursor).
   Cursor cursor(std::uint64_t index) const;
 
+  // Points per tile of Cursor::points(): ⌊64/dim⌋ (at least 1), so a tile holds ≤ 64
+  // coordinates when dim ≤ 64.
+  std::size_t tile_points() const { return tile_points_; }
+
  private:
   // XOR of the (bit-reversed) columns selected by the bits of index, dimension d.
   std::uint64_t unscrambled(std::uint64_t index, std::size_t d) const {
@@ -165,6 +177,10 @@ class SobolSampler {
   SobolScrambling scrambling_;
   const std::uint64_t* columns_;
   std::vector<detail::OwenSeeds> seeds_;
+  // The seeds repeated for tile_points() consecutive points, split by field: entry p·dim + j
+  // holds dimension j's seeds (the elementwise layout owen_finish_block wants).
+  std::size_t tile_points_ = 1;
+  std::vector<std::uint64_t> tile_add_, tile_multiply_;
   // Prefix XORs of the columns, [bit t][dimension j] = v_1 ⊕ … ⊕ v_(t+1) of dimension j + 1
   // (bit-reversed), for Cursor: 64 · dim() words.
   std::vector<std::uint64_t> prefix_;
@@ -175,11 +191,13 @@ class SobolSampler {
 //   x(i + 1) = x(i) ⊕ w_t,   w_t = v_1 ⊕ … ⊕ v_(t+1),
 // one XOR per coordinate instead of one per set bit of the index. point() gives exactly what
 // SobolSampler::point(index()) gives (the scramble is applied to the XOR, as there). The
-// cursor owns dim() words of state (one allocation); valid for indices below 2^64 − 1.
+// cursor owns (1 + tile_points())·dim() words of state (two allocations); valid for indices
+// below 2^64 − 1.
 class SobolSampler::Cursor {
  public:
   Cursor(const SobolSampler& sampler, std::uint64_t index)
-      : sampler_(&sampler), index_(index), acc_(sampler.dim_) {
+      : sampler_(&sampler), index_(index), acc_(sampler.dim_),
+        raw_(sampler.dim_ * sampler.tile_points_) {
     for (std::size_t d = 0; d < sampler.dim_; ++d) acc_[d] = sampler.unscrambled(index, d);
   }
 
@@ -209,10 +227,65 @@ class SobolSampler::Cursor {
     for (std::size_t d = 0; d < dim; ++d) acc[d] ^= w[d];
   }
 
+  // The next out.size()/dim() points (row-major: point p is out[p·dim .. p·dim + dim)) and
+  // steps past them: the values of point(); next() for each, bit for bit. Per tile of
+  // tile_points() points the XOR states are copied out (one XOR step per point), then
+  // scrambled and converted by one elementwise, vectorised loop (owen_finish_block).
+  void points(std::span<double> out) {
+    const std::size_t dim = sampler_->dim_;
+    if (out.size() % dim != 0) [[unlikely]]
+      detail::throw_invalid("SobolSampler::Cursor::points: " + std::to_string(out.size()) +
+                            " values are not whole points of dimension " + std::to_string(dim));
+    const std::size_t count = out.size() / dim;
+    switch (dim) {  // few dimensions: the state in registers, the loops unrolled
+      case 1: return points_of<1>(out.data(), count);
+      case 2: return points_of<2>(out.data(), count);
+      case 3: return points_of<3>(out.data(), count);
+      case 4: return points_of<4>(out.data(), count);
+      case 5: return points_of<5>(out.data(), count);
+      case 6: return points_of<6>(out.data(), count);
+      case 7: return points_of<7>(out.data(), count);
+      case 8: return points_of<8>(out.data(), count);
+      default: return points_of<0>(out.data(), count);
+    }
+  }
+
  private:
+  // points() with the dimension D fixed at compile time (D = 0: dim() at run time).
+  template <std::size_t D>
+  void points_of(double* out, std::size_t count) {
+    const std::size_t dim = D == 0 ? sampler_->dim_ : D;
+    const std::size_t tile = sampler_->tile_points_;
+    const bool owen = sampler_->scrambling_ == SobolScrambling::owen;
+    const std::uint64_t* prefix = sampler_->prefix_.data();
+    std::uint64_t fixed[D == 0 ? 1 : D];
+    std::uint64_t* acc = D == 0 ? acc_.data() : fixed;
+    if constexpr (D != 0)
+      for (std::size_t d = 0; d < D; ++d) fixed[d] = acc_[d];
+    for (std::size_t p0 = 0; p0 < count; p0 += tile) {
+      const std::size_t np = count - p0 < tile ? count - p0 : tile;
+      std::uint64_t* raw = raw_.data();
+      for (std::size_t p = 0; p < np; ++p, raw += dim) {
+        for (std::size_t d = 0; d < dim; ++d) raw[d] = acc[d];
+        const auto t = static_cast<std::size_t>(__builtin_ctzll(++index_));  // as next()
+        const std::uint64_t* w = prefix + t * dim;
+        for (std::size_t d = 0; d < dim; ++d) acc[d] ^= w[d];
+      }
+      double* o = out + p0 * dim;
+      if (owen)
+        detail::owen_finish_block(raw_.data(), sampler_->tile_add_.data(),
+                                  sampler_->tile_multiply_.data(), o, np * dim);
+      else
+        detail::plain_finish_block(raw_.data(), o, np * dim);
+    }
+    if constexpr (D != 0)
+      for (std::size_t d = 0; d < D; ++d) acc_[d] = fixed[d];
+  }
+
   const SobolSampler* sampler_;
   std::uint64_t index_;
   std::vector<std::uint64_t> acc_;
+  std::vector<std::uint64_t> raw_;  // one tile of XOR states, for points()
 };
 
 inline SobolSampler::Cursor SobolSampler::cursor(std::uint64_t index) const {

@@ -4,8 +4,12 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <stdexcept>
 #include <string>
+
+#include "mc/rng.h"
+#include "mc/vector_clones.h"
 
 namespace ruleta::mc {
 
@@ -39,5 +43,25 @@ inline double jittered(std::uint64_t k, double u, std::uint64_t n) {
   return x < hi ? x : std::nextafter(hi, 0.0);
 }
 
+// out[t] = jittered(cell[t], u[t]·2⁻³², n) for t < count: the loop over a block, compiled for
+// AVX-512 and AVX2 beside the portable version (chosen at load time; the same values).
+void jitter_block(const std::uint32_t* cell, const std::uint32_t* u, std::uint64_t n, double* out,
+                  std::size_t count);
+
 }  // namespace detail
+
+// out[t] = (cell[t] + u_t)/n, u_t = rng.uniform() drawn in order: exactly the values of
+// detail::jittered(cell[t], rng.uniform(), n) one at a time, from the same numbers, with the
+// numbers drawn in blocks (RandomStream::fill_u32) and the arithmetic vectorised.
+inline void jitter_cells(RandomStream& rng, const std::uint32_t* cell, std::uint64_t n, double* out,
+                         std::size_t count) {
+  constexpr std::size_t block = 256;
+  std::uint32_t u[block];
+  for (std::size_t t0 = 0; t0 < count; t0 += block) {
+    const std::size_t nb = count - t0 < block ? count - t0 : block;
+    rng.fill_u32(std::span<std::uint32_t>(u, nb));
+    detail::jitter_block(cell + t0, u, n, out + t0, nb);
+  }
+}
+
 }  // namespace ruleta::mc

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -110,10 +111,11 @@ TEST(LatinHypercube, RejectsBadArguments) {
   EXPECT_THROW(lhs.generate(rng, wrong), std::invalid_argument);
 }
 
-// permutations() + jitter() point by point draw the same numbers as generate(), so the
-// estimator (which never stores the n × d doubles) evaluates exactly generate()'s design.
+// permutations() + jitter() on consecutive stretches of points (of any lengths) draw the
+// same numbers as generate(), so the estimator (which never stores the n × d doubles)
+// evaluates exactly generate()'s design; perm is axis-major and holds π_j(i) at j·n + i.
 TEST(LatinHypercube, PermutationsAndJitterReproduceGenerate) {
-  for (auto [dim, n] : {std::pair<std::size_t, std::uint64_t>{1, 1}, {2, 7}, {5, 300}}) {
+  for (auto [dim, n] : {std::pair<std::size_t, std::uint64_t>{1, 1}, {2, 7}, {5, 300}, {3, 1000}}) {
     const LatinHypercube lhs(dim, n);
     std::vector<double> expected(n * dim), got(n * dim);
     std::vector<std::uint32_t> perm(n * dim);
@@ -121,8 +123,40 @@ TEST(LatinHypercube, PermutationsAndJitterReproduceGenerate) {
     lhs.generate(ra, expected);
     lhs.permutations(rb, perm);
     for (std::uint64_t i = 0; i < n; ++i)
-      for (std::size_t j = 0; j < dim; ++j) got[i * dim + j] = lhs.jitter(perm[j * n + i], rb);
+      for (std::size_t j = 0; j < dim; ++j) {
+        const double x = expected[i * dim + j];
+        ASSERT_GE(x, static_cast<double>(perm[j * n + i]) / static_cast<double>(n));
+        ASSERT_LT(x, static_cast<double>(perm[j * n + i] + 1) / static_cast<double>(n));
+      }
+    std::vector<std::uint32_t> intervals(n * dim);  // point-major
+    for (std::uint64_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < dim; ++j) intervals[i * dim + j] = perm[j * n + i];
+    for (std::size_t t0 = 0, len = 1; t0 < n * dim; t0 += len, len = len * 3 % 97 + 1) {
+      const std::size_t l = std::min(len, n * dim - t0);
+      lhs.jitter(rb, std::span<const std::uint32_t>(intervals.data() + t0, l), std::span<double>(got.data() + t0, l));
+    }
     EXPECT_EQ(got, expected);
+    std::vector<double> wrong(2);
+    EXPECT_THROW(lhs.jitter(rb, std::span<const std::uint32_t>(perm.data(), 3), wrong), std::invalid_argument);
+  }
+}
+
+// The block jitter (vectorised, numbers from fill_u32) gives detail::jittered() one value at a
+// time from the same numbers, for n below and above 2²⁰ (where jittered() guards the rounding).
+TEST(JitterCells, MatchesJitteredOneAtATime) {
+  for (std::uint64_t n : {1ull, 3ull, 1000ull, (1ull << 20) + 7, 4000000000ull}) {
+    std::vector<std::uint32_t> cells(700);
+    RandomStream pick(4, n);
+    for (auto& c : cells) c = static_cast<std::uint32_t>(pick.next_u32() % n);
+    cells[0] = static_cast<std::uint32_t>(n - 1);
+    std::vector<double> got(cells.size());
+    RandomStream a(9, n), b(9, n);
+    jitter_cells(a, cells.data(), n, got.data(), got.size());
+    for (std::size_t t = 0; t < cells.size(); ++t) {
+      ASSERT_EQ(got[t], detail::jittered(cells[t], b.uniform(), n)) << "n " << n << " t " << t;
+      ASSERT_LT(got[t], 1.0);
+    }
+    EXPECT_EQ(a.next_u32(), b.next_u32());
   }
 }
 

@@ -1,0 +1,25 @@
+// The evaluation loop of the blocked estimators (kPointBlock points drawn, then evaluated).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "mc/integrand.h"
+
+namespace ruleta::mc {
+
+// sum + f(x_0) + f(x_1) + … + f(x_(nb−1)), added in that order, for the nb points of a block
+// (row-major, d coordinates each). Kept out of line on purpose: inlined into an estimator's
+// loop, whose running sum lives across the sampler's calls, g++ 12 kept the sum in memory —
+// a store-to-load forward on every addition, up to 2× on cheap integrands. Here the sum is a
+// register; one call per block costs nothing.
+template <Integrand F>
+[[gnu::noinline]] double add_values(const F& f, const double* points, std::uint64_t nb, std::size_t d,
+                                    double sum) {
+  for (std::uint64_t j = 0; j < nb; ++j)
+    sum += static_cast<double>(f(std::span<const double>(points + j * d, d)));
+  return sum;
+}
+
+}  // namespace ruleta::mc

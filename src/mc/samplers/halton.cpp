@@ -27,6 +27,15 @@ const std::vector<std::uint32_t>& first_primes(std::size_t n) {
   return primes;
 }
 
+RULETA_VECTOR_CLONES
+void halton_finish_block(const std::int64_t* numerator, const double* scale, double* out,
+                         std::size_t count) {
+  for (std::size_t t = 0; t < count; ++t) {
+    const double x = static_cast<double>(numerator[t]) / scale[t];
+    out[t] = x < kOneMinusEpsilon ? x : kOneMinusEpsilon;
+  }
+}
+
 }  // namespace detail
 
 namespace {
@@ -105,15 +114,22 @@ HaltonSampler::HaltonSampler(std::size_t dim, std::uint64_t seed, HaltonRandomiz
         for (std::uint32_t v = 0; v < b; ++v) *out++ = static_cast<std::uint16_t>(pi[v]);
         continue;
       }
-      // Odometer over the g digits of v (digit t has output weight b^(g−1−t)).
-      std::uint32_t digit[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-      for (std::uint32_t v = 0; v < group_base; ++v) {
-        std::uint32_t value = 0;
-        for (std::uint32_t t = 0; t < g; ++t)
-          value = value * b + pi[static_cast<std::size_t>(t) * b + digit[t]];
-        *out++ = static_cast<std::uint16_t>(value);
-        for (std::uint32_t t = 0; t < g && ++digit[t] == b; ++t) digit[t] = 0;
+      // T[v] = Σ_t π_t(digit t of v) b^(g−1−t), built from the top digit down: with
+      // S_g = [0] and S_t[q·b + r] = π_t(r)·b^(g−1−t) + S_(t+1)[q] for r < b, T = S_0 —
+      // Σ_t b^(g−t) ≤ 2·b^g steps instead of g per entry (the same integers as Horner's rule
+      // over the digits). S_t is built in place at the front of `out`, from the back, since
+      // entry q·b + r ≥ q only overwrites entries of S_(t+1) already used.
+      out[0] = 0;
+      std::uint32_t size = 1, weight = 1;  // |S_(t+1)|, b^(g−1−t)
+      for (std::uint32_t t = g; t-- > 0; size *= b, weight *= b) {
+        const std::uint32_t* p = pi.data() + static_cast<std::size_t>(t) * b;
+        for (std::uint32_t q = size; q-- > 0;) {
+          const std::uint32_t upper = out[q];
+          for (std::uint32_t r = b; r-- > 0;)
+            out[q * b + r] = static_cast<std::uint16_t>(p[r] * weight + upper);
+        }
       }
+      out += group_base;
     }
   }
 }

@@ -52,6 +52,11 @@ struct FixedDivisor {
 // The first n primes (n ≤ 1024 in practice).
 const std::vector<std::uint32_t>& first_primes(std::size_t n);
 
+// out[t] = min(numerator[t] / scale[t], 1 − 2⁻⁵³) for t < count: Cursor::point's conversion
+// of count coordinates at once, vectorised (RULETA_VECTOR_CLONES), the same values.
+void halton_finish_block(const std::int64_t* numerator, const double* scale, double* out,
+                         std::size_t count);
+
 }  // namespace detail
 
 class HaltonSampler {
@@ -116,7 +121,7 @@ class HaltonSampler {
 // to HaltonSampler::point(index()). Stepping increments l and recomputes U only when l wraps,
 // once every B ≥ 128 points (B = b^g, or b itself for b > 16): per coordinate one table
 // look-up, a multiply-add and the division by B^G. The other randomisations fall back to
-// coordinate() (correct, not faster). One allocation of dim() states per cursor.
+// coordinate() (correct, not faster). Allocations: dim() states, and two tiles for points().
 class HaltonSampler::Cursor {
  public:
   Cursor(const HaltonSampler& sampler, std::uint64_t index)
@@ -134,6 +139,13 @@ class HaltonSampler::Cursor {
       s.upper_index = a.group.quotient(index);
       s.lowest = static_cast<std::uint32_t>(index - s.upper_index * a.group.divisor);
       s.upper = sampler.upper_groups(s.upper_index, d, s.fits);
+      unfit_ += !s.fits;
+    }
+    if (incremental_) {
+      tile_ = sampler.dim_ < 64 ? 64 / sampler.dim_ : 1;
+      numerator_.resize(tile_ * sampler.dim_);
+      scale_.resize(tile_ * sampler.dim_);
+      for (std::size_t t = 0; t < scale_.size(); ++t) scale_[t] = axes_[t % sampler.dim_].scale;
     }
   }
 
@@ -166,8 +178,42 @@ class HaltonSampler::Cursor {
       State& s = axes_[d];
       if (++s.lowest == s.group_base) [[unlikely]] {
         s.lowest = 0;
+        const bool fitted = s.fits;
         s.upper = sampler_->upper_groups(++s.upper_index, d, s.fits);
+        unfit_ += fitted && !s.fits;  // (indices only grow: a numerator never fits again)
       }
+    }
+  }
+
+  // The next out.size()/dim() points (row-major) and steps past them: the values of point();
+  // next() for each, bit for bit. With digit_permutation, per tile of ⌊64/dim⌋ points the
+  // integer numerators are built (one table look-up and multiply-add per coordinate), then
+  // divided and clamped by one vectorised loop (halton_finish_block); points with an axis whose
+  // numerator does not fit (indices beyond ~2⁵³), and the other randomisations, go one by one.
+  void points(std::span<double> out) {
+    const std::size_t dim = sampler_->dim_;
+    if (out.size() % dim != 0) [[unlikely]]
+      detail::throw_invalid("HaltonSampler::Cursor::points: " + std::to_string(out.size()) +
+                            " values are not whole points of dimension " + std::to_string(dim));
+    const std::size_t count = out.size() / dim;
+    for (std::size_t p = 0; p < count;) {
+      if (!incremental_ || unfit_ != 0) [[unlikely]] {
+        point(out.subspan(p * dim, dim));
+        next();
+        ++p;
+        continue;
+      }
+      const std::size_t limit = count - p < tile_ ? count - p : tile_;
+      std::size_t np = 0;
+      for (std::int64_t* r = numerator_.data(); np < limit && unfit_ == 0; ++np, r += dim) {
+        for (std::size_t d = 0; d < dim; ++d) {
+          const State& s = axes_[d];
+          r[d] = static_cast<std::int64_t>(s.table[s.lowest] * s.weight + s.upper);
+        }
+        next();
+      }
+      detail::halton_finish_block(numerator_.data(), scale_.data(), out.data() + p * dim, np * dim);
+      p += np;
     }
   }
 
@@ -186,6 +232,10 @@ class HaltonSampler::Cursor {
   std::uint64_t index_;
   bool incremental_;
   std::vector<State> axes_;
+  std::size_t unfit_ = 0;  // axes whose numerator does not fit (State::fits false)
+  std::size_t tile_ = 1;   // points per tile of points()
+  std::vector<std::int64_t> numerator_;  // one tile of numerators
+  std::vector<double> scale_;            // B^G of each coordinate of a tile
 };
 
 inline HaltonSampler::Cursor HaltonSampler::cursor(std::uint64_t index) const {

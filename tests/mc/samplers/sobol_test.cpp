@@ -389,7 +389,9 @@ TEST(SobolSampler, CursorPointsMatchRandomAccess) {
           ASSERT_EQ(cursor.index(), i);
         }
         std::vector<double> wrong(dim + 1);
-        if (dim > 1) EXPECT_THROW(cursor.points(wrong), std::invalid_argument);
+        if (dim > 1) {
+          EXPECT_THROW(cursor.points(wrong), std::invalid_argument);
+        }
       }
     }
 }

@@ -33,14 +33,15 @@ Estimate latin_hypercube(const F& f, const Box& box, std::uint64_t points_per_re
   const double volume = box.volume();
   std::vector<double> values(replicates);
   parallel_for_index(replicates, options.threads, [&](std::uint64_t r) {
-    // The permutations (4 bytes per coordinate, axis-major); then blocks of points get their
-    // intervals gathered, are jittered (vectorised, numbers drawn in blocks), mapped and
-    // evaluated: the same numbers, in the same order, as design.generate(), without its
-    // n × d doubles. Separating the RNG loop from the f loop lets both pipeline.
+    // The permutations (4 bytes per coordinate, axis-major; axis 0 the identity, which leaves
+    // the distribution of the sum unchanged: LatinHypercube::permutations_for_sum); then
+    // blocks of points get their intervals gathered, are jittered (vectorised, numbers drawn in
+    // blocks), mapped and evaluated, without generate()'s n × d doubles. Separating the RNG
+    // loop from the f loop lets both pipeline.
     RandomStream rng(options.seed, r);
     const std::uint64_t n = points_per_replicate;
     std::vector<std::uint32_t> perm(n * d);
-    design.permutations(rng, perm);
+    design.permutations_for_sum(rng, perm);
     constexpr std::uint64_t block = kPointBlock;
     std::vector<double> points(block * d);
     std::vector<std::uint32_t> cells(block * d);  // the block's intervals, point-major

@@ -62,6 +62,21 @@ class LatinHypercube {
     for (std::size_t j = 0; j < dim_; ++j) random_permutation(rng, perm.data() + j * n, n, 1);
   }
 
+  // For estimators symmetric in the points (a sum of f): axis 0's permutation the identity,
+  // axes 1 … dim−1 drawn as permutations() draws them. The point *set* has the distribution of
+  // generate()'s: relabel point i as π_0⁻¹(i); the σ_j = π_j∘π_0⁻¹ are again independent
+  // uniform permutations, and the jitters stay iid. So a sum over the points has exactly the
+  // distribution it has with dim permutations, for one shuffle fewer (half the shuffling at
+  // d = 2). The points themselves are not exchangeable (point i lies in interval i of axis 0):
+  // never take a subset of them.
+  void permutations_for_sum(RandomStream& rng, std::span<std::uint32_t> perm) const {
+    detail::check_size(perm.size(), static_cast<std::size_t>(n_) * dim_,
+                       "LatinHypercube::permutations_for_sum");
+    const std::size_t n = static_cast<std::size_t>(n_);
+    for (std::size_t i = 0; i < n; ++i) perm[i] = static_cast<std::uint32_t>(i);
+    for (std::size_t j = 1; j < dim_; ++j) random_permutation(rng, perm.data() + j * n, n, 1);
+  }
+
   // x[t] = (interval[t] + u_t)/n for out.size() uniforms u_t of rng, in order: the jitter of
   // generate(), which gives point i's coordinates intervals π_0(i), …, π_(dim−1)(i); called on
   // consecutive stretches of those, it gives generate()'s points.

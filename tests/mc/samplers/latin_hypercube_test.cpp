@@ -111,6 +111,26 @@ TEST(LatinHypercube, RejectsBadArguments) {
   EXPECT_THROW(lhs.generate(rng, wrong), std::invalid_argument);
 }
 
+// permutations_for_sum(): axis 0 the identity, axes 1 … dim−1 exactly the permutations that
+// permutations() draws for axes 0 … dim−2 from the same stream (so each is a uniform
+// permutation, independent of the others: random_permutation's own tests), and the stream is
+// left where permutations() of dim − 1 axes leaves it.
+TEST(LatinHypercube, PermutationsForSumFixAxisZeroOnly) {
+  for (auto [dim, n] : {std::pair<std::size_t, std::uint64_t>{1, 5}, {2, 7}, {5, 300}}) {
+    const LatinHypercube lhs(dim, n), fewer(dim > 1 ? dim - 1 : 1, n);
+    std::vector<std::uint32_t> sum_perm(n * dim), plain(n * (dim > 1 ? dim - 1 : 1));
+    RandomStream ra(3, n), rb(3, n);
+    lhs.permutations_for_sum(ra, sum_perm);
+    for (std::uint64_t i = 0; i < n; ++i) ASSERT_EQ(sum_perm[i], i);
+    if (dim > 1) {
+      fewer.permutations(rb, plain);
+      for (std::size_t j = 1; j < dim; ++j)
+        for (std::uint64_t i = 0; i < n; ++i) ASSERT_EQ(sum_perm[j * n + i], plain[(j - 1) * n + i]) << dim << " " << j;
+      EXPECT_EQ(ra.next_u32(), rb.next_u32());
+    }
+  }
+}
+
 // permutations() + jitter() on consecutive stretches of points (of any lengths) draw the
 // same numbers as generate(), so the estimator (which never stores the n × d doubles)
 // evaluates exactly generate()'s design; perm is axis-major and holds π_j(i) at j·n + i.

@@ -101,6 +101,22 @@ std::optional<TriangleHit> intersect(const Triangle& tri, const Ray& ray) {
   return TriangleHit{t, {1.0 - u - v, u}};
 }
 
+namespace {
+// pbrt-v4's orientation of a triangle hit: with a vertex normal N (unit, or degenerate), the
+// geometric normal n turns to N's side and N is the shading normal (ng where N is degenerate);
+// without one, ReverseOrientation (flip) turns ng and ns = ng.
+void orient_normals(Vec3 n, const Vec3* vertex_normal, bool flip, Vec3& ng, Vec3& ns) {
+  ng = n;
+  if (vertex_normal) {
+    if (dot(ng, *vertex_normal) < 0.0) ng = -ng;
+    ns = length_squared(*vertex_normal) > 0.5 ? face_forward(*vertex_normal, ng) : ng;
+  } else {
+    if (flip) ng = -ng;
+    ns = ng;
+  }
+}
+}  // namespace
+
 TriangleFrame triangle_frame(const TriangleMeshShape& mesh, std::size_t i) {
   const Triangle tri = triangle(mesh, i);
   TriangleFrame f;
@@ -124,17 +140,8 @@ TriangleFrame triangle_frame(const TriangleMeshShape& mesh, std::size_t i) {
   if (!has_normals || (tri.n0.x == tri.n1.x && tri.n0.y == tri.n1.y && tri.n0.z == tri.n1.z &&
                        tri.n0.x == tri.n2.x && tri.n0.y == tri.n2.y && tri.n0.z == tri.n2.z)) {
     f.constant_shading = true;
-    f.ng = f.n;
-    f.ns = f.n;
-    if (has_normals) {  // as triangle_interaction does with N = N0
-      const Vec3 ns = unit(tri.n0);
-      if (dot(f.ng, ns) < 0.0) f.ng = -f.ng;
-      f.ns = f.ng;
-      if (length_squared(ns) > 0.5) f.ns = face_forward(ns, f.ng);
-    } else if (mesh.flip_normals) {
-      f.ng = -f.ng;
-      f.ns = f.ng;
-    }
+    const Vec3 n0 = has_normals ? unit(tri.n0) : Vec3{};  // as triangle_interaction does with N = N0
+    orient_normals(f.n, has_normals ? &n0 : nullptr, mesh.flip_normals, f.ng, f.ns);
     f.shading = (!mesh.uvs.empty() && f.has_dpdu) ? frame_from_tangent(f.ns, f.dpdu) : Frame::from_normal(f.ns);
   }
   return f;
@@ -170,18 +177,13 @@ SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const Tri
     }
     return si;
   }
-  si.ng = frame.n;
-  si.ns = si.ng;
   if (!mesh.normals.empty()) {
-    // Interpolated N, normalised once: it orients ng (pbrt-v4) and is the shading normal.
-    const Vec3 ns = unit(vertex(mesh.normals, i0) * b.x + vertex(mesh.normals, i1) * b.y +
-                         vertex(mesh.normals, i2) * b2);
-    if (dot(si.ng, ns) < 0.0) si.ng = -si.ng;
-    si.ns = si.ng;
-    if (length_squared(ns) > 0.5) si.ns = face_forward(ns, si.ng);
-  } else if (mesh.flip_normals) {
-    si.ng = -si.ng;
-    si.ns = si.ng;
+    // Interpolated N, normalised once.
+    const Vec3 n = unit(vertex(mesh.normals, i0) * b.x + vertex(mesh.normals, i1) * b.y +
+                        vertex(mesh.normals, i2) * b2);
+    orient_normals(frame.n, &n, mesh.flip_normals, si.ng, si.ns);
+  } else {
+    orient_normals(frame.n, nullptr, mesh.flip_normals, si.ng, si.ns);
   }
   if (!mesh.uvs.empty()) {
     const Vec2 uv0{mesh.uvs[2 * i0], mesh.uvs[2 * i0 + 1]};

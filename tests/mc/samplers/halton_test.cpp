@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "mc/samplers/cursor_check.h"
 #include "mc/samplers/statistics.h"
 
 namespace ruleta::mc {
@@ -246,25 +247,8 @@ TEST(HaltonSampler, CursorPointsMatchRandomAccess) {
   for (HaltonRandomization r : kAll)
     for (std::size_t dim : {1u, 2u, 3u, 8u, 40u, 70u}) {
       HaltonSampler h(dim, 22, r);
-      std::vector<double> want(dim);
-      for (std::uint64_t start : {0ull, 250ull, 123456ull, (1ull << 53) - 700, (1ull << 63) + 5}) {
-        auto cursor = h.cursor(start);
-        std::uint64_t i = start;
-        for (std::size_t count : {1u, 7u, 64u, 65u, 300u, 0u, 400u}) {
-          std::vector<double> got(count * dim);
-          cursor.points(got);
-          for (std::size_t p = 0; p < count; ++p, ++i) {
-            h.point(i, want);
-            for (std::size_t d = 0; d < dim; ++d)
-              ASSERT_EQ(got[p * dim + d], want[d]) << "index " << i << " dim " << d << " of " << dim;
-          }
-          ASSERT_EQ(cursor.index(), i);
-        }
-        std::vector<double> wrong(dim + 1);
-        if (dim > 1) {
-          EXPECT_THROW(cursor.points(wrong), std::invalid_argument);
-        }
-      }
+      test::expect_cursor_points_match_point(h, dim, {0ull, 250ull, 123456ull, (1ull << 53) - 700, (1ull << 63) + 5},
+                                             {1u, 7u, 64u, 65u, 300u, 0u, 400u});
     }
 }
 

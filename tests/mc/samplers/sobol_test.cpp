@@ -12,6 +12,7 @@
 
 #include "mc/rng.h"
 #include "mc/samplers/sha256.h"
+#include "mc/samplers/cursor_check.h"
 #include "mc/samplers/statistics.h"
 
 namespace ruleta::mc {
@@ -374,25 +375,7 @@ TEST(SobolSampler, CursorPointsMatchRandomAccess) {
     for (std::size_t dim : {1u, 2u, 3u, 8u, 63u, 64u, 70u}) {
       SobolSampler s(dim, 12, sc);
       EXPECT_EQ(s.tile_points(), dim < 64 ? 64 / dim : 1u);
-      std::vector<double> want(dim);
-      for (std::uint64_t start : {0ull, 5ull, (1ull << 40) - 3}) {
-        auto cursor = s.cursor(start);
-        std::uint64_t i = start;
-        for (std::size_t count : {1u, 7u, 64u, 65u, 200u, 0u, 3u}) {
-          std::vector<double> got(count * dim);
-          cursor.points(got);
-          for (std::size_t p = 0; p < count; ++p, ++i) {
-            s.point(i, want);
-            for (std::size_t d = 0; d < dim; ++d)
-              ASSERT_EQ(got[p * dim + d], want[d]) << "index " << i << " dim " << d << " of " << dim;
-          }
-          ASSERT_EQ(cursor.index(), i);
-        }
-        std::vector<double> wrong(dim + 1);
-        if (dim > 1) {
-          EXPECT_THROW(cursor.points(wrong), std::invalid_argument);
-        }
-      }
+      test::expect_cursor_points_match_point(s, dim, {0ull, 5ull, (1ull << 40) - 3}, {1u, 7u, 64u, 65u, 200u, 0u, 3u});
     }
 }
 

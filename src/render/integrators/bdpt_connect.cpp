@@ -45,6 +45,8 @@ bool sample_light_vertex(const Context& ctx, const PathVertex& from, PixelSample
   const Vec2 u = sampler.get2d();
   const auto chosen = ctx.scene.light_sampler->sample(u_light);
   if (!chosen) return false;
+  // From the camera (t = 1): depth-0 paths of non-delta lights belong to s = 0 (bdpt_mis.h).
+  if (from.kind == VertexKind::camera && !chosen->light->is_delta()) return false;
   const auto ls = chosen->light->sample_li(context_of(from), u);
   if (!ls || !(ls->pdf_solid_angle > 0.0) || ls->radiance.is_black()) return false;
   v.kind = VertexKind::light;

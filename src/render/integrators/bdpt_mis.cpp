@@ -12,6 +12,8 @@ bool strategy_allowed(const MisPath& path, int s) {
   if (s < 0 || s > n - 1) return false;
   if (path.max_light_vertices >= 0 && s > path.max_light_vertices) return false;
   if (s == 0) return !path.delta_light;
+  // Depth 0 (x_0 seen by the camera, n = 2): s = 1 only for a delta light, which s = 0 cannot hit.
+  if (s == 1 && n == 2 && !path.delta_light) return false;
   return !path.vertices[s - 1].delta && !path.vertices[s].delta;
 }
 

@@ -17,7 +17,12 @@
 //
 // A strategy j cannot make the path (and is left out of the sum) when it would connect at a
 // delta vertex (x_{j−1} or x_j specular), when j = 0 and x_0 is a delta light, when j exceeds
-// the max_light_vertices restriction, or when one of its densities is 0.
+// the max_light_vertices restriction, or when one of its densities is 0. Paths of depth 0 (an
+// emitter seen directly, n = 2) are left to s = 0 alone unless x_0 is a delta light: s = 1,
+// t = 1 (a light sample splatted through the pinhole) is not run for them — as in pbrt's BDPT
+// (pbrt-v3 §16.3.4 skips (1, 1) and weights depth-0 paths 1). For an emitter of constant
+// radiance the camera ray that hits it is already an exact estimate of what the pixel sees, so
+// the splats only added noise, and they cost a light sample and a ray per camera sample.
 //
 // x_0 at infinity (infinite or distant light; x_0 stands for the direction w toward the light):
 // x_0 is measured in solid angle — pE_0 and pN per sr at x_1, pO = light pmf × pdf_dir(w) (1 for

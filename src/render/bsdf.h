@@ -32,9 +32,27 @@ struct BsdfSample {
   double eta = 1.0;              // relative index η_t/η_i of a refraction (1 otherwise)
 };
 
+// The other direction of transport: the mode in which wo is sampled from wi.
+constexpr TransportMode adjoint(TransportMode m) {
+  return m == TransportMode::radiance ? TransportMode::importance : TransportMode::radiance;
+}
+
+// What a bidirectional connection needs at a vertex, from one call (Mitsuba's eval_pdf, plus
+// the reverse density): f(wo, wi), the density of wi sampled from wo, and of wo from wi.
+struct BsdfEval {
+  Rgb f;                     // f(wo, wi, mode)
+  double pdf = 0.0;          // pdf_solid_angle(wo, wi, mode)
+  double pdf_reverse = 0.0;  // pdf_solid_angle(wi, wo, adjoint(mode))
+};
+
 class Bsdf {
  public:
   virtual ~Bsdf() = default;
+  // f and both densities; a BSDF may override this when they share work (exactly the three
+  // values of the separate calls: tests/render/bsdf_evaluate_test.cpp).
+  virtual BsdfEval evaluate(Vec3 wo, Vec3 wi, TransportMode mode) const {
+    return {f(wo, wi, mode), pdf_solid_angle(wo, wi, mode), pdf_solid_angle(wi, wo, adjoint(mode))};
+  }
   // f(wo, wi), 0 for a purely specular BSDF.
   virtual Rgb f(Vec3 wo, Vec3 wi, TransportMode mode) const = 0;
   virtual double pdf_solid_angle(Vec3 wo, Vec3 wi, TransportMode mode) const = 0;

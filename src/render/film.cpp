@@ -18,11 +18,20 @@ void Film::add_splat(Vec2 raster, const Rgb& value, const Filter& filter, int y0
   // Pixels j with |raster − (j + ½)| ≤ r per axis.
   const int xa = std::max(0, int(std::ceil(raster.x - 0.5 - r.x))), xb = std::min(width_ - 1, int(std::floor(raster.x - 0.5 + r.x)));
   const int ya = std::max(y0, int(std::ceil(raster.y - 0.5 - r.y))), yb = std::min(y1 - 1, int(std::floor(raster.y - 0.5 + r.y)));
-  for (int y = ya; y <= yb; ++y)
+  // The filter is separable: its column factors once, then one product per pixel.
+  constexpr int kMaxColumns = 32;
+  double wx[kMaxColumns];
+  const bool table = xb - xa + 1 <= kMaxColumns;
+  if (table)
+    for (int x = xa; x <= xb; ++x) wx[x - xa] = filter.pdf_axis(0, raster.x - (x + 0.5));
+  for (int y = ya; y <= yb; ++y) {
+    const double wy = filter.pdf_axis(1, raster.y - (y + 0.5));
+    if (!(wy > 0.0)) continue;
     for (int x = xa; x <= xb; ++x) {
-      const double w = filter.pdf({raster.x - (x + 0.5), raster.y - (y + 0.5)});
+      const double w = (table ? wx[x - xa] : filter.pdf_axis(0, raster.x - (x + 0.5))) * wy;
       if (w > 0.0) splats_[index(x, y)] += value * w;
     }
+  }
 }
 
 Rgb Film::mean(int x, int y) const {

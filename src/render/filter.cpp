@@ -54,13 +54,13 @@ Vec2 Filter::sample(Vec2 u) const {
   return {};
 }
 
-double Filter::pdf(Vec2 d) const {
-  if (std::abs(d.x) > radius_.x || std::abs(d.y) > radius_.y) return 0.0;
+double Filter::pdf_axis(int axis, double d) const {
+  const double r = axis == 0 ? radius_.x : radius_.y;
+  if (std::abs(d) > r) return 0.0;
   switch (kind_) {
-    case Kind::box: return 1.0 / (4 * radius_.x * radius_.y);
-    case Kind::triangle:
-      return (1 - std::abs(d.x) / radius_.x) / radius_.x * (1 - std::abs(d.y) / radius_.y) / radius_.y;
-    case Kind::gaussian: return gx_->pdf(d.x) * gy_->pdf(d.y);
+    case Kind::box: return 1.0 / (2 * r);
+    case Kind::triangle: return (1 - std::abs(d) / r) / r;
+    case Kind::gaussian: return (axis == 0 ? gx_ : gy_)->pdf(d);
   }
   return 0.0;
 }

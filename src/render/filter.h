@@ -24,8 +24,10 @@ class Filter {
 
   // An offset δ ∈ [−r, r]² from the pixel centre, distributed ∝ f.
   Vec2 sample(Vec2 u) const;
-  // The filter's normalised density at δ (for tests).
-  double pdf(Vec2 delta) const;
+  // The filter's normalised density at δ: a product pdf_axis(0, δx) · pdf_axis(1, δy), since
+  // all three filters are separable (splats use the factors: one per column and row).
+  double pdf(Vec2 delta) const { return pdf_axis(0, delta.x) * pdf_axis(1, delta.y); }
+  double pdf_axis(int axis, double d) const;
   Kind kind() const { return kind_; }
   Vec2 radius() const { return radius_; }
 

@@ -11,8 +11,8 @@
 // - over all strategies that can make a path, strategy_weight sums to 1; no weight is NaN;
 // - on scenes with an infinite or distant light, strategies s ≥ 2 from a light vertex at
 //   infinity are made and get weight > 0 (light sub-paths from those lights exist);
-// - what a surface vertex caches for the connections (its BSDF's flags, ω_o and the direction
-//   to its own sub-path predecessor in the shading frame) is what it would recompute (exactly:
+// - what a surface vertex caches for the connections (its BSDF's flags, and ω_o — the direction
+//   to its own sub-path predecessor — in the shading frame) is what it would recompute (exactly:
 //   the same expressions on the same stored positions).
 // Deterministic (fixed seeds, no statistics): tolerances are rounding only.
 #include <gtest/gtest.h>
@@ -155,10 +155,9 @@ TEST_P(BdptMis, WeightsOfEveryPathSumToOne) {
         ASSERT_NE(v.bsdf, nullptr);
         EXPECT_EQ(v.is_delta(), v.bsdf->is_specular()) << c.label;
         EXPECT_EQ(v.connectible(), v.bsdf->has_smooth_part()) << c.label;
-        EXPECT_TRUE(v.wo_local == v.si.shading.to_local(v.si.wo)) << c.label;
         // Light-side vertices (i < s) came from x_{i−1}, camera-side ones from x_{i+1}.
         const PathVertex& pred = i < r.s ? r.path[i - 1] : r.path[i + 1];
-        EXPECT_TRUE(v.prev_local == v.si.shading.to_local(render::bdpt::direction(v, pred)))
+        EXPECT_TRUE(v.wo_local == v.si.shading.to_local(render::bdpt::direction(v, pred)))
             << c.label << " s=" << r.s << " t=" << r.t << " i=" << i;
       }
       // Incremental densities = recomputed ones (where they enter a weight).

@@ -13,12 +13,19 @@ LightSampleContext context_of(const PathVertex& v) {
   return {v.p(), {}, {}};
 }
 
-// f at a surface vertex toward `w` (world; wi = w in its shading frame), with its shading cosine;
-// importance transport adds Veach's shading-normal correction.
-Rgb scatter(const PathVertex& v, Vec3 w, Vec3 wi, TransportMode mode) {
-  Rgb f = v.bsdf->f(v.wo_local, wi, mode) * std::abs(wi.z);
-  if (mode == TransportMode::importance) f *= shading_normal_correction(v.si, v.si.wo, w);
-  return f;
+// At a surface vertex v toward `w` (world; wi = w in its shading frame): f with its shading
+// cosine (importance transport adds Veach's shading-normal correction), the density of wi from
+// v's predecessor side (in `mode`) and of the predecessor from wi (adjoint), per sr — one BSDF
+// call for the value of the contribution and the two densities the connection changes at v.
+struct Scattering {
+  Rgb f;
+  double pdf = 0.0, pdf_reverse = 0.0;
+};
+Scattering scatter(const PathVertex& v, Vec3 w, Vec3 wi, TransportMode mode) {
+  const BsdfEval e = v.bsdf->evaluate(v.wo_local, wi, mode);
+  Scattering r{e.f * std::abs(wi.z), e.pdf, e.pdf_reverse};
+  if (mode == TransportMode::importance) r.f *= shading_normal_correction(v.si, v.si.wo, w);
+  return r;
 }
 
 // pdf_solid_angle → area density at `to` for a segment d = to − from (to not at infinity);
@@ -30,11 +37,10 @@ double area_density(double pdf, const PathVertex& to, Vec3 d, double d2) {
 }
 
 // The density (area at `prev`, v's own previous sub-path vertex) with which the surface vertex v,
-// arrived at from the local direction w_in, generates `prev` — pdf_next(v, ·, prev) with both
-// directions already in v's shading frame.
-double pdf_onward(const PathVertex& v, Vec3 w_in, const PathVertex& prev, TransportMode mode) {
+// arrived at from the connection, generates `prev`: the reverse density of its BSDF call.
+double pdf_onward(const PathVertex& v, const Scattering& at_v, const PathVertex& prev) {
   if (v.is_delta()) return 1.0;
-  return to_area_density(v.bsdf->pdf_solid_angle(w_in, v.prev_local, mode), v, prev);
+  return to_area_density(at_v.pdf_reverse, v, prev);
 }
 
 // A fresh next-event sample seen from vertex `from` (a surface, or the camera), written into `v`
@@ -127,7 +133,7 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
     if (!sample_light_vertex(ctx, pt, sampler, y0, Le_over_pdf)) return std::nullopt;
     qs = &y0;
     const Vec3 wi = y0.w;  // unit, from pt toward the light
-    Vec3 wi_local;
+    Scattering at_pt;
     if (t == 1) {
       const auto dir = camera_direction(cam, wi, ctx.margin);
       if (!dir) return std::nullopt;
@@ -135,8 +141,8 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
       c.raster = dir->raster;
       c.unweighted = Le_over_pdf * (dir->importance * dot(wi, cam.forward()));
     } else {
-      wi_local = pt.si.shading.to_local(wi);
-      c.unweighted = pt.beta * scatter(pt, wi, wi_local, TransportMode::radiance) * Le_over_pdf;
+      at_pt = scatter(pt, wi, pt.si.shading.to_local(wi), TransportMode::radiance);
+      c.unweighted = pt.beta * at_pt.f * Le_over_pdf;
     }
     if (c.unweighted.is_black()) return std::nullopt;
     ++stats.rays, ++stats.shadow_rays;
@@ -150,23 +156,22 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
     if (y0.at_infinity()) {
       // From infinity: the origin disk's area density × |cos| at pt; pt → y_0 per sr.
       mv[1].pdf_light = pdf_next(y0, nullptr, pt, cam, ctx.margin, TransportMode::importance);
-      mv[0].pdf_camera = pdf_next(pt, ptm, y0, cam, ctx.margin, TransportMode::radiance);
-      if (ptm) mv[2].pdf_light = pdf_onward(pt, wi_local, *ptm, TransportMode::importance);
+      // pt → y_0 per sr (no area conversion at infinity); y_0 → pt → z_{t−2} (importance).
+      mv[0].pdf_camera = pt.kind == VertexKind::camera ? pdf_next(pt, ptm, y0, cam, ctx.margin, TransportMode::radiance)
+                         : pt.is_delta()                ? 1.0
+                                                        : at_pt.pdf;
+      if (ptm) mv[2].pdf_light = pdf_onward(pt, at_pt, *ptm);
     } else {
       mv[1].pdf_light = pdf_next(y0, nullptr, pt, cam, ctx.margin, TransportMode::importance);
       if (t == 1) {
         mv[0].pdf_camera = pdf_next(pt, ptm, y0, cam, ctx.margin, TransportMode::radiance);
       } else {
-        // pt → y_0 (radiance) and y_0 → pt → z_{t−2} (importance), with the light direction
-        // already in pt's frame; y_0's side: −wi toward pt.
+        // pt → y_0 (radiance) and y_0 → pt → z_{t−2} (importance), from the BSDF call of the
+        // contribution (toward the sampled direction wi to y_0).
         const Vec3 d = y0.p() - pt.p();
         const double d2 = length_squared(d);
-        const Vec3 wn_local = pt.si.shading.to_local(normalize(d));
-        mv[0].pdf_camera = pt.is_delta() ? 1.0
-                           : d2 > 0.0 ? area_density(pt.bsdf->pdf_solid_angle(pt.prev_local, wn_local,
-                                                                               TransportMode::radiance), y0, d, d2)
-                                      : 0.0;
-        mv[2].pdf_light = pdf_onward(pt, wn_local, *ptm, TransportMode::importance);
+        mv[0].pdf_camera = pt.is_delta() ? 1.0 : d2 > 0.0 ? area_density(at_pt.pdf, y0, d, d2) : 0.0;
+        mv[2].pdf_light = pdf_onward(pt, at_pt, *ptm);
       }
     }
   } else {
@@ -178,19 +183,16 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
       c.splat = true;
       c.raster = cc->raster;
       const Vec3 wq = qs->si.shading.to_local(cc->wi);  // toward the camera (= direction(qs, camera))
-      c.unweighted = qs->beta * scatter(*qs, cc->wi, wq, TransportMode::importance) *
-                     (cc->importance * cc->cos_camera / (cc->distance * cc->distance));
+      const Scattering at_q = scatter(*qs, cc->wi, wq, TransportMode::importance);
+      c.unweighted = qs->beta * at_q.f * (cc->importance * cc->cos_camera / (cc->distance * cc->distance));
       if (c.unweighted.is_black()) return std::nullopt;
       ++stats.rays, ++stats.shadow_rays;
       if (scene.occluded(segment(*qs, pt))) return std::nullopt;
       stored_densities(light, s, camera, t, &light[0], mv);
-      mv[s].pdf_light = qs->is_delta()
-                            ? 1.0
-                            : to_area_density(qs->bsdf->pdf_solid_angle(qs->prev_local, wq, TransportMode::importance),
-                                              *qs, pt);
+      mv[s].pdf_light = qs->is_delta() ? 1.0 : to_area_density(at_q.pdf, *qs, pt);
       // The camera's density of y_{s−1}: pdf_dir toward it (−wi, the direction of cc), per area.
       mv[s - 1].pdf_camera = to_area_density(cc->pdf_direction, pt, *qs);
-      mv[s - 2].pdf_camera = pdf_onward(*qs, wq, *qsm, TransportMode::radiance);
+      mv[s - 2].pdf_camera = pdf_onward(*qs, at_q, *qsm);
     } else {
       // One segment d = z_{t−1} − y_{s−1} serves the two BSDFs and the four densities the
       // connection changes, each direction taken into each shading frame once.
@@ -199,22 +201,19 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
       if (!(d2 > 0.0)) return std::nullopt;
       const Vec3 w = d / std::sqrt(d2);  // qs → pt (= normalize(d))
       const Vec3 wq = qs->si.shading.to_local(w), wp = pt.si.shading.to_local(-w);
-      c.unweighted = qs->beta * scatter(*qs, w, wq, TransportMode::importance) *
-                     scatter(pt, -w, wp, TransportMode::radiance) * pt.beta * (1.0 / d2);
+      const Scattering at_q = scatter(*qs, w, wq, TransportMode::importance);
+      const Scattering at_p = scatter(pt, -w, wp, TransportMode::radiance);
+      c.unweighted = qs->beta * at_q.f * at_p.f * pt.beta * (1.0 / d2);
       if (c.unweighted.is_black()) return std::nullopt;
       ++stats.rays, ++stats.shadow_rays;
       if (scene.occluded(segment(*qs, pt))) return std::nullopt;
       stored_densities(light, s, camera, t, &light[0], mv);
       // y_{s−1} → z_{t−1} (importance) and z_{t−1} → y_{s−1} (radiance), per area at the end.
-      mv[s].pdf_light = qs->is_delta() ? 1.0
-                        : area_density(qs->bsdf->pdf_solid_angle(qs->prev_local, wq, TransportMode::importance), pt, d,
-                                       d2);
-      mv[s - 1].pdf_camera =
-          pt.is_delta() ? 1.0
-                        : area_density(pt.bsdf->pdf_solid_angle(pt.prev_local, wp, TransportMode::radiance), *qs, -d, d2);
+      mv[s].pdf_light = qs->is_delta() ? 1.0 : area_density(at_q.pdf, pt, d, d2);
+      mv[s - 1].pdf_camera = pt.is_delta() ? 1.0 : area_density(at_p.pdf, *qs, -d, d2);
       // y_{s−1} → z_{t−1} → z_{t−2} (importance) and z_{t−1} → y_{s−1} → y_{s−2} (radiance).
-      mv[s + 1].pdf_light = pdf_onward(pt, wp, *ptm, TransportMode::importance);
-      mv[s - 2].pdf_camera = pdf_onward(*qs, wq, *qsm, TransportMode::radiance);
+      mv[s + 1].pdf_light = pdf_onward(pt, at_p, *ptm);
+      mv[s - 2].pdf_camera = pdf_onward(*qs, at_q, *qsm);
     }
     const PathVertex& x0 = light[0];
     mis.pdf_origin = x0.pdf_fwd;

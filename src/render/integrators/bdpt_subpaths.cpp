@@ -34,8 +34,8 @@ void random_walk(const Context& ctx, Ray ray, Rgb beta, double pdf_dir, Transpor
       }
       return;
     }
-    // Built in place (no copy of the large vertex): the hit, its BSDF's flags and the two
-    // directions every connection at this vertex needs in the shading frame.
+    // Built in place (no copy of the large vertex): the hit, its BSDF's flags and ω_o in the
+    // shading frame, which every connection at this vertex needs.
     PathVertex& cur = path.emplace_back();
     cur.kind = VertexKind::surface;
     cur.si = *hit;
@@ -43,8 +43,7 @@ void random_walk(const Context& ctx, Ray ray, Rgb beta, double pdf_dir, Transpor
     cur.light = hit->area_light;
     cur.beta = beta;
     cur.pdf_fwd = through_delta ? 1.0 : to_area_density(pdf_dir, path[path.size() - 2], cur);
-    cur.wo_local = cur.si.shading.to_local(cur.si.wo);
-    cur.prev_local = cur.si.shading.to_local(direction(cur, path[path.size() - 2]));
+    cur.wo_local = cur.si.shading.to_local(direction(cur, path[path.size() - 2]));
     if (path.size() >= max_vertices) return;
 
     const Vec3 wo = cur.wo_local;
@@ -58,8 +57,7 @@ void random_walk(const Context& ctx, Ray ray, Rgb beta, double pdf_dir, Transpor
       pdf_dir = 1.0;
     } else {
       pdf_dir = bs->pdf_solid_angle;
-      const TransportMode other = mode == TransportMode::radiance ? TransportMode::importance : TransportMode::radiance;
-      pdf_rev = to_area_density(cur.bsdf->pdf_solid_angle(bs->wi, wo, other), cur, path[path.size() - 2]);
+      pdf_rev = to_area_density(cur.bsdf->pdf_solid_angle(bs->wi, wo, adjoint(mode)), cur, path[path.size() - 2]);
     }
     path[path.size() - 2].pdf_rev = pdf_rev;
     beta *= bs->weight;

@@ -45,8 +45,10 @@ struct PathVertex {
   // Cached when a surface vertex is made (set_bsdf), so connections make no virtual calls for them:
   bool delta = false;              // bsdf->is_specular()
   bool smooth = false;             // bsdf->has_smooth_part()
-  Vec3 wo_local;                   // si.wo in the shading frame
-  Vec3 prev_local;                 // direction(*this, previous vertex of its own sub-path), shading frame
+  // ω_o of a surface vertex in its shading frame: direction(*this, previous vertex of its own
+  // sub-path) — the segment the path really has (si.wo, the ray's direction, starts from the
+  // previous vertex's offset origin) — used alike for sampling, f and both densities.
+  Vec3 wo_local;
 
   Vec3 p() const { return si.p; }
   bool on_surface() const { return length_squared(si.ng) > 0.0; }

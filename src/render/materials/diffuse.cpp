@@ -21,6 +21,11 @@ double DiffuseBsdf::pdf_solid_angle(Vec3 wo, Vec3 wi, TransportMode) const {
   return same_hemisphere(wo, wi) ? abs_cos_theta(wi) * kInvPi : 0.0;
 }
 
+BsdfEval DiffuseBsdf::evaluate(Vec3 wo, Vec3 wi, TransportMode) const {
+  if (!same_hemisphere(wo, wi)) return {};
+  return {reflectance_ * kInvPi, abs_cos_theta(wi) * kInvPi, abs_cos_theta(wo) * kInvPi};
+}
+
 std::optional<BsdfSample> DiffuseBsdf::sample(Vec3 wo, double, Vec2 u, TransportMode) const {
   if (wo.z == 0.0) return std::nullopt;
   Vec3 wi = mc::square_to_cosine_hemisphere(u);

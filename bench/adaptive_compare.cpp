@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -48,9 +49,22 @@ struct Run {
 
 struct Summary {
   double median_error = 0, median_sigma = 0, coverage = 0, median_seconds = 0, evals_per_second = 0;
-  int flagged = 0, kept = 0;
+  int flagged = 0, kept = 0, covered = 0;
+  double sum_z2 = 0;  // Σ (error/σ̂)² over the kept runs
   std::uint64_t evaluations = 0;
 };
+
+// P(X/n < 0.9) for X ~ Binomial(n, p): the chance that a cell of n honest runs, each covered
+// with probability p, shows coverage below 90 %.
+double chance_below_90(int n, double p) {
+  double total = 0;
+  for (int k = 0; k <= n; ++k) {
+    if (!(static_cast<double>(k) < 0.9 * n)) break;
+    total += std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) + k * std::log(p) +
+                      (n - k) * std::log1p(-p));
+  }
+  return total;
+}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -75,11 +89,13 @@ Summary summarise(const std::vector<Run>& runs) {
     }
     ++s.kept;
     if (std::abs(r.error) < 2.0 * r.sigma) ++covered;
+    s.sum_z2 += r.sigma > 0 ? (r.error / r.sigma) * (r.error / r.sigma) : std::numeric_limits<double>::infinity();
   }
   for (double& e : err) e = std::abs(e);
   s.median_error = median(err);
   s.median_seconds = median(sec);
   s.median_sigma = median(sig);
+  s.covered = covered;
   s.coverage = s.kept > 0 ? static_cast<double>(covered) / s.kept : std::nan("");
   s.evals_per_second = time > 0 ? evals / time : 0;
   s.evaluations = static_cast<std::uint64_t>(evals / static_cast<double>(runs.size()));
@@ -346,6 +362,27 @@ int main(int argc, char** argv) {
           }
         }
     std::printf("- %s (%d of %d cells): %s\n", m.name.c_str(), misses, total, list.empty() ? "none" : list.c_str());
+  }
+  // Calibration: are the misses above more than honest error bars would show by chance? With
+  // Gaussian errors and exact σ a run is covered with probability 0.9545, so a cell of 20 runs
+  // falls below 90 % with probability 0.062 — a few of 72 cells by chance alone.
+  std::printf("\n**Calibration of σ̂ (all cells pooled, unflagged runs):** pooled coverage, rms of z = error/σ̂ (1 for "
+              "honest Gaussian errors), cells below 90 %% observed and expected by chance if every run were covered with "
+              "probability 0.9545\n\n| method | runs | pooled coverage | rms z | cells < 90 %% | expected by chance |\n"
+              "|---|---|---|---|---|---|\n");
+  for (const Method& m : methods) {
+    int runs = 0, covered = 0, below = 0;
+    double z2 = 0, expected = 0;
+    for (const auto& [k, sm] : cells) {
+      if (k.size() <= m.name.size() || k.compare(k.size() - m.name.size(), m.name.size(), m.name) != 0) continue;
+      if (k[k.size() - m.name.size() - 1] != '|') continue;
+      runs += sm.kept, covered += sm.covered, z2 += sm.sum_z2;
+      below += sm.kept > 0 && sm.coverage < 0.9;
+      expected += chance_below_90(sm.kept, 0.9545);
+    }
+    if (runs == 0) continue;
+    std::printf("| %s | %d | %.3f | %.2f | %d | %.1f |\n", m.name.c_str(), runs, static_cast<double>(covered) / runs,
+                std::sqrt(z2 / runs), below, expected);
   }
   std::printf("\n| method |");
   for (const Method& m : methods) std::printf(" %s |", m.name.c_str());

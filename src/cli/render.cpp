@@ -5,11 +5,14 @@
 // the image of the passes completed and exits with 130. A scene that does not parse is one
 // line `file:line:column: message` and exit code 2.
 //
-// Debugging bidirectional estimators: --write-strategies DIR writes, for bdpt, one image per
-// strategy (s, t) of its MIS-weighted contribution (DIR/s1_t2.exr) and of its unweighted one
-// (DIR/s1_t2_unweighted.exr); the weighted ones sum to the image. --verbose with --pixel X,Y
-// [--sample I] prints every camera sample (raster point, estimate) and, for bdpt, every
-// strategy's vertices, densities and MIS weights to stderr.
+// Debugging bidirectional estimators: --write-strategies DIR writes, for bdpt and lighttracer,
+// one image per strategy (s, t) of its MIS-weighted contribution (DIR/s1_t2.exr) and of its
+// unweighted one (DIR/s1_t2_unweighted.exr); the weighted ones sum to the image. Light tracing
+// has only the strategies (s, 1), each of weight 1 (the two images of a strategy are equal).
+// --verbose with --pixel X,Y [--sample I] prints every camera sample (raster point, estimate)
+// to stderr, and: for bdpt every strategy's vertices, densities and MIS weights; for
+// lighttracer every splat of the pixel's light paths as strategy (s, 1) with its vertices; for
+// path every vertex, light sample and MIS weight. path and randomwalk have no strategy images.
 #include <unistd.h>
 
 #include <atomic>
@@ -173,7 +176,9 @@ int run(const Args& a) {
   std::unique_ptr<render::StrategyImages> strategy_images;
   std::unique_ptr<render::PathPrinter> printer;
   if (!a.write_strategies.empty()) {
-    if (integrator_name != "bdpt") throw UsageError("--write-strategies needs --integrator bdpt");
+    if (integrator_name != "bdpt" && integrator_name != "lighttracer")
+      throw UsageError("--write-strategies needs --integrator bdpt or lighttracer (" + integrator_name +
+                       " records no strategies)");
     if (a.strategies_format != "exr" && a.strategies_format != "pfm" && a.strategies_format != "png")
       throw UsageError("--strategies-format must be exr, pfm or png, got '" + a.strategies_format + "'");
     if (!a.pixel.empty()) throw UsageError("--write-strategies renders the whole image: drop --pixel");
@@ -298,11 +303,12 @@ void register_render(CLI::App& app, int& exit_code) {
   cmd->add_option("--pixel", a->pixel, "render only pixel X,Y");
   cmd->add_option("--sample", a->sample, "with --pixel: only sample I");
   cmd->add_option("--write-strategies", a->write_strategies,
-                  "bdpt: write DIR/sS_tT.exr (MIS-weighted) and DIR/sS_tT_unweighted.exr per strategy");
+                  "bdpt, lighttracer: write DIR/sS_tT.exr (MIS-weighted) and DIR/sS_tT_unweighted.exr per strategy");
   cmd->add_option("--strategies-format", a->strategies_format, "--write-strategies images: exr, pfm or png")
       ->capture_default_str();
   cmd->add_option("--png", a->png, "also write the image to this file (any image format; for figures)");
-  cmd->add_flag("--verbose", a->verbose, "with --pixel: print camera samples and (bdpt) path vertices, pdfs, MIS weights");
+  cmd->add_flag("--verbose", a->verbose,
+                "with --pixel: print camera samples and (bdpt, lighttracer, path) path vertices, pdfs, MIS weights");
   cmd->add_flag("--quiet", a->quiet, "no progress bar, warnings or summary");
   cmd->callback([a, &exit_code] { exit_code = run(*a); });
 }

@@ -1,6 +1,7 @@
 // `ruleta render` with the bidirectional tools: --write-strategies writes one image per BDPT
 // strategy (weighted and unweighted) and the weighted ones sum to the bdpt image; --verbose
 // with --pixel prints the camera samples and every strategy's vertices, densities and weights.
+// The same for lighttracer: its strategies are (s, 1) with weight 1 and sum to its image.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -82,6 +83,68 @@ TEST(RenderBidirCli, VerbosePrintsVerticesPdfsAndWeights) {
   EXPECT_EQ(bad.exit_code, 2);
   const auto bad2 = ruleta("render " + scene + " --integrator path --write-strategies /tmp/x --quiet --outfile " + out);
   EXPECT_EQ(bad2.exit_code, 2);
+  EXPECT_NE(bad2.err.find("needs --integrator bdpt or lighttracer"), std::string::npos) << bad2.err;
+  const auto bad3 =
+      ruleta("render " + scene + " --integrator randomwalk --write-strategies /tmp/x --quiet --outfile " + out);
+  EXPECT_EQ(bad3.exit_code, 2);
+  EXPECT_NE(bad3.err.find("randomwalk records no strategies"), std::string::npos) << bad3.err;
+}
+
+TEST(RenderBidirCli, LightTracerStrategyImagesSumToTheImage) {
+  const std::string scene = scene_file("lt-strategies");
+  const fs::path dir = fs::temp_directory_path() / "ruleta-lt-strategies";
+  fs::remove_all(dir);
+  const std::string out = (fs::temp_directory_path() / "ruleta-lt-image.exr").string();
+  const auto r = ruleta("render " + scene + " --integrator lighttracer --spp 4 --maxdepth 4 --quiet --outfile " + out +
+                        " --write-strategies " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const io::Image image = io::read_image(out);
+  std::vector<double> sum(image.rgb.size(), 0.0);
+  int weighted = 0, unweighted = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    // Light tracing has only the strategies (s, 1), s = 1 … maxdepth + 1.
+    EXPECT_NE(name.find("_t1"), std::string::npos) << name;
+    if (name.find("_unweighted") != std::string::npos) {
+      ++unweighted;
+      const io::Image u = io::read_image(e.path().string());
+      const io::Image w = io::read_image((dir / (name.substr(0, name.find("_unweighted")) + ".exr")).string());
+      EXPECT_EQ(u.rgb, w.rgb) << name << ": light tracing weighs every strategy by 1";
+      continue;
+    }
+    const io::Image im = io::read_image(e.path().string());
+    ASSERT_EQ(im.rgb.size(), image.rgb.size()) << name;
+    for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += im.rgb[i];
+    ++weighted;
+  }
+  for (int s = 1; s <= 5; ++s) EXPECT_TRUE(fs::exists(dir / ("s" + std::to_string(s) + "_t1.exr"))) << "s=" << s;
+  EXPECT_FALSE(fs::exists(dir / "s6_t1.exr")) << "maxdepth 4: s ≤ 5";
+  EXPECT_EQ(weighted, 5);
+  EXPECT_EQ(weighted, unweighted);
+  double total = 0.0;
+  for (std::size_t i = 0; i < sum.size(); ++i) {
+    EXPECT_NEAR(sum[i], image.rgb[i], 1e-4 * std::abs(image.rgb[i]) + 1e-6) << "value " << i;
+    total += image.rgb[i];
+  }
+  EXPECT_GT(total, 0.0);
+}
+
+TEST(RenderBidirCli, LightTracerVerbosePrintsStrategiesAndVertices) {
+  const std::string scene = scene_file("lt-verbose");
+  const std::string out = (fs::temp_directory_path() / "ruleta-lt-verbose.pfm").string();
+  // 8 light paths (the pixel's samples); their splats land anywhere in the image.
+  const auto r = ruleta("render " + scene + " --integrator lighttracer --maxdepth 3 --spp 8 --pixel 8,6 --verbose --quiet --outfile " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("camera sample: pixel 8,6 sample 7"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("strategy s=1 t=1  weight 1 (light tracing)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("strategy s=2 t=1  weight 1 (light tracing)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("splat at raster"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("x0 light"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("x1 surface"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("x2 camera"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("t=2"), std::string::npos) << "light tracing has only t = 1";
+  EXPECT_EQ(r.err.find("pL"), std::string::npos) << "no MIS densities for light tracing";
+  EXPECT_EQ(r.err.find("sample 8"), std::string::npos) << "only the pixel's 8 samples";
 }
 
 }  // namespace

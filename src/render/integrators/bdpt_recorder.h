@@ -20,7 +20,8 @@ struct StrategyRecord {
   Rgb unweighted;      // the strategy's estimate alone
   double weight = 0.0; // its MIS weight
   std::span<const bdpt::PathVertex> path;  // x_0 (light) … x_{n−1} (camera)
-  const bdpt::MisPath* mis = nullptr;      // the densities the weight was computed from
+  const bdpt::MisPath* mis = nullptr;      // the densities the weight was computed from;
+                                           // null for light tracing (weight 1, no MIS)
 };
 
 class BdptRecorder {
@@ -64,7 +65,8 @@ class StrategyImages final : public BdptRecorder {
 };
 
 // --verbose: prints every strategy of every camera sample — (s, t), the vertices x_0 … x_{n−1}
-// with their kind, position and densities pL, pE, the contribution and its MIS weight.
+// with their kind, position and (when the record has MIS densities: bdpt) densities pL, pE,
+// the contribution and its MIS weight (light tracing: weight 1, no densities).
 class PathPrinter final : public BdptRecorder {
  public:
   explicit PathPrinter(std::FILE* out) : out_(out) {}

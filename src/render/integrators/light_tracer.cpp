@@ -12,14 +12,26 @@
 // only through a mirror or glass gets nothing there — use bdpt or path for those. Distant and
 // infinite lights emit from a far disk: their first vertex is not connected (it is not in
 // the scene). Russian roulette on β_i/β₀ from depth roulette_depth on.
+//
+// Recording (IntegratorSettings::recorder: --write-strategies, --verbose): every splat of
+// vertex y_{s−1} is BDPT's strategy (s, t = 1) — s = 1 the light seen directly, s = 2 after one
+// bounce, … — with weight 1 (light tracing is one unweighted strategy per path length), its
+// value as the unweighted contribution, and the path y_0 … y_{s−1}, camera (no MIS densities:
+// StrategyRecord::mis is null). The path is kept only when a recorder is set: li_with_splats
+// dispatches to trace<true> or trace<false>, so the plain render runs the code without it.
 #include <memory>
+#include <vector>
 
 #include "mc/russian_roulette.h"
+#include "render/integrators/bdpt_recorder.h"
+#include "render/integrators/bdpt_vertex.h"
 #include "render/integrators/camera_connection.h"
 #include "render/integrators/integrator.h"
 
 namespace ruleta::render {
 namespace {
+
+thread_local std::vector<bdpt::PathVertex> t_path;  // recording: y_0 … of the light path being traced
 
 class LightTracer final : public Integrator {
  public:
@@ -28,18 +40,27 @@ class LightTracer final : public Integrator {
 
   Rgb li(const Ray&, PixelSampler&, PathStats&) const override { return {}; }
 
-  Rgb li_with_splats(const CameraSample&, const Ray&, PixelSampler& sampler, PathStats& stats,
+  Rgb li_with_splats(const CameraSample& cs, const Ray&, PixelSampler& sampler, PathStats& stats,
                      SplatBuffer& splats) const override {
+    if (s_.recorder) trace<true>(cs, sampler, stats, splats);
+    else trace<false>(cs, sampler, stats, splats);
+    return {};
+  }
+
+ private:
+  template <bool kRecord>
+  void trace(const CameraSample& cs, PixelSampler& sampler, PathStats& stats, SplatBuffer& splats) const {
     const PerspectiveCamera& camera = *scene_.camera;
     const double u_light = sampler.get1d();
     const Vec2 u_pos = sampler.get2d(), u_dir = sampler.get2d();
     const auto chosen = scene_.light_sampler->sample(u_light);
-    if (!chosen) return {};
+    if (!chosen) return;
     const Light& light = *chosen->light;
     const auto le = light.sample_le(u_pos, u_dir);
-    if (!le || le->radiance.is_black() || !(le->pdf_area > 0.0) || !(le->pdf_direction > 0.0)) return {};
+    if (!le || le->radiance.is_black() || !(le->pdf_area > 0.0) || !(le->pdf_direction > 0.0)) return;
     const double p_origin = chosen->pmf * le->pdf_area;
     const bool surface = length_squared(le->n_light) > 0.0;
+    if constexpr (kRecord) start_path(light, *le, p_origin);
 
     // y_0 seen by the camera (emitters in view): L_e toward the camera / (P p_A) · camera terms.
     if (!light.is_infinite() && !le->delta_direction && s_.maxdepth >= 0) {
@@ -53,15 +74,17 @@ class LightTracer final : public Integrator {
           Le = light.radiance(on_light, c->wi);
           cos_light = std::abs(dot(le->n_light, c->wi));
         }
-        if (!Le.is_black() && seen_by_camera(light, le->ray.o, surface, stats))
+        if (!Le.is_black() && seen_by_camera(light, le->ray.o, surface, stats)) {
           splats.push_back({c->raster, Le * (cos_light * c->importance * c->cos_camera /
                                              (c->distance * c->distance * p_origin))});
+          if constexpr (kRecord) record(cs, splats.back());
+        }
       }
     }
 
     Rgb beta = le->radiance * ((surface ? std::abs(dot(le->n_light, le->ray.d)) : 1.0) / (p_origin * le->pdf_direction));
     const double beta0 = beta.max_component();
-    if (!(beta0 > 0.0)) return {};
+    if (!(beta0 > 0.0)) return;
     Ray ray = le->ray;
     for (int depth = 1; depth <= s_.maxdepth; ++depth) {
       const auto hit = scene_.intersect(ray);
@@ -70,7 +93,10 @@ class LightTracer final : public Integrator {
       const SurfaceInteraction& si = *hit;
       const Bsdf& bsdf = si.material->bsdf();
       const Vec3 wo = si.shading.to_local(si.wo);
-      if (bsdf.has_smooth_part()) connect(si, bsdf, wo, beta, stats, splats);
+      if constexpr (kRecord) add_vertex(si, bsdf, beta);
+      if (bsdf.has_smooth_part() && connect(si, bsdf, wo, beta, stats, splats)) {
+        if constexpr (kRecord) record(cs, splats.back());
+      }
       if (depth == s_.maxdepth) break;
 
       const double u_lobe = sampler.get1d();
@@ -86,21 +112,66 @@ class LightTracer final : public Integrator {
         beta *= 1.0 / rr;
       }
     }
-    return {};
   }
 
- private:
-  void connect(const SurfaceInteraction& si, const Bsdf& bsdf, Vec3 wo, const Rgb& beta, PathStats& stats,
+  // Appends the splat of the connection of surface vertex si to the camera; false if there is none.
+  bool connect(const SurfaceInteraction& si, const Bsdf& bsdf, Vec3 wo, const Rgb& beta, PathStats& stats,
                SplatBuffer& splats) const {
     const auto c = connect_to_camera(*scene_.camera, si.p, margin_);
-    if (!c) return;
+    if (!c) return false;
     const Vec3 wi = si.shading.to_local(c->wi);
     const Rgb f = bsdf.f(wo, wi, TransportMode::importance) *
                   (std::abs(wi.z) * shading_normal_correction(si, si.wo, c->wi));
-    if (f.is_black()) return;
+    if (f.is_black()) return false;
     ++stats.rays, ++stats.shadow_rays;
-    if (scene_.occluded(si.spawn_ray_to(scene_.camera->position()))) return;
+    if (scene_.occluded(si.spawn_ray_to(scene_.camera->position()))) return false;
     splats.push_back({c->raster, beta * f * (c->importance * c->cos_camera / (c->distance * c->distance))});
+    return true;
+  }
+
+  // Recording only (kRecord): y_0 on the light, then each surface vertex, then per splat the
+  // strategy (s, 1) with the camera vertex appended.
+  static void start_path(const Light& light, const LightLeSample& le, double p_origin) {
+    std::vector<bdpt::PathVertex>& path = t_path;
+    path.clear();
+    bdpt::PathVertex& y0 = path.emplace_back();
+    y0.kind = bdpt::VertexKind::light;
+    y0.light = &light;
+    y0.si.p = le.ray.o;
+    y0.si.ng = y0.si.ns = le.n_light;
+    y0.delta_light = le.delta_position || le.delta_direction;
+    y0.infinite = light.is_infinite() || le.delta_direction;  // infinite or distant: origin on the far disk
+    y0.w = -le.ray.d;
+    y0.beta = le.radiance / p_origin;
+    y0.pdf_fwd = p_origin;
+  }
+
+  static void add_vertex(const SurfaceInteraction& si, const Bsdf& bsdf, const Rgb& beta) {
+    bdpt::PathVertex& v = t_path.emplace_back();
+    v.kind = bdpt::VertexKind::surface;
+    v.si = si;
+    v.set_bsdf(&bsdf);
+    v.light = si.area_light;
+    v.beta = beta;
+  }
+
+  void record(const CameraSample& cs, const Splat& splat) const {
+    std::vector<bdpt::PathVertex>& path = t_path;
+    StrategyRecord r;
+    r.s = int(path.size());
+    r.t = 1;
+    bdpt::PathVertex& camera = path.emplace_back();
+    camera.kind = bdpt::VertexKind::camera;
+    camera.si.p = scene_.camera->position();
+    r.sample = cs;
+    r.splat = true;
+    r.raster = splat.raster;
+    r.unweighted = splat.value;
+    r.weight = 1.0;
+    r.path = path;
+    r.mis = nullptr;
+    s_.recorder->record(r);
+    path.pop_back();
   }
 
   // Whether the camera sees the emission origin p. A surface light's origin is offset to the

@@ -1,14 +1,18 @@
 // Light tracing and BDPT against answers:
 // - white furnace (a closed diffuse sphere of albedo ρ emitting L_e; every pixel sees
-//   L_e/(1 − ρ)): the image mean of 40 replicate renders agrees with the exact value by a
-//   t-test (39 degrees of freedom) at a false-alarm rate of 1e-6, and its standard error is
-//   asserted below 0.08 % of the exact value, so the t-test's band (t = 6.0) lies within the
-//   issue's 0.5 %: lighttracer at ρ = 0.5 and 0.9 (a vertex reaches the image with probability
-//   ~1/6 and carries 1/cos³θ, hence 18000 and 18900 spp per replicate; measured standard errors
-//   0.063 % and 0.063 %), bdpt at ρ = 0.5 with both heuristics (630 spp; 0.055 %). bdpt at
-//   ρ = 0.9 (~100 connections per sample) would need minutes and is not run. Under
-//   AddressSanitizer (~10× slower) every case runs 1/9 of the samples against a 3× wider
-//   bound — the same test of unbiasedness, a weaker one of precision;
+//   L_e/(1 − ρ)): the image mean of R replicate renders agrees with the exact value by a
+//   t-test (R − 1 degrees of freedom) at a false-alarm rate of 1e-6, and its standard error is
+//   asserted below a bound b so that the t-test's band t·b lies within the 0.5 %.
+//   R = 40 (t = 5.8), b = 0.08 %: lighttracer at ρ = 0.5 and 0.9 (a vertex reaches the image
+//   with probability ~1/6 and carries 1/cos³θ, hence 18000 and 18900 spp per replicate on 4×4
+//   pixels; measured standard errors 0.063 % and 0.063 %), bdpt at ρ = 0.5 with both heuristics
+//   (630 spp; 0.055 %). bdpt at ρ = 0.9, power heuristic: ~100 connections per camera sample,
+//   and a relative standard deviation per sample of ~0.85 — the random path lengths of the
+//   Russian roulette (the same at a 45°, 90° or 140° field of view) — so 1.1 M camera samples:
+//   R = 200 (t = 5.05), b = 0.098 % (band 0.495 %), 9 spp on 25×25 pixels (four tiles, so two
+//   threads share a render); measured standard error 0.079 %, ~21 s of CPU (12 s on two
+//   cores). Under AddressSanitizer (~10× slower) every case runs 1/9 of the samples against a
+//   3× wider bound — the same test of unbiasedness, a weaker one of precision;
 // - brightness does not depend on spp (splats are normalised per light path per pixel);
 // - bit-identical images with 1 and 2 threads, splats included.
 #include <gtest/gtest.h>
@@ -42,21 +46,25 @@ constexpr double kBoundFactor = 1.0;
 struct FurnaceCase {
   const char* integrator;
   double albedo;
-  int spp;  // per replicate, 40 replicates
+  int spp;  // per replicate (a multiple of kSampleDivisor)
   mc::mis::Heuristic heuristic;
   double max_relative_error;  // asserted bound on the standard error / exact
+  int resolution = 4;         // square image; up to 16×16 pixels are one render tile (one thread)
+  int replicates = 40;
 };
+
+void PrintTo(const FurnaceCase& c, std::ostream* os) { *os << c.integrator << " rho " << c.albedo << " spp " << c.spp; }
 
 class BidirFurnace : public ::testing::TestWithParam<FurnaceCase> {};
 
 TEST_P(BidirFurnace, SeesLeOverOneMinusRho) {
   const FurnaceCase c = GetParam();
   const double Le = 0.7, exact = Le / (1.0 - c.albedo);
-  const auto scene = scene_from_text(furnace_scene(c.albedo, Le));
+  const auto scene = scene_from_text(furnace_scene(c.albedo, Le), c.resolution, c.resolution);
   render::IntegratorSettings s;
   s.maxdepth = 400;  // ρ^401 < 1e-18
   s.heuristic = c.heuristic;
-  const int replicates = 40;
+  const int replicates = c.replicates;
   const auto r = replicate_regions(*scene, c.integrator, s, c.spp / kSampleDivisor, replicates, 1, 1);
   const double t = mc::student_t_quantile(1.0 - 0.5e-6, replicates - 1);
   EXPECT_LT(std::abs(r.mean.back() - exact), t * r.standard_error.back())
@@ -70,7 +78,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(FurnaceCase{"lighttracer", 0.5, 18000, mc::mis::power(), 0.0008},
                       FurnaceCase{"lighttracer", 0.9, 18900, mc::mis::power(), 0.0008},
                       FurnaceCase{"bdpt", 0.5, 630, mc::mis::power(), 0.0008},
-                      FurnaceCase{"bdpt", 0.5, 630, mc::mis::balance(), 0.0008}),
+                      FurnaceCase{"bdpt", 0.5, 630, mc::mis::balance(), 0.0008},
+                      FurnaceCase{"bdpt", 0.9, 9, mc::mis::power(), 0.00098, 25, 200}),
     [](const auto& info) {
       const FurnaceCase& c = info.param;
       return test::name_parts(c.integrator, "rho", c.albedo,

@@ -4,8 +4,9 @@
 //   t-test (R − 1 degrees of freedom) at a false-alarm rate of 1e-6, and its standard error is
 //   asserted below a bound b so that the t-test's band t·b lies within the 0.5 %.
 //   R = 40 (t = 5.8), b = 0.08 %: lighttracer at ρ = 0.5 and 0.9 (a vertex reaches the image
-//   with probability ~1/6 and carries 1/cos³θ, hence 18000 and 18900 spp per replicate on 4×4
-//   pixels; measured standard errors 0.063 % and 0.063 %), bdpt at ρ = 0.5 with both heuristics
+//   with probability ~1/6 and carries 1/cos³θ, hence 216 and 225 spp per replicate on
+//   32×32 pixels — four tiles, so two threads share a render; measured standard errors 0.052 %
+//   and 0.056 %), bdpt at ρ = 0.5 with both heuristics
 //   (630 spp; 0.055 %). bdpt at ρ = 0.9, power heuristic: ~100 connections per camera sample,
 //   and a relative standard deviation per sample of ~0.85 — the random path lengths of the
 //   Russian roulette (the same at a 45°, 90° or 140° field of view) — so 1.1 M camera samples:
@@ -16,6 +17,8 @@
 // - brightness does not depend on spp (splats are normalised per light path per pixel);
 // - bit-identical images with 1 and 2 threads, splats included.
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include "render/bidir_scenes.h"
 #include "render/replicates.h"
@@ -69,14 +72,16 @@ TEST_P(BidirFurnace, SeesLeOverOneMinusRho) {
   const double t = mc::student_t_quantile(1.0 - 0.5e-6, replicates - 1);
   EXPECT_LT(std::abs(r.mean.back() - exact), t * r.standard_error.back())
       << c.integrator << " ρ=" << c.albedo << ": " << r.mean.back() << " ± " << r.standard_error.back();
+  std::printf("  furnace %s rho %.1f: mean %.5f (exact %.5f), relative standard error %.4f %%\n", c.integrator, c.albedo,
+              r.mean.back(), exact, 100.0 * r.standard_error.back() / exact);
   EXPECT_LT(r.standard_error.back(), kBoundFactor * c.max_relative_error * exact)
       << c.integrator << " ρ=" << c.albedo;
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Integrators, BidirFurnace,
-    ::testing::Values(FurnaceCase{"lighttracer", 0.5, 18000, mc::mis::power(), 0.0008},
-                      FurnaceCase{"lighttracer", 0.9, 18900, mc::mis::power(), 0.0008},
+    ::testing::Values(FurnaceCase{"lighttracer", 0.5, 216, mc::mis::power(), 0.0008, 32},
+                      FurnaceCase{"lighttracer", 0.9, 225, mc::mis::power(), 0.0008, 32},
                       FurnaceCase{"bdpt", 0.5, 630, mc::mis::power(), 0.0008},
                       FurnaceCase{"bdpt", 0.5, 630, mc::mis::balance(), 0.0008},
                       FurnaceCase{"bdpt", 0.9, 9, mc::mis::power(), 0.00098, 25, 200}),

@@ -3,7 +3,9 @@
 // paths y_0 … y_{s−1}, camera that this one strategy can make. The two estimators differ by
 // construction (bdpt's s = 1 samples its light point by next-event estimation from the camera,
 // lighttracer's by emission; the sub-paths consume the sampler differently), so only the
-// expectations agree, and that is what is tested: per scene, region means (2×2 regions and the
+// expectations agree, and that is what is tested. Depth 0 (the emitter seen directly): bdpt
+// makes it by (0, 2) only, for area lights (bdpt_mis.h), so lighttracer's (1, 1) is compared
+// with bdpt's unweighted (0, 2) — two strategies for the same paths. Per scene, region means (2×2 regions and the
 // whole image) of each strategy s = 1 … maxdepth + 1 over 40 independent replicate renders of
 // each integrator (disjoint seeds), compared by a two-sample t-test with 39 degrees of freedom
 // (t = 6.7), Bonferroni-corrected over the 4 strategies × 5 regions at a total false-alarm rate
@@ -42,7 +44,8 @@ constexpr double kBoundFactor = 1.0;
 #endif
 
 // Region means of the (s, 1) images of one render: [s − 1][region], channels averaged.
-// lighttracer: its images (weighted = unweighted, weight 1); bdpt: the unweighted ones.
+// lighttracer: its images (weighted = unweighted, weight 1); bdpt: the unweighted ones, with
+// (0, 2) in the place of (1, 1).
 std::vector<std::vector<double>> strategy_regions(const render::Scene& scene, const std::string& integrator,
                                                   int spp, std::uint64_t seed) {
   const int w = scene.camera->width(), h = scene.camera->height();
@@ -53,14 +56,20 @@ std::vector<std::vector<double>> strategy_regions(const render::Scene& scene, co
   const auto out = render_scene(scene, integrator, spp, s, seed);
   std::vector<std::vector<double>> reg(kStrategies, std::vector<double>(kRegions, 0.0));
   const double paths_per_pixel = double(out.stats.camera_samples) / (double(w) * h);
+  const bool bdpt = integrator == "bdpt";
   for (auto& [key, im] : images.images(paths_per_pixel)) {
     const auto [sv, tv] = key;
-    if (tv != 1) continue;
-    EXPECT_GE(sv, 1) << integrator;
-    EXPECT_LE(sv, kStrategies) << integrator;
-    if (sv < 1 || sv > kStrategies) continue;
+    // bdpt leaves depth-0 paths of non-delta lights (both scenes here) to (0, 2), never (1, 1).
+    if (bdpt) EXPECT_FALSE(sv == 1 && tv == 1) << "bdpt ran (1, 1) for an area light";
+    int slot = -1;
+    if (tv == 1) slot = sv - 1;
+    else if (bdpt && sv == 0 && tv == 2) slot = 0;
+    else continue;
+    EXPECT_GE(slot, 0) << integrator;
+    EXPECT_LT(slot, kStrategies) << integrator;
+    if (slot < 0 || slot >= kStrategies) continue;
     const auto img = im.unweighted->image();
-    std::vector<double>& r = reg[std::size_t(sv - 1)];
+    std::vector<double>& r = reg[std::size_t(slot)];
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         const std::size_t i = 3 * (std::size_t(y) * w + x);
@@ -120,7 +129,7 @@ TEST_P(LightTracerStrategies, AgreeWithBdptUnweightedStrategies) {
       const double se = std::hypot(lt.standard_error[s][k], bd.standard_error[s][k]);
       // ≤: a region neither strategy reaches is 0 ± 0 in both.
       EXPECT_LE(std::abs(lt.mean[s][k] - bd.mean[s][k]), crit * se)
-          << c.name << " strategy (" << s + 1 << ", 1), region " << k << ": lighttracer " << lt.mean[s][k] << " ± "
+          << c.name << " strategy (" << s + 1 << ", 1)" << (s == 0 ? " vs bdpt (0, 2)" : "") << ", region " << k << ": lighttracer " << lt.mean[s][k] << " ± "
           << lt.standard_error[s][k] << ", bdpt unweighted " << bd.mean[s][k] << " ± " << bd.standard_error[s][k];
     }
     const double whole = bd.mean[s][kRegions - 1];

@@ -46,6 +46,9 @@ class BdptIntegrator final : public Integrator {
           continue;
         }
         if (pt.at_infinity()) break;
+        // The cheap reasons a strategy contributes nothing, tested before the call: s = 0 needs
+        // an emitter at z_{t−1}; s ≥ 1 a vertex that a connection can use on either side.
+        if (s == 0 ? !pt.light : (!pt.connectible() || (s >= 2 && !scratch.light[s - 1].connectible()))) continue;
         add(connect(scratch, s, t, nullptr, sampler, stats, cs), L, splats);
       }
     }

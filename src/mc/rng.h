@@ -92,8 +92,9 @@ struct Pcg32State : pcg32 {
   static std::uint64_t increment(const pcg32& e) { return e.*(&Pcg32State::inc_); }
 };
 
-// Steps pcg32's state n times, writing the n outputs: 8 interleaved lanes (one AVX-512
-// vector), s_(i+8) = a⁸·s_i + (a⁷ + … + a + 1)·c; the remainder one at a time (rng.cpp).
+// Steps pcg32's state n times, writing the n outputs: 16 interleaved lanes (two AVX-512
+// vectors, started from constant jumps), s_(i+16) = a¹⁶·s_i + (a¹⁵ + … + a + 1)·c; the
+// remainder one at a time (rng.cpp).
 void pcg32_fill(std::uint64_t& state, std::uint64_t increment, std::uint32_t* out, std::size_t n);
 }  // namespace detail
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -40,7 +41,8 @@ Estimate latin_hypercube(const F& f, const Box& box, std::uint64_t points_per_re
     // loop from the f loop lets both pipeline.
     RandomStream rng(options.seed, r);
     const std::uint64_t n = points_per_replicate;
-    std::vector<std::uint32_t> perm(n * d);
+    const std::unique_ptr<std::uint32_t[]> perm_storage(new std::uint32_t[n * d]);  // no zeroing
+    const std::span<std::uint32_t> perm(perm_storage.get(), n * d);
     design.permutations_for_sum(rng, perm);
     constexpr std::uint64_t block = kPointBlock;
     std::vector<double> points(block * d);
@@ -48,11 +50,11 @@ Estimate latin_hypercube(const F& f, const Box& box, std::uint64_t points_per_re
     double sum = 0.0;
     for (std::uint64_t j0 = 0; j0 < n; j0 += block) {
       const std::uint64_t nb = std::min(block, n - j0);
-      for (std::size_t k = 0; k < d; ++k)
-        for (std::uint64_t j = 0; j < nb; ++j) cells[j * d + k] = perm[k * n + j0 + j];
+      design.intervals_for_sum(perm, j0, nb, std::span<std::uint32_t>(cells.data(), nb * d));
       design.jitter(rng, std::span<const std::uint32_t>(cells.data(), nb * d),
                     std::span<double>(points.data(), nb * d));
-      for (std::uint64_t j = 0; j < nb; ++j) box.map(std::span<double>(points.data() + j * d, d));
+      if (!box.is_unit_cube())
+        for (std::uint64_t j = 0; j < nb; ++j) box.map(std::span<double>(points.data() + j * d, d));
       sum = add_values(f, points.data(), nb, d, sum);
     }
     values[r] = volume * sum / static_cast<double>(n);

@@ -98,19 +98,17 @@ Estimate stratified(const F& f, const Box& box, const StratifiedDesign& design,
           const std::uint64_t strata_per_block = std::max<std::uint64_t>(1, kPointBlock / m);
           std::vector<double> points(strata_per_block * m * d);
           std::vector<std::uint32_t> cells(strata_per_block * m * d);  // each point's digits
-          std::vector<std::uint32_t> k(d);  // digits of the next stratum, stepped per stratum
+          std::vector<std::uint32_t> k(d);  // digits of the next stratum
           sampler.cell(begin, k);
           double sum_means = 0.0, sum_variances = 0.0;
           for (std::uint64_t j0 = begin; j0 < end; j0 += strata_per_block) {
             const std::uint64_t nb = std::min(strata_per_block, end - j0);
-            std::uint32_t* c = cells.data();
-            for (std::uint64_t j = 0; j < nb; ++j, sampler.next_cell(k))
-              for (std::uint32_t i = 0; i < m; ++i, c += d)
-                for (std::size_t a = 0; a < d; ++a) c[a] = k[a];
+            sampler.cells(k, m, nb, cells.data());  // m rows per stratum, k stepped past them
             // x = (k + u)/n coordinate by coordinate, u drawn in order: point_in_cell()'s
             // values from the same numbers, with the generator and the division vectorised.
             jitter_cells(rng, cells.data(), sampler.strata_per_axis(), points.data(), nb * m * d);
-            for (std::uint64_t j = 0; j < nb * m; ++j) box.map(std::span<double>(points.data() + j * d, d));
+            if (!box.is_unit_cube())
+              for (std::uint64_t j = 0; j < nb * m; ++j) box.map(std::span<double>(points.data() + j * d, d));
             const StrataSums sums = detail::add_strata(f, points.data(), nb, m, d, inv_m, inv_mm1,
                                                        StrataSums{sum_means, sum_variances});
             sum_means = sums.means;

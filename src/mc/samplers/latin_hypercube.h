@@ -19,6 +19,16 @@
 #include "mc/samplers/unit_interval.h"
 
 namespace ruleta::mc {
+namespace detail {
+
+// cells[j·d + k] = perm[k·n + first + j] for j < count, k < d, except cells[j·d] = first + j:
+// the intervals of points first … first + count − 1 of permutations_for_sum()'s design, point-
+// major. A transposition, vectorised for d ≤ 8 (the dimension a template argument,
+// RULETA_VECTOR_CLONES; latin_hypercube.cpp).
+void gather_intervals(const std::uint32_t* perm, std::size_t n, std::size_t d, std::size_t first,
+                      std::size_t count, std::uint32_t* cells);
+
+}  // namespace detail
 
 class LatinHypercube {
  public:
@@ -75,6 +85,21 @@ class LatinHypercube {
     const std::size_t n = static_cast<std::size_t>(n_);
     for (std::size_t i = 0; i < n; ++i) perm[i] = static_cast<std::uint32_t>(i);
     for (std::size_t j = 1; j < dim_; ++j) random_permutation(rng, perm.data() + j * n, n, 1);
+  }
+
+  // Points first … first + count − 1 of the design of permutations_for_sum(`perm`): their
+  // intervals, point-major (count·dim() values; axis 0's are first + j, perm's axis 0 unread).
+  void intervals_for_sum(std::span<const std::uint32_t> perm, std::uint64_t first,
+                         std::uint64_t count, std::span<std::uint32_t> cells) const {
+    detail::check_size(perm.size(), static_cast<std::size_t>(n_) * dim_,
+                       "LatinHypercube::intervals_for_sum");
+    detail::check_size(cells.size(), static_cast<std::size_t>(count) * dim_,
+                       "LatinHypercube::intervals_for_sum");
+    if (first > n_ || count > n_ - first) [[unlikely]]
+      detail::throw_invalid("LatinHypercube::intervals_for_sum: points out of range");
+    detail::gather_intervals(perm.data(), static_cast<std::size_t>(n_), dim_,
+                             static_cast<std::size_t>(first), static_cast<std::size_t>(count),
+                             cells.data());
   }
 
   // x[t] = (interval[t] + u_t)/n for out.size() uniforms u_t of rng, in order: the jitter of

@@ -9,6 +9,9 @@
 // rejected word — probability < b/2³² — is replaced by the next numbers of the stream, after
 // the block, until one is accepted. The stream consumption is thus a function of the stream
 // alone: deterministic, and each accepted r is uniform and independent of the others.
+// The draws of a block are computed first, in one vectorised loop (detail::bounded_block,
+// random_permutation.cpp), the rare candidates for rejection redone in order afterwards; the
+// moves then run on their own (≈ 1 ns per element, bound by their two stores).
 #pragma once
 
 #include <cstddef>
@@ -30,6 +33,12 @@ namespace detail {
   return static_cast<std::uint32_t>(m >> 32);
 }
 
+// r[t] = ⌊w[t]·(first_bound + t)/2³²⌋ for t < count; true if some low word w[t]·b mod 2³² is
+// below its bound b (a candidate for rejection, to be checked by bounded_retry()). Vectorised
+// (RULETA_VECTOR_CLONES); first_bound + count − 1 < 2³².
+bool bounded_block(const std::uint32_t* w, std::uint32_t first_bound, std::uint32_t* r,
+                   std::size_t count);
+
 }  // namespace detail
 
 // Writes a uniform random permutation of 0, 1, …, n − 1 to p[0], p[stride], …,
@@ -44,18 +53,21 @@ void random_permutation(RandomStream& rng, T* p, std::size_t n, std::size_t stri
   if (n == 0) return;
   p[0] = T(0);
   constexpr std::size_t block = 256;
-  std::uint32_t w[block];
+  std::uint32_t w[block], r[block];
   for (std::size_t i = 1; i < n;) {
     const std::size_t nb = n - i < block ? n - i : block;
     rng.fill_u32(std::span<std::uint32_t>(w, nb));
+    const auto first_bound = static_cast<std::uint32_t>(i + 1);
+    if (detail::bounded_block(w, first_bound, r, nb)) [[unlikely]]
+      for (std::size_t t = 0; t < nb; ++t) {  // in order: retries draw from the stream
+        const std::uint32_t bound = first_bound + static_cast<std::uint32_t>(t);
+        const std::uint64_t m = std::uint64_t{w[t]} * bound;
+        if (static_cast<std::uint32_t>(m) < bound) r[t] = detail::bounded_retry(rng, m, bound);
+      }
     for (std::size_t t = 0; t < nb; ++t, ++i) {
-      const auto bound = static_cast<std::uint32_t>(i + 1);
-      const std::uint64_t m = std::uint64_t{w[t]} * bound;
-      std::uint32_t r = static_cast<std::uint32_t>(m >> 32);
-      if (static_cast<std::uint32_t>(m) < bound) [[unlikely]]
-        r = detail::bounded_retry(rng, m, bound);
-      p[i * stride] = p[std::size_t{r} * stride];
-      p[std::size_t{r} * stride] = static_cast<T>(i);
+      const std::size_t rt = r[t];
+      p[i * stride] = p[rt * stride];
+      p[rt * stride] = static_cast<T>(i);
     }
   }
 }

@@ -74,7 +74,46 @@ class StratifiedSampler {
     for (std::size_t i = 0; i < dim_; ++i) out[i] = detail::jittered(k[i], rng.uniform(), n_);
   }
 
+  // The digits of `count` consecutive strata from k on, each written `repeat` times (rows of
+  // dim() digits, `out` holds count·repeat·dim() values); k is stepped past them as next_cell()
+  // steps it. For dim() ≤ 8 the digits live in registers (the dimension a template argument),
+  // so a row costs dim() stores and a stratum one increment and one compare.
+  void cells(std::span<std::uint32_t> k, std::uint32_t repeat, std::uint64_t count,
+             std::uint32_t* out) const {
+    detail::check_size(k.size(), dim_, "StratifiedSampler::cells");
+    switch (dim_) {
+      case 1: return cells_of<1>(k, repeat, count, out);
+      case 2: return cells_of<2>(k, repeat, count, out);
+      case 3: return cells_of<3>(k, repeat, count, out);
+      case 4: return cells_of<4>(k, repeat, count, out);
+      case 5: return cells_of<5>(k, repeat, count, out);
+      case 6: return cells_of<6>(k, repeat, count, out);
+      case 7: return cells_of<7>(k, repeat, count, out);
+      case 8: return cells_of<8>(k, repeat, count, out);
+      default:
+        for (std::uint64_t j = 0; j < count; ++j, next_cell(k))
+          for (std::uint32_t i = 0; i < repeat; ++i, out += dim_)
+            for (std::size_t a = 0; a < dim_; ++a) out[a] = k[a];
+    }
+  }
+
  private:
+  template <std::size_t D>
+  void cells_of(std::span<std::uint32_t> k, std::uint32_t repeat, std::uint64_t count,
+                std::uint32_t* out) const {
+    std::uint32_t digit[D];
+    for (std::size_t a = 0; a < D; ++a) digit[a] = k[a];
+    for (std::uint64_t j = 0; j < count; ++j) {
+      for (std::uint32_t i = 0; i < repeat; ++i, out += D)
+        for (std::size_t a = 0; a < D; ++a) out[a] = digit[a];
+      if (++digit[0] == n_) [[unlikely]] {  // the odometer's carry, once in n strata
+        digit[0] = 0;
+        for (std::size_t a = 1; a < D && ++digit[a] == n_; ++a) digit[a] = 0;
+      }
+    }
+    for (std::size_t a = 0; a < D; ++a) k[a] = digit[a];
+  }
+
   std::size_t dim_;
   std::uint32_t n_;
   std::uint64_t strata_ = 1;

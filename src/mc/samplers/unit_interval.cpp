@@ -12,6 +12,12 @@ void jitter_block(const std::uint32_t* cell, const std::uint32_t* u, std::uint64
     return;
   }
   const double nd = static_cast<double>(n);
+  if ((n & (n - 1)) == 0) {  // n = 2^j: x/n = x·2^−j exactly, and a multiply is cheaper
+    const double inv = 1.0 / nd;
+    for (std::size_t t = 0; t < count; ++t)
+      out[t] = (static_cast<double>(cell[t]) + static_cast<double>(u[t]) * 0x1p-32) * inv;
+    return;
+  }
   for (std::size_t t = 0; t < count; ++t)
     out[t] = (static_cast<double>(cell[t]) + static_cast<double>(u[t]) * 0x1p-32) / nd;
 }

@@ -131,6 +131,38 @@ TEST(LatinHypercube, PermutationsForSumFixAxisZeroOnly) {
   }
 }
 
+// intervals_for_sum() is the transposition of permutations_for_sum()'s axis-major array into
+// point-major rows, axis 0 read as the identity (axis 0's stored values deliberately wrong
+// here, so a read of them shows), for every dimension with a vectorised template (1 … 8) and
+// beyond, at every start and length of a stretch; out-of-range stretches throw.
+TEST(LatinHypercube, IntervalsForSumTransposeThePermutations) {
+  for (std::size_t dim = 1; dim <= 11; ++dim)
+    for (std::uint64_t n : {1ull, 5ull, 70ull}) {
+      const LatinHypercube lhs(dim, n);
+      std::vector<std::uint32_t> perm(n * dim);
+      RandomStream rng(8, dim * 100 + n);
+      lhs.permutations_for_sum(rng, perm);
+      for (std::uint64_t i = 0; i < n; ++i) perm[i] = 999u;
+      for (std::uint64_t first = 0; first < n; first += 3)
+        for (std::uint64_t count : {1ull, 2ull, 9ull, 64ull}) {
+          if (count > n - first) continue;
+          std::vector<std::uint32_t> cells(count * dim, 12345u);
+          lhs.intervals_for_sum(perm, first, count, cells);
+          for (std::uint64_t j = 0; j < count; ++j) {
+            ASSERT_EQ(cells[j * dim], first + j) << "dim " << dim << " n " << n;
+            for (std::size_t k = 1; k < dim; ++k)
+              ASSERT_EQ(cells[j * dim + k], perm[k * n + first + j]) << "dim " << dim << " axis " << k;
+          }
+        }
+    }
+  const LatinHypercube lhs(3, 10);
+  std::vector<std::uint32_t> perm(30), cells(6), short_perm(29);
+  EXPECT_NO_THROW(lhs.intervals_for_sum(perm, 8, 2, cells));
+  EXPECT_THROW(lhs.intervals_for_sum(perm, 9, 2, cells), std::invalid_argument);
+  EXPECT_THROW(lhs.intervals_for_sum(short_perm, 0, 2, cells), std::invalid_argument);
+  EXPECT_THROW(lhs.intervals_for_sum(perm, 0, 3, cells), std::invalid_argument);
+}
+
 // permutations() + jitter() on consecutive stretches of points (of any lengths) draw the
 // same numbers as generate(), so the estimator (which never stores the n × d doubles)
 // evaluates exactly generate()'s design; perm is axis-major and holds π_j(i) at j·n + i.
@@ -162,9 +194,11 @@ TEST(LatinHypercube, PermutationsAndJitterReproduceGenerate) {
 }
 
 // The block jitter (vectorised, numbers from fill_u32) gives detail::jittered() one value at a
-// time from the same numbers, for n below and above 2²⁰ (where jittered() guards the rounding).
+// time from the same numbers, for n below and above 2²⁰ (where jittered() guards the rounding)
+// and for powers of two (where the block loop multiplies by the exact 1/n instead of dividing).
 TEST(JitterCells, MatchesJitteredOneAtATime) {
-  for (std::uint64_t n : {1ull, 3ull, 1000ull, (1ull << 20) + 7, 4000000000ull}) {
+  for (std::uint64_t n : {1ull, 2ull, 3ull, 1000ull, 4096ull, 1ull << 20, (1ull << 20) + 7, 1ull << 21,
+                          4000000000ull}) {
     std::vector<std::uint32_t> cells(700);
     RandomStream pick(4, n);
     for (auto& c : cells) c = static_cast<std::uint32_t>(pick.next_u32() % n);

@@ -96,6 +96,58 @@ TEST(RandomPermutation, BoundedRetryIsUniform) {
   EXPECT_GT(r.p_value, 1e-6) << r.statistic << "\n" << r.histogram;
 }
 
+// bounded_block (vectorised) gives ⌊w·b/2³²⌋ for b = first, first + 1, … and flags a block
+// exactly when some low word is below its bound: small bounds (flag rare), bounds near 2³²
+// (flag nearly certain) and single words built to be or not to be candidates.
+TEST(RandomPermutation, BoundedBlockMatchesTheScalarDraw) {
+  for (std::uint32_t first : {1u, 2u, 1000u, 4000000000u, 0xffffffffu - 300u})
+    for (std::size_t count : {1u, 7u, 8u, 31u, 256u}) {
+      if (first + (count - 1) < first) continue;  // bounds must fit in 32 bits
+      RandomStream rng(first, count);
+      std::vector<std::uint32_t> w(count), r(count);
+      rng.fill_u32(w);
+      const bool flagged = detail::bounded_block(w.data(), first, r.data(), count);
+      bool candidate = false;
+      for (std::size_t t = 0; t < count; ++t) {
+        const std::uint32_t b = first + static_cast<std::uint32_t>(t);
+        const std::uint64_t m = std::uint64_t{w[t]} * b;
+        ASSERT_EQ(r[t], static_cast<std::uint32_t>(m >> 32)) << "first " << first << " t " << t;
+        candidate = candidate || static_cast<std::uint32_t>(m) < b;
+      }
+      EXPECT_EQ(flagged, candidate) << "first " << first << " count " << count;
+    }
+  std::uint32_t r = 0;
+  const std::uint32_t zero = 0, one = 1;  // low words 0 (< 5: a candidate) and 5 (not one)
+  EXPECT_TRUE(detail::bounded_block(&zero, 5, &r, 1));
+  EXPECT_FALSE(detail::bounded_block(&one, 5, &r, 1));
+}
+
+// The permutation is the one of the one-pass loop (each draw then its move, the retries in
+// place), consuming the same numbers: the two-pass form changes nothing but the speed.
+TEST(RandomPermutation, MatchesTheOnePassLoop) {
+  for (std::size_t n : {2u, 3u, 256u, 257u, 1000u, 5000u}) {
+    RandomStream ra(12, n), rb(12, n);
+    std::vector<std::uint32_t> got(n), want(n);
+    random_permutation(ra, got.data(), n, 1);
+    want[0] = 0;
+    std::vector<std::uint32_t> w(256);
+    for (std::size_t i = 1; i < n;) {
+      const std::size_t nb = std::min<std::size_t>(256, n - i);
+      for (std::size_t t = 0; t < nb; ++t) w[t] = rb.next_u32();
+      for (std::size_t t = 0; t < nb; ++t, ++i) {
+        const auto bound = static_cast<std::uint32_t>(i + 1);
+        const std::uint64_t m = std::uint64_t{w[t]} * bound;
+        std::uint32_t r = static_cast<std::uint32_t>(m >> 32);
+        if (static_cast<std::uint32_t>(m) < bound) r = detail::bounded_retry(rb, m, bound);
+        want[i] = want[r];
+        want[r] = static_cast<std::uint32_t>(i);
+      }
+    }
+    ASSERT_EQ(got, want) << "n " << n;
+    EXPECT_EQ(ra.next_u32(), rb.next_u32());
+  }
+}
+
 TEST(RandomPermutation, TrivialSizes) {
   RandomStream rng(1, 1), untouched(1, 1);
   std::vector<std::uint32_t> p{42};

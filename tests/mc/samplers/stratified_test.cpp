@@ -124,5 +124,33 @@ TEST(StratifiedSampler, CellWalkMatchesPoint) {
   EXPECT_THROW(StratifiedSampler(2, 3).cell(9, k), std::invalid_argument);
 }
 
+// cells(k, repeat, count, out) writes each of `count` consecutive strata's digits `repeat`
+// times and leaves k where as many next_cell() steps leave it (wrapping past the last stratum),
+// for the dimensions with a fixed-size template (1 … 8) and beyond, from every start.
+TEST(StratifiedSampler, CellsRepeatTheOdometersDigits) {
+  for (std::size_t dim = 1; dim <= 10; ++dim)
+    for (std::uint32_t n : {1u, 2u, 3u}) {
+      const StratifiedSampler s(dim, n);
+      if (s.strata() > 1000) continue;  // 3^7 and beyond: the same code as 3^6, only slower
+      for (std::uint64_t start = 0; start < s.strata(); start += 1 + s.strata() / 7)
+        for (std::uint32_t repeat : {1u, 2u, 3u})
+          for (std::uint64_t count : {std::uint64_t{1}, std::uint64_t{5}, 2 * s.strata() + 1}) {
+            std::vector<std::uint32_t> k(dim), walk(dim);
+            s.cell(start, k);
+            s.cell(start, walk);
+            std::vector<std::uint32_t> out(count * repeat * dim, 777u);
+            s.cells(k, repeat, count, out.data());
+            for (std::uint64_t j = 0; j < count; ++j, s.next_cell(walk))
+              for (std::uint32_t i = 0; i < repeat; ++i)
+                for (std::size_t a = 0; a < dim; ++a)
+                  ASSERT_EQ(out[(j * repeat + i) * dim + a], walk[a])
+                      << "dim " << dim << " n " << n << " stratum " << start + j;
+            ASSERT_EQ(k, walk) << "dim " << dim << " n " << n;
+          }
+    }
+  std::vector<std::uint32_t> wrong(3), out(6);
+  EXPECT_THROW(StratifiedSampler(2, 3).cells(wrong, 1, 1, out.data()), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace ruleta::mc

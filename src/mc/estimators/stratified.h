@@ -45,6 +45,18 @@ namespace detail {
 template <Integrand F>
 [[gnu::noinline]] StrataSums add_strata(const F& f, const double* x, std::uint64_t nb, std::uint32_t m,
                                         std::size_t d, double inv_m, double inv_mm1, StrataSums sums) {
+  if (m == 2) {
+    // The loop below for m = 2 unrolled: with dv = v₁ − v₀ it computes S₁ = 0 + 0 + dv = dv and
+    // S₂ = 0 + 0 + dv² = dv² exactly, so these are its values bit for bit, without its branches.
+    for (std::uint64_t j = 0; j < nb; ++j, x += 2 * d) {
+      const double v0 = static_cast<double>(f(std::span<const double>(x, d)));
+      const double v1 = static_cast<double>(f(std::span<const double>(x + d, d)));
+      const double dv = v1 - v0;
+      sums.means += v0 + dv * inv_m;
+      sums.variances += std::max(0.0, dv * dv - dv * dv * inv_m) * inv_mm1;
+    }
+    return sums;
+  }
   for (std::uint64_t j = 0; j < nb; ++j) {
     double shift = 0.0, s1 = 0.0, s2 = 0.0;
     for (std::uint32_t i = 0; i < m; ++i, x += d) {

@@ -199,6 +199,7 @@ std::vector<std::string> split(const std::string& s) {
 
 int main(int argc, char** argv) {
   int seeds = 20;
+  std::uint64_t first_seed = 1000;  // --first-seed: seeds first_seed … first_seed + seeds − 1
   std::vector<std::size_t> dims = {2, 4, 8};
   std::vector<std::uint64_t> budgets = {10000, 100000, 1000000};
   std::vector<TestFamily> families(std::begin(bench::all_test_families), std::end(bench::all_test_families));
@@ -214,6 +215,7 @@ int main(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "--seeds") seeds = std::atoi(next().c_str());
+    else if (a == "--first-seed") first_seed = std::stoull(next());
     else if (a == "--dims") {
       dims.clear();
       for (const auto& s : split(next())) dims.push_back(std::stoul(s));
@@ -255,7 +257,7 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--antithetic") vegas_options.antithetic = std::atoi(next().c_str()) != 0;
     else {
-      std::fprintf(stderr, "usage: adaptive_compare [--seeds N] [--dims 2,4,8] [--evals 1e4,1e5,1e6] "
+      std::fprintf(stderr, "usage: adaptive_compare [--seeds N] [--first-seed S] [--dims 2,4,8] [--evals 1e4,1e5,1e6] "
                            "[--families all|a,b] [--methods a,b] [--plot out.png]\n"
                            "       [--alpha A] [--beta B] [--iterations K] [--warmup W] [--increments N] [--nu NU] [--gain G]\n"
                            "       [--warmup-share S] [--weighting inverse_variance|evaluations] [--antithetic 0|1] [--dump FILE]  (Ruleta VEGAS)\n");
@@ -297,7 +299,7 @@ int main(int argc, char** argv) {
       for (std::uint64_t n : budgets) {
         for (const Method& m : methods) {
           std::vector<Run> runs;
-          for (int s = 0; s < seeds; ++s) runs.push_back(m.run(f, n, 1000 + static_cast<std::uint64_t>(s)));
+          for (int s = 0; s < seeds; ++s) runs.push_back(m.run(f, n, first_seed + static_cast<std::uint64_t>(s)));
           const Summary sm = summarise(runs);
           std::printf("| %s | %zu | %.0e | %s | %.3e | %.3e | %.2f (%d) | %.2f | %.1f |\n", f.name().c_str(), d,
                       static_cast<double>(n), m.name.c_str(), sm.median_error, sm.median_sigma, sm.coverage, sm.flagged,

@@ -2,11 +2,12 @@
 //
 // Per camera sample: a camera sub-path z_0 … (up to maxdepth + 2 vertices) and a light
 // sub-path y_0 … (up to maxdepth + 1), bdpt_subpaths.h; then every strategy (s, t) with
-// s + t − 2 ≤ maxdepth is evaluated (bdpt_connect.h; (1, 1) only for delta lights, bdpt_mis.h) and weighted by the balance or power
-// heuristic over all strategies that could have made the same path (bdpt_mis.h). Strategies
-// with t ≥ 2 add to the camera sample's pixel; t = 1 strategies are splatted. With
-// IntegratorSettings::max_light_vertices = 1 only s = 0 and s = 1 are used and weighted: a path
-// tracer with next-event estimation and MIS (the tests compare it with `path`).
+// s + t − 2 ≤ maxdepth is evaluated (bdpt_connect.h; (1, 1) only for delta lights) and
+// weighted by the balance or power heuristic over all strategies that could have made the same
+// path (bdpt_mis.h). Strategies with t ≥ 2 add to the camera sample's pixel; t = 1 strategies
+// are splatted. With IntegratorSettings::max_light_vertices = 1 only s = 0 and s = 1 are used
+// and weighted: a path tracer with next-event estimation and MIS (the tests compare it with
+// `path`).
 #include <memory>
 
 #include "render/integrators/bdpt_connect.h"

@@ -13,19 +13,15 @@ LightSampleContext context_of(const PathVertex& v) {
   return {v.p(), {}, {}};
 }
 
-// At a surface vertex v toward `w` (world; wi = w in its shading frame): f with its shading
-// cosine (importance transport adds Veach's shading-normal correction), the density of wi from
-// v's predecessor side (in `mode`) and of the predecessor from wi (adjoint), per sr — one BSDF
-// call for the value of the contribution and the two densities the connection changes at v.
-struct Scattering {
-  Rgb f;
-  double pdf = 0.0, pdf_reverse = 0.0;
-};
-Scattering scatter(const PathVertex& v, Vec3 w, Vec3 wi, TransportMode mode) {
-  const BsdfEval e = v.bsdf->evaluate(v.wo_local, wi, mode);
-  Scattering r{e.f * std::abs(wi.z), e.pdf, e.pdf_reverse};
-  if (mode == TransportMode::importance) r.f *= shading_normal_correction(v.si, v.si.wo, w);
-  return r;
+// Bsdf::evaluate at a surface vertex v toward `w` (world; wi = w in its shading frame), with f
+// times its shading cosine (importance transport adds Veach's shading-normal correction): one
+// BSDF call for the value of the contribution and the two densities the connection changes at v
+// (of wi from v's predecessor side in `mode`, of the predecessor from wi in the adjoint), per sr.
+BsdfEval scatter(const PathVertex& v, Vec3 w, Vec3 wi, TransportMode mode) {
+  BsdfEval e = v.bsdf->evaluate(v.wo_local, wi, mode);
+  e.f *= std::abs(wi.z);
+  if (mode == TransportMode::importance) e.f *= shading_normal_correction(v.si, v.si.wo, w);
+  return e;
 }
 
 // pdf_solid_angle → area density at `to` for a segment d = to − from (to not at infinity);
@@ -38,7 +34,7 @@ double area_density(double pdf, const PathVertex& to, Vec3 d, double d2) {
 
 // The density (area at `prev`, v's own previous sub-path vertex) with which the surface vertex v,
 // arrived at from the connection, generates `prev`: the reverse density of its BSDF call.
-double pdf_onward(const PathVertex& v, const Scattering& at_v, const PathVertex& prev) {
+double pdf_onward(const PathVertex& v, const BsdfEval& at_v, const PathVertex& prev) {
   if (v.is_delta()) return 1.0;
   return to_area_density(at_v.pdf_reverse, v, prev);
 }
@@ -133,7 +129,7 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
     if (!sample_light_vertex(ctx, pt, sampler, y0, Le_over_pdf)) return std::nullopt;
     qs = &y0;
     const Vec3 wi = y0.w;  // unit, from pt toward the light
-    Scattering at_pt;
+    BsdfEval at_pt;
     if (t == 1) {
       const auto dir = camera_direction(cam, wi, ctx.margin);
       if (!dir) return std::nullopt;
@@ -183,7 +179,7 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
       c.splat = true;
       c.raster = cc->raster;
       const Vec3 wq = qs->si.shading.to_local(cc->wi);  // toward the camera (= direction(qs, camera))
-      const Scattering at_q = scatter(*qs, cc->wi, wq, TransportMode::importance);
+      const BsdfEval at_q = scatter(*qs, cc->wi, wq, TransportMode::importance);
       c.unweighted = qs->beta * at_q.f * (cc->importance * cc->cos_camera / (cc->distance * cc->distance));
       if (c.unweighted.is_black()) return std::nullopt;
       ++stats.rays, ++stats.shadow_rays;
@@ -201,8 +197,8 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
       if (!(d2 > 0.0)) return std::nullopt;
       const Vec3 w = d / std::sqrt(d2);  // qs → pt (= normalize(d))
       const Vec3 wq = qs->si.shading.to_local(w), wp = pt.si.shading.to_local(-w);
-      const Scattering at_q = scatter(*qs, w, wq, TransportMode::importance);
-      const Scattering at_p = scatter(pt, -w, wp, TransportMode::radiance);
+      const BsdfEval at_q = scatter(*qs, w, wq, TransportMode::importance);
+      const BsdfEval at_p = scatter(pt, -w, wp, TransportMode::radiance);
       c.unweighted = qs->beta * at_q.f * at_p.f * pt.beta * (1.0 / d2);
       if (c.unweighted.is_black()) return std::nullopt;
       ++stats.rays, ++stats.shadow_rays;

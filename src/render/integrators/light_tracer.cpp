@@ -168,8 +168,7 @@ class LightTracer final : public Integrator {
     r.raster = splat.raster;
     r.unweighted = splat.value;
     r.weight = 1.0;
-    r.path = path;
-    r.mis = nullptr;
+    r.path = path;  // r.mis stays null: no MIS densities
     s_.recorder->record(r);
     path.pop_back();
   }

@@ -36,6 +36,10 @@ file(GLOB_RECURSE RULETA_MC_SOURCES CONFIGURE_DEPENDS src/mc/*.cpp)
 add_library(ruleta_mc STATIC ${RULETA_MC_SOURCES})
 target_include_directories(ruleta_mc PUBLIC src ${PCG_INCLUDE_DIR})
 target_link_libraries(ruleta_mc PUBLIC TBB::tbb Eigen3::Eigen)
+# glibc's vector math library (libc6-dev), for mc/vector_math.h: the simd variants of cos, exp…
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_link_libraries(ruleta_mc PUBLIC mvec)
+endif()
 
 # ---- ruleta_render: light transport on top of ruleta_mc (Embree geometry) ----
 file(GLOB_RECURSE RULETA_RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)

@@ -4,15 +4,21 @@
 //     kPointBlock points then evaluated, as the estimators do ("floor"); the one-point-at-a-
 //     time loop is shown beside it ("floor_fused"), and
 //   - GSL's gsl_monte_plain / miser / vegas at equal calls (mt19937, GSL defaults),
-// in the same run. Every method evaluates the same compiled integrand: a concrete functor type
-// per family (GenzIntegrand<family>, constants precomputed, no dispatch per call); GSL gets it
-// through the best C callback its interface allows (gsl_callback<F>: one indirect call per
-// point, the functor inlined behind it). The floor and GSL are single-threaded; the Ruleta
-// estimators run on --ruleta_threads=T threads (default 1; 0 = the library default, all
-// hardware threads; with T ≠ 1 every benchmark reports wall time instead of CPU time).
-// After the runs a table of ratios is printed: method / floor and method / GSL plain
-// (evaluations per second; with --benchmark_repetitions, of the medians), plus the absolute
-// error of the last run of each. Usage:
+// in the same run. Every integrand comes in two forms, each with its own floor:
+//   - point form: a concrete functor type per family (GenzIntegrand<family>, constants
+//     precomputed, no dispatch per call), one call per point — what GSL gets too, through the
+//     best C callback its interface allows (gsl_callback<F>: one indirect call per point, the
+//     functor inlined behind it);
+//   - batched form (rows "<integrand>_batched"): GenzBatch<family> (genz_batched.h), one call
+//     per block of points, vectorised with glibc's libmvec (mc/vector_math.h). GSL cannot take
+//     a block, so its column in these rows is the point form's.
+// The floor and GSL are single-threaded; the Ruleta estimators run on --ruleta_threads=T
+// threads (default 1; 0 = the library default, all hardware threads; with T ≠ 1 every
+// benchmark reports wall time instead of CPU time). After the runs, tables of ratios are
+// printed: method / floor and method / GSL plain (evaluations per second; with
+// --benchmark_repetitions, of the medians), the count of cells meeting issue 2's targets
+// (≥ 0.7 of the floor, ≥ 4× GSL plain) per method and form, and the absolute error of the last
+// run of each. Usage:
 //   build/bench/estimators_bench [--ruleta_threads=T] [--benchmark_repetitions=5]
 //                                [--benchmark_min_time=0.05] [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
@@ -30,6 +36,7 @@
 #include <vector>
 
 #include "genz.h"
+#include "genz_batched.h"
 #include "mc/estimators/crude.h"
 #include "mc/estimators/latin_hypercube.h"
 #include "mc/estimators/quasi_monte_carlo.h"
@@ -42,6 +49,9 @@ using bench::TestFunction;
 namespace {
 
 constexpr std::uint64_t kCalls = 1 << 16;
+// Suffix of the rows of the batched integrands (genz_batched.h); their GSL column is the point
+// form's row (GSL cannot take a block).
+constexpr const char* kBatched = "_batched";
 int ruleta_threads = 1;
 
 mc::RunOptions options(std::uint64_t seed) {
@@ -80,10 +90,11 @@ void floor_loop(benchmark::State& state, const G& f) {
 // The floor as the estimators run it: kPointBlock points drawn (d PCG32 numbers each), then
 // evaluated — the two loops pipeline separately, which beats floor_fused by up to 2× when f
 // calls exp/cos. This is the floor of the ratio table.
+// For a batched integrand (genz_batched.h) the block is evaluated in one call — its floor.
 template <class G>
 void floor_blocked(benchmark::State& state, const G& f) {
   const std::size_t d = f.dim();
-  std::vector<double> points(mc::kPointBlock * d);
+  std::vector<double> points(mc::kPointBlock * d), values(mc::kPointBlock);
   std::uint64_t seed = 1;
   double sum = 0.0;
   for (auto _ : state) {
@@ -91,8 +102,13 @@ void floor_blocked(benchmark::State& state, const G& f) {
     sum = 0.0;
     for (std::uint64_t i0 = 0; i0 < kCalls; i0 += mc::kPointBlock) {
       for (double& v : points) v = rng.uniform();
-      for (std::uint64_t j = 0; j < mc::kPointBlock; ++j)
-        sum += f(std::span<const double>(points.data() + j * d, d));
+      if constexpr (mc::Integrand<G>) {
+        for (std::uint64_t j = 0; j < mc::kPointBlock; ++j)
+          sum += f(std::span<const double>(points.data() + j * d, d));
+      } else {
+        f(std::span<const double>(points), std::span<double>(values));
+        for (double v : values) sum += v;
+      }
     }
     benchmark::DoNotOptimize(sum);
   }
@@ -166,35 +182,67 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
-    const char* methods[] = {"crude", "stratified", "lhs", "sobol", "halton", "gsl_plain", "gsl_miser", "gsl_vegas"};
     std::printf("\nEvaluations per second relative to the floor (RNG + f), and to GSL plain "
-                "(Ruleta threads: %d%s):\n\n", ruleta_threads, ruleta_threads == 0 ? " = all" : "");
-    std::printf("| integrand | floor Mevals/s | floor × GSL | fused floor Mevals/s |");
-    for (const char* m : methods) std::printf(" %s |", m);
-    std::printf("\n|---|---|---|---|");
-    for (std::size_t i = 0; i < std::size(methods); ++i) std::printf("---|");
-    std::printf("\n");
-    for (const auto& [integrand, rates] : rates_) {
-      const auto f = rates.find("floor"), g = rates.find("gsl_plain");
-      if (f == rates.end() || g == rates.end()) continue;
-      const auto fused = rates.find("floor_fused");
-      std::printf("| %s | %.1f | %.1f× | %.1f |", integrand.c_str(), f->second / 1e6, f->second / g->second,
-                  fused == rates.end() ? 0.0 : fused->second / 1e6);
-      for (const char* m : methods) {
-        const auto r = rates.find(m);
-        if (r == rates.end()) std::printf(" — |");
-        else std::printf(" %.2f floor, %.1f× GSL |", r->second / f->second, r->second / g->second);
+                "(Ruleta threads: %d%s):\n", ruleta_threads, ruleta_threads == 0 ? " = all" : "");
+    for (const bool batched : {false, true}) {
+      std::printf(batched ? "\nBatched integrands (genz_batched.h: one call per block, vectorised; the floor "
+                            "evaluates the same blocks; GSL plain is the point form's, the one GSL can call):\n\n"
+                          : "\nPoint integrands (GenzIntegrand: one call per point):\n\n");
+      std::printf("| integrand | floor Mevals/s | floor × GSL | fused floor Mevals/s |");
+      for (const char* m : methods_) std::printf(" %s |", m);
+      std::printf("\n|---|---|---|---|");
+      for (std::size_t i = 0; i < std::size(methods_); ++i) std::printf("---|");
+      std::printf("\n");
+      for (const auto& [integrand, rates] : rates_) {
+        if (is_batched(integrand) != batched) continue;
+        const double floor = rate(integrand, "floor"), gsl = gsl_plain(integrand);
+        if (floor == 0.0 || gsl == 0.0) continue;
+        std::printf("| %s | %.1f | %.1f× | %.1f |", integrand.c_str(), floor / 1e6, floor / gsl,
+                    rate(integrand, "floor_fused") / 1e6);
+        for (const char* m : methods_) {
+          const double r = rate(integrand, m);
+          if (r == 0.0) std::printf(" — |");
+          else std::printf(" %.2f floor, %.1f× GSL |", r / floor, r / gsl);
+        }
+        std::printf("\n");
+      }
+    }
+    // Issue 2's targets per method: ≥ 0.7 of the floor, ≥ 4× GSL plain; "reachable" counts the
+    // cells whose floor itself is ≥ 4× GSL plain. "Either form": per cell, the faster of the
+    // point and the batched form (its own floor for the first count) — what a user choosing the
+    // form gets.
+    std::printf("\nTargets (cells: integrand × dimension): at >= 0.7 of the floor | at >= 4x GSL plain "
+                "(of them where the floor itself is >= 4x GSL)\n\n| method | point form | batched | either form |\n"
+                "|---|---|---|---|\n");
+    for (const char* m : {"crude", "stratified", "lhs", "sobol", "halton"}) {
+      std::printf("| %s |", m);
+      for (const int form : {0, 1, 2}) {  // point, batched, the faster of the two
+        int cells = 0, at_floor = 0, at_gsl = 0, reachable = 0, reached = 0;
+        for (const auto& [integrand, rates] : rates_) {
+          if (is_batched(integrand)) continue;
+          const std::string batch = integrand + kBatched;
+          const double gsl = gsl_plain(integrand);
+          double floor = rate(integrand, "floor"), r = rate(integrand, m);
+          const double floor_b = rate(batch, "floor"), r_b = rate(batch, m);
+          if (form == 1 || (form == 2 && r_b > r)) floor = floor_b, r = r_b;
+          if (floor == 0.0 || gsl == 0.0 || r == 0.0) continue;
+          ++cells;
+          at_floor += r >= 0.7 * floor;
+          at_gsl += r >= 4.0 * gsl;
+          if (floor >= 4.0 * gsl) ++reachable, reached += r >= 4.0 * gsl;
+        }
+        std::printf(" %d/%d, %d/%d (%d/%d) |", at_floor, cells, at_gsl, cells, reached, reachable);
       }
       std::printf("\n");
     }
     std::printf("\nAbsolute error of the last run (%llu calls):\n\n| integrand |", static_cast<unsigned long long>(kCalls));
-    for (const char* m : methods) std::printf(" %s |", m);
+    for (const char* m : methods_) std::printf(" %s |", m);
     std::printf("\n|---|");
-    for (std::size_t i = 0; i < std::size(methods); ++i) std::printf("---|");
+    for (std::size_t i = 0; i < std::size(methods_); ++i) std::printf("---|");
     std::printf("\n");
     for (const auto& [integrand, errs] : errors_) {
       std::printf("| %s |", integrand.c_str());
-      for (const char* m : methods) {
+      for (const char* m : methods_) {
         const auto r = errs.find(m);
         if (r == errs.end()) std::printf(" — |");
         else std::printf(" %.2e |", r->second);
@@ -204,6 +252,25 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
 
  private:
+  static constexpr const char* methods_[] = {"crude",     "stratified", "lhs",      "sobol",
+                                             "halton",    "gsl_plain",  "gsl_miser", "gsl_vegas"};
+  static bool is_batched(const std::string& integrand) {
+    const std::string suffix = kBatched;
+    return integrand.size() > suffix.size() &&
+           integrand.compare(integrand.size() - suffix.size(), suffix.size(), suffix) == 0;
+  }
+  // items/s of (integrand, method), 0 when not measured.
+  double rate(const std::string& integrand, const std::string& method) const {
+    const auto i = rates_.find(integrand);
+    if (i == rates_.end()) return 0.0;
+    const auto m = i->second.find(method);
+    return m == i->second.end() ? 0.0 : m->second;
+  }
+  // GSL plain's items/s for this integrand: the point form's row for a batched one.
+  double gsl_plain(const std::string& integrand) const {
+    if (!is_batched(integrand)) return rate(integrand, "gsl_plain");
+    return rate(integrand.substr(0, integrand.size() - std::string(kBatched).size()), "gsl_plain");
+  }
   std::map<std::string, std::map<std::string, double>> rates_, errors_;
 };
 
@@ -217,7 +284,8 @@ void register_methods(const G& f, const std::string& tag) {
     if (ruleta_threads != 1) b->UseRealTime();
   };
   reg("floor", [](benchmark::State& s, const G& g) { floor_blocked(s, g); });
-  reg("floor_fused", [](benchmark::State& s, const G& g) { floor_loop(s, g); });
+  if constexpr (mc::Integrand<G>)
+    reg("floor_fused", [](benchmark::State& s, const G& g) { floor_loop(s, g); });
   reg("crude", [](benchmark::State& s, const G& g) {
     ruleta_method(s, g, [](const G& h, const mc::Box& b, mc::RunOptions o) { return mc::crude(h, b, kCalls, o); });
   });
@@ -244,9 +312,11 @@ void register_methods(const G& f, const std::string& tag) {
       return mc::quasi_monte_carlo(h, b, mc::QmcSequence::halton, kCalls / 16, 16, o);
     });
   });
-  reg("gsl_plain", [](benchmark::State& s, const G& g) { gsl_method(s, g, Gsl::plain); });
-  reg("gsl_miser", [](benchmark::State& s, const G& g) { gsl_method(s, g, Gsl::miser); });
-  reg("gsl_vegas", [](benchmark::State& s, const G& g) { gsl_method(s, g, Gsl::vegas); });
+  if constexpr (mc::Integrand<G>) {  // GSL takes one point per call: the point form only
+    reg("gsl_plain", [](benchmark::State& s, const G& g) { gsl_method(s, g, Gsl::plain); });
+    reg("gsl_miser", [](benchmark::State& s, const G& g) { gsl_method(s, g, Gsl::miser); });
+    reg("gsl_vegas", [](benchmark::State& s, const G& g) { gsl_method(s, g, Gsl::vegas); });
+  }
 }
 
 }  // namespace
@@ -262,7 +332,9 @@ int main(int argc, char** argv) {
   for (std::size_t d : {2u, 4u, 8u})
     for (TestFamily family : bench::genz_families) {
       const TestFunction f(family, d);
-      bench::with_genz_integrand(f, [&](const auto& g) { register_methods(g, f.name() + "_d" + std::to_string(d)); });
+      const std::string tag = f.name() + "_d" + std::to_string(d);
+      bench::with_genz_integrand(f, [&](const auto& g) { register_methods(g, tag); });
+      bench::with_genz_batch(f, [&](const auto& g) { register_methods(g, tag + kBatched); });
     }
   benchmark::Initialize(&argc, argv);
   RatioReporter reporter;

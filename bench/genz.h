@@ -278,6 +278,11 @@ class GenzIntegrand {
 
   std::size_t dim() const { return dim_; }
   double exact() const { return exact_; }
+  // The precomputed constants (genz_batched.h evaluates the same f from them).
+  const double* a() const { return a_; }
+  const double* u() const { return u_; }
+  const double* inverse_a2() const { return c_; }  // aᵢ⁻²
+  double phase() const { return phase_; }
 
   double operator()(std::span<const double> x) const {
     const std::size_t d = dim_;

@@ -30,7 +30,7 @@
 #include <tbb/task_arena.h>
 
 #include "mc/adaptive/adaptive_result.h"
-#include "mc/adaptive/integrand.h"
+#include "mc/integrand.h"
 #include "mc/box.h"
 #include "mc/parallel.h"
 #include "mc/rng.h"
@@ -244,7 +244,7 @@ Result recurse(F& f, const Config& c, std::vector<double> lo, std::vector<double
 }  // namespace miser_detail
 
 // MISER estimate of ∫_box f. The result has one "iteration"; chi2_dof is NaN (no iterations).
-template <AdaptiveIntegrand F>
+template <AnyIntegrand F>
 AdaptiveResult miser(F&& f, const Box& box, const MiserOptions& opt) {
   const std::size_t d = box.dim();
   auto bad = [](const std::string& what) { throw std::invalid_argument("miser: " + what); };

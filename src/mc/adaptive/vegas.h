@@ -37,7 +37,7 @@
 #include <vector>
 
 #include "mc/adaptive/adaptive_result.h"
-#include "mc/adaptive/integrand.h"
+#include "mc/integrand.h"
 #include "mc/adaptive/vegas_grid.h"
 #include "mc/accumulator.h"
 #include "mc/box.h"
@@ -268,7 +268,7 @@ class WorkspaceLease {
 // VEGAS+ (β > 0, the default) or classic VEGAS (β = 0) estimate of ∫_box f.
 // `trained`, when given, is the grid to start from (a grid trained on a similar integrand;
 // its increments override opt.increments) and receives the final grid.
-template <AdaptiveIntegrand F>
+template <AnyIntegrand F>
 AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* trained = nullptr) {
   using namespace vegas_detail;
   const std::size_t d = box.dim();
@@ -422,7 +422,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
       };
       auto weight = [&](std::uint64_t h) { return cube_volume / static_cast<double>(count[h] * group); };
 
-      if constexpr (PointIntegrand<F>) {
+      if constexpr (Integrand<F>) {
         // f inlined into the loop: no buffers.
         std::vector<double> x(group * d);
         std::vector<std::uint32_t> bins(group * d);

@@ -18,6 +18,7 @@
 #include "mc/integrand.h"
 #include "mc/parallel.h"
 #include "mc/rng.h"
+#include "mc/samplers/independent.h"
 
 namespace ruleta::mc {
 
@@ -34,8 +35,9 @@ double primary_estimate(const F& f, const Box& box, RandomStream& rng, std::span
   return box.volume() * static_cast<double>(f(std::span<const double>(x)));
 }
 
-// The secondary estimate from n primaries. Chunk c uses RandomStream(seed, c).
-template <Integrand F>
+// The secondary estimate from n primaries. Chunk c uses RandomStream(seed, c). f may be
+// batched (integrand.h): the same values, hence the same bits.
+template <AnyIntegrand F>
 Estimate crude(const F& f, const Box& box, std::uint64_t n, const RunOptions& options = {}) {
   require_samples(n, 2, "crude");
   const Stopwatch clock;
@@ -43,20 +45,28 @@ Estimate crude(const F& f, const Box& box, std::uint64_t n, const RunOptions& op
   const Accumulator total = reduce_chunks<Accumulator>(
       n, options.chunk, options.threads,
       [&](std::uint64_t c, std::uint64_t begin, std::uint64_t end, Accumulator& out) {
-        // Blocks of kPointBlock points: draw them all, then evaluate them all — the same
-        // numbers and sums as one point at a time, but the RNG loop and the f loop each
-        // pipeline (f calling exp/cos no longer waits on the generator, nor it on f).
+        // Blocks of kPointBlock points: draw them all (the numbers in blocks, uniform_block),
+        // then evaluate them all — the same numbers, points (lower + width·u) and sums as one
+        // point at a time, but the RNG loop and the f loop each pipeline (f calling exp/cos no
+        // longer waits on the generator, nor it on f).
         RandomStream rng(options.seed, c);
         const std::size_t d = box.dim();
         std::vector<double> points(kPointBlock * d);
+        std::vector<double> values(BatchedIntegrand<F> ? kPointBlock : 0);
         ShiftedSum sum;
         for (std::uint64_t i0 = begin; i0 < end; i0 += kPointBlock) {
           const std::uint64_t nb = std::min<std::uint64_t>(kPointBlock, end - i0);
-          for (std::uint64_t j = 0; j < nb; ++j)
-            uniform_point(box, rng, std::span<double>(points.data() + j * d, d));
-          for (std::uint64_t j = 0; j < nb; ++j)
-            sum.add(volume *
-                    static_cast<double>(f(std::span<const double>(points.data() + j * d, d))));
+          uniform_block(rng, std::span<double>(points.data(), nb * d));
+          if (!box.is_unit_cube())
+            for (std::uint64_t j = 0; j < nb; ++j) box.map(std::span<double>(points.data() + j * d, d));
+          if constexpr (Integrand<F>) {
+            for (std::uint64_t j = 0; j < nb; ++j)
+              sum.add(volume *
+                      static_cast<double>(f(std::span<const double>(points.data() + j * d, d))));
+          } else {
+            f(std::span<const double>(points.data(), nb * d), std::span<double>(values.data(), nb));
+            for (std::uint64_t j = 0; j < nb; ++j) sum.add(volume * values[j]);
+          }
         }
         out = sum.to_accumulator();
       });

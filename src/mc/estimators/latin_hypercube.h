@@ -23,7 +23,7 @@
 
 namespace ruleta::mc {
 
-template <Integrand F>
+template <AnyIntegrand F>
 Estimate latin_hypercube(const F& f, const Box& box, std::uint64_t points_per_replicate,
                          std::uint32_t replicates, const RunOptions& options = {}) {
   require_samples(points_per_replicate, 1, "latin hypercube");
@@ -47,6 +47,7 @@ Estimate latin_hypercube(const F& f, const Box& box, std::uint64_t points_per_re
     constexpr std::uint64_t block = kPointBlock;
     std::vector<double> points(block * d);
     std::vector<std::uint32_t> cells(block * d);  // the block's intervals, point-major
+    std::vector<double> scratch(batch_scratch<F>(block));  // a batched f's values
     double sum = 0.0;
     for (std::uint64_t j0 = 0; j0 < n; j0 += block) {
       const std::uint64_t nb = std::min(block, n - j0);
@@ -55,7 +56,7 @@ Estimate latin_hypercube(const F& f, const Box& box, std::uint64_t points_per_re
                     std::span<double>(points.data(), nb * d));
       if (!box.is_unit_cube())
         for (std::uint64_t j = 0; j < nb; ++j) box.map(std::span<double>(points.data() + j * d, d));
-      sum = add_values(f, points.data(), nb, d, sum);
+      sum = add_values(f, points.data(), nb, d, sum, scratch.data());
     }
     values[r] = volume * sum / static_cast<double>(n);
   });

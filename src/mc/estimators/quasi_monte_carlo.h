@@ -31,7 +31,7 @@ enum class QmcSequence { halton, sobol };
 // sum is merged in chunk order, so the result does not depend on the thread count. Within a
 // chunk the points come from the sampler's Cursor (sequential generation: one XOR per
 // coordinate for Sobol, one table look-up for Halton), the same points point(j) gives.
-template <Integrand F>
+template <AnyIntegrand F>
 Estimate quasi_monte_carlo(const F& f, const Box& box, QmcSequence sequence,
                            std::uint64_t points_per_replicate, std::uint32_t replicates,
                            const RunOptions& options = {}) {
@@ -51,6 +51,7 @@ Estimate quasi_monte_carlo(const F& f, const Box& box, QmcSequence sequence,
         [&](std::uint64_t, std::uint64_t begin, std::uint64_t end, Partial& out) {
           // Blocks of points generated ahead of evaluation, as in crude.h.
           std::vector<double> points(kPointBlock * d);
+          std::vector<double> scratch(batch_scratch<F>(kPointBlock));  // a batched f's values
           auto cursor = sampler.cursor(begin);
           double sum = 0.0;
           for (std::uint64_t j0 = begin; j0 < end; j0 += kPointBlock) {
@@ -65,7 +66,7 @@ Estimate quasi_monte_carlo(const F& f, const Box& box, QmcSequence sequence,
                 box.map(x);
               }
             }
-            sum = add_values(f, points.data(), nb, d, sum);
+            sum = add_values(f, points.data(), nb, d, sum, scratch.data());
           }
           out.sum = sum;
         });

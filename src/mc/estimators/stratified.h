@@ -40,27 +40,36 @@ namespace detail {
 // The sums over nb consecutive strata of m evaluated points each (row-major, d coordinates),
 // added to `sums` stratum by stratum. Per stratum, about the shift K = its first value:
 // μ̂_j = K + S₁/m, M2_j = S₂ − S₁²/m and s_j²/m = M2_j/(m(m − 1)), with the reciprocals
-// precomputed — no division per stratum. Out of line on purpose, like add_values()
-// (block_sum.h): the sums stay in registers.
-template <Integrand F>
+// precomputed — no division per stratum. A batched f evaluates the nb·m points in one call
+// into `scratch` first (the same values, the same bits). Out of line on purpose, like
+// add_values() (block_sum.h): the sums stay in registers.
+template <AnyIntegrand F>
 [[gnu::noinline]] StrataSums add_strata(const F& f, const double* x, std::uint64_t nb, std::uint32_t m,
-                                        std::size_t d, double inv_m, double inv_mm1, StrataSums sums) {
+                                        std::size_t d, double inv_m, double inv_mm1, StrataSums sums,
+                                        double* scratch) {
+  if constexpr (BatchedIntegrand<F>)
+    f(std::span<const double>(x, nb * m * d), std::span<double>(scratch, nb * m));
+  // The value of point i of the block.
+  auto value = [&](std::uint64_t i) -> double {
+    if constexpr (Integrand<F>) return static_cast<double>(f(std::span<const double>(x + i * d, d)));
+    else return scratch[i];
+  };
   if (m == 2) {
     // The loop below for m = 2 unrolled: with dv = v₁ − v₀ it computes S₁ = 0 + 0 + dv = dv and
     // S₂ = 0 + 0 + dv² = dv² exactly, so these are its values bit for bit, without its branches.
-    for (std::uint64_t j = 0; j < nb; ++j, x += 2 * d) {
-      const double v0 = static_cast<double>(f(std::span<const double>(x, d)));
-      const double v1 = static_cast<double>(f(std::span<const double>(x + d, d)));
+    for (std::uint64_t j = 0; j < nb; ++j) {
+      const double v0 = value(2 * j);
+      const double v1 = value(2 * j + 1);
       const double dv = v1 - v0;
       sums.means += v0 + dv * inv_m;
       sums.variances += std::max(0.0, dv * dv - dv * dv * inv_m) * inv_mm1;
     }
     return sums;
   }
-  for (std::uint64_t j = 0; j < nb; ++j) {
+  for (std::uint64_t j = 0, p = 0; j < nb; ++j) {
     double shift = 0.0, s1 = 0.0, s2 = 0.0;
-    for (std::uint32_t i = 0; i < m; ++i, x += d) {
-      const double v = static_cast<double>(f(std::span<const double>(x, d)));
+    for (std::uint32_t i = 0; i < m; ++i, ++p) {
+      const double v = value(p);
       if (i == 0) shift = v;
       const double dv = v - shift;
       s1 += dv;
@@ -74,7 +83,8 @@ template <Integrand F>
 
 }  // namespace detail
 
-template <Integrand F>
+// f may be batched (integrand.h).
+template <AnyIntegrand F>
 Estimate stratified(const F& f, const Box& box, const StratifiedDesign& design,
                     const RunOptions& options = {}) {
   const StratifiedSampler sampler(box.dim(), design.strata_per_axis);
@@ -111,6 +121,7 @@ Estimate stratified(const F& f, const Box& box, const StratifiedDesign& design,
           std::vector<double> points(strata_per_block * m * d);
           std::vector<std::uint32_t> cells(strata_per_block * m * d);  // each point's digits
           std::vector<std::uint32_t> k(d);  // digits of the next stratum
+          std::vector<double> values(BatchedIntegrand<F> ? strata_per_block * m : 0);
           sampler.cell(begin, k);
           double sum_means = 0.0, sum_variances = 0.0;
           for (std::uint64_t j0 = begin; j0 < end; j0 += strata_per_block) {
@@ -122,7 +133,7 @@ Estimate stratified(const F& f, const Box& box, const StratifiedDesign& design,
             if (!box.is_unit_cube())
               for (std::uint64_t j = 0; j < nb * m; ++j) box.map(std::span<double>(points.data() + j * d, d));
             const StrataSums sums = detail::add_strata(f, points.data(), nb, m, d, inv_m, inv_mm1,
-                                                       StrataSums{sum_means, sum_variances});
+                                                       StrataSums{sum_means, sum_variances}, values.data());
             sum_means = sums.means;
             sum_variances = sums.variances;
           }

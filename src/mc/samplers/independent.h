@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <stdexcept>
 
@@ -28,5 +29,17 @@ class IndependentSampler {
  private:
   std::size_t dim_;
 };
+
+// out[t] = rng.uniform() for t < out.size(), drawn in order: the same numbers and values as one
+// at a time, with the numbers drawn in blocks (RandomStream::fill_u32) — what crude() uses.
+inline void uniform_block(RandomStream& rng, std::span<double> out) {
+  constexpr std::size_t block = 256;
+  std::uint32_t u[block];
+  for (std::size_t t0 = 0; t0 < out.size(); t0 += block) {
+    const std::size_t nb = out.size() - t0 < block ? out.size() - t0 : block;
+    rng.fill_u32(std::span<std::uint32_t>(u, nb));
+    for (std::size_t t = 0; t < nb; ++t) out[t0 + t] = static_cast<double>(u[t]) * 0x1p-32;
+  }
+}
 
 }  // namespace ruleta::mc

@@ -68,3 +68,29 @@ TEST(Crude, RejectsTooFewSamples) {
 
 }  // namespace
 }  // namespace ruleta::mc
+
+namespace ruleta::mc {
+namespace {
+using namespace test;
+
+// The blocked generation (uniform_block, box.map) gives exactly the points and the sums of the
+// one-point-at-a-time loop: primaries vol·f(X), X = lower + width·u, u = rng.uniform() in order.
+TEST(Crude, SameBitsAsOnePointAtATime) {
+  const Box box({-1.0, 0.5, 2.0}, {2.0, 0.75, 7.0});
+  RunOptions o;
+  o.seed = 99;
+  o.threads = 1;
+  o.chunk = 1 << 20;  // one chunk: stream (seed, 0)
+  const std::uint64_t n = 10007;
+  const auto blocked = crude(ProductExponential{}, box, n, o);
+  RandomStream rng(o.seed, 0);
+  std::vector<double> x(3);
+  ShiftedSum sum;
+  for (std::uint64_t i = 0; i < n; ++i) sum.add(primary_estimate(ProductExponential{}, box, rng, x));
+  const Estimate reference = sum.to_accumulator().estimate(n, 0.0);
+  EXPECT_EQ(blocked.value, reference.value);
+  EXPECT_EQ(blocked.standard_error, reference.standard_error);
+}
+
+}  // namespace
+}  // namespace ruleta::mc

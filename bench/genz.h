@@ -30,6 +30,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mc/rng.h"
@@ -342,18 +343,24 @@ double gsl_callback(double* x, std::size_t dim, void* params) {
   return (*static_cast<const F*>(params))(std::span<const double>(x, dim));
 }
 
-// Calls fn(GenzIntegrand<family>(f)) with the family fixed at compile time.
+// Calls fn(Form<family>(f)) with the family fixed at compile time; Form is GenzIntegrand (the
+// point form) or GenzBatch (genz_batched.h).
+template <template <TestFamily> class Form, class Fn>
+decltype(auto) with_genz_form(const TestFunction& f, Fn&& fn) {
+  switch (f.family()) {
+    case TestFamily::oscillatory: return fn(Form<TestFamily::oscillatory>(f));
+    case TestFamily::product_peak: return fn(Form<TestFamily::product_peak>(f));
+    case TestFamily::corner_peak: return fn(Form<TestFamily::corner_peak>(f));
+    case TestFamily::gaussian: return fn(Form<TestFamily::gaussian>(f));
+    case TestFamily::continuous: return fn(Form<TestFamily::continuous>(f));
+    case TestFamily::discontinuous: return fn(Form<TestFamily::discontinuous>(f));
+    default: throw std::invalid_argument("with_genz_form: not a Genz family");
+  }
+}
+
 template <class Fn>
 decltype(auto) with_genz_integrand(const TestFunction& f, Fn&& fn) {
-  switch (f.family()) {
-    case TestFamily::oscillatory: return fn(GenzIntegrand<TestFamily::oscillatory>(f));
-    case TestFamily::product_peak: return fn(GenzIntegrand<TestFamily::product_peak>(f));
-    case TestFamily::corner_peak: return fn(GenzIntegrand<TestFamily::corner_peak>(f));
-    case TestFamily::gaussian: return fn(GenzIntegrand<TestFamily::gaussian>(f));
-    case TestFamily::continuous: return fn(GenzIntegrand<TestFamily::continuous>(f));
-    case TestFamily::discontinuous: return fn(GenzIntegrand<TestFamily::discontinuous>(f));
-    default: throw std::invalid_argument("with_genz_integrand: not a Genz family");
-  }
+  return with_genz_form<GenzIntegrand>(f, std::forward<Fn>(fn));
 }
 
 }  // namespace ruleta::bench

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <utility>
 
 #include "genz.h"
 #include "mc/vector_clones.h"
@@ -109,15 +110,7 @@ class GenzBatch {
 // Calls fn(GenzBatch<family>(f)) with the family fixed at compile time.
 template <class Fn>
 decltype(auto) with_genz_batch(const TestFunction& f, Fn&& fn) {
-  switch (f.family()) {
-    case TestFamily::oscillatory: return fn(GenzBatch<TestFamily::oscillatory>(f));
-    case TestFamily::product_peak: return fn(GenzBatch<TestFamily::product_peak>(f));
-    case TestFamily::corner_peak: return fn(GenzBatch<TestFamily::corner_peak>(f));
-    case TestFamily::gaussian: return fn(GenzBatch<TestFamily::gaussian>(f));
-    case TestFamily::continuous: return fn(GenzBatch<TestFamily::continuous>(f));
-    case TestFamily::discontinuous: return fn(GenzBatch<TestFamily::discontinuous>(f));
-    default: throw std::invalid_argument("with_genz_batch: not a Genz family");
-  }
+  return with_genz_form<GenzBatch>(f, std::forward<Fn>(fn));
 }
 
 }  // namespace ruleta::bench

@@ -31,9 +31,29 @@ class GenzBatch {
 
   // values[i] = f(point i), points row-major in xs. Two passes over the block: the argument of
   // the transcendental function (d multiply-adds per point), then the function, vectorised.
+  // The dimension is a compile-time constant for d ≤ 8 (as it is in most users' integrands):
+  // with d a variable, the short inner loop's overhead was half the cost at d = 2.
   RULETA_VECTOR_CLONES
   void operator()(std::span<const double> xs, std::span<double> values) const {
-    const std::size_t n = values.size(), d = g_.dim();
+    switch (g_.dim()) {
+      case 1: return evaluate<1>(xs, values);
+      case 2: return evaluate<2>(xs, values);
+      case 3: return evaluate<3>(xs, values);
+      case 4: return evaluate<4>(xs, values);
+      case 5: return evaluate<5>(xs, values);
+      case 6: return evaluate<6>(xs, values);
+      case 7: return evaluate<7>(xs, values);
+      case 8: return evaluate<8>(xs, values);
+      default: return evaluate<0>(xs, values);
+    }
+  }
+
+ private:
+  // The block for dimension D (0: g_.dim() at run time). Inlined into the cloned operator(), so
+  // it is compiled for each clone's instruction set.
+  template <std::size_t D>
+  [[gnu::always_inline]] inline void evaluate(std::span<const double> xs, std::span<double> values) const {
+    const std::size_t n = values.size(), d = D != 0 ? D : g_.dim();
     const double* x = xs.data();
     const double* a = g_.a();
     const double* u = g_.u();
@@ -97,7 +117,6 @@ class GenzBatch {
     }
   }
 
- private:
   // 1 if the point p is in the discontinuous family's box x₁ ≤ u₁, x₂ ≤ u₂, else 0 — as a
   // number, so that no branch is taken.
   static double inside(const double* p, double u0, double u1, std::size_t d) {

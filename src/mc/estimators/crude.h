@@ -35,6 +35,28 @@ double primary_estimate(const F& f, const Box& box, RandomStream& rng, std::span
   return box.volume() * static_cast<double>(f(std::span<const double>(x)));
 }
 
+namespace detail {
+
+// The nb primaries vol·f(x_j) of a block (row-major points, d coordinates each) added to `sum`
+// in order; a batched f evaluates the block in one call into `scratch` first (the same values).
+// Out of line on purpose, like add_values() (block_sum.h): inlined into the chunk loop, g++ 12
+// kept the running sums in memory (a store and a reload per primary, 3/4 of crude's time with
+// a vectorised f); here they stay in registers.
+template <AnyIntegrand F>
+[[gnu::noinline]] ShiftedSum add_primaries(const F& f, const double* points, std::uint64_t nb,
+                                           std::size_t d, double volume, ShiftedSum sum, double* scratch) {
+  if constexpr (Integrand<F>) {
+    for (std::uint64_t j = 0; j < nb; ++j)
+      sum.add(volume * static_cast<double>(f(std::span<const double>(points + j * d, d))));
+  } else {
+    f(std::span<const double>(points, nb * d), std::span<double>(scratch, nb));
+    for (std::uint64_t j = 0; j < nb; ++j) sum.add(volume * scratch[j]);
+  }
+  return sum;
+}
+
+}  // namespace detail
+
 // The secondary estimate from n primaries. Chunk c uses RandomStream(seed, c). f may be
 // batched (integrand.h): the same values, hence the same bits.
 template <AnyIntegrand F>
@@ -59,14 +81,7 @@ Estimate crude(const F& f, const Box& box, std::uint64_t n, const RunOptions& op
           uniform_block(rng, std::span<double>(points.data(), nb * d));
           if (!box.is_unit_cube())
             for (std::uint64_t j = 0; j < nb; ++j) box.map(std::span<double>(points.data() + j * d, d));
-          if constexpr (Integrand<F>) {
-            for (std::uint64_t j = 0; j < nb; ++j)
-              sum.add(volume *
-                      static_cast<double>(f(std::span<const double>(points.data() + j * d, d))));
-          } else {
-            f(std::span<const double>(points.data(), nb * d), std::span<double>(values.data(), nb));
-            for (std::uint64_t j = 0; j < nb; ++j) sum.add(volume * values[j]);
-          }
+          sum = detail::add_primaries(f, points.data(), nb, d, volume, sum, values.data());
         }
         out = sum.to_accumulator();
       });

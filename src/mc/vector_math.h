@@ -16,7 +16,6 @@
 #include <cmath>
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__GLIBC__)
-#define RULETA_HAVE_LIBMVEC 1
 #define RULETA_VMATH_DECLARE(name) \
   __attribute__((simd("notinbranch"), const, nothrow, leaf)) double ruleta_vmath_##name(double) __asm__(#name);
 extern "C" {
@@ -35,7 +34,6 @@ RULETA_VMATH_DECLARE(tanh)
 #define RULETA_VMATH_DEFINE(name) \
   inline double name(double x) { return ruleta_vmath_##name(x); }
 #else
-#define RULETA_HAVE_LIBMVEC 0
 #define RULETA_VMATH_DEFINE(name) \
   inline double name(double x) { return std::name(x); }
 #endif

@@ -13,6 +13,7 @@
 
 #include "mc/accumulator.h"
 #include "mc/box.h"
+#include "mc/estimators/block_sum.h"
 #include "mc/estimators/require.h"
 #include "mc/estimate.h"
 #include "mc/integrand.h"
@@ -74,7 +75,7 @@ Estimate crude(const F& f, const Box& box, std::uint64_t n, const RunOptions& op
         RandomStream rng(options.seed, c);
         const std::size_t d = box.dim();
         std::vector<double> points(kPointBlock * d);
-        std::vector<double> values(BatchedIntegrand<F> ? kPointBlock : 0);
+        std::vector<double> values(batch_scratch<F>(kPointBlock));  // a batched f's values
         ShiftedSum sum;
         for (std::uint64_t i0 = begin; i0 < end; i0 += kPointBlock) {
           const std::uint64_t nb = std::min<std::uint64_t>(kPointBlock, end - i0);

@@ -15,6 +15,7 @@
 
 #include "mc/accumulator.h"
 #include "mc/box.h"
+#include "mc/estimators/block_sum.h"
 #include "mc/estimate.h"
 #include "mc/estimators/replicates.h"
 #include "mc/estimators/require.h"
@@ -121,7 +122,7 @@ Estimate stratified(const F& f, const Box& box, const StratifiedDesign& design,
           std::vector<double> points(strata_per_block * m * d);
           std::vector<std::uint32_t> cells(strata_per_block * m * d);  // each point's digits
           std::vector<std::uint32_t> k(d);  // digits of the next stratum
-          std::vector<double> values(BatchedIntegrand<F> ? strata_per_block * m : 0);
+          std::vector<double> values(batch_scratch<F>(strata_per_block * m));  // a batched f's values
           sampler.cell(begin, k);
           double sum_means = 0.0, sum_variances = 0.0;
           for (std::uint64_t j0 = begin; j0 < end; j0 += strata_per_block) {

@@ -227,15 +227,27 @@ std::optional<SurfaceInteraction> Accel::intersect(const Ray& ray) const {
   rtcIntersect1(scene_, &qc.context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   const Entry& e = entries_[rh.hit.geomID];
-  // Initialised from the interaction itself (no default construction, no extra copy).
-  std::optional<SurfaceInteraction> si(
-      e.kind == GeometryKind::triangle_mesh
-          // Embree: p = (1 − u − v) v0 + u v1 + v v2.
-          ? triangle_interaction(meshes_[e.index], frames_[e.index][rh.hit.primID], rh.hit.primID,
-                                 Vec2{1.0 - double(rh.hit.u) - double(rh.hit.v), double(rh.hit.u)}, ray)
-          : sphere_interaction(spheres_[e.index], ray, qc.sphere_t));
-  si->geometry = static_cast<int>(rh.hit.geomID);
-  return si;
+  // The interaction is built in the optional's own storage: std::in_place with an argument
+  // that converts to SurfaceInteraction, whose conversion returns a prvalue (guaranteed copy
+  // elision). Constructing the optional from a SurfaceInteraction copied all 224 bytes.
+  struct Build {
+    const Accel& a;
+    const Entry& e;
+    const RTCHit& hit;
+    const Ray& ray;
+    double sphere_t;
+    operator SurfaceInteraction() const {
+      SurfaceInteraction si =
+          e.kind == GeometryKind::triangle_mesh
+              // Embree: p = (1 − u − v) v0 + u v1 + v v2.
+              ? triangle_interaction(a.meshes_[e.index], a.frames_[e.index][hit.primID], hit.primID,
+                                     1.0 - double(hit.u) - double(hit.v), double(hit.u), ray)
+              : sphere_interaction(a.spheres_[e.index], ray, sphere_t);
+      si.geometry = static_cast<int>(hit.geomID);
+      return si;
+    }
+  };
+  return std::optional<SurfaceInteraction>(std::in_place, Build{*this, e, rh.hit, ray, qc.sphere_t});
 }
 
 bool Accel::occluded(const Ray& ray) const {

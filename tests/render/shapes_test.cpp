@@ -112,26 +112,31 @@ TEST(TriangleMeshShape, PreparedTriangleBarycentricsAndOrientation) {
   }
 }
 
-// The spherical-vs-area decision is made from tan(Ω/2) without an arctangent; it must agree
-// with Ω itself away from the thresholds: pdf = 1/Ω (spherical) above kMinSphericalSolidAngle,
-// the converted area density below it, and the area density again near the plane (Ω → 2π).
+// The spherical-vs-area decision: area sampling where the centroid bound says the triangle is
+// small and far (triangle_samples_by_area), and otherwise where Ω lies outside
+// [kMinSphericalSolidAngle, kMaxSphericalSolidAngle] — decided from tan(Ω/2) without an
+// arctangent, so it must agree with Ω itself away from the thresholds: pdf = 1/Ω (spherical),
+// else the converted area density.
 TEST(TriangleSampling, RegimeDecisionMatchesSolidAngleThresholds) {
   const auto m = one_triangle_mesh({0, 0, 0}, {1, 0, 0}, {0.2, 0.9, 0});
   const Triangle tri = render::triangle(m, 0);
+  const render::PreparedTriangle pt = render::prepare_triangle(tri);
   const Vec3 c = (tri.p0 + tri.p1 + tri.p2) / 3.0;
-  int spherical = 0, area = 0;
-  for (double h : {0.0004, 0.001, 0.3, 1.0, 5.0, 20.0, 25.0, 30.0, 36.0, 40.0, 100.0}) {
+  int spherical = 0, area = 0, far = 0;
+  for (double h : {0.0004, 0.001, 0.05, 0.1, 0.3, 0.6, 1.0, 2.0, 3.0, 5.0, 20.0, 100.0}) {
     const Vec3 ref{c.x, c.y, h};
     const double omega = render::triangle_solid_angle(tri, ref);
     const double pdf = render::triangle_pdf_solid_angle(tri, ref, c);
     const double d2 = h * h;
     const double area_pdf = d2 / (1.0 * tri.area());  // cos θ_l = 1 at the centroid below ref
-    if (omega > 1.001 * render::kMinSphericalSolidAngle && omega < 0.999 * render::kMaxSphericalSolidAngle) {
-      EXPECT_NEAR(pdf, 1.0 / omega, 1e-12 / omega) << "h " << h;
-      ++spherical;
-    } else if (omega < 0.999 * render::kMinSphericalSolidAngle || omega > 1.001 * render::kMaxSphericalSolidAngle) {
+    const bool by_area = render::triangle_samples_by_area(pt, ref);
+    far += by_area;
+    if (by_area || omega < 0.999 * render::kMinSphericalSolidAngle || omega > 1.001 * render::kMaxSphericalSolidAngle) {
       EXPECT_NEAR(pdf, area_pdf, 1e-9 * area_pdf) << "h " << h;
       ++area;
+    } else if (omega > 1.001 * render::kMinSphericalSolidAngle && omega < 0.999 * render::kMaxSphericalSolidAngle) {
+      EXPECT_NEAR(pdf, 1.0 / omega, 1e-12 / omega) << "h " << h;
+      ++spherical;
     }
     // The sampler agrees with its pdf in both regimes.
     const auto s = render::triangle_sample_solid_angle(tri, ref, {0.3, 0.6});
@@ -144,14 +149,38 @@ TEST(TriangleSampling, RegimeDecisionMatchesSolidAngleThresholds) {
       EXPECT_NEAR(length(s->wi), 1.0, 1e-12);
       EXPECT_LT(length(ref + s->wi * s->distance - s->p), 1e-12 * (1 + h)) << "h " << h;
     }
-    const bool is_spherical = omega >= render::kMinSphericalSolidAngle && omega <= render::kMaxSphericalSolidAngle;
+    const bool is_spherical = !by_area && omega >= render::kMinSphericalSolidAngle &&
+                              omega <= render::kMaxSphericalSolidAngle;
     if (is_spherical && std::abs(std::log(omega / render::kMinSphericalSolidAngle)) > 1e-3 &&
         std::abs(std::log(omega / render::kMaxSphericalSolidAngle)) > 1e-3) {
       EXPECT_GT(s->distance, 0.0) << "h " << h;
     }
   }
   EXPECT_GE(spherical, 6);
-  EXPECT_GE(area, 3);
+  EXPECT_GE(area, 4);
+  EXPECT_GE(far, 3);
+}
+
+// The centroid bound is a bound: wherever it picks area sampling, Ω < kAreaSamplingSolidAngle
+// (random triangles and references over several scales; every case asserted), and it is not
+// vacuous: some references within a few bound distances are decided by it.
+TEST(TriangleSampling, AreaSamplingBoundNeverExceedsItsSolidAngle) {
+  mc::RandomStream rng(2024, 3);
+  int decided = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double scale = std::pow(10.0, 4.0 * rng.uniform() - 2.0);
+    auto point = [&] { return Vec3{rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5} * scale; };
+    const auto m = one_triangle_mesh(point(), point(), point());
+    const Triangle tri = render::triangle(m, 0);
+    if (!(tri.area() > 1e-6 * scale * scale)) continue;
+    const render::PreparedTriangle pt = render::prepare_triangle(tri);
+    const Vec3 dir = normalize(Vec3{rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5});
+    const Vec3 ref = pt.centroid + dir * (std::sqrt(pt.area_sampling_distance2) * (0.5 + 1.5 * rng.uniform()));
+    if (!render::triangle_samples_by_area(pt, ref)) continue;
+    ++decided;
+    EXPECT_LT(render::triangle_solid_angle(tri, ref), render::kAreaSamplingSolidAngle) << "case " << k;
+  }
+  EXPECT_GT(decided, 5000);
 }
 
 TEST(TriangleMeshShape, ValidateRejectsBadMeshes) {
@@ -196,6 +225,7 @@ TEST(TriangleSampling, SolidAngleChiSquareFromSeveralPoints) {
   const std::vector<Vec3> refs = {
       {0.3, 0.3, 1.0},     // above: spherical sampling
       {2.0, -1.0, 0.5},    // oblique
+      {6.0, -4.0, 2.0},    // far: area sampling by the centroid bound
       {0.4, 0.3, -0.2},    // below (the back side)
       {3.0, 3.0, 0.02},    // grazing: tiny solid angle, area fallback
       {2.0, 1.5, 0.05},    // grazing, spherical sampling

@@ -149,54 +149,50 @@ TriangleFrame triangle_frame(const TriangleMeshShape& mesh, std::size_t i) {
 
 SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, std::size_t i, Vec2 b,
                                         const Ray& ray) {
-  return triangle_interaction(mesh, triangle_frame(mesh, i), i, b, ray);
+  return triangle_interaction(mesh, triangle_frame(mesh, i), i, b.x, b.y, ray);
 }
 
+// Every member is initialised once, by designated initialisers: a default-constructed
+// SurfaceInteraction filled in afterwards cost a 136-byte `rep stos` per hit (≈ 20 % of this
+// function), because orient_normals writes through references.
 SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const TriangleFrame& frame, std::size_t i,
-                                        Vec2 b, const Ray& ray) {
+                                        double b0, double b1, const Ray& ray) {
   const std::uint32_t i0 = mesh.indices[3 * i], i1 = mesh.indices[3 * i + 1], i2 = mesh.indices[3 * i + 2];
-  const double b2 = 1.0 - b.x - b.y;
-  SurfaceInteraction si;
-  si.p = vertex(mesh.positions, i0) * b.x + vertex(mesh.positions, i1) * b.y + vertex(mesh.positions, i2) * b2;
+  const double b2 = 1.0 - b0 - b1;
+  const Vec3 p = vertex(mesh.positions, i0) * b0 + vertex(mesh.positions, i1) * b1 + vertex(mesh.positions, i2) * b2;
   const double inv_len = 1.0 / std::sqrt(dot(ray.d, ray.d));
-  si.t = dot(si.p - ray.o, ray.d) * (inv_len * inv_len);
-  si.wo = -ray.d * inv_len;
-  si.offset = frame.offset;
-  si.material = mesh.material;
-  si.area_light = mesh.emitters.empty() ? nullptr : mesh.emitters[i];
-  si.primitive = static_cast<int>(i);
-  if (frame.constant_shading) {  // everything but p and uv is the triangle's (triangle_frame)
-    si.ng = frame.ng;
-    si.ns = frame.ns;
-    si.shading = frame.shading;
-    if (!mesh.uvs.empty()) {
-      si.uv = Vec2{mesh.uvs[2 * i0], mesh.uvs[2 * i0 + 1]} * b.x + Vec2{mesh.uvs[2 * i1], mesh.uvs[2 * i1 + 1]} * b.y +
-              Vec2{mesh.uvs[2 * i2], mesh.uvs[2 * i2 + 1]} * b2;
-    } else {
-      si.uv = {b.y + b2, b2};
-    }
-    return si;
-  }
+  // pbrt's default parameterisation without uvs: (0,0), (1,0), (1,1) at p0, p1, p2.
+  const Vec2 uv = mesh.uvs.empty() ? Vec2{b1 + b2, b2}
+                                   : Vec2{mesh.uvs[2 * i0], mesh.uvs[2 * i0 + 1]} * b0 +
+                                         Vec2{mesh.uvs[2 * i1], mesh.uvs[2 * i1 + 1]} * b1 +
+                                         Vec2{mesh.uvs[2 * i2], mesh.uvs[2 * i2 + 1]} * b2;
+  auto make = [&](Vec3 ng, Vec3 ns, const Frame& shading) {
+    return SurfaceInteraction{.p = p,
+                              .ng = ng,
+                              .ns = ns,
+                              .shading = shading,
+                              .uv = uv,
+                              .wo = -ray.d * inv_len,
+                              .t = dot(p - ray.o, ray.d) * (inv_len * inv_len),
+                              .offset = frame.offset,
+                              .material = mesh.material,
+                              .area_light = mesh.emitters.empty() ? nullptr : mesh.emitters[i],
+                              .geometry = -1,
+                              .primitive = static_cast<int>(i)};
+  };
+  // Everything but p and uv is the triangle's (triangle_frame).
+  if (frame.constant_shading) return make(frame.ng, frame.ns, frame.shading);
+  Vec3 ng, ns;
   if (!mesh.normals.empty()) {
     // Interpolated N, normalised once.
-    const Vec3 n = unit(vertex(mesh.normals, i0) * b.x + vertex(mesh.normals, i1) * b.y +
+    const Vec3 n = unit(vertex(mesh.normals, i0) * b0 + vertex(mesh.normals, i1) * b1 +
                         vertex(mesh.normals, i2) * b2);
-    orient_normals(frame.n, &n, mesh.flip_normals, si.ng, si.ns);
+    orient_normals(frame.n, &n, mesh.flip_normals, ng, ns);
   } else {
-    orient_normals(frame.n, nullptr, mesh.flip_normals, si.ng, si.ns);
+    orient_normals(frame.n, nullptr, mesh.flip_normals, ng, ns);
   }
-  if (!mesh.uvs.empty()) {
-    const Vec2 uv0{mesh.uvs[2 * i0], mesh.uvs[2 * i0 + 1]};
-    const Vec2 uv1{mesh.uvs[2 * i1], mesh.uvs[2 * i1 + 1]};
-    const Vec2 uv2{mesh.uvs[2 * i2], mesh.uvs[2 * i2 + 1]};
-    si.uv = uv0 * b.x + uv1 * b.y + uv2 * b2;
-    si.shading = frame.has_dpdu ? frame_from_tangent(si.ns, frame.dpdu) : Frame::from_normal(si.ns);
-  } else {
-    // pbrt's default parameterisation: uv (0,0), (1,0), (1,1) at p0, p1, p2.
-    si.uv = {b.y + b2, b2};
-    si.shading = Frame::from_normal(si.ns);
-  }
-  return si;
+  return make(ng, ns,
+              !mesh.uvs.empty() && frame.has_dpdu ? frame_from_tangent(ns, frame.dpdu) : Frame::from_normal(ns));
 }
 
 ShapeSample triangle_sample_area(const Triangle& tri, Vec2 u) {
@@ -228,6 +224,14 @@ PreparedTriangle prepare_triangle(const Triangle& tri) {
   // The interpolated N of a convex combination keeps the common sign: the orientation at the
   // centroid is the orientation everywhere.
   if (t.constant_normal) t.oriented = tri.oriented_normal(t.n, {1.0 / 3.0, 1.0 / 3.0});
+  // Every point of the triangle lies within R of the centroid, so from a reference at distance
+  // D > R from it every point is at least D − R away and Ω ≤ A/(D − R)² < τ once
+  // D > √(A/τ) + R.
+  t.centroid = (tri.p0 + tri.p1 + tri.p2) / 3.0;
+  const double R = std::sqrt(std::max({length_squared(tri.p0 - t.centroid), length_squared(tri.p1 - t.centroid),
+                                       length_squared(tri.p2 - t.centroid)}));
+  const double D = std::sqrt(t.area / kAreaSamplingSolidAngle) + R;
+  t.area_sampling_distance2 = D * D;
   return t;
 }
 
@@ -294,6 +298,7 @@ std::optional<ShapeSample> triangle_sample_solid_angle(const Triangle& tri, Vec3
 }
 
 std::optional<ShapeSample> triangle_sample_solid_angle(const PreparedTriangle& pt, Vec3 ref, Vec2 u) {
+  if (triangle_samples_by_area(pt, ref)) return area_as_solid_angle(pt, ref, u);
   const Triangle& tri = pt.tri;
   // A, B, C: the unit vectors toward p0, p1, p2 (as triangle_solid_angle forms them).
   const SolidAngleTerms terms = solid_angle_terms(tri, ref);
@@ -357,9 +362,11 @@ double triangle_pdf_solid_angle(const Triangle& tri, Vec3 ref, Vec3 p_on) {
 }
 
 double triangle_pdf_solid_angle(const PreparedTriangle& pt, Vec3 ref, Vec3 p_on) {
-  const SolidAngleTerms terms = solid_angle_terms(pt.tri, ref);
-  if (zero_solid_angle(terms)) return 0.0;
-  if (use_spherical(terms)) return 1.0 / (2.0 * std::atan2(terms.num, terms.den));  // 1/Ω, as sampled
+  if (!triangle_samples_by_area(pt, ref)) {
+    const SolidAngleTerms terms = solid_angle_terms(pt.tri, ref);
+    if (zero_solid_angle(terms)) return 0.0;
+    if (use_spherical(terms)) return 1.0 / (2.0 * std::atan2(terms.num, terms.den));  // 1/Ω, as sampled
+  }
   const Vec3 d = p_on - ref;
   const double d2 = length_squared(d);
   const double cos_l = std::abs(dot(pt.n, d)) / std::sqrt(d2);

@@ -11,9 +11,17 @@
 // Sampling a point (each with its pdf in the measure its name says):
 //   sample_area            uniform by area (Heitz's square→triangle map), pdf_area = 1/A
 //   sample_solid_angle     uniform in the solid angle the triangle subtends at a reference
-//                          point (spherical triangle sampling, Arvo 1995), pdf = 1/Ω; it falls
-//                          back to area sampling (pdf = d²/(A |cos θ_l|)) when Ω is tiny
-//                          (< 3e-4 sr: the spherical formulas lose precision) or huge
+//                          point (spherical triangle sampling, Arvo 1995), pdf = 1/Ω; it uses
+//                          area sampling (pdf = d²/(A |cos θ_l|)) instead where the triangle is
+//                          small and far — a bound says Ω < 0.2 sr: the reference is farther
+//                          than √(A/0.2) + R from the centroid, R the farthest vertex from it
+//                          (then Ω ≤ A/(|ref − c| − R)²) — because there d² and cos θ_l vary
+//                          little over the triangle, so the variance is nearly the same, and the
+//                          test is one dot product where Arvo's sampler is a dependent chain of
+//                          three normalisations, atan2, sincos and three square roots (Cornell
+//                          box, 64 spp, 3 seeds: relative MSE +1.4 % at this threshold, +2.7 %
+//                          with area sampling everywhere; 13 % fewer instructions) — and where
+//                          Ω is tiny (< 3e-4 sr: the spherical formulas lose precision) or huge
 //                          (> 6.22 sr: the reference is almost on the triangle)
 //   pdf_solid_angle        the density sample_solid_angle draws a given point of the triangle
 //                          with, seen from the reference (the same decision, the same measure)
@@ -103,8 +111,14 @@ struct TriangleFrame {
 TriangleFrame triangle_frame(const TriangleMeshShape& mesh, std::size_t i);
 // The same interaction as above (which computes the frame and calls this), from the frame of
 // triangle i precomputed.
+// (The barycentrics come as two doubles: g++ spills a by-value Vec2 argument to the stack and
+// reloads it as one 16-byte load, a store-forwarding stall on every hit.)
 SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const TriangleFrame& frame, std::size_t i,
-                                        Vec2 b, const Ray& ray);
+                                        double b0, double b1, const Ray& ray);
+inline SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const TriangleFrame& frame,
+                                               std::size_t i, Vec2 b, const Ray& ray) {
+  return triangle_interaction(mesh, frame, i, b.x, b.y, ray);
+}
 
 // What sampling points of one triangle needs that depends on the triangle only, computed once
 // (each triangle light keeps one, DiffuseAreaLight): the plane, the barycentric gradients, the
@@ -117,6 +131,10 @@ struct PreparedTriangle {
   double area = 0;    // tri.area()
   bool constant_normal = false;  // no shading normals, or all three on one side of the plane
   Vec3 oriented;      // tri.oriented_normal(n, b) for every b (if constant_normal)
+  Vec3 centroid;      // (p0 + p1 + p2)/3
+  // (√(A/kAreaSamplingSolidAngle) + R)², R = max |p_i − centroid|: beyond this squared
+  // distance from the centroid, Ω < kAreaSamplingSolidAngle (triangle_samples_by_area).
+  double area_sampling_distance2 = 0;
 
   Vec3 normal_at(Vec2 b) const { return constant_normal ? oriented : tri.oriented_normal(n, b); }
   Vec3 point(Vec2 b) const { return tri.point(b); }
@@ -158,5 +176,12 @@ double triangle_solid_angle(const Triangle& tri, Vec3 ref);
 // Where the solid-angle sampler uses spherical sampling (and not its area fallback).
 inline constexpr double kMinSphericalSolidAngle = 3e-4;
 inline constexpr double kMaxSphericalSolidAngle = 6.22;
+// Below this solid angle (by the centroid bound above) the sampler draws by area.
+inline constexpr double kAreaSamplingSolidAngle = 0.2;
+// The cheap part of the decision, shared by triangle_sample_solid_angle and its pdf: the
+// reference is so far from the triangle that Ω < kAreaSamplingSolidAngle for certain.
+inline bool triangle_samples_by_area(const PreparedTriangle& t, Vec3 ref) {
+  return length_squared(ref - t.centroid) > t.area_sampling_distance2;
+}
 
 }  // namespace ruleta::render

@@ -21,6 +21,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -210,7 +211,36 @@ const SphereShape& Accel::sphere(int geometry) const {
   return spheres_[e.index];
 }
 
-std::optional<SurfaceInteraction> Accel::intersect(const Ray& ray) const {
+namespace {
+// Builds the interaction of an Embree hit where it is wanted: its conversion returns a prvalue,
+// so std::optional's in_place constructor and std::construct_at initialise their storage from
+// it directly (guaranteed copy elision); a SurfaceInteraction assigned or passed by value
+// costs a copy of all 224 bytes.
+template <class Meshes, class Frames, class Spheres>
+struct BuildInteraction {
+  const Meshes& meshes;
+  const Frames& frames;
+  const Spheres& spheres;
+  GeometryKind kind;
+  std::size_t index;
+  const RTCHit& hit;
+  const Ray& ray;
+  double sphere_t;
+  operator SurfaceInteraction() const {
+    SurfaceInteraction si =
+        kind == GeometryKind::triangle_mesh
+            // Embree: p = (1 − u − v) v0 + u v1 + v v2.
+            ? triangle_interaction(meshes[index], frames[index][hit.primID], hit.primID,
+                                   1.0 - double(hit.u) - double(hit.v), double(hit.u), ray)
+            : sphere_interaction(spheres[index], ray, sphere_t);
+    si.geometry = static_cast<int>(hit.geomID);
+    return si;
+  }
+};
+}  // namespace
+
+// The closest hit of `ray` (Embree's record, and the double-precision sphere distance).
+bool Accel::closest_hit(const Ray& ray, RTCRayHit& rh, double& sphere_t) const {
   if (log_) [[unlikely]] {
     log_->rays.push_back(ray);
     log_->shadow.push_back(false);
@@ -219,35 +249,32 @@ std::optional<SurfaceInteraction> Accel::intersect(const Ray& ray) const {
   rtcInitIntersectContext(&qc.context);
   qc.ray = &ray;
   qc.sphere_t = kInfinity;
-  RTCRayHit rh;
   rh.ray = to_embree(ray);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene_, &qc.context, &rh);
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  sphere_t = qc.sphere_t;
+  return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+}
+
+std::optional<SurfaceInteraction> Accel::intersect(const Ray& ray) const {
+  RTCRayHit rh;
+  double sphere_t;
+  if (!closest_hit(ray, rh, sphere_t)) return std::nullopt;
   const Entry& e = entries_[rh.hit.geomID];
-  // The interaction is built in the optional's own storage: std::in_place with an argument
-  // that converts to SurfaceInteraction, whose conversion returns a prvalue (guaranteed copy
-  // elision). Constructing the optional from a SurfaceInteraction copied all 224 bytes.
-  struct Build {
-    const Accel& a;
-    const Entry& e;
-    const RTCHit& hit;
-    const Ray& ray;
-    double sphere_t;
-    operator SurfaceInteraction() const {
-      SurfaceInteraction si =
-          e.kind == GeometryKind::triangle_mesh
-              // Embree: p = (1 − u − v) v0 + u v1 + v v2.
-              ? triangle_interaction(a.meshes_[e.index], a.frames_[e.index][hit.primID], hit.primID,
-                                     1.0 - double(hit.u) - double(hit.v), double(hit.u), ray)
-              : sphere_interaction(a.spheres_[e.index], ray, sphere_t);
-      si.geometry = static_cast<int>(hit.geomID);
-      return si;
-    }
-  };
-  return std::optional<SurfaceInteraction>(std::in_place, Build{*this, e, rh.hit, ray, qc.sphere_t});
+  return std::optional<SurfaceInteraction>(
+      std::in_place, BuildInteraction{meshes_, frames_, spheres_, e.kind, e.index, rh.hit, ray, sphere_t});
+}
+
+bool Accel::intersect(const Ray& ray, SurfaceInteraction& out) const {
+  RTCRayHit rh;
+  double sphere_t;
+  if (!closest_hit(ray, rh, sphere_t)) return false;
+  const Entry& e = entries_[rh.hit.geomID];
+  // SurfaceInteraction is trivially destructible: constructing over `out` ends its lifetime.
+  std::construct_at(&out, BuildInteraction{meshes_, frames_, spheres_, e.kind, e.index, rh.hit, ray, sphere_t});
+  return true;
 }
 
 bool Accel::occluded(const Ray& ray) const {

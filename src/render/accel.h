@@ -19,6 +19,7 @@
 
 struct RTCDeviceTy;
 struct RTCSceneTy;
+struct RTCRayHit;
 
 namespace ruleta::render {
 
@@ -42,6 +43,9 @@ class Accel {
 
   // The closest hit in (0, ray.tmax), or nullopt.
   std::optional<SurfaceInteraction> intersect(const Ray& ray) const;
+  // The same, written into `out` (untouched when there is no hit): for callers that keep the
+  // interaction inside a larger record (BDPT's path vertices), so it is built there.
+  bool intersect(const Ray& ray, SurfaceInteraction& out) const;
   // Whether anything is hit in (0, ray.tmax) (shadow rays).
   bool occluded(const Ray& ray) const;
 
@@ -69,6 +73,7 @@ class Accel {
     std::size_t index;
   };
   void grow_bounds(Vec3 lo, Vec3 hi);
+  bool closest_hit(const Ray& ray, RTCRayHit& rh, double& sphere_t) const;
 
   RTCDeviceTy* device_ = nullptr;
   RTCSceneTy* scene_ = nullptr;

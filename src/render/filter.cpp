@@ -1,5 +1,6 @@
 #include "render/filter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -7,10 +8,12 @@
 namespace ruleta::render {
 
 namespace {
-// Inverse CDF of the tent density (1 − |x|)/1 on [−1, 1].
+// Inverse CDF of the tent density (1 − |x|)/1 on [−1, 1]: √(2u) − 1 below u = ½, 1 − √(2 − 2u)
+// above, written without a branch (which mispredicts half the time: u is uniform) and with the
+// same bits (2(1 − u) = 2 − 2u exactly for u ≥ ½, and fl(s − 1) = −fl(1 − s)).
 double sample_tent(double u) {
-  if (u < 0.5) return -1.0 + std::sqrt(2.0 * u);
-  return 1.0 - std::sqrt(2.0 - 2.0 * u);
+  const double s = std::sqrt(2.0 * std::min(u, 1.0 - u));
+  return std::copysign(1.0 - s, u - 0.5);
 }
 double gaussian_1d(double x, double sigma, double r) {
   return std::max(0.0, std::exp(-x * x / (2 * sigma * sigma)) - std::exp(-r * r / (2 * sigma * sigma)));

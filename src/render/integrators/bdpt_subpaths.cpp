@@ -19,28 +19,26 @@ void random_walk(const Context& ctx, Ray ray, Rgb beta, double pdf_dir, Transpor
   const double beta0 = beta.max_component();
   bool through_delta = false;  // the last vertex sampled a delta lobe: densities through it are 1
   while (path.size() < max_vertices) {
-    const auto hit = scene.intersect(ray);
+    // Built in place (no copy of the large vertex or of its interaction): the hit, its BSDF's
+    // flags and ω_o in the shading frame, which every connection at this vertex needs.
+    PathVertex& cur = path.emplace_back();
     ++stats.rays;
-    if (!hit) {
+    if (!scene.intersect(ray, cur.si)) {
       if (mode == TransportMode::radiance && !scene.infinite_lights.empty()) {
-        PathVertex e;
-        e.kind = VertexKind::escaped;
-        e.infinite = true;
-        e.si.p = ray.o;
-        e.w = ray.d;
-        e.beta = beta;
-        e.pdf_fwd = through_delta ? 1.0 : pdf_dir;
-        path.push_back(e);
+        cur.kind = VertexKind::escaped;
+        cur.infinite = true;
+        cur.si.p = ray.o;
+        cur.w = ray.d;
+        cur.beta = beta;
+        cur.pdf_fwd = through_delta ? 1.0 : pdf_dir;
+      } else {
+        path.pop_back();
       }
       return;
     }
-    // Built in place (no copy of the large vertex): the hit, its BSDF's flags and ω_o in the
-    // shading frame, which every connection at this vertex needs.
-    PathVertex& cur = path.emplace_back();
     cur.kind = VertexKind::surface;
-    cur.si = *hit;
-    cur.set_bsdf(&hit->material->bsdf());
-    cur.light = hit->area_light;
+    cur.set_bsdf(&cur.si.material->bsdf());
+    cur.light = cur.si.area_light;
     cur.beta = beta;
     cur.pdf_fwd = through_delta ? 1.0 : to_area_density(pdf_dir, path[path.size() - 2], cur);
     cur.wo_local = cur.si.shading.to_local(direction(cur, path[path.size() - 2]));

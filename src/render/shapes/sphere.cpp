@@ -96,10 +96,10 @@ bool sphere_contains(const SphereShape& s, Vec3 ref) {
 }
 
 namespace {
-// cos θmax of the visible cone from an outside point at squared distance d2.
-double cos_theta_max(const SphereShape& s, double d2) {
-  const double sin2 = s.radius * s.radius / d2;
-  return std::sqrt(std::max(0.0, 1.0 - sin2));
+// cos θmax of the visible cone from an outside point at distance 1/inv_dist (the sampler and
+// its pdf form it alike, so they agree to the bit).
+double cos_theta_max(const SphereShape& s, double inv_dist) {
+  return std::sqrt(std::max(0.0, 1.0 - s.radius * s.radius * (inv_dist * inv_dist)));
 }
 }  // namespace
 
@@ -114,17 +114,24 @@ std::optional<ShapeSample> sphere_sample_solid_angle(const SphereShape& s, Vec3 
     if (!std::isfinite(smp.pdf)) return std::nullopt;
     return smp;
   }
+  // One dependent chain, kept short: 1/d by one square root and one division (d, sin²θmax
+  // and the axis follow by products), sin θ taken from the cone warp's own terms, and w left
+  // as the frame gives it (orthonormal frame, unit local direction: unit up to rounding).
   const Vec3 axis = s.center - ref;
   const double d2 = length_squared(axis);
-  const double dist = std::sqrt(d2);
-  const double cmax = cos_theta_max(s, d2);
-  const Frame frame = Frame::from_normal(axis / dist);
-  const Vec3 local = mc::square_to_uniform_cone(u, cmax);
-  const Vec3 w = unit(frame.to_world(local));
-  // Near intersection along w: ds = d cos θ − √(r² − d² sin²θ), sin²θ = x² + y² (accurate).
-  const double sin2 = local.x * local.x + local.y * local.y;
-  const double under = std::max(0.0, (s.radius - dist * std::sqrt(sin2)) * (s.radius + dist * std::sqrt(sin2)));
-  const double ds = dist * local.z - std::sqrt(under);
+  const double inv_dist = 1.0 / std::sqrt(d2);
+  const double dist = d2 * inv_dist;
+  const double cmax = cos_theta_max(s, inv_dist);
+  const Frame frame = Frame::from_normal(axis * inv_dist);
+  // square_to_uniform_cone, with sin θ kept: t = u₁(1 − cos θmax), cos θ = 1 − t, sin²θ = t(2 − t).
+  const double t = u.x * (1.0 - cmax);
+  const double z = std::max(1.0 - t, cmax);
+  const double sin_theta = std::sqrt(std::max(0.0, t * (2.0 - t)));
+  const double phi = 2.0 * kPi * u.y;
+  const Vec3 w = frame.to_world(Vec3{sin_theta * std::cos(phi), sin_theta * std::sin(phi), z});
+  // Near intersection along w: ds = d cos θ − √(r² − d² sin²θ) (the product form: accurate).
+  const double under = std::max(0.0, (s.radius - dist * sin_theta) * (s.radius + dist * sin_theta));
+  const double ds = dist * z - std::sqrt(under);
   const Vec3 outward = unit(ref + w * ds - s.center);
   const Vec3 p = s.center + outward * s.radius;
   // w and ds: the direction and distance to p (up to the rounding of the reprojection).
@@ -141,7 +148,7 @@ double sphere_pdf_solid_angle(const SphereShape& s, Vec3 ref, Vec3 p_on) {
     const double pdf = d2 / (cos_l * s.area());
     return std::isfinite(pdf) ? pdf : 0.0;
   }
-  const double cmax = cos_theta_max(s, length_squared(s.center - ref));
+  const double cmax = cos_theta_max(s, 1.0 / std::sqrt(length_squared(s.center - ref)));
   return mc::uniform_cone_pdf_solid_angle(Vec3{0.0, 0.0, 1.0}, cmax);
 }
 

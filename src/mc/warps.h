@@ -36,11 +36,38 @@ inline double azimuth_fraction(double x, double y) {
   return clamp_unit(phi * inv_two_pi);
 }
 
+// sin θ and cos θ for |θ| ≤ π/4 by their Taylor polynomials through θ¹⁵ and θ¹⁶ (the
+// truncation error there is below 5e-17; Horner in θ² adds ~1 ulp): no range reduction, no
+// call and no branch, which is what the warps below need — their angles come from a uniform
+// number and need no reduction beyond the exact one of sincos_turn. (glibc's sincos is
+// ≈ 5 % of a render's time otherwise.)
+inline void sincos_quarter(double t, double& s, double& c) {
+  const double t2 = t * t;
+  s = t * (1.0 + t2 * (-1.0 / 6 + t2 * (1.0 / 120 + t2 * (-1.0 / 5040 + t2 * (1.0 / 362880 +
+      t2 * (-1.0 / 39916800 + t2 * (1.0 / 6227020800 + t2 * (-1.0 / 1307674368000))))))));
+  c = 1.0 + t2 * (-0.5 + t2 * (1.0 / 24 + t2 * (-1.0 / 720 + t2 * (1.0 / 40320 + t2 * (-1.0 / 3628800 +
+      t2 * (1.0 / 479001600 + t2 * (-1.0 / 87178291200 + t2 * (1.0 / 20922789888000))))))));
+}
+
+// cos(2πv) and sin(2πv) for v ∈ [0, 1]: with q = round(4v), 4v − q ∈ [−½, ½] is exact
+// (Sterbenz), θ = (4v − q)·π/2 ∈ [−π/4, π/4], and φ = θ + q·π/2 turns (cos θ, sin θ) by q
+// quarter turns — swaps and sign changes, exact.
+inline void sincos_turn(double v, double& s, double& c) {
+  const double q = std::nearbyint(4.0 * v);
+  double st, ct;
+  sincos_quarter((4.0 * v - q) * (pi / 2.0), st, ct);
+  const int k = static_cast<int>(q) & 3;
+  const double x = (k & 1) ? -st : ct, y = (k & 1) ? ct : st;  // a quarter turn: (c, s) → (−s, c)
+  c = (k & 2) ? -x : x;                                       // a half turn: (c, s) → (−c, −s)
+  s = (k & 2) ? -y : y;
+}
+
 // Unit direction from its height z = cosθ, sinθ (≥ 0, computed by the caller without
 // cancellation) and the azimuth fraction v (φ = 2πv).
 inline Vec3 direction(double z, double sin_theta, double v) {
-  const double phi = 2.0 * pi * v;
-  return {sin_theta * std::cos(phi), sin_theta * std::sin(phi), z};
+  double s, c;
+  sincos_turn(v, s, c);
+  return {sin_theta * c, sin_theta * s, z};
 }
 }  // namespace warp_detail
 
@@ -52,15 +79,14 @@ inline Vec2 square_to_uniform_disk_concentric(Vec2 u) {
   using warp_detail::pi;
   const double a = 2.0 * u.x - 1.0, b = 2.0 * u.y - 1.0;
   if (a == 0.0 && b == 0.0) return {0.0, 0.0};
-  double r, phi;
-  if (std::abs(a) > std::abs(b)) {  // left/right wedges: φ = (π/4)(b/a) about the ±x axis
-    r = a;
-    phi = (pi / 4.0) * (b / a);
-  } else {  // top/bottom wedges: φ = π/2 − (π/4)(a/b) about the ±y axis
-    r = b;
-    phi = pi / 2.0 - (pi / 4.0) * (a / b);
-  }
-  return {r * std::cos(phi), r * std::sin(phi)};
+  // Left/right wedges (|a| > |b|): φ = (π/4)(b/a) about the ±x axis, the point r(cos φ, sin φ)
+  // with r = a; top/bottom wedges: φ = π/2 − (π/4)(a/b) about the ±y axis, so with θ = (π/4)(a/b)
+  // the point is r(sin θ, cos θ), r = b. Selects, not branches: the wedge is a coin flip.
+  const bool left_right = std::abs(a) > std::abs(b);
+  const double r = left_right ? a : b;
+  double s, c;
+  warp_detail::sincos_quarter((pi / 4.0) * ((left_right ? b : a) / r), s, c);
+  return left_right ? Vec2{r * c, r * s} : Vec2{r * s, r * c};
 }
 
 // Per unit area: 1/π on the closed unit disk, 0 outside.

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -46,6 +47,35 @@ double periodic_distance(double a, double b) {
 }
 
 // ---- Uniform disk ----------------------------------------------------------------------------
+
+// The warps' own sine and cosine (no range reduction: their angles come from a uniform number)
+// against glibc's (in long double), over the whole range each is used on: |θ| ≤ π/4 for sincos_quarter, a full
+// turn for sincos_turn — within 3e-16 absolute (≈ 2 ulp at 1), and exact at the quarter turns.
+TEST(WarpSinCos, MatchesTheLibraryWithinTwoUlp) {
+  RandomStream rng(11, 0);
+  double worst_q = 0.0, worst_t = 0.0;
+  for (int k = 0; k < 200000; ++k) {
+    const double t = (2.0 * rng.uniform() - 1.0) * (std::numbers::pi / 4.0);
+    double s, c;
+    warp_detail::sincos_quarter(t, s, c);
+    // References in long double: 2πv rounded to double alone is off by up to 7e-16 near 2π.
+    const long double tl = t;
+    worst_q = std::max({worst_q, double(std::abs(s - std::sin(tl))), double(std::abs(c - std::cos(tl)))});
+    const double v = k == 0 ? 0.0 : (k == 1 ? one_minus_epsilon : rng.uniform());
+    warp_detail::sincos_turn(v, s, c);
+    const long double phi = 2.0L * std::numbers::pi_v<long double> * v;
+    worst_t = std::max({worst_t, double(std::abs(s - std::sin(phi))), double(std::abs(c - std::cos(phi)))});
+  }
+  EXPECT_LT(worst_q, 3e-16);
+  EXPECT_LT(worst_t, 3e-16);
+  for (int q = 0; q <= 4; ++q) {
+    double s, c;
+    warp_detail::sincos_turn(0.25 * q, s, c);
+    const double es[] = {0, 1, 0, -1, 0}, ec[] = {1, 0, -1, 0, 1};
+    EXPECT_EQ(s, es[q]) << q;
+    EXPECT_EQ(c, ec[q]) << q;
+  }
+}
 
 TEST(WarpUniformDisk, ChiSquare) {
   auto sample = [](Vec2 u) { return square_to_uniform_disk_concentric(u); };

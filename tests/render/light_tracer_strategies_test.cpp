@@ -60,7 +60,9 @@ std::vector<std::vector<double>> strategy_regions(const render::Scene& scene, co
   for (auto& [key, im] : images.images(paths_per_pixel)) {
     const auto [sv, tv] = key;
     // bdpt leaves depth-0 paths of non-delta lights (both scenes here) to (0, 2), never (1, 1).
-    if (bdpt) EXPECT_FALSE(sv == 1 && tv == 1) << "bdpt ran (1, 1) for an area light";
+    if (bdpt) {
+      EXPECT_FALSE(sv == 1 && tv == 1) << "bdpt ran (1, 1) for an area light";
+    }
     int slot = -1;
     if (tv == 1) slot = sv - 1;
     else if (bdpt && sv == 0 && tv == 2) slot = 0;

@@ -1,6 +1,5 @@
 #include "render/integrators/bdpt_subpaths.h"
 
-#include "mc/russian_roulette.h"
 #include "render/integrators/camera_connection.h"
 
 namespace ruleta::render::bdpt {
@@ -62,11 +61,9 @@ void random_walk(const Context& ctx, Ray ray, Rgb beta, double pdf_dir, Transpor
     if (mode == TransportMode::importance) beta *= shading_normal_correction(cur.si, cur.si.wo, wi);
     if (beta.is_black()) return;
     ray = cur.si.spawn_ray(wi);
-    const double rr = beta.max_component() / beta0;
-    if (int(path.size()) - 2 >= ctx.settings.roulette_depth && rr < 1.0) {
-      if (!mc::roulette_survives(rr, sampler.get1d())) return;
-      beta *= 1.0 / rr;
-    }
+    if (!survives_roulette(beta.max_component() / beta0, int(path.size()) - 2, ctx.settings.roulette_depth, sampler,
+                           beta))
+      return;
   }
 }
 }  // namespace

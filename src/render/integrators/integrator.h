@@ -19,11 +19,24 @@
 #include <vector>
 
 #include "mc/mis.h"
+#include "mc/russian_roulette.h"
 #include "render/pixel_sampler.h"
 #include "render/scene.h"
 #include "render/spectrum.h"
 
 namespace ruleta::render {
+
+// Russian roulette on a path's throughput (mc/russian_roulette.h), as every integrator here
+// plays it: from depth `roulette_depth` on, a path whose throughput measure m (the largest
+// channel of β, relative to the path's start, times η² across refractions — each integrator
+// says which) is below 1 survives with probability m and carries β/m on. One uniform number
+// is drawn only when the game is played. False: the path ends.
+inline bool survives_roulette(double m, int depth, int roulette_depth, PixelSampler& sampler, Rgb& beta) {
+  if (depth < roulette_depth || !(m < 1.0)) return true;
+  if (!mc::roulette_survives(m, sampler.get1d())) return false;
+  beta *= 1.0 / m;
+  return true;
+}
 
 // Counters one thread keeps while estimating (merged per tile, then per pass).
 struct PathStats {

@@ -22,7 +22,6 @@
 #include <memory>
 #include <vector>
 
-#include "mc/russian_roulette.h"
 #include "render/integrators/bdpt_recorder.h"
 #include "render/integrators/bdpt_vertex.h"
 #include "render/integrators/camera_connection.h"
@@ -106,11 +105,7 @@ class LightTracer final : public Integrator {
       beta *= bs->weight * shading_normal_correction(si, si.wo, wi);
       if (beta.is_black()) break;
       ray = si.spawn_ray(wi);
-      const double rr = beta.max_component() / beta0;
-      if (depth >= s_.roulette_depth && rr < 1.0) {
-        if (!mc::roulette_survives(rr, sampler.get1d())) break;
-        beta *= 1.0 / rr;
-      }
+      if (!survives_roulette(beta.max_component() / beta0, depth, s_.roulette_depth, sampler, beta)) break;
     }
   }
 

@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <memory>
 
-#include "mc/russian_roulette.h"
 #include "render/integrators/integrator.h"
 #include "render/integrators/mis_weight.h"
 
@@ -74,12 +73,7 @@ class PathIntegrator final : public Integrator {
       ray = si.spawn_ray(wi);
       previous = here;
 
-      const double rr = beta.max_component() * eta_scale;
-      if (depth >= s_.roulette_depth && rr < 1.0) {
-        const double q = std::max(0.0, 1.0 - rr);
-        if (!mc::roulette_survives(1.0 - q, sampler.get1d())) break;
-        beta *= 1.0 / (1.0 - q);
-      }
+      if (!survives_roulette(beta.max_component() * eta_scale, depth, s_.roulette_depth, sampler, beta)) break;
     }
     return L;
   }

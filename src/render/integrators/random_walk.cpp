@@ -6,7 +6,6 @@
 // what next-event estimation (path.cpp) is for. It is the cross-check of the path tracer.
 #include <memory>
 
-#include "mc/russian_roulette.h"
 #include "render/integrators/integrator.h"
 
 namespace ruleta::render {
@@ -35,11 +34,7 @@ class RandomWalkIntegrator final : public Integrator {
       beta *= bs->weight;
       ray = hit->spawn_ray(hit->shading.to_world(bs->wi));
       // Survival P = min(1, max throughput): the weight stays ≤ 1 per channel's maximum.
-      const double survive = std::min(1.0, beta.max_component());
-      if (depth >= s_.roulette_depth && survive < 1.0) {
-        if (!mc::roulette_survives(survive, sampler.get1d())) break;
-        beta *= 1.0 / survive;
-      }
+      if (!survives_roulette(beta.max_component(), depth, s_.roulette_depth, sampler, beta)) break;
     }
     return L;
   }

@@ -101,7 +101,10 @@ class PathIntegrator final : public Integrator {
     const auto ls = chosen->light->sample_li(here, u);
     if (!ls || !(ls->pdf_solid_angle > 0.0) || ls->radiance.is_black()) return {};
     const Vec3 wi = si.shading.to_local(ls->wi);
-    const Rgb f = bsdf.f(wo, wi, TransportMode::radiance) * std::abs(wi.z);
+    // f and its density in one call (the BSDFs that override evaluate share D, Λ, … between
+    // them; the same values as f and pdf_solid_angle).
+    const BsdfEval e = bsdf.evaluate(wo, wi, TransportMode::radiance);
+    const Rgb f = e.f * std::abs(wi.z);
     if (f.is_black()) return {};
     ++stats.rays;
     ++stats.shadow_rays;
@@ -110,11 +113,11 @@ class PathIntegrator final : public Integrator {
     const double p_light = chosen->pmf * ls->pdf_solid_angle;
     double w = 1.0;
     if (!ls->delta && s_.strategy == Strategy::mis)
-      w = mis_weight(s_.heuristic, p_light, bsdf.pdf_solid_angle(wo, wi, TransportMode::radiance));
+      w = mis_weight(s_.heuristic, p_light, e.pdf);
     if (s_.trace)
       std::fprintf(s_.trace, "  light sample: p (%.5g, %.5g, %.5g) pdf_light %.6g pdf_bsdf %.6g weight %.6g%s\n",
                    ls->p_light.x, ls->p_light.y, ls->p_light.z, p_light,
-                   bsdf.pdf_solid_angle(wo, wi, TransportMode::radiance), w, ls->delta ? " (delta light)" : "");
+                   e.pdf, w, ls->delta ? " (delta light)" : "");
     return f * ls->radiance * (w / p_light);
   }
 

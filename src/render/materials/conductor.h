@@ -22,6 +22,9 @@ class ConductorBsdf final : public Bsdf {
 
   Rgb f(Vec3 wo, Vec3 wi, TransportMode mode) const override;
   double pdf_solid_angle(Vec3 wo, Vec3 wi, TransportMode mode) const override;
+  // f and both densities with one D(ωm) and one Λ per direction (the separate calls evaluate
+  // D three times and Λ four times); the same expressions, so the same bits.
+  BsdfEval evaluate(Vec3 wo, Vec3 wi, TransportMode mode) const override;
   std::optional<BsdfSample> sample(Vec3 wo, double u_lobe, Vec2 u, TransportMode mode) const override;
   bool is_specular() const override { return distribution_.effectively_smooth(); }
 

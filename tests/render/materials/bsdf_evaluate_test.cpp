@@ -1,7 +1,8 @@
 // Bsdf::evaluate — f and the two densities a bidirectional connection needs from one call —
 // returns exactly the values of the separate calls f(wo, wi), pdf_solid_angle(wo, wi, mode)
-// and pdf_solid_angle(wi, wo, adjoint(mode)), for the overriding diffuse BSDF and the default
-// of the others, on directions on both sides of the surface (deterministic: exact equality).
+// and pdf_solid_angle(wi, wo, adjoint(mode)), for the overriding diffuse and conductor BSDFs and
+// the default of the dielectric, on directions on both sides of the surface (deterministic:
+// exact equality).
 #include <gtest/gtest.h>
 
 #include "bsdf_test_util.h"

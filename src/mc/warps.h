@@ -168,12 +168,17 @@ inline Vec2 invert_uniform_sphere(Vec3 w) {
 // so the density is 1/(2π(1 − cosθmax)). With t = 1 − cosθ = u.x (1 − cosθmax):
 // z = 1 − t and sinθ = √(t(2 − t)), accurate for tiny cones (cosθmax → 1).
 // cos_theta_max = 1 is the delta limit: the sample is +z and the pdf is +∞.
-inline Vec3 square_to_uniform_cone(Vec2 u, double cos_theta_max) {
+// The polar part alone, (cos θ, sin θ) for u.x — for callers that need sin θ as well as the
+// direction (sphere light sampling): square_to_uniform_cone(u) = direction(cos θ, sin θ, u.y).
+inline Vec2 uniform_cone_polar(double ux, double cos_theta_max) {
   const double h = 1.0 - cos_theta_max;  // cap height
-  const double t = u.x * h;
+  const double t = ux * h;
   const double z = std::max(1.0 - t, cos_theta_max);  // rounding never leaves the cap
-  const double sin_theta = std::sqrt(std::max(0.0, t * (2.0 - t)));
-  return warp_detail::direction(z, sin_theta, u.y);
+  return {z, std::sqrt(std::max(0.0, t * (2.0 - t)))};
+}
+inline Vec3 square_to_uniform_cone(Vec2 u, double cos_theta_max) {
+  const Vec2 cs = uniform_cone_polar(u.x, cos_theta_max);
+  return warp_detail::direction(cs.x, cs.y, u.y);
 }
 
 // Per unit solid angle: 1/(2π(1 − cosθmax)) inside the cap, 0 outside.

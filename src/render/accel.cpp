@@ -216,11 +216,10 @@ namespace {
 // so std::optional's in_place constructor and std::construct_at initialise their storage from
 // it directly (guaranteed copy elision); a SurfaceInteraction assigned or passed by value
 // costs a copy of all 224 bytes.
-template <class Meshes, class Frames, class Spheres>
 struct BuildInteraction {
-  const Meshes& meshes;
-  const Frames& frames;
-  const Spheres& spheres;
+  const std::deque<TriangleMeshShape>& meshes;
+  const std::vector<std::vector<TriangleFrame>>& frames;
+  const std::deque<SphereShape>& spheres;
   GeometryKind kind;
   std::size_t index;
   const RTCHit& hit;

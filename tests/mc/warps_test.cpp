@@ -49,8 +49,9 @@ double periodic_distance(double a, double b) {
 // ---- Uniform disk ----------------------------------------------------------------------------
 
 // The warps' own sine and cosine (no range reduction: their angles come from a uniform number)
-// against glibc's (in long double), over the whole range each is used on: |θ| ≤ π/4 for sincos_quarter, a full
-// turn for sincos_turn — within 3e-16 absolute (≈ 2 ulp at 1), and exact at the quarter turns.
+// against glibc's in long double, over the whole range each is used on — |θ| ≤ π/4 for
+// sincos_quarter, a full turn for sincos_turn: within 3e-16 absolute (≈ 2 ulp at 1), and exact
+// at the quarter turns.
 TEST(WarpSinCos, MatchesTheLibraryWithinTwoUlp) {
   RandomStream rng(11, 0);
   double worst_q = 0.0, worst_t = 0.0;

@@ -64,13 +64,11 @@ BsdfEval ConductorBsdf::evaluate(Vec3 wo_, Vec3 wi_, TransportMode) const {
   BsdfEval e;
   // f as in f(): F · D G / (4 cosθo cosθi), G = 1/(1 + Λ(ωo) + Λ(ωi)).
   e.f = fresnel_conductor(dot(wo, wm), eta_, k_) * (D * (1.0 / (1.0 + lo + li)) / (4.0 * wo.z * wi.z));
-  // Each density as in pdf_solid_angle(): D_ω(ωm)/(4 ω·ωm), D_ω(ωm) = G1(ω) (ω·ωm) D(ωm)/cosθ
-  // (TrowbridgeReitz::pdf_visible; both directions are on the upper side here).
+  // Each density as in pdf_solid_angle(): D_ω(ωm)/(4 ω·ωm).
   auto density = [&](Vec3 w, double lambda_w) {
-    if (w.z == 0.0) return 0.0;
     const double c = dot(w, wm);
     if (!(c > 0.0)) return 0.0;
-    return (1.0 / (1.0 + lambda_w)) * c * D / w.z / (4.0 * c);
+    return TrowbridgeReitz::pdf_visible(w, wm, D, lambda_w) / (4.0 * c);
   };
   e.pdf = density(wo, lo);
   e.pdf_reverse = density(wi, li);

@@ -50,9 +50,15 @@ double TrowbridgeReitz::lambda(Vec3 w) const {
 double TrowbridgeReitz::pdf_visible(Vec3 w, Vec3 wm) const {
   if (w.z == 0.0) return 0.0;
   const Vec3 up = w.z > 0.0 ? w : -w;
+  return pdf_visible(up, wm, D(wm), lambda(up));
+}
+
+double TrowbridgeReitz::pdf_visible(Vec3 w, Vec3 wm, double D_wm, double lambda_w) {
+  if (w.z == 0.0) return 0.0;
+  const Vec3 up = w.z > 0.0 ? w : -w;
   const double c = dot(up, wm);
   if (!(c > 0.0)) return 0.0;
-  return G1(up) * c * D(wm) / up.z;
+  return (1.0 / (1.0 + lambda_w)) * c * D_wm / up.z;  // G1(ω) c D(ωm)/cosθ
 }
 
 Vec3 TrowbridgeReitz::sample_visible(Vec3 w, Vec2 u) const {

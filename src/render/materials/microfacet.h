@@ -43,6 +43,8 @@ class TrowbridgeReitz {
   // D_ω(ωm) = G1(ω) max(0, ω⁺·ωm) D(ωm)/|cosθ| with ω⁺ = ω mirrored to z ≥ 0; per unit solid
   // angle of ωm. This is the density sample_visible draws ωm with.
   double pdf_visible(Vec3 w, Vec3 wm) const;
+  // The same from D(ωm) and Λ(ω) already at hand (ConductorBsdf::evaluate); the same bits.
+  static double pdf_visible(Vec3 w, Vec3 wm, double D_wm, double lambda_w);
   // ωm ~ D_ω (u ∈ [0,1)²). ω must not lie in the tangent plane (then the pdf is 0).
   Vec3 sample_visible(Vec3 w, Vec2 u) const;
 

@@ -123,12 +123,10 @@ std::optional<ShapeSample> sphere_sample_solid_angle(const SphereShape& s, Vec3 
   const double dist = d2 * inv_dist;
   const double cmax = cos_theta_max(s, inv_dist);
   const Frame frame = Frame::from_normal(axis * inv_dist);
-  // square_to_uniform_cone, with sin θ kept: t = u₁(1 − cos θmax), cos θ = 1 − t, sin²θ = t(2 − t).
-  const double t = u.x * (1.0 - cmax);
-  const double z = std::max(1.0 - t, cmax);
-  const double sin_theta = std::sqrt(std::max(0.0, t * (2.0 - t)));
-  const double phi = 2.0 * kPi * u.y;
-  const Vec3 w = frame.to_world(Vec3{sin_theta * std::cos(phi), sin_theta * std::sin(phi), z});
+  // square_to_uniform_cone, with sin θ kept.
+  const Vec2 polar = mc::uniform_cone_polar(u.x, cmax);
+  const double z = polar.x, sin_theta = polar.y;
+  const Vec3 w = frame.to_world(mc::warp_detail::direction(z, sin_theta, u.y));
   // Near intersection along w: ds = d cos θ − √(r² − d² sin²θ) (the product form: accurate).
   const double under = std::max(0.0, (s.radius - dist * sin_theta) * (s.radius + dist * sin_theta));
   const double ds = dist * z - std::sqrt(under);

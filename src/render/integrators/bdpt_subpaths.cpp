@@ -39,8 +39,18 @@ void random_walk(const Context& ctx, Ray ray, Rgb beta, double pdf_dir, Transpor
     cur.set_bsdf(&cur.si.material->bsdf());
     cur.light = cur.si.area_light;
     cur.beta = beta;
-    cur.pdf_fwd = through_delta ? 1.0 : to_area_density(pdf_dir, path[path.size() - 2], cur);
-    cur.wo_local = cur.si.shading.to_local(direction(cur, path[path.size() - 2]));
+    // The segment d to the previous vertex, once: its length, direction (ω_o) and the two
+    // densities across it, with the arithmetic of direction() and to_area_density() (same bits).
+    PathVertex& prev = path[path.size() - 2];
+    const Vec3 d = prev.p() - cur.p();
+    const double d2 = length_squared(d), len = std::sqrt(d2);
+    if (prev.at_infinity()) {
+      cur.pdf_fwd = through_delta ? 1.0 : to_area_density(pdf_dir, prev, cur);
+      cur.wo_local = cur.si.shading.to_local(prev.w);
+    } else {
+      cur.pdf_fwd = through_delta ? 1.0 : d2 > 0.0 ? pdf_dir / d2 * (std::abs(dot(cur.si.ng, d)) / len) : 0.0;
+      cur.wo_local = cur.si.shading.to_local(len > 0.0 ? d / len : d);
+    }
     if (path.size() >= max_vertices) return;
 
     const Vec3 wo = cur.wo_local;
@@ -54,9 +64,15 @@ void random_walk(const Context& ctx, Ray ray, Rgb beta, double pdf_dir, Transpor
       pdf_dir = 1.0;
     } else {
       pdf_dir = bs->pdf_solid_angle;
-      pdf_rev = to_area_density(cur.bsdf->pdf_solid_angle(bs->wi, wo, adjoint(mode)), cur, path[path.size() - 2]);
+      // The reverse density per area at prev (per sr when prev is at infinity).
+      pdf_rev = cur.bsdf->pdf_solid_angle(bs->wi, wo, adjoint(mode));
+      if (!prev.at_infinity()) {
+        if (!(d2 > 0.0)) pdf_rev = 0.0;
+        else if (prev.on_surface()) pdf_rev = pdf_rev / d2 * (std::abs(dot(prev.si.ng, d)) / len);
+        else pdf_rev /= d2;
+      }
     }
-    path[path.size() - 2].pdf_rev = pdf_rev;
+    prev.pdf_rev = pdf_rev;
     beta *= bs->weight;
     if (mode == TransportMode::importance) beta *= shading_normal_correction(cur.si, cur.si.wo, wi);
     if (beta.is_black()) return;

@@ -56,6 +56,7 @@ struct Args {
   bool json = false;
   std::optional<int> iterations, warmup;
   std::optional<double> alpha;
+  std::optional<double> defensive;
 };
 
 struct Outcome {
@@ -105,6 +106,7 @@ Outcome run(const Args& a) {
 
   if (!is_adaptive_method(m) && (a.iterations || a.warmup || a.alpha))
     throw UsageError("--iterations, --warmup and --alpha apply to --method vegas and miser only");
+  if (m != "vegas" && a.defensive) throw UsageError("--defensive applies to --method vegas only");
   Outcome out;
   if (is_adaptive_method(m)) {
     AdaptiveOptions o;
@@ -114,6 +116,7 @@ Outcome run(const Args& a) {
     o.alpha = a.alpha;
     o.beta = a.beta;
     o.warmup = a.warmup;
+    o.defensive = a.defensive;
     o.seed = a.seed;
     o.threads = a.threads;
     validate_adaptive_options(o, d);
@@ -247,6 +250,9 @@ void register_integrate(CLI::App& app, int& exit_code) {
   cmd->add_option("--iterations", args->iterations, "vegas: iterations (warm-up included)");
   cmd->add_option("--warmup", args->warmup, "vegas: warm-up iterations discarded from the result");
   cmd->add_option("--alpha", args->alpha, "vegas: grid damping α; miser: variance exponent of the allocation");
+  cmd->add_option("--defensive", args->defensive,
+                  "vegas: fraction λ ∈ [0, 1) of the evaluations drawn uniformly; they alone cover where the grid "
+                  "samples more sparsely (defensive sampling: honest error bars where the grid starves a region)");
   cmd->add_option("--control", args->control, "control variate g(x) with known integral");
   cmd->add_option("--control-integral", args->control_integral, "the exact integral J of --control over the box");
   cmd->add_option("--coefficient", args->coefficient, "fixed control coefficient c (default: estimated optimum)");

@@ -21,6 +21,7 @@ mc::VegasOptions vegas_options(const AdaptiveOptions& o) {
   if (o.alpha) v.alpha = *o.alpha;
   if (o.beta) v.beta = *o.beta;
   if (o.warmup) v.warmup = *o.warmup;
+  if (o.defensive) v.defensive = *o.defensive;
   // With fewer iterations than the default warm-up, keep at least one kept iteration.
   if (!o.warmup && v.warmup >= v.iterations) v.warmup = v.iterations - 1;
   v.seed = o.seed;
@@ -58,11 +59,14 @@ void validate_adaptive_options(const AdaptiveOptions& o, std::size_t dim) {
     if (o.iterations) throw UsageError("--iterations applies to --method vegas only");
     if (o.beta) throw UsageError("--beta applies to --method vegas only");
     if (o.warmup) throw UsageError("--warmup applies to --method vegas only");
+    if (o.defensive) throw UsageError("--defensive applies to --method vegas only");
   }
   if (o.iterations && *o.iterations < 1)
     throw UsageError("--iterations must be at least 1 (got " + std::to_string(*o.iterations) + ")");
   if (o.beta && !(*o.beta >= 0.0 && *o.beta <= 1.0))
     throw UsageError("--beta must be in [0, 1] (got " + number(*o.beta) + ")");
+  if (o.defensive && !(*o.defensive >= 0.0 && *o.defensive < 1.0))
+    throw UsageError("--defensive must be in [0, 1) (got " + number(*o.defensive) + ")");
   if (o.warmup && *o.warmup < 0)
     throw UsageError("--warmup must be >= 0 (got " + std::to_string(*o.warmup) + ")");
   // The remaining checks (warm-up < iterations, enough samples per iteration / hypercube)

@@ -60,6 +60,12 @@ TEST(IntegrateAdaptive, OptionsReachTheIntegrator) {
   AdaptiveOptions single = opts("vegas");
   single.iterations = 1;
   EXPECT_EQ(integrate_adaptive(e, mc::Box(2), single).warmup_iterations, 0);
+  // --defensive changes which points are drawn (and so the bits), not the evaluation count.
+  AdaptiveOptions plain = opts("vegas"), defensive = opts("vegas");
+  defensive.defensive = 0.1;
+  const auto rp = integrate_adaptive(e, mc::Box(2), plain), rd = integrate_adaptive(e, mc::Box(2), defensive);
+  EXPECT_NE(rp.estimate.value, rd.estimate.value);
+  EXPECT_EQ(rp.estimate.evaluations, rd.estimate.evaluations);
 }
 
 TEST(IntegrateAdaptive, ValidationNamesTheFlag) {
@@ -71,39 +77,27 @@ TEST(IntegrateAdaptive, ValidationNamesTheFlag) {
     }
     return "";
   };
-  AdaptiveOptions o = opts("vegas");
-  EXPECT_EQ(message(o), "");
+  EXPECT_EQ(message(opts("vegas")), "");
   EXPECT_EQ(message(opts("miser")), "");
-  o.method = "plain";
-  EXPECT_NE(message(o).find("--method"), std::string::npos);
-  o = opts("vegas");
-  o.alpha = -1.0;
-  EXPECT_NE(message(o).find("--alpha"), std::string::npos);
-  o = opts("vegas");
-  o.beta = 2.0;
-  EXPECT_NE(message(o).find("--beta"), std::string::npos);
-  o = opts("vegas");
-  o.iterations = 0;
-  EXPECT_NE(message(o).find("--iterations"), std::string::npos);
-  o = opts("vegas");
-  o.iterations = 3;
-  o.warmup = 3;
-  EXPECT_NE(message(o).find("--warmup"), std::string::npos);
-  o = opts("vegas");
-  o.warmup = -1;
-  EXPECT_NE(message(o).find("--warmup"), std::string::npos);
-  o = opts("vegas");
-  o.samples = 10;  // 1 per iteration
-  EXPECT_NE(message(o).find("--samples"), std::string::npos);
-  o = opts("miser");
-  o.beta = 0.5;
-  EXPECT_NE(message(o).find("vegas only"), std::string::npos);
-  o = opts("miser");
-  o.samples = 1;
-  EXPECT_NE(message(o).find("--samples"), std::string::npos);
-  o = opts("vegas");
-  o.threads = -2;
-  EXPECT_NE(message(o).find("--threads"), std::string::npos);
+  // Each case: a method, one bad setting, and what the message must contain.
+  auto bad = [&](const char* method, void (*set)(AdaptiveOptions&), const char* needle) {
+    AdaptiveOptions o = opts(method);
+    set(o);
+    EXPECT_NE(message(o).find(needle), std::string::npos) << needle << ": " << message(o);
+  };
+  bad("vegas", [](AdaptiveOptions& o) { o.method = "plain"; }, "--method");
+  bad("vegas", [](AdaptiveOptions& o) { o.alpha = -1.0; }, "--alpha");
+  bad("vegas", [](AdaptiveOptions& o) { o.beta = 2.0; }, "--beta");
+  bad("vegas", [](AdaptiveOptions& o) { o.iterations = 0; }, "--iterations");
+  bad("vegas", [](AdaptiveOptions& o) { o.iterations = 3, o.warmup = 3; }, "--warmup");
+  bad("vegas", [](AdaptiveOptions& o) { o.warmup = -1; }, "--warmup");
+  bad("vegas", [](AdaptiveOptions& o) { o.samples = 10; }, "--samples");  // 1 per iteration
+  bad("miser", [](AdaptiveOptions& o) { o.beta = 0.5; }, "vegas only");
+  bad("vegas", [](AdaptiveOptions& o) { o.defensive = 1.0; }, "--defensive");
+  bad("vegas", [](AdaptiveOptions& o) { o.defensive = -0.5; }, "--defensive");
+  bad("miser", [](AdaptiveOptions& o) { o.defensive = 0.1; }, "vegas only");
+  bad("miser", [](AdaptiveOptions& o) { o.samples = 1; }, "--samples");
+  bad("vegas", [](AdaptiveOptions& o) { o.threads = -2; }, "--threads");
 }
 
 TEST(IntegrateAdaptive, JsonFieldsAndWarning) {

@@ -98,6 +98,9 @@ TEST(IntegrateCli, BadInputIsOneLineAndExitTwo) {
       {"x --method crude --iterations 3", "--iterations"},
       {"x --method vegas --alpha -1", "alpha"},
       {"x --method vegas --iterations 0", "iterations"},
+      {"x --method vegas --defensive 1", "--defensive"},
+      {"x --method miser --defensive 0.1", "vegas only"},
+      {"x --method crude --defensive 0.1", "--defensive"},
   };
   for (const auto& [args, needle] : cases) {
     const std::string samples = args.find("--samples") == std::string::npos ? " --samples 1000" : "";

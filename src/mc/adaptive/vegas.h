@@ -16,7 +16,9 @@
 //     iteration; a 2-sample variance alone is too noisy to allocate by). β = 1 is the Neyman
 //     allocation n_h ∝ V σ_h; β < 1 damps it (default 0.75); β = 0 keeps it uniform, which
 //     is classic VEGAS with stratification;
-//   • the grid is refined from Σ V/n_h · g² per axis increment, damped by α (default 0.5).
+//   • the grid is refined from Σ V/n_h · g² per axis increment, damped by α (default 0.5);
+//   • optional defensive sampling (VegasOptions::defensive): a share λ of the evaluations is
+//     uniform over the box and covers, alone, where the grid samples more sparsely than it.
 // Schedule: the `warmup` first iterations share `warmup_share` (10 %) of the evaluations and
 // only adapt; the other iterations share the rest evenly and are combined by inverse-variance
 // weighting with χ²/dof (adaptive_result.h). Defaults: 4 iterations, 1 of them warm-up.
@@ -68,6 +70,15 @@ struct VegasOptions {
   // O(side²) to O(side⁴); the error estimate stays unbiased (pairs are i.i.d.).
   bool antithetic = true;
   IterationWeighting weighting = IterationWeighting::inverse_variance;
+  // Defensive sampling (after Hesterberg 1995): this fraction λ of every iteration's
+  // evaluations is drawn uniformly over the box, and the two sets of points are combined by the
+  // maximum heuristic (Veach 1997 §9.2.1): where the grid's point density ρ_grid is below the
+  // uniform points' ρ_u = λN/V_box, the uniform points alone estimate ∫f, elsewhere the grid
+  // points alone. No point then weighs more than f·V_box/(λN): a grid that starves a region
+  // no sample has found yet cannot make the iteration heavy-tailed there (the failure behind
+  // σ̂ too small on peaks the grid has not seen), and the uniform points train the grid toward
+  // it. Where the grid is dense the uniform points add nothing (nor their variance). 0 = off.
+  double defensive = 0.0;
   std::uint64_t seed = 1;
   int threads = 0;                        // 0 = all hardware threads
   std::uint64_t chunk = 8192;             // points per addressed stream (not thread-dependent)
@@ -115,6 +126,7 @@ inline std::size_t automatic_strata(std::uint64_t n, double nu, std::size_t dim)
 // The schedule: evaluations and hypercubes per axis of every iteration, and the increments.
 struct Plan {
   std::vector<std::uint64_t> evaluations;  // per iteration; they sum to opt.evaluations
+  std::vector<std::uint64_t> uniform;      // of which drawn uniformly (VegasOptions::defensive)
   std::vector<std::size_t> strata;         // M per iteration
   std::vector<std::size_t> coarse_strata;  // M per iteration with 2ν samples per hypercube
   std::size_t increments = 1;
@@ -138,6 +150,8 @@ inline Plan plan(const VegasOptions& o, std::size_t dim) {
   if (!(o.redistribution_gain >= 0.0))
     bad("redistribution gain must be >= 0 (got " + std::to_string(o.redistribution_gain) + ")");
   if (o.chunk == 0) bad("chunk must be at least 1");
+  if (!(o.defensive >= 0.0 && o.defensive < 1.0))
+    bad("defensive fraction must be in [0, 1) (got " + std::to_string(o.defensive) + ")");
   Plan p;
   const auto K = static_cast<std::uint64_t>(o.iterations), W = static_cast<std::uint64_t>(o.warmup);
   const std::uint64_t warm_total =
@@ -147,7 +161,16 @@ inline Plan plan(const VegasOptions& o, std::size_t dim) {
                                   : share(o.evaluations - warm_total, k - W + 1, K - W) -
                                         share(o.evaluations - warm_total, k - W, K - W));
   for (std::uint64_t k = 0; k < K; ++k) {
-    const std::uint64_t n = p.evaluations[k] / (o.antithetic ? 2 : 1);  // samples (pairs or points)
+    // The uniform share: at least 2 points for its variance when defensive sampling is on.
+    const std::uint64_t u =
+        o.defensive > 0.0
+            ? std::max<std::uint64_t>(min_per_hypercube,
+                                      static_cast<std::uint64_t>(o.defensive * static_cast<double>(p.evaluations[k])))
+            : 0;
+    if (u > 0 && u >= p.evaluations[k])
+      bad("evaluations (" + std::to_string(o.evaluations) + ") leave no grid samples beside the defensive share");
+    p.uniform.push_back(u);
+    const std::uint64_t n = (p.evaluations[k] - u) / (o.antithetic ? 2 : 1);  // samples (pairs or points)
     if (n < min_per_hypercube)
       bad("evaluations (" + std::to_string(o.evaluations) + ") must give at least " +
           std::to_string(min_per_hypercube) + (o.antithetic ? " pairs" : " points") +
@@ -307,6 +330,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
   result.warmup_iterations = opt.warmup;
   for (int k = 0; k < opt.iterations; ++k) {
     const std::uint64_t neval = p.evaluations[static_cast<std::size_t>(k)];
+    const std::uint64_t n_uniform = p.uniform[static_cast<std::size_t>(k)];
     const std::size_t m_k = coarsen ? p.coarse_strata[static_cast<std::size_t>(k)]
                                     : p.strata[static_cast<std::size_t>(k)];
     if (m_k != strata) {
@@ -355,7 +379,16 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
     const double cube_volume = 1.0 / static_cast<double>(nh);
     const double inv_strata = 1.0 / static_cast<double>(strata);
     const std::size_t group = opt.antithetic ? 2 : 1;  // evaluations per sample
-    allocate(sigf, neval / group, count);  // samples per hypercube; all weights 0 → uniform
+    allocate(sigf, (neval - n_uniform) / group, count);  // samples per hypercube; all weights 0 → uniform
+    // Defensive sampling: at a point in hypercube h with grid weight J (J includes V_box) the
+    // grid's point density is ρ_grid = n_h·group/(V·J), so ρ_u/ρ_grid = scale·J/n_h. Grid and
+    // uniform points both decide by this one expression (the same bits for the same cell), so
+    // the two regions partition the box exactly.
+    const double defensive_scale =
+        static_cast<double>(n_uniform) * cube_volume / (box_volume * static_cast<double>(group));
+    auto uniform_owns = [defensive_scale](double jac, std::uint64_t n_h) {
+      return defensive_scale * jac / static_cast<double>(n_h) > 1.0;
+    };
     chunk_begin.clear();
     std::uint64_t acc = 0;
     for (std::uint64_t h = 0; h < nh; ++h) {
@@ -365,7 +398,9 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
     }
     chunk_begin.push_back(nh);
     const std::uint64_t chunks = chunk_begin.size() - 1;
-    if (training.size() < chunks) training.resize(chunks);  // reused across iterations
+    const std::uint64_t uniform_chunks = (n_uniform + opt.chunk - 1) / opt.chunk;
+    // reused across iterations; the uniform chunks' training follows the grid chunks'
+    if (training.size() < chunks + uniform_chunks) training.resize(chunks + uniform_chunks);
 
     // The grid is refined after every iteration but the last: the last one needs no training.
     const bool train_grid = k + 1 < opt.iterations && opt.alpha > 0.0;
@@ -413,12 +448,18 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
       };
       // The values g = f·J of one sample's points: training Σ w g² per axis increment, with
       // w = V/(evaluations in the cube), and the sample (the pair mean) into the cube's sums.
-      auto consume = [&](ShiftedSum& sums, double w, const double* g, const std::uint32_t* bins) {
+      // With defensive sampling, a point where the uniform points own the integrand counts 0.
+      auto consume = [&](ShiftedSum& sums, double w, const double* g, const double* jac, std::uint64_t n_h,
+                         const std::uint32_t* bins) {
+        double gw[2] = {g[0], g[1]};
+        if (n_uniform > 0)
+          for (std::size_t i = 0; i < group; ++i)
+            if (uniform_owns(jac[i], n_h)) gw[i] = 0.0;
         for (std::size_t i = 0; train_grid && i < group; ++i) {
-          const double t = w * g[i] * g[i];
+          const double t = w * g[i] * gw[i];
           for (std::size_t a = 0; a < d; ++a) train.add(a, bins[i * d + a], t);
         }
-        sums.add(group == 2 ? 0.5 * (g[0] + g[1]) : g[0]);
+        sums.add(group == 2 ? 0.5 * (gw[0] + gw[1]) : gw[0]);
       };
       auto weight = [&](std::uint64_t h) { return cube_volume / static_cast<double>(count[h] * group); };
 
@@ -434,7 +475,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
             draw(x.data(), bins.data(), jac);
             for (std::size_t i = 0; i < group; ++i)
               g[i] = static_cast<double>(f(std::span<const double>(x.data() + i * d, d))) * jac[i];
-            consume(sums, w, g, bins.data());
+            consume(sums, w, g, jac, count[h], bins.data());
           }
           stat[h] = CubeStat(sums);
         }
@@ -460,7 +501,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
             }
             double g[2] = {};
             for (std::size_t i = 0; i < group; ++i) g[i] = values[q * group + i] * jac[q * group + i];
-            consume(sums, weight(current), g, &bins[q * group * d]);
+            consume(sums, weight(current), g, &jac[q * group], count[current], &bins[q * group * d]);
           }
           filled = 0;
         };
@@ -475,8 +516,65 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
       }
     });
 
+    // The defensive points: x uniform in the box, y = grid⁻¹(x) with its hypercube h and weight
+    // J, and the value v = f/ρ_u = f·V_box/n_u where the uniform points own x, else 0. Σ v
+    // estimates the rest of ∫f, with variance n_u·Var(v). They train the grid with
+    // f²J/ρ_u = v·fJ, the estimate of ∫(fJ)² dy over their region, as the grid points do over
+    // theirs.
+    std::vector<Accumulator> uniform_stat(uniform_chunks);
+    parallel_for_index(uniform_chunks, opt.threads, [&](std::uint64_t c) {
+      RandomStream rng(opt.seed, hash_combine(hash_combine(static_cast<std::uint64_t>(k), ~0ull), c));
+      VegasTraining& train = training[chunks + c];
+      if (train_grid) train.reset(d, p.increments);
+      const std::uint64_t begin = c * opt.chunk, end = std::min(n_uniform, begin + opt.chunk);
+      const double inv_rho_uniform = box_volume / static_cast<double>(n_uniform);
+      constexpr std::size_t block = 128;
+      std::vector<double> xs(block * d), values(block), jac(block);
+      std::vector<std::uint32_t> bins(block * d);
+      std::vector<std::uint64_t> cube(block);
+      Accumulator& acc = uniform_stat[c];
+      for (std::uint64_t first = begin; first < end; first += block) {
+        const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(block, end - first));
+        for (std::size_t q = 0; q < n; ++q) {
+          double j = box_volume;
+          std::uint64_t h = 0, scale = 1;
+          for (std::size_t a = 0; a < d; ++a) {
+            const double u = rng.uniform();
+            xs[q * d + a] = box.lower(a) + box.width(a) * u;
+            std::size_t bin;
+            const double y = grid.inverse(a, u, bin, j);
+            bins[q * d + a] = static_cast<std::uint32_t>(bin);
+            h += scale * std::min<std::uint64_t>(static_cast<std::uint64_t>(y * static_cast<double>(strata)), strata - 1);
+            scale *= strata;
+          }
+          jac[q] = j;
+          cube[q] = h;
+        }
+        if constexpr (Integrand<F>) {
+          for (std::size_t q = 0; q < n; ++q)
+            values[q] = static_cast<double>(f(std::span<const double>(&xs[q * d], d)));
+        } else {
+          evaluate_block(f, d, std::span<const double>(xs.data(), n * d), std::span<double>(values.data(), n));
+        }
+        for (std::size_t q = 0; q < n; ++q) {
+          const double v = uniform_owns(jac[q], count[cube[q]]) ? values[q] * inv_rho_uniform : 0.0;
+          acc.add(v);
+          if (train_grid) {
+            const double t = v * values[q] * jac[q];
+            for (std::size_t a = 0; a < d; ++a) train.add(a, bins[q * d + a], t);
+          }
+        }
+      }
+    });
+
     // Iteration estimate (serial, in hypercube order) and the next allocation.
     double value = 0.0, variance = 0.0;
+    if (n_uniform > 0) {
+      Accumulator all;
+      for (const auto& a : uniform_stat) all.merge(a);
+      value += static_cast<double>(n_uniform) * all.mean();
+      variance += static_cast<double>(n_uniform) * all.variance();
+    }
     double sum_sigma = 0.0, sum_var = 0.0;  // Σσ̃_h, Σσ̃_h² for the Neyman gain
     const bool measure_gain = may_coarsen && k + 1 < opt.iterations;
     for (std::uint64_t h = 0; h < nh; ++h) {
@@ -500,11 +598,11 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
                             : 0.0;
     if (measure_gain) coarsen = gain > opt.redistribution_gain;
     result.per_iteration.push_back(
-        {value, std::sqrt(variance), neval / group * group, k < opt.warmup, nh, gain});
+        {value, std::sqrt(variance), (neval - n_uniform) / group * group + n_uniform, k < opt.warmup, nh, gain});
 
     if (train_grid) {
       total.reset(d, p.increments);
-      for (std::uint64_t c = 0; c < chunks; ++c) total.merge(training[c]);
+      for (std::uint64_t c = 0; c < chunks + uniform_chunks; ++c) total.merge(training[c]);
       grid.refine(total, opt.alpha);
     }
   }

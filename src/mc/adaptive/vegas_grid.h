@@ -87,6 +87,10 @@ class VegasGrid {
   // Density of the map on `axis` at x ∈ [0,1]: p_j(x) = 1/(n·Δx_i) for the increment holding x.
   double density(std::size_t axis, double x) const;
 
+  // The inverse of map(): y with map(y) = x for x ∈ [0,1); sets the increment and multiplies
+  // `jacobian` by n·Δx, like map(). For the density of a point drawn from somewhere else.
+  double inverse(std::size_t axis, double x, std::size_t& increment, double& jacobian) const;
+
   // Edges x_{axis,0..n}.
   std::span<const double> edges(std::size_t axis) const {
     return std::span<const double>(edges_).subspan(axis * (increments_ + 1), increments_ + 1);

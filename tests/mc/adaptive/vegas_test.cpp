@@ -153,22 +153,40 @@ TEST(VegasGrid, RefineConcentratesIncrementsWhereTheTrainingDataIs) {
   EXPECT_EQ(grid.map(0, 0.0, bin, j), 0.0);
   EXPECT_EQ(bin, 0u);
   EXPECT_DOUBLE_EQ(j, 10.0 * (e[1] - e[0]));
+  // inverse() undoes map(): the same y (to rounding), increment and Jacobian.
+  for (double y = 0.005; y < 1.0; y += 0.0173) {
+    std::size_t b_map, b_inv;
+    double j_map = 1.0, j_inv = 1.0;
+    const double x = grid.map(0, y, b_map, j_map);
+    EXPECT_NEAR(grid.inverse(0, x, b_inv, j_inv), y, 1e-12) << y;
+    EXPECT_EQ(b_inv, b_map) << y;
+    EXPECT_DOUBLE_EQ(j_inv, j_map) << y;
+  }
 }
 
 TEST(Vegas, BitIdenticalAcrossThreadCounts) {
   const Box box(4);
+  // 1 and 2 threads give the same bits; returns the 1-thread result.
+  auto across_threads = [&](VegasOptions o) {
+    o.threads = 1;
+    const auto one = vegas(PeakedProduct{}, box, o);
+    o.threads = 2;
+    const auto two = vegas(PeakedProduct{}, box, o);
+    EXPECT_EQ(one.estimate.value, two.estimate.value);
+    EXPECT_EQ(one.estimate.standard_error, two.estimate.standard_error);
+    EXPECT_EQ(one.chi2_dof, two.chi2_dof);
+    return one;
+  };
   VegasOptions o = small(5);
   o.evaluations = 200000;  // several chunks per iteration
-  o.threads = 1;
-  const auto one = vegas(PeakedProduct{}, box, o);
-  o.threads = 2;
-  const auto two = vegas(PeakedProduct{}, box, o);
-  EXPECT_EQ(one.estimate.value, two.estimate.value);
-  EXPECT_EQ(one.estimate.standard_error, two.estimate.standard_error);
-  EXPECT_EQ(one.chi2_dof, two.chi2_dof);
-  o.seed = 6;
-  const auto other = vegas(PeakedProduct{}, box, o);
-  EXPECT_NE(one.estimate.value, other.estimate.value);
+  const auto one = across_threads(o);
+  VegasOptions other = o;
+  other.seed = 6;
+  EXPECT_NE(one.estimate.value, vegas(PeakedProduct{}, box, other).estimate.value);
+  // The defensive points have addressed streams of their own (several chunks of them here).
+  VegasOptions defensive = o;
+  defensive.defensive = 0.2;
+  EXPECT_NE(across_threads(defensive).estimate.value, one.estimate.value);
 }
 
 // Adaptive lattice: after an iteration whose Neyman gain Ĝ = n·Σσ̃²/(Σσ̃)² exceeds
@@ -219,6 +237,75 @@ TEST(Vegas, UnbiasedWithHonestErrorBarsOnTwoCorners) {
   EXPECT_GE(covered, 25);
 }
 
+// Defensive sampling (VegasOptions::defensive) where the grid starves part of the integrand.
+// A grid trained on a narrow peak at (0.2, 0.2), then frozen (α = 0) and used without
+// stratification (one hypercube), integrates that peak plus a broad bump at (0.75, 0.75) it has
+// never seen: its density there is 0.029 per axis, 8e-4 of uniform. Grid points find the bump
+// rarely and with huge weights, so the iterations are heavy-tailed and their σ̂ usually too
+// small. With λ = 0.1 the uniform points own the starved region (maximum heuristic), no point
+// weighs more than f·V/(λN), and ≈ 60 of an iteration's 900 uniform points fall within the
+// bump's 1/e radius. Over 40 seeds (the same trained grid, so the runs are i.i.d.):
+//  • with defensive sampling, the tests of UnbiasedWithHonestErrorBarsOnAPeakedProduct (|z| < 5:
+//    5.7e-7; ≥ 25 of 40 within 2σ̂: 5.9e-7 at a true coverage of 90 %). Measured z = −0.96,
+//    38 of 40;
+//  • the spread of the 40 estimates falls by more than 10× (measured 67×: variance 0.17 without,
+//    0.0026 with; without, z = −15 and 12 of 40 covered — the failure defensive sampling
+//    removes). At a true ratio of 67, an observed one below 10 needs F(39, 39) < 0.15: p ≈ 1e-8.
+struct PeakAndBump {
+  static constexpr double w = 0.05, b = 0.15;
+  static double gauss(std::span<const double> x, double c, double width) {
+    const double r2 = (x[0] - c) * (x[0] - c) + (x[1] - c) * (x[1] - c);
+    return std::exp(-r2 / (width * width)) / (std::numbers::pi * width * width);
+  }
+  double operator()(std::span<const double> x) const { return gauss(x, 0.2, w) + gauss(x, 0.75, b); }
+  // Per Gaussian: (½[erf((1 − c)/w) + erf(c/w)])² over the unit square.
+  static double exact() {
+    auto axis = [](double c, double width) { return 0.5 * (std::erf((1.0 - c) / width) + std::erf(c / width)); };
+    return std::pow(axis(0.2, w), 2) + std::pow(axis(0.75, b), 2);
+  }
+};
+
+TEST(Vegas, DefensiveSamplingKeepsAStarvedGridHonest) {
+  const Box box(2);
+  VegasGrid trained(2, 50);
+  {
+    VegasOptions o = small(77);
+    o.iterations = 8;
+    vegas([](std::span<const double> x) { return PeakAndBump::gauss(x, 0.2, PeakAndBump::w); }, box, o, &trained);
+  }
+  ASSERT_LT(trained.density(0, 0.75), 0.05);  // the bump is starved (measured 0.029)
+  ASSERT_LT(trained.density(1, 0.75), 0.05);
+  const double exact = PeakAndBump::exact();
+  struct Runs {
+    double z, spread;
+    int covered;
+  };
+  auto run = [&](double lambda) {
+    const int runs = 40;
+    double sum_err = 0.0, sum_var = 0.0, s2 = 0.0;
+    int covered = 0;
+    for (int r = 0; r < runs; ++r) {
+      VegasOptions o = small(400 + r);
+      o.alpha = 0.0;
+      o.hypercubes_per_axis = 1;
+      o.defensive = lambda;
+      VegasGrid grid = trained;
+      const auto res = vegas(PeakAndBump{}, box, o, &grid);
+      const double err = res.estimate.value - exact;
+      EXPECT_EQ(res.estimate.evaluations, 30000u);
+      sum_err += err;
+      sum_var += res.estimate.variance_of_mean();
+      s2 += err * err;
+      if (std::abs(err) < 2.0 * res.estimate.standard_error) ++covered;
+    }
+    return Runs{sum_err / std::sqrt(sum_var), (s2 - sum_err * sum_err / runs) / (runs - 1), covered};
+  };
+  const Runs with = run(0.1), without = run(0.0);
+  EXPECT_LT(std::abs(with.z), 5.0);
+  EXPECT_GE(with.covered, 25);
+  EXPECT_GT(without.spread, 10.0 * with.spread);
+}
+
 // The batched form sees the same points and gives the same bits as the point form.
 TEST(Vegas, BatchedIntegrandMatchesPointIntegrand) {
   const Box box(3);
@@ -234,6 +321,12 @@ TEST(Vegas, BatchedIntegrandMatchesPointIntegrand) {
   EXPECT_EQ(point.estimate.value, batch.estimate.value);
   EXPECT_EQ(point.estimate.standard_error, batch.estimate.standard_error);
   EXPECT_LT(calls, 30000u / 16);  // points arrive in blocks, not one by one
+  VegasOptions d = o;
+  d.defensive = 0.1;  // the defensive points too
+  const auto point_d = vegas(PeakedProduct{}, box, d);
+  const auto batch_d = vegas(batched, box, d);
+  EXPECT_EQ(point_d.estimate.value, batch_d.estimate.value);
+  EXPECT_EQ(point_d.estimate.standard_error, batch_d.estimate.standard_error);
 }
 
 TEST(Vegas, RejectsBadParameters) {
@@ -249,30 +342,22 @@ TEST(Vegas, RejectsBadParameters) {
   };
   VegasOptions o;
   o.evaluations = 10000;
-  VegasOptions b = o;
-  b.alpha = -0.1;
-  expect_bad(b, "alpha");
-  b = o;
-  b.iterations = 0;
-  expect_bad(b, "iterations");
-  b = o;
-  b.warmup = b.iterations;
-  expect_bad(b, "warm-up");
-  b = o;
-  b.beta = 1.5;
-  expect_bad(b, "beta");
-  b = o;
-  b.beta = -0.5;
-  expect_bad(b, "beta");
-  b = o;
-  b.redistribution_gain = -1.0;
-  expect_bad(b, "redistribution gain");
-  b = o;
-  b.evaluations = 5;  // below 2 per iteration
-  expect_bad(b, "per iteration");
-  b = o;
-  b.hypercubes_per_axis = 50;  // 2500 hypercubes, 1000 evaluations per iteration
-  expect_bad(b, "per hypercube");
+  // Each case: the options with one bad value, and a word the message must contain.
+  auto bad = [&](void (*set)(VegasOptions&), const char* needle) {
+    VegasOptions b = o;
+    set(b);
+    expect_bad(b, needle);
+  };
+  bad([](VegasOptions& b) { b.alpha = -0.1; }, "alpha");
+  bad([](VegasOptions& b) { b.iterations = 0; }, "iterations");
+  bad([](VegasOptions& b) { b.warmup = b.iterations; }, "warm-up");
+  bad([](VegasOptions& b) { b.beta = 1.5; }, "beta");
+  bad([](VegasOptions& b) { b.beta = -0.5; }, "beta");
+  bad([](VegasOptions& b) { b.defensive = -0.1; }, "defensive");
+  bad([](VegasOptions& b) { b.defensive = 1.0; }, "defensive");
+  bad([](VegasOptions& b) { b.redistribution_gain = -1.0; }, "redistribution gain");
+  bad([](VegasOptions& b) { b.evaluations = 5; }, "per iteration");  // below 2 per iteration
+  bad([](VegasOptions& b) { b.hypercubes_per_axis = 50; }, "per hypercube");  // 2500 hypercubes, 1000 evaluations per iteration
   VegasGrid wrong(3, 10);
   EXPECT_THROW(vegas(f, box, o, &wrong), std::invalid_argument);
 }

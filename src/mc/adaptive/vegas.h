@@ -40,6 +40,7 @@
 
 #include "mc/adaptive/adaptive_result.h"
 #include "mc/integrand.h"
+#include "mc/adaptive/vegas_defensive.h"
 #include "mc/adaptive/vegas_grid.h"
 #include "mc/accumulator.h"
 #include "mc/box.h"
@@ -70,14 +71,12 @@ struct VegasOptions {
   // O(side²) to O(side⁴); the error estimate stays unbiased (pairs are i.i.d.).
   bool antithetic = true;
   IterationWeighting weighting = IterationWeighting::inverse_variance;
-  // Defensive sampling (after Hesterberg 1995): this fraction λ of every iteration's
-  // evaluations is drawn uniformly over the box, and the two sets of points are combined by the
-  // maximum heuristic (Veach 1997 §9.2.1): where the grid's point density ρ_grid is below the
-  // uniform points' ρ_u = λN/V_box, the uniform points alone estimate ∫f, elsewhere the grid
-  // points alone. No point then weighs more than f·V_box/(λN): a grid that starves a region
-  // no sample has found yet cannot make the iteration heavy-tailed there (the failure behind
-  // σ̂ too small on peaks the grid has not seen), and the uniform points train the grid toward
-  // it. Where the grid is dense the uniform points add nothing (nor their variance). 0 = off.
+  // Defensive sampling (vegas_defensive.h): this fraction λ of every iteration's evaluations
+  // is drawn uniformly over the box; where the grid's point density is below theirs the uniform
+  // points alone estimate ∫f (maximum heuristic), elsewhere the grid points alone. No point then
+  // weighs more than f·V_box/(λN): a grid that starves a region no sample has found yet cannot
+  // make the iteration heavy-tailed there (the failure behind σ̂ too small on peaks the grid
+  // has not seen), and the uniform points train the grid toward it. 0 = off.
   double defensive = 0.0;
   std::uint64_t seed = 1;
   int threads = 0;                        // 0 = all hardware threads
@@ -380,15 +379,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
     const double inv_strata = 1.0 / static_cast<double>(strata);
     const std::size_t group = opt.antithetic ? 2 : 1;  // evaluations per sample
     allocate(sigf, (neval - n_uniform) / group, count);  // samples per hypercube; all weights 0 → uniform
-    // Defensive sampling: at a point in hypercube h with grid weight J (J includes V_box) the
-    // grid's point density is ρ_grid = n_h·group/(V·J), so ρ_u/ρ_grid = scale·J/n_h. Grid and
-    // uniform points both decide by this one expression (the same bits for the same cell), so
-    // the two regions partition the box exactly.
-    const double defensive_scale =
-        static_cast<double>(n_uniform) * cube_volume / (box_volume * static_cast<double>(group));
-    auto uniform_owns = [defensive_scale](double jac, std::uint64_t n_h) {
-      return defensive_scale * jac / static_cast<double>(n_h) > 1.0;
-    };
+    const DefensiveRule defensive(n_uniform, cube_volume, box_volume, group);  // vegas_defensive.h
     chunk_begin.clear();
     std::uint64_t acc = 0;
     for (std::uint64_t h = 0; h < nh; ++h) {
@@ -454,7 +445,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
         double gw[2] = {g[0], g[1]};
         if (n_uniform > 0)
           for (std::size_t i = 0; i < group; ++i)
-            if (uniform_owns(jac[i], n_h)) gw[i] = 0.0;
+            if (defensive.uniform_owns(jac[i], n_h)) gw[i] = 0.0;
         for (std::size_t i = 0; train_grid && i < group; ++i) {
           const double t = w * g[i] * gw[i];
           for (std::size_t a = 0; a < d; ++a) train.add(a, bins[i * d + a], t);
@@ -516,55 +507,15 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
       }
     });
 
-    // The defensive points: x uniform in the box, y = grid⁻¹(x) with its hypercube h and weight
-    // J, and the value v = f/ρ_u = f·V_box/n_u where the uniform points own x, else 0. Σ v
-    // estimates the rest of ∫f, with variance n_u·Var(v). They train the grid with
-    // f²J/ρ_u = v·fJ, the estimate of ∫(fJ)² dy over their region, as the grid points do over
-    // theirs.
+    // The defensive points, in chunks of their own (addressed streams, merged in order).
     std::vector<Accumulator> uniform_stat(uniform_chunks);
     parallel_for_index(uniform_chunks, opt.threads, [&](std::uint64_t c) {
       RandomStream rng(opt.seed, hash_combine(hash_combine(static_cast<std::uint64_t>(k), ~0ull), c));
       VegasTraining& train = training[chunks + c];
       if (train_grid) train.reset(d, p.increments);
       const std::uint64_t begin = c * opt.chunk, end = std::min(n_uniform, begin + opt.chunk);
-      const double inv_rho_uniform = box_volume / static_cast<double>(n_uniform);
-      constexpr std::size_t block = 128;
-      std::vector<double> xs(block * d), values(block), jac(block);
-      std::vector<std::uint32_t> bins(block * d);
-      std::vector<std::uint64_t> cube(block);
-      Accumulator& acc = uniform_stat[c];
-      for (std::uint64_t first = begin; first < end; first += block) {
-        const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(block, end - first));
-        for (std::size_t q = 0; q < n; ++q) {
-          double j = box_volume;
-          std::uint64_t h = 0, scale = 1;
-          for (std::size_t a = 0; a < d; ++a) {
-            const double u = rng.uniform();
-            xs[q * d + a] = box.lower(a) + box.width(a) * u;
-            std::size_t bin;
-            const double y = grid.inverse(a, u, bin, j);
-            bins[q * d + a] = static_cast<std::uint32_t>(bin);
-            h += scale * std::min<std::uint64_t>(static_cast<std::uint64_t>(y * static_cast<double>(strata)), strata - 1);
-            scale *= strata;
-          }
-          jac[q] = j;
-          cube[q] = h;
-        }
-        if constexpr (Integrand<F>) {
-          for (std::size_t q = 0; q < n; ++q)
-            values[q] = static_cast<double>(f(std::span<const double>(&xs[q * d], d)));
-        } else {
-          evaluate_block(f, d, std::span<const double>(xs.data(), n * d), std::span<double>(values.data(), n));
-        }
-        for (std::size_t q = 0; q < n; ++q) {
-          const double v = uniform_owns(jac[q], count[cube[q]]) ? values[q] * inv_rho_uniform : 0.0;
-          acc.add(v);
-          if (train_grid) {
-            const double t = v * values[q] * jac[q];
-            for (std::size_t a = 0; a < d; ++a) train.add(a, bins[q * d + a], t);
-          }
-        }
-      }
+      uniform_stat[c] = defensive_points(f, box, grid, strata, count, defensive, n_uniform, begin, end, rng,
+                                         train_grid ? &train : nullptr);
     });
 
     // Iteration estimate (serial, in hypercube order) and the next allocation.

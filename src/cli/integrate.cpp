@@ -106,7 +106,7 @@ Outcome run(const Args& a) {
 
   if (!is_adaptive_method(m) && (a.iterations || a.warmup || a.alpha))
     throw UsageError("--iterations, --warmup and --alpha apply to --method vegas and miser only");
-  if (m != "vegas" && a.defensive) throw UsageError("--defensive applies to --method vegas only");
+  if (!is_adaptive_method(m) && a.defensive) throw UsageError("--defensive applies to --method vegas only");  // miser: validate_adaptive_options
   Outcome out;
   if (is_adaptive_method(m)) {
     AdaptiveOptions o;

@@ -24,14 +24,6 @@ BsdfEval scatter(const PathVertex& v, Vec3 w, Vec3 wi, TransportMode mode) {
   return e;
 }
 
-// pdf_solid_angle → area density at `to` for a segment d = to − from (to not at infinity);
-// the same arithmetic as to_area_density.
-double area_density(double pdf, const PathVertex& to, Vec3 d, double d2) {
-  pdf /= d2;
-  if (to.on_surface()) pdf *= std::abs(dot(to.si.ng, d)) / std::sqrt(d2);
-  return pdf;
-}
-
 // The density (area at `prev`, v's own previous sub-path vertex) with which the surface vertex v,
 // arrived at from the connection, generates `prev`: the reverse density of its BSDF call.
 double pdf_onward(const PathVertex& v, const BsdfEval& at_v, const PathVertex& prev) {

@@ -39,17 +39,17 @@ void random_walk(const Context& ctx, Ray ray, Rgb beta, double pdf_dir, Transpor
     cur.set_bsdf(&cur.si.material->bsdf());
     cur.light = cur.si.area_light;
     cur.beta = beta;
-    // The segment d to the previous vertex, once: its length, direction (ω_o) and the two
-    // densities across it, with the arithmetic of direction() and to_area_density() (same bits).
+    // The segment d to the previous vertex, formed once for ω_o and the two densities across
+    // it (the arithmetic of direction() and to_area_density(): the same bits).
     PathVertex& prev = path[path.size() - 2];
     const Vec3 d = prev.p() - cur.p();
-    const double d2 = length_squared(d), len = std::sqrt(d2);
+    const double d2 = length_squared(d);
     if (prev.at_infinity()) {
       cur.pdf_fwd = through_delta ? 1.0 : to_area_density(pdf_dir, prev, cur);
       cur.wo_local = cur.si.shading.to_local(prev.w);
     } else {
-      cur.pdf_fwd = through_delta ? 1.0 : d2 > 0.0 ? pdf_dir / d2 * (std::abs(dot(cur.si.ng, d)) / len) : 0.0;
-      cur.wo_local = cur.si.shading.to_local(len > 0.0 ? d / len : d);
+      cur.pdf_fwd = through_delta ? 1.0 : d2 > 0.0 ? area_density(pdf_dir, cur, d, d2) : 0.0;
+      cur.wo_local = cur.si.shading.to_local(normalize(d));
     }
     if (path.size() >= max_vertices) return;
 
@@ -66,11 +66,7 @@ void random_walk(const Context& ctx, Ray ray, Rgb beta, double pdf_dir, Transpor
       pdf_dir = bs->pdf_solid_angle;
       // The reverse density per area at prev (per sr when prev is at infinity).
       pdf_rev = cur.bsdf->pdf_solid_angle(bs->wi, wo, adjoint(mode));
-      if (!prev.at_infinity()) {
-        if (!(d2 > 0.0)) pdf_rev = 0.0;
-        else if (prev.on_surface()) pdf_rev = pdf_rev / d2 * (std::abs(dot(prev.si.ng, d)) / len);
-        else pdf_rev /= d2;
-      }
+      if (!prev.at_infinity()) pdf_rev = d2 > 0.0 ? area_density(pdf_rev, prev, d, d2) : 0.0;
     }
     prev.pdf_rev = pdf_rev;
     beta *= bs->weight;

@@ -66,6 +66,14 @@ struct PathVertex {
   }
 };
 
+// The same conversion for a segment d = ±(to − from), d2 = |d|² > 0, already at hand (`to` not
+// at infinity): pdf/d² × |cos| at `to` if it is on a surface.
+inline double area_density(double pdf_solid_angle, const PathVertex& to, Vec3 d, double d2) {
+  double pdf = pdf_solid_angle / d2;
+  if (to.on_surface()) pdf *= std::abs(dot(to.si.ng, d)) / std::sqrt(d2);
+  return pdf;
+}
+
 // Directional density at `from` toward `to` (per sr) → density per unit area at `to`
 // (|cos| at `to` if it is on a surface; 1/d² alone for a point; nothing for infinity).
 inline double to_area_density(double pdf_solid_angle, const PathVertex& from, const PathVertex& to) {
@@ -73,9 +81,7 @@ inline double to_area_density(double pdf_solid_angle, const PathVertex& from, co
   const Vec3 d = to.p() - from.p();
   const double d2 = length_squared(d);
   if (!(d2 > 0.0)) return 0.0;
-  double pdf = pdf_solid_angle / d2;
-  if (to.on_surface()) pdf *= std::abs(dot(to.si.ng, d)) / std::sqrt(d2);
-  return pdf;
+  return area_density(pdf_solid_angle, to, d, d2);
 }
 
 // Unit direction from vertex a toward vertex b (b may be at infinity).

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace ruleta::mc {
 
@@ -36,12 +39,70 @@ double VegasGrid::inverse(std::size_t axis, double x, std::size_t& increment, do
   return (static_cast<double>(i) + t) / static_cast<double>(increments_);
 }
 
+namespace {
+
+// A maximal run [begin, end) of old increments that are all dead (their training is exactly
+// zero: no point in them saw f ≠ 0) or all live; `share` new increments go to it.
+struct Run {
+  std::size_t begin, end;
+  bool dead;
+  double mass;  // Σ m over the run (0 for a dead run)
+  std::size_t share;
+};
+
+// Runs of one axis, and their shares of the n new increments: one per dead run, the rest to the
+// live runs in proportion to their mass (largest remainder, at least one each; there are at
+// most n runs, so this always fits).
+void share_increments(std::span<const double> raw, std::span<const double> m, std::vector<Run>& runs) {
+  const std::size_t n = raw.size();
+  runs.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool dead = raw[i] == 0.0;
+    if (runs.empty() || runs.back().dead != dead) runs.push_back({i, i + 1, dead, 0.0, 0});
+    else runs.back().end = i + 1;
+    if (!dead) runs.back().mass += m[i];
+  }
+  std::size_t dead_runs = 0;
+  double live_mass = 0.0;
+  for (const Run& r : runs) {
+    dead_runs += r.dead ? 1 : 0;
+    live_mass += r.mass;
+  }
+  const std::size_t live_increments = n - dead_runs;
+  std::size_t given = 0;
+  std::vector<std::pair<double, std::size_t>> remainder;  // (fractional part, run)
+  for (std::size_t j = 0; j < runs.size(); ++j) {
+    Run& r = runs[j];
+    if (r.dead) {
+      r.share = 1;
+      continue;
+    }
+    const double exact = r.mass / live_mass * static_cast<double>(live_increments);
+    r.share = std::max<std::size_t>(1, static_cast<std::size_t>(exact));
+    given += r.share;
+    remainder.push_back({exact - std::floor(exact), j});
+  }
+  std::stable_sort(remainder.begin(), remainder.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  for (std::size_t q = 0; given < live_increments; q = (q + 1) % remainder.size(), ++given)
+    ++runs[remainder[q].second].share;
+  while (given > live_increments) {  // the "at least one" rounded some runs up
+    Run* widest = nullptr;
+    for (Run& r : runs)
+      if (!r.dead && r.share > 1 && (!widest || r.share > widest->share)) widest = &r;
+    --widest->share;
+    --given;
+  }
+}
+
+}  // namespace
+
 void VegasGrid::refine(const VegasTraining& training, double alpha) {
   if (training.empty() || training.increments() != increments_)
     throw std::invalid_argument("vegas grid: training data does not match the grid");
   const std::size_t n = increments_;
   if (n < 2) return;
   std::vector<double> d(n), m(n), fresh(n + 1);
+  std::vector<Run> runs;
   for (std::size_t a = 0; a < dim_; ++a) {
     const auto raw = training.axis(a);
     // Smoothing with the neighbours (Lepage 1978): damps the noise of sparse increments.
@@ -62,18 +123,27 @@ void VegasGrid::refine(const VegasTraining& training, double alpha) {
       total += w;
     }
     if (!(total > 0.0)) continue;
+    share_increments(raw, m, runs);
     double* e = &edges_[a * (n + 1)];
-    const double share = total / static_cast<double>(n);
+    // Each run keeps its outer edges; inside a live run the new edges cut Σ m into equal shares
+    // (m_i spread uniformly over old increment i); a dead run becomes a single increment.
+    std::size_t out = 0;
     fresh[0] = 0.0;
-    fresh[n] = 1.0;
-    double acc = 0.0;  // Σ m over the old increments passed so far
-    std::size_t i = 0;
-    for (std::size_t k = 1; k < n; ++k) {
-      const double target = share * static_cast<double>(k);
-      while (i < n - 1 && acc + m[i] < target) acc += m[i++];
-      const double frac = m[i] > 0.0 ? std::clamp((target - acc) / m[i], 0.0, 1.0) : 1.0;
-      fresh[k] = e[i] + frac * (e[i + 1] - e[i]);
+    for (const Run& r : runs) {
+      if (!r.dead) {
+        const double share = r.mass / static_cast<double>(r.share);
+        double acc = 0.0;  // Σ m over the old increments of the run passed so far
+        std::size_t i = r.begin;
+        for (std::size_t k = 1; k < r.share; ++k) {
+          const double target = share * static_cast<double>(k);
+          while (i < r.end - 1 && acc + m[i] < target) acc += m[i++];
+          const double frac = m[i] > 0.0 ? std::clamp((target - acc) / m[i], 0.0, 1.0) : 1.0;
+          fresh[++out] = e[i] + frac * (e[i + 1] - e[i]);
+        }
+      }
+      fresh[++out] = e[r.end];
     }
+    fresh[n] = 1.0;
     for (std::size_t k = 1; k < n; ++k) fresh[k] = std::max(fresh[k], fresh[k - 1]);
     std::copy(fresh.begin(), fresh.end(), e);
   }

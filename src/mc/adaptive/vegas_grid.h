@@ -15,6 +15,16 @@
 // uniformly over old increment i. α = 0 leaves the grid unchanged; larger α adapts faster
 // (and noisier). Increments never have zero width unless the data says so, and the density
 // stays positive everywhere, so the estimate stays unbiased.
+//
+// Dead runs (Ruleta's addition). An increment whose raw training is exactly zero saw no point
+// with f ≠ 0. Lepage's rule merges a run of such increments into one new increment together
+// with a piece of the live neighbour, so that increment straddles the edge of the support: its
+// live sliver is sampled at the dead region's tiny density, with weights J ≈ n·(width of the
+// dead region) — heavy tails that grow with every refinement at α ≥ 1 (Genz "discontinuous").
+// Instead, each maximal run of dead increments becomes exactly one new increment on its own
+// outer edges, and the live runs share the other increments in proportion to their Σ m
+// (largest remainder, at least one each), placed by the rule above within each run. Without
+// dead increments this is Lepage's rule, bit for bit.
 #pragma once
 
 #include <algorithm>

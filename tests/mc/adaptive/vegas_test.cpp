@@ -164,6 +164,83 @@ TEST(VegasGrid, RefineConcentratesIncrementsWhereTheTrainingDataIs) {
   }
 }
 
+// Dead runs: increments whose training is exactly zero (no point saw f ≠ 0). Each run of them
+// becomes one new increment with its own outer edges, so the grid's last live edge sits on the
+// old boundary of the support instead of a single increment straddling it; the live runs
+// share the rest in proportion to their damped training.
+TEST(VegasGrid, RefineGivesEachDeadRunOneIncrementOnItsOwnEdges) {
+  {
+    VegasGrid grid(1, 10);
+    VegasTraining t(1, 10);
+    for (std::size_t i = 0; i < 6; ++i) t.add(0, i, 1.0 + 0.1 * static_cast<double>(i));
+    grid.refine(t, 0.5);
+    const auto e = grid.edges(0);
+    EXPECT_EQ(e[9], 0.6);  // the old edge 6/10, exactly
+    EXPECT_EQ(e[10], 1.0);
+    for (std::size_t i = 0; i < 9; ++i) EXPECT_LT(e[i], e[i + 1]);
+  }
+  {
+    // Live [0, 0.3) and [0.6, 1), dead [0.3, 0.6): 9 live increments shared by mass.
+    VegasGrid grid(1, 10);
+    VegasTraining t(1, 10);
+    for (std::size_t i = 0; i < 10; ++i)
+      if (i < 3 || i >= 6) t.add(0, i, 1.0);
+    grid.refine(t, 0.5);
+    const auto e = grid.edges(0);
+    std::size_t at_03 = 11, at_06 = 11;
+    for (std::size_t i = 0; i <= 10; ++i) {
+      if (e[i] == 0.3) at_03 = i;
+      if (e[i] == 0.6) at_06 = i;
+    }
+    ASSERT_LT(at_03, 11u);
+    ASSERT_LT(at_06, 11u);
+    EXPECT_EQ(at_06, at_03 + 1);  // the dead run is one increment
+    EXPECT_EQ(at_03, 4u);         // the live runs: 4 and 5 increments (masses ≈ 3 : 4)
+    for (std::size_t i = 0; i < 10; ++i) EXPECT_LT(e[i], e[i + 1]);
+  }
+  {
+    // Nothing dead: Lepage's rule unchanged — a constant training leaves the grid uniform.
+    VegasGrid grid(1, 8);
+    VegasTraining t(1, 8);
+    for (std::size_t i = 0; i < 8; ++i) t.add(0, i, 2.0);
+    grid.refine(t, 0.5);
+    for (std::size_t i = 0; i <= 8; ++i) EXPECT_NEAR(grid.edges(0)[i], i / 8.0, 1e-15);
+  }
+}
+
+// An integrand that vanishes beyond x₀ = 0.37 (the Genz "discontinuous" shape): after
+// training, the grid of axis 0 spends a single increment on the dead side, whose inner edge
+// lies just past the support (measured 0.3773–0.3790 over these seeds), and the estimate stays
+// unbiased with honest error bars (the z-test and coverage bound of the peaked-product test).
+// The unit test above shows the mechanism; this one, that the low density the dead side gets
+// does not cost the error bars their honesty.
+TEST(Vegas, DeadRegionTakesOneIncrementAndStaysUnbiased) {
+  struct HalfSupport {
+    double operator()(std::span<const double> x) const {
+      return x[0] > 0.37 ? 0.0 : std::exp(x[0] + 0.5 * x[1] + 0.25 * x[2]);
+    }
+  };
+  const double exact = std::expm1(0.37) * 2.0 * std::expm1(0.5) * 4.0 * std::expm1(0.25);
+  const Box box(3);
+  double sum_err = 0.0, sum_var = 0.0;
+  int covered = 0;
+  for (int r = 0; r < 40; ++r) {
+    VegasGrid grid(3, 20);
+    const auto res = vegas(HalfSupport{}, box, small(700 + r), &grid);
+    const double err = res.estimate.value - exact;
+    ASSERT_GT(res.estimate.standard_error, 0.0);
+    sum_err += err;
+    sum_var += res.estimate.variance_of_mean();
+    if (std::abs(err) < 2.0 * res.estimate.standard_error) ++covered;
+    const auto e = grid.edges(0);
+    EXPECT_GE(e[19], 0.37) << "seed " << 700 + r;
+    EXPECT_LT(e[19], 0.42) << "seed " << 700 + r;
+    EXPECT_EQ(e[20], 1.0);
+  }
+  EXPECT_LT(std::abs(sum_err / std::sqrt(sum_var)), 5.0);
+  EXPECT_GE(covered, 25);
+}
+
 TEST(Vegas, BitIdenticalAcrossThreadCounts) {
   const Box box(4);
   // 1 and 2 threads give the same bits; returns the 1-thread result.

@@ -160,12 +160,14 @@ Run run_vegas(const TestFunction& f, std::uint64_t n, std::uint64_t seed) {
   const mc::Box box(f.dim());
   const auto r = mc::vegas(f, box, o);
   if (iteration_dump) {
-    // One line per run: integrand, d, N, seed, exact, then value σ evaluations warm-up per iteration.
+    // One line per run: integrand, d, N, seed, exact, then per iteration: value σ evaluations
+    // warm-up hypercubes Ĝ (the Neyman gain measured after it).
     std::fprintf(iteration_dump, "%s %zu %llu %llu %.17g", f.name().c_str(), f.dim(),
                  static_cast<unsigned long long>(n), static_cast<unsigned long long>(seed), f.exact());
     for (const auto& it : r.per_iteration)
-      std::fprintf(iteration_dump, " %.17g %.17g %llu %d", it.value, it.standard_error,
-                   static_cast<unsigned long long>(it.evaluations), it.warmup ? 1 : 0);
+      std::fprintf(iteration_dump, " %.17g %.17g %llu %d %llu %.6g", it.value, it.standard_error,
+                   static_cast<unsigned long long>(it.evaluations), it.warmup ? 1 : 0,
+                   static_cast<unsigned long long>(it.hypercubes), it.neyman_gain);
     std::fprintf(iteration_dump, "\n");
   }
   return {r.estimate.value - f.exact(), r.estimate.standard_error, r.estimate.seconds,

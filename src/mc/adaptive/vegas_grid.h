@@ -17,9 +17,10 @@
 // stays positive everywhere, so the estimate stays unbiased.
 //
 // Dead runs (Ruleta's addition). An increment whose raw training is exactly zero saw no point
-// with f ≠ 0. Lepage's rule merges a run of such increments into one new increment together
-// with a piece of the live neighbour, so that increment straddles the edge of the support: its
-// live sliver is sampled at the dead region's tiny density, with weights J ≈ n·(width of the
+// with f ≠ 0 (none that trains it: with defensive sampling, grid points where the uniform
+// points own the integrand train nothing). Lepage's rule merges a run of such increments into
+// one new increment together with a piece of the live neighbour, so that increment straddles
+// the edge of the support: its live sliver is sampled at the dead region's tiny density, with weights J ≈ n·(width of the
 // dead region) — heavy tails that grow with every refinement at α ≥ 1 (Genz "discontinuous").
 // Instead, each maximal run of dead increments becomes exactly one new increment on its own
 // outer edges, and the live runs share the other increments in proportion to their Σ m

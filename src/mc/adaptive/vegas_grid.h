@@ -20,8 +20,9 @@
 // with f ≠ 0 (none that trains it: with defensive sampling, grid points where the uniform
 // points own the integrand train nothing). Lepage's rule merges a run of such increments into
 // one new increment together with a piece of the live neighbour, so that increment straddles
-// the edge of the support: its live sliver is sampled at the dead region's tiny density, with weights J ≈ n·(width of the
-// dead region) — heavy tails that grow with every refinement at α ≥ 1 (Genz "discontinuous").
+// the edge of the support: its live sliver is sampled at the dead region's tiny density, with
+// weights J ≈ n·(width of the dead region) — heavy tails that grow with every refinement at
+// α ≥ 1 (Genz "discontinuous").
 // Instead, each maximal run of dead increments becomes exactly one new increment on its own
 // outer edges, and the live runs share the other increments in proportion to their Σ m
 // (largest remainder, at least one each), placed by the rule above within each run. Without

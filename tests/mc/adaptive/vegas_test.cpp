@@ -50,6 +50,14 @@ struct TwoCorners {
   }
 };
 
+// e^{x₀ + x₁/2 + x₂/4} for x₀ ≤ 0.37, 0 beyond (the Genz "discontinuous" shape; further axes
+// are ignored): ∫ over [0,1]³ = (e^{0.37} − 1)·2(e^{1/2} − 1)·4(e^{1/4} − 1).
+struct HalfSupport {
+  double operator()(std::span<const double> x) const {
+    return x[0] > 0.37 ? 0.0 : std::exp(x[0] + 0.5 * x[1] + 0.25 * x[2]);
+  }
+};
+
 VegasOptions small(std::uint64_t seed) {
   VegasOptions o;
   o.evaluations = 30000;
@@ -215,11 +223,6 @@ TEST(VegasGrid, RefineGivesEachDeadRunOneIncrementOnItsOwnEdges) {
 // The unit test above shows the mechanism; this one, that the low density the dead side gets
 // does not cost the error bars their honesty.
 TEST(Vegas, DeadRegionTakesOneIncrementAndStaysUnbiased) {
-  struct HalfSupport {
-    double operator()(std::span<const double> x) const {
-      return x[0] > 0.37 ? 0.0 : std::exp(x[0] + 0.5 * x[1] + 0.25 * x[2]);
-    }
-  };
   const double exact = std::expm1(0.37) * 2.0 * std::expm1(0.5) * 4.0 * std::expm1(0.25);
   const Box box(3);
   double sum_err = 0.0, sum_var = 0.0;
@@ -244,11 +247,11 @@ TEST(Vegas, DeadRegionTakesOneIncrementAndStaysUnbiased) {
 TEST(Vegas, BitIdenticalAcrossThreadCounts) {
   const Box box(4);
   // 1 and 2 threads give the same bits; returns the 1-thread result.
-  auto across_threads = [&](VegasOptions o) {
+  auto across_threads = [&](VegasOptions o, auto f) {
     o.threads = 1;
-    const auto one = vegas(PeakedProduct{}, box, o);
+    const auto one = vegas(f, box, o);
     o.threads = 2;
-    const auto two = vegas(PeakedProduct{}, box, o);
+    const auto two = vegas(f, box, o);
     EXPECT_EQ(one.estimate.value, two.estimate.value);
     EXPECT_EQ(one.estimate.standard_error, two.estimate.standard_error);
     EXPECT_EQ(one.chi2_dof, two.chi2_dof);
@@ -256,14 +259,16 @@ TEST(Vegas, BitIdenticalAcrossThreadCounts) {
   };
   VegasOptions o = small(5);
   o.evaluations = 200000;  // several chunks per iteration
-  const auto one = across_threads(o);
+  const auto one = across_threads(o, PeakedProduct{});
   VegasOptions other = o;
   other.seed = 6;
   EXPECT_NE(one.estimate.value, vegas(PeakedProduct{}, box, other).estimate.value);
   // The defensive points have addressed streams of their own (several chunks of them here).
   VegasOptions defensive = o;
   defensive.defensive = 0.2;
-  EXPECT_NE(across_threads(defensive).estimate.value, one.estimate.value);
+  EXPECT_NE(across_threads(defensive, PeakedProduct{}).estimate.value, one.estimate.value);
+  // Dead runs in the refinement (the grid of x₀ gets one increment beyond 0.37) keep the bits.
+  across_threads(o, HalfSupport{});
 }
 
 // Adaptive lattice: after an iteration whose Neyman gain Ĝ = n·Σσ̃²/(Σσ̃)² exceeds

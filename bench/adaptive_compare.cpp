@@ -250,6 +250,7 @@ int main(int argc, char** argv) {
     else if (a == "--gain") vegas_options.redistribution_gain = std::stod(next());
     else if (a == "--warmup-share") vegas_options.warmup_share = std::stod(next());
     else if (a == "--defensive") vegas_options.defensive = std::stod(next());
+    else if (a == "--growth") vegas_options.growth = std::stod(next());
     else if (a == "--weighting") {
       const std::string v = next();
       if (v == "inverse_variance") vegas_options.weighting = mc::IterationWeighting::inverse_variance;
@@ -263,7 +264,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "usage: adaptive_compare [--seeds N] [--first-seed S] [--dims 2,4,8] [--evals 1e4,1e5,1e6] "
                            "[--families all|a,b] [--methods a,b] [--plot out.png]\n"
                            "       [--alpha A] [--beta B] [--iterations K] [--warmup W] [--increments N] [--nu NU] [--gain G]\n"
-                           "       [--warmup-share S] [--defensive L] [--weighting inverse_variance|evaluations] [--antithetic 0|1] [--dump FILE]  (Ruleta VEGAS)\n");
+                           "       [--warmup-share S] [--growth G] [--defensive L] [--weighting inverse_variance|evaluations] [--antithetic 0|1] [--dump FILE]  (Ruleta VEGAS)\n");
       return 2;
     }
   }

@@ -57,6 +57,7 @@ struct Args {
   std::optional<int> iterations, warmup;
   std::optional<double> alpha;
   std::optional<double> defensive;
+  std::optional<double> growth;
 };
 
 struct Outcome {
@@ -107,6 +108,7 @@ Outcome run(const Args& a) {
   if (!is_adaptive_method(m) && (a.iterations || a.warmup || a.alpha))
     throw UsageError("--iterations, --warmup and --alpha apply to --method vegas and miser only");
   if (!is_adaptive_method(m) && a.defensive) throw UsageError("--defensive applies to --method vegas only");  // miser: validate_adaptive_options
+  if (!is_adaptive_method(m) && a.growth) throw UsageError("--growth applies to --method vegas only");
   Outcome out;
   if (is_adaptive_method(m)) {
     AdaptiveOptions o;
@@ -117,6 +119,7 @@ Outcome run(const Args& a) {
     o.beta = a.beta;
     o.warmup = a.warmup;
     o.defensive = a.defensive;
+    o.growth = a.growth;
     o.seed = a.seed;
     o.threads = a.threads;
     validate_adaptive_options(o, d);
@@ -250,6 +253,8 @@ void register_integrate(CLI::App& app, int& exit_code) {
   cmd->add_option("--iterations", args->iterations, "vegas: iterations (warm-up included)");
   cmd->add_option("--warmup", args->warmup, "vegas: warm-up iterations discarded from the result");
   cmd->add_option("--alpha", args->alpha, "vegas: grid damping α; miser: variance exponent of the allocation");
+  cmd->add_option("--growth", args->growth,
+                  "vegas: each main iteration gets this many times the evaluations of the one before (default 1)");
   cmd->add_option("--defensive", args->defensive,
                   "vegas: fraction λ ∈ [0, 1) of the evaluations drawn uniformly; they alone cover where the grid "
                   "samples more sparsely (defensive sampling: honest error bars where the grid starves a region)");

@@ -22,6 +22,7 @@ mc::VegasOptions vegas_options(const AdaptiveOptions& o) {
   if (o.beta) v.beta = *o.beta;
   if (o.warmup) v.warmup = *o.warmup;
   if (o.defensive) v.defensive = *o.defensive;
+  if (o.growth) v.growth = *o.growth;
   // With fewer iterations than the default warm-up, keep at least one kept iteration.
   if (!o.warmup && v.warmup >= v.iterations) v.warmup = v.iterations - 1;
   v.seed = o.seed;
@@ -60,6 +61,7 @@ void validate_adaptive_options(const AdaptiveOptions& o, std::size_t dim) {
     if (o.beta) throw UsageError("--beta applies to --method vegas only");
     if (o.warmup) throw UsageError("--warmup applies to --method vegas only");
     if (o.defensive) throw UsageError("--defensive applies to --method vegas only");
+    if (o.growth) throw UsageError("--growth applies to --method vegas only");
   }
   if (o.iterations && *o.iterations < 1)
     throw UsageError("--iterations must be at least 1 (got " + std::to_string(*o.iterations) + ")");
@@ -67,6 +69,8 @@ void validate_adaptive_options(const AdaptiveOptions& o, std::size_t dim) {
     throw UsageError("--beta must be in [0, 1] (got " + number(*o.beta) + ")");
   if (o.defensive && !(*o.defensive >= 0.0 && *o.defensive < 1.0))
     throw UsageError("--defensive must be in [0, 1) (got " + number(*o.defensive) + ")");
+  if (o.growth && !(*o.growth > 0.0 && std::isfinite(*o.growth)))
+    throw UsageError("--growth must be a finite number > 0 (got " + number(*o.growth) + ")");
   if (o.warmup && *o.warmup < 0)
     throw UsageError("--warmup must be >= 0 (got " + std::to_string(*o.warmup) + ")");
   // The remaining checks (warm-up < iterations, enough samples per iteration / hypercube)

@@ -31,6 +31,7 @@ struct AdaptiveOptions {
   std::optional<double> beta;            // vegas: stratification damping β ∈ [0, 1]
   std::optional<int> warmup;             // vegas: discarded iterations, in [0, iterations)
   std::optional<double> defensive;       // vegas: defensive (uniform) fraction λ ∈ [0, 1)
+  std::optional<double> growth;          // vegas: size ratio of consecutive main iterations (> 0)
   std::uint64_t seed = 1;
   int threads = 0;                       // 0 = all hardware threads
 };

@@ -66,6 +66,14 @@ TEST(IntegrateAdaptive, OptionsReachTheIntegrator) {
   const auto rp = integrate_adaptive(e, mc::Box(2), plain), rd = integrate_adaptive(e, mc::Box(2), defensive);
   EXPECT_NE(rp.estimate.value, rd.estimate.value);
   EXPECT_EQ(rp.estimate.evaluations, rd.estimate.evaluations);
+  // --growth: the ratio of consecutive main iterations' evaluations (default 1 = equal).
+  AdaptiveOptions doubling = opts("vegas");
+  doubling.growth = 2.0;
+  const auto rg = integrate_adaptive(e, mc::Box(2), doubling);
+  ASSERT_GE(rg.per_iteration.size(), 3u);
+  EXPECT_EQ(rp.per_iteration[2].evaluations, rp.per_iteration[1].evaluations);
+  EXPECT_NEAR(static_cast<double>(rg.per_iteration[2].evaluations),
+              2.0 * static_cast<double>(rg.per_iteration[1].evaluations), 2.0);
 }
 
 TEST(IntegrateAdaptive, ValidationNamesTheFlag) {
@@ -96,6 +104,8 @@ TEST(IntegrateAdaptive, ValidationNamesTheFlag) {
   bad("vegas", [](AdaptiveOptions& o) { o.defensive = 1.0; }, "--defensive");
   bad("vegas", [](AdaptiveOptions& o) { o.defensive = -0.5; }, "--defensive");
   bad("miser", [](AdaptiveOptions& o) { o.defensive = 0.1; }, "vegas only");
+  bad("vegas", [](AdaptiveOptions& o) { o.growth = 0.0; }, "--growth");
+  bad("miser", [](AdaptiveOptions& o) { o.growth = 2.0; }, "vegas only");
   bad("miser", [](AdaptiveOptions& o) { o.samples = 1; }, "--samples");
   bad("vegas", [](AdaptiveOptions& o) { o.threads = -2; }, "--threads");
 }

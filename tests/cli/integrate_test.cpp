@@ -101,6 +101,8 @@ TEST(IntegrateCli, BadInputIsOneLineAndExitTwo) {
       {"x --method vegas --defensive 1", "--defensive"},
       {"x --method miser --defensive 0.1", "vegas only"},
       {"x --method crude --defensive 0.1", "--defensive"},
+      {"x --method vegas --growth -1", "--growth"},
+      {"x --method crude --growth 2", "--growth"},
   };
   for (const auto& [args, needle] : cases) {
     const std::string samples = args.find("--samples") == std::string::npos ? " --samples 1000" : "";

@@ -14,6 +14,7 @@
 // error bars).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -94,14 +95,15 @@ inline void combine_iterations(AdaptiveResult& result, IterationWeighting weight
   }
   e.value = swi / sw;
   e.standard_error = by_variance ? std::sqrt(1.0 / sw) : std::sqrt(sw2v) / sw;
-  // Rounding noise (relative 1e-14) is not disagreement: it is added to each variance so an
-  // integrand integrated exactly is not flagged.
-  const double floor2 = 1e-28 * e.value * e.value;
+  // Rounding noise is not disagreement: a sum of n terms of one sign is off by at most about
+  // n·2⁻⁵³ of its value, and that bound (n = the iteration's evaluations, at least 100) is
+  // added to each variance so an integrand integrated exactly is not flagged.
   double chi2 = 0.0;
   for (const auto& it : result.per_iteration) {
     if (it.warmup) continue;
     const double d = it.value - e.value;
-    const double var = it.standard_error * it.standard_error + floor2;
+    const double rounding = static_cast<double>(std::max<std::uint64_t>(it.evaluations, 100)) * 0x1p-53 * std::abs(e.value);
+    const double var = it.standard_error * it.standard_error + rounding * rounding;
     if (var > 0.0) chi2 += d * d / var;
     else if (d != 0.0) chi2 = std::numeric_limits<double>::infinity();
   }

@@ -20,8 +20,10 @@
 //   • optional defensive sampling (VegasOptions::defensive): a share λ of the evaluations is
 //     uniform over the box and covers, alone, where the grid samples more sparsely than it.
 // Schedule: the `warmup` first iterations share `warmup_share` (10 %) of the evaluations and
-// only adapt; the other iterations share the rest evenly and are combined by inverse-variance
-// weighting with χ²/dof (adaptive_result.h). Defaults: 4 iterations, 1 of them warm-up.
+// only adapt; the other iterations share the rest, each `growth` times the one before (default
+// 1: evenly), and are combined by inverse-variance weighting with χ²/dof (adaptive_result.h).
+// Defaults: 4 iterations, 1 of them warm-up. (growth = 2 with 5 iterations — main iterations
+// 1/15, 2/15, 4/15, 8/15 of the rest — is measured in docs/adaptive.md, "Session 8".)
 // M can differ between warm-up and main iterations; the pooled variances are carried over.
 //
 // Determinism: the hypercubes of an iteration are cut into chunks of about `chunk` points at
@@ -54,6 +56,7 @@ struct VegasOptions {
   int iterations = 4;                     // total, warm-up included
   int warmup = 1;                         // first iterations that only adapt (discarded)
   double warmup_share = 0.1;              // of the evaluations, split evenly over the warm-up
+  double growth = 1.0;                    // evaluations of a main iteration ÷ the previous one's (> 0)
   double alpha = 0.5;                     // grid damping α ≥ 0 (0: no grid adaptation)
   double beta = 0.75;                     // stratification damping β ∈ [0,1] (0: classic VEGAS)
   std::size_t increments = 0;             // per axis; 0 = clamp(1.4·N_main^{1/3}, 20, 1000)
@@ -132,7 +135,8 @@ struct Plan {
 };
 
 // Validates the options (std::invalid_argument with the offending value) and plans the run.
-// The warm-up iterations share ⌊warmup_share·N⌋ evenly, the others the rest evenly.
+// The warm-up iterations share ⌊warmup_share·N⌋ evenly, the others the rest in proportions
+// 1 : g : g² : … (g = growth), each iteration's count the difference of rounded cumulative shares.
 inline Plan plan(const VegasOptions& o, std::size_t dim) {
   auto bad = [](const std::string& what) { throw std::invalid_argument("vegas: " + what); };
   if (o.iterations < 1) bad("iterations must be at least 1 (got " + std::to_string(o.iterations) + ")");
@@ -151,14 +155,24 @@ inline Plan plan(const VegasOptions& o, std::size_t dim) {
   if (o.chunk == 0) bad("chunk must be at least 1");
   if (!(o.defensive >= 0.0 && o.defensive < 1.0))
     bad("defensive fraction must be in [0, 1) (got " + std::to_string(o.defensive) + ")");
+  if (!(o.growth > 0.0) || !std::isfinite(o.growth))
+    bad("growth (main iteration size ratio) must be a finite number > 0 (got " + std::to_string(o.growth) + ")");
   Plan p;
   const auto K = static_cast<std::uint64_t>(o.iterations), W = static_cast<std::uint64_t>(o.warmup);
   const std::uint64_t warm_total =
       W > 0 ? static_cast<std::uint64_t>(o.warmup_share * static_cast<double>(o.evaluations)) : 0;
+  // Cumulative weights of the main iterations, 1 + g + … + g^(j−1), for their rounded shares.
+  std::vector<double> cumulative(K - W + 1, 0.0);
+  for (std::uint64_t j = 0; j < K - W; ++j)
+    cumulative[j + 1] = cumulative[j] + std::pow(o.growth, static_cast<double>(j));
+  const std::uint64_t main_total = o.evaluations - warm_total;
+  auto main_share = [&](std::uint64_t j) {
+    if (o.growth == 1.0 || j == K - W) return share(main_total, j, K - W);  // exact when even
+    return static_cast<std::uint64_t>(static_cast<double>(main_total) * cumulative[j] / cumulative[K - W]);
+  };
   for (std::uint64_t k = 0; k < K; ++k)
     p.evaluations.push_back(k < W ? share(warm_total, k + 1, W) - share(warm_total, k, W)
-                                  : share(o.evaluations - warm_total, k - W + 1, K - W) -
-                                        share(o.evaluations - warm_total, k - W, K - W));
+                                  : main_share(k - W + 1) - main_share(k - W));
   for (std::uint64_t k = 0; k < K; ++k) {
     // The uniform share: at least 2 points for its variance when defensive sampling is on.
     const std::uint64_t u =

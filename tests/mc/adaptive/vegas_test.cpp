@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
@@ -271,29 +272,51 @@ TEST(Vegas, BitIdenticalAcrossThreadCounts) {
   across_threads(o, HalfSupport{});
 }
 
+// The schedule: the warm-up takes warmup_share (10 %); the main iterations share the rest
+// evenly by default (growth 1), as 1 : 2 : 4 : 8 with growth 2 and 5 iterations.
+TEST(Vegas, MainIterationsGrowByTheRatio) {
+  auto sizes = [](const VegasOptions& o) {
+    std::vector<std::uint64_t> n;
+    for (const auto& it : vegas([](std::span<const double> x) { return x[0]; }, Box(2), o).per_iteration)
+      n.push_back(it.evaluations);
+    return n;
+  };
+  VegasOptions o = small(1);  // 30000 evaluations
+  EXPECT_EQ(sizes(o), (std::vector<std::uint64_t>{3000, 9000, 9000, 9000}));
+  o.growth = 2.0;
+  o.iterations = 5;
+  EXPECT_EQ(sizes(o), (std::vector<std::uint64_t>{3000, 1800, 3600, 7200, 14400}));
+}
+
 // Adaptive lattice: after an iteration whose Neyman gain Ĝ = n·Σσ̃²/(Σσ̃)² exceeds
 // redistribution_gain (8), the next one uses the coarse lattice (2ν samples per hypercube).
-// d = 3, 9000 evaluations per main iteration = 4500 pairs: fine lattice ⌊2250^{1/3}⌋³ = 13³ =
-// 2197, coarse ⌊1125^{1/3}⌋³ = 10³ = 1000. Deterministic (fixed seed). Measured Ĝ on the two
-// corners: 97, 24, 11 after iterations 1–3 (all above 8: every main iteration coarse); on the
-// gentle product 1.7, 2.1, 1.5 (never).
+// d = 3, 4 iterations of equal size (growth 1): 9000 evaluations per main iteration = 4500
+// pairs: fine lattice ⌊2250^{1/3}⌋³ = 13³ = 2197, coarse ⌊1125^{1/3}⌋³ = 10³ = 1000.
+// Deterministic (fixed seed). Measured Ĝ on the two corners: 97, 24, 11 after iterations 1–3
+// (all above 8: every main iteration coarse); on the gentle product 1.7, 2.1, 1.5 (never).
 TEST(Vegas, CoarsensTheLatticeOnlyWhenRedistributionPays) {
   const Box box(3);
+  auto even = [](std::uint64_t seed) {
+    VegasOptions o = small(seed);
+    o.iterations = 4;
+    o.growth = 1.0;
+    return o;
+  };
   auto rule_holds = [](const AdaptiveResult& r) {
     for (std::size_t k = 1; k < r.per_iteration.size(); ++k) {
       const bool coarse = r.per_iteration[k - 1].neyman_gain > VegasOptions{}.redistribution_gain;
       EXPECT_EQ(r.per_iteration[k].hypercubes, coarse ? 1000u : 2197u) << "iteration " << k;
     }
   };
-  const auto peaked = vegas(TwoCorners{}, box, small(21));
+  const auto peaked = vegas(TwoCorners{}, box, even(21));
   ASSERT_EQ(peaked.per_iteration.size(), 4u);
   rule_holds(peaked);
   for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(peaked.per_iteration[k].hypercubes, 1000u) << k;
   auto gentle = [](std::span<const double> x) { return (1.0 + 0.2 * x[0]) * (1.0 + 0.1 * x[1]) * (1.0 + 0.3 * x[2]); };
-  const auto smooth = vegas(gentle, box, small(21));
+  const auto smooth = vegas(gentle, box, even(21));
   rule_holds(smooth);
   for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(smooth.per_iteration[k].hypercubes, 2197u) << k;
-  VegasOptions never = small(21);
+  VegasOptions never = even(21);
   never.redistribution_gain = 0.0;
   const auto fixed = vegas(TwoCorners{}, box, never);
   for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(fixed.per_iteration[k].hypercubes, 2197u) << k;
@@ -439,7 +462,10 @@ TEST(Vegas, RejectsBadParameters) {
   bad([](VegasOptions& b) { b.defensive = 1.0; }, "defensive");
   bad([](VegasOptions& b) { b.redistribution_gain = -1.0; }, "redistribution gain");
   bad([](VegasOptions& b) { b.evaluations = 5; }, "per iteration");  // below 2 per iteration
-  bad([](VegasOptions& b) { b.hypercubes_per_axis = 50; }, "per hypercube");  // 2500 hypercubes, 1000 evaluations per iteration
+  bad([](VegasOptions& b) { b.hypercubes_per_axis = 50; }, "per hypercube");  // 2500 hypercubes, ≤ 4800 evaluations per iteration
+  bad([](VegasOptions& b) { b.growth = 0.0; }, "growth");
+  bad([](VegasOptions& b) { b.growth = -2.0; }, "growth");
+  bad([](VegasOptions& b) { b.growth = std::numeric_limits<double>::infinity(); }, "growth");
   VegasGrid wrong(3, 10);
   EXPECT_THROW(vegas(f, box, o, &wrong), std::invalid_argument);
 }

@@ -42,7 +42,7 @@ double VegasGrid::inverse(std::size_t axis, double x, std::size_t& increment, do
 namespace {
 
 // A maximal run [begin, end) of old increments that are all dead (their training is exactly
-// zero: no point in them saw f ≠ 0) or all live; `share` new increments go to it.
+// zero; see vegas_grid.h) or all live; `share` new increments go to it.
 struct Run {
   std::size_t begin, end;
   bool dead;

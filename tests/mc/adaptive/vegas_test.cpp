@@ -220,9 +220,11 @@ TEST(VegasGrid, RefineGivesEachDeadRunOneIncrementOnItsOwnEdges) {
 // An integrand that vanishes beyond x₀ = 0.37 (the Genz "discontinuous" shape): after
 // training, the grid of axis 0 spends a single increment on the dead side, whose inner edge
 // lies just past the support (measured 0.3773–0.3790 over these seeds), and the estimate stays
-// unbiased with honest error bars (the z-test and coverage bound of the peaked-product test).
-// The unit test above shows the mechanism; this one, that the low density the dead side gets
-// does not cost the error bars their honesty.
+// unbiased with honest error bars (the z-test and coverage bound of the peaked-product test):
+// the low density the dead side gets does not cost the error bars their honesty. At α = 1
+// Lepage's rule alone leaves the last increment starting inside the support (e₁₉ < 0.37 for
+// all 40 seeds, measured), the straddling increment the rule removes; with it, never (the
+// deterministic check below, fixed seeds).
 TEST(Vegas, DeadRegionTakesOneIncrementAndStaysUnbiased) {
   const double exact = std::expm1(0.37) * 2.0 * std::expm1(0.5) * 4.0 * std::expm1(0.25);
   const Box box(3);
@@ -243,6 +245,13 @@ TEST(Vegas, DeadRegionTakesOneIncrementAndStaysUnbiased) {
   }
   EXPECT_LT(std::abs(sum_err / std::sqrt(sum_var)), 5.0);
   EXPECT_GE(covered, 25);
+  for (int r = 0; r < 40; ++r) {
+    VegasGrid grid(3, 20);
+    VegasOptions fast = small(700 + r);
+    fast.alpha = 1.0;
+    vegas(HalfSupport{}, box, fast, &grid);
+    EXPECT_GE(grid.edges(0)[19], 0.37) << "alpha 1, seed " << 700 + r;
+  }
 }
 
 TEST(Vegas, BitIdenticalAcrossThreadCounts) {

@@ -33,6 +33,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -41,6 +42,7 @@
 #include <vector>
 
 #include "mc/adaptive/adaptive_result.h"
+#include "mc/adaptive/lattice_samples.h"
 #include "mc/integrand.h"
 #include "mc/adaptive/vegas_defensive.h"
 #include "mc/adaptive/vegas_grid.h"
@@ -277,6 +279,8 @@ struct Workspace {
   std::vector<std::uint64_t> count, chunk_begin;
   std::vector<CubeStat> stat;
   std::vector<VegasTraining> training;
+  std::vector<std::vector<LatticeSample>> lattice_samples;  // per chunk (lattice_samples.h)
+  LatticeSampleScratch lattice_scratch;
   bool busy = false;
 };
 
@@ -339,6 +343,9 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
   bool coarsen = false;
   const bool may_coarsen = opt.beta > 0.0 && opt.redistribution_gain > 0.0 && opt.hypercubes_per_axis == 0;
 
+  // The lattices the previous iteration's samples were recorded on (0: none), lattice_samples.h.
+  std::size_t recorded_m[2] = {0, 0};
+  std::uint64_t recorded_chunks = 0;
   AdaptiveResult result;
   result.warmup_iterations = opt.warmup;
   for (int k = 0; k < opt.iterations; ++k) {
@@ -348,7 +355,8 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
                                     : p.strata[static_cast<std::size_t>(k)];
     if (m_k != strata) {
       // New hypercube lattice: each new hypercube inherits the pooled variance of the old one
-      // holding its centre (nothing to inherit in the first iteration: uniform allocation).
+      // holding its centre (nothing to inherit in the first iteration: uniform allocation) —
+      // or, after a coarse iteration, the estimate from that iteration's samples.
       const std::size_t m_new = m_k;
       const std::uint64_t nh_new = ipow(m_new, d, max_hypercubes);
       std::vector<double>&m2_new = ws.m2_next, &dof_new = ws.dof_next;
@@ -378,6 +386,9 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
           }
         }
       }
+      if (nh > 0 && m_new > 0 && (recorded_m[0] == m_new || recorded_m[1] == m_new))
+        statistics_from_samples(std::span(ws.lattice_samples.data(), recorded_chunks), recorded_m[0] == m_new ? 0 : 1,
+                                m2_new, dof_new, ws.lattice_scratch);
       pooled_m2.swap(m2_new);
       pooled_dof.swap(dof_new);
       strata = m_new;
@@ -409,10 +420,30 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
 
     // The grid is refined after every iteration but the last: the last one needs no training.
     const bool train_grid = k + 1 < opt.iterations && opt.alpha > 0.0;
+    // A coarse iteration records each sample's cube on the next iteration's candidate lattices
+    // that differ from its own (lattice_samples.h).
+    std::size_t rec_m[2] = {0, 0};
+    std::uint64_t rec_stride[2][64] = {};
+    if (coarsen && k + 1 < opt.iterations && opt.beta > 0.0 && d <= 64 &&
+        (neval - n_uniform) / group <= max_lattice_samples) {
+      const std::size_t next[2] = {p.strata[static_cast<std::size_t>(k) + 1],
+                                   p.coarse_strata[static_cast<std::size_t>(k) + 1]};
+      for (int r = 0; r < 2; ++r)
+        if (next[r] != strata) {
+          rec_m[r] = next[r];
+          for (std::size_t a = 0; a < d; ++a) rec_stride[r][a] = a == 0 ? 1 : rec_stride[r][a - 1] * next[r];
+        }
+    }
+    const bool recording = rec_m[0] > 0 || rec_m[1] > 0;
+    recorded_m[0] = rec_m[0], recorded_m[1] = rec_m[1];
+    recorded_chunks = recording ? chunks : 0;
+    if (recording && ws.lattice_samples.size() < chunks) ws.lattice_samples.resize(chunks);
     parallel_for_index(chunks, opt.threads, [&](std::uint64_t c) {
       RandomStream rng(opt.seed, hash_combine(static_cast<std::uint64_t>(k), c));
       VegasTraining& train = training[c];
       if (train_grid) train.reset(d, p.increments);
+      std::vector<LatticeSample>* recs = recording ? &ws.lattice_samples[c] : nullptr;
+      if (recs) recs->clear();
       // Mixed-radix digits of h (its stratum per axis) and the cube's lower corner in y.
       std::vector<std::size_t> digits(d);
       std::vector<double> corner(d);
@@ -436,12 +467,22 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
       };
       // One sample of the current hypercube: a uniform y in it (x = grid(y), its bins and J·vol)
       // and, antithetic, the reflection 2c_h − y in the second slot.
+      // (recording: also the sample's cube on the candidate next lattices, into next_lattice_cube)
+      std::uint32_t next_lattice_cube[2] = {0, 0};
       auto draw = [&](double* x, std::uint32_t* bins, double* jac) {
         double j0 = box_volume, j1 = box_volume;
+        next_lattice_cube[0] = next_lattice_cube[1] = 0;
         for (std::size_t a = 0; a < d; ++a) {
           const double u = rng.uniform();
           std::size_t bin;
-          x[a] = box.lower(a) + box.width(a) * grid.map(a, corner[a] + u * inv_strata, bin, j0);
+          const double y = corner[a] + u * inv_strata;
+          if (recording)
+            for (int r = 0; r < 2; ++r)
+              if (rec_m[r] > 0) {
+                const auto digit = std::min(rec_m[r] - 1, static_cast<std::size_t>(y * static_cast<double>(rec_m[r])));
+                next_lattice_cube[r] += static_cast<std::uint32_t>(digit * rec_stride[r][a]);
+              }
+          x[a] = box.lower(a) + box.width(a) * grid.map(a, y, bin, j0);
           bins[a] = static_cast<std::uint32_t>(bin);
           if (group == 2) {
             x[d + a] = box.lower(a) + box.width(a) * grid.map(a, corner[a] + (1.0 - u) * inv_strata, bin, j1);
@@ -452,7 +493,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
         if (group == 2) jac[1] = j1;
       };
       // The values g = f·J of one sample's points: training Σ w g² per axis increment, with
-      // w = V/(evaluations in the cube), and the sample (the pair mean) into the cube's sums.
+      // w = V/(evaluations in the cube), and the sample (the pair mean, returned) into the cube's sums.
       // With defensive sampling, a point where the uniform points own the integrand counts 0.
       auto consume = [&](ShiftedSum& sums, double w, const double* g, const double* jac, std::uint64_t n_h,
                          const std::uint32_t* bins) {
@@ -464,7 +505,9 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
           const double t = w * g[i] * gw[i];
           for (std::size_t a = 0; a < d; ++a) train.add(a, bins[i * d + a], t);
         }
-        sums.add(group == 2 ? 0.5 * (gw[0] + gw[1]) : gw[0]);
+        const double sample = group == 2 ? 0.5 * (gw[0] + gw[1]) : gw[0];
+        sums.add(sample);
+        return sample;
       };
       auto weight = [&](std::uint64_t h) { return cube_volume / static_cast<double>(count[h] * group); };
 
@@ -480,7 +523,8 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
             draw(x.data(), bins.data(), jac);
             for (std::size_t i = 0; i < group; ++i)
               g[i] = static_cast<double>(f(std::span<const double>(x.data() + i * d, d))) * jac[i];
-            consume(sums, w, g, jac, count[h], bins.data());
+            const double sample = consume(sums, w, g, jac, count[h], bins.data());
+            if (recs) recs->push_back({{next_lattice_cube[0], next_lattice_cube[1]}, sample, w});
           }
           stat[h] = CubeStat(sums);
         }
@@ -492,6 +536,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
             jac(block_samples * group);
         std::vector<std::uint32_t> bins(block_samples * group * d);
         std::vector<std::uint64_t> cube_of(block_samples);
+        std::vector<std::array<std::uint32_t, 2>> next_of(recording ? block_samples : 0);
         std::size_t filled = 0;  // samples in the block
         ShiftedSum sums;
         std::uint64_t current = chunk_begin[c];
@@ -506,7 +551,9 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
             }
             double g[2] = {};
             for (std::size_t i = 0; i < group; ++i) g[i] = values[q * group + i] * jac[q * group + i];
-            consume(sums, weight(current), g, &jac[q * group], count[current], &bins[q * group * d]);
+            const double sample =
+                consume(sums, weight(current), g, &jac[q * group], count[current], &bins[q * group * d]);
+            if (recs) recs->push_back({{next_of[q][0], next_of[q][1]}, sample, weight(current)});
           }
           filled = 0;
         };
@@ -514,6 +561,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
           for (std::uint64_t q = 0; q < count[h]; ++q) {
             cube_of[filled] = h;
             draw(&xs[filled * group * d], &bins[filled * group * d], &jac[filled * group]);
+            if (recording) next_of[filled] = {next_lattice_cube[0], next_lattice_cube[1]};
             if (++filled == block_samples) flush();
           }
         if (filled > 0) flush();
@@ -573,6 +621,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
   }
   result.iterations = opt.iterations;
   if (trained) *trained = grid;
+  for (auto& r : ws.lattice_samples) std::vector<LatticeSample>().swap(r);  // up to 48 MB: not kept
   combine_iterations(result, opt.weighting);
   result.estimate.seconds = clock.seconds();
   return result;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -30,11 +31,13 @@ struct PeakedProduct {
   }
 };
 
-// Two narrow Gaussians in opposite corners, ½Πφ(xᵢ − 0.2) + ½Πφ(xᵢ − 0.8) with
-// φ(t) = e^{−t²/w²}/(w√π), w = 0.05: a separable grid cannot isolate both peaks, so most of the
-// variance sits in a few hypercubes (bench/genz.h "corners", narrower).
-struct TwoCorners {
-  static constexpr double w = 0.05;
+// Two Gaussians in opposite corners, ½Πφ(xᵢ − 0.2) + ½Πφ(xᵢ − 0.8) with
+// φ(t) = e^{−t²/w²}/(w√π): a separable grid cannot isolate both peaks, so most of the variance
+// sits in a few hypercubes. TwoCorners (w = 0.05) is bench/genz.h "corners", narrower;
+// BroadCorners (w = 0.2) is that integrand at d = 8.
+template <double W>
+struct CornerPair {
+  static constexpr double w = W;
   double operator()(std::span<const double> x) const {
     double a = 1.0, b = 1.0;
     const double norm = 1.0 / (w * std::sqrt(std::numbers::pi));
@@ -50,6 +53,8 @@ struct TwoCorners {
     return std::pow(one, static_cast<double>(d));
   }
 };
+using TwoCorners = CornerPair<0.05>;
+using BroadCorners = CornerPair<0.2>;
 
 // e^{x₀ + x₁/2 + x₂/4} for x₀ ≤ 0.37, 0 beyond (the Genz "discontinuous" shape; further axes
 // are ignored): ∫ over [0,1]³ = (e^{0.37} − 1)·2(e^{1/2} − 1)·4(e^{1/4} − 1).
@@ -329,6 +334,48 @@ TEST(Vegas, CoarsensTheLatticeOnlyWhenRedistributionPays) {
   never.redistribution_gain = 0.0;
   const auto fixed = vegas(TwoCorners{}, box, never);
   for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(fixed.per_iteration[k].hypercubes, 2197u) << k;
+}
+
+// A lattice change after a coarse iteration (lattice_samples.h). BroadCorners at d = 8 with
+// 10⁶ evaluations and three warm-up iterations: the warm-ups coarsen to M = 2 (256 cubes), the
+// main iterations use M = 3 (6561). With the centre rule alone the upper peak's variance went
+// to all 2⁸ new cubes whose centre lies in its old cube, each with the old cube's full degrees of
+// freedom: the first main iteration had 85–164× the per-evaluation variance of the last warm-up
+// (8 seeds); estimated from the recorded samples, 1.9–2.4×. Deterministic (fixed seeds): the
+// median of σ₃²N₃ / σ₂²N₂ over 8 seeds must stay below 4. The same runs: unbiased (|z| < 5 over
+// the 8 seeds, false alarm 5.7e-7) and bit-identical with 2 threads (seed 500).
+TEST(Vegas, LatticeChangeKeepsTheAllocationOnThePeaks) {
+  const Box box(8);
+  const double exact = BroadCorners::exact(8);
+  std::vector<double> ratios;
+  double sum_err = 0.0, sum_var = 0.0;
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    VegasOptions o;
+    o.evaluations = 1'000'000;
+    o.iterations = 6;
+    o.warmup = 3;
+    o.seed = 500 + seed;
+    o.threads = 1;
+    const auto r = vegas(BroadCorners{}, box, o);
+    sum_err += r.estimate.value - exact;
+    sum_var += r.estimate.variance_of_mean();
+    if (seed == 0) {
+      o.threads = 2;
+      const auto r2 = vegas(BroadCorners{}, box, o);
+      EXPECT_EQ(r2.estimate.value, r.estimate.value);
+      EXPECT_EQ(r2.estimate.standard_error, r.estimate.standard_error);
+    }
+    ASSERT_EQ(r.per_iteration.size(), 6u);
+    const auto &last_warm = r.per_iteration[2], &first_main = r.per_iteration[3];
+    EXPECT_EQ(last_warm.hypercubes, 256u) << seed;
+    EXPECT_EQ(first_main.hypercubes, 6561u) << seed;
+    ratios.push_back(first_main.standard_error * first_main.standard_error * double(first_main.evaluations) /
+                     (last_warm.standard_error * last_warm.standard_error * double(last_warm.evaluations)));
+  }
+  std::sort(ratios.begin(), ratios.end());
+  const double median = 0.5 * (ratios[3] + ratios[4]);
+  EXPECT_LT(median, 4.0) << "per-evaluation variance ratios " << ratios[0] << " … " << ratios[7];
+  EXPECT_LT(std::abs(sum_err / std::sqrt(sum_var)), 5.0);
 }
 
 // With the coarse lattice in use (two corners, d = 3): unbiased with honest error bars, the

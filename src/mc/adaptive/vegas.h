@@ -33,12 +33,12 @@
 #pragma once
 
 #include <algorithm>
-#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "mc/adaptive/adaptive_result.h"
@@ -467,22 +467,12 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
       };
       // One sample of the current hypercube: a uniform y in it (x = grid(y), its bins and J·vol)
       // and, antithetic, the reflection 2c_h − y in the second slot.
-      // (recording: also the sample's cube on the candidate next lattices, into next_lattice_cube)
-      std::uint32_t next_lattice_cube[2] = {0, 0};
       auto draw = [&](double* x, std::uint32_t* bins, double* jac) {
         double j0 = box_volume, j1 = box_volume;
-        next_lattice_cube[0] = next_lattice_cube[1] = 0;
         for (std::size_t a = 0; a < d; ++a) {
           const double u = rng.uniform();
           std::size_t bin;
-          const double y = corner[a] + u * inv_strata;
-          if (recording)
-            for (int r = 0; r < 2; ++r)
-              if (rec_m[r] > 0) {
-                const auto digit = std::min(rec_m[r] - 1, static_cast<std::size_t>(y * static_cast<double>(rec_m[r])));
-                next_lattice_cube[r] += static_cast<std::uint32_t>(digit * rec_stride[r][a]);
-              }
-          x[a] = box.lower(a) + box.width(a) * grid.map(a, y, bin, j0);
+          x[a] = box.lower(a) + box.width(a) * grid.map(a, corner[a] + u * inv_strata, bin, j0);
           bins[a] = static_cast<std::uint32_t>(bin);
           if (group == 2) {
             x[d + a] = box.lower(a) + box.width(a) * grid.map(a, corner[a] + (1.0 - u) * inv_strata, bin, j1);
@@ -491,6 +481,22 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
         }
         jac[0] = j0;
         if (group == 2) jac[1] = j1;
+      };
+      // Recording: a sample as seen from the candidate next lattices — its first point's y
+      // (recovered by the grid's inverse, off the hot path) gives its cube on each.
+      auto lattice_sample = [&](const double* x, double sample, double w) {
+        LatticeSample rec{{0, 0}, sample, w};
+        for (std::size_t a = 0; a < d; ++a) {
+          std::size_t increment;
+          double jacobian = 1.0;
+          const double y = grid.inverse(a, (x[a] - box.lower(a)) / box.width(a), increment, jacobian);
+          for (int r = 0; r < 2; ++r)
+            if (rec_m[r] > 0) {
+              const auto digit = std::min(rec_m[r] - 1, static_cast<std::size_t>(y * static_cast<double>(rec_m[r])));
+              rec.cube[r] += static_cast<std::uint32_t>(digit * rec_stride[r][a]);
+            }
+        }
+        return rec;
       };
       // The values g = f·J of one sample's points: training Σ w g² per axis increment, with
       // w = V/(evaluations in the cube), and the sample (the pair mean, returned) into the cube's sums.
@@ -512,60 +518,69 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
       auto weight = [&](std::uint64_t h) { return cube_volume / static_cast<double>(count[h] * group); };
 
       if constexpr (Integrand<F>) {
-        // f inlined into the loop: no buffers.
-        std::vector<double> x(group * d);
-        std::vector<std::uint32_t> bins(group * d);
-        for (std::uint64_t h = chunk_begin[c]; h < chunk_begin[c + 1]; ++h, next_cube()) {
-          ShiftedSum sums;
-          const double w = weight(h);
-          for (std::uint64_t q = 0; q < count[h]; ++q) {
-            double jac[2] = {}, g[2] = {};
-            draw(x.data(), bins.data(), jac);
-            for (std::size_t i = 0; i < group; ++i)
-              g[i] = static_cast<double>(f(std::span<const double>(x.data() + i * d, d))) * jac[i];
-            const double sample = consume(sums, w, g, jac, count[h], bins.data());
-            if (recs) recs->push_back({{next_lattice_cube[0], next_lattice_cube[1]}, sample, w});
+        // f inlined into the loop: no buffers. The recording variant is a separate
+        // instantiation, so the usual loop carries no trace of it (measured: a run-time test
+        // per sample cost 12 % on a cheap integrand).
+        auto sample_cubes = [&](auto record) {
+          std::vector<double> x(group * d);
+          std::vector<std::uint32_t> bins(group * d);
+          for (std::uint64_t h = chunk_begin[c]; h < chunk_begin[c + 1]; ++h, next_cube()) {
+            ShiftedSum sums;
+            const double w = weight(h);
+            for (std::uint64_t q = 0; q < count[h]; ++q) {
+              double jac[2] = {}, g[2] = {};
+              draw(x.data(), bins.data(), jac);
+              for (std::size_t i = 0; i < group; ++i)
+                g[i] = static_cast<double>(f(std::span<const double>(x.data() + i * d, d))) * jac[i];
+              const double sample = consume(sums, w, g, jac, count[h], bins.data());
+              if constexpr (decltype(record)::value) recs->push_back(lattice_sample(x.data(), sample, w));
+            }
+            stat[h] = CubeStat(sums);
           }
-          stat[h] = CubeStat(sums);
-        }
+        };
+        if (recs) sample_cubes(std::true_type{});
+        else sample_cubes(std::false_type{});
       } else {
         // Batched: samples are generated in blocks, evaluated in one call, then consumed in
         // generation order — the same arithmetic as the point path, bit for bit.
-        constexpr std::size_t block_samples = 128;
-        std::vector<double> xs(block_samples * group * d), values(block_samples * group),
-            jac(block_samples * group);
-        std::vector<std::uint32_t> bins(block_samples * group * d);
-        std::vector<std::uint64_t> cube_of(block_samples);
-        std::vector<std::array<std::uint32_t, 2>> next_of(recording ? block_samples : 0);
-        std::size_t filled = 0;  // samples in the block
-        ShiftedSum sums;
-        std::uint64_t current = chunk_begin[c];
-        auto flush = [&] {
-          evaluate_block(f, d, std::span<const double>(xs.data(), filled * group * d),
-                         std::span<double>(values.data(), filled * group));
-          for (std::size_t q = 0; q < filled; ++q) {
-            if (cube_of[q] != current) {
-              stat[current] = CubeStat(sums);
-              sums = ShiftedSum{};
-              current = cube_of[q];
+        auto sample_blocks = [&](auto record) {
+          constexpr std::size_t block_samples = 128;
+          std::vector<double> xs(block_samples * group * d), values(block_samples * group),
+              jac(block_samples * group);
+          std::vector<std::uint32_t> bins(block_samples * group * d);
+          std::vector<std::uint64_t> cube_of(block_samples);
+          std::size_t filled = 0;  // samples in the block
+          ShiftedSum sums;
+          std::uint64_t current = chunk_begin[c];
+          auto flush = [&] {
+            evaluate_block(f, d, std::span<const double>(xs.data(), filled * group * d),
+                           std::span<double>(values.data(), filled * group));
+            for (std::size_t q = 0; q < filled; ++q) {
+              if (cube_of[q] != current) {
+                stat[current] = CubeStat(sums);
+                sums = ShiftedSum{};
+                current = cube_of[q];
+              }
+              double g[2] = {};
+              for (std::size_t i = 0; i < group; ++i) g[i] = values[q * group + i] * jac[q * group + i];
+              const double sample =
+                  consume(sums, weight(current), g, &jac[q * group], count[current], &bins[q * group * d]);
+              if constexpr (decltype(record)::value)
+                recs->push_back(lattice_sample(&xs[q * group * d], sample, weight(current)));
             }
-            double g[2] = {};
-            for (std::size_t i = 0; i < group; ++i) g[i] = values[q * group + i] * jac[q * group + i];
-            const double sample =
-                consume(sums, weight(current), g, &jac[q * group], count[current], &bins[q * group * d]);
-            if (recs) recs->push_back({{next_of[q][0], next_of[q][1]}, sample, weight(current)});
-          }
-          filled = 0;
+            filled = 0;
+          };
+          for (std::uint64_t h = chunk_begin[c]; h < chunk_begin[c + 1]; ++h, next_cube())
+            for (std::uint64_t q = 0; q < count[h]; ++q) {
+              cube_of[filled] = h;
+              draw(&xs[filled * group * d], &bins[filled * group * d], &jac[filled * group]);
+              if (++filled == block_samples) flush();
+            }
+          if (filled > 0) flush();
+          stat[current] = CubeStat(sums);
         };
-        for (std::uint64_t h = chunk_begin[c]; h < chunk_begin[c + 1]; ++h, next_cube())
-          for (std::uint64_t q = 0; q < count[h]; ++q) {
-            cube_of[filled] = h;
-            draw(&xs[filled * group * d], &bins[filled * group * d], &jac[filled * group]);
-            if (recording) next_of[filled] = {next_lattice_cube[0], next_lattice_cube[1]};
-            if (++filled == block_samples) flush();
-          }
-        if (filled > 0) flush();
-        stat[current] = CubeStat(sums);
+        if (recs) sample_blocks(std::true_type{});
+        else sample_blocks(std::false_type{});
       }
     });
 

@@ -24,7 +24,8 @@
 // 1: evenly), and are combined by inverse-variance weighting with χ²/dof (adaptive_result.h).
 // Defaults: 4 iterations, 1 of them warm-up. (growth = 2 with 5 iterations — main iterations
 // 1/15, 2/15, 4/15, 8/15 of the rest — is measured in docs/adaptive.md, "Session 8".)
-// M can differ between warm-up and main iterations; the pooled variances are carried over.
+// M can differ between iterations; the pooled variances are carried over by the old cube at each
+// new cube's centre, or, after a coarse iteration, estimated from its samples (lattice_samples.h).
 //
 // Determinism: the hypercubes of an iteration are cut into chunks of about `chunk` points at
 // boundaries fixed by the allocation (never by the thread count); chunk c of iteration k

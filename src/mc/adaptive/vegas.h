@@ -387,7 +387,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
           }
         }
       }
-      if (nh > 0 && m_new > 0 && (recorded_m[0] == m_new || recorded_m[1] == m_new))
+      if (nh > 0 && (recorded_m[0] == m_new || recorded_m[1] == m_new))
         statistics_from_samples(std::span(ws.lattice_samples.data(), recorded_chunks), recorded_m[0] == m_new ? 0 : 1,
                                 m2_new, dof_new, ws.lattice_scratch);
       pooled_m2.swap(m2_new);
@@ -444,7 +444,12 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* 
       VegasTraining& train = training[c];
       if (train_grid) train.reset(d, p.increments);
       std::vector<LatticeSample>* recs = recording ? &ws.lattice_samples[c] : nullptr;
-      if (recs) recs->clear();
+      if (recs) {
+        recs->clear();
+        std::uint64_t n = 0;  // the chunk's samples: one record each, no regrowth
+        for (std::uint64_t h = chunk_begin[c]; h < chunk_begin[c + 1]; ++h) n += count[h];
+        recs->reserve(n);
+      }
       // Mixed-radix digits of h (its stratum per axis) and the cube's lower corner in y.
       std::vector<std::size_t> digits(d);
       std::vector<double> corner(d);

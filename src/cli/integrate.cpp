@@ -250,8 +250,9 @@ void register_integrate(CLI::App& app, int& exit_code) {
   cmd->add_option("--heuristic", args->heuristic, "MIS weights: average, maximum, balance, power, cutoff")->capture_default_str();
   cmd->add_option("--beta", args->beta,
                   "mis: power heuristic exponent β (default 2), or α with --heuristic cutoff; vegas: stratification damping β");
-  cmd->add_option("--iterations", args->iterations, "vegas: iterations (warm-up included)");
-  cmd->add_option("--warmup", args->warmup, "vegas: warm-up iterations discarded from the result");
+  cmd->add_option("--iterations", args->iterations, "vegas: iterations (warm-up included; default: the warm-up + 3)");
+  cmd->add_option("--warmup", args->warmup,
+                  "vegas: warm-up iterations discarded from the result (default: 1, up to 3 when the lattice is coarse; docs/adaptive.md)");
   cmd->add_option("--alpha", args->alpha, "vegas: grid damping α; miser: variance exponent of the allocation");
   cmd->add_option("--growth", args->growth,
                   "vegas: each main iteration gets this many times the evaluations of the one before (default 1)");

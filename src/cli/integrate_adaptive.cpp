@@ -23,8 +23,8 @@ mc::VegasOptions vegas_options(const AdaptiveOptions& o) {
   if (o.warmup) v.warmup = *o.warmup;
   if (o.defensive) v.defensive = *o.defensive;
   if (o.growth) v.growth = *o.growth;
-  // With fewer iterations than the default warm-up, keep at least one kept iteration.
-  if (!o.warmup && v.warmup >= v.iterations) v.warmup = v.iterations - 1;
+  // Unset --iterations / --warmup stay automatic (mc::vegas_detail::resolve_schedule); with
+  // --iterations alone the automatic warm-up keeps at least one iteration.
   v.seed = o.seed;
   v.threads = o.threads;
   return v;
@@ -78,7 +78,7 @@ void validate_adaptive_options(const AdaptiveOptions& o, std::size_t dim) {
   const mc::Box box(dim);
   try {
     if (o.method == "vegas") {
-      const mc::VegasOptions v = vegas_options(o);
+      const mc::VegasOptions v = mc::vegas_detail::resolve_schedule(vegas_options(o), dim);
       if (v.warmup >= v.iterations)
         throw UsageError("--warmup (" + std::to_string(v.warmup) + ") must be less than --iterations (" +
                          std::to_string(v.iterations) + ")");

@@ -22,8 +22,11 @@
 // Schedule: the `warmup` first iterations share `warmup_share` (10 %) of the evaluations and
 // only adapt; the other iterations share the rest, each `growth` times the one before (default
 // 1: evenly), and are combined by inverse-variance weighting with χ²/dof (adaptive_result.h).
-// Defaults: 4 iterations, 1 of them warm-up. (growth = 2 with 5 iterations — main iterations
-// 1/15, 2/15, 4/15, 8/15 of the rest — is measured in docs/adaptive.md, "Session 8".)
+// Defaults (vegas_detail::resolve_schedule): 3 main iterations after 1 warm-up — or after up
+// to 3 when the main iterations' lattice has at most 4 hypercubes per axis, where the grid
+// alone must fit f and needs more refinements before the kept iterations. (growth = 2 with 5
+// iterations — main iterations 1/15, 2/15, 4/15, 8/15 of the rest — is measured in
+// docs/adaptive.md, "Session 8".)
 // M can differ between iterations; the pooled variances are carried over by the old cube at each
 // new cube's centre, or, after a coarse iteration, estimated from its samples (lattice_samples.h).
 //
@@ -54,10 +57,14 @@
 
 namespace ruleta::mc {
 
+// VegasOptions::iterations / warmup: chosen by the schedule rule (vegas_detail::resolve_schedule).
+inline constexpr int automatic_schedule = -1;
+
 struct VegasOptions {
   std::uint64_t evaluations = 1'000'000;  // total integrand calls, warm-up included
-  int iterations = 4;                     // total, warm-up included
-  int warmup = 1;                         // first iterations that only adapt (discarded)
+  int iterations = automatic_schedule;    // total, warm-up included; automatic: warm-up + 3
+  int warmup = automatic_schedule;        // first iterations that only adapt (discarded);
+                                          // automatic: 1 to 3 (vegas_detail::resolve_schedule)
   double warmup_share = 0.1;              // of the evaluations, split evenly over the warm-up
   double growth = 1.0;                    // evaluations of a main iteration ÷ the previous one's (> 0)
   double alpha = 0.5;                     // grid damping α ≥ 0 (0: no grid adaptation)
@@ -128,6 +135,56 @@ inline std::size_t automatic_strata(std::uint64_t n, double nu, std::size_t dim)
   return m;
 }
 
+// Automatic increments per axis for main iterations of n_main evaluations.
+inline std::size_t automatic_increments(std::uint64_t n_main) {
+  return static_cast<std::size_t>(
+      std::clamp<double>(std::round(increments_per_cbrt * std::cbrt(static_cast<double>(n_main))), 20.0, 1000.0));
+}
+
+// The automatic schedule. Main iterations: 3. Warm-up iterations: 1, unless the main
+// iterations' lattice is coarse — M ≤ coarse_lattice_strata hypercubes per axis (d = 8 below
+// N ≈ 5·10⁶, d = 6 below 2·10⁵; d ≤ 4 only where the share affords one warm-up anyway). There
+// stratification cancels little of the grid's mismatch with f, so the grid must converge
+// before the kept iterations: as many warm-ups, up to 3, as leave every refinement
+// ≥ warmup_samples_per_increment evaluations per grid increment (fewer leave histogram noise in
+// the grid that later refinements do not remove). Measured (docs/adaptive.md, "Session 10"):
+// `continuous` at d = 8, N = 10⁵ has kept-iteration σ̂ 1.03e-5, 5.67e-6, 3.64e-6 after one
+// warm-up, 1.9e-6 once the grid has converged; at d = 4 the grid converges after one refinement
+// and extra small warm-ups only add noise.
+inline constexpr std::size_t coarse_lattice_strata = 4;
+inline constexpr double warmup_samples_per_increment = 50.0;
+inline constexpr int automatic_main_iterations = 3;
+inline constexpr int max_automatic_warmup = 3;
+
+inline VegasOptions resolve_schedule(VegasOptions o, std::size_t dim) {
+  if (o.warmup == automatic_schedule) {
+    const int main_iterations =
+        o.iterations == automatic_schedule ? automatic_main_iterations : std::max(o.iterations - 1, 1);
+    int w = 1;
+    const double n = static_cast<double>(o.evaluations);
+    if (o.warmup_share > 0.0 && o.warmup_share < 1.0 && o.growth > 0.0 && std::isfinite(o.growth)) {
+      // The last (largest) main iteration: its lattice and the automatic increments.
+      double weights = 0.0;
+      for (int j = 0; j < main_iterations; ++j) weights += std::pow(o.growth, j);
+      const double last = (1.0 - o.warmup_share) * n * std::pow(o.growth, main_iterations - 1) / weights;
+      const double uniform = o.defensive > 0.0 && o.defensive < 1.0 ? o.defensive * last : 0.0;
+      const auto samples = static_cast<std::uint64_t>(std::max(0.0, (last - uniform) / (o.antithetic ? 2.0 : 1.0)));
+      const std::size_t m = o.hypercubes_per_axis > 0
+                                ? o.hypercubes_per_axis
+                                : automatic_strata(samples, std::max(o.evaluations_per_hypercube, 2.0), dim);
+      if (m <= coarse_lattice_strata) {
+        const double increments = static_cast<double>(
+            o.increments > 0 ? o.increments : automatic_increments(static_cast<std::uint64_t>(last)));
+        const double affordable = std::floor(o.warmup_share * n / (warmup_samples_per_increment * increments));
+        w = static_cast<int>(std::clamp(affordable, 1.0, static_cast<double>(max_automatic_warmup)));
+      }
+    }
+    o.warmup = o.iterations == automatic_schedule ? w : std::clamp(w, 0, std::max(o.iterations - 1, 0));
+  }
+  if (o.iterations == automatic_schedule) o.iterations = o.warmup + automatic_main_iterations;
+  return o;
+}
+
 // The schedule: evaluations and hypercubes per axis of every iteration, and the increments.
 struct Plan {
   std::vector<std::uint64_t> evaluations;  // per iteration; they sum to opt.evaluations
@@ -140,7 +197,8 @@ struct Plan {
 // Validates the options (std::invalid_argument with the offending value) and plans the run.
 // The warm-up iterations share ⌊warmup_share·N⌋ evenly, the others the rest in proportions
 // 1 : g : g² : … (g = growth), each iteration's count the difference of rounded cumulative shares.
-inline Plan plan(const VegasOptions& o, std::size_t dim) {
+inline Plan plan(const VegasOptions& options, std::size_t dim) {
+  const VegasOptions o = resolve_schedule(options, dim);
   auto bad = [](const std::string& what) { throw std::invalid_argument("vegas: " + what); };
   if (o.iterations < 1) bad("iterations must be at least 1 (got " + std::to_string(o.iterations) + ")");
   if (o.warmup < 0 || o.warmup >= o.iterations)
@@ -211,10 +269,7 @@ inline Plan plan(const VegasOptions& o, std::size_t dim) {
     p.strata.push_back(m);
   }
   const std::uint64_t n_main = p.evaluations.back();
-  p.increments = o.increments > 0
-                     ? o.increments
-                     : static_cast<std::size_t>(std::clamp<double>(
-                           std::round(increments_per_cbrt * std::cbrt(static_cast<double>(n_main))), 20.0, 1000.0));
+  p.increments = o.increments > 0 ? o.increments : automatic_increments(n_main);
   return p;
 }
 
@@ -310,9 +365,10 @@ class WorkspaceLease {
 // `trained`, when given, is the grid to start from (a grid trained on a similar integrand;
 // its increments override opt.increments) and receives the final grid.
 template <AnyIntegrand F>
-AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& opt, VegasGrid* trained = nullptr) {
+AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGrid* trained = nullptr) {
   using namespace vegas_detail;
   const std::size_t d = box.dim();
+  const VegasOptions opt = resolve_schedule(options, d);
   Plan p = plan(opt, d);
   if (trained) {
     if (trained->dim() != d)

@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace ruleta::mc {
@@ -91,7 +92,7 @@ TEST(Vegas, UnbiasedWithHonestErrorBarsOnAPeakedProduct) {
     sum_var += res.estimate.variance_of_mean();
     if (std::abs(err) < 2.0 * res.estimate.standard_error) ++covered;
     EXPECT_EQ(res.estimate.evaluations, 30000u);
-    EXPECT_EQ(res.iterations, VegasOptions{}.iterations);
+    EXPECT_EQ(res.iterations, res.warmup_iterations + 3);  // the automatic schedule
     EXPECT_EQ(res.per_iteration.size(), static_cast<std::size_t>(res.iterations));
   }
   EXPECT_LT(std::abs(sum_err / std::sqrt(sum_var)), 5.0);
@@ -378,6 +379,93 @@ TEST(Vegas, LatticeChangeKeepsTheAllocationOnThePeaks) {
   EXPECT_LT(std::abs(sum_err / std::sqrt(sum_var)), 5.0);
 }
 
+// The automatic schedule (vegas_detail::resolve_schedule): 3 main iterations after 1 warm-up,
+// or up to 3 warm-ups when the main lattice has ≤ 4 hypercubes per axis, as many as leave 50
+// evaluations per grid increment; explicit values are kept, an explicit iteration count caps
+// the automatic warm-up.
+TEST(Vegas, AutomaticScheduleAddsWarmupsWhereTheLatticeIsCoarse) {
+  auto schedule = [](std::size_t d, std::uint64_t n, int iterations = automatic_schedule, int warmup = automatic_schedule) {
+    VegasOptions o;
+    o.evaluations = n;
+    o.iterations = iterations;
+    o.warmup = warmup;
+    const VegasOptions r = vegas_detail::resolve_schedule(o, d);
+    return std::pair{r.iterations, r.warmup};
+  };
+  using P = std::pair<int, int>;
+  // d ≤ 4: fine lattices (M = 5, 9, 16 at d = 4), one warm-up.
+  EXPECT_EQ(schedule(2, 10'000), P(4, 1));
+  EXPECT_EQ(schedule(4, 10'000), P(4, 1));
+  EXPECT_EQ(schedule(4, 100'000), P(4, 1));
+  EXPECT_EQ(schedule(4, 1'000'000), P(4, 1));
+  // d = 8: M = 2, 2, 3, 4. At N = 10⁴ the warm-up share (1000) affords one refinement of 20
+  // increments; at 3·10⁴ two of 29; from 10⁵ on three.
+  EXPECT_EQ(schedule(8, 10'000), P(4, 1));
+  EXPECT_EQ(schedule(8, 30'000), P(5, 2));
+  EXPECT_EQ(schedule(8, 100'000), P(6, 3));
+  EXPECT_EQ(schedule(8, 1'000'000), P(6, 3));
+  // d = 6: M = 4 at N = 10⁵ (three warm-ups), 6 at 10⁶ (one).
+  EXPECT_EQ(schedule(6, 100'000), P(6, 3));
+  EXPECT_EQ(schedule(6, 1'000'000), P(4, 1));
+  // Explicit values.
+  EXPECT_EQ(schedule(8, 100'000, 10), P(10, 3));
+  EXPECT_EQ(schedule(8, 100'000, 2), P(2, 1));
+  EXPECT_EQ(schedule(8, 100'000, 1), P(1, 0));
+  EXPECT_EQ(schedule(8, 100'000, automatic_schedule, 2), P(5, 2));
+  EXPECT_EQ(schedule(4, 100'000, 7, 2), P(7, 2));
+}
+
+// What the extra warm-ups buy where the lattice is coarse: the Genz `continuous` shape
+// Π e^{−a|xᵢ − uᵢ|} at d = 8, N = 10⁵ (a = 2.5, u = 0.3 … 0.65), whose kinks the grid must learn.
+// Over 8 seeds, the median σ̂ of the first kept iteration with the automatic schedule (3
+// warm-ups) against one warm-up, at equal main iterations (3 of 30 000): measured 0.43–0.52,
+// median 0.47
+// (docs/adaptive.md, "Session 10"); it must be below 0.7. The automatic runs are also unbiased:
+// |z| < 5 over the 8 seeds (false alarm 5.7e-7).
+struct Kinks {
+  static constexpr double a = 2.5;
+  static double centre(std::size_t i) { return 0.3 + 0.05 * static_cast<double>(i); }
+  double operator()(std::span<const double> x) const {
+    double s = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) s += std::abs(x[i] - centre(i));
+    return std::exp(-a * s);
+  }
+  // ∫₀¹ e^{−a|x − u|} dx = (2 − e^{−au} − e^{−a(1−u)})/a per axis.
+  static double exact(std::size_t d) {
+    double p = 1.0;
+    for (std::size_t i = 0; i < d; ++i)
+      p *= (2.0 - std::exp(-a * centre(i)) - std::exp(-a * (1.0 - centre(i)))) / a;
+    return p;
+  }
+};
+
+TEST(Vegas, ExtraWarmupsConvergeTheGridOnACoarseLattice) {
+  const Box box(8);
+  const double exact = Kinks::exact(8);
+  std::vector<double> ratios;
+  double sum_err = 0.0, sum_var = 0.0;
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    VegasOptions o;
+    o.evaluations = 100'000;
+    o.seed = 700 + seed;
+    o.threads = 1;
+    const auto automatic = vegas(Kinks{}, box, o);
+    ASSERT_EQ(automatic.warmup_iterations, 3);
+    sum_err += automatic.estimate.value - exact;
+    sum_var += automatic.estimate.variance_of_mean();
+    o.iterations = 4;
+    o.warmup = 1;
+    const auto one = vegas(Kinks{}, box, o);
+    const auto &a = automatic.per_iteration[3], &b = one.per_iteration[1];
+    ASSERT_EQ(a.evaluations, b.evaluations);
+    ratios.push_back(a.standard_error / b.standard_error);
+  }
+  std::sort(ratios.begin(), ratios.end());
+  const double median = 0.5 * (ratios[3] + ratios[4]);
+  EXPECT_LT(median, 0.7) << "σ̂ ratios " << ratios[0] << " … " << ratios[7];
+  EXPECT_LT(std::abs(sum_err / std::sqrt(sum_var)), 5.0);
+}
+
 // With the coarse lattice in use (two corners, d = 3): unbiased with honest error bars, the
 // tests of UnbiasedWithHonestErrorBarsOnAPeakedProduct (|z| < 5: 5.7e-7; ≥ 25 of 40 within 2σ̂:
 // 5.9e-7 if the true coverage is ≥ 90 %). Measured: z = −1.2, 38 of 40.
@@ -511,7 +599,8 @@ TEST(Vegas, RejectsBadParameters) {
   };
   bad([](VegasOptions& b) { b.alpha = -0.1; }, "alpha");
   bad([](VegasOptions& b) { b.iterations = 0; }, "iterations");
-  bad([](VegasOptions& b) { b.warmup = b.iterations; }, "warm-up");
+  bad([](VegasOptions& b) { b.iterations = 4, b.warmup = 4; }, "warm-up");
+  bad([](VegasOptions& b) { b.warmup = -2; }, "warm-up");  // −1 is automatic_schedule
   bad([](VegasOptions& b) { b.beta = 1.5; }, "beta");
   bad([](VegasOptions& b) { b.beta = -0.5; }, "beta");
   bad([](VegasOptions& b) { b.defensive = -0.1; }, "defensive");

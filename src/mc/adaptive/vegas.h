@@ -78,6 +78,12 @@ struct VegasOptions {
   // Below it, the finer lattice (ν) is kept: for smooth integrands stratification gains more
   // than redistribution. 0 = never coarsen.
   double redistribution_gain = 8.0;
+  // Lattice hold (VEGAS+, automatic M only): when Ĝ exceeds this, the next iteration does not
+  // refine the lattice, even if its sample count would give more hypercubes. The few cubes
+  // holding the variance keep their pooled statistics, which a finer lattice would have to
+  // re-learn from a handful of samples each. Measured on `corners` at d = 8, N = 10⁶: 2.5×
+  // smaller median error (docs/adaptive.md, "Lattice hold"). 0 = never hold.
+  double hold_gain = 32.0;
   // Antithetic pairs: each draw u in a hypercube is used twice, at y and at its reflection
   // through the hypercube's centre; the pair mean is the sample (Hammersley & Morton 1956).
   // For smooth f·J the pair cancels the linear term, so the in-cube variance falls from
@@ -213,6 +219,7 @@ inline Plan plan(const VegasOptions& options, std::size_t dim) {
   if (!(o.evaluations_per_hypercube >= 2.0)) bad("evaluations per hypercube must be at least 2");
   if (!(o.redistribution_gain >= 0.0))
     bad("redistribution gain must be >= 0 (got " + std::to_string(o.redistribution_gain) + ")");
+  if (!(o.hold_gain >= 0.0)) bad("hold gain must be >= 0 (got " + std::to_string(o.hold_gain) + ")");
   if (o.chunk == 0) bad("chunk must be at least 1");
   if (!(o.defensive >= 0.0 && o.defensive < 1.0))
     bad("defensive fraction must be in [0, 1) (got " + std::to_string(o.defensive) + ")");
@@ -398,6 +405,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
 
   // Whether the next iteration uses the coarse lattice (see VegasOptions::redistribution_gain).
   bool coarsen = false;
+  bool hold = false;  // the next iteration keeps at most the current lattice (VegasOptions::hold_gain)
   const bool may_coarsen = opt.beta > 0.0 && opt.redistribution_gain > 0.0 && opt.hypercubes_per_axis == 0;
 
   // The lattices the previous iteration's samples were recorded on (0: none), lattice_samples.h.
@@ -408,8 +416,8 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
   for (int k = 0; k < opt.iterations; ++k) {
     const std::uint64_t neval = p.evaluations[static_cast<std::size_t>(k)];
     const std::uint64_t n_uniform = p.uniform[static_cast<std::size_t>(k)];
-    const std::size_t m_k = coarsen ? p.coarse_strata[static_cast<std::size_t>(k)]
-                                    : p.strata[static_cast<std::size_t>(k)];
+    std::size_t m_k = coarsen ? p.coarse_strata[static_cast<std::size_t>(k)] : p.strata[static_cast<std::size_t>(k)];
+    if (hold) m_k = std::min(m_k, strata);
     if (m_k != strata) {
       // New hypercube lattice: each new hypercube inherits the pooled variance of the old one
       // holding its centre (nothing to inherit in the first iteration: uniform allocation) —
@@ -686,7 +694,10 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
     const double gain = measure_gain && sum_sigma > 0.0
                             ? static_cast<double>(nh) * sum_var / (sum_sigma * sum_sigma)
                             : 0.0;
-    if (measure_gain) coarsen = gain > opt.redistribution_gain;
+    if (measure_gain) {
+      coarsen = gain > opt.redistribution_gain;
+      hold = opt.hold_gain > 0.0 && gain > opt.hold_gain;
+    }
     result.per_iteration.push_back(
         {value, std::sqrt(variance), (neval - n_uniform) / group * group + n_uniform, k < opt.warmup, nh, gain});
 

@@ -315,6 +315,7 @@ TEST(Vegas, CoarsensTheLatticeOnlyWhenRedistributionPays) {
     VegasOptions o = small(seed);
     o.iterations = 4;
     o.growth = 1.0;
+    o.hold_gain = 0.0;  // the coarsening rule alone (the hold is tested below)
     return o;
   };
   auto rule_holds = [](const AdaptiveResult& r) {
@@ -331,6 +332,11 @@ TEST(Vegas, CoarsensTheLatticeOnlyWhenRedistributionPays) {
   const auto smooth = vegas(gentle, box, even(21));
   rule_holds(smooth);
   for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(smooth.per_iteration[k].hypercubes, 2197u) << k;
+  // With the hold (default 32): Ĝ = 97 after the warm-up (9³ = 729 cubes) keeps that lattice
+  // for the next iteration instead of the coarse 10³.
+  VegasOptions held = even(21);
+  held.hold_gain = VegasOptions{}.hold_gain;
+  EXPECT_EQ(vegas(TwoCorners{}, box, held).per_iteration[1].hypercubes, 729u);
   VegasOptions never = even(21);
   never.redistribution_gain = 0.0;
   const auto fixed = vegas(TwoCorners{}, box, never);
@@ -355,6 +361,7 @@ TEST(Vegas, LatticeChangeKeepsTheAllocationOnThePeaks) {
     o.evaluations = 1'000'000;
     o.iterations = 6;
     o.warmup = 3;
+    o.hold_gain = 0.0;  // the lattice change is what is tested (the hold would keep M = 2)
     o.seed = 500 + seed;
     o.threads = 1;
     const auto r = vegas(BroadCorners{}, box, o);
@@ -463,6 +470,38 @@ TEST(Vegas, ExtraWarmupsConvergeTheGridOnACoarseLattice) {
   std::sort(ratios.begin(), ratios.end());
   const double median = 0.5 * (ratios[3] + ratios[4]);
   EXPECT_LT(median, 0.7) << "σ̂ ratios " << ratios[0] << " … " << ratios[7];
+  EXPECT_LT(std::abs(sum_err / std::sqrt(sum_var)), 5.0);
+}
+
+// The lattice hold (VegasOptions::hold_gain). BroadCorners at d = 8, N = 10⁶ with the defaults
+// (3 warm-ups): the warm-ups coarsen to M = 2 with Ĝ ≈ 70, far above the hold gain, so the
+// main iterations keep the 256 cubes instead of refining to 6561. Over 4 seeds the median σ̂
+// with the hold must be below 0.75 of the σ̂ without it (measured 0.38–0.56, median 0.52;
+// docs/adaptive.md "Lattice hold"); the runs with the hold are unbiased (|z| < 5 over the 4
+// seeds, false alarm 5.7e-7).
+TEST(Vegas, ConcentratedVarianceHoldsTheLattice) {
+  const Box box(8);
+  const double exact = BroadCorners::exact(8);
+  std::vector<double> ratios;
+  double sum_err = 0.0, sum_var = 0.0;
+  for (std::uint64_t seed = 0; seed < 4; ++seed) {
+    VegasOptions o;
+    o.evaluations = 1'000'000;
+    o.seed = 800 + seed;
+    o.threads = 1;
+    const auto held = vegas(BroadCorners{}, box, o);
+    ASSERT_EQ(held.per_iteration.size(), 6u);
+    for (std::size_t k = 3; k < 6; ++k) EXPECT_EQ(held.per_iteration[k].hypercubes, 256u) << seed << " " << k;
+    sum_err += held.estimate.value - exact;
+    sum_var += held.estimate.variance_of_mean();
+    o.hold_gain = 0.0;
+    const auto refined = vegas(BroadCorners{}, box, o);
+    EXPECT_EQ(refined.per_iteration[3].hypercubes, 6561u) << seed;
+    ratios.push_back(held.estimate.standard_error / refined.estimate.standard_error);
+  }
+  std::sort(ratios.begin(), ratios.end());
+  const double median = 0.5 * (ratios[1] + ratios[2]);
+  EXPECT_LT(median, 0.75) << "σ̂ ratios " << ratios[0] << " … " << ratios[3];
   EXPECT_LT(std::abs(sum_err / std::sqrt(sum_var)), 5.0);
 }
 
@@ -606,6 +645,7 @@ TEST(Vegas, RejectsBadParameters) {
   bad([](VegasOptions& b) { b.defensive = -0.1; }, "defensive");
   bad([](VegasOptions& b) { b.defensive = 1.0; }, "defensive");
   bad([](VegasOptions& b) { b.redistribution_gain = -1.0; }, "redistribution gain");
+  bad([](VegasOptions& b) { b.hold_gain = -1.0; }, "hold gain");
   bad([](VegasOptions& b) { b.evaluations = 5; }, "per iteration");  // below 2 per iteration
   bad([](VegasOptions& b) { b.hypercubes_per_axis = 50; }, "per hypercube");  // 2500 hypercubes, ≤ 4800 evaluations per iteration
   bad([](VegasOptions& b) { b.growth = 0.0; }, "growth");

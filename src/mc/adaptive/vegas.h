@@ -78,12 +78,17 @@ struct VegasOptions {
   // Below it, the finer lattice (ν) is kept: for smooth integrands stratification gains more
   // than redistribution. 0 = never coarsen.
   double redistribution_gain = 8.0;
-  // Lattice hold (VEGAS+, automatic M only): when Ĝ exceeds this, the next iteration does not
-  // refine the lattice, even if its sample count would give more hypercubes. The few cubes
-  // holding the variance keep their pooled statistics, which a finer lattice would have to
-  // re-learn from a handful of samples each. Measured on `corners` at d = 8, N = 10⁶: 2.5×
-  // smaller median error (docs/adaptive.md, "Lattice hold"). 0 = never hold.
+  // Lattice hold (VEGAS+, automatic M only): when the variance is strongly concentrated, in a
+  // handful of cubes — Ĝ > hold_gain and n_cubes/Ĝ ≤ hold_cubes (n_cubes/Ĝ is the number of
+  // cubes that would hold it if it were spread evenly over some and absent from the rest) — the
+  // next iteration does not refine the lattice, even if its sample count would give more cubes.
+  // Those few cubes keep their pooled statistics, which a finer lattice would have to re-learn
+  // from a handful of samples each. Point-like peaks stay in a handful of cubes as the lattice
+  // refines; an edge (`discontinuous` at d = 2) spreads over ~M^(d−1) of them and wants the
+  // refinement. Measured on `corners` at d = 8, N = 10⁶: 2.5× smaller median error
+  // (docs/adaptive.md, "Lattice hold"). hold_gain = 0 or hold_cubes = 0: never hold.
   double hold_gain = 32.0;
+  double hold_cubes = 8.0;
   // Antithetic pairs: each draw u in a hypercube is used twice, at y and at its reflection
   // through the hypercube's centre; the pair mean is the sample (Hammersley & Morton 1956).
   // For smooth f·J the pair cancels the linear term, so the in-cube variance falls from
@@ -220,6 +225,7 @@ inline Plan plan(const VegasOptions& options, std::size_t dim) {
   if (!(o.redistribution_gain >= 0.0))
     bad("redistribution gain must be >= 0 (got " + std::to_string(o.redistribution_gain) + ")");
   if (!(o.hold_gain >= 0.0)) bad("hold gain must be >= 0 (got " + std::to_string(o.hold_gain) + ")");
+  if (!(o.hold_cubes >= 0.0)) bad("hold cubes must be >= 0 (got " + std::to_string(o.hold_cubes) + ")");
   if (o.chunk == 0) bad("chunk must be at least 1");
   if (!(o.defensive >= 0.0 && o.defensive < 1.0))
     bad("defensive fraction must be in [0, 1) (got " + std::to_string(o.defensive) + ")");
@@ -405,7 +411,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
 
   // Whether the next iteration uses the coarse lattice (see VegasOptions::redistribution_gain).
   bool coarsen = false;
-  bool hold = false;  // the next iteration keeps at most the current lattice (VegasOptions::hold_gain)
+  bool hold = false;  // the next iteration keeps at most the current lattice (VegasOptions::hold_gain, hold_cubes)
   const bool may_coarsen = opt.beta > 0.0 && opt.redistribution_gain > 0.0 && opt.hypercubes_per_axis == 0;
 
   // The lattices the previous iteration's samples were recorded on (0: none), lattice_samples.h.
@@ -696,7 +702,8 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
                             : 0.0;
     if (measure_gain) {
       coarsen = gain > opt.redistribution_gain;
-      hold = opt.hold_gain > 0.0 && gain > opt.hold_gain;
+      hold = opt.hold_gain > 0.0 && opt.hold_cubes > 0.0 && gain > opt.hold_gain &&
+             static_cast<double>(nh) <= opt.hold_cubes * gain;
     }
     result.per_iteration.push_back(
         {value, std::sqrt(variance), (neval - n_uniform) / group * group + n_uniform, k < opt.warmup, nh, gain});

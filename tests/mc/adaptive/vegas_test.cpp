@@ -315,7 +315,7 @@ TEST(Vegas, CoarsensTheLatticeOnlyWhenRedistributionPays) {
     VegasOptions o = small(seed);
     o.iterations = 4;
     o.growth = 1.0;
-    o.hold_gain = 0.0;  // the coarsening rule alone (the hold is tested below)
+    o.hold_cubes = 0.0;  // the coarsening rule alone (the hold is tested below)
     return o;
   };
   auto rule_holds = [](const AdaptiveResult& r) {
@@ -332,10 +332,11 @@ TEST(Vegas, CoarsensTheLatticeOnlyWhenRedistributionPays) {
   const auto smooth = vegas(gentle, box, even(21));
   rule_holds(smooth);
   for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(smooth.per_iteration[k].hypercubes, 2197u) << k;
-  // With the hold (default 32): Ĝ = 97 after the warm-up (9³ = 729 cubes) keeps that lattice
-  // for the next iteration instead of the coarse 10³.
+  // With the hold (hold_gain 32, hold_cubes 8): Ĝ = 97 > 32 after the warm-up on 9³ = 729 cubes,
+  // so the variance sits in 729/97 = 7.5 ≤ 8 cubes' worth, and the next iteration keeps that
+  // lattice instead of the coarse 10³.
   VegasOptions held = even(21);
-  held.hold_gain = VegasOptions{}.hold_gain;
+  held.hold_cubes = VegasOptions{}.hold_cubes;
   EXPECT_EQ(vegas(TwoCorners{}, box, held).per_iteration[1].hypercubes, 729u);
   VegasOptions never = even(21);
   never.redistribution_gain = 0.0;
@@ -361,7 +362,7 @@ TEST(Vegas, LatticeChangeKeepsTheAllocationOnThePeaks) {
     o.evaluations = 1'000'000;
     o.iterations = 6;
     o.warmup = 3;
-    o.hold_gain = 0.0;  // the lattice change is what is tested (the hold would keep M = 2)
+    o.hold_cubes = 0.0;  // the lattice change is what is tested (the hold would keep M = 2)
     o.seed = 500 + seed;
     o.threads = 1;
     const auto r = vegas(BroadCorners{}, box, o);
@@ -473,8 +474,8 @@ TEST(Vegas, ExtraWarmupsConvergeTheGridOnACoarseLattice) {
   EXPECT_LT(std::abs(sum_err / std::sqrt(sum_var)), 5.0);
 }
 
-// The lattice hold (VegasOptions::hold_gain). BroadCorners at d = 8, N = 10⁶ with the defaults
-// (3 warm-ups): the warm-ups coarsen to M = 2 with Ĝ ≈ 70, far above the hold gain, so the
+// The lattice hold (VegasOptions::hold_gain, hold_cubes). BroadCorners at d = 8, N = 10⁶ with the
+// defaults (3 warm-ups): the warm-ups coarsen to M = 2 with Ĝ ≈ 70 > 32, 256/70 ≈ 3.7 cubes' worth, so the
 // main iterations keep the 256 cubes instead of refining to 6561. Over 4 seeds the median σ̂
 // with the hold must be below 0.75 of the σ̂ without it (measured 0.38–0.56, median 0.52;
 // docs/adaptive.md "Lattice hold"); the runs with the hold are unbiased (|z| < 5 over the 4
@@ -494,7 +495,7 @@ TEST(Vegas, ConcentratedVarianceHoldsTheLattice) {
     for (std::size_t k = 3; k < 6; ++k) EXPECT_EQ(held.per_iteration[k].hypercubes, 256u) << seed << " " << k;
     sum_err += held.estimate.value - exact;
     sum_var += held.estimate.variance_of_mean();
-    o.hold_gain = 0.0;
+    o.hold_cubes = 0.0;
     const auto refined = vegas(BroadCorners{}, box, o);
     EXPECT_EQ(refined.per_iteration[3].hypercubes, 6561u) << seed;
     ratios.push_back(held.estimate.standard_error / refined.estimate.standard_error);
@@ -646,6 +647,7 @@ TEST(Vegas, RejectsBadParameters) {
   bad([](VegasOptions& b) { b.defensive = 1.0; }, "defensive");
   bad([](VegasOptions& b) { b.redistribution_gain = -1.0; }, "redistribution gain");
   bad([](VegasOptions& b) { b.hold_gain = -1.0; }, "hold gain");
+  bad([](VegasOptions& b) { b.hold_cubes = -1.0; }, "hold cubes");
   bad([](VegasOptions& b) { b.evaluations = 5; }, "per iteration");  // below 2 per iteration
   bad([](VegasOptions& b) { b.hypercubes_per_axis = 50; }, "per hypercube");  // 2500 hypercubes, ≤ 4800 evaluations per iteration
   bad([](VegasOptions& b) { b.growth = 0.0; }, "growth");

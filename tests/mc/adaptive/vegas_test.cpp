@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -344,6 +345,26 @@ TEST(Vegas, CoarsensTheLatticeOnlyWhenRedistributionPays) {
   for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(fixed.per_iteration[k].hypercubes, 2197u) << k;
 }
 
+// Bookkeeping of the fixed-seed sweeps below: one ratio per seed (its median is the test's
+// statistic) and the pooled z = Σ(Î − I)/√Σσ̂² of the runs under test.
+struct SeedSweep {
+  std::vector<double> ratios;
+  double sum_err = 0.0, sum_var = 0.0;
+  void add_run(const AdaptiveResult& r, double exact) {
+    sum_err += r.estimate.value - exact;
+    sum_var += r.estimate.variance_of_mean();
+  }
+  double median() {
+    std::sort(ratios.begin(), ratios.end());
+    const std::size_t n = ratios.size();
+    return n % 2 ? ratios[n / 2] : 0.5 * (ratios[n / 2 - 1] + ratios[n / 2]);
+  }
+  double z() const { return sum_err / std::sqrt(sum_var); }
+  std::string range() const {
+    return std::to_string(ratios.front()) + " … " + std::to_string(ratios.back());  // after median()
+  }
+};
+
 // A lattice change after a coarse iteration (lattice_samples.h). BroadCorners at d = 8 with
 // 10⁶ evaluations and three warm-up iterations: the warm-ups coarsen to M = 2 (256 cubes), the
 // main iterations use M = 3 (6561). With the centre rule alone the upper peak's variance went
@@ -355,8 +376,7 @@ TEST(Vegas, CoarsensTheLatticeOnlyWhenRedistributionPays) {
 TEST(Vegas, LatticeChangeKeepsTheAllocationOnThePeaks) {
   const Box box(8);
   const double exact = BroadCorners::exact(8);
-  std::vector<double> ratios;
-  double sum_err = 0.0, sum_var = 0.0;
+  SeedSweep sweep;
   for (std::uint64_t seed = 0; seed < 8; ++seed) {
     VegasOptions o;
     o.evaluations = 1'000'000;
@@ -366,8 +386,7 @@ TEST(Vegas, LatticeChangeKeepsTheAllocationOnThePeaks) {
     o.seed = 500 + seed;
     o.threads = 1;
     const auto r = vegas(BroadCorners{}, box, o);
-    sum_err += r.estimate.value - exact;
-    sum_var += r.estimate.variance_of_mean();
+    sweep.add_run(r, exact);
     if (seed == 0) {
       o.threads = 2;
       const auto r2 = vegas(BroadCorners{}, box, o);
@@ -378,13 +397,11 @@ TEST(Vegas, LatticeChangeKeepsTheAllocationOnThePeaks) {
     const auto &last_warm = r.per_iteration[2], &first_main = r.per_iteration[3];
     EXPECT_EQ(last_warm.hypercubes, 256u) << seed;
     EXPECT_EQ(first_main.hypercubes, 6561u) << seed;
-    ratios.push_back(first_main.standard_error * first_main.standard_error * double(first_main.evaluations) /
-                     (last_warm.standard_error * last_warm.standard_error * double(last_warm.evaluations)));
+    sweep.ratios.push_back(first_main.standard_error * first_main.standard_error * double(first_main.evaluations) /
+                           (last_warm.standard_error * last_warm.standard_error * double(last_warm.evaluations)));
   }
-  std::sort(ratios.begin(), ratios.end());
-  const double median = 0.5 * (ratios[3] + ratios[4]);
-  EXPECT_LT(median, 4.0) << "per-evaluation variance ratios " << ratios[0] << " … " << ratios[7];
-  EXPECT_LT(std::abs(sum_err / std::sqrt(sum_var)), 5.0);
+  EXPECT_LT(sweep.median(), 4.0) << "per-evaluation variance ratios " << sweep.range();
+  EXPECT_LT(std::abs(sweep.z()), 5.0);
 }
 
 // The automatic schedule (vegas_detail::resolve_schedule): 3 main iterations after 1 warm-up,
@@ -450,8 +467,7 @@ struct Kinks {
 TEST(Vegas, ExtraWarmupsConvergeTheGridOnACoarseLattice) {
   const Box box(8);
   const double exact = Kinks::exact(8);
-  std::vector<double> ratios;
-  double sum_err = 0.0, sum_var = 0.0;
+  SeedSweep sweep;
   for (std::uint64_t seed = 0; seed < 8; ++seed) {
     VegasOptions o;
     o.evaluations = 100'000;
@@ -459,19 +475,16 @@ TEST(Vegas, ExtraWarmupsConvergeTheGridOnACoarseLattice) {
     o.threads = 1;
     const auto automatic = vegas(Kinks{}, box, o);
     ASSERT_EQ(automatic.warmup_iterations, 3);
-    sum_err += automatic.estimate.value - exact;
-    sum_var += automatic.estimate.variance_of_mean();
+    sweep.add_run(automatic, exact);
     o.iterations = 4;
     o.warmup = 1;
     const auto one = vegas(Kinks{}, box, o);
     const auto &a = automatic.per_iteration[3], &b = one.per_iteration[1];
     ASSERT_EQ(a.evaluations, b.evaluations);
-    ratios.push_back(a.standard_error / b.standard_error);
+    sweep.ratios.push_back(a.standard_error / b.standard_error);
   }
-  std::sort(ratios.begin(), ratios.end());
-  const double median = 0.5 * (ratios[3] + ratios[4]);
-  EXPECT_LT(median, 0.7) << "σ̂ ratios " << ratios[0] << " … " << ratios[7];
-  EXPECT_LT(std::abs(sum_err / std::sqrt(sum_var)), 5.0);
+  EXPECT_LT(sweep.median(), 0.7) << "σ̂ ratios " << sweep.range();
+  EXPECT_LT(std::abs(sweep.z()), 5.0);
 }
 
 // The lattice hold (VegasOptions::hold_gain, hold_cubes). BroadCorners at d = 8, N = 10⁶ with the
@@ -483,8 +496,7 @@ TEST(Vegas, ExtraWarmupsConvergeTheGridOnACoarseLattice) {
 TEST(Vegas, ConcentratedVarianceHoldsTheLattice) {
   const Box box(8);
   const double exact = BroadCorners::exact(8);
-  std::vector<double> ratios;
-  double sum_err = 0.0, sum_var = 0.0;
+  SeedSweep sweep;
   for (std::uint64_t seed = 0; seed < 4; ++seed) {
     VegasOptions o;
     o.evaluations = 1'000'000;
@@ -493,17 +505,14 @@ TEST(Vegas, ConcentratedVarianceHoldsTheLattice) {
     const auto held = vegas(BroadCorners{}, box, o);
     ASSERT_EQ(held.per_iteration.size(), 6u);
     for (std::size_t k = 3; k < 6; ++k) EXPECT_EQ(held.per_iteration[k].hypercubes, 256u) << seed << " " << k;
-    sum_err += held.estimate.value - exact;
-    sum_var += held.estimate.variance_of_mean();
+    sweep.add_run(held, exact);
     o.hold_cubes = 0.0;
     const auto refined = vegas(BroadCorners{}, box, o);
     EXPECT_EQ(refined.per_iteration[3].hypercubes, 6561u) << seed;
-    ratios.push_back(held.estimate.standard_error / refined.estimate.standard_error);
+    sweep.ratios.push_back(held.estimate.standard_error / refined.estimate.standard_error);
   }
-  std::sort(ratios.begin(), ratios.end());
-  const double median = 0.5 * (ratios[1] + ratios[2]);
-  EXPECT_LT(median, 0.75) << "σ̂ ratios " << ratios[0] << " … " << ratios[3];
-  EXPECT_LT(std::abs(sum_err / std::sqrt(sum_var)), 5.0);
+  EXPECT_LT(sweep.median(), 0.75) << "σ̂ ratios " << sweep.range();
+  EXPECT_LT(std::abs(sweep.z()), 5.0);
 }
 
 // With the coarse lattice in use (two corners, d = 3): unbiased with honest error bars, the

@@ -37,16 +37,21 @@ inline double azimuth_fraction(double x, double y) {
 }
 
 // sin θ and cos θ for |θ| ≤ π/4 by their Taylor polynomials through θ¹⁵ and θ¹⁶ (the
-// truncation error there is below 5e-17; Horner in θ² adds ~1 ulp): no range reduction, no
+// truncation error there is below 5e-17; the evaluation adds ~1 ulp): no range reduction, no
 // call and no branch, which is what the warps below need — their angles come from a uniform
 // number and need no reduction beyond the exact one of sincos_turn. (glibc's sincos is
 // ≈ 5 % of a render's time otherwise.)
 inline void sincos_quarter(double t, double& s, double& c) {
-  const double t2 = t * t;
-  s = t * (1.0 + t2 * (-1.0 / 6 + t2 * (1.0 / 120 + t2 * (-1.0 / 5040 + t2 * (1.0 / 362880 +
-      t2 * (-1.0 / 39916800 + t2 * (1.0 / 6227020800 + t2 * (-1.0 / 1307674368000))))))));
-  c = 1.0 + t2 * (-0.5 + t2 * (1.0 / 24 + t2 * (-1.0 / 720 + t2 * (1.0 / 40320 + t2 * (-1.0 / 3628800 +
-      t2 * (1.0 / 479001600 + t2 * (-1.0 / 87178291200 + t2 * (1.0 / 20922789888000))))))));
+  // Estrin's scheme in x = θ²: the pairs (a + b·x) are independent and are combined by x² and
+  // x⁴, so the dependent chain is 4 multiply–adds deep instead of Horner's 8. The warps sit on
+  // a path's critical chain (direction → ray → query): Cornell box +2 % samples/s (session 11).
+  const double x = t * t, x2 = x * x, x4 = x2 * x2;
+  const double s01 = 1.0 + x * (-1.0 / 6), s23 = 1.0 / 120 + x * (-1.0 / 5040),
+               s45 = 1.0 / 362880 + x * (-1.0 / 39916800), s67 = 1.0 / 6227020800 + x * (-1.0 / 1307674368000);
+  s = t * ((s01 + x2 * s23) + x4 * (s45 + x2 * s67));
+  const double c01 = 1.0 + x * -0.5, c23 = 1.0 / 24 + x * (-1.0 / 720), c45 = 1.0 / 40320 + x * (-1.0 / 3628800),
+               c67 = 1.0 / 479001600 + x * (-1.0 / 87178291200), c8 = 1.0 / 20922789888000;
+  c = (c01 + x2 * c23) + x4 * ((c45 + x2 * c67) + x4 * c8);
 }
 
 // cos(2πv) and sin(2πv) for v ∈ [0, 1]: with q = round(4v), 4v − q ∈ [−½, ½] is exact

@@ -23,9 +23,11 @@ namespace ruleta::render {
 
 enum class TransportMode { radiance, importance };
 
+// weight first: the path loop reads (r, g) with one 16-byte load, which the store buffer can
+// forward only when the callee's 16-byte store covered the same bytes (session 11).
 struct BsdfSample {
-  Vec3 wi;                       // local frame
   Rgb weight;                    // f·|cos θ_i| / pdf
+  Vec3 wi;                       // local frame
   double pdf_solid_angle = 0.0;  // of wi (discrete probability for a specular lobe)
   bool specular = false;         // a delta lobe: no MIS with light sampling
   bool transmission = false;     // wi on the other side of the surface

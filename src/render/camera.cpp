@@ -40,15 +40,15 @@ PerspectiveCamera::PerspectiveCamera(const Transform& world_from_camera, int wid
     sx0_ = -1.0, sx1_ = 1.0, sy0_ = -1.0 / aspect, sy1_ = 1.0 / aspect;
   }
   image_area_ = (sx1_ - sx0_) * (sy1_ - sy0_) * tan_half_ * tan_half_;
+  x0_ = sx0_ * tan_half_, kx_ = (sx1_ - sx0_) * tan_half_ / width_;
+  y0_ = sy1_ * tan_half_, ky_ = (sy1_ - sy0_) * tan_half_ / height_;
   origin_ = world_from_camera_.point({0, 0, 0});
   forward_ = normalize(world_from_camera_.vector({0, 0, 1}));
 }
 
 Ray PerspectiveCamera::generate_ray(Vec2 raster) const {
-  const double sx = sx0_ + (raster.x / width_) * (sx1_ - sx0_);
-  const double sy = sy1_ - (raster.y / height_) * (sy1_ - sy0_);
-  const Vec3 d_cam{sx * tan_half_, sy * tan_half_, 1.0};
-  return Ray{origin_, normalize(world_from_camera_.vector(d_cam)), kInfinity};
+  const Vec3 d = world_from_camera_.vector({x0_ + raster.x * kx_, y0_ - raster.y * ky_, 1.0});
+  return Ray{origin_, d * (1.0 / std::sqrt(dot(d, d))), kInfinity};
 }
 
 std::optional<Vec2> PerspectiveCamera::raster_of_direction(Vec3 w, Vec2 margin) const {

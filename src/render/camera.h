@@ -50,6 +50,9 @@ class PerspectiveCamera {
   int width_, height_;
   double tan_half_;
   double sx0_, sx1_, sy0_, sy1_;
+  // The camera-space direction of raster (x, y) is (x0 + x·kx, y0 − y·ky, 1): the screen window
+  // scaled by tan(fov/2), so generate_ray needs no division before the normalisation.
+  double x0_, kx_, y0_, ky_;
   double image_area_;
   Vec3 origin_, forward_;
 };

@@ -34,6 +34,13 @@ class RandomStream {
   RandomStream(std::uint64_t seed, std::uint64_t index)
       : engine_(hash_combine(seed, index), mix64(hash_combine(index, seed) + 1)) {}
 
+  // PCG32's own initial state and stream selector, already hashed by the caller (who must
+  // derive both through a mixer such as mix64, for the reason above).
+  struct Keys {
+    std::uint64_t state, stream;
+  };
+  explicit RandomStream(Keys keys) : engine_(keys.state, keys.stream) {}
+
   std::uint32_t next_u32() { return engine_(); }
 
   // The next out.size() numbers of next_u32(), in order: the same numbers and the same final

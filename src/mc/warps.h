@@ -136,6 +136,24 @@ inline double cosine_hemisphere_pdf_solid_angle(Vec3 w) {
 
 inline Vec2 invert_cosine_hemisphere(Vec3 w) { return invert_uniform_disk_concentric({w.x, w.y}); }
 
+// ---- Cosine-weighted hemisphere, polar map ------------------------------------------------
+// The same density by the polar disk map, r = √u₁, φ = 2πu₂, lifted by z = √(1 − u₁) (kept
+// ≥ 2⁻⁵³ as above). It distorts strata more than the concentric map, which matters only to
+// stratified or low-discrepancy u; in exchange it has no division and its roots and sin/cos
+// are independent, so the direction is ready sooner — the renderer's diffuse BSDF, whose
+// samples feed the next ray query directly and whose u are independent, uses it.
+inline Vec3 square_to_cosine_hemisphere_polar(Vec2 u) {
+  const double r = std::sqrt(u.x), z = std::max(std::sqrt(1.0 - u.x), 0x1p-53);
+  double s, c;
+  warp_detail::sincos_turn(u.y, s, c);
+  return {r * c, r * s, z};
+}
+
+// u₁ = x² + y² (no cancellation near the pole), u₂ the azimuth as a fraction of a turn.
+inline Vec2 invert_cosine_hemisphere_polar(Vec3 w) {
+  return {warp_detail::clamp_unit(w.x * w.x + w.y * w.y), warp_detail::azimuth_fraction(w.x, w.y)};
+}
+
 // ---- Uniform hemisphere (z ≥ 0) -------------------------------------------------------------
 // Archimedes: dω = dz dφ, so z = u.x, φ = 2π u.y is uniform. Density 1/(2π) per solid angle.
 inline Vec3 square_to_uniform_hemisphere(Vec2 u) {

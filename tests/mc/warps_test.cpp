@@ -151,6 +151,33 @@ TEST(WarpCosineHemisphere, EdgeValuesHavePositivePdf) {
   EXPECT_DOUBLE_EQ(cosine_hemisphere_pdf_solid_angle({0.0, 0.0, 1.0}), std::numbers::inv_pi);
 }
 
+TEST(WarpCosineHemispherePolar, ChiSquare) {
+  auto sample = [](Vec2 u) { return square_to_cosine_hemisphere_polar(u); };
+  auto pdf = [](Vec3 w) { return cosine_hemisphere_pdf_solid_angle(w); };
+  expect_pass(chi_square_test(SphereDomain(20, 40), sample, pdf, subtests(2, 1)));
+  expect_pass(chi_square_test(SphereDomain(16, 32, 0.0, 1.0), sample, pdf, subtests(2, 2)));
+}
+
+TEST(WarpCosineHemispherePolar, InversionRoundTrip) {
+  RandomStream rng(9, 0);
+  for (int k = 0; k < 100000; ++k) {
+    const Vec2 u{rng.uniform53(), rng.uniform53()};
+    const Vec2 back = invert_cosine_hemisphere_polar(square_to_cosine_hemisphere_polar(u));
+    ASSERT_NEAR(back.x, u.x, 1e-12);
+    ASSERT_NEAR(back.y, u.y, 1e-12);
+  }
+}
+
+TEST(WarpCosineHemispherePolar, EdgeValuesHavePositivePdf) {
+  for (double a : edge_values)
+    for (double b : edge_values) {
+      const Vec3 w = square_to_cosine_hemisphere_polar({a, b});
+      ASSERT_TRUE(std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z));
+      EXPECT_NEAR(length(w), 1.0, 1e-15) << a << " " << b;
+      EXPECT_GT(cosine_hemisphere_pdf_solid_angle(w), 0.0) << a << " " << b;  // even on the rim
+    }
+}
+
 // ---- Uniform hemisphere and sphere ------------------------------------------------------------
 
 TEST(WarpUniformHemisphere, ChiSquare) {

@@ -81,11 +81,31 @@ double direct_weight(const MisPath& m, int s, double beta) {
 // self-intersection offsets and single-precision hits), so they agree to ~1e-4 relative near
 // close vertices; bookkeeping errors (a wrong vertex, direction or measure) are O(1). Segments
 // shorter than kShort (scene size 2) — inter-reflections deep in a corner — are not compared:
-// there the offsets are a sizeable part of the distance.
+// there the offsets are a sizeable part of the distance — nor grazing ones
+// (ill_conditioned_segment below); together about 0.4 % of the 2.3·10⁵ segments checked.
 constexpr double kGeometryTolerance = 2e-3, kShort = 0.02;
 
 bool short_segment(const PathVertex& a, const PathVertex& b) {
   return !a.at_infinity() && !b.at_infinity() && render::length(a.p() - b.p()) < kShort;
+}
+
+// Beyond short segments, a grazing one: the recomputed direction between the hit points is off
+// the sampled one by up to δ = (off_a + off_b)/len (each point sits up to its self-intersection
+// offset off the sampled ray), and a cosine |cos θ| at an end moves by up to δ, i.e. by δ/|cos θ|
+// relative. Segments where that bound exceeds a quarter of the tolerance are not compared
+// (the camera has no surface and no offset).
+bool ill_conditioned_segment(const PathVertex& a, const PathVertex& b) {
+  if (short_segment(a, b)) return true;
+  if (a.at_infinity() || b.at_infinity()) return false;
+  const render::Vec3 d = b.p() - a.p();
+  const double len = render::length(d), delta = (a.si.offset + b.si.offset) / len;
+  for (const PathVertex* v : {&a, &b}) {
+    const double nn = render::length(v->si.ng);
+    if (!(nn > 0.0)) continue;
+    const double cos_theta = std::abs(render::dot(d, v->si.ng)) / (len * nn);
+    if (delta > 0.25 * kGeometryTolerance * cos_theta) return true;
+  }
+  return false;
 }
 
 bool close(double a, double b, double rel) { return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b)) + 1e-300; }
@@ -163,12 +183,12 @@ TEST_P(BdptMis, WeightsOfEveryPathSumToOne) {
       // Incremental densities = recomputed ones (where they enter a weight).
       for (int i = 0; i < n; ++i) {
         EXPECT_EQ(used.vertices[i].delta, full.vertices[i].delta) << c.label << " s=" << r.s << " t=" << r.t << " i=" << i;
-        if (i >= 1 && !short_segment(r.path[i], r.path[i - 1])) {
+        if (i >= 1 && !ill_conditioned_segment(r.path[i], r.path[i - 1])) {
           EXPECT_TRUE(close(used.vertices[i].pdf_light, full.vertices[i].pdf_light, kGeometryTolerance))
               << c.label << " pL s=" << r.s << " t=" << r.t << " i=" << i << ": " << used.vertices[i].pdf_light
               << " vs " << full.vertices[i].pdf_light;
         }
-        if (i <= n - 2 && !(full.delta_light && i == 0) && !short_segment(r.path[i], r.path[i + 1])) {
+        if (i <= n - 2 && !(full.delta_light && i == 0) && !ill_conditioned_segment(r.path[i], r.path[i + 1])) {
           EXPECT_TRUE(close(used.vertices[i].pdf_camera, full.vertices[i].pdf_camera, kGeometryTolerance))
               << c.label << " pE s=" << r.s << " t=" << r.t << " i=" << i << ": " << used.vertices[i].pdf_camera
               << " vs " << full.vertices[i].pdf_camera;
@@ -178,8 +198,8 @@ TEST_P(BdptMis, WeightsOfEveryPathSumToOne) {
           << c.label << " pO s=" << r.s << " t=" << r.t << ": " << used.pdf_origin << " vs " << full.pdf_origin;
       from_infinity += r.s >= 2 && full.light_at_infinity && r.weight > 0.0;
       bool has_short = false;
-      for (int i = 0; i + 1 < n; ++i) has_short = has_short || short_segment(r.path[i], r.path[i + 1]);
-      if (!short_segment(r.path[0], r.path[1])) {
+      for (int i = 0; i + 1 < n; ++i) has_short = has_short || ill_conditioned_segment(r.path[i], r.path[i + 1]);
+      if (!ill_conditioned_segment(r.path[0], r.path[1])) {
         EXPECT_TRUE(close(used.pdf_nee, full.pdf_nee, kGeometryTolerance))
           << c.label << " pN s=" << r.s << " t=" << r.t << ": " << used.pdf_nee << " vs " << full.pdf_nee;
       }

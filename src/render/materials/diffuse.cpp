@@ -28,7 +28,7 @@ BsdfEval DiffuseBsdf::evaluate(Vec3 wo, Vec3 wi, TransportMode) const {
 
 std::optional<BsdfSample> DiffuseBsdf::sample(Vec3 wo, double, Vec2 u, TransportMode) const {
   if (wo.z == 0.0) return std::nullopt;
-  Vec3 wi = mc::square_to_cosine_hemisphere(u);
+  Vec3 wi = mc::square_to_cosine_hemisphere_polar(u);  // no division on the path's chain (warps.h)
   if (wo.z < 0.0) wi.z = -wi.z;
   BsdfSample s;
   s.wi = wi;

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "mc/rng.h"
@@ -121,28 +122,37 @@ TEST(WarpUniformDisk, EdgeValues) {
 
 // ---- Cosine-weighted hemisphere --------------------------------------------------------------
 
-TEST(WarpCosineHemisphere, ChiSquare) {
-  auto sample = [](Vec2 u) { return square_to_cosine_hemisphere(u); };
+// Both maps onto the cosine-weighted hemisphere: Malley's method on the concentric disk, and
+// the polar one the diffuse BSDF uses.
+struct CosineMap {
+  const char* name;
+  Vec3 (*sample)(Vec2);
+  Vec2 (*invert)(Vec3);
+};
+class WarpCosineHemisphere : public ::testing::TestWithParam<CosineMap> {};
+
+TEST_P(WarpCosineHemisphere, ChiSquare) {
+  const auto sample = GetParam().sample;
   auto pdf = [](Vec3 w) { return cosine_hemisphere_pdf_solid_angle(w); };
   // On the whole sphere: nothing may land below the horizon, where the pdf is 0.
   expect_pass(chi_square_test(SphereDomain(20, 40), sample, pdf, subtests(2, 1)));
   expect_pass(chi_square_test(SphereDomain(16, 32, 0.0, 1.0), sample, pdf, subtests(2, 2)));
 }
 
-TEST(WarpCosineHemisphere, InversionRoundTrip) {
+TEST_P(WarpCosineHemisphere, InversionRoundTrip) {
   RandomStream rng(8, 0);
   for (int k = 0; k < 100000; ++k) {
     const Vec2 u{rng.uniform53(), rng.uniform53()};
-    const Vec2 back = invert_cosine_hemisphere(square_to_cosine_hemisphere(u));
+    const Vec2 back = GetParam().invert(GetParam().sample(u));
     ASSERT_NEAR(back.x, u.x, 1e-12);
     ASSERT_NEAR(back.y, u.y, 1e-12);
   }
 }
 
-TEST(WarpCosineHemisphere, EdgeValuesHavePositivePdf) {
+TEST_P(WarpCosineHemisphere, EdgeValuesHavePositivePdf) {
   for (double a : edge_values)
     for (double b : edge_values) {
-      const Vec3 w = square_to_cosine_hemisphere({a, b});
+      const Vec3 w = GetParam().sample({a, b});
       ASSERT_TRUE(std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z));
       EXPECT_NEAR(length(w), 1.0, 1e-15) << a << " " << b;
       EXPECT_GT(cosine_hemisphere_pdf_solid_angle(w), 0.0) << a << " " << b;  // even on the rim
@@ -151,32 +161,11 @@ TEST(WarpCosineHemisphere, EdgeValuesHavePositivePdf) {
   EXPECT_DOUBLE_EQ(cosine_hemisphere_pdf_solid_angle({0.0, 0.0, 1.0}), std::numbers::inv_pi);
 }
 
-TEST(WarpCosineHemispherePolar, ChiSquare) {
-  auto sample = [](Vec2 u) { return square_to_cosine_hemisphere_polar(u); };
-  auto pdf = [](Vec3 w) { return cosine_hemisphere_pdf_solid_angle(w); };
-  expect_pass(chi_square_test(SphereDomain(20, 40), sample, pdf, subtests(2, 1)));
-  expect_pass(chi_square_test(SphereDomain(16, 32, 0.0, 1.0), sample, pdf, subtests(2, 2)));
-}
-
-TEST(WarpCosineHemispherePolar, InversionRoundTrip) {
-  RandomStream rng(9, 0);
-  for (int k = 0; k < 100000; ++k) {
-    const Vec2 u{rng.uniform53(), rng.uniform53()};
-    const Vec2 back = invert_cosine_hemisphere_polar(square_to_cosine_hemisphere_polar(u));
-    ASSERT_NEAR(back.x, u.x, 1e-12);
-    ASSERT_NEAR(back.y, u.y, 1e-12);
-  }
-}
-
-TEST(WarpCosineHemispherePolar, EdgeValuesHavePositivePdf) {
-  for (double a : edge_values)
-    for (double b : edge_values) {
-      const Vec3 w = square_to_cosine_hemisphere_polar({a, b});
-      ASSERT_TRUE(std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z));
-      EXPECT_NEAR(length(w), 1.0, 1e-15) << a << " " << b;
-      EXPECT_GT(cosine_hemisphere_pdf_solid_angle(w), 0.0) << a << " " << b;  // even on the rim
-    }
-}
+INSTANTIATE_TEST_SUITE_P(Maps, WarpCosineHemisphere,
+                         ::testing::Values(CosineMap{"concentric", square_to_cosine_hemisphere, invert_cosine_hemisphere},
+                                           CosineMap{"polar", square_to_cosine_hemisphere_polar,
+                                                     invert_cosine_hemisphere_polar}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 // ---- Uniform hemisphere and sphere ------------------------------------------------------------
 

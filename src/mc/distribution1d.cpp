@@ -35,8 +35,10 @@ Distribution1D::Distribution1D(std::vector<double> f, double min, double max, Al
     throw std::invalid_argument("Distribution1D: the interval [min, max] must be finite with min < max");
   sum_ = checked_sum(func_, "Distribution1D");
   const std::size_t n = func_.size();
+  if (n >= std::size_t{0xffffffff}) throw std::invalid_argument("Distribution1D: at most 2^32 − 2 values");
   max_below_ = std::nextafter(max_, min_);
   inv_delta_ = static_cast<double>(n) / (max_ - min_);
+  delta_ = (max_ - min_) / static_cast<double>(n);
   cdf_.resize(n + 1);
   cdf_[0] = 0.0;
   if (sum_ > 0.0) {
@@ -54,20 +56,41 @@ Distribution1D::Distribution1D(std::vector<double> f, double min, double max, Al
     integral_ = 0.0;
   }
   cdf_[n] = 1.0;
+  build_guide();
 }
 
-std::size_t Distribution1D::find_bucket(double u) const {
-  // The largest i with cdf[i] ≤ u. It skips empty buckets (cdf[i] == cdf[i+1]): no u satisfies
-  // cdf[i] ≤ u < cdf[i+1] for them. Branch-free halving (the comparison becomes a conditional
-  // move), since u is random and a branchy search mispredicts half of its steps.
-  const double* base = cdf_.data();
-  std::size_t len = cdf_.size();
+// guide[k] = the bucket search's answer (before the clamp to n − 1) for u = k/G, k = 0..G.
+void Distribution1D::build_guide() {
+  const std::size_t g = func_.size();
+  guide_.resize(g + 1);
+  for (std::size_t k = 0; k <= g; ++k) guide_[k] = static_cast<std::uint32_t>(search(0, g, double(k) / double(g)));
+}
+
+// The largest j in [lo, hi] with cdf[j] ≤ u, given cdf[lo] ≤ u. Branch-free halving (the
+// comparison becomes a conditional move), since u is random and a branchy search mispredicts
+// half of its steps.
+std::size_t Distribution1D::search(std::size_t lo, std::size_t hi, double u) const {
+  const double* base = cdf_.data() + lo;
+  std::size_t len = hi - lo + 1;
   while (len > 1) {
     const std::size_t half = len / 2;
     base = (base[half] <= u) ? base + half : base;
     len -= half;
   }
-  return std::min(static_cast<std::size_t>(base - cdf_.data()), size() - 1);
+  return static_cast<std::size_t>(base - cdf_.data());
+}
+
+std::size_t Distribution1D::find_bucket(double u) const {
+  // The largest i with cdf[i] ≤ u. It skips empty buckets (cdf[i] == cdf[i+1]): no u satisfies
+  // cdf[i] ≤ u < cdf[i+1] for them. The guide table narrows the search to the buckets between
+  // the answers for ⌊uG⌋/G and (⌊uG⌋ + 1)/G (usually one or two, so the first camera numbers
+  // reach the ray without a nine-step search); where rounding puts u outside that range, the
+  // whole table is searched. Either way the answer is the full search's.
+  const std::size_t n = size();
+  const std::size_t k = std::min(static_cast<std::size_t>(u * static_cast<double>(n)), n - 1);
+  std::size_t lo = guide_[k], hi = guide_[k + 1];
+  if (!(cdf_[lo] <= u) || (hi < n && cdf_[hi + 1] <= u)) lo = 0, hi = n;
+  return std::min(search(lo, hi, u), n - 1);
 }
 
 std::size_t Distribution1D::bucket(double x) const {
@@ -85,7 +108,7 @@ ContinuousSample Distribution1D::sample_continuous(double u) const {
   const std::size_t i = find_bucket(u);
   const double width = cdf_[i + 1] - cdf_[i];
   const double du = width > 0.0 ? std::clamp((u - cdf_[i]) / width, 0.0, one_minus_epsilon) : 0.0;
-  const double x = std::min(min_ + (static_cast<double>(i) + du) / inv_delta_, max_below_);
+  const double x = std::min(min_ + (static_cast<double>(i) + du) * delta_, max_below_);
   const double p = fallback_ ? inv_delta_ / static_cast<double>(size()) : func_[i] / integral_;
   return {x, p, i};
 }

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -73,11 +74,15 @@ class Distribution1D {
 
  private:
   std::size_t find_bucket(double u) const;  // cdf[i] ≤ u < cdf[i+1], with cdf[i+1] > cdf[i]
+  std::size_t search(std::size_t lo, std::size_t hi, double u) const;
+  void build_guide();
 
   std::vector<double> func_;
   std::vector<double> cdf_;
   double min_, max_, max_below_;  // max_below_: largest double < max
   double inv_delta_;              // n / (max − min)
+  double delta_;                  // (max − min) / n
+  std::vector<std::uint32_t> guide_;  // guide_[k]: the bucket search's answer for u = k/n
   double sum_ = 0.0;              // Σ f_i
   double integral_ = 0.0;         // Σ f_i Δ
   bool fallback_ = false;

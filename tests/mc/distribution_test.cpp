@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -56,6 +57,41 @@ TEST(Distribution1D, RejectsInvalidInput) {
   EXPECT_THROW(Distribution1D(std::vector<double>{1.0}, 2.0, 1.0), std::invalid_argument);
   EXPECT_THROW(Distribution1D(std::vector<double>{1.0}, 0.0, inf), std::invalid_argument);
   EXPECT_NO_THROW(Distribution1D(std::vector<double>{0.0, 0.0}, 0.0, 1.0, AllZero::uniform));
+}
+
+// The guide table must not change a single answer: the bucket of every u is the largest i
+// with cdf[i] ≤ u (empty buckets skipped), found here by std::upper_bound over the whole CDF.
+// Tables with empty runs, one spike among tiny values (many buckets in one guide cell), one
+// and two buckets; u random, at every CDF value and one ulp either side of it, and at the
+// guide cells' edges k/n.
+TEST(Distribution1D, GuidedSearchFindsTheFullSearchsBucket) {
+  std::vector<std::vector<double>> tables = {{1.0}, {0.0, 1.0}, {3.0, 0.0, 0.0, 1.0, 0.0, 2.0, 0.0}};
+  std::vector<double> spike(1000, 1e-9);
+  spike[400] = 1.0;
+  tables.push_back(spike);
+  std::vector<double> ramp(257);
+  for (std::size_t i = 0; i < ramp.size(); ++i) ramp[i] = (i % 7 == 3) ? 0.0 : double(i * i);
+  tables.push_back(ramp);
+  RandomStream rng(31, 0);
+  for (const auto& f : tables) {
+    const Distribution1D d(f, 0.0, 1.0);
+    const auto cdf = d.cdf();
+    const std::size_t n = d.size();
+    auto expected = [&](double u) {
+      const auto j = static_cast<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin()) - 1;
+      return std::min(j, n - 1);
+    };
+    std::vector<double> us;
+    for (int k = 0; k < 20000; ++k) us.push_back(rng.uniform53());
+    for (double c : cdf)
+      for (double u : {std::nextafter(c, 0.0), c, std::nextafter(c, 1.0)}) us.push_back(u);
+    for (std::size_t k = 0; k <= n; ++k)
+      for (double u : {std::nextafter(double(k) / double(n), 0.0), double(k) / double(n)}) us.push_back(u);
+    for (double u : us) {
+      if (!(u >= 0.0 && u < 1.0)) continue;
+      ASSERT_EQ(d.sample_discrete(u).index, expected(u)) << "n = " << n << ", u = " << u;
+    }
+  }
 }
 
 TEST(Distribution1D, TabulatedValues) {

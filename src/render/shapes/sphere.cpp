@@ -96,10 +96,11 @@ bool sphere_contains(const SphereShape& s, Vec3 ref) {
 }
 
 namespace {
-// cos θmax of the visible cone from an outside point at distance 1/inv_dist (the sampler and
-// its pdf form it alike, so they agree to the bit).
-double cos_theta_max(const SphereShape& s, double inv_dist) {
-  return std::sqrt(std::max(0.0, 1.0 - s.radius * s.radius * (inv_dist * inv_dist)));
+// cos θmax = √(d² − r²)/d of the visible cone from an outside point at squared distance d2,
+// with inv_dist = 1/d: the root of d² − r² runs beside the one of d² instead of after it (the
+// sampler and its pdf form it alike, so they agree to the bit).
+double cos_theta_max(const SphereShape& s, double d2, double inv_dist) {
+  return std::sqrt(std::max(0.0, d2 - s.radius * s.radius)) * inv_dist;
 }
 }  // namespace
 
@@ -114,14 +115,15 @@ std::optional<ShapeSample> sphere_sample_solid_angle(const SphereShape& s, Vec3 
     if (!std::isfinite(smp.pdf)) return std::nullopt;
     return smp;
   }
-  // One dependent chain, kept short: 1/d by one square root and one division (d, sin²θmax
-  // and the axis follow by products), sin θ taken from the cone warp's own terms, and w left
-  // as the frame gives it (orthonormal frame, unit local direction: unit up to rounding).
+  // One dependent chain, kept short: 1/d by one square root and one division (d and the axis
+  // follow by products, cos θmax by a root beside it), sin θ taken from the cone warp's own
+  // terms, w left as the frame gives it (orthonormal frame, unit local direction: unit up to
+  // rounding), and p where the ray along w meets the sphere, not reprojected.
   const Vec3 axis = s.center - ref;
   const double d2 = length_squared(axis);
   const double inv_dist = 1.0 / std::sqrt(d2);
   const double dist = d2 * inv_dist;
-  const double cmax = cos_theta_max(s, inv_dist);
+  const double cmax = std::min(cos_theta_max(s, d2, inv_dist), 1.0);
   const Frame frame = Frame::from_normal(axis * inv_dist);
   // square_to_uniform_cone, with sin θ kept.
   const Vec2 polar = mc::uniform_cone_polar(u.x, cmax);
@@ -130,9 +132,10 @@ std::optional<ShapeSample> sphere_sample_solid_angle(const SphereShape& s, Vec3 
   // Near intersection along w: ds = d cos θ − √(r² − d² sin²θ) (the product form: accurate).
   const double under = std::max(0.0, (s.radius - dist * sin_theta) * (s.radius + dist * sin_theta));
   const double ds = dist * z - std::sqrt(under);
-  const Vec3 outward = unit(ref + w * ds - s.center);
-  const Vec3 p = s.center + outward * s.radius;
-  // w and ds: the direction and distance to p (up to the rounding of the reprojection).
+  // p on the sphere up to rounding (|p − c| = r to ~ε·d/r relative, far below the offset that
+  // moves a shadow ray's end off it), so the normal needs no root: (p − c)/r.
+  const Vec3 p = ref + w * ds;
+  const Vec3 outward = (p - s.center) * (1.0 / s.radius);
   return ShapeSample{p, s.reverse_orientation ? -outward : outward, s.offset(),
                      mc::uniform_cone_pdf_solid_angle(Vec3{0.0, 0.0, 1.0}, cmax), w, ds > 0.0 ? ds : 0.0};
 }
@@ -146,7 +149,8 @@ double sphere_pdf_solid_angle(const SphereShape& s, Vec3 ref, Vec3 p_on) {
     const double pdf = d2 / (cos_l * s.area());
     return std::isfinite(pdf) ? pdf : 0.0;
   }
-  const double cmax = cos_theta_max(s, 1.0 / std::sqrt(length_squared(s.center - ref)));
+  const double d2 = length_squared(s.center - ref);
+  const double cmax = std::min(cos_theta_max(s, d2, 1.0 / std::sqrt(d2)), 1.0);
   return mc::uniform_cone_pdf_solid_angle(Vec3{0.0, 0.0, 1.0}, cmax);
 }
 

@@ -46,11 +46,6 @@ PerspectiveCamera::PerspectiveCamera(const Transform& world_from_camera, int wid
   forward_ = normalize(world_from_camera_.vector({0, 0, 1}));
 }
 
-Ray PerspectiveCamera::generate_ray(Vec2 raster) const {
-  const Vec3 d = world_from_camera_.vector({x0_ + raster.x * kx_, y0_ - raster.y * ky_, 1.0});
-  return Ray{origin_, d * (1.0 / std::sqrt(dot(d, d))), kInfinity};
-}
-
 std::optional<Vec2> PerspectiveCamera::raster_of_direction(Vec3 w, Vec2 margin) const {
   const Vec3 d = camera_from_world_.vector(w);
   if (!(d.z > 0.0)) return std::nullopt;

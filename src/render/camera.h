@@ -13,6 +13,8 @@
 // generating ω from a uniform image point is pdf_dir(ω) = 1/(A cos³θ).
 #pragma once
 
+#include <cmath>
+
 #include <optional>
 
 #include "render/geometry.h"
@@ -31,7 +33,11 @@ class PerspectiveCamera {
   Vec3 forward() const { return forward_; }
 
   // The primary ray through raster point (x, y) ∈ [0, W] × [0, H] (unit direction).
-  Ray generate_ray(Vec2 raster) const;
+  // Inline, like Filter::sample, so the raster point stays in registers from the filter to here.
+  Ray generate_ray(Vec2 raster) const {
+    const Vec3 d = world_from_camera_.vector({x0_ + raster.x * kx_, y0_ - raster.y * ky_, 1.0});
+    return Ray{origin_, d * (1.0 / std::sqrt(dot(d, d))), kInfinity};
+  }
 
   // Light tracing: the raster point a world-space direction from the pinhole reaches, or
   // nullopt when it leaves the image (or points backwards). `margin` (raster pixels) widens

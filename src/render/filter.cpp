@@ -8,13 +8,6 @@
 namespace ruleta::render {
 
 namespace {
-// Inverse CDF of the tent density (1 − |x|)/1 on [−1, 1]: √(2u) − 1 below u = ½, 1 − √(2 − 2u)
-// above, written without a branch (which mispredicts half the time: u is uniform) and with the
-// same bits (2(1 − u) = 2 − 2u exactly for u ≥ ½, and fl(s − 1) = −fl(1 − s)).
-double sample_tent(double u) {
-  const double s = std::sqrt(2.0 * std::min(u, 1.0 - u));
-  return std::copysign(1.0 - s, u - 0.5);
-}
 double gaussian_1d(double x, double sigma, double r) {
   return std::max(0.0, std::exp(-x * x / (2 * sigma * sigma)) - std::exp(-r * r / (2 * sigma * sigma)));
 }
@@ -46,15 +39,6 @@ Filter Filter::gaussian(Vec2 radius, double sigma) {
   f.gx_ = gaussian_table(radius.x, sigma);
   f.gy_ = gaussian_table(radius.y, sigma);
   return f;
-}
-
-Vec2 Filter::sample(Vec2 u) const {
-  switch (kind_) {
-    case Kind::box: return {(2 * u.x - 1) * radius_.x, (2 * u.y - 1) * radius_.y};
-    case Kind::triangle: return {sample_tent(u.x) * radius_.x, sample_tent(u.y) * radius_.y};
-    case Kind::gaussian: return {gx_->sample_continuous(u.x).x, gy_->sample_continuous(u.y).x};
-  }
-  return {};
 }
 
 double Filter::pdf_axis(int axis, double d) const {

@@ -14,7 +14,6 @@
 #pragma once
 
 #include <cmath>
-
 #include <optional>
 
 #include "render/geometry.h"

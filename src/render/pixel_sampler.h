@@ -20,7 +20,7 @@ class PixelSampler {
   }
 
  private:
-  // Two mixer rounds deep (mix64(seed) is the same for the whole render and is hoisted), where
+  // Two mixer rounds deep (mix64(seed) is the same for the whole render and can be hoisted), where
   // RandomStream(hash_combine(seed, pixel), sample) is five: the first numbers feed the filter,
   // the camera ray and the first query, so this chain is on every path's critical path. The
   // pixel key p is a full hash of (seed, pixel); the Weyl step s = sample·φ·2⁶⁴ is distinct

@@ -59,11 +59,11 @@ Distribution1D::Distribution1D(std::vector<double> f, double min, double max, Al
   build_guide();
 }
 
-// guide[k] = the bucket search's answer (before the clamp to n − 1) for u = k/G, k = 0..G.
+// guide[k] = the bucket search's answer (before the clamp to n − 1) for u = k/n, k = 0..n.
 void Distribution1D::build_guide() {
-  const std::size_t g = func_.size();
-  guide_.resize(g + 1);
-  for (std::size_t k = 0; k <= g; ++k) guide_[k] = static_cast<std::uint32_t>(search(0, g, double(k) / double(g)));
+  const std::size_t n = func_.size();
+  guide_.resize(n + 1);
+  for (std::size_t k = 0; k <= n; ++k) guide_[k] = static_cast<std::uint32_t>(search(0, n, double(k) / double(n)));
 }
 
 // The largest j in [lo, hi] with cdf[j] ≤ u, given cdf[lo] ≤ u. Branch-free halving (the
@@ -83,7 +83,7 @@ std::size_t Distribution1D::search(std::size_t lo, std::size_t hi, double u) con
 std::size_t Distribution1D::find_bucket(double u) const {
   // The largest i with cdf[i] ≤ u. It skips empty buckets (cdf[i] == cdf[i+1]): no u satisfies
   // cdf[i] ≤ u < cdf[i+1] for them. The guide table narrows the search to the buckets between
-  // the answers for ⌊uG⌋/G and (⌊uG⌋ + 1)/G (usually one or two, so the first camera numbers
+  // the answers for ⌊un⌋/n and (⌊un⌋ + 1)/n (usually one or two, so the first camera numbers
   // reach the ray without a nine-step search); where rounding puts u outside that range, the
   // whole table is searched. Either way the answer is the full search's.
   const std::size_t n = size();

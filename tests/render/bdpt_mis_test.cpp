@@ -197,8 +197,8 @@ TEST_P(BdptMis, WeightsOfEveryPathSumToOne) {
       EXPECT_TRUE(close(used.pdf_origin, full.pdf_origin, 1e-6))
           << c.label << " pO s=" << r.s << " t=" << r.t << ": " << used.pdf_origin << " vs " << full.pdf_origin;
       from_infinity += r.s >= 2 && full.light_at_infinity && r.weight > 0.0;
-      bool has_short = false;
-      for (int i = 0; i + 1 < n; ++i) has_short = has_short || ill_conditioned_segment(r.path[i], r.path[i + 1]);
+      bool has_unreliable = false;
+      for (int i = 0; i + 1 < n; ++i) has_unreliable = has_unreliable || ill_conditioned_segment(r.path[i], r.path[i + 1]);
       if (!ill_conditioned_segment(r.path[0], r.path[1])) {
         EXPECT_TRUE(close(used.pdf_nee, full.pdf_nee, kGeometryTolerance))
           << c.label << " pN s=" << r.s << " t=" << r.t << ": " << used.pdf_nee << " vs " << full.pdf_nee;
@@ -206,7 +206,7 @@ TEST_P(BdptMis, WeightsOfEveryPathSumToOne) {
       EXPECT_EQ(used.delta_light, full.delta_light);
       EXPECT_EQ(used.light_at_infinity, full.light_at_infinity);
       // The weight used = the plain-product weight of the full path.
-      if (!has_short) {
+      if (!has_unreliable) {
         EXPECT_TRUE(close(r.weight, direct_weight(full, r.s, beta), 1e-2))
           << c.label << " s=" << r.s << " t=" << r.t << ": " << r.weight << " vs " << direct_weight(full, r.s, beta);
       }

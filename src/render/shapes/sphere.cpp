@@ -97,10 +97,11 @@ bool sphere_contains(const SphereShape& s, Vec3 ref) {
 
 namespace {
 // cos θmax = √(d² − r²)/d of the visible cone from an outside point at squared distance d2,
-// with inv_dist = 1/d: the root of d² − r² runs beside the one of d² instead of after it (the
-// sampler and its pdf form it alike, so they agree to the bit).
+// with inv_dist = 1/d: the root of d² − r² runs beside the one of d² instead of after it, and
+// the product is kept ≤ 1 against rounding (the sampler and its pdf form it alike, so they
+// agree to the bit).
 double cos_theta_max(const SphereShape& s, double d2, double inv_dist) {
-  return std::sqrt(std::max(0.0, d2 - s.radius * s.radius)) * inv_dist;
+  return std::min(std::sqrt(std::max(0.0, d2 - s.radius * s.radius)) * inv_dist, 1.0);
 }
 }  // namespace
 
@@ -123,7 +124,7 @@ std::optional<ShapeSample> sphere_sample_solid_angle(const SphereShape& s, Vec3 
   const double d2 = length_squared(axis);
   const double inv_dist = 1.0 / std::sqrt(d2);
   const double dist = d2 * inv_dist;
-  const double cmax = std::min(cos_theta_max(s, d2, inv_dist), 1.0);
+  const double cmax = cos_theta_max(s, d2, inv_dist);
   const Frame frame = Frame::from_normal(axis * inv_dist);
   // square_to_uniform_cone, with sin θ kept.
   const Vec2 polar = mc::uniform_cone_polar(u.x, cmax);
@@ -150,7 +151,7 @@ double sphere_pdf_solid_angle(const SphereShape& s, Vec3 ref, Vec3 p_on) {
     return std::isfinite(pdf) ? pdf : 0.0;
   }
   const double d2 = length_squared(s.center - ref);
-  const double cmax = std::min(cos_theta_max(s, d2, 1.0 / std::sqrt(d2)), 1.0);
+  const double cmax = cos_theta_max(s, d2, 1.0 / std::sqrt(d2));
   return mc::uniform_cone_pdf_solid_angle(Vec3{0.0, 0.0, 1.0}, cmax);
 }
 

@@ -19,6 +19,9 @@ if(RULETA_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Nothing reads errno after a math call; without this, every std::sqrt carries a test and an
+# out-of-line call for negative arguments, and lane-wise roots cannot become sqrtpd.
+add_compile_options(-fno-math-errno)
 
 # Every dependency comes from Debian's packages (scripts/install-deps); nothing is downloaded.
 find_package(TBB REQUIRED)

@@ -38,10 +38,11 @@ constexpr Vec3 cross(Vec3 a, Vec3 b) {
 }
 constexpr double length_squared(Vec3 a) { return dot(a, a); }
 inline double length(Vec3 a) { return std::sqrt(dot(a, a)); }
-// a/|a|; the zero vector stays zero (no NaN).
+// a/|a|, as a·(1/|a|): one division instead of three (the divider is the scarce unit on a
+// path's vertex); the zero vector stays zero (no NaN).
 inline Vec3 normalize(Vec3 a) {
   const double l = length(a);
-  return l > 0.0 ? a / l : a;
+  return l > 0.0 ? a * (1.0 / l) : a;
 }
 inline Vec2 normalize(Vec2 a) {
   const double l = length(a);

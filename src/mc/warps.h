@@ -59,7 +59,9 @@ inline void sincos_quarter(double t, double& s, double& c) {
 // (Sterbenz), θ = (4v − q)·π/2 ∈ [−π/4, π/4], and φ = θ + q·π/2 turns (cos θ, sin θ) by q
 // quarter turns — swaps and sign changes, exact.
 inline void sincos_turn(double v, double& s, double& c) {
-  const double q = std::nearbyint(4.0 * v);
+  // round(4v) to nearest even by the 1.5·2⁵² trick (exact for |4v| < 2⁵¹): the baseline ISA has
+  // no roundsd, and nearbyint is a library call on the warps' dependent chain.
+  const double q = (4.0 * v + 0x1.8p52) - 0x1.8p52;
   double st, ct;
   sincos_quarter((4.0 * v - q) * (pi / 2.0), st, ct);
   const int k = static_cast<int>(q) & 3;

@@ -59,11 +59,23 @@ class PathIntegrator final : public Integrator {
       const Bsdf& bsdf = si.material->bsdf();
       const Vec3 wo = si.shading.to_local(si.wo);
       const LightSampleContext here{si.p, si.ng, si.ns};
-      if (use_light && bsdf.has_smooth_part()) L += beta * sample_light(si, bsdf, wo, here, sampler, stats);
+      NextEvent nee;
+      if (use_light && bsdf.has_smooth_part()) nee = next_event(si, bsdf, wo, here, sampler);
 
-      // Continue the walk by sampling the BSDF.
+      // Continue the walk by sampling the BSDF. It needs nothing of the light sample, so it is
+      // drawn before the shadow ray is traced: its dependent chain of arithmetic then runs
+      // beside the light sample's instead of after the shadow query (the same random numbers,
+      // in the same order, and the same image to the bit).
       const double u_lobe = sampler.get1d();
       const auto bs = bsdf.sample(wo, u_lobe, sampler.get2d(), TransportMode::radiance);
+      if (nee.valid) {
+        ++stats.rays;
+        ++stats.shadow_rays;
+        if (!scene_.occluded(nee.shadow))
+          L += beta * nee.contribution;
+        else if (s_.trace)
+          std::fprintf(s_.trace, "  light sample occluded\n");
+      }
       if (!bs || bs->weight.is_black()) break;
       beta *= bs->weight;
       pdf_bsdf = bs->pdf_solid_angle;
@@ -91,9 +103,15 @@ class PathIntegrator final : public Integrator {
     return w;
   }
 
-  // Next-event estimation: one light chosen ∝ power, one point on it.
-  Rgb sample_light(const SurfaceInteraction& si, const Bsdf& bsdf, Vec3 wo, const LightSampleContext& here,
-                   PixelSampler& sampler, PathStats& stats) const {
+  // Next-event estimation: one light chosen ∝ power, one point on it; what it adds to L
+  // (before β) if the shadow ray reaches the light unoccluded.
+  struct NextEvent {
+    bool valid = false;
+    Ray shadow;
+    Rgb contribution;
+  };
+  NextEvent next_event(const SurfaceInteraction& si, const Bsdf& bsdf, Vec3 wo, const LightSampleContext& here,
+                       PixelSampler& sampler) const {
     const double u_light = sampler.get1d();
     const Vec2 u = sampler.get2d();
     const auto chosen = scene_.light_sampler->sample(u_light);
@@ -106,10 +124,6 @@ class PathIntegrator final : public Integrator {
     const BsdfEval e = bsdf.evaluate(wo, wi, TransportMode::radiance);
     const Rgb f = e.f * std::abs(wi.z);
     if (f.is_black()) return {};
-    ++stats.rays;
-    ++stats.shadow_rays;
-    const Ray shadow = std::isinf(ls->distance) ? si.spawn_ray(ls->wi) : si.spawn_ray_to(ls->p_light);
-    if (scene_.occluded(shadow)) return {};
     const double p_light = chosen->pmf * ls->pdf_solid_angle;
     double w = 1.0;
     if (!ls->delta && s_.strategy == Strategy::mis)
@@ -118,7 +132,11 @@ class PathIntegrator final : public Integrator {
       std::fprintf(s_.trace, "  light sample: p (%.5g, %.5g, %.5g) pdf_light %.6g pdf_bsdf %.6g weight %.6g%s\n",
                    ls->p_light.x, ls->p_light.y, ls->p_light.z, p_light,
                    e.pdf, w, ls->delta ? " (delta light)" : "");
-    return f * ls->radiance * (w / p_light);
+    NextEvent ne;
+    ne.valid = true;
+    ne.shadow = std::isinf(ls->distance) ? si.spawn_ray(ls->wi) : si.spawn_ray_to(ls->p_light);
+    ne.contribution = f * ls->radiance * (w / p_light);
+    return ne;
   }
 
   const Scene& scene_;

@@ -18,14 +18,14 @@ Rgb checked_radiance(Rgb L, double scale) {
 DiffuseAreaLight::DiffuseAreaLight(const Triangle& triangle, Rgb L, double scale, bool twosided,
                                    TriangleSampling sampling)
     : is_sphere_(false), triangle_(prepare_triangle(triangle)), sampling_(sampling), Le_(checked_radiance(L, scale)),
-      twosided_(twosided), area_(triangle.area()) {
+      twosided_(twosided), area_(triangle.area()), inv_area_(1.0 / area_) {
   if (!(area_ > 0.0) || !std::isfinite(area_)) throw std::invalid_argument("diffuse area light: degenerate triangle");
   if (!twosided && triangle_.constant_normal) emitting_side_ = triangle_.oriented;
 }
 
 DiffuseAreaLight::DiffuseAreaLight(const SphereShape& sphere, Rgb L, double scale, bool twosided)
-    : is_sphere_(true), sphere_(sphere), Le_(checked_radiance(L, scale)), twosided_(twosided),
-      area_(sphere.area()) {
+    : is_sphere_(true), sphere_(prepare_sphere(sphere)), Le_(checked_radiance(L, scale)), twosided_(twosided),
+      area_(sphere.area()), inv_area_(1.0 / area_) {
   sphere.validate();
 }
 
@@ -55,7 +55,7 @@ double DiffuseAreaLight::pdf_solid_angle(Vec3 ref, Vec3 p_on) const {
 }
 
 ShapeSample DiffuseAreaLight::sample_area(Vec2 u) const {
-  return is_sphere_ ? sphere_sample_area(sphere_, u) : triangle_sample_area(triangle_, u);
+  return is_sphere_ ? sphere_sample_area(sphere_.shape, u) : triangle_sample_area(triangle_, u);
 }
 
 double DiffuseAreaLight::pdf_direction(Vec3 n, Vec3 w) const {
@@ -87,7 +87,7 @@ std::optional<LightLiSample> DiffuseAreaLight::sample_li(const LightSampleContex
   ls.distance = dist;
   ls.radiance = L;
   ls.pdf_solid_angle = s->pdf;
-  ls.pdf_emit_area = 1.0 / area_;
+  ls.pdf_emit_area = inv_area_;
   ls.pdf_emit_direction = pdf_direction(s->n, -wi);
   return ls;
 }
@@ -118,14 +118,14 @@ std::optional<LightLeSample> DiffuseAreaLight::sample_le(Vec2 u_position, Vec2 u
   le.ray = Ray{s.p + n_side * s.offset, w, kInfinity};
   le.n_light = s.n;
   le.radiance = Le_;
-  le.pdf_area = 1.0 / area_;
+  le.pdf_area = inv_area_;
   le.pdf_direction = pdf_direction(s.n, w);
   if (!(le.pdf_direction > 0.0)) return std::nullopt;
   return le;
 }
 
 LightLePdf DiffuseAreaLight::pdf_le(const Ray& ray, Vec3 n_light) const {
-  return {1.0 / area_, pdf_direction(n_light, normalize(ray.d))};
+  return {inv_area_, pdf_direction(n_light, normalize(ray.d))};
 }
 
 Rgb DiffuseAreaLight::power() const { return Le_ * (kPi * area_ * (twosided_ ? 2.0 : 1.0)); }

@@ -51,11 +51,11 @@ class DiffuseAreaLight final : public Light {
 
   bool is_sphere_;
   PreparedTriangle triangle_{};  // the triangle and what sampling it needs (prepare_triangle)
-  SphereShape sphere_{};
+  PreparedSphere sphere_{};
   TriangleSampling sampling_ = TriangleSampling::solid_angle;
   Rgb Le_;
   bool twosided_;
-  double area_;
+  double area_, inv_area_;  // inv_area_ = 1/area_, for the per-sample densities
   // One-sided triangle whose emitting side is the same at every point (no shading normals, or
   // vertex normals all on one side of the plane): that side's unit normal, so sample_li can
   // return at once for a reference point behind the light. Zero otherwise.

@@ -24,13 +24,14 @@ std::optional<HalfVector> half_vector(const TrowbridgeReitz& d, Vec3 wo, Vec3 wi
     wi = mirror_z(wi);
   }
   const Vec3 h = wo + wi;
-  if (length_squared(h) == 0.0) return std::nullopt;
-  return HalfVector{wo, wi, normalize(h)};
+  const double l2 = length_squared(h);
+  if (l2 == 0.0) return std::nullopt;
+  return HalfVector{wo, wi, h * (1.0 / std::sqrt(l2))};
 }
 }  // namespace
 
 ConductorBsdf::ConductorBsdf(Rgb eta, Rgb k, TrowbridgeReitz distribution)
-    : eta_(eta), k_(k), distribution_(distribution) {
+    : eta_(eta), k_(k), fresnel_(eta, k), distribution_(distribution) {
   for (int c = 0; c < 3; ++c) {
     if (!(eta[c] > 0.0) || !std::isfinite(eta[c]))
       throw std::invalid_argument("conductor eta must be finite and > 0 in every channel");
@@ -39,21 +40,29 @@ ConductorBsdf::ConductorBsdf(Rgb eta, Rgb k, TrowbridgeReitz distribution)
   }
 }
 
+// f = F D G/(4 cosθo cosθi), G = 1/(1 + Λ(ωo) + Λ(ωi)): one division.
 Rgb ConductorBsdf::f(Vec3 wo_, Vec3 wi_, TransportMode) const {
   const auto hv = half_vector(distribution_, wo_, wi_);
   if (!hv) return {};
   const auto [wo, wi, wm] = *hv;
-  const Rgb F = fresnel_conductor(dot(wo, wm), eta_, k_);
-  return F * (distribution_.D(wm) * distribution_.G(wo, wi) / (4.0 * wo.z * wi.z));
+  const double lo = distribution_.lambda(wo), li = distribution_.lambda(wi);
+  return fresnel_(dot(wo, wm)) * (distribution_.D(wm) / (4.0 * wo.z * wi.z * (1.0 + lo + li)));
 }
+
+namespace {
+// p(ωi | ω) = D_ω(ωm)/(4 ω·ωm) = G1(ω) D(ωm)/(4 cosθ): the visible-normal density's ω·ωm
+// cancels the reflection's Jacobian, so one division (ω on the upper side).
+double reflection_density(Vec3 w, Vec3 wm, double D, double lambda_w) {
+  if (!(dot(w, wm) > 0.0)) return 0.0;
+  return D / (4.0 * (1.0 + lambda_w) * w.z);
+}
+}  // namespace
 
 double ConductorBsdf::pdf_solid_angle(Vec3 wo_, Vec3 wi_, TransportMode) const {
   const auto hv = half_vector(distribution_, wo_, wi_);
   if (!hv) return 0.0;
   const auto [wo, wi, wm] = *hv;
-  const double c = dot(wo, wm);
-  if (!(c > 0.0)) return 0.0;
-  return distribution_.pdf_visible(wo, wm) / (4.0 * c);
+  return reflection_density(wo, wm, distribution_.D(wm), distribution_.lambda(wo));
 }
 
 BsdfEval ConductorBsdf::evaluate(Vec3 wo_, Vec3 wi_, TransportMode) const {
@@ -62,16 +71,9 @@ BsdfEval ConductorBsdf::evaluate(Vec3 wo_, Vec3 wi_, TransportMode) const {
   const auto [wo, wi, wm] = *hv;
   const double D = distribution_.D(wm), lo = distribution_.lambda(wo), li = distribution_.lambda(wi);
   BsdfEval e;
-  // f as in f(): F · D G / (4 cosθo cosθi), G = 1/(1 + Λ(ωo) + Λ(ωi)).
-  e.f = fresnel_conductor(dot(wo, wm), eta_, k_) * (D * (1.0 / (1.0 + lo + li)) / (4.0 * wo.z * wi.z));
-  // Each density as in pdf_solid_angle(): D_ω(ωm)/(4 ω·ωm).
-  auto density = [&](Vec3 w, double lambda_w) {
-    const double c = dot(w, wm);
-    if (!(c > 0.0)) return 0.0;
-    return TrowbridgeReitz::pdf_visible(w, wm, D, lambda_w) / (4.0 * c);
-  };
-  e.pdf = density(wo, lo);
-  e.pdf_reverse = density(wi, li);
+  e.f = fresnel_(dot(wo, wm)) * (D / (4.0 * wo.z * wi.z * (1.0 + lo + li)));  // as in f()
+  e.pdf = reflection_density(wo, wm, D, lo);
+  e.pdf_reverse = reflection_density(wi, wm, D, li);
   return e;
 }
 
@@ -82,7 +84,7 @@ std::optional<BsdfSample> ConductorBsdf::sample(Vec3 wo, double, Vec2 u, Transpo
   BsdfSample s;
   if (distribution_.effectively_smooth()) {
     s.wi = {-wo.x, -wo.y, wo.z};
-    s.weight = fresnel_conductor(wo.z, eta_, k_);
+    s.weight = fresnel_(wo.z);
     s.pdf_solid_angle = 1.0;
     s.specular = true;
   } else {
@@ -90,12 +92,12 @@ std::optional<BsdfSample> ConductorBsdf::sample(Vec3 wo, double, Vec2 u, Transpo
     const double c = dot(wo, wm);
     const Vec3 wi = reflect(wo, wm);
     if (!(wi.z > 0.0) || !(c > 0.0)) return std::nullopt;  // reflected below the horizon
-    const double pdf = distribution_.pdf_visible(wo, wm) / (4.0 * c);
+    const double lo = distribution_.lambda(wo), li = distribution_.lambda(wi);
+    const double pdf = reflection_density(wo, wm, distribution_.D(wm), lo);
     if (!(pdf > 0.0)) return std::nullopt;
     s.wi = wi;
-    // f|cosθi|/p = D G F/(4 cosθo) · 4(ωo·ωm) cosθo/(G1(ωo)(ωo·ωm) D) = F G/G1(ωo)
-    s.weight = fresnel_conductor(c, eta_, k_) *
-               (distribution_.G(wo, wi) / distribution_.G1(wo));
+    // f|cosθi|/p = F G/G1(ωo) = F (1 + Λ(ωo))/(1 + Λ(ωo) + Λ(ωi))
+    s.weight = fresnel_(c) * ((1.0 + lo) / (1.0 + lo + li));
     s.pdf_solid_angle = pdf;
   }
   if (below) s.wi = mirror_z(s.wi);

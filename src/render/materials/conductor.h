@@ -11,6 +11,7 @@
 #pragma once
 
 #include "render/bsdf.h"
+#include "render/materials/fresnel.h"
 #include "render/materials/microfacet.h"
 
 namespace ruleta::render {
@@ -34,6 +35,7 @@ class ConductorBsdf final : public Bsdf {
 
  private:
   Rgb eta_, k_;
+  ConductorFresnel fresnel_;
   TrowbridgeReitz distribution_;
 };
 

@@ -25,6 +25,9 @@ TrowbridgeReitz::TrowbridgeReitz(double alpha_x, double alpha_y) {
   smooth_ = std::max(alpha_x, alpha_y) < kSmoothAlpha;
   ax_ = std::max(alpha_x, kMinAlpha);
   ay_ = std::max(alpha_y, kMinAlpha);
+  inv_ax_ = 1.0 / ax_;
+  inv_ay_ = 1.0 / ay_;
+  inv_pi_axay_ = 1.0 / (kPi * ax_ * ay_);
 }
 
 double TrowbridgeReitz::D(Vec3 wm) const {
@@ -32,10 +35,10 @@ double TrowbridgeReitz::D(Vec3 wm) const {
   if (!(z > 0.0)) return 0.0;
   const double z2 = z * z;
   // tan²θ (cos²φ/αx² + sin²φ/αy²) = (x²/αx² + y²/αy²)/z²
-  const double xa = wm.x / ax_, ya = wm.y / ay_;
-  const double e = (xa * xa + ya * ya) / z2;
-  const double s = 1.0 + e;
-  return 1.0 / (kPi * ax_ * ay_ * z2 * z2 * s * s);
+  // D = 1/(π αx αy z⁴ (1 + e)²) with z²(1 + e) = z² + x²/αx² + y²/αy²: one division.
+  const double xa = wm.x * inv_ax_, ya = wm.y * inv_ay_;
+  const double zs = z2 + (xa * xa + ya * ya);
+  return inv_pi_axay_ / (zs * zs);
 }
 
 double TrowbridgeReitz::lambda(Vec3 w) const {
@@ -64,10 +67,19 @@ double TrowbridgeReitz::pdf_visible(Vec3 w, Vec3 wm, double D_wm, double lambda_
 Vec3 TrowbridgeReitz::sample_visible(Vec3 w, Vec2 u) const {
   const Vec3 up = w.z >= 0.0 ? w : -w;
   // 1. Stretch ω to the configuration of the unit-roughness (hemispherical) distribution.
-  const Vec3 vh = normalize(Vec3{ax_ * up.x, ay_ * up.y, up.z});
-  // 2. Orthonormal basis (t1, t2, vh), t1 in the tangent plane.
-  const double lensq = vh.x * vh.x + vh.y * vh.y;
-  const Vec3 t1 = lensq > 0.0 ? Vec3{-vh.y, vh.x, 0.0} / std::sqrt(lensq) : Vec3{1.0, 0.0, 0.0};
+  // 2. Orthonormal basis (t1, t2, vh), t1 in the tangent plane: t1 ∝ (−v_y, v_x, 0) of the
+  //    stretched v itself, so both normalisations share one division, 1/(|v| |v_xy|).
+  const Vec3 v{ax_ * up.x, ay_ * up.y, up.z};
+  const double lensq = v.x * v.x + v.y * v.y;
+  const double len = std::sqrt(lensq + v.z * v.z), len_xy = std::sqrt(lensq);
+  Vec3 vh, t1{1.0, 0.0, 0.0};
+  if (lensq > 0.0) {
+    const double inv = 1.0 / (len * len_xy);
+    vh = v * (inv * len_xy);
+    t1 = Vec3{-v.y, v.x, 0.0} * (inv * len);
+  } else {
+    vh = v * (1.0 / len);
+  }
   const Vec3 t2 = cross(vh, t1);
   // 3. A uniform disk point, its t2 coordinate squeezed onto the projection of the visible
   //    hemisphere (half disk below t2 = 0 scaled by (1 + vh.z)/2).

@@ -50,6 +50,7 @@ class TrowbridgeReitz {
 
  private:
   double ax_, ay_;
+  double inv_ax_, inv_ay_, inv_pi_axay_;  // 1/αx, 1/αy, 1/(π αx αy): D without three divisions
   bool smooth_;
 };
 

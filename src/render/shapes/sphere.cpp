@@ -95,17 +95,36 @@ bool sphere_contains(const SphereShape& s, Vec3 ref) {
   return length_squared(ref - s.center) <= s.radius * s.radius * (1.0 + 0x1p-24);
 }
 
+PreparedSphere prepare_sphere(const SphereShape& s) {
+  PreparedSphere p;
+  p.shape = s;
+  p.r2 = s.radius * s.radius;
+  p.inv_radius = 1.0 / s.radius;
+  p.inv_two_pi_r2 = 1.0 / (2.0 * kPi * p.r2);
+  p.offset = s.offset();
+  return p;
+}
+
 namespace {
-// cos θmax = √(d² − r²)/d of the visible cone from an outside point at squared distance d2,
-// with inv_dist = 1/d: the root of d² − r² runs beside the one of d² instead of after it, and
-// the product is kept ≤ 1 against rounding (the sampler and its pdf form it alike, so they
-// agree to the bit).
-double cos_theta_max(const SphereShape& s, double d2, double inv_dist) {
-  return std::min(std::sqrt(std::max(0.0, d2 - s.radius * s.radius)) * inv_dist, 1.0);
+// The visible cone from an outside point at squared distance d² = d2 and distance d = dist:
+// sin²θmax = r²/d², and its cap height h = 1 − cos θmax = r²/g with g = d² + d·√(d² − r²) —
+// the same number without the cancellation of 1 − cos θmax in small cones, and its root runs
+// beside the one of d². 0 < h < 1; the density 1/(2πh) = g/(2πr²) needs no division. The
+// sampler and its pdf form g alike, so they agree to the bit.
+double cone_g(const PreparedSphere& s, double d2, double dist) {
+  return d2 + dist * std::sqrt(std::max(0.0, d2 - s.r2));
 }
 }  // namespace
 
 std::optional<ShapeSample> sphere_sample_solid_angle(const SphereShape& s, Vec3 ref, Vec2 u) {
+  return sphere_sample_solid_angle(prepare_sphere(s), ref, u);
+}
+double sphere_pdf_solid_angle(const SphereShape& s, Vec3 ref, Vec3 p_on) {
+  return sphere_pdf_solid_angle(prepare_sphere(s), ref, p_on);
+}
+
+std::optional<ShapeSample> sphere_sample_solid_angle(const PreparedSphere& ps, Vec3 ref, Vec2 u) {
+  const SphereShape& s = ps.shape;
   if (sphere_contains(s, ref)) {
     ShapeSample smp = sphere_sample_area(s, u);
     const Vec3 d = smp.p - ref;
@@ -116,32 +135,43 @@ std::optional<ShapeSample> sphere_sample_solid_angle(const SphereShape& s, Vec3 
     if (!std::isfinite(smp.pdf)) return std::nullopt;
     return smp;
   }
-  // One dependent chain, kept short: 1/d by one square root and one division (d and the axis
-  // follow by products, cos θmax by a root beside it), sin θ taken from the cone warp's own
-  // terms, w left as the frame gives it (orthonormal frame, unit local direction: unit up to
-  // rounding), and p where the ray along w meets the sphere, not reprojected.
+  // Uniform in the cone of half-angle θmax about the axis A = c − ref, with two divisions (the
+  // divide/root unit is what a path's vertex runs short of): the cap height h = r²/g, and
+  // x = 1/(d e) with e = σd + A_z, which gives both 1/d = x e and the frame's −1/(σ + n_z) =
+  // −d² x (Duff et al. 2017's basis about n = A/d; σ = sign A_z, so |e| ≥ d).
+  // With t = u_x·h: cos θ = 1 − t, sin θ = √(t(2 − t)); the near intersection along w is
+  // ds = d cos θ − √(r² − d² sin²θ), and r²/d² − sin²θ = h(1 − u_x)(2 − h(1 + u_x)) exactly
+  // (r²/d² = h(2 − h)), a product of positive factors: no cancellation at the cone's edge.
   const Vec3 axis = s.center - ref;
   const double d2 = length_squared(axis);
-  const double inv_dist = 1.0 / std::sqrt(d2);
-  const double dist = d2 * inv_dist;
-  const double cmax = cos_theta_max(s, d2, inv_dist);
-  const Frame frame = Frame::from_normal(axis * inv_dist);
-  // square_to_uniform_cone, with sin θ kept.
-  const Vec2 polar = mc::uniform_cone_polar(u.x, cmax);
-  const double z = polar.x, sin_theta = polar.y;
-  const Vec3 w = frame.to_world(mc::warp_detail::direction(z, sin_theta, u.y));
-  // Near intersection along w: ds = d cos θ − √(r² − d² sin²θ) (the product form: accurate).
-  const double under = std::max(0.0, (s.radius - dist * sin_theta) * (s.radius + dist * sin_theta));
-  const double ds = dist * z - std::sqrt(under);
+  const double dist = std::sqrt(d2);
+  const double g = cone_g(ps, d2, dist);
+  const double h = ps.r2 / g;
+  const double sign = std::copysign(1.0, axis.z);
+  const double e = sign * dist + axis.z;
+  const double x = 1.0 / (dist * e);
+  const double fa = -d2 * x;
+  const Vec3 n = axis * (x * e);
+  const double fb = n.x * n.y * fa;
+  const Vec3 ts{1.0 + sign * n.x * n.x * fa, sign * fb, -sign * n.x}, tb{fb, sign + n.y * n.y * fa, -n.y};
+
+  const double t = u.x * h;
+  const double z = 1.0 - t;
+  const double sin_theta = std::sqrt(t * (2.0 - t));
+  const double near = std::sqrt(h * (1.0 - u.x) * (2.0 - h * (1.0 + u.x)));
+  const Vec3 local = mc::warp_detail::direction(z, sin_theta, u.y);
+  const Vec3 w = ts * local.x + tb * local.y + n * local.z;
+  const double ds = dist * (z - near);
   // p on the sphere up to rounding (|p − c| = r to ~ε·d/r relative, far below the offset that
   // moves a shadow ray's end off it), so the normal needs no root: (p − c)/r.
   const Vec3 p = ref + w * ds;
-  const Vec3 outward = (p - s.center) * (1.0 / s.radius);
-  return ShapeSample{p, s.reverse_orientation ? -outward : outward, s.offset(),
-                     mc::uniform_cone_pdf_solid_angle(Vec3{0.0, 0.0, 1.0}, cmax), w, ds > 0.0 ? ds : 0.0};
+  const Vec3 outward = (p - s.center) * ps.inv_radius;
+  return ShapeSample{p, s.reverse_orientation ? -outward : outward, ps.offset, g * ps.inv_two_pi_r2, w,
+                     ds > 0.0 ? ds : 0.0};
 }
 
-double sphere_pdf_solid_angle(const SphereShape& s, Vec3 ref, Vec3 p_on) {
+double sphere_pdf_solid_angle(const PreparedSphere& ps, Vec3 ref, Vec3 p_on) {
+  const SphereShape& s = ps.shape;
   if (sphere_contains(s, ref)) {
     const Vec3 d = p_on - ref;
     const double d2 = length_squared(d);
@@ -151,8 +181,7 @@ double sphere_pdf_solid_angle(const SphereShape& s, Vec3 ref, Vec3 p_on) {
     return std::isfinite(pdf) ? pdf : 0.0;
   }
   const double d2 = length_squared(s.center - ref);
-  const double cmax = cos_theta_max(s, d2, 1.0 / std::sqrt(d2));
-  return mc::uniform_cone_pdf_solid_angle(Vec3{0.0, 0.0, 1.0}, cmax);
+  return cone_g(ps, d2, std::sqrt(d2)) * ps.inv_two_pi_r2;
 }
 
 }  // namespace ruleta::render

@@ -57,4 +57,15 @@ bool sphere_contains(const SphereShape& s, Vec3 ref);
 std::optional<ShapeSample> sphere_sample_solid_angle(const SphereShape& s, Vec3 ref, Vec2 u);
 double sphere_pdf_solid_angle(const SphereShape& s, Vec3 ref, Vec3 p_on);
 
+// A sphere with the constants of its solid-angle sampler (r², 1/r, 1/(2πr²), the offset), so a
+// light's per-sample work needs no division by them; the same samples and densities as the
+// SphereShape forms above, which prepare one per call.
+struct PreparedSphere {
+  SphereShape shape;
+  double r2 = 1.0, inv_radius = 1.0, inv_two_pi_r2 = 1.0, offset = 0.0;
+};
+PreparedSphere prepare_sphere(const SphereShape& s);
+std::optional<ShapeSample> sphere_sample_solid_angle(const PreparedSphere& s, Vec3 ref, Vec2 u);
+double sphere_pdf_solid_angle(const PreparedSphere& s, Vec3 ref, Vec3 p_on);
+
 }  // namespace ruleta::render

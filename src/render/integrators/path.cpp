@@ -27,6 +27,9 @@ class PathIntegrator final : public Integrator {
     bool specular_bounce = false;
     double eta_scale = 1.0, pdf_bsdf = 0.0;
     LightSampleContext previous{};
+    Ray shadow;      // the light sample's shadow ray, and
+    Rgb nee_value;   // what it adds to L (before β) if unoccluded; kept out of the loop, so
+                     // they are not zeroed at every vertex
     const bool use_light = s_.strategy != Strategy::bsdf, use_bsdf = s_.strategy != Strategy::light;
 
     for (int depth = 0;; ++depth) {
@@ -59,8 +62,7 @@ class PathIntegrator final : public Integrator {
       const Bsdf& bsdf = si.material->bsdf();
       const Vec3 wo = si.shading.to_local(si.wo);
       const LightSampleContext here{si.p, si.ng, si.ns};
-      NextEvent nee;
-      if (use_light && bsdf.has_smooth_part()) nee = next_event(si, bsdf, wo, here, sampler);
+      const bool nee = use_light && bsdf.has_smooth_part() && next_event(si, bsdf, wo, here, sampler, shadow, nee_value);
 
       // Continue the walk by sampling the BSDF. It needs nothing of the light sample, so it is
       // drawn before the shadow ray is traced: its dependent chain of arithmetic then runs
@@ -68,11 +70,11 @@ class PathIntegrator final : public Integrator {
       // in the same order, and the same image to the bit).
       const double u_lobe = sampler.get1d();
       const auto bs = bsdf.sample(wo, u_lobe, sampler.get2d(), TransportMode::radiance);
-      if (nee.valid) {
+      if (nee) {
         ++stats.rays;
         ++stats.shadow_rays;
-        if (!scene_.occluded(nee.shadow))
-          L += beta * nee.contribution;
+        if (!scene_.occluded(shadow))
+          L += beta * nee_value;
         else if (s_.trace)
           std::fprintf(s_.trace, "  light sample occluded\n");
       }
@@ -103,40 +105,32 @@ class PathIntegrator final : public Integrator {
     return w;
   }
 
-  // Next-event estimation: one light chosen ∝ power, one point on it; what it adds to L
-  // (before β) if the shadow ray reaches the light unoccluded.
-  struct NextEvent {
-    bool valid = false;
-    Ray shadow;
-    Rgb contribution;
-  };
-  NextEvent next_event(const SurfaceInteraction& si, const Bsdf& bsdf, Vec3 wo, const LightSampleContext& here,
-                       PixelSampler& sampler) const {
+  // Next-event estimation: one light chosen ∝ power, one point on it. False when it adds
+  // nothing; otherwise the shadow ray, and what it adds to L (before β) if that is unoccluded.
+  bool next_event(const SurfaceInteraction& si, const Bsdf& bsdf, Vec3 wo, const LightSampleContext& here,
+                  PixelSampler& sampler, Ray& shadow, Rgb& value) const {
     const double u_light = sampler.get1d();
     const Vec2 u = sampler.get2d();
     const auto chosen = scene_.light_sampler->sample(u_light);
-    if (!chosen) return {};
+    if (!chosen) return false;
     const auto ls = chosen->light->sample_li(here, u);
-    if (!ls || !(ls->pdf_solid_angle > 0.0) || ls->radiance.is_black()) return {};
+    if (!ls || !(ls->pdf_solid_angle > 0.0) || ls->radiance.is_black()) return false;
     const Vec3 wi = si.shading.to_local(ls->wi);
     // f and its density in one call (the BSDFs that override evaluate share D, Λ, … between
     // them; the same values as f and pdf_solid_angle).
     const BsdfEval e = bsdf.evaluate(wo, wi, TransportMode::radiance);
     const Rgb f = e.f * std::abs(wi.z);
-    if (f.is_black()) return {};
+    if (f.is_black()) return false;
     const double p_light = chosen->pmf * ls->pdf_solid_angle;
-    double w = 1.0;
-    if (!ls->delta && s_.strategy == Strategy::mis)
-      w = mis_weight(s_.heuristic, p_light, e.pdf);
+    const bool weighted = !ls->delta && s_.strategy == Strategy::mis;
+    const double w_over_p = weighted ? mis_weight_over_pdf(s_.heuristic, p_light, e.pdf) : 1.0 / p_light;
     if (s_.trace)
       std::fprintf(s_.trace, "  light sample: p (%.5g, %.5g, %.5g) pdf_light %.6g pdf_bsdf %.6g weight %.6g%s\n",
                    ls->p_light.x, ls->p_light.y, ls->p_light.z, p_light,
-                   e.pdf, w, ls->delta ? " (delta light)" : "");
-    NextEvent ne;
-    ne.valid = true;
-    ne.shadow = std::isinf(ls->distance) ? si.spawn_ray(ls->wi) : si.spawn_ray_to(ls->p_light);
-    ne.contribution = f * ls->radiance * (w / p_light);
-    return ne;
+                   e.pdf, w_over_p * p_light, ls->delta ? " (delta light)" : "");
+    shadow = std::isinf(ls->distance) ? si.spawn_ray(ls->wi) : si.spawn_ray_to(ls->p_light);
+    value = f * ls->radiance * w_over_p;
+    return true;
   }
 
   const Scene& scene_;

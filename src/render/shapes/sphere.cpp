@@ -31,18 +31,19 @@ void SphereShape::validate() const {
 
 std::optional<double> intersect(const SphereShape& s, const Ray& ray) {
   // |f + t d|² = r² with f = o − c:  a t² + 2h t + c0 = 0, a = d·d, h = f·d, c0 = f·f − r².
-  // The discriminant h² − a c0 = a (r² − |m|²) with m = f − d h/a the closest-approach
-  // vector, formed as a (r − |m|)(r + |m|) (no cancellation for distant origins); c0 as
-  // (|f| − r)(|f| + r) (no cancellation for origins on the sphere). Roots: q = −h − sgn(h)√Δ,
-  // t = q/a and c0/q (Numerical Recipes' stable pair).
+  // The discriminant h² − a c0 = a r² − |f × d|² (Lagrange's identity; |f × d|²/a = |m|², m the
+  // closest-approach vector), formed as (r√a − |f×d|)(r√a + |f×d|): no cancellation for distant
+  // origins, and the miss test |f×d|² > a r² needs no division. c0 as (|f| − r)(|f| + r): no
+  // cancellation for origins on the sphere. Roots: q = −h − sgn(h)√Δ, t = q/a and c0/q
+  // (Numerical Recipes' stable pair), both from the one division 1/(a q).
   const Vec3 f = ray.o - s.center;
   const double a = dot(ray.d, ray.d);
   const double h = dot(f, ray.d);
-  const Vec3 m = f - ray.d * (h / a);
-  const double m2 = dot(m, m);
-  if (m2 > s.radius * s.radius) return std::nullopt;  // the line misses the sphere
-  const double lm = std::sqrt(m2);
-  const double disc = a * (s.radius - lm) * (s.radius + lm);
+  const Vec3 fd = cross(f, ray.d);
+  const double x2 = dot(fd, fd);
+  if (x2 > s.radius * s.radius * a) return std::nullopt;  // the line misses the sphere
+  const double ra = s.radius * std::sqrt(a), x = std::sqrt(x2);
+  const double disc = (ra - x) * (ra + x);
   if (disc < 0.0) return std::nullopt;
   const double lf = length(f);
   const double c0 = (lf - s.radius) * (lf + s.radius);
@@ -52,8 +53,9 @@ std::optional<double> intersect(const SphereShape& s, const Ray& ray) {
   if (q == 0.0) {
     t0 = t1 = -h / a;
   } else {
-    t0 = q / a;
-    t1 = c0 / q;
+    const double inv = 1.0 / (a * q);
+    t0 = (q * q) * inv;
+    t1 = (c0 * a) * inv;
   }
   if (t0 > t1) std::swap(t0, t1);
   if (t0 > 0.0 && t0 < ray.tmax) return t0;
@@ -61,27 +63,30 @@ std::optional<double> intersect(const SphereShape& s, const Ray& ray) {
   return std::nullopt;
 }
 
+// Every member is initialised once, by designated initialisers (a default-constructed
+// interaction filled in afterwards is zeroed first by a `rep stos`, as in triangle_interaction).
 SurfaceInteraction sphere_interaction(const SphereShape& s, const Ray& ray, double t) {
-  SurfaceInteraction si;
   const Vec3 outward = unit(ray.at(t) - s.center);
-  si.p = s.center + outward * s.radius;
-  si.ng = s.reverse_orientation ? -outward : outward;
-  si.ns = si.ng;
+  const Vec3 p = s.center + outward * s.radius;
+  const Vec3 ng = s.reverse_orientation ? -outward : outward;
   const double inv_len = 1.0 / std::sqrt(dot(ray.d, ray.d));
-  si.t = dot(si.p - ray.o, ray.d) * (inv_len * inv_len);
-  si.wo = -ray.d * inv_len;
   double phi = std::atan2(outward.y, outward.x);
   if (phi < 0.0) phi += 2.0 * kPi;
   const double theta = std::acos(std::clamp(outward.z, -1.0, 1.0));
-  si.uv = {phi / (2.0 * kPi), theta / kPi};
-  // dp/du ∝ (−y, x, 0): along increasing φ (undefined at the poles; from_normal_tangent falls
-  // back to an arbitrary frame there).
-  si.shading = Frame::from_normal_tangent(si.ns, Vec3{-outward.y, outward.x, 0.0});
-  si.offset = s.offset();
-  si.material = s.material;
-  si.area_light = s.emitter;
-  si.primitive = 0;
-  return si;
+  return SurfaceInteraction{.p = p,
+                            .ng = ng,
+                            .ns = ng,
+                            // dp/du ∝ (−y, x, 0): along increasing φ (undefined at the poles;
+                            // from_normal_tangent falls back to an arbitrary frame there).
+                            .shading = Frame::from_normal_tangent(ng, Vec3{-outward.y, outward.x, 0.0}),
+                            .uv = {phi / (2.0 * kPi), theta / kPi},
+                            .wo = -ray.d * inv_len,
+                            .t = dot(p - ray.o, ray.d) * (inv_len * inv_len),
+                            .offset = s.offset(),
+                            .material = s.material,
+                            .area_light = s.emitter,
+                            .geometry = -1,
+                            .primitive = 0};
 }
 
 ShapeSample sphere_sample_area(const SphereShape& s, Vec2 u) {

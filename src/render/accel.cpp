@@ -93,7 +93,7 @@ void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
   const auto* s = static_cast<const SphereShape*>(args->geometryUserPtr);
   auto* qc = reinterpret_cast<QueryContext*>(args->context);
   auto* ray = reinterpret_cast<RTCRay*>(args->ray);
-  if (intersect(*s, *qc->ray)) ray->tfar = -std::numeric_limits<float>::infinity();
+  if (segment_meets_sphere(*s, *qc->ray)) ray->tfar = -std::numeric_limits<float>::infinity();
 }
 
 RTCRay to_embree(const Ray& r) {

@@ -276,6 +276,34 @@ TEST(Sphere, IntersectionFromOutsideAndInside) {
   EXPECT_NEAR(*t, 1e5 - 1e-3, 1e-9);
 }
 
+// segment_meets_sphere (occlusion) answers as intersect() does: on shadow segments from random
+// points toward the sphere's near points, ended at the light sampler's offset (the case its
+// fast test settles), on segments through the sphere, and on ones ending inside it or just
+// short of it.
+TEST(Sphere, SegmentTestAgreesWithIntersection) {
+  mc::RandomStream rng(11, 0);
+  int hits = 0, misses = 0;
+  for (double scale : {1.0, 1e4}) {
+    const SphereShape s{Vec3{0.3, -0.2, 0.5} * scale, 0.7 * scale};
+    for (int i = 0; i < 20000; ++i) {
+      const Vec3 o = s.center + mc::square_to_uniform_sphere({rng.uniform(), rng.uniform()}) *
+                                    (s.radius * (1.0 + 4.0 * rng.uniform()) + 1e-3 * scale);
+      const auto smp = render::sphere_sample_solid_angle(s, o, {rng.uniform(), rng.uniform()});
+      ASSERT_TRUE(smp);
+      const Vec3 end = smp->p + smp->n * smp->offset;  // a shadow ray's end, as sample_li offsets it
+      const double k = rng.uniform();
+      const Vec3 target = k < 0.5 ? end : s.center + (end - s.center) * (0.2 + 1.6 * rng.uniform());
+      for (const Ray& r : {Ray{o, end - o, 1.0 - 1e-6}, Ray{o, target - o, 1.0 - 1e-6}, Ray{o, target - o, 3.0}}) {
+        const bool expected = render::intersect(s, r).has_value();
+        ASSERT_EQ(render::segment_meets_sphere(s, r), expected) << "scale " << scale << " i " << i;
+        (expected ? hits : misses) += 1;
+      }
+    }
+  }
+  EXPECT_GT(hits, 10000);
+  EXPECT_GT(misses, 10000);
+}
+
 TEST(Sphere, InteractionNormalAndUv) {
   SphereShape s{{0, 0, 0}, 2.0};
   auto si = hit_sphere(s, {0, -5, 0}, {0, 1, 0});

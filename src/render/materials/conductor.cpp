@@ -40,40 +40,51 @@ ConductorBsdf::ConductorBsdf(Rgb eta, Rgb k, TrowbridgeReitz distribution)
   }
 }
 
-// f = F D G/(4 cosθo cosθi), G = 1/(1 + Λ(ωo) + Λ(ωi)): one division.
+namespace {
+// The rough lobe's terms for a pair on the upper side with half vector ωm, with 1/D = π αx αy
+// (z² + …)² (no division), G = 1/(1 + Λo + Λi) and the visible-normal densities
+// p(ωi | ω) = D_ω(ωm)/(4 ω·ωm) = G1(ω) D/(4 cosθ) (ω·ωm cancels the reflection's Jacobian):
+//   f/F = D G/(4 cosθo cosθi) = 1/a,  a = (4/D) cosθo cosθi (1 + Λo + Λi);
+//   p(ωi | ωo) = 1/b, b = (4/D)(1 + Λo) cosθo;   p(ωo | ωi) = 1/c, c = (4/D)(1 + Λi) cosθi;
+// the last two from the one division 1/(b c). f(), pdf_solid_angle() and evaluate() all take
+// them from here, so evaluate() equals the separate calls to the bit.
+struct RoughTerms {
+  double f_over_F = 0.0, pdf = 0.0, pdf_reverse = 0.0;
+};
+RoughTerms rough_terms(const TrowbridgeReitz& d, Vec3 wo, Vec3 wi, Vec3 wm) {
+  if (!(dot(wo, wm) > 0.0) || !(dot(wi, wm) > 0.0) || !(wm.z > 0.0)) return {};
+  double lo, li;
+  d.lambda_pair(wo, wi, lo, li);
+  const double x = 4.0 * d.inv_D(wm);
+  const double a = x * wo.z * wi.z * (1.0 + lo + li), b = x * (1.0 + lo) * wo.z, c = x * (1.0 + li) * wi.z;
+  const double inv_bc = 1.0 / (b * c);
+  return {1.0 / a, c * inv_bc, b * inv_bc};
+}
+}  // namespace
+
 Rgb ConductorBsdf::f(Vec3 wo_, Vec3 wi_, TransportMode) const {
   const auto hv = half_vector(distribution_, wo_, wi_);
   if (!hv) return {};
   const auto [wo, wi, wm] = *hv;
-  const double lo = distribution_.lambda(wo), li = distribution_.lambda(wi);
-  return fresnel_(dot(wo, wm)) * (distribution_.D(wm) / (4.0 * wo.z * wi.z * (1.0 + lo + li)));
+  return fresnel_(dot(wo, wm)) * rough_terms(distribution_, wo, wi, wm).f_over_F;
 }
-
-namespace {
-// p(ωi | ω) = D_ω(ωm)/(4 ω·ωm) = G1(ω) D(ωm)/(4 cosθ): the visible-normal density's ω·ωm
-// cancels the reflection's Jacobian, so one division (ω on the upper side).
-double reflection_density(Vec3 w, Vec3 wm, double D, double lambda_w) {
-  if (!(dot(w, wm) > 0.0)) return 0.0;
-  return D / (4.0 * (1.0 + lambda_w) * w.z);
-}
-}  // namespace
 
 double ConductorBsdf::pdf_solid_angle(Vec3 wo_, Vec3 wi_, TransportMode) const {
   const auto hv = half_vector(distribution_, wo_, wi_);
   if (!hv) return 0.0;
   const auto [wo, wi, wm] = *hv;
-  return reflection_density(wo, wm, distribution_.D(wm), distribution_.lambda(wo));
+  return rough_terms(distribution_, wo, wi, wm).pdf;
 }
 
 BsdfEval ConductorBsdf::evaluate(Vec3 wo_, Vec3 wi_, TransportMode) const {
   const auto hv = half_vector(distribution_, wo_, wi_);
   if (!hv) return {};
   const auto [wo, wi, wm] = *hv;
-  const double D = distribution_.D(wm), lo = distribution_.lambda(wo), li = distribution_.lambda(wi);
+  const RoughTerms r = rough_terms(distribution_, wo, wi, wm);
   BsdfEval e;
-  e.f = fresnel_(dot(wo, wm)) * (D / (4.0 * wo.z * wi.z * (1.0 + lo + li)));  // as in f()
-  e.pdf = reflection_density(wo, wm, D, lo);
-  e.pdf_reverse = reflection_density(wi, wm, D, li);
+  e.f = fresnel_(dot(wo, wm)) * r.f_over_F;
+  e.pdf = r.pdf;
+  e.pdf_reverse = r.pdf_reverse;
   return e;
 }
 
@@ -92,12 +103,16 @@ std::optional<BsdfSample> ConductorBsdf::sample(Vec3 wo, double, Vec2 u, Transpo
     const double c = dot(wo, wm);
     const Vec3 wi = reflect(wo, wm);
     if (!(wi.z > 0.0) || !(c > 0.0)) return std::nullopt;  // reflected below the horizon
-    const double lo = distribution_.lambda(wo), li = distribution_.lambda(wi);
-    const double pdf = reflection_density(wo, wm, distribution_.D(wm), lo);
-    if (!(pdf > 0.0)) return std::nullopt;
+    // p = 1/b as in rough_terms, and f|cosθi|/p = F G/G1(ωo) = F (1 + Λo)/g with
+    // g = 1 + Λo + Λi: both from the one division 1/(b g).
+    double lo, li;
+    distribution_.lambda_pair(wo, wi, lo, li);
+    const double g = 1.0 + lo + li, b = 4.0 * distribution_.inv_D(wm) * (1.0 + lo) * wo.z;
+    const double inv = 1.0 / (b * g);
+    const double pdf = g * inv;
+    if (!(pdf > 0.0) || !std::isfinite(pdf)) return std::nullopt;
     s.wi = wi;
-    // f|cosθi|/p = F G/G1(ωo) = F (1 + Λ(ωo))/(1 + Λ(ωo) + Λ(ωi))
-    s.weight = fresnel_(c) * ((1.0 + lo) / (1.0 + lo + li));
+    s.weight = fresnel_(c) * ((1.0 + lo) * b * inv);
     s.pdf_solid_angle = pdf;
   }
   if (below) s.wi = mirror_z(s.wi);

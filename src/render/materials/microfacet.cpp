@@ -27,18 +27,39 @@ TrowbridgeReitz::TrowbridgeReitz(double alpha_x, double alpha_y) {
   ay_ = std::max(alpha_y, kMinAlpha);
   inv_ax_ = 1.0 / ax_;
   inv_ay_ = 1.0 / ay_;
-  inv_pi_axay_ = 1.0 / (kPi * ax_ * ay_);
+  pi_axay_ = kPi * ax_ * ay_;
+  inv_pi_axay_ = 1.0 / pi_axay_;
 }
 
 double TrowbridgeReitz::D(Vec3 wm) const {
   const double z = wm.z;
   if (!(z > 0.0)) return 0.0;
   const double z2 = z * z;
-  // tan²θ (cos²φ/αx² + sin²φ/αy²) = (x²/αx² + y²/αy²)/z²
-  // D = 1/(π αx αy z⁴ (1 + e)²) with z²(1 + e) = z² + x²/αx² + y²/αy²: one division.
+  // D = 1/(π αx αy z⁴ (1 + e)²), e = tan²θ (cos²φ/αx² + sin²φ/αy²) = (x²/αx² + y²/αy²)/z², and
+  // z²(1 + e) = z² + x²/αx² + y²/αy²: one division.
   const double xa = wm.x * inv_ax_, ya = wm.y * inv_ay_;
   const double zs = z2 + (xa * xa + ya * ya);
   return inv_pi_axay_ / (zs * zs);
+}
+
+double TrowbridgeReitz::inv_D(Vec3 wm) const {
+  const double z = wm.z;
+  if (!(z > 0.0)) return kInfinity;
+  const double xa = wm.x * inv_ax_, ya = wm.y * inv_ay_;
+  const double zs = z * z + (xa * xa + ya * ya);
+  return pi_axay_ * (zs * zs);
+}
+
+void TrowbridgeReitz::lambda_pair(Vec3 a, Vec3 b, double& lambda_a, double& lambda_b) const {
+  using V2 = double __attribute__((vector_size(16)));
+  const V2 z2{a.z * a.z, b.z * b.z};
+  const V2 xa{ax_ * a.x, ax_ * b.x}, ya{ay_ * a.y, ay_ * b.y};
+  const V2 t = (xa * xa + ya * ya) / z2;
+  const V2 u = 1.0 + t;
+  const V2 r{std::sqrt(u[0]), std::sqrt(u[1])};  // sqrtpd
+  const V2 l = 0.5 * (r - 1.0);
+  lambda_a = z2[0] == 0.0 ? kInfinity : l[0];
+  lambda_b = z2[1] == 0.0 ? kInfinity : l[1];
 }
 
 double TrowbridgeReitz::lambda(Vec3 w) const {

@@ -39,6 +39,11 @@ class TrowbridgeReitz {
   double lambda(Vec3 w) const;
   double G1(Vec3 w) const { return 1.0 / (1.0 + lambda(w)); }
   double G(Vec3 wo, Vec3 wi) const { return 1.0 / (1.0 + lambda(wo) + lambda(wi)); }
+  // Λ(a) and Λ(b) together, as the two lanes of one division and one root (the same bits as
+  // lambda() of each: IEEE division and root are exact per lane).
+  void lambda_pair(Vec3 a, Vec3 b, double& lambda_a, double& lambda_b) const;
+  // 1/D(ωm) = π αx αy (z² + x²/αx² + y²/αy²)², without a division (∞ for ωm.z ≤ 0).
+  double inv_D(Vec3 wm) const;
 
   // D_ω(ωm) = G1(ω) max(0, ω⁺·ωm) D(ωm)/|cosθ| with ω⁺ = ω mirrored to z ≥ 0; per unit solid
   // angle of ωm. This is the density sample_visible draws ωm with.
@@ -50,7 +55,7 @@ class TrowbridgeReitz {
 
  private:
   double ax_, ay_;
-  double inv_ax_, inv_ay_, inv_pi_axay_;  // 1/αx, 1/αy, 1/(π αx αy): D without three divisions
+  double inv_ax_, inv_ay_, inv_pi_axay_, pi_axay_;  // 1/αx, 1/αy, 1/(π αx αy), π αx αy
   bool smooth_;
 };
 

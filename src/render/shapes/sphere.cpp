@@ -63,6 +63,22 @@ std::optional<double> intersect(const SphereShape& s, const Ray& ray) {
   return std::nullopt;
 }
 
+bool segment_meets_sphere(const SphereShape& s, const Ray& ray) {
+  // |f + t d − …|² decreases along the ray while t < −h/a (h = f·d, a = d·d). When −h ≥ a·tmax the
+  // segment [0, tmax] comes nearest to c at its end, so it meets the sphere only if the end is
+  // inside: a shadow ray ending at a light's offset point is settled here. The end is at least
+  // an offset (≥ 2⁻³² scale) outside, far more than the rounding of |e|² (~ε scale²).
+  if (std::isfinite(ray.tmax)) {
+    const Vec3 f = ray.o - s.center;
+    const double a = dot(ray.d, ray.d), h = dot(f, ray.d);
+    if (-h >= a * ray.tmax) {
+      const Vec3 e = f + ray.d * ray.tmax;
+      if (dot(e, e) > s.radius * s.radius) return false;
+    }
+  }
+  return intersect(s, ray).has_value();
+}
+
 // Every member is initialised once, by designated initialisers (a default-constructed
 // interaction filled in afterwards is zeroed first by a `rep stos`, as in triangle_interaction).
 SurfaceInteraction sphere_interaction(const SphereShape& s, const Ray& ray, double t) {

@@ -43,6 +43,10 @@ struct SphereShape {
 
 // Smallest t ∈ (0, ray.tmax) with |o + t d − c| = r, in double.
 std::optional<double> intersect(const SphereShape& s, const Ray& ray);
+// Whether intersect(s, ray) finds a hit (occlusion queries), with a test first that settles
+// most shadow rays without a root or a division: a segment whose point nearest to c is its end
+// (or that moves away from c) and whose end lies outside the sphere misses it.
+bool segment_meets_sphere(const SphereShape& s, const Ray& ray);
 
 // The interaction at ray parameter t (p reprojected onto the sphere). Sets material,
 // area_light, primitive = 0 and offset; geometry stays −1.

@@ -47,7 +47,7 @@ class PathIntegrator final : public Integrator {
         break;
       }
       const SurfaceInteraction& si = *hit;
-      if (s_.trace)
+      if (s_.trace) [[unlikely]]
         std::fprintf(s_.trace, "  path vertex %d p (%.5g, %.5g, %.5g) ng (%.3f, %.3f, %.3f) pdf_bsdf %.6g%s\n", depth + 1,
                      si.p.x, si.p.y, si.p.z, si.ng.x, si.ng.y, si.ng.z, pdf_bsdf, specular_bounce ? " (specular)" : "");
       if (si.area_light) {
@@ -75,7 +75,7 @@ class PathIntegrator final : public Integrator {
         ++stats.shadow_rays;
         if (!scene_.occluded(shadow))
           L += beta * nee_value;
-        else if (s_.trace)
+        else if (s_.trace) [[unlikely]]
           std::fprintf(s_.trace, "  light sample occluded\n");
       }
       if (!bs || bs->weight.is_black()) break;
@@ -101,7 +101,7 @@ class PathIntegrator final : public Integrator {
     if (!use_bsdf) return 0.0;               // the light strategy estimates it by NEE
     if (!use_light) return 1.0;
     const double pdf_light = light_pdf(), w = mis_weight(s_.heuristic, pdf_bsdf, pdf_light);
-    if (s_.trace) std::fprintf(s_.trace, "  emission hit: pdf_bsdf %.6g pdf_light %.6g weight %.6g\n", pdf_bsdf, pdf_light, w);
+    if (s_.trace) [[unlikely]] std::fprintf(s_.trace, "  emission hit: pdf_bsdf %.6g pdf_light %.6g weight %.6g\n", pdf_bsdf, pdf_light, w);
     return w;
   }
 
@@ -124,7 +124,7 @@ class PathIntegrator final : public Integrator {
     const double p_light = chosen->pmf * ls->pdf_solid_angle;
     const bool weighted = !ls->delta && s_.strategy == Strategy::mis;
     const double w_over_p = weighted ? mis_weight_over_pdf(s_.heuristic, p_light, e.pdf) : 1.0 / p_light;
-    if (s_.trace)
+    if (s_.trace) [[unlikely]]
       std::fprintf(s_.trace, "  light sample: p (%.5g, %.5g, %.5g) pdf_light %.6g pdf_bsdf %.6g weight %.6g%s\n",
                    ls->p_light.x, ls->p_light.y, ls->p_light.z, p_light,
                    e.pdf, w_over_p * p_light, ls->delta ? " (delta light)" : "");

@@ -267,16 +267,23 @@ double triangle_solid_angle(const Triangle& tri, Vec3 ref) {
 
 namespace {
 
-// Area sampling with its density converted to solid angle at ref: p_ω = p_A d²/|cos θ_l|.
+// The density of area sampling per unit solid angle at ref, for d = p − ref:
+// p_ω = p_A d²/|cos θ_l| = d² |d| / (|n·d| A) — one root and one division (the same
+// expression in the sampler and in triangle_pdf_solid_angle).
+double area_density_as_solid_angle(const PreparedTriangle& tri, Vec3 n, Vec3 d) {
+  const double d2 = length_squared(d), nd = std::abs(dot(n, d));
+  if (!(nd > 0.0) || !(d2 > 0.0)) return 0.0;
+  const double pdf = d2 * std::sqrt(d2) / (nd * tri.area);
+  return std::isfinite(pdf) ? pdf : 0.0;
+}
+
+// Area sampling with its density converted to solid angle at ref.
 std::optional<ShapeSample> area_as_solid_angle(const PreparedTriangle& tri, Vec3 ref, Vec2 u) {
-  ShapeSample s = triangle_sample_area(tri, u);
-  const Vec3 d = s.p - ref;
-  const double d2 = length_squared(d);
-  const double cos_l = std::abs(dot(s.n, d)) / std::sqrt(d2);
-  if (!(cos_l > 0.0) || !(d2 > 0.0)) return std::nullopt;
-  s.pdf *= d2 / cos_l;
-  if (!std::isfinite(s.pdf)) return std::nullopt;
-  return s;
+  const Vec2 b = mc::square_to_uniform_triangle(u);
+  const Vec3 p = tri.point(b), n = tri.normal_at(b);
+  const double pdf = area_density_as_solid_angle(tri, n, p - ref);
+  if (!(pdf > 0.0)) return std::nullopt;
+  return ShapeSample{p, n, tri.offset, pdf, {}, 0.0};
 }
 
 // Ω = 0 (ref in the triangle's plane, outside it) or undefined: nothing to sample.
@@ -367,12 +374,7 @@ double triangle_pdf_solid_angle(const PreparedTriangle& pt, Vec3 ref, Vec3 p_on)
     if (zero_solid_angle(terms)) return 0.0;
     if (use_spherical(terms)) return 1.0 / (2.0 * std::atan2(terms.num, terms.den));  // 1/Ω, as sampled
   }
-  const Vec3 d = p_on - ref;
-  const double d2 = length_squared(d);
-  const double cos_l = std::abs(dot(pt.n, d)) / std::sqrt(d2);
-  if (!(cos_l > 0.0)) return 0.0;
-  const double pdf = d2 / (cos_l * pt.area);
-  return std::isfinite(pdf) ? pdf : 0.0;
+  return area_density_as_solid_angle(pt, pt.n, p_on - ref);
 }
 
 }  // namespace ruleta::render

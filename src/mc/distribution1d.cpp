@@ -165,6 +165,15 @@ AliasTable::AliasTable(std::span<const double> weights) {
   for (std::size_t i : small) bins_[i] = {1.0, i, bins_[i].pmf};
 }
 
+AliasTable::Pick AliasTable::pick(double u) const {
+  const double n = static_cast<double>(bins_.size());
+  const double scaled = u * n;
+  const std::size_t i = scaled > 0.0 ? static_cast<std::size_t>(std::min(scaled, n - 1.0)) : 0;
+  const double coin = std::clamp(scaled - static_cast<double>(i), 0.0, one_minus_epsilon);
+  const std::size_t index = coin < bins_[i].threshold ? i : bins_[i].alias;
+  return {index, bins_[index].pmf};
+}
+
 AliasSample AliasTable::sample(double u) const {
   const double n = static_cast<double>(bins_.size());
   const double scaled = u * n;

@@ -106,6 +106,13 @@ class AliasTable {
 
   std::size_t size() const { return bins_.size(); }
   AliasSample sample(double u) const;
+  // The index and pmf of sample(u), without the remapped fraction (and its division): for
+  // callers that draw their next numbers afresh (a renderer's light selection).
+  struct Pick {
+    std::size_t index;
+    double pmf;
+  };
+  Pick pick(double u) const;
   double pmf(std::size_t i) const { return bins_[i].pmf; }
 
  private:

@@ -230,6 +230,13 @@ TEST(AliasTable, FrequenciesMatchPmf) {
     ASSERT_GT(w[s.index], 0.0);
     ASSERT_EQ(s.pmf, t.pmf(s.index));
   }
+  for (int k = 0; k < 100000; ++k) {  // pick() is sample() without the remapped fraction
+    const double u = k < 4 ? (k == 0 ? 0.0 : k == 1 ? one_minus_epsilon : k == 2 ? 0.5 : 1e-300) : rng.uniform();
+    const AliasSample s = t.sample(u);
+    const AliasTable::Pick p = t.pick(u);
+    ASSERT_EQ(p.index, s.index) << u;
+    ASSERT_EQ(p.pmf, s.pmf) << u;
+  }
   EXPECT_LT(t.sample(one_minus_epsilon).index, t.size());
 }
 

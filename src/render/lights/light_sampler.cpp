@@ -30,7 +30,7 @@ std::optional<SampledLight> LightSampler::sample(double u) const {
     return SampledLight{lights_[i], 1.0 / n};
   }
   if (!alias_) return std::nullopt;
-  const mc::AliasSample s = alias_->sample(u);
+  const mc::AliasTable::Pick s = alias_->pick(u);
   return SampledLight{lights_[s.index], s.pmf};
 }
 

@@ -70,10 +70,10 @@ inline double fresnel_complex(double cos_i, std::complex<double> eta) {
 // (η² = e_r + i e_i and 1/|η²|²) is kept, and the three channels run as the lanes of one vector
 // (two SSE2 registers), since the square roots and divisions of fresnel_complex are most of
 // its cost and a rough conductor evaluates it twice per vertex. Where cosθ_t = √w has
-// Re w ≥ 0 (always when e_r ≤ 0, i.e. k ≥ η: every metal), each amplitude ratio is taken with
+// Re w > 0 (always when e_r ≤ 0, i.e. k ≥ η: every metal), each amplitude ratio is taken with
 // its numerator and denominator scaled by q = 2 Re cosθ_t > 0, which turns Im cosθ_t =
 // Im w/(2 Re cosθ_t) into Im w: two roots and one division per channel instead of two and four.
-// Otherwise (a channel with Re w < 0) it is fresnel_complex channel by channel.
+// Otherwise (a channel with Re w ≤ 0) it is fresnel_complex channel by channel.
 class ConductorFresnel {
  public:
   ConductorFresnel(const Rgb& eta, const Rgb& k) : eta_(eta), k_(k) {
@@ -97,7 +97,7 @@ class ConductorFresnel {
       const Lanes& l = lanes_[h];
       const V2 s = sin2_i * l.inv_e2;  // sin²θ_t = sin²θ_i/η², w = 1 − sin²θ_t
       const V2 w_r = 1.0 - s * l.e_r, w_i = s * l.e_i;
-      if (!(w_r[0] >= 0.0 && w_r[1] >= 0.0))
+      if (!(w_r[0] > 0.0 && w_r[1] > 0.0))  // then m ≥ Re w > 0, so q > 0
         return {fresnel_complex(c, {eta_.r, k_.r}), fresnel_complex(c, {eta_.g, k_.g}),
                 fresnel_complex(c, {eta_.b, k_.b})};
       const V2 m = sqrt(w_r * w_r + w_i * w_i);

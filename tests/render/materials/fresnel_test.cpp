@@ -10,6 +10,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 namespace ruleta::render {
 namespace {
@@ -98,6 +100,34 @@ TEST(FresnelConductor, NormalIncidence) {
   EXPECT_NEAR(F.r, 0.952141, 1e-6);  // copper is red: F.r > F.g > F.b
   EXPECT_GT(F.r, F.g);
   EXPECT_GT(F.g, F.b);
+}
+
+// ConductorFresnel (precomputed η², two-lane arithmetic, scaled amplitudes) gives
+// fresnel_complex's value in every channel: metals, a channel with η > k, and k = 0 channels
+// with η < 1, whose Re w changes sign at the critical angle (beyond it the fallback runs) —
+// sampled at and just around that angle too.
+TEST(FresnelConductor, PreparedFormEqualsTheComplexOne) {
+  const std::vector<std::pair<Rgb, Rgb>> materials = {
+      {{0.200438, 0.924033, 1.10221}, {3.91295, 2.45285, 2.14219}},  // copper
+      {{0.143119, 0.374957, 1.44248}, {3.98316, 2.38572, 1.60322}},  // gold
+      {{2.5, 1.1, 0.14}, {0.3, 2.1, 4.0}},
+      {{0.8, 1.5, 0.5}, {0.0, 0.0, 0.0}}};
+  for (const auto& [eta, k] : materials) {
+    const ConductorFresnel F(eta, k);
+    std::vector<double> cosines;
+    for (int i = 0; i <= 400; ++i) cosines.push_back(i / 400.0);
+    for (int c = 0; c < 3; ++c)  // the critical angles of k = 0 channels with η < 1
+      if (k[c] == 0.0 && eta[c] < 1.0)
+        for (double delta : {-1e-9, 0.0, 1e-9}) cosines.push_back(std::sqrt((1.0 - eta[c]) * (1.0 + eta[c])) + delta);
+    for (double cos_i : cosines) {
+      const Rgb v = F(cos_i);
+      for (int c = 0; c < 3; ++c) {
+        const double ref = fresnel_complex(cos_i, {eta[c], k[c]});
+        ASSERT_TRUE(std::isfinite(v[c])) << cos_i << " channel " << c;
+        EXPECT_NEAR(v[c], ref, 1e-13) << cos_i << " channel " << c << " eta " << eta[c] << " k " << k[c];
+      }
+    }
+  }
 }
 
 TEST(FresnelConductor, ObliqueIncidenceAndDielectricLimit) {

@@ -64,10 +64,11 @@ std::optional<double> intersect(const SphereShape& s, const Ray& ray) {
 }
 
 bool segment_meets_sphere(const SphereShape& s, const Ray& ray) {
-  // |f + t d − …|² decreases along the ray while t < −h/a (h = f·d, a = d·d). When −h ≥ a·tmax the
-  // segment [0, tmax] comes nearest to c at its end, so it meets the sphere only if the end is
-  // inside: a shadow ray ending at a light's offset point is settled here. The end is at least
-  // an offset (≥ 2⁻³² scale) outside, far more than the rounding of |e|² (~ε scale²).
+  // The squared distance from c, |f + t d|² (f = o − c), falls along the ray while t < −h/a
+  // (h = f·d, a = d·d). When −h ≥ a·tmax the segment [0, tmax] comes nearest to c at its end e,
+  // so it meets the sphere only if e is inside. A shadow ray to a light's offset point is settled
+  // here: its end lies an offset (≥ 2⁻³² of the scene's scale) outside, far beyond the rounding of
+  // |e|², so the answer is intersect()'s. Otherwise intersect() decides.
   if (std::isfinite(ray.tmax)) {
     const Vec3 f = ray.o - s.center;
     const double a = dot(ray.d, ray.d), h = dot(f, ray.d);

@@ -65,9 +65,9 @@ class PathIntegrator final : public Integrator {
       const bool nee = use_light && bsdf.has_smooth_part() && next_event(si, bsdf, wo, here, sampler, shadow, nee_value);
 
       // Continue the walk by sampling the BSDF. It needs nothing of the light sample, so it is
-      // drawn before the shadow ray is traced: its dependent chain of arithmetic then runs
-      // beside the light sample's instead of after the shadow query (the same random numbers,
-      // in the same order, and the same image to the bit).
+      // drawn before the shadow ray is traced, where its arithmetic can overlap the light
+      // sample's (measured within ±1 % of the other order, docs/rendering.md "Session 12"); the
+      // same random numbers in the same order, so the same image to the bit.
       const double u_lobe = sampler.get1d();
       const auto bs = bsdf.sample(wo, u_lobe, sampler.get2d(), TransportMode::radiance);
       if (nee) {

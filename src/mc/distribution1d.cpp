@@ -165,21 +165,23 @@ AliasTable::AliasTable(std::span<const double> weights) {
   for (std::size_t i : small) bins_[i] = {1.0, i, bins_[i].pmf};
 }
 
-AliasTable::Pick AliasTable::pick(double u) const {
+// Bin ⌊u n⌋ and the coin u n − ⌊u n⌋, clamped before the conversion (u outside [0,1) or NaN
+// would make it undefined).
+AliasTable::BinCoin AliasTable::bin_and_coin(double u) const {
   const double n = static_cast<double>(bins_.size());
   const double scaled = u * n;
   const std::size_t i = scaled > 0.0 ? static_cast<std::size_t>(std::min(scaled, n - 1.0)) : 0;
-  const double coin = std::clamp(scaled - static_cast<double>(i), 0.0, one_minus_epsilon);
+  return {i, std::clamp(scaled - static_cast<double>(i), 0.0, one_minus_epsilon)};
+}
+
+AliasTable::Pick AliasTable::pick(double u) const {
+  const auto [i, coin] = bin_and_coin(u);
   const std::size_t index = coin < bins_[i].threshold ? i : bins_[i].alias;
   return {index, bins_[index].pmf};
 }
 
 AliasSample AliasTable::sample(double u) const {
-  const double n = static_cast<double>(bins_.size());
-  const double scaled = u * n;
-  // Clamped before the conversion (u outside [0,1) or NaN would make it undefined).
-  const std::size_t i = scaled > 0.0 ? static_cast<std::size_t>(std::min(scaled, n - 1.0)) : 0;
-  const double coin = std::clamp(scaled - static_cast<double>(i), 0.0, one_minus_epsilon);
+  const auto [i, coin] = bin_and_coin(u);
   const Bin& b = bins_[i];
   // Selects rather than branches (the coin is random). The divisor is positive on the side
   // taken: keeping needs coin < threshold, aliasing needs threshold ≤ coin < 1.

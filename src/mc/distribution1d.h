@@ -116,6 +116,11 @@ class AliasTable {
   double pmf(std::size_t i) const { return bins_[i].pmf; }
 
  private:
+  struct BinCoin {
+    std::size_t bin;
+    double coin;
+  };
+  BinCoin bin_and_coin(double u) const;
   struct Bin {
     double threshold;   // probability of keeping i, in [0,1]
     std::size_t alias;  // the other outcome of bin i

@@ -31,23 +31,23 @@ TrowbridgeReitz::TrowbridgeReitz(double alpha_x, double alpha_y) {
   inv_pi_axay_ = 1.0 / pi_axay_;
 }
 
-double TrowbridgeReitz::D(Vec3 wm) const {
-  const double z = wm.z;
-  if (!(z > 0.0)) return 0.0;
-  const double z2 = z * z;
-  // D = 1/(π αx αy z⁴ (1 + e)²), e = tan²θ (cos²φ/αx² + sin²φ/αy²) = (x²/αx² + y²/αy²)/z², and
-  // z²(1 + e) = z² + x²/αx² + y²/αy²: one division.
+// D = 1/(π αx αy z⁴ (1 + e)²), e = tan²θ (cos²φ/αx² + sin²φ/αy²) = (x²/αx² + y²/αy²)/z², and
+// z²(1 + e) = z² + x²/αx² + y²/αy² =: s (ωm.z > 0): D = 1/(π αx αy s²), one division.
+double TrowbridgeReitz::stretched(Vec3 wm) const {
   const double xa = wm.x * inv_ax_, ya = wm.y * inv_ay_;
-  const double zs = z2 + (xa * xa + ya * ya);
-  return inv_pi_axay_ / (zs * zs);
+  return wm.z * wm.z + (xa * xa + ya * ya);
+}
+
+double TrowbridgeReitz::D(Vec3 wm) const {
+  if (!(wm.z > 0.0)) return 0.0;
+  const double s = stretched(wm);
+  return inv_pi_axay_ / (s * s);
 }
 
 double TrowbridgeReitz::inv_D(Vec3 wm) const {
-  const double z = wm.z;
-  if (!(z > 0.0)) return kInfinity;
-  const double xa = wm.x * inv_ax_, ya = wm.y * inv_ay_;
-  const double zs = z * z + (xa * xa + ya * ya);
-  return pi_axay_ * (zs * zs);
+  if (!(wm.z > 0.0)) return kInfinity;
+  const double s = stretched(wm);
+  return pi_axay_ * (s * s);
 }
 
 void TrowbridgeReitz::lambda_pair(Vec3 a, Vec3 b, double& lambda_a, double& lambda_b) const {

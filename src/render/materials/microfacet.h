@@ -54,6 +54,8 @@ class TrowbridgeReitz {
   Vec3 sample_visible(Vec3 w, Vec2 u) const;
 
  private:
+  double stretched(Vec3 wm) const;  // z² + x²/αx² + y²/αy², the term of D and inv_D
+
   double ax_, ay_;
   double inv_ax_, inv_ay_, inv_pi_axay_, pi_axay_;  // 1/αx, 1/αy, 1/(π αx αy), π αx αy
   bool smooth_;

@@ -279,11 +279,10 @@ double area_density_as_solid_angle(const PreparedTriangle& tri, Vec3 n, Vec3 d) 
 
 // Area sampling with its density converted to solid angle at ref.
 std::optional<ShapeSample> area_as_solid_angle(const PreparedTriangle& tri, Vec3 ref, Vec2 u) {
-  const Vec2 b = mc::square_to_uniform_triangle(u);
-  const Vec3 p = tri.point(b), n = tri.normal_at(b);
-  const double pdf = area_density_as_solid_angle(tri, n, p - ref);
-  if (!(pdf > 0.0)) return std::nullopt;
-  return ShapeSample{p, n, tri.offset, pdf, {}, 0.0};
+  ShapeSample s = triangle_sample_area(tri, u);
+  s.pdf = area_density_as_solid_angle(tri, s.n, s.p - ref);
+  if (!(s.pdf > 0.0)) return std::nullopt;
+  return s;
 }
 
 // Ω = 0 (ref in the triangle's plane, outside it) or undefined: nothing to sample.

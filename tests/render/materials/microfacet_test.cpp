@@ -10,6 +10,9 @@
 
 #include <stdexcept>
 
+#include "mc/rng.h"
+#include "mc/warps.h"
+
 #include "bsdf_test_util.h"
 #include "support/param_name.h"
 
@@ -74,6 +77,29 @@ TEST(TrowbridgeReitz, SmithLambdaClosedForm) {
   EXPECT_EQ(unit.G1({1, 0, 0}), 0.0);
   EXPECT_NEAR(unit.G(spherical(0.5, 0), spherical(0.9, 2)),
               1.0 / (1.0 + unit.lambda(spherical(0.5, 0)) + unit.lambda(spherical(0.9, 2))), 1e-15);
+}
+
+// lambda_pair gives lambda()'s bits in both lanes (the header's promise, on which
+// ConductorBsdf's f/pdf/evaluate equality rests), and inv_D is 1/D.
+TEST(TrowbridgeReitz, PairedLambdaAndInverseD) {
+  const TrowbridgeReitz d(0.15, 0.4);
+  mc::RandomStream rng(3, 0);
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3 a = mc::square_to_uniform_sphere({rng.uniform(), rng.uniform()});
+    const Vec3 b = mc::square_to_uniform_sphere({rng.uniform(), rng.uniform()});
+    double la, lb;
+    d.lambda_pair(a, b, la, lb);
+    ASSERT_EQ(la, d.lambda(a));
+    ASSERT_EQ(lb, d.lambda(b));
+    if (a.z > 0.0) {
+      ASSERT_NEAR(d.inv_D(a) * d.D(a), 1.0, 1e-14);
+    }
+  }
+  double la, lb;
+  d.lambda_pair({1, 0, 0}, {0, 0, 1}, la, lb);
+  EXPECT_EQ(la, kInfinity);
+  EXPECT_EQ(lb, 0.0);
+  EXPECT_EQ(d.inv_D({0, 0, -1}), kInfinity);
 }
 
 class VisibleNormalSampling : public ::testing::TestWithParam<std::tuple<Alphas, double>> {};

@@ -12,6 +12,17 @@
 // the result is flagged `suspect`. For χ²/dof > 1 the reported σ̄ is multiplied by √(χ²/dof)
 // (the Birge ratio: the external scatter of the iterations, where it exceeds their internal
 // error bars).
+//
+// Weights from estimated variances are only as good as those estimates (Cochran 1954, "The
+// combination of estimates from different experiments"). When σ_k² rests on few effective
+// degrees of freedom — a handful of large values carry both I_k and σ_k, so an iteration that
+// missed them is low *and* confident — 1/σ_k² favours exactly the low iterations and the
+// combination is biased low with a too-small σ̄. The default (`automatic`) therefore weights an
+// iteration whose σ_k² has fewer than `min_variance_dof` Welch–Satterthwaite degrees of freedom
+// by the variance *predicted before* it ran, σ_{k−1}²·N_{k−1}/N_k from the iteration before it
+// (warm-up included) — a weight independent of its own samples — and the others by 1/σ_k²
+// (also an iteration whose predecessor is a kept iteration on another lattice).
+// σ̄² = Σ w_k² σ_k² / (Σ w_k)² then. Measured in docs/adaptive.md ("Session 13").
 #pragma once
 
 #include <algorithm>
@@ -26,6 +37,9 @@ namespace ruleta::mc {
 
 // χ²/dof at or above which the iterations are reported to disagree.
 inline constexpr double chi2_dof_warning = 2.0;
+// Degrees of freedom of an iteration's variance estimate below which `automatic` weighting
+// does not trust 1/σ_k² (t₃₀'s 97.5 % quantile is 2.04 against the normal's 1.96).
+inline constexpr double min_variance_dof = 30.0;
 
 struct IterationEstimate {
   double value = 0.0;
@@ -36,6 +50,10 @@ struct IterationEstimate {
   // VEGAS+: Ĝ = n·Σσ̃_h²/(Σσ̃_h)² after this iteration (0 when not measured): the factor by
   // which Neyman allocation would beat uniform allocation on this lattice.
   double neyman_gain = 0.0;
+  // Welch–Satterthwaite degrees of freedom of σ_k² = Σ_h a_h, a_h = V²s_h²/n_h:
+  // ν = (Σ a_h)² / Σ a_h²/(n_h − 1) (Cochran, Sampling Techniques, 3rd ed., §5A.6). Small when a
+  // few hypercubes with few samples carry the variance. Infinity when not measured.
+  double variance_dof = std::numeric_limits<double>::infinity();
 };
 
 struct AdaptiveResult {
@@ -51,8 +69,14 @@ struct AdaptiveResult {
 
 // How the kept iterations are combined into one estimate.
 enum class IterationWeighting {
-  // w_k = 1/σ_k² (Lepage 1978); the minimum-variance combination.
+  // Per iteration: predicted_variance's weight where σ_k² has fewer than min_variance_dof
+  // degrees of freedom, inverse_variance's elsewhere (the header comment says why).
+  automatic,
+  // w_k = 1/σ_k² (Lepage 1978); the minimum-variance combination when the σ_k are well known.
   inverse_variance,
+  // w_k = N_k / (σ_{k−1}² N_{k−1}): the variance of iteration k predicted from the iteration
+  // before it, fixed before iteration k's samples are drawn.
+  predicted_variance,
   // w_k ∝ evaluations of iteration k: the plain average of all kept samples. Immune to the
   // correlation between I_k and its own σ_k that biases inverse-variance weights low when σ_k
   // is noisy; its variance is Σ w_k² σ_k² / (Σ w_k)².
@@ -72,13 +96,38 @@ inline void combine_iterations(AdaptiveResult& result, IterationWeighting weight
     kept_evaluations += it.evaluations;
     if (!(it.standard_error > 0.0)) any_zero_error = true;
   }
-  // With a zero error bar (e.g. a constant integrand) inverse-variance weights are undefined;
-  // fall back to evaluation weights, which then give the exact answer with zero error.
-  const bool by_variance = weighting == IterationWeighting::inverse_variance && !any_zero_error;
-  for (const auto& it : result.per_iteration) {
+  // σ_{k−1}²·N_{k−1}/N_k for kept iteration k (the first iteration has no predecessor: its own).
+  const auto& its = result.per_iteration;
+  const auto predicted = [&](std::size_t k) {
+    const IterationEstimate& p = its[k > 0 ? k - 1 : k];
+    return p.standard_error * p.standard_error * static_cast<double>(p.evaluations) /
+           static_cast<double>(its[k].evaluations);
+  };
+  // automatic: not across a lattice change between kept iterations (a finer lattice lowers the
+  // variance per evaluation — 3× per iteration on `discontinuous` at d = 2 — so the old one
+  // predicts nothing); the warm-up's prediction is used for the first kept iteration.
+  const auto uses_prediction = [&](std::size_t k) {
+    if (weighting == IterationWeighting::predicted_variance) return true;
+    if (weighting != IterationWeighting::automatic || !(its[k].variance_dof < min_variance_dof)) return false;
+    return k == 0 || its[k - 1].warmup || its[k - 1].hypercubes == its[k].hypercubes;
+  };
+  bool any_predicted = false;
+  for (std::size_t k = 0; k < its.size(); ++k)
+    if (!its[k].warmup && uses_prediction(k)) {
+      any_predicted = true;
+      if (!(predicted(k) > 0.0)) any_zero_error = true;
+    }
+  // With a zero error bar (e.g. a constant integrand) variance weights are undefined; fall
+  // back to evaluation weights, which then give the exact answer with zero error.
+  const bool by_evaluations = weighting == IterationWeighting::evaluations || any_zero_error;
+  const bool by_own_variance = !by_evaluations && !any_predicted;  // σ̄² = 1/Σw exactly
+  for (std::size_t k = 0; k < its.size(); ++k) {
+    const IterationEstimate& it = its[k];
     if (it.warmup) continue;
     const double var = it.standard_error * it.standard_error;
-    const double w = by_variance ? 1.0 / var : static_cast<double>(it.evaluations);
+    const double w = by_evaluations     ? static_cast<double>(it.evaluations)
+                     : uses_prediction(k) ? 1.0 / predicted(k)
+                                          : 1.0 / var;
     sw += w;
     swi += w * it.value;
     sw2v += w * w * var;
@@ -94,7 +143,7 @@ inline void combine_iterations(AdaptiveResult& result, IterationWeighting weight
     return;
   }
   e.value = swi / sw;
-  e.standard_error = by_variance ? std::sqrt(1.0 / sw) : std::sqrt(sw2v) / sw;
+  e.standard_error = by_own_variance ? std::sqrt(1.0 / sw) : std::sqrt(sw2v) / sw;
   // Rounding noise is not disagreement: a sum of n terms of one sign is off by at most about
   // n·2⁻⁵³ of its value, and that bound (n = the iteration's evaluations, at least 100) is
   // added to each variance so an integrand integrated exactly is not flagged.

@@ -21,7 +21,8 @@
 //     uniform over the box and covers, alone, where the grid samples more sparsely than it.
 // Schedule: the `warmup` first iterations share `warmup_share` (10 %) of the evaluations and
 // only adapt; the other iterations share the rest, each `growth` times the one before (default
-// 1: evenly), and are combined by inverse-variance weighting with χ²/dof (adaptive_result.h).
+// 1: evenly), and are combined by inverse-variance weighting with χ²/dof — an iteration whose
+// σ_k² has fewer than 30 degrees of freedom by its predicted variance instead (adaptive_result.h).
 // Defaults (vegas_detail::resolve_schedule): 3 main iterations after 1 warm-up — or after up
 // to 3 when the main iterations' lattice has at most 4 hypercubes per axis, where the grid
 // alone must fit f and needs more refinements before the kept iterations. (growth = 2 with 5
@@ -40,6 +41,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -94,7 +96,7 @@ struct VegasOptions {
   // For smooth f·J the pair cancels the linear term, so the in-cube variance falls from
   // O(side²) to O(side⁴); the error estimate stays unbiased (pairs are i.i.d.).
   bool antithetic = true;
-  IterationWeighting weighting = IterationWeighting::inverse_variance;
+  IterationWeighting weighting = IterationWeighting::automatic;  // adaptive_result.h
   // Defensive sampling (vegas_defensive.h): this fraction λ of every iteration's evaluations
   // is drawn uniformly over the box; where the grid's point density is below theirs the uniform
   // points alone estimate ∫f (maximum heuristic), elsewhere the grid points alone. No point then
@@ -673,11 +675,14 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
 
     // Iteration estimate (serial, in hypercube order) and the next allocation.
     double value = 0.0, variance = 0.0;
+    double sum_a2_dof = 0.0;  // Σ a²/dof over the variance's terms a, for the Satterthwaite ν
     if (n_uniform > 0) {
       Accumulator all;
       for (const auto& a : uniform_stat) all.merge(a);
       value += static_cast<double>(n_uniform) * all.mean();
-      variance += static_cast<double>(n_uniform) * all.variance();
+      const double a = static_cast<double>(n_uniform) * all.variance();
+      variance += a;
+      if (n_uniform > 1) sum_a2_dof += a * a / static_cast<double>(n_uniform - 1);
     }
     double sum_sigma = 0.0, sum_var = 0.0;  // Σσ̃_h, Σσ̃_h² for the Neyman gain
     const bool measure_gain = may_coarsen && k + 1 < opt.iterations;
@@ -685,7 +690,9 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
       const CubeStat& s = stat[h];
       const double var_g = s.n > 1 ? s.m2 / static_cast<double>(s.n - 1) : 0.0;
       value += cube_volume * s.mean;
-      variance += cube_volume * cube_volume * var_g / static_cast<double>(s.n);
+      const double a = cube_volume * cube_volume * var_g / static_cast<double>(s.n);
+      variance += a;
+      if (s.n > 1) sum_a2_dof += a * a / static_cast<double>(s.n - 1);
       pooled_m2[h] = allocation_memory * pooled_m2[h] + s.m2;
       pooled_dof[h] = allocation_memory * pooled_dof[h] + static_cast<double>(s.n - 1);
       if (opt.beta > 0.0 && k + 1 < opt.iterations)
@@ -706,7 +713,8 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
              static_cast<double>(nh) <= opt.hold_cubes * gain;
     }
     result.per_iteration.push_back(
-        {value, std::sqrt(variance), (neval - n_uniform) / group * group + n_uniform, k < opt.warmup, nh, gain});
+        {value, std::sqrt(variance), (neval - n_uniform) / group * group + n_uniform, k < opt.warmup, nh, gain,
+         sum_a2_dof > 0.0 ? variance * variance / sum_a2_dof : std::numeric_limits<double>::infinity()});
 
     if (train_grid) {
       total.reset(d, p.increments);

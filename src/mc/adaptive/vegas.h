@@ -561,13 +561,12 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
         if (group == 2) jac[1] = j1;
       };
       // Recording: a sample as seen from the candidate next lattices — its first point's y
-      // (recovered by the grid's inverse, off the hot path) gives its cube on each.
-      auto lattice_sample = [&](const double* x, double sample, double w) {
+      // (recovered by the grid's inverse within the increment draw() found, off the hot path)
+      // gives its cube on each.
+      auto lattice_sample = [&](const double* x, const std::uint32_t* bins, double sample, double w) {
         LatticeSample rec{{0, 0}, sample, w};
         for (std::size_t a = 0; a < d; ++a) {
-          std::size_t increment;
-          double jacobian = 1.0;
-          const double y = grid.inverse(a, (x[a] - box.lower(a)) / box.width(a), increment, jacobian);
+          const double y = grid.inverse_in(a, (x[a] - box.lower(a)) / box.width(a), bins[a]);
           for (int r = 0; r < 2; ++r)
             if (rec_m[r] > 0) {
               const auto digit = std::min(rec_m[r] - 1, static_cast<std::size_t>(y * static_cast<double>(rec_m[r])));
@@ -611,7 +610,8 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
               for (std::size_t i = 0; i < group; ++i)
                 g[i] = static_cast<double>(f(std::span<const double>(x.data() + i * d, d))) * jac[i];
               const double sample = consume(sums, w, g, jac, count[h], bins.data());
-              if constexpr (decltype(record)::value) recs->push_back(lattice_sample(x.data(), sample, w));
+              if constexpr (decltype(record)::value)
+                recs->push_back(lattice_sample(x.data(), bins.data(), sample, w));
             }
             stat[h] = CubeStat(sums);
           }
@@ -644,7 +644,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
               const double sample =
                   consume(sums, weight(current), g, &jac[q * group], count[current], &bins[q * group * d]);
               if constexpr (decltype(record)::value)
-                recs->push_back(lattice_sample(&xs[q * group * d], sample, weight(current)));
+                recs->push_back(lattice_sample(&xs[q * group * d], &bins[q * group * d], sample, weight(current)));
             }
             filled = 0;
           };

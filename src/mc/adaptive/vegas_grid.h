@@ -102,6 +102,13 @@ class VegasGrid {
   // The inverse of map(): y with map(y) = x for x ∈ [0,1); sets the increment and multiplies
   // `jacobian` by n·Δx, like map(). For the density of a point drawn from somewhere else.
   double inverse(std::size_t axis, double x, std::size_t& increment, double& jacobian) const;
+  // The same y when the increment holding x is known (a point this grid mapped): no search.
+  double inverse_in(std::size_t axis, double x, std::size_t increment) const {
+    const double* e = &edges_[axis * (increments_ + 1)];
+    const double dx = e[increment + 1] - e[increment];
+    const double t = dx > 0.0 ? std::clamp((x - e[increment]) / dx, 0.0, 1.0) : 0.0;
+    return (static_cast<double>(increment) + t) / static_cast<double>(increments_);
+  }
 
   // Edges x_{axis,0..n}.
   std::span<const double> edges(std::size_t axis) const {

@@ -175,9 +175,12 @@ TEST(VegasGrid, RefineConcentratesIncrementsWhereTheTrainingDataIs) {
     std::size_t b_map, b_inv;
     double j_map = 1.0, j_inv = 1.0;
     const double x = grid.map(0, y, b_map, j_map);
-    EXPECT_NEAR(grid.inverse(0, x, b_inv, j_inv), y, 1e-12) << y;
+    const double y_inv = grid.inverse(0, x, b_inv, j_inv);
+    EXPECT_NEAR(y_inv, y, 1e-12) << y;
     EXPECT_EQ(b_inv, b_map) << y;
     EXPECT_DOUBLE_EQ(j_inv, j_map) << y;
+    // inverse_in(), given the increment map() chose, finds the same y without the search.
+    EXPECT_EQ(grid.inverse_in(0, x, b_map), y_inv) << y;
   }
 }
 

@@ -50,6 +50,7 @@ struct Run {
 struct Summary {
   double median_error = 0, median_sigma = 0, coverage = 0, median_seconds = 0, evals_per_second = 0;
   int flagged = 0, kept = 0, covered = 0;
+  int covered_all = 0;   // runs within 2σ̂, flagged ones included (their σ̂ carries the Birge ratio)
   double sum_z2 = 0;  // Σ (error/σ̂)² over the kept runs
   std::uint64_t evaluations = 0;
 };
@@ -83,6 +84,7 @@ Summary summarise(const std::vector<Run>& runs) {
     sig.push_back(r.sigma);
     evals += static_cast<double>(r.evaluations);
     time += r.seconds;
+    if (std::abs(r.error) < 2.0 * r.sigma) ++s.covered_all;
     if (r.flagged) {
       ++s.flagged;
       continue;
@@ -290,10 +292,11 @@ int main(int argc, char** argv) {
     methods = keep;
   }
   std::printf("# %d seeds per cell; error = median |I_hat - I|; cov = fraction of runs with |error| < 2 sigma_hat\n"
-              "# among runs not flagged (chi2/dof >= 2, VEGAS only; flagged count after the slash)\n",
+              "# among runs not flagged (chi2/dof >= 2, VEGAS only; flagged count in parentheses);\n"
+              "# cov, all runs = the same fraction with the flagged runs included\n",
               seeds);
-  std::printf("| integrand | d | N | method | median abs error | median sigma | cov (flagged) | median time [ms] | Meval/s |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| integrand | d | N | method | median abs error | median sigma | cov (flagged) | cov, all runs | median time [ms] | Meval/s |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   std::map<std::string, std::vector<std::pair<double, double>>> curves;  // method/family → (N, err)
   std::map<std::string, Summary> cells;  // "family|d|N|method"
   auto key = [](const std::string& fam, std::size_t d, std::uint64_t n, const std::string& m) {
@@ -307,8 +310,9 @@ int main(int argc, char** argv) {
           std::vector<Run> runs;
           for (int s = 0; s < seeds; ++s) runs.push_back(m.run(f, n, first_seed + static_cast<std::uint64_t>(s)));
           const Summary sm = summarise(runs);
-          std::printf("| %s | %zu | %.0e | %s | %.3e | %.3e | %.2f (%d) | %.2f | %.1f |\n", f.name().c_str(), d,
+          std::printf("| %s | %zu | %.0e | %s | %.3e | %.3e | %.2f (%d) | %.2f | %.2f | %.1f |\n", f.name().c_str(), d,
                       static_cast<double>(n), m.name.c_str(), sm.median_error, sm.median_sigma, sm.coverage, sm.flagged,
+                      static_cast<double>(sm.covered_all) / std::max<std::size_t>(runs.size(), 1),
                       sm.median_seconds * 1e3, sm.evals_per_second / 1e6);
           std::fflush(stdout);
           cells[key(f.name(), d, n, m.name)] = sm;
@@ -364,8 +368,9 @@ int main(int argc, char** argv) {
           if (sm.kept > 0 && sm.coverage < 0.9) {
             ++misses;
             char buf[160];
-            std::snprintf(buf, sizeof buf, "%s%s d=%zu N=%.0e: %.2f (%d)", list.empty() ? "" : "; ", f.name().c_str(),
-                          d, static_cast<double>(n), sm.coverage, sm.flagged);
+            std::snprintf(buf, sizeof buf, "%s%s d=%zu N=%.0e: %.2f (%d; all runs %.2f)", list.empty() ? "" : "; ",
+                          f.name().c_str(), d, static_cast<double>(n), sm.coverage, sm.flagged,
+                          static_cast<double>(sm.covered_all) / std::max(sm.kept + sm.flagged, 1));
             list += buf;
           }
         }
@@ -376,21 +381,23 @@ int main(int argc, char** argv) {
   // falls below 90 % with probability 0.062 — a few of 72 cells by chance alone.
   std::printf("\n**Calibration of σ̂ (all cells pooled, unflagged runs):** pooled coverage, rms of z = error/σ̂ (1 for "
               "honest Gaussian errors), cells below 90 %% observed and expected by chance if every run were covered with "
-              "probability 0.9545\n\n| method | runs | pooled coverage | rms z | cells < 90 %% | expected by chance |\n"
-              "|---|---|---|---|---|---|\n");
+              "probability 0.9545; and the pooled coverage of all runs, flagged ones included\n\n"
+              "| method | runs | pooled coverage | rms z | cells < 90 %% | expected by chance | all runs: coverage |\n"
+              "|---|---|---|---|---|---|---|\n");
   for (const Method& m : methods) {
-    int runs = 0, covered = 0, below = 0;
+    int runs = 0, covered = 0, below = 0, all_runs = 0, all_covered = 0;
     double z2 = 0, expected = 0;
     for (const auto& [k, sm] : cells) {
       if (k.size() <= m.name.size() || k.compare(k.size() - m.name.size(), m.name.size(), m.name) != 0) continue;
       if (k[k.size() - m.name.size() - 1] != '|') continue;
       runs += sm.kept, covered += sm.covered, z2 += sm.sum_z2;
+      all_runs += sm.kept + sm.flagged, all_covered += sm.covered_all;
       below += sm.kept > 0 && sm.coverage < 0.9;
       expected += chance_below_90(sm.kept, 0.9545);
     }
     if (runs == 0) continue;
-    std::printf("| %s | %d | %.3f | %.2f | %d | %.1f |\n", m.name.c_str(), runs, static_cast<double>(covered) / runs,
-                std::sqrt(z2 / runs), below, expected);
+    std::printf("| %s | %d | %.3f | %.2f | %d | %.1f | %.3f |\n", m.name.c_str(), runs, static_cast<double>(covered) / runs,
+                std::sqrt(z2 / runs), below, expected, static_cast<double>(all_covered) / std::max(all_runs, 1));
   }
   std::printf("\n| method |");
   for (const Method& m : methods) std::printf(" %s |", m.name.c_str());

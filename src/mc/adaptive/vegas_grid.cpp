@@ -32,11 +32,9 @@ double VegasGrid::inverse(std::size_t axis, double x, std::size_t& increment, do
   // The increment i with x_i ≤ x < x_{i+1}; zero-width increments are never chosen.
   auto it = std::upper_bound(e.begin() + 1, e.end() - 1, x);
   const auto i = static_cast<std::size_t>(it - e.begin()) - 1;
-  const double dx = e[i + 1] - e[i];
   increment = i;
-  jacobian *= static_cast<double>(increments_) * dx;
-  const double t = dx > 0.0 ? std::clamp((x - e[i]) / dx, 0.0, 1.0) : 0.0;
-  return (static_cast<double>(i) + t) / static_cast<double>(increments_);
+  jacobian *= static_cast<double>(increments_) * (e[i + 1] - e[i]);
+  return inverse_in(axis, x, i);
 }
 
 namespace {

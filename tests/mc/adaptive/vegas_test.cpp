@@ -726,6 +726,7 @@ TEST(Vegas, FewDegreesOfFreedomSwitchToPredictedWeights) {
   }
   std::printf("within 2 sigma: automatic %d, inverse_variance %d of 200 (b = %d, c = %d); automatic unflagged %d of %d\n",
               auto_covered, iv_covered, b, c, auto_unflagged_covered, auto_unflagged);
+  EXPECT_GE(b + c, 25);  // the rule changed enough runs for the test to decide (measured 40)
   EXPECT_GE(b, c + 5.0 * std::sqrt(static_cast<double>(b + c)));
 }
 

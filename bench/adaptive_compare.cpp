@@ -163,13 +163,15 @@ Run run_vegas(const TestFunction& f, std::uint64_t n, std::uint64_t seed) {
   const auto r = mc::vegas(f, box, o);
   if (iteration_dump) {
     // One line per run: integrand, d, N, seed, exact, then per iteration: value σ evaluations
-    // warm-up hypercubes Ĝ (the Neyman gain measured after it) ν (Satterthwaite dof of σ²).
+    // warm-up hypercubes Ĝ (the Neyman gain measured after it) ν (Satterthwaite dof of σ²)
+    // V_plain (plain Monte Carlo's variance per evaluation, estimated from its points).
     std::fprintf(iteration_dump, "%s %zu %llu %llu %.17g", f.name().c_str(), f.dim(),
                  static_cast<unsigned long long>(n), static_cast<unsigned long long>(seed), f.exact());
     for (const auto& it : r.per_iteration)
-      std::fprintf(iteration_dump, " %.17g %.17g %llu %d %llu %.6g %.6g", it.value, it.standard_error,
+      std::fprintf(iteration_dump, " %.17g %.17g %llu %d %llu %.6g %.6g %.6g", it.value, it.standard_error,
                    static_cast<unsigned long long>(it.evaluations), it.warmup ? 1 : 0,
-                   static_cast<unsigned long long>(it.hypercubes), it.neyman_gain, it.variance_dof);
+                   static_cast<unsigned long long>(it.hypercubes), it.neyman_gain, it.variance_dof,
+                   it.plain_variance);
     std::fprintf(iteration_dump, "\n");
   }
   return {r.estimate.value - f.exact(), r.estimate.standard_error, r.estimate.seconds,
@@ -252,6 +254,8 @@ int main(int argc, char** argv) {
     else if (a == "--gain") vegas_options.redistribution_gain = std::stod(next());
     else if (a == "--warmup-share") vegas_options.warmup_share = std::stod(next());
     else if (a == "--defensive") vegas_options.defensive = std::stod(next());
+    else if (a == "--fallback-dof") vegas_options.fallback_dof = std::stod(next());
+    else if (a == "--fallback-margin") vegas_options.fallback_margin = std::stod(next());
     else if (a == "--growth") vegas_options.growth = std::stod(next());
     else if (a == "--weighting") {
       const std::string v = next();
@@ -268,7 +272,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "usage: adaptive_compare [--seeds N] [--first-seed S] [--dims 2,4,8] [--evals 1e4,1e5,1e6] "
                            "[--families all|a,b] [--methods a,b] [--plot out.png]\n"
                            "       [--alpha A] [--beta B] [--iterations K] [--warmup W] [--increments N] [--nu NU] [--gain G]\n"
-                           "       [--warmup-share S] [--growth G] [--defensive L] [--weighting automatic|inverse_variance|predicted_variance|evaluations] [--antithetic 0|1] [--dump FILE]  (Ruleta VEGAS)\n");
+                           "       [--warmup-share S] [--growth G] [--defensive L] [--fallback-dof NU] [--fallback-margin C] [--weighting automatic|inverse_variance|predicted_variance|evaluations] [--antithetic 0|1] [--dump FILE]  (Ruleta VEGAS)\n");
       return 2;
     }
   }

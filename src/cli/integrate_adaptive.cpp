@@ -23,6 +23,7 @@ mc::VegasOptions vegas_options(const AdaptiveOptions& o) {
   if (o.warmup) v.warmup = *o.warmup;
   if (o.defensive) v.defensive = *o.defensive;
   if (o.growth) v.growth = *o.growth;
+  if (o.fallback_dof) v.fallback_dof = *o.fallback_dof;
   // Unset --iterations / --warmup stay automatic (mc::vegas_detail::resolve_schedule); with
   // --iterations alone the automatic warm-up keeps at least one iteration.
   v.seed = o.seed;
@@ -62,6 +63,7 @@ void validate_adaptive_options(const AdaptiveOptions& o, std::size_t dim) {
     if (o.warmup) throw UsageError("--warmup applies to --method vegas only");
     if (o.defensive) throw UsageError("--defensive applies to --method vegas only");
     if (o.growth) throw UsageError("--growth applies to --method vegas only");
+    if (o.fallback_dof) throw UsageError("--fallback-dof applies to --method vegas only");
   }
   if (o.iterations && *o.iterations < 1)
     throw UsageError("--iterations must be at least 1 (got " + std::to_string(*o.iterations) + ")");
@@ -71,6 +73,8 @@ void validate_adaptive_options(const AdaptiveOptions& o, std::size_t dim) {
     throw UsageError("--defensive must be in [0, 1) (got " + number(*o.defensive) + ")");
   if (o.growth && !(*o.growth > 0.0 && std::isfinite(*o.growth)))
     throw UsageError("--growth must be a finite number > 0 (got " + number(*o.growth) + ")");
+  if (o.fallback_dof && !(*o.fallback_dof >= 0.0 && std::isfinite(*o.fallback_dof)))
+    throw UsageError("--fallback-dof must be a finite number >= 0 (got " + number(*o.fallback_dof) + ")");
   if (o.warmup && *o.warmup < 0)
     throw UsageError("--warmup must be >= 0 (got " + std::to_string(*o.warmup) + ")");
   // The remaining checks (warm-up < iterations, enough samples per iteration / hypercube)
@@ -112,7 +116,8 @@ mc::AdaptiveResult integrate_adaptive(const Expression& integrand, const mc::Box
 std::string adaptive_json_fields(const mc::AdaptiveResult& r) {
   return "\"chi2_dof\": " + number(r.chi2_dof) + ", \"iterations\": " + std::to_string(r.iterations) +
          ", \"warmup_iterations\": " + std::to_string(r.warmup_iterations) +
-         ", \"suspect\": " + (r.suspect ? "true" : "false");
+         ", \"suspect\": " + (r.suspect ? "true" : "false") +
+         ", \"uniform_fallback\": " + (r.uniform_fallback ? "true" : "false");
 }
 
 std::string adaptive_warning(const mc::AdaptiveResult& r) {

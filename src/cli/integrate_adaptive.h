@@ -32,6 +32,7 @@ struct AdaptiveOptions {
   std::optional<int> warmup;             // vegas: discarded iterations, in [0, iterations)
   std::optional<double> defensive;       // vegas: defensive (uniform) fraction λ ∈ [0, 1)
   std::optional<double> growth;          // vegas: size ratio of consecutive main iterations (> 0)
+  std::optional<double> fallback_dof;    // vegas: uniform fallback below this many dof (≥ 0; 0 = never)
   std::uint64_t seed = 1;
   int threads = 0;                       // 0 = all hardware threads
 };
@@ -49,7 +50,8 @@ mc::AdaptiveResult integrate_adaptive(const Expression& integrand, const mc::Box
                                       const AdaptiveOptions& options);
 
 // The extra JSON members, without braces or surrounding commas, e.g.
-//   "chi2_dof": 0.93, "iterations": 10, "warmup_iterations": 1, "suspect": false
+//   "chi2_dof": 0.93, "iterations": 10, "warmup_iterations": 1, "suspect": false,
+//   "uniform_fallback": false
 // chi2_dof is null for miser (no iterations to compare).
 std::string adaptive_json_fields(const mc::AdaptiveResult& result);
 

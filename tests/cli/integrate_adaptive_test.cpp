@@ -74,6 +74,28 @@ TEST(IntegrateAdaptive, OptionsReachTheIntegrator) {
   EXPECT_EQ(rp.per_iteration[2].evaluations, rp.per_iteration[1].evaluations);
   EXPECT_NEAR(static_cast<double>(rg.per_iteration[2].evaluations),
               2.0 * static_cast<double>(rg.per_iteration[1].evaluations), 2.0);
+  // --fallback-dof reaches the rule: four Gaussians along the diagonal of [0,1]⁸ (bench/genz.h
+  // "diagonal", unnormalised) with 10⁴ samples fall back at the default in most of seeds 1–10,
+  // and never with 0.
+  const Expression ridge(
+      "exp(-((x1-0.125)^2+(x2-0.125)^2+(x3-0.125)^2+(x4-0.125)^2+(x5-0.125)^2+(x6-0.125)^2+(x7-0.125)^2+(x8-0.125)^2)/0.04)"
+      "+exp(-((x1-0.375)^2+(x2-0.375)^2+(x3-0.375)^2+(x4-0.375)^2+(x5-0.375)^2+(x6-0.375)^2+(x7-0.375)^2+(x8-0.375)^2)/0.04)"
+      "+exp(-((x1-0.625)^2+(x2-0.625)^2+(x3-0.625)^2+(x4-0.625)^2+(x5-0.625)^2+(x6-0.625)^2+(x7-0.625)^2+(x8-0.625)^2)/0.04)"
+      "+exp(-((x1-0.875)^2+(x2-0.875)^2+(x3-0.875)^2+(x4-0.875)^2+(x5-0.875)^2+(x6-0.875)^2+(x7-0.875)^2+(x8-0.875)^2)/0.04)",
+      point_variables(8), "EXPR");
+  AdaptiveOptions peaks = opts("vegas");
+  peaks.samples = 10000;
+  int fell_back = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    peaks.seed = seed;
+    fell_back += integrate_adaptive(ridge, mc::Box(8), peaks).uniform_fallback;
+  }
+  EXPECT_GE(fell_back, 3);  // measured 7 of 10
+  peaks.fallback_dof = 0.0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    peaks.seed = seed;
+    EXPECT_FALSE(integrate_adaptive(ridge, mc::Box(8), peaks).uniform_fallback);
+  }
 }
 
 TEST(IntegrateAdaptive, ValidationNamesTheFlag) {
@@ -106,6 +128,8 @@ TEST(IntegrateAdaptive, ValidationNamesTheFlag) {
   bad("miser", [](AdaptiveOptions& o) { o.defensive = 0.1; }, "vegas only");
   bad("vegas", [](AdaptiveOptions& o) { o.growth = 0.0; }, "--growth");
   bad("miser", [](AdaptiveOptions& o) { o.growth = 2.0; }, "vegas only");
+  bad("vegas", [](AdaptiveOptions& o) { o.fallback_dof = -1.0; }, "--fallback-dof");
+  bad("miser", [](AdaptiveOptions& o) { o.fallback_dof = 30.0; }, "vegas only");
   bad("miser", [](AdaptiveOptions& o) { o.samples = 1; }, "--samples");
   bad("vegas", [](AdaptiveOptions& o) { o.threads = -2; }, "--threads");
 }
@@ -116,7 +140,8 @@ TEST(IntegrateAdaptive, JsonFieldsAndWarning) {
   r.iterations = 7;
   r.warmup_iterations = 1;
   EXPECT_EQ(adaptive_json_fields(r),
-            "\"chi2_dof\": 0.5, \"iterations\": 7, \"warmup_iterations\": 1, \"suspect\": false");
+            "\"chi2_dof\": 0.5, \"iterations\": 7, \"warmup_iterations\": 1, \"suspect\": false, "
+            "\"uniform_fallback\": false");
   EXPECT_EQ(adaptive_warning(r), "");
   r.chi2_dof = 3.25;
   r.suspect = true;

@@ -54,6 +54,10 @@ struct IterationEstimate {
   // ν = (Σ a_h)² / Σ a_h²/(n_h − 1) (Cochran, Sampling Techniques, 3rd ed., §5A.6). Small when a
   // few hypercubes with few samples carry the variance. Infinity when not measured.
   double variance_dof = std::numeric_limits<double>::infinity();
+  // VEGAS+: the variance per evaluation of plain Monte Carlo, V_box·∫f² − I², estimated from
+  // this iteration's own points (∫f² = E_y[f²J]); 0 when not measured. V_plain/(σ_k²N_k) is
+  // the iteration's gain over plain Monte Carlo.
+  double plain_variance = 0.0;
 };
 
 struct AdaptiveResult {
@@ -64,6 +68,9 @@ struct AdaptiveResult {
   int iterations = 0;          // iterations run, warm-up included
   int warmup_iterations = 0;   // of which discarded
   bool suspect = false;        // chi2_dof ≥ chi2_dof_warning: the error bar is not to be trusted
+  // VEGAS+: adaptation did not beat plain Monte Carlo with confidence, so the last iteration
+  // is plain Monte Carlo and the adapted ones before it are discarded (vegas_fallback.h).
+  bool uniform_fallback = false;
   std::vector<IterationEstimate> per_iteration;
 };
 

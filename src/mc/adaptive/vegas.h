@@ -19,6 +19,10 @@
 //   • the grid is refined from Σ V/n_h · g² per axis increment, damped by α (default 0.5);
 //   • optional defensive sampling (VegasOptions::defensive): a share λ of the evaluations is
 //     uniform over the box and covers, alone, where the grid samples more sparsely than it.
+//   • the uniform fallback (VegasOptions::fallback_dof, vegas_fallback.h): after a kept
+//     iteration whose σ_k² has few degrees of freedom and whose own points do not show, at 95 %
+//     confidence, a lower variance than plain Monte Carlo's, the rest of the run is plain
+//     Monte Carlo and the adapted iterations are discarded.
 // Schedule: the `warmup` first iterations share `warmup_share` (10 %) of the evaluations and
 // only adapt; the other iterations share the rest, each `growth` times the one before (default
 // 1: evenly), and are combined by inverse-variance weighting with χ²/dof — an iteration whose
@@ -51,6 +55,7 @@
 #include "mc/adaptive/lattice_samples.h"
 #include "mc/integrand.h"
 #include "mc/adaptive/vegas_defensive.h"
+#include "mc/adaptive/vegas_fallback.h"
 #include "mc/adaptive/vegas_grid.h"
 #include "mc/accumulator.h"
 #include "mc/box.h"
@@ -104,6 +109,13 @@ struct VegasOptions {
   // make the iteration heavy-tailed there (the failure behind σ̂ too small on peaks the grid
   // has not seen), and the uniform points train the grid toward it. 0 = off.
   double defensive = 0.0;
+  // Uniform fallback (vegas_fallback.h): after a kept iteration (not the last) whose σ_k² has
+  // fewer than `fallback_dof` Welch–Satterthwaite degrees of freedom and whose variance per
+  // evaluation is not, at 95 % confidence, below plain Monte Carlo's ÷ `fallback_margin`, the
+  // remaining evaluations are one plain (uniform, i.i.d.) iteration and the adapted iterations
+  // are discarded. Off with defensive sampling. 0 = never.
+  double fallback_dof = 30.0;
+  double fallback_margin = 1.0;
   std::uint64_t seed = 1;
   int threads = 0;                        // 0 = all hardware threads
   std::uint64_t chunk = 8192;             // points per addressed stream (not thread-dependent)
@@ -231,6 +243,9 @@ inline Plan plan(const VegasOptions& options, std::size_t dim) {
   if (o.chunk == 0) bad("chunk must be at least 1");
   if (!(o.defensive >= 0.0 && o.defensive < 1.0))
     bad("defensive fraction must be in [0, 1) (got " + std::to_string(o.defensive) + ")");
+  if (!(o.fallback_dof >= 0.0)) bad("fallback dof must be >= 0 (got " + std::to_string(o.fallback_dof) + ")");
+  if (!(o.fallback_margin > 0.0) || !std::isfinite(o.fallback_margin))
+    bad("fallback margin must be a finite number > 0 (got " + std::to_string(o.fallback_margin) + ")");
   if (!(o.growth > 0.0) || !std::isfinite(o.growth))
     bad("growth (main iteration size ratio) must be a finite number > 0 (got " + std::to_string(o.growth) + ")");
   Plan p;
@@ -421,6 +436,8 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
   std::uint64_t recorded_chunks = 0;
   AdaptiveResult result;
   result.warmup_iterations = opt.warmup;
+  const bool may_fall_back = opt.fallback_dof > 0.0 && opt.defensive == 0.0;
+  int iterations_run = opt.iterations;
   for (int k = 0; k < opt.iterations; ++k) {
     const std::uint64_t neval = p.evaluations[static_cast<std::size_t>(k)];
     const std::uint64_t n_uniform = p.uniform[static_cast<std::size_t>(k)];
@@ -507,6 +524,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
           for (std::size_t a = 0; a < d; ++a) rec_stride[r][a] = a == 0 ? 1 : rec_stride[r][a - 1] * next[r];
         }
     }
+    std::vector<double> chunk_second(chunks, 0.0);  // Σ w·f·g per chunk (V_plain)
     const bool recording = rec_m[0] > 0 || rec_m[1] > 0;
     recorded_m[0] = rec_m[0], recorded_m[1] = rec_m[1];
     recorded_chunks = recording ? chunks : 0;
@@ -575,6 +593,9 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
         }
         return rec;
       };
+      // Σ w·f·g over the chunk's points, summed per hypercube: the estimate of ∫ f² dx = E_y[f²J]
+      // for V_plain (IterationEstimate::plain_variance; not reported with defensive sampling).
+      double second = 0.0;
       // The values g = f·J of one sample's points: training Σ w g² per axis increment, with
       // w = V/(evaluations in the cube), and the sample (the pair mean, returned) into the cube's sums.
       // With defensive sampling, a point where the uniform points own the integrand counts 0.
@@ -604,15 +625,20 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
           for (std::uint64_t h = chunk_begin[c]; h < chunk_begin[c + 1]; ++h, next_cube()) {
             ShiftedSum sums;
             const double w = weight(h);
+            double fg = 0.0;  // Σ f·g in the cube
             for (std::uint64_t q = 0; q < count[h]; ++q) {
               double jac[2] = {}, g[2] = {};
               draw(x.data(), bins.data(), jac);
-              for (std::size_t i = 0; i < group; ++i)
-                g[i] = static_cast<double>(f(std::span<const double>(x.data() + i * d, d))) * jac[i];
+              for (std::size_t i = 0; i < group; ++i) {
+                const double fx = static_cast<double>(f(std::span<const double>(x.data() + i * d, d)));
+                g[i] = fx * jac[i];
+                fg += fx * g[i];
+              }
               const double sample = consume(sums, w, g, jac, count[h], bins.data());
               if constexpr (decltype(record)::value)
                 recs->push_back(lattice_sample(x.data(), bins.data(), sample, w));
             }
+            second += w * fg;
             stat[h] = CubeStat(sums);
           }
         };
@@ -629,6 +655,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
           std::vector<std::uint64_t> cube_of(block_samples);
           std::size_t filled = 0;  // samples in the block
           ShiftedSum sums;
+          double fg = 0.0;  // Σ f·g in the current cube (summed as the point path does)
           std::uint64_t current = chunk_begin[c];
           auto flush = [&] {
             evaluate_block(f, d, std::span<const double>(xs.data(), filled * group * d),
@@ -636,11 +663,16 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
             for (std::size_t q = 0; q < filled; ++q) {
               if (cube_of[q] != current) {
                 stat[current] = CubeStat(sums);
+                second += weight(current) * fg;
                 sums = ShiftedSum{};
+                fg = 0.0;
                 current = cube_of[q];
               }
               double g[2] = {};
-              for (std::size_t i = 0; i < group; ++i) g[i] = values[q * group + i] * jac[q * group + i];
+              for (std::size_t i = 0; i < group; ++i) {
+                g[i] = values[q * group + i] * jac[q * group + i];
+                fg += values[q * group + i] * g[i];
+              }
               const double sample =
                   consume(sums, weight(current), g, &jac[q * group], count[current], &bins[q * group * d]);
               if constexpr (decltype(record)::value)
@@ -656,10 +688,12 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
             }
           if (filled > 0) flush();
           stat[current] = CubeStat(sums);
+          second += weight(current) * fg;
         };
         if (recs) sample_blocks(std::true_type{});
         else sample_blocks(std::false_type{});
       }
+      chunk_second[c] = second;
     });
 
     // The defensive points, in chunks of their own (addressed streams, merged in order).
@@ -712,17 +746,40 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
       hold = opt.hold_gain > 0.0 && opt.hold_cubes > 0.0 && gain > opt.hold_gain &&
              static_cast<double>(nh) <= opt.hold_cubes * gain;
     }
+    double second = 0.0;  // estimate of ∫ f² dx over the grid points' region
+    for (double m : chunk_second) second += m;
     result.per_iteration.push_back(
         {value, std::sqrt(variance), (neval - n_uniform) / group * group + n_uniform, k < opt.warmup, nh, gain,
-         sum_a2_dof > 0.0 ? variance * variance / sum_a2_dof : std::numeric_limits<double>::infinity()});
+         sum_a2_dof > 0.0 ? variance * variance / sum_a2_dof : std::numeric_limits<double>::infinity(),
+         n_uniform == 0 ? std::max(box_volume * second - value * value, 0.0) : 0.0});
 
     if (train_grid) {
       total.reset(d, p.increments);
       for (std::uint64_t c = 0; c < chunks + uniform_chunks; ++c) total.merge(training[c]);
       grid.refine(total, opt.alpha);
     }
+    if (may_fall_back && k >= opt.warmup && k + 1 < opt.iterations &&
+        adaptation_fails(result.per_iteration.back(), opt.fallback_dof, opt.fallback_margin)) {
+      // The rest of the budget: one plain iteration; the adapted ones are discarded.
+      for (auto& it : result.per_iteration) it.warmup = true;
+      std::uint64_t n = 0;
+      for (std::size_t j = static_cast<std::size_t>(k) + 1; j < p.evaluations.size(); ++j) n += p.evaluations[j];
+      const std::uint64_t plain_chunks = (n + opt.chunk - 1) / opt.chunk;
+      std::vector<Accumulator> part(plain_chunks);
+      parallel_for_index(plain_chunks, opt.threads, [&](std::uint64_t c) {
+        RandomStream rng(opt.seed, hash_combine(static_cast<std::uint64_t>(k) + 1, c));
+        part[c] = plain_points(f, box, c * opt.chunk, std::min(n, (c + 1) * opt.chunk), rng);
+      });
+      Accumulator all;
+      for (const auto& a : part) all.merge(a);
+      result.per_iteration.push_back({all.mean(), std::sqrt(all.variance() / static_cast<double>(n)), n, false, 1,
+                                      0.0, static_cast<double>(n - 1), all.variance()});
+      result.uniform_fallback = true;
+      iterations_run = k + 2;
+      break;
+    }
   }
-  result.iterations = opt.iterations;
+  result.iterations = iterations_run;
   if (trained) *trained = grid;
   for (auto& r : ws.lattice_samples) std::vector<LatticeSample>().swap(r);  // up to 48 MB: not kept
   combine_iterations(result, opt.weighting);

@@ -59,6 +59,32 @@ struct CornerPair {
 using TwoCorners = CornerPair<0.05>;
 using BroadCorners = CornerPair<0.2>;
 
+// Four Gaussians along the diagonal, ¼ Σ_k Πφ(xᵢ − c_k), c_k = (k + ½)/4, with φ as in CornerPair
+// and w = 0.2: bench/genz.h "diagonal" at d = 8. A separable grid sees 4 peaks per axis, 4^d
+// candidate cells, of which 4 hold the integrand.
+struct DiagonalRidge {
+  static constexpr double w = 0.2;
+  double operator()(std::span<const double> x) const {
+    const double norm = 1.0 / (w * std::sqrt(std::numbers::pi));
+    double total = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      const double c = (k + 0.5) / 4.0;
+      double p = 1.0;
+      for (double v : x) p *= norm * std::exp(-(v - c) * (v - c) / (w * w));
+      total += p;
+    }
+    return 0.25 * total;
+  }
+  static double exact(std::size_t d) {
+    double total = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      const double c = (k + 0.5) / 4.0;
+      total += std::pow(0.5 * (std::erf((1.0 - c) / w) + std::erf(c / w)), static_cast<double>(d));
+    }
+    return 0.25 * total;
+  }
+};
+
 // e^{x₀ + x₁/2 + x₂/4} for x₀ ≤ 0.37, 0 beyond (the Genz "discontinuous" shape; further axes
 // are ignored): ∫ over [0,1]³ = (e^{0.37} − 1)·2(e^{1/2} − 1)·4(e^{1/4} − 1).
 struct HalfSupport {
@@ -290,6 +316,54 @@ TEST(Vegas, BitIdenticalAcrossThreadCounts) {
   EXPECT_NE(across_threads(defensive, PeakedProduct{}).estimate.value, one.estimate.value);
   // Dead runs in the refinement (the grid of x₀ gets one increment beyond 0.37) keep the bits.
   across_threads(o, HalfSupport{});
+  // So does the uniform fallback's plain iteration (several chunks of it: 6000 points, 1000 a chunk).
+  VegasOptions peaks = o;
+  peaks.evaluations = 10000;
+  peaks.chunk = 1000;
+  peaks.fallback_margin = 1e9;  // any iteration with ν < 30 falls back
+  peaks.seed = 11;
+  const Box box8(8);
+  peaks.threads = 1;
+  const auto fb1 = vegas(DiagonalRidge{}, box8, peaks);
+  peaks.threads = 2;
+  const auto fb2 = vegas(DiagonalRidge{}, box8, peaks);
+  ASSERT_TRUE(fb1.uniform_fallback);
+  EXPECT_EQ(fb1.estimate.value, fb2.estimate.value);
+  EXPECT_EQ(fb1.estimate.standard_error, fb2.estimate.standard_error);
+}
+
+// The χ² quantile of the fallback's confidence bound against tabulated values (Abramowitz &
+// Stegun, table 26.8): χ²_ν(0.05) = 1.1455, 3.9403, 18.4927, 77.9295 for ν = 5, 10, 30, 100.
+TEST(VegasFallback, ChiSquareQuantileMatchesTables) {
+  EXPECT_NEAR(vegas_detail::chi2_lower_5_percent(5.0), 1.1455, 0.02 * 1.1455);
+  EXPECT_NEAR(vegas_detail::chi2_lower_5_percent(10.0), 3.9403, 0.003 * 3.9403);
+  EXPECT_NEAR(vegas_detail::chi2_lower_5_percent(30.0), 18.4927, 0.001 * 18.4927);
+  EXPECT_NEAR(vegas_detail::chi2_lower_5_percent(100.0), 77.9295, 0.001 * 77.9295);
+  EXPECT_GT(vegas_detail::chi2_lower_5_percent(0.5), 0.0);
+}
+
+// IterationEstimate::plain_variance estimates plain Monte Carlo's variance per evaluation from
+// any grid's points. f = x₀ + x₁ on [0, 2]²: V_box·∫f² − I² = 4·(56/3) − 8² = 10.667. Each
+// iteration's estimate is unbiased for ∫f² (minus I_k², whose bias Var(I_k) is ~1e-6 here); over
+// 20 seeds × 4 iterations, |mean − 10.667| < 5 standard errors of the mean (normal, 5.7e-7).
+TEST(VegasFallback, PlainVarianceIsEstimatedFromAnyGrid) {
+  const Box box({0.0, 0.0}, {2.0, 2.0});
+  auto f = [](std::span<const double> x) { return x[0] + x[1]; };
+  double sum = 0.0, sum2 = 0.0;
+  int n = 0;
+  for (int r = 0; r < 20; ++r) {
+    VegasOptions o = small(40 + r);
+    o.evaluations = 4000;
+    for (const auto& it : vegas(f, box, o).per_iteration) {
+      sum += it.plain_variance;
+      sum2 += it.plain_variance * it.plain_variance;
+      ++n;
+    }
+  }
+  const double mean = sum / n, se = std::sqrt((sum2 / n - mean * mean) / (n - 1));
+  std::printf("plain variance %.4f ± %.4f (exact %.4f)\n", mean, se, 32.0 / 3.0);
+  EXPECT_LT(std::abs(mean - 32.0 / 3.0), 5.0 * se);
+  EXPECT_GT(se, 0.0);
 }
 
 // The schedule: the warm-up takes warmup_share (10 %); the main iterations share the rest
@@ -622,6 +696,9 @@ TEST(Vegas, BatchedIntegrandMatchesPointIntegrand) {
   const auto batch = vegas(batched, box, o);
   EXPECT_EQ(point.estimate.value, batch.estimate.value);
   EXPECT_EQ(point.estimate.standard_error, batch.estimate.standard_error);
+  ASSERT_EQ(point.per_iteration.size(), batch.per_iteration.size());
+  for (std::size_t k = 0; k < point.per_iteration.size(); ++k)  // the uniform fallback decides by it
+    EXPECT_EQ(point.per_iteration[k].plain_variance, batch.per_iteration[k].plain_variance);
   EXPECT_LT(calls, 30000u / 16);  // points arrive in blocks, not one by one
   VegasOptions d = o;
   d.defensive = 0.1;  // the defensive points too
@@ -663,6 +740,9 @@ TEST(Vegas, RejectsBadParameters) {
   bad([](VegasOptions& b) { b.hold_cubes = -1.0; }, "hold cubes");
   bad([](VegasOptions& b) { b.evaluations = 5; }, "per iteration");  // below 2 per iteration
   bad([](VegasOptions& b) { b.hypercubes_per_axis = 50; }, "per hypercube");  // 2500 hypercubes, ≤ 4800 evaluations per iteration
+  bad([](VegasOptions& b) { b.fallback_dof = -1.0; }, "fallback dof");
+  bad([](VegasOptions& b) { b.fallback_margin = 0.0; }, "fallback margin");
+  bad([](VegasOptions& b) { b.fallback_margin = std::numeric_limits<double>::quiet_NaN(); }, "fallback margin");
   bad([](VegasOptions& b) { b.growth = 0.0; }, "growth");
   bad([](VegasOptions& b) { b.growth = -2.0; }, "growth");
   bad([](VegasOptions& b) { b.growth = std::numeric_limits<double>::infinity(); }, "growth");
@@ -709,6 +789,7 @@ TEST(Vegas, FewDegreesOfFreedomSwitchToPredictedWeights) {
   for (int r = 0; r < 200; ++r) {
     VegasOptions o = small(2000 + r);
     o.evaluations = 10000;
+    o.fallback_dof = 0.0;  // the weights alone (the uniform fallback would discard these iterations)
     o.weighting = IterationWeighting::inverse_variance;
     const auto iv = vegas(BroadCorners{}, box, o);
     AdaptiveResult automatic = iv;
@@ -728,6 +809,101 @@ TEST(Vegas, FewDegreesOfFreedomSwitchToPredictedWeights) {
               auto_covered, iv_covered, b, c, auto_unflagged_covered, auto_unflagged);
   EXPECT_GE(b + c, 25);  // the rule changed enough runs for the test to decide (measured 40)
   EXPECT_GE(b, c + 5.0 * std::sqrt(static_cast<double>(b + c)));
+}
+
+// The uniform fallback (vegas_fallback.h) where adaptation cannot be trusted: DiagonalRidge at
+// d = 8, N = 10⁴, where adapted iterations have few degrees of freedom and measure a gain over
+// plain Monte Carlo of ~1 (docs/adaptive.md, "Uniform fallback"). 200 seeds, each run with the
+// fallback and without it (fallback_dof = 0):
+//  • the rule fires in at least half of the runs (measured 151) and never changes a run it
+//    does not fire in (the two runs of that seed are bit-identical);
+//  • the fallback runs are unbiased — their plain points are independent of the decision:
+//    t = mean error / (sd/√n), |t| < 5.3 (two-sided p < 1e-6 for n ≥ 100); measured −0.78;
+//  • their error bars are plain Monte Carlo's: ≥ 70 % of them within 2σ̂. If their true
+//    coverage were 85 %, fewer than 70 % has probability < 1e-6 at n ≥ 100 (binomial, 5 sd);
+//    measured 136 of 151 (90 %);
+//  • their last iteration is one plain hypercube (ν = n − 1), the iterations before it discarded,
+//    and the one before it had ν < 30.
+// What the rule buys: of the runs not flagged by χ²/dof, 148 of 183 are within 2σ̂, against 107
+// of 142 without it; counting every run (a flagged run's σ̂ carries the Birge ratio), 162 and 161.
+TEST(Vegas, UniformFallbackReplacesUntrustworthyAdaptation) {
+  const std::size_t d = 8;
+  const Box box(d);
+  const double exact = DiagonalRidge::exact(d);
+  int fallbacks = 0, fallback_covered = 0, with_unflagged = 0, with_unflagged_covered = 0, without_unflagged = 0,
+      without_unflagged_covered = 0, with_covered = 0, without_covered = 0;
+  double sum = 0.0, sum2 = 0.0;
+  for (int r = 0; r < 200; ++r) {
+    VegasOptions o = small(3000 + r);
+    o.evaluations = 10000;
+    const auto with = vegas(DiagonalRidge{}, box, o);
+    o.fallback_dof = 0.0;
+    const auto without = vegas(DiagonalRidge{}, box, o);
+    EXPECT_FALSE(without.uniform_fallback);
+    const bool in_with = std::abs(with.estimate.value - exact) < 2.0 * with.estimate.standard_error;
+    const bool in_without = std::abs(without.estimate.value - exact) < 2.0 * without.estimate.standard_error;
+    with_covered += in_with;
+    without_covered += in_without;
+    with_unflagged += !with.suspect;
+    with_unflagged_covered += !with.suspect && in_with;
+    without_unflagged += !without.suspect;
+    without_unflagged_covered += !without.suspect && in_without;
+    EXPECT_EQ(with.estimate.evaluations, 10000u);
+    EXPECT_EQ(with.iterations, static_cast<int>(with.per_iteration.size()));
+    if (!with.uniform_fallback) {
+      EXPECT_EQ(with.estimate.value, without.estimate.value);
+      EXPECT_EQ(with.estimate.standard_error, without.estimate.standard_error);
+      continue;
+    }
+    ++fallbacks;
+    fallback_covered += in_with;
+    const double err = with.estimate.value - exact;
+    sum += err;
+    sum2 += err * err;
+    const auto& last = with.per_iteration.back();
+    EXPECT_EQ(last.hypercubes, 1u);
+    EXPECT_FALSE(last.warmup);
+    EXPECT_EQ(last.variance_dof, static_cast<double>(last.evaluations - 1));
+    for (std::size_t k = 0; k + 1 < with.per_iteration.size(); ++k) EXPECT_TRUE(with.per_iteration[k].warmup);
+    // It fired after an adapted iteration with few degrees of freedom.
+    EXPECT_LT(with.per_iteration[with.per_iteration.size() - 2].variance_dof, 30.0);
+  }
+  const double n = fallbacks, mean = sum / n, sd = std::sqrt((sum2 - n * mean * mean) / (n - 1.0));
+  std::printf("%d fallbacks of 200, %d of them within 2 sigma, t = %.2f; unflagged runs within 2 sigma: %d of %d "
+              "with the rule, %d of %d without; all runs: %d and %d\n",
+              fallbacks, fallback_covered, mean / (sd / std::sqrt(n)), with_unflagged_covered, with_unflagged,
+              without_unflagged_covered, without_unflagged, with_covered, without_covered);
+  ASSERT_GE(fallbacks, 100);
+  EXPECT_LT(std::abs(mean / (sd / std::sqrt(n))), 5.3);
+  EXPECT_GE(fallback_covered, 0.7 * n);
+}
+
+// Where adaptation pays, the fallback (almost) never fires. PeakedProduct at d = 3, N = 3·10⁴ gains
+// ~10³ over plain Monte Carlo: no run of 40 falls back. At d = 8, N = 10⁴ the first kept
+// iterations have few degrees of freedom too (ν = 4–30 in most runs), but their own points
+// measure a gain V_plain/(σ_k²N_k) of 10–100: 3 of 200 runs fall back (bound: 10), and the median
+// error moves by less than 10 % (measured 3 %).
+TEST(Vegas, UniformFallbackStaysOffWhereAdaptationPays) {
+  for (int r = 0; r < 40; ++r) EXPECT_FALSE(vegas(PeakedProduct{}, Box(3), small(100 + r)).uniform_fallback);
+  const double exact = PeakedProduct::exact(8);
+  int fallbacks = 0;
+  std::vector<double> with_error, without_error;
+  for (int r = 0; r < 200; ++r) {
+    VegasOptions o = small(500 + r);
+    o.evaluations = 10000;
+    const auto with = vegas(PeakedProduct{}, Box(8), o);
+    o.fallback_dof = 0.0;
+    const auto without = vegas(PeakedProduct{}, Box(8), o);
+    fallbacks += with.uniform_fallback;
+    with_error.push_back(std::abs(with.estimate.value - exact));
+    without_error.push_back(std::abs(without.estimate.value - exact));
+  }
+  std::sort(with_error.begin(), with_error.end());
+  std::sort(without_error.begin(), without_error.end());
+  const double ratio = (with_error[99] + with_error[100]) / (without_error[99] + without_error[100]);
+  std::printf("%d fallbacks of 200; median error ratio %.3f\n", fallbacks, ratio);
+  EXPECT_LE(fallbacks, 10);
+  EXPECT_LT(ratio, 1.1);
 }
 
 // Inverse-variance combination and χ²/dof on hand-made iterations.

@@ -254,8 +254,7 @@ int main(int argc, char** argv) {
     else if (a == "--gain") vegas_options.redistribution_gain = std::stod(next());
     else if (a == "--warmup-share") vegas_options.warmup_share = std::stod(next());
     else if (a == "--defensive") vegas_options.defensive = std::stod(next());
-    else if (a == "--fallback-dof") vegas_options.fallback_dof = std::stod(next());
-    else if (a == "--fallback-margin") vegas_options.fallback_margin = std::stod(next());
+    else if (a == "--fallback") vegas_options.fallback = std::stoi(next()) != 0;
     else if (a == "--growth") vegas_options.growth = std::stod(next());
     else if (a == "--weighting") {
       const std::string v = next();
@@ -272,7 +271,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "usage: adaptive_compare [--seeds N] [--first-seed S] [--dims 2,4,8] [--evals 1e4,1e5,1e6] "
                            "[--families all|a,b] [--methods a,b] [--plot out.png]\n"
                            "       [--alpha A] [--beta B] [--iterations K] [--warmup W] [--increments N] [--nu NU] [--gain G]\n"
-                           "       [--warmup-share S] [--growth G] [--defensive L] [--fallback-dof NU] [--fallback-margin C] [--weighting automatic|inverse_variance|predicted_variance|evaluations] [--antithetic 0|1] [--dump FILE]  (Ruleta VEGAS)\n");
+                           "       [--warmup-share S] [--growth G] [--defensive L] [--fallback 0|1] [--weighting automatic|inverse_variance|predicted_variance|evaluations] [--antithetic 0|1] [--dump FILE]  (Ruleta VEGAS)\n");
       return 2;
     }
   }

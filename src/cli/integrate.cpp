@@ -58,7 +58,7 @@ struct Args {
   std::optional<double> alpha;
   std::optional<double> defensive;
   std::optional<double> growth;
-  std::optional<double> fallback_dof;
+  bool no_fallback = false;
 };
 
 struct Outcome {
@@ -110,7 +110,7 @@ Outcome run(const Args& a) {
     throw UsageError("--iterations, --warmup and --alpha apply to --method vegas and miser only");
   if (!is_adaptive_method(m) && a.defensive) throw UsageError("--defensive applies to --method vegas only");  // miser: validate_adaptive_options
   if (!is_adaptive_method(m) && a.growth) throw UsageError("--growth applies to --method vegas only");
-  if (!is_adaptive_method(m) && a.fallback_dof) throw UsageError("--fallback-dof applies to --method vegas only");
+  if (!is_adaptive_method(m) && a.no_fallback) throw UsageError("--no-fallback applies to --method vegas only");
   Outcome out;
   if (is_adaptive_method(m)) {
     AdaptiveOptions o;
@@ -122,7 +122,7 @@ Outcome run(const Args& a) {
     o.warmup = a.warmup;
     o.defensive = a.defensive;
     o.growth = a.growth;
-    o.fallback_dof = a.fallback_dof;
+    o.no_fallback = a.no_fallback;
     o.seed = a.seed;
     o.threads = a.threads;
     validate_adaptive_options(o, d);
@@ -134,9 +134,10 @@ Outcome run(const Args& a) {
       out.design = std::to_string(r.iterations) + " iterations (" + std::to_string(r.warmup_iterations) +
                    " warm-up), χ²/dof = " + format_number(r.chi2_dof);
       if (r.uniform_fallback)
-        out.design = "uniform fallback: adaptation did not beat plain Monte Carlo in iterations 1-" +
-                     std::to_string(r.iterations - 1) + " (docs/adaptive.md, \"Uniform fallback\"), so the estimate is "
-                     "plain Monte Carlo on the last " + std::to_string(r.per_iteration.back().evaluations) + " evaluations";
+        out.design = "uniform fallback after iteration " + std::to_string(r.iterations - 1) +
+                     ": adaptation did not beat plain Monte Carlo (docs/adaptive.md, \"Uniform fallback\"), so the "
+                     "estimate is plain Monte Carlo on the last " + std::to_string(r.per_iteration.back().evaluations) +
+                     " evaluations";
     }
   } else if (m == "crude") {
     out.estimate = mc::crude(f, box, n, opt);
@@ -267,9 +268,9 @@ void register_integrate(CLI::App& app, int& exit_code) {
   cmd->add_option("--defensive", args->defensive,
                   "vegas: fraction λ ∈ [0, 1) of the evaluations drawn uniformly; they alone cover where the grid "
                   "samples more sparsely (defensive sampling: honest error bars where the grid starves a region)");
-  cmd->add_option("--fallback-dof", args->fallback_dof,
-                  "vegas: after a kept iteration whose error has fewer than this many degrees of freedom and that "
-                  "does not beat plain Monte Carlo at 95 % confidence, sample the rest uniformly (default 30; 0 = never)");
+  cmd->add_flag("--no-fallback", args->no_fallback,
+                "vegas: keep adapting even when an iteration does not beat plain Monte Carlo at 95 % confidence "
+                "(by default the rest of the run then samples uniformly; docs/adaptive.md, \"Uniform fallback\")");
   cmd->add_option("--control", args->control, "control variate g(x) with known integral");
   cmd->add_option("--control-integral", args->control_integral, "the exact integral J of --control over the box");
   cmd->add_option("--coefficient", args->coefficient, "fixed control coefficient c (default: estimated optimum)");

@@ -23,7 +23,7 @@ mc::VegasOptions vegas_options(const AdaptiveOptions& o) {
   if (o.warmup) v.warmup = *o.warmup;
   if (o.defensive) v.defensive = *o.defensive;
   if (o.growth) v.growth = *o.growth;
-  if (o.fallback_dof) v.fallback_dof = *o.fallback_dof;
+  v.fallback = !o.no_fallback;
   // Unset --iterations / --warmup stay automatic (mc::vegas_detail::resolve_schedule); with
   // --iterations alone the automatic warm-up keeps at least one iteration.
   v.seed = o.seed;
@@ -63,7 +63,7 @@ void validate_adaptive_options(const AdaptiveOptions& o, std::size_t dim) {
     if (o.warmup) throw UsageError("--warmup applies to --method vegas only");
     if (o.defensive) throw UsageError("--defensive applies to --method vegas only");
     if (o.growth) throw UsageError("--growth applies to --method vegas only");
-    if (o.fallback_dof) throw UsageError("--fallback-dof applies to --method vegas only");
+    if (o.no_fallback) throw UsageError("--no-fallback applies to --method vegas only");
   }
   if (o.iterations && *o.iterations < 1)
     throw UsageError("--iterations must be at least 1 (got " + std::to_string(*o.iterations) + ")");
@@ -73,8 +73,6 @@ void validate_adaptive_options(const AdaptiveOptions& o, std::size_t dim) {
     throw UsageError("--defensive must be in [0, 1) (got " + number(*o.defensive) + ")");
   if (o.growth && !(*o.growth > 0.0 && std::isfinite(*o.growth)))
     throw UsageError("--growth must be a finite number > 0 (got " + number(*o.growth) + ")");
-  if (o.fallback_dof && !(*o.fallback_dof >= 0.0 && std::isfinite(*o.fallback_dof)))
-    throw UsageError("--fallback-dof must be a finite number >= 0 (got " + number(*o.fallback_dof) + ")");
   if (o.warmup && *o.warmup < 0)
     throw UsageError("--warmup must be >= 0 (got " + std::to_string(*o.warmup) + ")");
   // The remaining checks (warm-up < iterations, enough samples per iteration / hypercube)

@@ -32,7 +32,7 @@ struct AdaptiveOptions {
   std::optional<int> warmup;             // vegas: discarded iterations, in [0, iterations)
   std::optional<double> defensive;       // vegas: defensive (uniform) fraction λ ∈ [0, 1)
   std::optional<double> growth;          // vegas: size ratio of consecutive main iterations (> 0)
-  std::optional<double> fallback_dof;    // vegas: uniform fallback below this many dof (≥ 0; 0 = never)
+  bool no_fallback = false;              // vegas: turn the uniform fallback off (--no-fallback)
   std::uint64_t seed = 1;
   int threads = 0;                       // 0 = all hardware threads
 };

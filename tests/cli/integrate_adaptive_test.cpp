@@ -74,9 +74,9 @@ TEST(IntegrateAdaptive, OptionsReachTheIntegrator) {
   EXPECT_EQ(rp.per_iteration[2].evaluations, rp.per_iteration[1].evaluations);
   EXPECT_NEAR(static_cast<double>(rg.per_iteration[2].evaluations),
               2.0 * static_cast<double>(rg.per_iteration[1].evaluations), 2.0);
-  // --fallback-dof reaches the rule: four Gaussians along the diagonal of [0,1]⁸ (bench/genz.h
+  // --no-fallback reaches the rule: four Gaussians along the diagonal of [0,1]⁸ (bench/genz.h
   // "diagonal", unnormalised) with 10⁴ samples fall back at the default in most of seeds 1–10,
-  // and never with 0.
+  // and never with it.
   const Expression ridge(
       "exp(-((x1-0.125)^2+(x2-0.125)^2+(x3-0.125)^2+(x4-0.125)^2+(x5-0.125)^2+(x6-0.125)^2+(x7-0.125)^2+(x8-0.125)^2)/0.04)"
       "+exp(-((x1-0.375)^2+(x2-0.375)^2+(x3-0.375)^2+(x4-0.375)^2+(x5-0.375)^2+(x6-0.375)^2+(x7-0.375)^2+(x8-0.375)^2)/0.04)"
@@ -90,8 +90,8 @@ TEST(IntegrateAdaptive, OptionsReachTheIntegrator) {
     peaks.seed = seed;
     fell_back += integrate_adaptive(ridge, mc::Box(8), peaks).uniform_fallback;
   }
-  EXPECT_GE(fell_back, 3);  // measured 7 of 10
-  peaks.fallback_dof = 0.0;
+  EXPECT_GE(fell_back, 3);  // measured 8 of 10
+  peaks.no_fallback = true;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     peaks.seed = seed;
     EXPECT_FALSE(integrate_adaptive(ridge, mc::Box(8), peaks).uniform_fallback);
@@ -128,8 +128,7 @@ TEST(IntegrateAdaptive, ValidationNamesTheFlag) {
   bad("miser", [](AdaptiveOptions& o) { o.defensive = 0.1; }, "vegas only");
   bad("vegas", [](AdaptiveOptions& o) { o.growth = 0.0; }, "--growth");
   bad("miser", [](AdaptiveOptions& o) { o.growth = 2.0; }, "vegas only");
-  bad("vegas", [](AdaptiveOptions& o) { o.fallback_dof = -1.0; }, "--fallback-dof");
-  bad("miser", [](AdaptiveOptions& o) { o.fallback_dof = 30.0; }, "vegas only");
+  bad("miser", [](AdaptiveOptions& o) { o.no_fallback = true; }, "vegas only");
   bad("miser", [](AdaptiveOptions& o) { o.samples = 1; }, "--samples");
   bad("vegas", [](AdaptiveOptions& o) { o.threads = -2; }, "--threads");
 }

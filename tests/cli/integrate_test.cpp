@@ -103,9 +103,8 @@ TEST(IntegrateCli, BadInputIsOneLineAndExitTwo) {
       {"x --method crude --defensive 0.1", "--defensive"},
       {"x --method vegas --growth -1", "--growth"},
       {"x --method crude --growth 2", "--growth"},
-      {"x --method vegas --fallback-dof -3", "--fallback-dof"},
-      {"x --method miser --fallback-dof 30", "vegas only"},
-      {"x --method crude --fallback-dof 30", "--fallback-dof"},
+      {"x --method miser --no-fallback", "vegas only"},
+      {"x --method crude --no-fallback", "--no-fallback"},
   };
   for (const auto& [args, needle] : cases) {
     const std::string samples = args.find("--samples") == std::string::npos ? " --samples 1000" : "";

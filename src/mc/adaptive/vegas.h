@@ -19,10 +19,9 @@
 //   • the grid is refined from Σ V/n_h · g² per axis increment, damped by α (default 0.5);
 //   • optional defensive sampling (VegasOptions::defensive): a share λ of the evaluations is
 //     uniform over the box and covers, alone, where the grid samples more sparsely than it.
-//   • the uniform fallback (VegasOptions::fallback_dof, vegas_fallback.h): after a kept
-//     iteration whose σ_k² has few degrees of freedom and whose own points do not show, at 95 %
-//     confidence, a lower variance than plain Monte Carlo's, the rest of the run is plain
-//     Monte Carlo and the adapted iterations are discarded.
+//   • the uniform fallback (VegasOptions::fallback, vegas_fallback.h): after a kept iteration
+//     whose own points do not show, at 95 % confidence, a lower variance than plain Monte
+//     Carlo's, the rest of the run is plain Monte Carlo and the adapted iterations are discarded.
 // Schedule: the `warmup` first iterations share `warmup_share` (10 %) of the evaluations and
 // only adapt; the other iterations share the rest, each `growth` times the one before (default
 // 1: evenly), and are combined by inverse-variance weighting with χ²/dof — an iteration whose
@@ -109,13 +108,11 @@ struct VegasOptions {
   // make the iteration heavy-tailed there (the failure behind σ̂ too small on peaks the grid
   // has not seen), and the uniform points train the grid toward it. 0 = off.
   double defensive = 0.0;
-  // Uniform fallback (vegas_fallback.h): after a kept iteration (not the last) whose σ_k² has
-  // fewer than `fallback_dof` Welch–Satterthwaite degrees of freedom and whose variance per
-  // evaluation is not, at 95 % confidence, below plain Monte Carlo's ÷ `fallback_margin`, the
-  // remaining evaluations are one plain (uniform, i.i.d.) iteration and the adapted iterations
-  // are discarded. Off with defensive sampling. 0 = never.
-  double fallback_dof = 30.0;
-  double fallback_margin = 1.0;
+  // Uniform fallback (vegas_fallback.h): after a kept iteration (not the last) whose variance per
+  // evaluation is not, at 95 % confidence, below plain Monte Carlo's (both estimated from its
+  // points), the remaining evaluations are one plain (uniform, i.i.d.) iteration and the adapted
+  // iterations are discarded. Off with defensive sampling.
+  bool fallback = true;
   std::uint64_t seed = 1;
   int threads = 0;                        // 0 = all hardware threads
   std::uint64_t chunk = 8192;             // points per addressed stream (not thread-dependent)
@@ -243,9 +240,6 @@ inline Plan plan(const VegasOptions& options, std::size_t dim) {
   if (o.chunk == 0) bad("chunk must be at least 1");
   if (!(o.defensive >= 0.0 && o.defensive < 1.0))
     bad("defensive fraction must be in [0, 1) (got " + std::to_string(o.defensive) + ")");
-  if (!(o.fallback_dof >= 0.0)) bad("fallback dof must be >= 0 (got " + std::to_string(o.fallback_dof) + ")");
-  if (!(o.fallback_margin > 0.0) || !std::isfinite(o.fallback_margin))
-    bad("fallback margin must be a finite number > 0 (got " + std::to_string(o.fallback_margin) + ")");
   if (!(o.growth > 0.0) || !std::isfinite(o.growth))
     bad("growth (main iteration size ratio) must be a finite number > 0 (got " + std::to_string(o.growth) + ")");
   Plan p;
@@ -436,7 +430,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
   std::uint64_t recorded_chunks = 0;
   AdaptiveResult result;
   result.warmup_iterations = opt.warmup;
-  const bool may_fall_back = opt.fallback_dof > 0.0 && opt.defensive == 0.0;
+  const bool may_fall_back = opt.fallback && opt.defensive == 0.0;
   int iterations_run = opt.iterations;
   for (int k = 0; k < opt.iterations; ++k) {
     const std::uint64_t neval = p.evaluations[static_cast<std::size_t>(k)];
@@ -759,7 +753,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
       grid.refine(total, opt.alpha);
     }
     if (may_fall_back && k >= opt.warmup && k + 1 < opt.iterations &&
-        adaptation_fails(result.per_iteration.back(), opt.fallback_dof, opt.fallback_margin)) {
+        adaptation_fails(result.per_iteration.back())) {
       // The rest of the budget: one plain iteration; the adapted ones are discarded.
       for (auto& it : result.per_iteration) it.warmup = true;
       std::uint64_t n = 0;

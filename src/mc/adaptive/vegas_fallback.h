@@ -1,4 +1,4 @@
-// The uniform fallback of VEGAS+ (VegasOptions::fallback_dof): when adaptation does not
+// The uniform fallback of VEGAS+ (VegasOptions::fallback): when adaptation does not
 // demonstrably beat plain Monte Carlo, the rest of the run samples uniformly.
 //
 // Where a separable grid cannot fit f (peaks scattered over 2^d or 4^d grid cells, d = 8) and
@@ -6,11 +6,13 @@
 // hypercubes: its Welch–Satterthwaite ν_k is small (IterationEstimate::variance_dof), its
 // distribution is right-skewed, and a run whose iterations all missed the rare large values
 // reports a small σ̂ about a low estimate — no statistic of its own samples shows it
-// (docs/adaptive.md, "Session 11", "Session 13"). Plain Monte Carlo's σ̂ rests on all N points
-// instead. So after each kept iteration but the last, an iteration with few degrees of freedom
-// has to show, with confidence, that it beats the uniform sampler:
-//   fall back  ⇔  ν_k < fallback_dof  and  margin · σ_k² N_k · ν_k / χ²_{ν_k}(0.05)  ≥  V_plain,k,
-// the middle term being the 95 % upper confidence bound of the iteration's variance per
+// (docs/adaptive.md, "Session 11", "Session 13"). In higher dimensions (d = 10, 12 at N = 10⁴)
+// the lattice is one hypercube and the iteration is classic importance sampling, ν_k = n − 1,
+// with the same failure. Plain Monte Carlo's σ̂ rests on all N points instead. So after each
+// kept iteration but the last, adaptation has to show, with confidence, that it beats the
+// uniform sampler:
+//   fall back  ⇔  σ_k² N_k · ν_k / χ²_{ν_k}(0.05)  ≥  V_plain,k,
+// the left side being the 95 % upper confidence bound of the iteration's variance per
 // evaluation (σ_k² ν_k/σ²_true ~ χ²_{ν_k}, approximately; the quantile by Wilson & Hilferty 1931),
 // and V_plain,k = V_box·∫f² dx − I_k² plain Monte Carlo's variance per evaluation, estimated from
 // the same points (∫f² dx = E_y[f²J], IterationEstimate::plain_variance). Both sides come from the
@@ -49,12 +51,14 @@ inline double chi2_lower_5_percent(double nu) {
   return std::max(nu, 1.0) * std::max(c * c * c, 1e-3);
 }
 
-// Whether kept iteration `it` fails to beat plain Monte Carlo with confidence (see top).
-inline bool adaptation_fails(const IterationEstimate& it, double min_dof, double margin) {
-  if (!(it.variance_dof < min_dof) || !(it.plain_variance > 0.0)) return false;
+// Whether kept iteration `it` fails to beat plain Monte Carlo with confidence (see top). An
+// iteration without variance (σ_k = 0) or without V_plain (not measured) never fails.
+inline bool adaptation_fails(const IterationEstimate& it) {
+  if (!(it.plain_variance > 0.0) || !(it.standard_error > 0.0)) return false;
   const double per_evaluation = it.standard_error * it.standard_error * static_cast<double>(it.evaluations);
-  const double upper = per_evaluation * it.variance_dof / chi2_lower_5_percent(it.variance_dof);
-  return margin * upper >= it.plain_variance;
+  const double nu = it.variance_dof;
+  const double bound = std::isfinite(nu) ? nu / chi2_lower_5_percent(nu) : 1.0;
+  return per_evaluation * bound >= it.plain_variance;
 }
 
 // Points [begin, end) of a plain iteration: f·V_box at i.i.d. uniform points of the box.

@@ -320,7 +320,6 @@ TEST(Vegas, BitIdenticalAcrossThreadCounts) {
   VegasOptions peaks = o;
   peaks.evaluations = 10000;
   peaks.chunk = 1000;
-  peaks.fallback_margin = 1e9;  // any iteration with ν < 30 falls back
   peaks.seed = 11;
   const Box box8(8);
   peaks.threads = 1;
@@ -740,9 +739,6 @@ TEST(Vegas, RejectsBadParameters) {
   bad([](VegasOptions& b) { b.hold_cubes = -1.0; }, "hold cubes");
   bad([](VegasOptions& b) { b.evaluations = 5; }, "per iteration");  // below 2 per iteration
   bad([](VegasOptions& b) { b.hypercubes_per_axis = 50; }, "per hypercube");  // 2500 hypercubes, ≤ 4800 evaluations per iteration
-  bad([](VegasOptions& b) { b.fallback_dof = -1.0; }, "fallback dof");
-  bad([](VegasOptions& b) { b.fallback_margin = 0.0; }, "fallback margin");
-  bad([](VegasOptions& b) { b.fallback_margin = std::numeric_limits<double>::quiet_NaN(); }, "fallback margin");
   bad([](VegasOptions& b) { b.growth = 0.0; }, "growth");
   bad([](VegasOptions& b) { b.growth = -2.0; }, "growth");
   bad([](VegasOptions& b) { b.growth = std::numeric_limits<double>::infinity(); }, "growth");
@@ -789,7 +785,7 @@ TEST(Vegas, FewDegreesOfFreedomSwitchToPredictedWeights) {
   for (int r = 0; r < 200; ++r) {
     VegasOptions o = small(2000 + r);
     o.evaluations = 10000;
-    o.fallback_dof = 0.0;  // the weights alone (the uniform fallback would discard these iterations)
+    o.fallback = false;  // the weights alone (the uniform fallback would discard these iterations)
     o.weighting = IterationWeighting::inverse_variance;
     const auto iv = vegas(BroadCorners{}, box, o);
     AdaptiveResult automatic = iv;
@@ -814,18 +810,18 @@ TEST(Vegas, FewDegreesOfFreedomSwitchToPredictedWeights) {
 // The uniform fallback (vegas_fallback.h) where adaptation cannot be trusted: DiagonalRidge at
 // d = 8, N = 10⁴, where adapted iterations have few degrees of freedom and measure a gain over
 // plain Monte Carlo of ~1 (docs/adaptive.md, "Uniform fallback"). 200 seeds, each run with the
-// fallback and without it (fallback_dof = 0):
-//  • the rule fires in at least half of the runs (measured 151) and never changes a run it
+// fallback and without it (fallback = false):
+//  • the rule fires in at least half of the runs (measured 155) and never changes a run it
 //    does not fire in (the two runs of that seed are bit-identical);
 //  • the fallback runs are unbiased — their plain points are independent of the decision:
-//    t = mean error / (sd/√n), |t| < 5.3 (two-sided p < 1e-6 for n ≥ 100); measured −0.78;
+//    t = mean error / (sd/√n), |t| < 5.3 (two-sided p < 1e-6 for n ≥ 100); measured −0.84;
 //  • their error bars are plain Monte Carlo's: ≥ 70 % of them within 2σ̂. If their true
 //    coverage were 85 %, fewer than 70 % has probability < 1e-6 at n ≥ 100 (binomial, 5 sd);
-//    measured 136 of 151 (90 %);
-//  • their last iteration is one plain hypercube (ν = n − 1), the iterations before it discarded,
-//    and the one before it had ν < 30.
-// What the rule buys: of the runs not flagged by χ²/dof, 148 of 183 are within 2σ̂, against 107
-// of 142 without it; counting every run (a flagged run's σ̂ carries the Birge ratio), 162 and 161.
+//    measured 140 of 155 (90 %);
+//  • their last iteration is one plain hypercube (ν = n − 1), the iterations before it discarded;
+//    the one before it failed the test and no kept iteration before that did.
+// What the rule buys: of the runs not flagged by χ²/dof, 152 of 186 are within 2σ̂, against 107
+// of 142 without it; counting every run (a flagged run's σ̂ carries the Birge ratio), 164 and 161.
 TEST(Vegas, UniformFallbackReplacesUntrustworthyAdaptation) {
   const std::size_t d = 8;
   const Box box(d);
@@ -837,7 +833,7 @@ TEST(Vegas, UniformFallbackReplacesUntrustworthyAdaptation) {
     VegasOptions o = small(3000 + r);
     o.evaluations = 10000;
     const auto with = vegas(DiagonalRidge{}, box, o);
-    o.fallback_dof = 0.0;
+    o.fallback = false;
     const auto without = vegas(DiagonalRidge{}, box, o);
     EXPECT_FALSE(without.uniform_fallback);
     const bool in_with = std::abs(with.estimate.value - exact) < 2.0 * with.estimate.standard_error;
@@ -865,8 +861,10 @@ TEST(Vegas, UniformFallbackReplacesUntrustworthyAdaptation) {
     EXPECT_FALSE(last.warmup);
     EXPECT_EQ(last.variance_dof, static_cast<double>(last.evaluations - 1));
     for (std::size_t k = 0; k + 1 < with.per_iteration.size(); ++k) EXPECT_TRUE(with.per_iteration[k].warmup);
-    // It fired after an adapted iteration with few degrees of freedom.
-    EXPECT_LT(with.per_iteration[with.per_iteration.size() - 2].variance_dof, 30.0);
+    // It fired after an adapted iteration that failed the test, and not before.
+    EXPECT_TRUE(vegas_detail::adaptation_fails(with.per_iteration[with.per_iteration.size() - 2]));
+    for (std::size_t k = static_cast<std::size_t>(with.warmup_iterations); k + 2 < with.per_iteration.size(); ++k)
+      EXPECT_FALSE(vegas_detail::adaptation_fails(with.per_iteration[k]));
   }
   const double n = fallbacks, mean = sum / n, sd = std::sqrt((sum2 - n * mean * mean) / (n - 1.0));
   std::printf("%d fallbacks of 200, %d of them within 2 sigma, t = %.2f; unflagged runs within 2 sigma: %d of %d "
@@ -876,6 +874,60 @@ TEST(Vegas, UniformFallbackReplacesUntrustworthyAdaptation) {
   ASSERT_GE(fallbacks, 100);
   EXPECT_LT(std::abs(mean / (sd / std::sqrt(n))), 5.3);
   EXPECT_GE(fallback_covered, 0.7 * n);
+}
+
+// In higher dimensions the lattice is a single hypercube at N = 10⁴ (d = 12: 2¹² cubes would
+// need 8192 pairs per iteration) and an iteration is classic importance sampling: ν = n − 1, yet
+// on two corner Gaussians (bench/genz.h "corners" at d = 12, w = 0.1√6) the grid's weights are
+// heavy-tailed and σ̂ far too small (GSL VEGAS covers none of 200 runs). 200 seeds, with the
+// fallback and without:
+//  • it fires in at least half of the runs;
+//  • the runs that fell back are unbiased: |t| < 5.3 as above;
+//  • it makes the error smaller: among the seeds whose two runs differ, the fallback's |error| is
+//    the smaller in b of n; under no difference b ~ Binomial(n, ½), and b ≥ n/2 + 2.5√n has
+//    probability < 1e-6 (normal approximation, 5 sd one-sided: 3e-7);
+//  • its error bars cover more often: covered-only-with b₂, covered-only-without c₂, McNemar
+//    b₂ ≥ c₂ + 5√(b₂ + c₂) (< 1e-6 as in FewDegreesOfFreedomSwitchToPredictedWeights).
+// Measured: 189 fallbacks, t = −0.12, the smaller error in 156 of 189, 143 against 25 runs within
+// 2σ̂ (b₂ = 121, c₂ = 3).
+using WideCorners = CornerPair<0.24494897427831781>;
+TEST(Vegas, UniformFallbackRescuesImportanceSamplingInHighDimensions) {
+  const std::size_t d = 12;
+  const Box box(d);
+  const double exact = WideCorners::exact(d);
+  int fallbacks = 0, differ = 0, smaller = 0, b = 0, c = 0, with_covered = 0, without_covered = 0;
+  double sum = 0.0, sum2 = 0.0;
+  for (int r = 0; r < 200; ++r) {
+    VegasOptions o = small(4000 + r);
+    o.evaluations = 10000;
+    const auto with = vegas(WideCorners{}, box, o);
+    o.fallback = false;
+    const auto without = vegas(WideCorners{}, box, o);
+    const double ew = std::abs(with.estimate.value - exact), eo = std::abs(without.estimate.value - exact);
+    const bool in_with = ew < 2.0 * with.estimate.standard_error, in_without = eo < 2.0 * without.estimate.standard_error;
+    b += in_with && !in_without;
+    c += in_without && !in_with;
+    with_covered += in_with;
+    without_covered += in_without;
+    if (ew != eo) {
+      ++differ;
+      smaller += ew < eo;
+    }
+    if (with.uniform_fallback) {
+      ++fallbacks;
+      sum += with.estimate.value - exact;
+      sum2 += (with.estimate.value - exact) * (with.estimate.value - exact);
+    }
+  }
+  const double n = fallbacks, mean = sum / n, sd = std::sqrt((sum2 - n * mean * mean) / (n - 1.0));
+  std::printf("%d fallbacks of 200, t = %.2f; smaller error in %d of %d; within 2 sigma %d with, %d without "
+              "(b = %d, c = %d)\n",
+              fallbacks, mean / (sd / std::sqrt(n)), smaller, differ, with_covered, without_covered, b, c);
+  ASSERT_GE(fallbacks, 100);
+  EXPECT_LT(std::abs(mean / (sd / std::sqrt(n))), 5.3);
+  EXPECT_GE(smaller, 0.5 * differ + 2.5 * std::sqrt(static_cast<double>(differ)));
+  EXPECT_GE(b, c + 5.0 * std::sqrt(static_cast<double>(b + c)));
+  EXPECT_GE(b + c, 25);
 }
 
 // Where adaptation pays, the fallback (almost) never fires. PeakedProduct at d = 3, N = 3·10⁴ gains
@@ -892,7 +944,7 @@ TEST(Vegas, UniformFallbackStaysOffWhereAdaptationPays) {
     VegasOptions o = small(500 + r);
     o.evaluations = 10000;
     const auto with = vegas(PeakedProduct{}, Box(8), o);
-    o.fallback_dof = 0.0;
+    o.fallback = false;
     const auto without = vegas(PeakedProduct{}, Box(8), o);
     fallbacks += with.uniform_fallback;
     with_error.push_back(std::abs(with.estimate.value - exact));

@@ -807,6 +807,16 @@ TEST(Vegas, FewDegreesOfFreedomSwitchToPredictedWeights) {
   EXPECT_GE(b, c + 5.0 * std::sqrt(static_cast<double>(b + c)));
 }
 
+// One seed's run with the uniform fallback and without it (N = 10⁴, one thread).
+template <class F>
+std::pair<AdaptiveResult, AdaptiveResult> with_and_without_fallback(const F& f, const Box& box, std::uint64_t seed) {
+  VegasOptions o = small(seed);
+  o.evaluations = 10000;
+  AdaptiveResult with = vegas(f, box, o);
+  o.fallback = false;
+  return {std::move(with), vegas(f, box, o)};
+}
+
 // The uniform fallback (vegas_fallback.h) where adaptation cannot be trusted: DiagonalRidge at
 // d = 8, N = 10⁴, where adapted iterations have few degrees of freedom and measure a gain over
 // plain Monte Carlo of ~1 (docs/adaptive.md, "Uniform fallback"). 200 seeds, each run with the
@@ -830,11 +840,7 @@ TEST(Vegas, UniformFallbackReplacesUntrustworthyAdaptation) {
       without_unflagged_covered = 0, with_covered = 0, without_covered = 0;
   double sum = 0.0, sum2 = 0.0;
   for (int r = 0; r < 200; ++r) {
-    VegasOptions o = small(3000 + r);
-    o.evaluations = 10000;
-    const auto with = vegas(DiagonalRidge{}, box, o);
-    o.fallback = false;
-    const auto without = vegas(DiagonalRidge{}, box, o);
+    const auto [with, without] = with_and_without_fallback(DiagonalRidge{}, box, 3000 + r);
     EXPECT_FALSE(without.uniform_fallback);
     const bool in_with = std::abs(with.estimate.value - exact) < 2.0 * with.estimate.standard_error;
     const bool in_without = std::abs(without.estimate.value - exact) < 2.0 * without.estimate.standard_error;
@@ -898,11 +904,7 @@ TEST(Vegas, UniformFallbackRescuesImportanceSamplingInHighDimensions) {
   int fallbacks = 0, differ = 0, smaller = 0, b = 0, c = 0, with_covered = 0, without_covered = 0;
   double sum = 0.0, sum2 = 0.0;
   for (int r = 0; r < 200; ++r) {
-    VegasOptions o = small(4000 + r);
-    o.evaluations = 10000;
-    const auto with = vegas(WideCorners{}, box, o);
-    o.fallback = false;
-    const auto without = vegas(WideCorners{}, box, o);
+    const auto [with, without] = with_and_without_fallback(WideCorners{}, box, 4000 + r);
     const double ew = std::abs(with.estimate.value - exact), eo = std::abs(without.estimate.value - exact);
     const bool in_with = ew < 2.0 * with.estimate.standard_error, in_without = eo < 2.0 * without.estimate.standard_error;
     b += in_with && !in_without;
@@ -941,11 +943,7 @@ TEST(Vegas, UniformFallbackStaysOffWhereAdaptationPays) {
   int fallbacks = 0;
   std::vector<double> with_error, without_error;
   for (int r = 0; r < 200; ++r) {
-    VegasOptions o = small(500 + r);
-    o.evaluations = 10000;
-    const auto with = vegas(PeakedProduct{}, Box(8), o);
-    o.fallback = false;
-    const auto without = vegas(PeakedProduct{}, Box(8), o);
+    const auto [with, without] = with_and_without_fallback(PeakedProduct{}, Box(8), 500 + r);
     fallbacks += with.uniform_fallback;
     with_error.push_back(std::abs(with.estimate.value - exact));
     without_error.push_back(std::abs(without.estimate.value - exact));

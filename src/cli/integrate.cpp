@@ -136,8 +136,8 @@ Outcome run(const Args& a) {
       if (r.uniform_fallback)
         out.design = "uniform fallback after iteration " + std::to_string(r.iterations - 1) +
                      ": adaptation did not beat plain Monte Carlo (docs/adaptive.md, \"Uniform fallback\"), so the "
-                     "estimate is plain Monte Carlo on the last " + std::to_string(r.per_iteration.back().evaluations) +
-                     " evaluations";
+                     "estimate is uniform stratified sampling on the last " +
+                     std::to_string(r.per_iteration.back().evaluations) + " evaluations";
     }
   } else if (m == "crude") {
     out.estimate = mc::crude(f, box, n, opt);

@@ -66,10 +66,10 @@ struct AdaptiveResult {
   // (no degrees of freedom), NaN when not applicable (MISER).
   double chi2_dof = 0.0;
   int iterations = 0;          // iterations run, warm-up included
-  int warmup_iterations = 0;   // of which discarded
+  int warmup_iterations = 0;   // of which warm-up (discarded; with uniform_fallback all but the last are)
   bool suspect = false;        // chi2_dof ≥ chi2_dof_warning: the error bar is not to be trusted
   // VEGAS+: adaptation did not beat plain Monte Carlo with confidence, so the last iteration
-  // is plain Monte Carlo and the adapted ones before it are discarded (vegas_fallback.h).
+  // is uniform stratified sampling and the adapted ones before it are discarded (vegas_fallback.h).
   bool uniform_fallback = false;
   std::vector<IterationEstimate> per_iteration;
 };

@@ -21,7 +21,8 @@
 //     uniform over the box and covers, alone, where the grid samples more sparsely than it.
 //   • the uniform fallback (VegasOptions::fallback, vegas_fallback.h): after a kept iteration
 //     whose own points do not show, at 95 % confidence, a lower variance than plain Monte
-//     Carlo's, the rest of the run is plain Monte Carlo and the adapted iterations are discarded.
+//     Carlo's, the rest of the run is uniform stratified sampling and the adapted iterations are
+//     discarded.
 // Schedule: the `warmup` first iterations share `warmup_share` (10 %) of the evaluations and
 // only adapt; the other iterations share the rest, each `growth` times the one before (default
 // 1: evenly), and are combined by inverse-variance weighting with χ²/dof — an iteration whose
@@ -110,8 +111,8 @@ struct VegasOptions {
   double defensive = 0.0;
   // Uniform fallback (vegas_fallback.h): after a kept iteration (not the last) whose variance per
   // evaluation is not, at 95 % confidence, below plain Monte Carlo's (both estimated from its
-  // points), the remaining evaluations are one plain (uniform, i.i.d.) iteration and the adapted
-  // iterations are discarded. Off with defensive sampling.
+  // points), the remaining evaluations are one uniform (stratified, not adapted) iteration and the
+  // adapted iterations are discarded. Off with defensive sampling.
   bool fallback = true;
   std::uint64_t seed = 1;
   int threads = 0;                        // 0 = all hardware threads
@@ -754,20 +755,12 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
     }
     if (may_fall_back && k >= opt.warmup && k + 1 < opt.iterations &&
         adaptation_fails(result.per_iteration.back())) {
-      // The rest of the budget: one plain iteration; the adapted ones are discarded.
+      // The rest of the budget: one uniform iteration (vegas_fallback.h); the adapted ones are discarded.
       for (auto& it : result.per_iteration) it.warmup = true;
       std::uint64_t n = 0;
       for (std::size_t j = static_cast<std::size_t>(k) + 1; j < p.evaluations.size(); ++j) n += p.evaluations[j];
-      const std::uint64_t plain_chunks = (n + opt.chunk - 1) / opt.chunk;
-      std::vector<Accumulator> part(plain_chunks);
-      parallel_for_index(plain_chunks, opt.threads, [&](std::uint64_t c) {
-        RandomStream rng(opt.seed, hash_combine(static_cast<std::uint64_t>(k) + 1, c));
-        part[c] = plain_points(f, box, c * opt.chunk, std::min(n, (c + 1) * opt.chunk), rng);
-      });
-      Accumulator all;
-      for (const auto& a : part) all.merge(a);
-      result.per_iteration.push_back({all.mean(), std::sqrt(all.variance() / static_cast<double>(n)), n, false, 1,
-                                      0.0, static_cast<double>(n - 1), all.variance()});
+      result.per_iteration.push_back(
+          uniform_iteration(f, box, n, opt.seed, static_cast<std::uint64_t>(k) + 1, opt.threads, opt.chunk));
       result.uniform_fallback = true;
       iterations_run = k + 2;
       break;

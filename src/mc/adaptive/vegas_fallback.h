@@ -1,5 +1,5 @@
 // The uniform fallback of VEGAS+ (VegasOptions::fallback): when adaptation does not
-// demonstrably beat plain Monte Carlo, the rest of the run samples uniformly.
+// demonstrably beat plain Monte Carlo, the rest of the run samples uniformly (stratified).
 //
 // Where a separable grid cannot fit f (peaks scattered over 2^d or 4^d grid cells, d = 8) and
 // the budget leaves a few samples per hypercube, an adapted iteration's σ_k² rests on a few
@@ -20,16 +20,19 @@
 // the first, uniform iteration instead misses a narrow peak as plain Monte Carlo does: on a
 // product peak at d = 8, N = 10⁴ that rule fell back in 146 of 200 runs and made the error 8×
 // worse; this one falls back in 3.)
-// On fallback the remaining evaluations are drawn as one plain iteration — i.i.d. uniform
-// points, no antithetic pairs (a reflection through the centre of the box maps a symmetric f
-// onto itself and doubles the variance per evaluation) — and the adapted iterations are
-// discarded. The plain points are independent of everything before them, so their mean is
-// unbiased whether or not the rule fired.
+// On fallback the remaining evaluations are drawn as one uniform iteration — stratified on equal
+// cubes of ≥ 16 points with proportional allocation (uniform_iteration, below), no antithetic
+// pairs (a reflection through the centre of a cube maps an f symmetric about it onto itself and
+// doubles the variance per evaluation) — and the adapted iterations are discarded. Those points
+// are independent of everything before them, so their estimate is unbiased whether or not the
+// rule fired. (Against i.i.d. points over the whole box: 20 % smaller median error on `corners`
+// at d = 8, N = 10⁴, the same elsewhere; docs/adaptive.md, "Session 14".)
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -37,6 +40,7 @@
 #include "mc/adaptive/adaptive_result.h"
 #include "mc/box.h"
 #include "mc/integrand.h"
+#include "mc/parallel.h"
 #include "mc/rng.h"
 
 namespace ruleta::mc::vegas_detail {
@@ -61,26 +65,81 @@ inline bool adaptation_fails(const IterationEstimate& it) {
   return per_evaluation * bound >= it.plain_variance;
 }
 
-// Points [begin, end) of a plain iteration: f·V_box at i.i.d. uniform points of the box.
+// The fallback's uniform iteration of n evaluations, stratified: M^d equal cubes of the box,
+// M = ⌊(n/points_per_cube)^{1/d}⌋ (M = 1: plain Monte Carlo), the points split evenly (the first
+// n mod M^d cubes one more), i.i.d. uniform within each cube. With V = V_box/M^d,
+//   I = Σ_h V·ȳ_h,   σ² = Σ_h V² s_h²/n_h,   ν by Welch–Satterthwaite (as VEGAS+'s iterations),
+// unbiased for any f; never worse than plain Monte Carlo for proportional allocation (Cochran
+// §5.6). Cubes are grouped into chunks of about `chunk` points with addressed streams
+// RandomStream(seed, hash_combine(stream, c)), merged in order.
+inline constexpr std::uint64_t fallback_points_per_cube = 16;
+
 template <AnyIntegrand F>
-Accumulator plain_points(const F& f, const Box& box, std::uint64_t begin, std::uint64_t end, RandomStream& rng) {
+IterationEstimate uniform_iteration(const F& f, const Box& box, std::uint64_t n, std::uint64_t seed,
+                                    std::uint64_t stream, int threads, std::uint64_t chunk) {
   const std::size_t d = box.dim();
-  const double box_volume = box.volume();
-  constexpr std::size_t block = 128;
-  std::vector<double> xs(block * d), values(block);
-  Accumulator acc;
-  for (std::uint64_t first = begin; first < end; first += block) {
-    const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(block, end - first));
-    for (std::size_t q = 0; q < n; ++q)
-      for (std::size_t a = 0; a < d; ++a) xs[q * d + a] = box.lower(a) + box.width(a) * rng.uniform();
-    if constexpr (Integrand<F>) {
-      for (std::size_t q = 0; q < n; ++q) values[q] = static_cast<double>(f(std::span<const double>(&xs[q * d], d)));
-    } else {
-      evaluate_block(f, d, std::span<const double>(xs.data(), n * d), std::span<double>(values.data(), n));
+  std::uint64_t m = static_cast<std::uint64_t>(
+      std::floor(std::pow(static_cast<double>(n) / static_cast<double>(fallback_points_per_cube), 1.0 / static_cast<double>(d)) + 1e-9));
+  m = std::max<std::uint64_t>(m, 1);
+  auto cubes_of = [&](std::uint64_t side) {
+    std::uint64_t c = 1;
+    for (std::size_t a = 0; a < d; ++a) {
+      if (c > (std::uint64_t{1} << 20) / side) return (std::uint64_t{1} << 20) + 1;
+      c *= side;
     }
-    for (std::size_t q = 0; q < n; ++q) acc.add(values[q] * box_volume);
+    return c;
+  };
+  while (m > 1 && (cubes_of(m) > (std::uint64_t{1} << 20) || cubes_of(m) * fallback_points_per_cube > n)) --m;
+  const std::uint64_t cubes = cubes_of(m), base = n / cubes, extra = n % cubes;
+  const double cube_volume = box.volume() / static_cast<double>(cubes), inv_m = 1.0 / static_cast<double>(m);
+  const std::uint64_t per_chunk = std::max<std::uint64_t>(1, chunk / std::max<std::uint64_t>(base, 1));
+  const std::uint64_t chunks = (cubes + per_chunk - 1) / per_chunk;
+  std::vector<Accumulator> stat(cubes);
+  parallel_for_index(chunks, threads, [&](std::uint64_t c) {
+    RandomStream rng(seed, hash_combine(stream, c));
+    constexpr std::size_t block = 128;
+    std::vector<double> xs(block * d), values(block), corner(d);
+    for (std::uint64_t h = c * per_chunk; h < std::min(cubes, (c + 1) * per_chunk); ++h) {
+      std::uint64_t code = h;
+      for (std::size_t a = 0; a < d; ++a) {
+        corner[a] = static_cast<double>(code % m) * inv_m;
+        code /= m;
+      }
+      Accumulator acc;
+      const std::uint64_t count = base + (h < extra ? 1 : 0);
+      for (std::uint64_t first = 0; first < count; first += block) {
+        const auto k = static_cast<std::size_t>(std::min<std::uint64_t>(block, count - first));
+        for (std::size_t q = 0; q < k; ++q)
+          for (std::size_t a = 0; a < d; ++a)
+            xs[q * d + a] = box.lower(a) + box.width(a) * (corner[a] + rng.uniform() * inv_m);
+        if constexpr (Integrand<F>) {
+          for (std::size_t q = 0; q < k; ++q) values[q] = static_cast<double>(f(std::span<const double>(&xs[q * d], d)));
+        } else {
+          evaluate_block(f, d, std::span<const double>(xs.data(), k * d), std::span<double>(values.data(), k));
+        }
+        for (std::size_t q = 0; q < k; ++q) acc.add(values[q]);
+      }
+      stat[h] = acc;
+    }
+  });
+  double value = 0.0, variance = 0.0, a2 = 0.0, second = 0.0;
+  for (const Accumulator& s : stat) {
+    const double nh = static_cast<double>(s.count());
+    value += cube_volume * s.mean();
+    const double var = s.count() > 1 ? s.variance() : 0.0;
+    const double a = cube_volume * cube_volume * var / nh;
+    variance += a;
+    if (s.count() > 1) a2 += a * a / (nh - 1.0);
+    second += cube_volume * (var * (nh - 1.0) / nh + s.mean() * s.mean());
   }
-  return acc;
+  IterationEstimate it;
+  it.value = value;
+  it.standard_error = std::sqrt(variance);
+  it.evaluations = n;
+  it.hypercubes = cubes;
+  it.variance_dof = a2 > 0.0 ? variance * variance / a2 : std::numeric_limits<double>::infinity();
+  it.plain_variance = std::max(box.volume() * second - value * value, 0.0);
+  return it;
 }
 
 }  // namespace ruleta::mc::vegas_detail

@@ -705,6 +705,18 @@ TEST(Vegas, BatchedIntegrandMatchesPointIntegrand) {
   const auto batch_d = vegas(batched, box, d);
   EXPECT_EQ(point_d.estimate.value, batch_d.estimate.value);
   EXPECT_EQ(point_d.estimate.standard_error, batch_d.estimate.standard_error);
+  // The uniform fallback's iteration too (the d = 8 ridge falls back at this seed).
+  VegasOptions r = small(3002);
+  r.evaluations = 10000;
+  auto ridge = [](std::span<const double> xs, std::span<double> values) {
+    const std::size_t d = xs.size() / values.size();
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = DiagonalRidge{}(xs.subspan(i * d, d));
+  };
+  const auto point_r = vegas(DiagonalRidge{}, Box(8), r);
+  const auto batch_r = vegas(ridge, Box(8), r);
+  ASSERT_TRUE(point_r.uniform_fallback);
+  EXPECT_EQ(point_r.estimate.value, batch_r.estimate.value);
+  EXPECT_EQ(point_r.estimate.standard_error, batch_r.estimate.standard_error);
 }
 
 TEST(Vegas, RejectsBadParameters) {
@@ -807,6 +819,21 @@ TEST(Vegas, FewDegreesOfFreedomSwitchToPredictedWeights) {
   EXPECT_GE(b, c + 5.0 * std::sqrt(static_cast<double>(b + c)));
 }
 
+// The fallback's uniform iteration: M^d cubes, M = ⌊(n/16)^{1/d}⌋, and ν within Satterthwaite's
+// bounds (n − 1 for one cube).
+void expect_uniform_iteration(const IterationEstimate& it, std::size_t d) {
+  const auto m = static_cast<std::uint64_t>(std::floor(std::pow(it.evaluations / 16.0, 1.0 / static_cast<double>(d)) + 1e-9));
+  std::uint64_t cubes = 1;
+  for (std::size_t a = 0; a < d; ++a) cubes *= std::max<std::uint64_t>(m, 1);
+  EXPECT_EQ(it.hypercubes, cubes);
+  if (cubes == 1) {
+    EXPECT_NEAR(it.variance_dof, static_cast<double>(it.evaluations - 1), 1e-9 * static_cast<double>(it.evaluations));
+  }
+  EXPECT_GE(it.variance_dof, static_cast<double>(it.evaluations / cubes) - 1.0 - 1e-9);
+  EXPECT_LE(it.variance_dof, static_cast<double>(it.evaluations - cubes) + 1e-6);
+  EXPECT_GT(it.plain_variance, 0.0);
+}
+
 // One seed's run with the uniform fallback and without it (N = 10⁴, one thread).
 template <class F>
 std::pair<AdaptiveResult, AdaptiveResult> with_and_without_fallback(const F& f, const Box& box, std::uint64_t seed) {
@@ -824,14 +851,15 @@ std::pair<AdaptiveResult, AdaptiveResult> with_and_without_fallback(const F& f, 
 //  • the rule fires in at least half of the runs (measured 155) and never changes a run it
 //    does not fire in (the two runs of that seed are bit-identical);
 //  • the fallback runs are unbiased — their plain points are independent of the decision:
-//    t = mean error / (sd/√n), |t| < 5.3 (two-sided p < 1e-6 for n ≥ 100); measured −0.84;
-//  • their error bars are plain Monte Carlo's: ≥ 70 % of them within 2σ̂. If their true
-//    coverage were 85 %, fewer than 70 % has probability < 1e-6 at n ≥ 100 (binomial, 5 sd);
-//    measured 140 of 155 (90 %);
-//  • their last iteration is one plain hypercube (ν = n − 1), the iterations before it discarded;
-//    the one before it failed the test and no kept iteration before that did.
-// What the rule buys: of the runs not flagged by χ²/dof, 152 of 186 are within 2σ̂, against 107
-// of 142 without it; counting every run (a flagged run's σ̂ carries the Birge ratio), 164 and 161.
+//    t = mean error / (sd/√n), |t| < 5.3 (two-sided p < 1e-6 for n ≥ 100); measured −0.65;
+//  • their error bars are uniform sampling's: ≥ 70 % of them within 2σ̂. If their true coverage
+//    were 85 %, fewer than 70 % has probability < 1e-6 at n ≥ 100 (binomial, 5 sd); measured 141
+//    of 155 (91 %);
+//  • their last iteration is the uniform one (M^d cubes of ≥ 16 points; ν within its bounds), the
+//    iterations before it discarded; the one before it failed the test and no kept iteration
+//    before that did.
+// What the rule buys: of the runs not flagged by χ²/dof, 153 of 186 are within 2σ̂, against 107
+// of 142 without it; counting every run (a flagged run's σ̂ carries the Birge ratio), 165 and 161.
 TEST(Vegas, UniformFallbackReplacesUntrustworthyAdaptation) {
   const std::size_t d = 8;
   const Box box(d);
@@ -863,9 +891,8 @@ TEST(Vegas, UniformFallbackReplacesUntrustworthyAdaptation) {
     sum += err;
     sum2 += err * err;
     const auto& last = with.per_iteration.back();
-    EXPECT_EQ(last.hypercubes, 1u);
     EXPECT_FALSE(last.warmup);
-    EXPECT_EQ(last.variance_dof, static_cast<double>(last.evaluations - 1));
+    expect_uniform_iteration(last, d);
     for (std::size_t k = 0; k + 1 < with.per_iteration.size(); ++k) EXPECT_TRUE(with.per_iteration[k].warmup);
     // It fired after an adapted iteration that failed the test, and not before.
     EXPECT_TRUE(vegas_detail::adaptation_fails(with.per_iteration[with.per_iteration.size() - 2]));
@@ -917,6 +944,7 @@ TEST(Vegas, UniformFallbackRescuesImportanceSamplingInHighDimensions) {
     }
     if (with.uniform_fallback) {
       ++fallbacks;
+      expect_uniform_iteration(with.per_iteration.back(), d);
       sum += with.estimate.value - exact;
       sum2 += (with.estimate.value - exact) * (with.estimate.value - exact);
     }

@@ -759,8 +759,9 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
       for (auto& it : result.per_iteration) it.warmup = true;
       std::uint64_t n = 0;
       for (std::size_t j = static_cast<std::size_t>(k) + 1; j < p.evaluations.size(); ++j) n += p.evaluations[j];
-      result.per_iteration.push_back(
-          uniform_iteration(f, box, n, opt.seed, static_cast<std::uint64_t>(k) + 1, opt.threads, opt.chunk));
+      const std::size_t strata_u = automatic_strata(n, static_cast<double>(fallback_points_per_cube), d);
+      result.per_iteration.push_back(uniform_iteration(f, box, n, strata_u, opt.seed, static_cast<std::uint64_t>(k) + 1,
+                                                       opt.threads, opt.chunk));
       result.uniform_fallback = true;
       iterations_run = k + 2;
       break;

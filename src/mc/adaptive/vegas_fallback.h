@@ -65,9 +65,10 @@ inline bool adaptation_fails(const IterationEstimate& it) {
   return per_evaluation * bound >= it.plain_variance;
 }
 
-// The fallback's uniform iteration of n evaluations, stratified: M^d equal cubes of the box,
-// M = ⌊(n/points_per_cube)^{1/d}⌋ (M = 1: plain Monte Carlo), the points split evenly (the first
-// n mod M^d cubes one more), i.i.d. uniform within each cube. With V = V_box/M^d,
+// The fallback's uniform iteration of n evaluations, stratified: M^d equal cubes of the box
+// (M = `strata`, chosen by the caller as ⌊(n/fallback_points_per_cube)^{1/d}⌋ within the
+// hypercube limit; M = 1: plain Monte Carlo), the points split evenly (the first n mod M^d cubes
+// one more), i.i.d. uniform within each cube. With V = V_box/M^d,
 //   I = Σ_h V·ȳ_h,   σ² = Σ_h V² s_h²/n_h,   ν by Welch–Satterthwaite (as VEGAS+'s iterations),
 // unbiased for any f; never worse than plain Monte Carlo for proportional allocation (Cochran
 // §5.6). Cubes are grouped into chunks of about `chunk` points with addressed streams
@@ -75,22 +76,13 @@ inline bool adaptation_fails(const IterationEstimate& it) {
 inline constexpr std::uint64_t fallback_points_per_cube = 16;
 
 template <AnyIntegrand F>
-IterationEstimate uniform_iteration(const F& f, const Box& box, std::uint64_t n, std::uint64_t seed,
-                                    std::uint64_t stream, int threads, std::uint64_t chunk) {
+IterationEstimate uniform_iteration(const F& f, const Box& box, std::uint64_t n, std::size_t strata,
+                                    std::uint64_t seed, std::uint64_t stream, int threads, std::uint64_t chunk) {
   const std::size_t d = box.dim();
-  std::uint64_t m = static_cast<std::uint64_t>(
-      std::floor(std::pow(static_cast<double>(n) / static_cast<double>(fallback_points_per_cube), 1.0 / static_cast<double>(d)) + 1e-9));
-  m = std::max<std::uint64_t>(m, 1);
-  auto cubes_of = [&](std::uint64_t side) {
-    std::uint64_t c = 1;
-    for (std::size_t a = 0; a < d; ++a) {
-      if (c > (std::uint64_t{1} << 20) / side) return (std::uint64_t{1} << 20) + 1;
-      c *= side;
-    }
-    return c;
-  };
-  while (m > 1 && (cubes_of(m) > (std::uint64_t{1} << 20) || cubes_of(m) * fallback_points_per_cube > n)) --m;
-  const std::uint64_t cubes = cubes_of(m), base = n / cubes, extra = n % cubes;
+  const std::uint64_t m = strata;
+  std::uint64_t cubes = 1;
+  for (std::size_t a = 0; a < d; ++a) cubes *= m;
+  const std::uint64_t base = n / cubes, extra = n % cubes;
   const double cube_volume = box.volume() / static_cast<double>(cubes), inv_m = 1.0 / static_cast<double>(m);
   const std::uint64_t per_chunk = std::max<std::uint64_t>(1, chunk / std::max<std::uint64_t>(base, 1));
   const std::uint64_t chunks = (cubes + per_chunk - 1) / per_chunk;

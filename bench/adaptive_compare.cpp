@@ -164,7 +164,8 @@ Run run_vegas(const TestFunction& f, std::uint64_t n, std::uint64_t seed) {
   if (iteration_dump) {
     // One line per run: integrand, d, N, seed, exact, then per iteration: value σ evaluations
     // warm-up hypercubes Ĝ (the Neyman gain measured after it) ν (Satterthwaite dof of σ²)
-    // V_plain (plain Monte Carlo's variance per evaluation, estimated from its points).
+    // V_plain (plain Monte Carlo's variance per evaluation, estimated from its points); then
+    // "R", the combined value and σ̂, and whether the run was flagged and fell back (0/1).
     std::fprintf(iteration_dump, "%s %zu %llu %llu %.17g", f.name().c_str(), f.dim(),
                  static_cast<unsigned long long>(n), static_cast<unsigned long long>(seed), f.exact());
     for (const auto& it : r.per_iteration)
@@ -172,7 +173,8 @@ Run run_vegas(const TestFunction& f, std::uint64_t n, std::uint64_t seed) {
                    static_cast<unsigned long long>(it.evaluations), it.warmup ? 1 : 0,
                    static_cast<unsigned long long>(it.hypercubes), it.neyman_gain, it.variance_dof,
                    it.plain_variance);
-    std::fprintf(iteration_dump, "\n");
+    std::fprintf(iteration_dump, " R %.17g %.17g %d %d\n", r.estimate.value, r.estimate.standard_error,
+                 r.suspect ? 1 : 0, r.uniform_fallback ? 1 : 0);
   }
   return {r.estimate.value - f.exact(), r.estimate.standard_error, r.estimate.seconds,
           r.estimate.evaluations, r.suspect};

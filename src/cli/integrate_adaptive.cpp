@@ -112,7 +112,7 @@ mc::AdaptiveResult integrate_adaptive(const Expression& integrand, const mc::Box
 }
 
 std::string adaptive_json_fields(const mc::AdaptiveResult& r) {
-  return "\"chi2_dof\": " + number(r.chi2_dof) + ", \"iterations\": " + std::to_string(r.iterations) +
+  return "\"chi2_dof\": " + number(r.chi2_dof) + ", \"chi2_q\": " + number(r.chi2_q) + ", \"iterations\": " + std::to_string(r.iterations) +
          ", \"warmup_iterations\": " + std::to_string(r.warmup_iterations) +
          ", \"suspect\": " + (r.suspect ? "true" : "false") +
          ", \"uniform_fallback\": " + (r.uniform_fallback ? "true" : "false");
@@ -120,11 +120,11 @@ std::string adaptive_json_fields(const mc::AdaptiveResult& r) {
 
 std::string adaptive_warning(const mc::AdaptiveResult& r) {
   if (!r.suspect) return "";
-  char buf[200];
+  char buf[240];
   std::snprintf(buf, sizeof buf,
-                "warning: iterations disagree (chi2/dof = %.3g >= %.3g): the standard error is "
-                "not to be trusted; raise --samples or --warmup",
-                r.chi2_dof, mc::chi2_dof_warning);
+                "warning: iterations disagree (chi2/dof = %.3g >= %.3g, Q = %.2g): the standard error "
+                "(widened by sqrt(chi2/dof)) is not to be trusted; raise --samples or --warmup",
+                r.chi2_dof, mc::chi2_dof_warning, r.chi2_q);
   return buf;
 }
 

@@ -136,16 +136,19 @@ TEST(IntegrateAdaptive, ValidationNamesTheFlag) {
 TEST(IntegrateAdaptive, JsonFieldsAndWarning) {
   mc::AdaptiveResult r;
   r.chi2_dof = 0.5;
+  r.chi2_q = 0.75;
   r.iterations = 7;
   r.warmup_iterations = 1;
   EXPECT_EQ(adaptive_json_fields(r),
-            "\"chi2_dof\": 0.5, \"iterations\": 7, \"warmup_iterations\": 1, \"suspect\": false, "
+            "\"chi2_dof\": 0.5, \"chi2_q\": 0.75, \"iterations\": 7, \"warmup_iterations\": 1, \"suspect\": false, "
             "\"uniform_fallback\": false");
   EXPECT_EQ(adaptive_warning(r), "");
   r.chi2_dof = 3.25;
+  r.chi2_q = 0.039;
   r.suspect = true;
   EXPECT_NE(adaptive_json_fields(r).find("\"suspect\": true"), std::string::npos);
   EXPECT_NE(adaptive_warning(r).find("3.25"), std::string::npos);
+  EXPECT_NE(adaptive_warning(r).find("Q = 0.039"), std::string::npos);
   r.chi2_dof = std::nan("");
   EXPECT_NE(adaptive_json_fields(r).find("\"chi2_dof\": null"), std::string::npos);
 }

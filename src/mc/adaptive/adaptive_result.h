@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "mc/estimate.h"
+#include "mc/statistics.h"
 
 namespace ruleta::mc {
 
@@ -65,6 +66,11 @@ struct AdaptiveResult {
   // χ²/dof of the kept iterations about their combined value; 0 with one kept iteration
   // (no degrees of freedom), NaN when not applicable (MISER).
   double chi2_dof = 0.0;
+  // Q = P(χ²_{K−1} ≥ χ²): how often K honest iterations scatter at least this much (Lepage's
+  // vegas reports it as Q). The χ²/dof ≥ 2 flag is Q ≤ e⁻² = 0.135 at K = 3 and Q ≤ 0.046 at
+  // K = 5, so a flagged run with Q near 0.1 may be honest; Q below 10⁻³ is not chance. 1 with one
+  // kept iteration, NaN when not applicable (MISER).
+  double chi2_q = 1.0;
   int iterations = 0;          // iterations run, warm-up included
   int warmup_iterations = 0;   // of which warm-up (discarded; with uniform_fallback all but the last are)
   bool suspect = false;        // chi2_dof ≥ chi2_dof_warning: the error bar is not to be trusted
@@ -146,6 +152,7 @@ inline void combine_iterations(AdaptiveResult& result, IterationWeighting weight
     e.value = std::numeric_limits<double>::quiet_NaN();
     e.standard_error = std::numeric_limits<double>::infinity();
     result.chi2_dof = std::numeric_limits<double>::quiet_NaN();
+    result.chi2_q = std::numeric_limits<double>::quiet_NaN();
     result.suspect = true;
     return;
   }
@@ -164,6 +171,9 @@ inline void combine_iterations(AdaptiveResult& result, IterationWeighting weight
     else if (d != 0.0) chi2 = std::numeric_limits<double>::infinity();
   }
   result.chi2_dof = kept > 1 ? chi2 / (kept - 1) : 0.0;
+  if (kept < 2) result.chi2_q = 1.0;
+  else if (std::isnan(chi2)) result.chi2_q = std::numeric_limits<double>::quiet_NaN();
+  else result.chi2_q = std::isinf(chi2) ? 0.0 : chi_square_survival(chi2, kept - 1);
   result.suspect = !(result.chi2_dof < chi2_dof_warning);
   // Birge ratio (the Particle Data Group's scale factor): when the iterations scatter more
   // than their error bars allow (χ²/dof > 1), the σ_k are taken to be underestimated by a

@@ -243,7 +243,7 @@ Result recurse(F& f, const Config& c, std::vector<double> lo, std::vector<double
 
 }  // namespace miser_detail
 
-// MISER estimate of ∫_box f. The result has one "iteration"; chi2_dof is NaN (no iterations).
+// MISER estimate of ∫_box f. The result has one "iteration"; chi2_dof and chi2_q are NaN (no iterations).
 template <AnyIntegrand F>
 AdaptiveResult miser(F&& f, const Box& box, const MiserOptions& opt) {
   const std::size_t d = box.dim();
@@ -288,6 +288,7 @@ AdaptiveResult miser(F&& f, const Box& box, const MiserOptions& opt) {
   result.estimate = Estimate{r.value, std::sqrt(r.variance), r.samples, r.evaluations, clock.seconds()};
   result.iterations = 1;
   result.chi2_dof = std::numeric_limits<double>::quiet_NaN();
+  result.chi2_q = std::numeric_limits<double>::quiet_NaN();
   result.per_iteration.push_back({r.value, std::sqrt(r.variance), r.evaluations, false});
   return result;
 }

@@ -993,6 +993,7 @@ TEST(AdaptiveResult, CombinesIterationsAndFlagsDisagreement) {
   EXPECT_DOUBLE_EQ(r.estimate.value, 1.2);
   EXPECT_DOUBLE_EQ(r.estimate.standard_error, 1.0 / std::sqrt(1.25));
   EXPECT_NEAR(r.chi2_dof, 0.2, 1e-12);
+  EXPECT_NEAR(r.chi2_q, std::erfc(std::sqrt(0.1)), 1e-12);  // P(χ²₁ ≥ 0.2) = P(|Z| ≥ √0.2)
   EXPECT_FALSE(r.suspect);
   EXPECT_EQ(r.estimate.evaluations, 30u);
   EXPECT_EQ(r.estimate.samples, 20u);
@@ -1000,6 +1001,7 @@ TEST(AdaptiveResult, CombinesIterationsAndFlagsDisagreement) {
   combine_iterations(r, IterationWeighting::inverse_variance);
   EXPECT_DOUBLE_EQ(r.estimate.value, 5.0);
   EXPECT_NEAR(r.chi2_dof, 32.0, 1e-12);
+  EXPECT_NEAR(r.chi2_q / std::erfc(4.0), 1.0, 1e-9);  // P(χ²₁ ≥ 32) = P(|Z| ≥ √32) = erfc(√16)
   EXPECT_TRUE(r.suspect);
   // χ²/dof = 32 > 1: σ̄ = (1/√2)·√32 = 4 (Birge ratio).
   EXPECT_NEAR(r.estimate.standard_error, 4.0, 1e-12);
@@ -1015,6 +1017,14 @@ TEST(AdaptiveResult, CombinesIterationsAndFlagsDisagreement) {
   EXPECT_NEAR(r.chi2_dof, 1.62, 1e-12);
   EXPECT_FALSE(r.suspect);
   EXPECT_NEAR(r.estimate.standard_error, std::sqrt(0.5 * 1.62), 1e-12);
+  // Three kept iterations 1, 2, 3 ± 1: χ² = 2 on 2 dof, Q = e^{−χ²/2} = e^{−1}.
+  r.per_iteration = {{5.0, 1.0, 10, true}, {1.0, 1.0, 10, false}, {2.0, 1.0, 10, false}, {3.0, 1.0, 10, false}};
+  combine_iterations(r, IterationWeighting::inverse_variance);
+  EXPECT_NEAR(r.chi2_dof, 1.0, 1e-12);
+  EXPECT_NEAR(r.chi2_q, std::exp(-1.0), 1e-12);
+  r.per_iteration = {{1.0, 1.0, 10, false}};
+  combine_iterations(r, IterationWeighting::inverse_variance);
+  EXPECT_EQ(r.chi2_q, 1.0);  // one kept iteration: nothing to disagree
 }
 
 // The automatic weighting on hand-made iterations: 1/σ_k² while every kept σ_k² has at least

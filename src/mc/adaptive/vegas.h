@@ -173,7 +173,10 @@ inline std::size_t automatic_increments(std::uint64_t n_main) {
 // the grid that later refinements do not remove). Measured (docs/adaptive.md, "Session 10"):
 // `continuous` at d = 8, N = 10⁵ has kept-iteration σ̂ 1.03e-5, 5.67e-6, 3.64e-6 after one
 // warm-up, 1.9e-6 once the grid has converged; at d = 4 the grid converges after one refinement
-// and extra small warm-ups only add noise.
+// and extra small warm-ups only add noise. With an explicit iteration count K the lattice is
+// judged at K − 1 main iterations, i.e. as with the one default warm-up, and W is capped at
+// K − 1. (Judging it at K − W instead has no fixed point in places: at d = 6, N = 3·10⁵, K = 6
+// the lattice is coarse with one warm-up, M = 4, and fine with the three that affords, M = 5.)
 inline constexpr std::size_t coarse_lattice_strata = 4;
 inline constexpr double warmup_samples_per_increment = 50.0;
 inline constexpr int automatic_main_iterations = 3;

@@ -22,7 +22,7 @@
 // by the variance *predicted before* it ran, σ_{k−1}²·N_{k−1}/N_k from the iteration before it
 // (warm-up included) — a weight independent of its own samples — and the others by 1/σ_k²
 // (also an iteration whose predecessor is a kept iteration on another lattice).
-// σ̄² = Σ w_k² σ_k² / (Σ w_k)² then. Measured in docs/adaptive.md ("Session 13").
+// σ̄² = Σ w_k² σ_k² / (Σ w_k)² then. Measured in docs/adaptive-history.md ("Session 13").
 #pragma once
 
 #include <algorithm>

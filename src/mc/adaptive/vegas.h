@@ -31,7 +31,7 @@
 // to 3 when the main iterations' lattice has at most 4 hypercubes per axis, where the grid
 // alone must fit f and needs more refinements before the kept iterations. (growth = 2 with 5
 // iterations — main iterations 1/15, 2/15, 4/15, 8/15 of the rest — is measured in
-// docs/adaptive.md, "Session 8".)
+// docs/adaptive-history.md, "Session 8".)
 // M can differ between iterations; the pooled variances are carried over by the old cube at each
 // new cube's centre, or, after a coarse iteration, estimated from its samples (lattice_samples.h).
 //
@@ -170,7 +170,7 @@ inline std::size_t automatic_increments(std::uint64_t n_main) {
 // stratification cancels little of the grid's mismatch with f, so the grid must converge
 // before the kept iterations: as many warm-ups, up to 3, as leave every refinement
 // ≥ warmup_samples_per_increment evaluations per grid increment (fewer leave histogram noise in
-// the grid that later refinements do not remove). Measured (docs/adaptive.md, "Session 10"):
+// the grid that later refinements do not remove). Measured (docs/adaptive-history.md, "Session 10"):
 // `continuous` at d = 8, N = 10⁵ has kept-iteration σ̂ 1.03e-5, 5.67e-6, 3.64e-6 after one
 // warm-up, 1.9e-6 once the grid has converged; at d = 4 the grid converges after one refinement
 // and extra small warm-ups only add noise. With an explicit iteration count K the lattice is

@@ -6,7 +6,7 @@
 // hypercubes: its Welch–Satterthwaite ν_k is small (IterationEstimate::variance_dof), its
 // distribution is right-skewed, and a run whose iterations all missed the rare large values
 // reports a small σ̂ about a low estimate — no statistic of its own samples shows it
-// (docs/adaptive.md, "Session 11", "Session 13"). In higher dimensions (d = 10, 12 at N = 10⁴)
+// (docs/adaptive-history.md, "Session 11", "Session 13"). In higher dimensions (d = 10, 12 at N = 10⁴)
 // the lattice is one hypercube and the iteration is classic importance sampling, ν_k = n − 1,
 // with the same failure. Plain Monte Carlo's σ̂ rests on all N points instead. So after each
 // kept iteration but the last, adaptation has to show, with confidence, that it beats the
@@ -26,7 +26,7 @@
 // doubles the variance per evaluation) — and the adapted iterations are discarded. Those points
 // are independent of everything before them, so their estimate is unbiased whether or not the
 // rule fired. (Against i.i.d. points over the whole box: 20 % smaller median error on `corners`
-// at d = 8, N = 10⁴, the same elsewhere; docs/adaptive.md, "Session 14".)
+// at d = 8, N = 10⁴, the same elsewhere; docs/adaptive-history.md, "Session 14".)
 #pragma once
 
 #include <algorithm>

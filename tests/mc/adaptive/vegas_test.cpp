@@ -522,7 +522,7 @@ TEST(Vegas, AutomaticScheduleAddsWarmupsWhereTheLatticeIsCoarse) {
 // Over 8 seeds, the median σ̂ of the first kept iteration with the automatic schedule (3
 // warm-ups) against one warm-up, at equal main iterations (3 of 30 000): measured 0.43–0.52,
 // median 0.47
-// (docs/adaptive.md, "Session 10"); it must be below 0.7. The automatic runs are also unbiased:
+// (docs/adaptive-history.md, "Session 10"); it must be below 0.7. The automatic runs are also unbiased:
 // |z| < 5 over the 8 seeds (false alarm 5.7e-7).
 struct Kinks {
   static constexpr double a = 2.5;
@@ -784,7 +784,7 @@ TEST(Vegas, VarianceDegreesOfFreedomObeyTheirBounds) {
 
 // Where an iteration's σ̂ rests on a handful of large values, 1/σ_k² weights favour the
 // iterations that missed them (low and confident). BroadCorners at d = 8 with N = 10⁴ is that
-// case (median ν ≈ 25; docs/adaptive.md, "Session 13"). Each of 200 runs is combined both ways
+// case (median ν ≈ 25; docs/adaptive-history.md, "Session 13"). Each of 200 runs is combined both ways
 // from the same iterations, so the comparison is paired: b runs are within 2σ̂ only with the
 // automatic weights, c only with 1/σ_k². McNemar's test: if the two were equally often right,
 // b would be Binomial(b + c, ½); b ≥ c + 5√(b + c) has probability < 1e-6 then (normal

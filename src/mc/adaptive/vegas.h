@@ -597,17 +597,24 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
       // The values g = f·J of one sample's points: training Σ w g² per axis increment, with
       // w = V/(evaluations in the cube), and the sample (the pair mean, returned) into the cube's sums.
       // With defensive sampling, a point where the uniform points own the integrand counts 0.
-      auto consume = [&](ShiftedSum& sums, double w, const double* g, const double* jac, std::uint64_t n_h,
+      // (g₀, g₁ by value: copying a just-written g[2] as one 16-byte load stalled store
+      // forwarding, 11 % of the loop on a cheap integrand.)
+      auto consume = [&](ShiftedSum& sums, double w, double g0, double g1, const double* jac, std::uint64_t n_h,
                          const std::uint32_t* bins) {
-        double gw[2] = {g[0], g[1]};
-        if (n_uniform > 0)
-          for (std::size_t i = 0; i < group; ++i)
-            if (defensive.uniform_owns(jac[i], n_h)) gw[i] = 0.0;
-        for (std::size_t i = 0; train_grid && i < group; ++i) {
-          const double t = w * g[i] * gw[i];
-          for (std::size_t a = 0; a < d; ++a) train.add(a, bins[i * d + a], t);
+        double gw0 = g0, gw1 = g1;
+        if (n_uniform > 0) {
+          if (defensive.uniform_owns(jac[0], n_h)) gw0 = 0.0;
+          if (group == 2 && defensive.uniform_owns(jac[1], n_h)) gw1 = 0.0;
         }
-        const double sample = group == 2 ? 0.5 * (gw[0] + gw[1]) : gw[0];
+        if (train_grid) {
+          const double t0 = w * g0 * gw0;
+          for (std::size_t a = 0; a < d; ++a) train.add(a, bins[a], t0);
+          if (group == 2) {
+            const double t1 = w * g1 * gw1;
+            for (std::size_t a = 0; a < d; ++a) train.add(a, bins[d + a], t1);
+          }
+        }
+        const double sample = group == 2 ? 0.5 * (gw0 + gw1) : gw0;
         sums.add(sample);
         return sample;
       };
@@ -632,7 +639,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
                 g[i] = fx * jac[i];
                 fg += fx * g[i];
               }
-              const double sample = consume(sums, w, g, jac, count[h], bins.data());
+              const double sample = consume(sums, w, g[0], g[1], jac, count[h], bins.data());
               if constexpr (decltype(record)::value)
                 recs->push_back(lattice_sample(x.data(), bins.data(), sample, w));
             }
@@ -671,8 +678,8 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
                 g[i] = values[q * group + i] * jac[q * group + i];
                 fg += values[q * group + i] * g[i];
               }
-              const double sample =
-                  consume(sums, weight(current), g, &jac[q * group], count[current], &bins[q * group * d]);
+              const double sample = consume(sums, weight(current), g[0], g[1], &jac[q * group], count[current],
+                                            &bins[q * group * d]);
               if constexpr (decltype(record)::value)
                 recs->push_back(lattice_sample(&xs[q * group * d], &bins[q * group * d], sample, weight(current)));
             }

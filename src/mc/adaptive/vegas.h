@@ -302,7 +302,8 @@ inline Plan plan(const VegasOptions& options, std::size_t dim) {
 }
 
 // x^e for x ≥ 0 to ~0.5 % (log2 from the exponent bits and a quadratic in the mantissa, 2^r
-// by a quadratic): the allocation weights are a heuristic and need no more, and std::pow per
+// by a quadratic; 0.52 % at e = 0.375, 0.84 % at e = 1, test Vegas.ApproxPowIsWithinItsStatedError):
+// the allocation weights are a heuristic and need no more, and std::pow per
 // hypercube costs more than the integrand in low dimensions.
 inline double approx_pow(double x, double e) {
   if (!(x > 0.0)) return 0.0;

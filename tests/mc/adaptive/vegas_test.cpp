@@ -341,6 +341,30 @@ TEST(VegasFallback, ChiSquareQuantileMatchesTables) {
   EXPECT_GT(vegas_detail::chi2_lower_5_percent(0.5), 0.0);
 }
 
+// approx_pow, the allocation's σ^β (vegas.h): its relative error against std::pow over x from
+// 1e-300 to 1e300 is below 0.6 % for the exponents β/2 ∈ [0, ½] the allocation uses (measured
+// 0.52 % at the default 0.375) and below 1 % at e = 1 (0.84 %): the 2^r quadratic's 0.37 % plus
+// e times the log₂ quadratic's 0.004. 0 for x ≤ 0 and NaN, x itself for +∞, std::pow on
+// subnormals.
+TEST(Vegas, ApproxPowIsWithinItsStatedError) {
+  for (double e : {0.0, 0.125, 0.25, 0.375, 0.5, 1.0}) {
+    double worst = 0.0;
+    for (double lx = -300.0; lx <= 300.0; lx += 0.0137) {
+      const double x = std::pow(10.0, lx);
+      worst = std::max(worst, std::abs(vegas_detail::approx_pow(x, e) / std::pow(x, e) - 1.0));
+    }
+    std::printf("approx_pow: e = %.3f, worst relative error %.2e\n", e, worst);
+    EXPECT_LT(worst, e <= 0.5 ? 6e-3 : 1e-2) << "e = " << e;
+  }
+  EXPECT_EQ(vegas_detail::approx_pow(0.0, 0.375), 0.0);
+  EXPECT_EQ(vegas_detail::approx_pow(-1.0, 0.375), 0.0);
+  EXPECT_EQ(vegas_detail::approx_pow(std::nan(""), 0.375), 0.0);
+  EXPECT_EQ(vegas_detail::approx_pow(std::numeric_limits<double>::infinity(), 0.375),
+            std::numeric_limits<double>::infinity());
+  const double subnormal = std::numeric_limits<double>::denorm_min() * 12345.0;
+  EXPECT_EQ(vegas_detail::approx_pow(subnormal, 0.375), std::pow(subnormal, 0.375));
+}
+
 // IterationEstimate::plain_variance estimates plain Monte Carlo's variance per evaluation from
 // any grid's points. f = x₀ + x₁ on [0, 2]²: V_box·∫f² − I² = 4·(56/3) − 8² = 10.667. Each
 // iteration's estimate is unbiased for ∫f² (minus I_k², whose bias Var(I_k) is ~1e-6 here); over

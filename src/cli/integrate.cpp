@@ -137,7 +137,8 @@ Outcome run(const Args& a) {
         out.design = "uniform fallback after iteration " + std::to_string(r.iterations - 1) +
                      ": adaptation did not beat plain Monte Carlo (docs/adaptive.md, \"Uniform fallback\"), so the "
                      "estimate is uniform stratified sampling on the last " +
-                     std::to_string(r.per_iteration.back().evaluations) + " evaluations";
+                     std::to_string(r.per_iteration.back().evaluations) +
+                     " evaluations; --method miser may suit this integrand better (docs/adaptive.md, \"Which method\")";
     }
   } else if (m == "crude") {
     out.estimate = mc::crude(f, box, n, opt);

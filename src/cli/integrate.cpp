@@ -131,9 +131,10 @@ Outcome run(const Args& a) {
     out.extra.raw_fields(adaptive_json_fields(r));
     out.warning = adaptive_warning(r);
     if (m == "vegas") {
-      out.design = std::to_string(r.iterations) + " iterations (" + std::to_string(r.warmup_iterations) +
-                   " warm-up), χ²/dof = " + format_number(r.chi2_dof) + ", Q = " + format_number(r.chi2_q);
-      if (r.uniform_fallback)
+      if (!r.uniform_fallback)
+        out.design = std::to_string(r.iterations) + " iterations (" + std::to_string(r.warmup_iterations) +
+                     " warm-up), χ²/dof = " + format_number(r.chi2_dof) + ", Q = " + format_number(r.chi2_q);
+      else
         out.design = "uniform fallback after iteration " + std::to_string(r.iterations - 1) +
                      ": adaptation did not beat plain Monte Carlo (docs/adaptive.md, \"Uniform fallback\"), so the "
                      "estimate is uniform stratified sampling on the last " +

@@ -50,9 +50,9 @@ mc::AdaptiveResult integrate_adaptive(const Expression& integrand, const mc::Box
                                       const AdaptiveOptions& options);
 
 // The extra JSON members, without braces or surrounding commas, e.g.
-//   "chi2_dof": 0.93, "iterations": 10, "warmup_iterations": 1, "suspect": false,
+//   "chi2_dof": 0.93, "chi2_q": 0.52, "iterations": 10, "warmup_iterations": 1, "suspect": false,
 //   "uniform_fallback": false
-// chi2_dof is null for miser (no iterations to compare).
+// chi2_dof and chi2_q are null for miser (no iterations to compare).
 std::string adaptive_json_fields(const mc::AdaptiveResult& result);
 
 // A one-line warning when the iterations disagree (χ²/dof ≥ 2), else "".

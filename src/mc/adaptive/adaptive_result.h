@@ -72,7 +72,8 @@ struct AdaptiveResult {
   // kept iteration, NaN when not applicable (MISER).
   double chi2_q = 1.0;
   int iterations = 0;          // iterations run, warm-up included
-  int warmup_iterations = 0;   // of which warm-up (discarded; with uniform_fallback all but the last are)
+  int warmup_iterations = 0;   // of which the schedule's warm-up (discarded). With uniform_fallback the
+                               // adapted iterations after them are discarded too: only the last counts.
   bool suspect = false;        // chi2_dof ≥ chi2_dof_warning: the error bar is not to be trusted
   // VEGAS+: adaptation did not beat plain Monte Carlo with confidence, so the last iteration
   // is uniform stratified sampling and the adapted ones before it are discarded (vegas_fallback.h).

@@ -1,66 +1,67 @@
 #include "mc/mis.h"
 
+#include <algorithm>
 #include <limits>
 
 namespace ruleta::mc::mis {
 
+namespace {
+
+// Delta techniques (q = ∞): when any q is infinite, the infinite ones share the weight equally
+// and the finite ones get 0 — the limit of every heuristic below as those densities grow.
+// Returns a negative value when every q is finite.
+double infinite_share(std::size_t i, std::span<const double> q) {
+  std::size_t infinite = 0;
+  for (double v : q) infinite += std::isinf(v);
+  if (infinite == 0) return -1.0;
+  return std::isinf(q[i]) ? 1.0 / static_cast<double>(infinite) : 0.0;
+}
+
+// q_i / Σ_{q_k ≥ threshold} q_k for q_i ≥ threshold (finite q, some positive), scaled by the
+// largest q when the plain sum overflows.
+double share_of_sum(std::size_t i, std::span<const double> q, double threshold) {
+  if (q[i] < threshold) return 0.0;
+  double s = 0.0;
+  for (double v : q)
+    if (v >= threshold) s += v;
+  if (s < std::numeric_limits<double>::infinity()) return s > 0.0 ? q[i] / s : 0.0;
+  const double m = *std::max_element(q.begin(), q.end());
+  s = 0.0;
+  for (double v : q)
+    if (v >= threshold) s += v / m;
+  return (q[i] / m) / s;
+}
+
+}  // namespace
+
 double Heuristic::weight(std::size_t i, std::span<const double> q,
                          std::span<const double> share) const {
   const std::size_t k = q.size();
+  if (kind == Kind::average) return share[i];
+  if (kind == Kind::maximum) {
+    std::size_t best = 0;
+    for (std::size_t j = 1; j < k; ++j)
+      if (q[j] > q[best]) best = j;
+    return (q[best] > 0.0 && i == best) ? 1.0 : 0.0;
+  }
+  if (const double w = infinite_share(i, q); w >= 0.0) return w;
+  double m = 0.0;
+  for (double v : q) m = std::max(m, v);
+  if (!(m > 0.0)) return 0.0;
   switch (kind) {
-    case Kind::average:
-      return share[i];
-    case Kind::maximum: {
-      std::size_t best = 0;
-      for (std::size_t j = 1; j < k; ++j)
-        if (q[j] > q[best]) best = j;
-      return (q[best] > 0.0 && i == best) ? 1.0 : 0.0;
-    }
-    case Kind::balance: {
-      if (std::isinf(q[i])) {
-        std::size_t infinite = 0;
-        for (double v : q) infinite += std::isinf(v);
-        return 1.0 / static_cast<double>(infinite);
-      }
-      double s = 0.0;
-      for (double v : q) s += v;
-      if (std::isinf(s)) return 0.0;
-      return s > 0.0 ? q[i] / s : 0.0;
-    }
+    case Kind::balance:
+      return share_of_sum(i, q, 0.0);
     case Kind::power: {
-      double m = 0.0;
-      for (double v : q) m = std::max(m, v);
-      if (!(m > 0.0)) return 0.0;
-      if (std::isinf(m)) {
-        if (!std::isinf(q[i])) return 0.0;
-        std::size_t infinite = 0;
-        for (double v : q) infinite += std::isinf(v);
-        return 1.0 / static_cast<double>(infinite);
-      }
       // (q_i/m)^β / Σ (q_k/m)^β: no overflow for large β or large densities.
       double s = 0.0;
       for (double v : q) s += std::pow(v / m, parameter);
       return std::pow(q[i] / m, parameter) / s;
     }
-    case Kind::cutoff: {
-      double m = 0.0;
-      for (double v : q) m = std::max(m, v);
-      if (!(m > 0.0)) return 0.0;
-      if (std::isinf(m)) {
-        if (!std::isinf(q[i])) return 0.0;
-        std::size_t infinite = 0;
-        for (double v : q) infinite += std::isinf(v);
-        return 1.0 / static_cast<double>(infinite);
-      }
-      const double threshold = parameter * m;
-      if (q[i] < threshold) return 0.0;
-      double s = 0.0;
-      for (double v : q)
-        if (v >= threshold) s += v;
-      return q[i] / s;
-    }
+    case Kind::cutoff:
+      return share_of_sum(i, q, parameter * m);
+    default:
+      return 0.0;
   }
-  return 0.0;
 }
 
 Heuristic parse_heuristic(std::string_view name, double parameter) {

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -46,12 +47,15 @@ Heuristic parse_heuristic(std::string_view name, double parameter);
 std::string_view name(Kind kind);
 
 // Two-technique forms used in the inner loops of the renderer (f: the technique that drew the
-// sample, g: the other one); inf/inf and 0/0 handled.
+// sample, g: the other one), equal to the general ones for k = 2: ∞ against ∞ gives ½, 0 against
+// 0 gives 0, and densities whose squares (or sum) over- or underflow are scaled by the larger.
 inline double balance_heuristic(double nf, double pf, double ng, double pg) {
   const double f = nf * pf, g = ng * pg;
-  if (std::isinf(f)) return 1.0;
+  if (std::isinf(f)) return std::isinf(g) ? 0.5 : 1.0;
+  if (std::isinf(g)) return 0.0;
   const double s = f + g;
-  return s > 0.0 ? f / s : 0.0;
+  if (s < std::numeric_limits<double>::infinity()) return s > 0.0 ? f / s : 0.0;
+  return 1.0 / (1.0 + g / f);  // both near the largest double
 }
 
 inline double power_heuristic(double beta, double nf, double pf, double ng, double pg) {
@@ -59,8 +63,9 @@ inline double power_heuristic(double beta, double nf, double pf, double ng, doub
   if (std::isinf(f)) return std::isinf(g) ? 0.5 : 1.0;
   if (std::isinf(g)) return 0.0;
   if (beta == 2.0) {
-    const double s = f * f + g * g;
-    return s > 0.0 ? (f * f) / s : 0.0;
+    const double f2 = f * f, s = f2 + g * g;
+    if (s > 0.0 && s < std::numeric_limits<double>::infinity()) return f2 / s;
+    // f² + g² overflowed, or underflowed to 0 with f or g > 0: the scaled form below.
   }
   // Scale by the larger density first so that q^β neither overflows nor underflows.
   const double m = std::max(f, g);

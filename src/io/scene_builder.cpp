@@ -1,6 +1,7 @@
 #include "io/scene_builder.h"
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -21,6 +22,32 @@ using render::Vec3;
 namespace {
 
 Vec3 vec(const Double3& a) { return {a[0], a[1], a[2]}; }
+
+// Embree traces a ray only if every component of its origin and direction is at most 1.844e18
+// (its FLT_LARGE) in magnitude, and asserts otherwise. Rays start at surface, camera and light
+// points, and a shadow ray's direction spans up to the scene's diameter, so world positions are
+// limited to 1e15 in each coordinate: far beyond any real scene, and a clear error here instead
+// of an abort mid-render (a vertex at 1e30 did that).
+constexpr double kMaxCoordinate = 1e15;
+
+void check_traceable(Vec3 p, const SourceLocation& loc, const std::string& what) {
+  if (std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate && std::abs(p.z) <= kMaxCoordinate) return;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, " lies at (%g, %g, %g) in world space, outside the range rays can be traced in "
+                "(|x|, |y|, |z| <= %g)", p.x, p.y, p.z, kMaxCoordinate);
+  throw ParseError(loc, what + buf);
+}
+
+// Indices of refraction η and extinction coefficients k: real materials stay below ~30, and
+// above 1e4 the Fresnel terms ((η² + k²)², …) lose their precision and then overflow (η or
+// k = 1e308 gave NaN samples); larger values are an error, not a mirror.
+constexpr double kMaxOpticalConstant = 1e4;
+
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
 
 render::Transform affine(const Matrix4& m, const SourceLocation& loc, const char* what) {
   if (std::abs(m.m[3][0]) + std::abs(m.m[3][1]) + std::abs(m.m[3][2]) > 1e-9 || std::abs(m.m[3][3] - 1.0) > 1e-9)
@@ -78,9 +105,14 @@ class Builder {
     const Param* p = ps.find(name);
     if (!p) return std::nullopt;
     const auto& v = *p->values;
+    auto non_negative = [&](Rgb c) {
+      for (double x : {c.r, c.g, c.b})
+        if (x < 0.0) throw ParseError(p->loc, what + ": '" + std::string(name) + "' must not be negative, got " + format_number(x));
+      return c;
+    };
     switch (p->type) {
-      case ParamType::Rgb: return Rgb{v.numbers.at(0), v.numbers.at(1), v.numbers.at(2)};
-      case ParamType::Float: return Rgb(v.numbers.at(0));
+      case ParamType::Rgb: return non_negative(Rgb{v.numbers.at(0), v.numbers.at(1), v.numbers.at(2)});
+      case ParamType::Float: return non_negative(Rgb(v.numbers.at(0)));
       case ParamType::Blackbody:
         warn(p->loc, what + ": blackbody spectra are rendered as white of the same luminance (RGB renderer)");
         return Rgb(1.0);
@@ -93,6 +125,16 @@ class Builder {
         return std::nullopt;
       default: throw ParseError(p->loc, what + ": '" + std::string(name) + "' must be rgb, float or spectrum");
     }
+  }
+
+  // A reflectance above 1 is clamped, as pbrt-v4's materials do (diffuse to 1, conductor to 0.9999).
+  std::optional<Rgb> reflectance(const ParamSet& ps, const std::string& what, double most) const {
+    auto r = color(ps, "reflectance", what);
+    if (r && (r->r > most || r->g > most || r->b > most)) {
+      warn(ps.find("reflectance")->loc, what + ": reflectance above " + format_number(most) + " clamped to it");
+      *r = Rgb{std::min(r->r, most), std::min(r->g, most), std::min(r->b, most)};
+    }
+    return r;
   }
 
   void settings() {
@@ -144,7 +186,9 @@ class Builder {
     if (!(fov > 0.0 && fov < 180.0)) throw ParseError(c.loc, "fov must lie in (0, 180)");
     if (c.params.get_float("lensradius", 0.0) > 0.0) warn(c.loc, "depth of field (lensradius) is not supported");
     c.params.report_unused(o_.warn, "camera");
-    scene_->camera.emplace(affine(c.world_from_camera, c.loc, "camera"), width_, height_, fov);
+    const render::Transform world_from_camera = affine(c.world_from_camera, c.loc, "camera");
+    check_traceable(world_from_camera.point({0, 0, 0}), c.loc, "camera: its position");
+    scene_->camera.emplace(world_from_camera, width_, height_, fov);
   }
 
   double alpha(const ParamSet& ps, const char* name, double fallback_roughness, bool remap) const {
@@ -158,10 +202,10 @@ class Builder {
     const bool remap = ps.get_bool("remaproughness", true);
     const double rough = ps.get_float("roughness", 0.0);
     if (m.type == "diffuse" || m.type.empty()) {
-      out = std::make_unique<render::DiffuseMaterial>(color(ps, "reflectance", what).value_or(Rgb(0.5)));
+      out = std::make_unique<render::DiffuseMaterial>(reflectance(ps, what, 1.0).value_or(Rgb(0.5)));
     } else if (m.type == "conductor") {
       const double ax = alpha(ps, "uroughness", rough, remap), ay = alpha(ps, "vroughness", rough, remap);
-      if (auto r = color(ps, "reflectance", what)) {
+      if (auto r = reflectance(ps, what, 0.9999)) {
         out = std::make_unique<render::ConductorMaterial>(render::ConductorMaterial::from_reflectance(*r, ax, ay));
       } else {
         Rgb eta = render::ConductorMaterial::kCopperEta, k = render::ConductorMaterial::kCopperK;
@@ -182,7 +226,8 @@ class Builder {
           warn(p->loc, what + ": eta must be a float or a named spectrum; using 1.5");
         }
       }
-      if (!(eta > 0.0)) throw ParseError(m.loc, what + ": eta must be positive");
+      if (!(eta > 0.0 && eta <= kMaxOpticalConstant))
+        throw ParseError(m.loc, what + ": eta must lie in (0, " + format_number(kMaxOpticalConstant) + "], got " + format_number(eta));
       out = std::make_unique<render::DielectricMaterial>(eta, alpha(ps, "uroughness", rough, remap),
                                                          alpha(ps, "vroughness", rough, remap));
     } else {
@@ -216,6 +261,10 @@ class Builder {
     if (p->type == ParamType::Rgb) value = {p->values->numbers.at(0), p->values->numbers.at(1), p->values->numbers.at(2)};
     else if (p->type == ParamType::Float) value = Rgb(p->values->numbers.at(0));
     else warn(p->loc, what + ": '" + std::string(name) + "' must be rgb or a named spectrum; using copper");
+    for (double c : {value.r, value.g, value.b})
+      if (!((is_eta ? c > 0.0 : c >= 0.0) && c <= kMaxOpticalConstant))
+        throw ParseError(p->loc, what + ": '" + std::string(name) + "' must lie in " + (is_eta ? "(0, " : "[0, ") +
+                                     format_number(kMaxOpticalConstant) + "], got " + format_number(c));
   }
 
   void materials() {
@@ -269,6 +318,7 @@ class Builder {
     shape.positions.reserve(m.positions.size() * 3);
     for (const auto& p : m.positions) {
       const Vec3 w = t.point({p[0], p[1], p[2]});
+      check_traceable(w, s.loc, "shape '" + s.type + "': a vertex");
       shape.positions.insert(shape.positions.end(), {float(w.x), float(w.y), float(w.z)});
     }
     for (const auto& n : m.normals) {
@@ -312,6 +362,8 @@ class Builder {
     render::SphereShape shape;
     shape.center = t.point({0, 0, 0});
     shape.radius = radius * sx;
+    check_traceable(shape.center + Vec3{shape.radius, shape.radius, shape.radius}, s.loc, "sphere: its bounding box");
+    check_traceable(shape.center - Vec3{shape.radius, shape.radius, shape.radius}, s.loc, "sphere: its bounding box");
     shape.material = mat;
     shape.reverse_orientation = s.reverse_orientation != s.object_to_world.swaps_handedness();
     if (const auto e = emission(s)) {
@@ -337,6 +389,7 @@ class Builder {
       try {
         if (l.type == "point") {
           const Vec3 from = vec(ps.get_point3("from", {0, 0, 0}));
+          check_traceable(t.point(from), l.loc, "point light: its position");
           light = std::make_unique<render::PointLight>(t.point(from), color(ps, "I", "point light").value_or(Rgb(1.0)), scale);
         } else if (l.type == "distant") {
           const Vec3 from = vec(ps.get_point3("from", {0, 0, 0})), to = vec(ps.get_point3("to", {0, 0, 1}));
@@ -358,6 +411,8 @@ class Builder {
           warn(l.loc, "light '" + l.type + "' is not supported; skipped");
           continue;
         }
+      } catch (const ParseError&) {
+        throw;  // already located (a parameter's own position)
       } catch (const std::invalid_argument& e) {
         throw ParseError(l.loc, e.what());
       }

@@ -150,10 +150,16 @@ double Matrix4::determinant() const {
 
 std::optional<Matrix4> Matrix4::inverse() const {
   Matrix4 a = *this, inv = identity();
-  double scale_max = 0.0;
-  for (const auto& row : m)
-    for (double x : row) scale_max = std::max(scale_max, std::abs(x));
-  if (!(scale_max > 0.0) || !std::isfinite(scale_max)) return std::nullopt;
+  // The pivot threshold is relative to the entries that decide singularity: all but the
+  // translation column (an affine matrix is singular exactly when its 3×3 part is), so a large
+  // translation — a camera 1e14 from the origin — does not make a rotation look singular.
+  double scale_max = 0.0, all_max = 0.0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      all_max = std::max(all_max, std::abs(m[i][j]));
+      if (j < 3 || i == 3) scale_max = std::max(scale_max, std::abs(m[i][j]));
+    }
+  if (!(scale_max > 0.0) || !std::isfinite(all_max)) return std::nullopt;
   for (int col = 0; col < 4; ++col) {
     int pivot = col;
     for (int r = col + 1; r < 4; ++r)

@@ -1,0 +1,108 @@
+// Values the scene builder must refuse, each with the location of the directive or parameter
+// that carries it (found by fuzzing the shared scenes' numbers in session 16): positions beyond
+// the range Embree can trace rays in (a vertex at 1e30 aborted the renderer inside Embree),
+// optical constants whose Fresnel terms overflow (η = 1e308 gave NaN samples), negative colours.
+// A reflectance above 1 is clamped with a warning, as pbrt-v4 clamps it. And a scene just inside
+// the range renders without a NaN.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "io/pbrt/diagnostics.h"
+#include "render/render_scene_util.h"
+
+namespace ruleta::test {
+namespace {
+
+const std::string kHeader =
+    "LookAt 0 0 -5  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" [ 45 ]\n"
+    "Film \"rgb\" \"integer xresolution\" [ 4 ] \"integer yresolution\" [ 4 ]\nWorldBegin\n";  // lines 1–4
+const std::string kLight = "LightSource \"point\" \"point3 from\" [ 0 0 -4 ] \"rgb I\" [ 5 5 5 ]\n";
+const std::string kTriangle = "Shape \"trianglemesh\" \"point3 P\" [ -1 -1 0  1 -1 0  0 1 0 ]\n";
+
+// Builds `text` and returns the ParseError's what() ("" when it builds).
+std::string build_error(const std::string& text) {
+  try {
+    io::BuildOptions b;
+    b.warn = [](const io::SourceLocation&, const std::string&) {};
+    io::build_scene(io::parse_pbrt_string(text, "test.pbrt", "."), b);
+  } catch (const io::ParseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expect_error(const std::string& text, const std::string& where, const std::string& message) {
+  const std::string what = build_error(text);
+  EXPECT_EQ(what.rfind("test.pbrt:" + where + ": ", 0), 0u) << what;
+  EXPECT_NE(what.find(message), std::string::npos) << what;
+}
+
+TEST(SceneValidation, PositionsBeyondTheTraceableRange) {
+  const std::string range = "outside the range rays can be traced in";
+  expect_error(kHeader + kLight + "Shape \"trianglemesh\" \"point3 P\" [ -1 -1 0  1e30 -1 0  0 1 0 ]\n", "6:1",
+               "a vertex lies at (1e+30, -1, 0) in world space, " + range);
+  // Finite in the file, beyond the range after the transform.
+  expect_error(kHeader + kLight + "Translate 2e15 0 0\n" + kTriangle, "7:1", range);
+  expect_error(kHeader + kLight + "Shape \"sphere\" \"float radius\" [ 1e16 ]\n", "6:1", "sphere: its bounding box");
+  expect_error(kHeader + "LightSource \"point\" \"point3 from\" [ 0 0 -2e15 ]\n" + kTriangle, "5:1",
+               "point light: its position");
+  expect_error("LookAt 0 0 -2e15  0 0 0  0 1 0\nCamera \"perspective\"\nWorldBegin\n" + kLight + kTriangle, "2:1",
+               "camera: its position");
+}
+
+TEST(SceneValidation, OpticalConstantsAndColours) {
+  expect_error(kHeader + kLight + "Material \"conductor\" \"rgb eta\" [ 0.2 1e308 1.1 ] \"rgb k\" [ 3 2 2 ]\n" + kTriangle,
+               "6:22", "'eta' must lie in (0, 10000], got 1e+308");
+  expect_error(kHeader + kLight + "Material \"conductor\" \"rgb eta\" [ 0.2 0.9 1.1 ] \"rgb k\" [ 3 -2 2 ]\n" + kTriangle,
+               "6:48", "'k' must lie in [0, 10000], got -2");
+  expect_error(kHeader + kLight + "Material \"conductor\" \"float eta\" [ 0 ]\n" + kTriangle, "6:22",
+               "'eta' must lie in (0, 10000]");
+  expect_error(kHeader + kLight + "Material \"dielectric\" \"float eta\" [ 1e5 ]\n" + kTriangle, "6:1",
+               "eta must lie in (0, 10000], got 100000");
+  expect_error(kHeader + kLight + "Material \"diffuse\" \"rgb reflectance\" [ 0.5 -0.1 0.5 ]\n" + kTriangle, "6:20",
+               "'reflectance' must not be negative, got -0.1");
+  expect_error(kHeader + "LightSource \"point\" \"rgb I\" [ -1 1 1 ]\n" + kTriangle, "5:21", "'I' must not be negative");
+  expect_error(kHeader + kLight + "AreaLightSource \"diffuse\" \"rgb L\" [ 1 1 -3 ]\n" + kTriangle, "6:27",
+               "'L' must not be negative");
+  // In range, conductors and glass build.
+  EXPECT_EQ(build_error(kHeader + kLight + "Material \"conductor\" \"rgb eta\" [ 0.2 0.9 1.1 ] \"rgb k\" [ 0 2 2 ]\n" +
+                        kTriangle),
+            "");
+  EXPECT_EQ(build_error(kHeader + kLight + "Material \"dielectric\" \"float eta\" [ 1.33 ]\n" + kTriangle), "");
+}
+
+TEST(SceneValidation, ReflectanceAboveOneIsClampedWithAWarning) {
+  std::vector<std::string> warnings;
+  io::BuildOptions b;
+  b.warn = [&](const io::SourceLocation& loc, const std::string& m) {
+    warnings.push_back(std::to_string(loc.line) + ":" + std::to_string(loc.column) + " " + m);
+  };
+  const auto scene = io::build_scene(
+      io::parse_pbrt_string(kHeader + kLight + "Material \"diffuse\" \"rgb reflectance\" [ 1.5 0.5 0.5 ]\n" + kTriangle,
+                            "test.pbrt", "."),
+      b);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("6:20"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("reflectance above 1 clamped to it"), std::string::npos) << warnings[0];
+}
+
+TEST(SceneValidation, AFarButTraceableSceneRendersWithoutNaN) {
+  // Camera, light and a huge triangle near the limit (1e14 of 1e15): every ray stays valid.
+  const std::string text =
+      "LookAt 0 0 -1e14  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" [ 45 ]\n"
+      "Film \"rgb\" \"integer xresolution\" [ 4 ] \"integer yresolution\" [ 4 ]\nWorldBegin\n"
+      "LightSource \"point\" \"point3 from\" [ 0 0 -9e13 ] \"rgb I\" [ 1e28 1e28 1e28 ]\n"
+      "AreaLightSource \"diffuse\" \"rgb L\" [ 1 1 1 ]\n"
+      "Shape \"trianglemesh\" \"point3 P\" [ -1e14 -1e14 0  1e14 -1e14 0  0 1e14 0 ]\n";
+  const auto scene = scene_from_text(text);
+  for (const char* integrator : {"path", "bdpt", "lighttracer"}) {
+    render::IntegratorSettings s;
+    s.maxdepth = 4;
+    const Rendered r = render_scene(*scene, integrator, 2, s, 1, 1);
+    EXPECT_EQ(r.stats.nan_samples, 0u) << integrator;
+  }
+}
+
+}  // namespace
+}  // namespace ruleta::test

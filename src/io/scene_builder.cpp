@@ -167,6 +167,17 @@ class Builder {
 
     const ParamSet& f = d_.filter.params;
     const std::string& ft = d_.filter.type;
+    try {
+      filter(f, ft);
+    } catch (const ParseError&) {
+      throw;
+    } catch (const std::invalid_argument& e) {  // the filter's own check (a radius ≤ 0)
+      throw ParseError(d_.filter.loc, "filter '" + ft + "': " + e.what());
+    }
+    f.report_unused(o_.warn, "filter");
+  }
+
+  void filter(const ParamSet& f, const std::string& ft) {
     if (ft == "box") {
       scene_->filter = render::Filter::box({f.get_float("xradius", 0.5), f.get_float("yradius", 0.5)});
     } else if (ft == "triangle") {
@@ -176,7 +187,6 @@ class Builder {
       scene_->filter = render::Filter::gaussian({f.get_float("xradius", 1.5), f.get_float("yradius", 1.5)},
                                                 f.get_float("sigma", 0.5));
     }
-    f.report_unused(o_.warn, "filter");
   }
 
   void camera() {
@@ -268,7 +278,15 @@ class Builder {
   }
 
   void materials() {
-    for (const MaterialDescription& m : d_.materials) scene_->materials.push_back(material(m));
+    for (const MaterialDescription& m : d_.materials) {
+      try {
+        scene_->materials.push_back(material(m));
+      } catch (const ParseError&) {
+        throw;
+      } catch (const std::invalid_argument& e) {  // a BSDF's own check (e.g. a negative roughness)
+        throw ParseError(m.loc, "material '" + m.type + "': " + e.what());
+      }
+    }
   }
 
   // The area light parameters of a shape, or nullopt.
@@ -332,12 +350,26 @@ class Builder {
     s.params.get_texture("alpha");
     s.params.report_unused(o_.warn, "shape '" + s.type + "'");
     if (const auto e = emission(s)) {
-      shape.emitters.resize(shape.triangle_count());
+      // A zero-area triangle emits nothing (real meshes have some): no light for it, one warning.
+      shape.emitters.assign(shape.triangle_count(), nullptr);
+      std::size_t degenerate = 0;
       for (std::size_t i = 0; i < shape.triangle_count(); ++i) {
-        auto light = std::make_unique<render::DiffuseAreaLight>(render::triangle(shape, i), e->L, e->scale, e->twosided);
-        shape.emitters[i] = light.get();
-        scene_->lights.push_back(std::move(light));
+        const render::Triangle tri = render::triangle(shape, i);
+        if (!(tri.area() > 0.0 && std::isfinite(tri.area()))) {
+          ++degenerate;
+          continue;
+        }
+        try {
+          auto light = std::make_unique<render::DiffuseAreaLight>(tri, e->L, e->scale, e->twosided);
+          shape.emitters[i] = light.get();
+          scene_->lights.push_back(std::move(light));
+        } catch (const std::invalid_argument& err) {
+          throw ParseError(s.loc, err.what());
+        }
       }
+      if (degenerate > 0)
+        warn(s.loc, "shape '" + s.type + "': " + std::to_string(degenerate) + " of " +
+                        std::to_string(shape.triangle_count()) + " emitting triangles have no area and emit nothing");
     }
     try {
       scene_->accel.add_mesh(std::move(shape));
@@ -367,9 +399,13 @@ class Builder {
     shape.material = mat;
     shape.reverse_orientation = s.reverse_orientation != s.object_to_world.swaps_handedness();
     if (const auto e = emission(s)) {
-      auto light = std::make_unique<render::DiffuseAreaLight>(shape, e->L, e->scale, e->twosided);
-      shape.emitter = light.get();
-      scene_->lights.push_back(std::move(light));
+      try {
+        auto light = std::make_unique<render::DiffuseAreaLight>(shape, e->L, e->scale, e->twosided);
+        shape.emitter = light.get();
+        scene_->lights.push_back(std::move(light));
+      } catch (const std::invalid_argument& err) {
+        throw ParseError(s.loc, err.what());
+      }
     }
     try {
       scene_->accel.add_sphere(shape);

@@ -72,6 +72,32 @@ TEST(SceneValidation, OpticalConstantsAndColours) {
   EXPECT_EQ(build_error(kHeader + kLight + "Material \"dielectric\" \"float eta\" [ 1.33 ]\n" + kTriangle), "");
 }
 
+TEST(SceneValidation, BsdfChecksAreLocatedAndDegenerateEmittersSkipped) {
+  // The BSDF's own check, with the material's location.
+  expect_error(kHeader + kLight + "Material \"conductor\" \"float roughness\" [ -0.5 ] \"bool remaproughness\" false\n" +
+                   kTriangle,
+               "6:1", "material 'conductor': microfacet roughness must be finite and >= 0");
+  // The pixel filter's own check, with the filter's location.
+  expect_error("LookAt 0 0 -5  0 0 0  0 1 0\nCamera \"perspective\"\nPixelFilter \"box\" \"float xradius\" [ -1 ]\n"
+               "WorldBegin\n" + kLight + kTriangle,
+               "3:1", "filter 'box': filter radius must be positive");
+  // An emitting mesh with a zero-area triangle: that one emits nothing, with one warning.
+  std::vector<std::string> warnings;
+  io::BuildOptions b;
+  b.warn = [&](const io::SourceLocation& loc, const std::string& m) {
+    warnings.push_back(std::to_string(loc.line) + ":" + std::to_string(loc.column) + " " + m);
+  };
+  const auto scene = io::build_scene(
+      io::parse_pbrt_string(kHeader + "AreaLightSource \"diffuse\" \"rgb L\" [ 1 1 1 ]\n"
+                                "Shape \"trianglemesh\" \"point3 P\" [ -1 -1 0  1 -1 0  0 1 0  2 2 0 ]\n"
+                                "  \"integer indices\" [ 0 1 2  0 1 1 ]\n",
+                            "test.pbrt", "."),
+      b);
+  EXPECT_EQ(scene->lights.size(), 1u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0], "6:1 shape 'trianglemesh': 1 of 2 emitting triangles have no area and emit nothing");
+}
+
 TEST(SceneValidation, ReflectanceAboveOneIsClampedWithAWarning) {
   std::vector<std::string> warnings;
   io::BuildOptions b;

@@ -70,10 +70,13 @@ ThreadLocalExpression::ThreadLocalExpression(const Expression& prototype, int sl
   for (int i = 0; i < std::max(slots, 1); ++i) copies_.emplace_back(prototype);
 }
 
-Expression& ThreadLocalExpression::local() {
+std::size_t ThreadLocalExpression::current_slot() {
   const int index = tbb::this_task_arena::current_thread_index();
   // Outside any arena (the serial path) the caller is the only thread: slot 0.
-  const std::size_t slot = index < 0 ? 0 : static_cast<std::size_t>(index);
+  return index < 0 ? 0 : static_cast<std::size_t>(index);
+}
+
+Expression& ThreadLocalExpression::at(std::size_t slot) {
   if (slot >= copies_.size()) throw std::logic_error("ThreadLocalExpression: more threads than copies");
   return copies_[slot];
 }

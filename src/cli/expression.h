@@ -53,7 +53,11 @@ std::vector<std::vector<std::string>> point_variables(std::size_t dim, const std
 class ThreadLocalExpression {
  public:
   ThreadLocalExpression(const Expression& prototype, int slots);
-  Expression& local();
+  Expression& local() { return at(current_slot()); }
+  // The calling thread's slot (0 outside any arena), and the copy of a slot: a caller that keeps
+  // other per-thread state (cli::TailRecorder) looks the slot up once.
+  static std::size_t current_slot();
+  Expression& at(std::size_t slot);
   Expression& prototype() { return copies_.front(); }
 
  private:

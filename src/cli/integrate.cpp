@@ -98,8 +98,12 @@ Outcome run(const Args& a) {
   opt.threads = threads;
 
   ThreadLocalExpression f_expr(Expression(a.expression, point_variables(d), "EXPR"), threads);
-  const ExpressionIntegrand f{&f_expr};
   const std::string& m = a.method;
+  // Methods whose points are uniform: their sample values are f, whose tail k̂ tells whether the
+  // variance (or the integral) exists (mc/pareto_tail.h).
+  const bool uniform_points = m == "crude" || m == "stratified" || m == "lhs" || m == "halton" || m == "sobol";
+  TailRecorder tail(n, threads);
+  const ExpressionIntegrand f{&f_expr, uniform_points ? &tail : nullptr};
   const bool wants_densities = m == "importance" || m == "mis";
   if (!wants_densities && !a.pdfs.empty())
     throw UsageError("--pdf is used only by --method importance or mis (method is " + m + ")");
@@ -208,6 +212,20 @@ Outcome run(const Args& a) {
   } else {
     throw UsageError("unknown --method '" + m +
                      "' (expected crude, stratified, lhs, importance, mis, control, roulette, halton, sobol, vegas, miser)");
+  }
+  if (uniform_points) {
+    const double k = tail.tail_shape();
+    out.extra.add("tail_shape", k);
+    if (k >= mc::heavy_tail_shape) {
+      char buf[360];
+      std::snprintf(buf, sizeof buf,
+                    "warning: the integrand's largest values have a heavy tail (Pareto shape k = %.2f >= %.2g; "
+                    "k >= 0.5: no finite variance, k >= 1: the integral may not exist): the standard error is not "
+                    "to be trusted; remove the singularity (a change of variables, --method importance)",
+                    k, mc::heavy_tail_shape);
+      if (!out.warning.empty()) out.warning += '\n';
+      out.warning += buf;
+    }
   }
   return out;
 }

@@ -89,11 +89,30 @@ std::string format_rate(double r) {
 }
 
 double ExpressionIntegrand::operator()(std::span<const double> x) const {
-  const double v = expression->local()(x);
+  const std::size_t slot = ThreadLocalExpression::current_slot();
+  const double v = expression->at(slot)(x);
   if (!std::isfinite(v))
     throw UsageError("EXPR is " + format_number(v) + " at " + mc::describe_point(x) +
                      " (the integrand must be finite on the box)");
+  if (tail) tail->add(slot, v);
   return v;
+}
+
+TailRecorder::TailRecorder(std::uint64_t evaluations, int slots)
+    : capacity_(mc::pareto_tail_count(evaluations) + 1), slots_(static_cast<std::size_t>(std::max(slots, 1))) {
+  for (Slot& s : slots_) s.largest = mc::LargestMagnitudes(capacity_);
+}
+
+void TailRecorder::add(std::size_t slot, double v) {
+  if (slot >= slots_.size()) throw std::logic_error("TailRecorder: more threads than slots");
+  slots_[slot].largest.add(v);
+}
+
+double TailRecorder::tail_shape() const {
+  mc::LargestMagnitudes all(capacity_);
+  for (const Slot& s : slots_) all.merge(s.largest);
+  const std::vector<double> largest = all.sorted();
+  return mc::pareto_tail_shape(largest);
 }
 
 ExpressionTechnique::ExpressionTechnique(ThreadLocalExpression* pdf, ThreadLocalExpression* inverse_cdf,

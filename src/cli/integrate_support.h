@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/expression.h"
+#include "mc/pareto_tail.h"
 #include "mc/box.h"
 #include "mc/technique.h"
 #include "mc/estimators/stratified.h"
@@ -31,8 +32,28 @@ std::string format_number(double v);  // 10 significant digits
 std::string format_rate(double per_second);  // "81.3 M"
 
 // EXPR as an Integrand; a NaN or infinite value is an error naming the point.
+// The largest |f| an integrand returned, kept per thread and merged — the same multiset, hence
+// the same k̂, for any thread count: the Pareto tail diagnostic (mc/pareto_tail.h) of the
+// methods whose points are uniform (crude, stratified, lhs, halton, sobol), where the sample
+// values are f itself. `evaluations` sizes the tail (M + 1 of them); `slots` as for
+// ThreadLocalExpression.
+class TailRecorder {
+ public:
+  TailRecorder(std::uint64_t evaluations, int slots);
+  void add(std::size_t slot, double v);  // slot: ThreadLocalExpression::current_slot()
+  double tail_shape() const;
+
+ private:
+  struct alignas(64) Slot {
+    mc::LargestMagnitudes largest;
+  };
+  std::size_t capacity_;
+  std::vector<Slot> slots_;
+};
+
 struct ExpressionIntegrand {
   ThreadLocalExpression* expression;
+  TailRecorder* tail = nullptr;  // records every value when set
   double operator()(std::span<const double> x) const;
 };
 

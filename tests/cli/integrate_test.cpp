@@ -55,6 +55,41 @@ TEST(IntegrateCli, SameSeedSameBitsWithAnyThreadCount) {
   }
 }
 
+// The Pareto tail diagnostic of the uniform-point methods (mc/pareto_tail.h). With x uniform,
+// x^−a is exactly Pareto with shape k = a above any threshold. At N = 10⁵ the fit uses M = 948
+// values and its standard deviation is (1 + k)/√M; each k̂ check allows 5.3 of it (two-sided
+// false alarm 1.2e-7; fixed seeds). The warning (k̂ ≥ 0.7) must come for x^−1.2 (k = 1.2: 7 sd
+// above 0.7) and not for x^−0.4 (k = 0.4: finite variance, 6.6 sd below) or x² (bounded, k < 0).
+// The same k̂ for any thread count; methods whose points are not uniform do not report it.
+TEST(IntegrateCli, HeavyTailsAreMeasuredAndWarnedOf) {
+  const double m = 948.0;
+  struct TailCase {
+    const char* expr;
+    double k;  // exact; NaN: bounded, only k̂ < 0 is asserted
+    int warns;  // 1 must warn, 0 must not, −1 either (k near the threshold)
+  };
+  for (const TailCase& c : std::vector<TailCase>{{"x^-1.2", 1.2, 1}, {"1/x", 1.0, -1}, {"x^-0.9", 0.9, -1},
+                                                 {"x^-0.4", 0.4, 0}, {"x^2", NAN, 0}}) {
+    for (const char* method : {"crude", "stratified", "sobol"}) {
+      const auto r = ruleta(std::string("integrate '") + c.expr + "' --method " + method + " --samples 100000 --json");
+      ASSERT_EQ(r.exit_code, 0) << c.expr << "\n" << r.err;
+      const double k = json_number(r.out, "tail_shape");
+      if (std::isnan(c.k)) {
+        EXPECT_LT(k, 0.0) << c.expr << " " << method;
+      } else {
+        EXPECT_NEAR(k, c.k, 5.3 * (1.0 + c.k) / std::sqrt(m)) << c.expr << " " << method;
+      }
+      const bool warned = r.err.find("heavy tail") != std::string::npos;
+      EXPECT_EQ(warned, k >= 0.7) << c.expr << " " << method << ": " << r.err;
+      if (c.warns >= 0) EXPECT_EQ(warned, c.warns == 1) << c.expr << " " << method << ": " << r.err;
+    }
+  }
+  const auto one = ruleta("integrate '1/x' --samples 100000 --seed 3 --threads 1 --json");
+  const auto two = ruleta("integrate '1/x' --samples 100000 --seed 3 --threads 2 --json");
+  EXPECT_EQ(json_number(one.out, "tail_shape"), json_number(two.out, "tail_shape"));
+  EXPECT_FALSE(json_has(ruleta("integrate x --method roulette --survival 0.5 --samples 1000 --json").out, "tail_shape"));
+}
+
 TEST(IntegrateCli, HumanOutputHasIntervalAndRate) {
   const auto r = ruleta("integrate x^2 --samples 10000");
   ASSERT_EQ(r.exit_code, 0);

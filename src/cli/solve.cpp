@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -42,6 +43,7 @@
 #include "mc/integral_equation/next_event.h"
 #include "mc/integral_equation/nystrom.h"
 #include "mc/integral_equation/problem.h"
+#include "mc/pareto_tail.h"
 #include "mc/integral_equation/random_walk.h"
 #include "mc/integral_equation/source_sampler.h"
 #include "mc/integral_equation/subcritical.h"
@@ -196,6 +198,7 @@ std::string json_string(const std::string& s) {
 
 struct Result {
   std::vector<double> value, error;
+  std::vector<double> tail_shape;  // per point (walk methods)
   std::uint64_t walks = 0;        // per point (or for the functional)
   double mean_length = 0.0;       // over all walks
   double seconds = 0.0;
@@ -266,6 +269,7 @@ int run_solve(const SolveOptions& o) {
   const auto record = [&](const ie::WalkEstimate& e) {
     result.value.push_back(e.estimate.value);
     result.error.push_back(e.estimate.standard_error);
+    result.tail_shape.push_back(e.tail_shape);
     total_steps += e.estimate.evaluations;
     total_walks += e.estimate.samples;
   };
@@ -344,6 +348,19 @@ int run_solve(const SolveOptions& o) {
   result.seconds = clock.seconds();
   result.mean_length = total_walks ? static_cast<double>(total_steps) / static_cast<double>(total_walks) : 0.0;
   const double walks_per_second = result.seconds > 0 ? static_cast<double>(total_walks) / result.seconds : 0.0;
+  // The walks' scores too heavy-tailed for their error bar (mc/pareto_tail.h): one line.
+  double worst = -std::numeric_limits<double>::infinity();
+  for (double k : result.tail_shape)
+    if (k > worst) worst = k;
+  if (worst >= mc::heavy_tail_shape) {
+    std::size_t heavy = 0;
+    for (double k : result.tail_shape) heavy += k >= mc::heavy_tail_shape;
+    std::fprintf(stderr,
+                 "warning: the walks' scores have a heavy tail at %zu of %zu points (Pareto shape k up to %.2f >= "
+                 "%.2g; k >= 0.5: no finite variance): the standard error is not to be trusted; look for a "
+                 "singularity in the source or kernel\n",
+                 heavy, result.tail_shape.size(), worst, mc::heavy_tail_shape);
+  }
 
   if (o.json) {
     std::ostringstream j;
@@ -370,6 +387,7 @@ int run_solve(const SolveOptions& o) {
       << ", \"walks\": " << result.walks << ", \"mean_length\": " << json_number(result.mean_length)
       << ", \"seconds\": " << json_number(result.seconds)
       << ", \"walks_per_second\": " << json_number(walks_per_second) << ", \"seed\": " << seed
+      << (result.tail_shape.empty() ? std::string() : ", \"tail_shape\": " + list(result.tail_shape))
       << ", \"detail\": " << json_string(result.detail) << "}\n";
     std::cout << j.str();
   } else {

@@ -198,6 +198,26 @@ TEST(SolveCli, DivergentKernelsAreAClearError) {
   expect_usage_error("--kernel '1.2*x' --source 1 --at 0.5 --method nee --survival 0.7", "fixed --survival");
 }
 
+// The Pareto tail shape of the walks' scores (mc/pareto_tail.h). K = 0.5, g = x^−1.2: a walk
+// from x0 = 0.5 scores g(x0) + (weight)·g(y) + …, with y uniform, so its tail is y^−1.2's, Pareto
+// with k = 1.2 (the solution f(x0) = ∞). With 10⁵ walks the fit's sd is 2.2/√948 = 0.07, so k̂ ≥
+// 0.7 holds with 7 sd to spare, and the warning must come; g = x (bounded) must give k̂ < 0.5
+// (measured 0.05: a walk's length is geometric, so its score's tail is exponential, k = 0) and no
+// warning. The same k̂ for 1 and 2 threads.
+TEST(SolveCli, HeavyTailedScoresWarn) {
+  const CliRun heavy = ruleta("solve --kernel 0.5 --source 'x^-1.2' --at 0.5 --walks 100000 --json --threads 1");
+  ASSERT_EQ(heavy.code, 0) << heavy.err;
+  const double k = parse_json(heavy.out).at("tail_shape").number();
+  EXPECT_GE(k, 0.7) << heavy.out;
+  EXPECT_NE(heavy.err.find("heavy tail"), std::string::npos) << heavy.err;
+  const CliRun two = ruleta("solve --kernel 0.5 --source 'x^-1.2' --at 0.5 --walks 100000 --json --threads 2");
+  EXPECT_EQ(parse_json(two.out).at("tail_shape").number(), k);
+  const CliRun light = ruleta("solve --kernel 0.5 --source x --at 0.5 --walks 100000 --json");
+  ASSERT_EQ(light.code, 0) << light.err;
+  EXPECT_LT(parse_json(light.out).at("tail_shape").number(), 0.5) << light.out;
+  EXPECT_EQ(light.err.find("heavy tail"), std::string::npos) << light.err;
+}
+
 // K = 0.5, g = x: f = x + 1/2 at every point. Each method's --json output parses, has the
 // required keys, and (unbiased methods) is within 5σ of the exact value; false alarm
 // ≤ 5.7e-7 per check, 8 checks → ≤ 4.6e-6 for this test (Šidák/Bonferroni).

@@ -58,9 +58,10 @@ struct DivergenceError : std::runtime_error {
 };
 
 [[noreturn]] inline void throw_walk_cap(std::uint64_t cap) {
+  // A convergent series can get here too: with ||T|| = 1 − ε walks last about 1/ε steps.
   throw DivergenceError("random walk exceeded " + std::to_string(cap) +
-                        " steps: the Neumann series of this kernel does not converge "
-                        "(||T|| >= 1?)");
+                        " steps: the Neumann series of this kernel does not converge, or too slowly "
+                        "for walks of that length (||T|| >= 1, or within about 1e-5 of it?)");
 }
 
 [[noreturn]] inline void throw_weight_overflow(std::uint64_t step) {

@@ -102,8 +102,12 @@ Outcome run(const Args& a) {
   // Methods whose points are uniform: their sample values are f, whose tail k̂ tells whether the
   // variance (or the integral) exists (mc/pareto_tail.h).
   const bool uniform_points = m == "crude" || m == "stratified" || m == "lhs" || m == "halton" || m == "sobol";
+  // And importance sampling, whose sample values are f/p: a density too light where f is not is
+  // the classic heavy tail (PSIS's own use).
+  const bool measure_tail = uniform_points || m == "importance";
   TailRecorder tail(n, threads);
-  const ExpressionIntegrand f{&f_expr, uniform_points ? &tail : nullptr};
+  if (m == "importance") tail.divide_by_density();
+  const ExpressionIntegrand f{&f_expr, measure_tail ? &tail : nullptr};
   const bool wants_densities = m == "importance" || m == "mis";
   if (!wants_densities && !a.pdfs.empty())
     throw UsageError("--pdf is used only by --method importance or mis (method is " + m + ")");
@@ -172,7 +176,7 @@ Outcome run(const Args& a) {
       if (m == "importance") {
         if (techniques.size() != 1)
           throw UsageError("--method importance takes exactly one --pdf (got " + std::to_string(techniques.size()) + "); use --method mis to combine several");
-        out.estimate = mc::importance(f, techniques[0], n, opt);
+        out.estimate = mc::importance(f, RecordingTechnique{&techniques[0], &tail}, n, opt);
       } else {
         if (techniques.size() < 2) throw UsageError("--method mis needs at least two --pdf techniques");
         const double parameter = a.beta.value_or(a.heuristic == "cutoff" ? 0.1 : 2.0);
@@ -213,16 +217,18 @@ Outcome run(const Args& a) {
     throw UsageError("unknown --method '" + m +
                      "' (expected crude, stratified, lhs, importance, mis, control, roulette, halton, sobol, vegas, miser)");
   }
-  if (uniform_points) {
+  if (measure_tail) {
     const double k = tail.tail_shape();
     out.extra.add("tail_shape", k);
     if (k >= mc::heavy_tail_shape) {
-      char buf[360];
+      char buf[420];
       std::snprintf(buf, sizeof buf,
-                    "warning: the integrand's largest values have a heavy tail (Pareto shape k = %.2f >= %.2g; "
+                    "warning: the largest values of %s have a heavy tail (Pareto shape k = %.2f >= %.2g; "
                     "k >= 0.5: no finite variance, k >= 1: the integral may not exist): the standard error is not "
-                    "to be trusted; remove the singularity (a change of variables, --method importance)",
-                    k, mc::heavy_tail_shape);
+                    "to be trusted; %s",
+                    m == "importance" ? "f/p" : "the integrand", k, mc::heavy_tail_shape,
+                    m == "importance" ? "the density is too light where the integrand is not (f/p grows without bound)"
+                                      : "remove the singularity (a change of variables, --method importance)");
       if (!out.warning.empty()) out.warning += '\n';
       out.warning += buf;
     }

@@ -105,7 +105,9 @@ TailRecorder::TailRecorder(std::uint64_t evaluations, int slots)
 
 void TailRecorder::add(std::size_t slot, double v) {
   if (slot >= slots_.size()) throw std::logic_error("TailRecorder: more threads than slots");
-  slots_[slot].largest.add(v);
+  Slot& s = slots_[slot];
+  // Where p vanishes mc::importance accepts only f = 0 (its sample value 0) and throws otherwise.
+  s.largest.add(!divide_ ? v : s.density > 0.0 ? v / s.density : 0.0);
 }
 
 double TailRecorder::tail_shape() const {

@@ -42,13 +42,19 @@ class TailRecorder {
   TailRecorder(std::uint64_t evaluations, int slots);
   void add(std::size_t slot, double v);  // slot: ThreadLocalExpression::current_slot()
   double tail_shape() const;
+  // Importance sampling: the sample value is f/p, p the density the slot's last sample was drawn
+  // with (RecordingTechnique sets it just before the integrand is evaluated at that point).
+  void divide_by_density() { divide_ = true; }
+  void set_density(std::size_t slot, double p) { slots_.at(slot).density = p; }
 
  private:
   struct alignas(64) Slot {
     mc::LargestMagnitudes largest;
+    double density = 1.0;
   };
   std::size_t capacity_;
   std::vector<Slot> slots_;
+  bool divide_ = false;
 };
 
 struct ExpressionIntegrand {
@@ -73,6 +79,20 @@ class ExpressionTechnique {
   ThreadLocalExpression* inverse_cdf_ = nullptr;
   std::optional<mc::TabulatedTechnique> table_;
   double a_, b_;
+};
+
+// A technique that tells a TailRecorder the density of each sample it draws (--method
+// importance: mc::importance draws x, then evaluates f at x, on the same thread).
+struct RecordingTechnique {
+  const ExpressionTechnique* technique;
+  TailRecorder* tail;
+  std::size_t dim() const { return 1; }
+  double sample(std::span<const double> u, std::span<double> x) const {
+    const double p = technique->sample(u, x);
+    tail->set_density(ThreadLocalExpression::current_slot(), p);
+    return p;
+  }
+  double pdf(std::span<const double> x) const { return technique->pdf(x); }
 };
 
 // Builds the techniques of --pdf/--inverse-cdf pairs (or --tabulate BINS), after checking

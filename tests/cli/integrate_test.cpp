@@ -60,7 +60,7 @@ TEST(IntegrateCli, SameSeedSameBitsWithAnyThreadCount) {
 // values and its standard deviation is (1 + k)/√M; each k̂ check allows 5.3 of it (two-sided
 // false alarm 1.2e-7; fixed seeds). The warning (k̂ ≥ 0.7) must come for x^−1.2 (k = 1.2: 7 sd
 // above 0.7) and not for x^−0.4 (k = 0.4: finite variance, 6.6 sd below) or x² (bounded, k < 0).
-// The same k̂ for any thread count; methods whose points are not uniform do not report it.
+// The same k̂ for any thread count; roulette, whose samples are not f, does not report it.
 TEST(IntegrateCli, HeavyTailsAreMeasuredAndWarnedOf) {
   const double m = 948.0;
   struct TailCase {
@@ -84,6 +84,27 @@ TEST(IntegrateCli, HeavyTailsAreMeasuredAndWarnedOf) {
       if (c.warns >= 0) EXPECT_EQ(warned, c.warns == 1) << c.expr << " " << method << ": " << r.err;
     }
   }
+  // Importance sampling: the sample value is f/p with x ~ p. f = 1 with p = 2x gives f/p = 1/(2x),
+  // Pareto with k = ½ (no variance); f = x with p = 3x² gives k = 1/3; f = x^−1.5 with p = 2x
+  // gives k = 1.25 (the integral is infinite) and must warn (8 sd above 0.7); f ∝ p is constant
+  // (no tail: null).
+  struct IsCase {
+    const char* args;
+    double k;
+  };
+  for (const IsCase& c : std::vector<IsCase>{{"1 --pdf 2*x --inverse-cdf 'sqrt(u)'", 0.5},
+                                             {"x --pdf '3*x^2' --inverse-cdf 'u^(1/3)'", 1.0 / 3.0},
+                                             {"'x^-1.5' --pdf 2*x --inverse-cdf 'sqrt(u)'", 1.25}}) {
+    const auto r = ruleta(std::string("integrate ") + c.args + " --method importance --samples 100000 --json");
+    ASSERT_EQ(r.exit_code, 0) << c.args << "\n" << r.err;
+    const double k = json_number(r.out, "tail_shape");
+    EXPECT_NEAR(k, c.k, 5.3 * (1.0 + c.k) / std::sqrt(m)) << c.args;
+    EXPECT_EQ(r.err.find("heavy tail") != std::string::npos, k >= 0.7) << c.args << ": " << r.err;
+    if (c.k > 1.0) EXPECT_NE(r.err.find("density is too light"), std::string::npos) << r.err;
+  }
+  EXPECT_NE(ruleta("integrate '1/sqrt(x)' --method importance --pdf '0.5/sqrt(x)' --inverse-cdf 'u^2' --json").out.find(
+                "\"tail_shape\": null"),
+            std::string::npos);
   const auto one = ruleta("integrate '1/x' --samples 100000 --seed 3 --threads 1 --json");
   const auto two = ruleta("integrate '1/x' --samples 100000 --seed 3 --threads 2 --json");
   EXPECT_EQ(json_number(one.out, "tail_shape"), json_number(two.out, "tail_shape"));

@@ -30,12 +30,33 @@ Vec3 vec(const Double3& a) { return {a[0], a[1], a[2]}; }
 // of an abort mid-render (a vertex at 1e30 did that).
 constexpr double kMaxCoordinate = 1e15;
 
-void check_traceable(Vec3 p, const SourceLocation& loc, const std::string& what) {
-  if (std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate && std::abs(p.z) <= kMaxCoordinate) return;
+bool traceable(Vec3 p) {
+  return std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate && std::abs(p.z) <= kMaxCoordinate;
+}
+
+ParseError untraceable(Vec3 p, const SourceLocation& loc, const std::string& what) {
   char buf[160];
   std::snprintf(buf, sizeof buf, " lies at (%g, %g, %g) in world space, outside the range rays can be traced in "
                 "(|x|, |y|, |z| <= %g)", p.x, p.y, p.z, kMaxCoordinate);
-  throw ParseError(loc, what + buf);
+  return ParseError(loc, what + buf);
+}
+
+void check_traceable(Vec3 p, const SourceLocation& loc, const std::string& what) {
+  if (!traceable(p)) throw untraceable(p, loc, what);
+}
+
+// Runs fn: a std::invalid_argument from a lower layer's own check (a BSDF's roughness, a light's
+// triangle, a filter's radius, Embree's buffers) becomes a ParseError at `loc`, prefixed by
+// `what`; a ParseError, already located, passes as it is.
+template <class Fn>
+decltype(auto) located(const SourceLocation& loc, const std::string& what, Fn&& fn) {
+  try {
+    return fn();
+  } catch (const ParseError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    throw ParseError(loc, what + e.what());
+  }
 }
 
 // Indices of refraction η and extinction coefficients k: real materials stay below ~30, and
@@ -167,13 +188,7 @@ class Builder {
 
     const ParamSet& f = d_.filter.params;
     const std::string& ft = d_.filter.type;
-    try {
-      filter(f, ft);
-    } catch (const ParseError&) {
-      throw;
-    } catch (const std::invalid_argument& e) {  // the filter's own check (a radius ≤ 0)
-      throw ParseError(d_.filter.loc, "filter '" + ft + "': " + e.what());
-    }
+    located(d_.filter.loc, "filter '" + ft + "': ", [&] { filter(f, ft); });
     f.report_unused(o_.warn, "filter");
   }
 
@@ -278,15 +293,8 @@ class Builder {
   }
 
   void materials() {
-    for (const MaterialDescription& m : d_.materials) {
-      try {
-        scene_->materials.push_back(material(m));
-      } catch (const ParseError&) {
-        throw;
-      } catch (const std::invalid_argument& e) {  // a BSDF's own check (e.g. a negative roughness)
-        throw ParseError(m.loc, "material '" + m.type + "': " + e.what());
-      }
-    }
+    for (const MaterialDescription& m : d_.materials)
+      scene_->materials.push_back(located(m.loc, "material '" + m.type + "': ", [&] { return material(m); }));
   }
 
   // The area light parameters of a shape, or nullopt.
@@ -336,7 +344,7 @@ class Builder {
     shape.positions.reserve(m.positions.size() * 3);
     for (const auto& p : m.positions) {
       const Vec3 w = t.point({p[0], p[1], p[2]});
-      check_traceable(w, s.loc, "shape '" + s.type + "': a vertex");
+      if (!traceable(w)) throw untraceable(w, s.loc, "shape '" + s.type + "': a vertex");
       shape.positions.insert(shape.positions.end(), {float(w.x), float(w.y), float(w.z)});
     }
     for (const auto& n : m.normals) {
@@ -359,23 +367,15 @@ class Builder {
           ++degenerate;
           continue;
         }
-        try {
-          auto light = std::make_unique<render::DiffuseAreaLight>(tri, e->L, e->scale, e->twosided);
-          shape.emitters[i] = light.get();
-          scene_->lights.push_back(std::move(light));
-        } catch (const std::invalid_argument& err) {
-          throw ParseError(s.loc, err.what());
-        }
+        auto light = located(s.loc, "", [&] { return std::make_unique<render::DiffuseAreaLight>(tri, e->L, e->scale, e->twosided); });
+        shape.emitters[i] = light.get();
+        scene_->lights.push_back(std::move(light));
       }
       if (degenerate > 0)
         warn(s.loc, "shape '" + s.type + "': " + std::to_string(degenerate) + " of " +
                         std::to_string(shape.triangle_count()) + " emitting triangles have no area and emit nothing");
     }
-    try {
-      scene_->accel.add_mesh(std::move(shape));
-    } catch (const std::invalid_argument& err) {
-      throw ParseError(s.loc, err.what());
-    }
+    located(s.loc, "", [&] { scene_->accel.add_mesh(std::move(shape)); });
   }
 
   void sphere(const ShapeDescription& s, const render::Material* mat) {
@@ -399,19 +399,11 @@ class Builder {
     shape.material = mat;
     shape.reverse_orientation = s.reverse_orientation != s.object_to_world.swaps_handedness();
     if (const auto e = emission(s)) {
-      try {
-        auto light = std::make_unique<render::DiffuseAreaLight>(shape, e->L, e->scale, e->twosided);
-        shape.emitter = light.get();
-        scene_->lights.push_back(std::move(light));
-      } catch (const std::invalid_argument& err) {
-        throw ParseError(s.loc, err.what());
-      }
+      auto light = located(s.loc, "", [&] { return std::make_unique<render::DiffuseAreaLight>(shape, e->L, e->scale, e->twosided); });
+      shape.emitter = light.get();
+      scene_->lights.push_back(std::move(light));
     }
-    try {
-      scene_->accel.add_sphere(shape);
-    } catch (const std::invalid_argument& err) {
-      throw ParseError(s.loc, err.what());
-    }
+    located(s.loc, "", [&] { scene_->accel.add_sphere(shape); });
   }
 
   void lights() {

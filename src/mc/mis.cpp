@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
 namespace ruleta::mc::mis {
 
@@ -9,11 +10,11 @@ namespace {
 
 // Delta techniques (q = ∞): when any q is infinite, the infinite ones share the weight equally
 // and the finite ones get 0 — the limit of every heuristic below as those densities grow.
-// Returns a negative value when every q is finite.
-double infinite_share(std::size_t i, std::span<const double> q) {
+// Nothing when every q is finite.
+std::optional<double> infinite_share(std::size_t i, std::span<const double> q) {
   std::size_t infinite = 0;
   for (double v : q) infinite += std::isinf(v);
-  if (infinite == 0) return -1.0;
+  if (infinite == 0) return std::nullopt;
   return std::isinf(q[i]) ? 1.0 / static_cast<double>(infinite) : 0.0;
 }
 
@@ -44,7 +45,7 @@ double Heuristic::weight(std::size_t i, std::span<const double> q,
       if (q[j] > q[best]) best = j;
     return (q[best] > 0.0 && i == best) ? 1.0 : 0.0;
   }
-  if (const double w = infinite_share(i, q); w >= 0.0) return w;
+  if (const auto w = infinite_share(i, q)) return *w;
   double m = 0.0;
   for (double v : q) m = std::max(m, v);
   if (!(m > 0.0)) return 0.0;

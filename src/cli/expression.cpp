@@ -42,6 +42,13 @@ void Expression::build() {
       values_[i] = 0.5;
       for (const auto& name : slot_names_[i]) parser_->DefineVar(name, &values_[i]);
     }
+    // muparser's optimizer folds `a && b` and `a || b` of constant operands as (int)a && (int)b
+    // (ParserByteCode::ConstantFolding, 2.3.3 and later), while evaluation tests a != 0: `0.5 && 1`
+    // folded to 0 but `(0*x+0.5) && 1` gave 1, and (int)2^44 is undefined behaviour. Every other
+    // operator folds as it evaluates (tests/cli/expression_test.cpp checks them all), so only
+    // expressions with a logical operator are parsed without the optimizer.
+    if (text_.find("&&") != std::string::npos || text_.find("||") != std::string::npos)
+      parser_->EnableOptimizer(false);
     parser_->SetExpr(text_);
     (void)parser_->Eval();  // muparser parses lazily: force the parse (and its errors) now
   } catch (const mu::Parser::exception_type& e) {

@@ -12,10 +12,9 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <new>
 
+#include "io/file_reading.h"
 #include "io/image_formats.h"
 
 namespace ruleta::io {
@@ -107,14 +106,6 @@ void check_image_size(std::int64_t width, std::int64_t height) {
                      " exceeds the limit of 2^28 pixels");
 }
 
-std::string read_file_bytes(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw ImageError(std::string("cannot open: ") + std::strerror(errno));
-  std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  if (f.bad()) throw ImageError("cannot read the file");
-  return bytes;
-}
-
 }  // namespace detail
 
 Image make_image(int width, int height) {
@@ -133,13 +124,12 @@ Image read_image(const std::string& path) {
   if (format == Format::unknown)
     fail(path, "unknown image extension '" + lower_extension(path) + "' (expected .exr, .pfm, .png, .hdr)");
   return naming_file(path, [&] {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw ImageError("is a directory");
+    const std::string bytes = read_regular_file(path);  // FileError: a directory, a device, …
     switch (format) {
-      case Format::exr: return detail::read_exr(path);
-      case Format::pfm: return detail::read_pfm(path);
-      case Format::png: return detail::read_png(path);
-      default: return detail::read_hdr(path);
+      case Format::exr: return detail::decode_exr(bytes);
+      case Format::pfm: return detail::decode_pfm(bytes);
+      case Format::png: return detail::decode_png(bytes);
+      default: return detail::decode_hdr(bytes);
     }
   });
 }

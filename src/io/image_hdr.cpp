@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "io/image_formats.h"
@@ -17,7 +18,7 @@ namespace ruleta::io::detail {
 namespace {
 
 struct Reader {
-  const std::string& bytes;
+  std::string_view bytes;
   std::size_t at = 0;
 
   bool done() const { return at >= bytes.size(); }
@@ -28,9 +29,9 @@ struct Reader {
   // One header line without its '\n' (header lines are short; refuse megabyte-long ones).
   std::string line() {
     const std::size_t end = bytes.find('\n', at);
-    if (end == std::string::npos) throw ImageError("truncated Radiance HDR header");
+    if (end == std::string_view::npos) throw ImageError("truncated Radiance HDR header");
     if (end - at > 4096) throw ImageError("Radiance HDR header line too long");
-    std::string s = bytes.substr(at, end - at);
+    std::string s(bytes.substr(at, end - at));
     at = end + 1;
     return s;
   }
@@ -117,10 +118,9 @@ void read_scanline(Reader& r, std::size_t length, std::uint8_t* out, std::uint8_
 
 }  // namespace
 
-Image read_hdr(const std::string& path) {
-  const std::string bytes = read_file_bytes(path);
+Image decode_hdr(std::string_view bytes) {
   Reader r{bytes};
-  if (bytes.compare(0, 2, "#?") != 0) throw ImageError("not a Radiance HDR file (no '#?' signature)");
+  if (bytes.substr(0, 2) != "#?") throw ImageError("not a Radiance HDR file (no '#?' signature)");
   r.line();
   for (int lines = 0;; ++lines) {
     if (lines > 10000) throw ImageError("Radiance HDR header too long");
@@ -154,15 +154,24 @@ Image read_hdr(const std::string& path) {
   const std::int64_t width = slow.name == 'Y' ? fast.count : slow.count;
   const std::int64_t height = slow.name == 'Y' ? slow.count : fast.count;
   check_image_size(width, height);
+  // Every scanline takes at least 4 bytes (one pixel or one run header): a header that promises
+  // more scanlines than that is refused at once. The scanlines then decode into a buffer that
+  // grows with them, and the image is allocated only when all are there, so a truncated file
+  // costs the memory of what it holds, not of what its header claims.
+  const std::size_t length = static_cast<std::size_t>(fast.count);
+  const std::size_t remaining = bytes.size() - r.at;
+  if (static_cast<std::uint64_t>(slow.count) > remaining / 4)
+    throw ImageError("truncated Radiance HDR pixel data: " + std::to_string(slow.count) + " scanlines in " +
+                     std::to_string(remaining) + " bytes");
+  std::vector<std::uint8_t> rgbe;
+  for (std::int64_t i = 0; i < slow.count; ++i) {
+    const std::size_t at = rgbe.size();
+    rgbe.resize(at + 4 * length);
+    read_scanline(r, length, rgbe.data() + at, i > 0 ? rgbe.data() + at - 4 : nullptr);
+  }
 
   Image image = make_image(static_cast<int>(width), static_cast<int>(height));
-  const std::size_t length = static_cast<std::size_t>(fast.count);
-  std::vector<std::uint8_t> scan(4 * length), previous(4);
-  bool have_previous = false;
-  for (std::int64_t i = 0; i < slow.count; ++i) {
-    read_scanline(r, length, scan.data(), have_previous ? previous.data() : nullptr);
-    for (std::size_t k = 0; k < 4; ++k) previous[k] = scan[4 * (length - 1) + k];
-    have_previous = true;
+  for (std::int64_t i = 0; i < slow.count; ++i)
     for (std::size_t j = 0; j < length; ++j) {
       // Radiance's Y axis points up (memory rows run down); −Y scans top to bottom.
       const std::int64_t along_slow = slow.positive == (slow.name == 'X') ? i : slow.count - 1 - i;
@@ -170,10 +179,9 @@ Image read_hdr(const std::string& path) {
           fast.positive == (fast.name == 'X') ? static_cast<std::int64_t>(j) : fast.count - 1 - static_cast<std::int64_t>(j);
       const int x = static_cast<int>(slow.name == 'X' ? along_slow : along_fast);
       const int y = static_cast<int>(slow.name == 'Y' ? along_slow : along_fast);
-      const std::uint8_t* p = &scan[4 * j];
+      const std::uint8_t* p = &rgbe[4 * (static_cast<std::size_t>(i) * length + j)];
       for (int c = 0; c < 3; ++c) image.at(x, y, c) = decode(p[c], p[3]);
     }
-  }
   return image;
 }
 

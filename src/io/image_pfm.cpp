@@ -17,7 +17,7 @@ namespace {
 
 // A cursor over the header: tokens separated by whitespace.
 struct HeaderCursor {
-  const std::string& bytes;
+  std::string_view bytes;
   std::size_t at = 0;
 
   std::string token(const char* what) {
@@ -25,7 +25,7 @@ struct HeaderCursor {
     const std::size_t start = at;
     while (at < bytes.size() && !std::isspace(static_cast<unsigned char>(bytes[at])) && at - start < 64) ++at;
     if (at == start) throw ImageError(std::string("PFM header ends before the ") + what);
-    return bytes.substr(start, at - start);
+    return std::string(bytes.substr(start, at - start));
   }
 };
 
@@ -45,8 +45,7 @@ std::uint32_t byte_swap(std::uint32_t v) {
 
 }  // namespace
 
-Image read_pfm(const std::string& path) {
-  const std::string bytes = read_file_bytes(path);
+Image decode_pfm(std::string_view bytes) {
   HeaderCursor cursor{bytes};
   const std::string magic = cursor.token("magic number");
   if (magic != "PF" && magic != "Pf") throw ImageError("not a PFM file (magic '" + magic.substr(0, 8) + "', expected PF or Pf)");

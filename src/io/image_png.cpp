@@ -14,6 +14,7 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <string_view>
 #include <vector>
 
 #include "io/image_formats.h"
@@ -73,7 +74,24 @@ struct PngPixels {
   std::vector<png_bytep> rows;
 };
 
-bool read_png_rows(std::FILE* fp, PngPixels* out, PngErrorState* error) {
+// The file's bytes, handed to libpng as it asks for them.
+struct PngSource {
+  const unsigned char* data;
+  std::size_t size, at = 0;
+};
+
+void read_png_bytes(png_structp png, png_bytep out, png_size_t n) {
+  auto* src = static_cast<PngSource*>(png_get_io_ptr(png));
+  if (n > src->size - src->at) png_error(png, "unexpected end of file");
+  std::memcpy(out, src->data + src->at, n);
+  src->at += n;
+}
+
+// Deflate (RFC 1951) encodes at most 258 bytes in a length/distance pair of at least 2 bits, so
+// n bytes of zlib data inflate to at most 1032·n bytes.
+constexpr std::uint64_t kMaxInflateRatio = 1032;
+
+bool read_png_rows(PngSource* source, PngPixels* out, PngErrorState* error) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, error, on_png_error, on_png_warning);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
@@ -85,8 +103,26 @@ bool read_png_rows(std::FILE* fp, PngPixels* out, PngErrorState* error) {
     png_destroy_read_struct(&png, &info, nullptr);
     return false;
   }
-  png_init_io(png, fp);
+  png_set_read_fn(png, source, read_png_bytes);
   png_read_info(png, info);
+  {
+    // The filtered rows (one filter byte each) come from the compressed data that follows the
+    // header: a header that promises more than that data can inflate to is refused before any
+    // row is allocated (a 68-byte file claiming 16384² 16-bit pixels asked for 1.6 GB).
+    const std::uint64_t w0 = png_get_image_width(png, info), h0 = png_get_image_height(png, info);
+    const std::uint64_t bits = static_cast<std::uint64_t>(png_get_channels(png, info)) * png_get_bit_depth(png, info);
+    const std::uint64_t raw = h0 * (1 + (w0 * bits + 7) / 8);
+    const std::uint64_t compressed = source->size - source->at;
+    if (w0 == 0 || h0 == 0 || w0 * h0 > max_image_pixels || raw > kMaxInflateRatio * compressed) {
+      std::snprintf(error->message, sizeof error->message,
+                    "the header's %llu×%llu pixels need %llu bytes of rows, more than the %llu bytes of data that "
+                    "follow can hold",
+                    static_cast<unsigned long long>(w0), static_cast<unsigned long long>(h0),
+                    static_cast<unsigned long long>(raw), static_cast<unsigned long long>(compressed));
+      png_destroy_read_struct(&png, &info, nullptr);
+      return false;
+    }
+  }
   png_set_expand(png);       // palette → RGB, grey < 8 bit → 8 bit, tRNS → alpha
   png_set_strip_alpha(png);  // we keep colour only
   png_set_interlace_handling(png);
@@ -153,16 +189,13 @@ void write_png(const std::string& path, const Image& image, int bit_depth) {
   if (!flushed || closed != 0) throw ImageError("cannot write the file (disk full?)");
 }
 
-Image read_png(const std::string& path) {
-  File file(path, "rb");
-  if (!file.f) throw ImageError(std::string("cannot open: ") + std::strerror(errno));
-  unsigned char signature[8];
-  if (std::fread(signature, 1, 8, file.f) != 8 || png_sig_cmp(signature, 0, 8) != 0)
+Image decode_png(std::string_view bytes) {
+  if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
     throw ImageError("not a PNG file (bad signature)");
-  std::rewind(file.f);
+  PngSource source{reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()};
   PngPixels pixels;
   PngErrorState error;
-  if (!read_png_rows(file.f, &pixels, &error))
+  if (!read_png_rows(&source, &pixels, &error))
     throw ImageError(std::string("corrupt or truncated PNG: ") + (error.message[0] ? error.message : "libpng could not start"));
 
   // sRGB decode: a table for 8 bits, the formula for 16.

@@ -1,13 +1,16 @@
 #include "io/ply.h"
 
+#include "io/file_reading.h"
+
 #include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <optional>
+#include <utility>
 #include <sstream>
 #include <vector>
 
@@ -60,7 +63,40 @@ struct Element {
 
 enum class Format { Ascii, BinaryLittle, BinaryBig };
 
-// Reads the values after the header, one scalar at a time, with bounds checks.
+const char* scalar_name(Scalar s) {
+  switch (s) {
+    case Scalar::Int8: return "int8";
+    case Scalar::UInt8: return "uchar";
+    case Scalar::Int16: return "int16";
+    case Scalar::UInt16: return "uint16";
+    case Scalar::Int32: return "int32";
+    case Scalar::UInt32: return "uint32";
+    case Scalar::Float32: return "float32";
+    case Scalar::Float64: return "float64";
+  }
+  return "?";
+}
+
+// The range of an integer type: every value of it is exact in a double.
+std::pair<double, double> integer_range(Scalar s) {
+  switch (s) {
+    case Scalar::Int8: return {-128.0, 127.0};
+    case Scalar::UInt8: return {0.0, 255.0};
+    case Scalar::Int16: return {-32768.0, 32767.0};
+    case Scalar::UInt16: return {0.0, 65535.0};
+    case Scalar::Int32: return {-2147483648.0, 2147483647.0};
+    default: return {0.0, 4294967295.0};
+  }
+}
+
+std::string format_integer(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f", v);
+  return buf;
+}
+
+// Reads the values after the header, one scalar at a time, with bounds checks. Every error names
+// where it happened: "file:line:column:" in ASCII data, "file: byte N:" in binary data.
 class DataReader {
  public:
   DataReader(std::string_view data, std::size_t offset, Format format, const std::string& name)
@@ -79,22 +115,79 @@ class DataReader {
     }
   };
 
+  // A value of `type`; an integer type's value is an integer within the type's range.
   double read(Scalar type, const Context& what) {
-    return format_ == Format::Ascii ? read_ascii(type, what) : read_binary(type, what);
+    start_ = pos_;
+    if (format_ != Format::Ascii) return read_binary(type, what);
+    const std::string_view tok = token(what);
+    double v = 0.0;
+    const char* b = tok.data();
+    const char* e = b + tok.size();
+    if (*b == '+') ++b;
+    const auto [p, ec] = std::from_chars(b, e, v);
+    if (ec != std::errc() || p != e)
+      fail_here("expected a number for " + what.str() + ", found '" + std::string(tok.substr(0, 40)) + "'");
+    if (is_integer(type)) {
+      const auto [lo, hi] = integer_range(type);
+      if (!(v >= lo && v <= hi && v == std::floor(v)))
+        fail_here(what.str() + " must be an integer in [" + format_integer(lo) + ", " + format_integer(hi) +
+                  "] (" + scalar_name(type) + "), found '" + std::string(tok.substr(0, 40)) + "'");
+    }
+    return v;
+  }
+
+  // A list length: an integer of its type, at least 0, whose `n` entries of `item` can still
+  // be in the file (binary: n·size bytes; ASCII: n numbers and the blanks between them).
+  std::uint64_t read_count(Scalar type, Scalar item, const Context& what) {
+    const double c = read(type, what);
+    const auto [lo, hi] = integer_range(type);
+    if (c < 0.0)  // binary signed types (ASCII values were checked against [lo, hi] by read)
+      fail_here(what.str() + " must be an integer in [0, " + format_integer(hi) + "] (" + scalar_name(type) +
+                "), found " + format_integer(c));
+    const auto n = static_cast<std::uint64_t>(c);
+    const std::uint64_t need = format_ == Format::Ascii ? (n == 0 ? 0 : 2 * n - 1) : n * scalar_size(item);
+    if (need > remaining())
+      fail_here("file is truncated: " + what.str() + " declares " + std::to_string(n) + " entries, but only " +
+                std::to_string(remaining()) + " bytes remain");
+    (void)lo;
+    return n;
   }
 
   std::size_t remaining() const { return data_.size() - pos_; }
 
-  [[noreturn]] void fail(const std::string& message) const {
-    throw PlyError(name_ + ": " + message);
-  }
+  // An error at the start of the value just read.
+  [[noreturn]] void fail_here(const std::string& message) const { fail_at(start_, message); }
 
  private:
+  [[noreturn]] void fail_at(std::size_t at, const std::string& message) const {
+    if (format_ != Format::Ascii) throw PlyError(name_ + ": byte " + std::to_string(at) + ": " + message);
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < at && i < data_.size(); ++i) {
+      if (data_[i] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+    }
+    throw PlyError(name_ + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + message);
+  }
+
+  std::string_view token(const Context& what) {
+    while (pos_ < data_.size() && std::isspace(static_cast<unsigned char>(data_[pos_]))) ++pos_;
+    start_ = pos_;
+    if (pos_ >= data_.size()) fail_here("file is truncated: unexpected end of data while reading " + what.str());
+    std::size_t end = pos_;
+    while (end < data_.size() && !std::isspace(static_cast<unsigned char>(data_[end]))) ++end;
+    const std::string_view tok = data_.substr(pos_, end - pos_);
+    pos_ = end;
+    return tok;
+  }
+
   double read_binary(Scalar type, const Context& what) {
     const std::size_t n = scalar_size(type);
     if (data_.size() - pos_ < n)
-      fail("file is truncated: unexpected end of data while reading " + what.str() + " (byte offset " +
-           std::to_string(pos_) + ")");
+      fail_here("file is truncated: unexpected end of data while reading " + what.str());
     unsigned char b[8];
     std::memcpy(b, data_.data() + pos_, n);
     pos_ += n;
@@ -114,36 +207,27 @@ class DataReader {
     return 0.0;
   }
 
-  double read_ascii(Scalar type, const Context& what) {
-    while (pos_ < data_.size() && std::isspace(static_cast<unsigned char>(data_[pos_]))) ++pos_;
-    if (pos_ >= data_.size())
-      fail("file is truncated: unexpected end of data while reading " + what.str());
-    std::size_t end = pos_;
-    while (end < data_.size() && !std::isspace(static_cast<unsigned char>(data_[end]))) ++end;
-    std::string_view tok = data_.substr(pos_, end - pos_);
-    const char* b = tok.data();
-    const char* e = b + tok.size();
-    if (*b == '+') ++b;
-    double v = 0.0;
-    auto [p, ec] = std::from_chars(b, e, v);
-    if (ec != std::errc() || p != e)
-      fail("expected a number for " + what.str() + ", found '" + std::string(tok.substr(0, 40)) + "'");
-    if (is_integer(type) && v != std::floor(v))
-      fail("expected an integer for " + what.str() + ", found '" + std::string(tok.substr(0, 40)) + "'");
-    pos_ = end;
-    return v;
-  }
-
   std::string_view data_;
   std::size_t pos_;
+  std::size_t start_ = 0;  // where the value being read begins
   Format format_;
   const std::string& name_;
 };
 
-std::vector<std::string> split_words(const std::string& line) {
-  std::istringstream in(line);
+// The blank-separated words of a header line, and the column (1-based) where each begins.
+std::vector<std::string> split_words(const std::string& line, std::vector<std::size_t>& columns) {
   std::vector<std::string> w;
-  for (std::string s; in >> s;) w.push_back(s);
+  columns.clear();
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    if (i > start) {
+      w.push_back(line.substr(start, i - start));
+      columns.push_back(start + 1);
+    }
+  }
   return w;
 }
 
@@ -173,51 +257,56 @@ TriangleMesh parse_ply(std::string_view bytes, const std::string& name, const Pl
   std::vector<Element> elements;
   bool ended = false;
   while (auto line = next_line()) {
-    const auto w = split_words(*line);
-    const std::string where = "header line " + std::to_string(line_no);
+    std::vector<std::size_t> columns;
+    const auto w = split_words(*line, columns);
     if (w.empty()) continue;
+    // "file:line:column" of word k of this line.
+    const auto at = [&](std::size_t k) {
+      return name + ":" + std::to_string(line_no) + ":" + std::to_string(columns[std::min(k, columns.size() - 1)]);
+    };
+    const auto fail_word = [&](std::size_t k, const std::string& m) { throw PlyError(at(k) + ": " + m); };
     if (w[0] == "comment" || w[0] == "obj_info") continue;
     if (w[0] == "end_header") {
       ended = true;
       break;
     }
     if (w[0] == "format") {
-      if (w.size() < 2) fail(where + ": 'format' needs a format name");
+      if (w.size() < 2) fail_word(0, "'format' needs a format name");
       if (w[1] == "ascii") format = Format::Ascii;
       else if (w[1] == "binary_little_endian") format = Format::BinaryLittle;
       else if (w[1] == "binary_big_endian") format = Format::BinaryBig;
-      else fail(where + ": unknown format '" + w[1].substr(0, 40) + "'");
+      else fail_word(1, "unknown format '" + w[1].substr(0, 40) + "'");
     } else if (w[0] == "element") {
-      if (w.size() != 3) fail(where + ": expected 'element <name> <count>'");
+      if (w.size() != 3) fail_word(0, "expected 'element <name> <count>'");
       Element e;
       e.name = w[1];
       auto [p, ec] = std::from_chars(w[2].data(), w[2].data() + w[2].size(), e.count);
       if (ec != std::errc() || p != w[2].data() + w[2].size())
-        fail(where + ": bad element count '" + w[2].substr(0, 40) + "'");
+        fail_word(2, "bad element count '" + w[2].substr(0, 40) + "'");
       elements.push_back(std::move(e));
     } else if (w[0] == "property") {
-      if (elements.empty()) fail(where + ": property before any element");
+      if (elements.empty()) fail_word(0, "property before any element");
       Property p;
       if (w.size() == 5 && w[1] == "list") {
         auto ct = scalar_from_name(w[2]);
         auto it = scalar_from_name(w[3]);
-        if (!ct || !it) fail(where + ": unknown type in list property '" + w[4] + "'");
-        if (!is_integer(*ct)) fail(where + ": list count type of '" + w[4] + "' must be an integer type");
+        if (!ct || !it) fail_word(!ct ? 2 : 3, "unknown type in list property '" + w[4].substr(0, 40) + "'");
+        if (!is_integer(*ct)) fail_word(2, "list count type of '" + w[4].substr(0, 40) + "' must be an integer type");
         p.is_list = true;
         p.count_type = *ct;
         p.type = *it;
         p.name = w[4];
       } else if (w.size() == 3) {
         auto t = scalar_from_name(w[1]);
-        if (!t) fail(where + ": unknown property type '" + w[1].substr(0, 40) + "'");
+        if (!t) fail_word(1, "unknown property type '" + w[1].substr(0, 40) + "'");
         p.type = *t;
         p.name = w[2];
       } else {
-        fail(where + ": expected 'property <type> <name>' or 'property list <count type> <type> <name>'");
+        fail_word(0, "expected 'property <type> <name>' or 'property list <count type> <type> <name>'");
       }
       elements.back().props.push_back(std::move(p));
     } else {
-      fail(where + ": unknown header keyword '" + w[0].substr(0, 40) + "'");
+      fail_word(0, "unknown header keyword '" + w[0].substr(0, 40) + "'");
     }
   }
   if (!ended) fail("the header has no 'end_header' line (file truncated?)");
@@ -295,24 +384,19 @@ TriangleMesh parse_ply(std::string_view bytes, const std::string& name, const Pl
           continue;
         }
         what.list_length = true;
-        const double c = in.read(p.count_type, what);
+        const std::uint64_t n = in.read_count(p.count_type, p.type, what);
         what.list_length = false;
-        if (c < 0) fail("negative list length in " + what.str());
-        const std::size_t n = static_cast<std::size_t>(c);
-        if (n > in.remaining())
-          fail("file is truncated: " + what.str() + " declares " + std::to_string(n) + " entries");
         if (!(is_face && static_cast<int>(k) == face_list)) {
-          for (std::size_t j = 0; j < n; ++j) in.read(p.type, what);
+          for (std::uint64_t j = 0; j < n; ++j) in.read(p.type, what);
           continue;
         }
         std::uint32_t idx[3] = {0, 0, 0};
         std::uint32_t first = 0, prev = 0;
-        for (std::size_t j = 0; j < n; ++j) {
-          const double v = in.read(p.type, what);
+        for (std::uint64_t j = 0; j < n; ++j) {
+          const double v = in.read(p.type, what);  // an integer of the index type
           if (v < 0 || v >= static_cast<double>(vertex_count))
-            fail("face " + std::to_string(i) + ": vertex index " +
-                 std::to_string(static_cast<long long>(v)) + " out of range (" +
-                 std::to_string(vertex_count) + " vertices)");
+            in.fail_here("face " + std::to_string(i) + ": vertex index " + format_integer(v) +
+                         " out of range (" + std::to_string(vertex_count) + " vertices)");
           const auto u = static_cast<std::uint32_t>(v);
           if (j == 0) first = u;
           if (j >= 2) {
@@ -350,12 +434,12 @@ TriangleMesh parse_ply(std::string_view bytes, const std::string& name, const Pl
 }
 
 TriangleMesh read_ply(const std::string& path, const PlyWarningSink& warn) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw PlyError(path + ": cannot open PLY file: " + std::strerror(errno));
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  if (f.bad()) throw PlyError(path + ": read error");
-  const std::string bytes = std::move(ss).str();
+  std::string bytes;
+  try {
+    bytes = read_regular_file(path);
+  } catch (const FileError& e) {
+    throw PlyError(path + ": " + e.what());
+  }
   return parse_ply(bytes, path, warn);
 }
 

@@ -13,8 +13,13 @@
 // Everything else — other elements, other properties, lists anywhere — is read past
 // correctly and ignored.
 //
-// Validation: every index must address a vertex, positions must be finite, and a file that
-// ends early throws PlyError naming the file and what was expected at that point.
+// Validation: every integer-typed value (list lengths and indices among them) is an integer
+// within its declared type, every index addresses a vertex, positions are finite, and a list
+// length or element count that the rest of the file cannot hold is truncation, found before
+// anything is allocated. Errors name where they happen: "file:line:column: message" in the
+// header and in ASCII data, "file: byte N: message" in binary data.
+//
+// read_ply reads regular files only (io/file_reading.h): a device or FIFO is refused.
 #pragma once
 
 #include <functional>

@@ -123,7 +123,7 @@ class Builder {
 
   // An RGB (or a grey float, or a named spectrum) parameter; nullopt when absent.
   std::optional<Rgb> color(const ParamSet& ps, const char* name, const std::string& what) const {
-    const Param* p = ps.find(name);
+    const Param* p = ps.find_single(name);
     if (!p) return std::nullopt;
     const auto& v = *p->values;
     auto non_negative = [&](Rgb c) {
@@ -132,8 +132,8 @@ class Builder {
       return c;
     };
     switch (p->type) {
-      case ParamType::Rgb: return non_negative(Rgb{v.numbers.at(0), v.numbers.at(1), v.numbers.at(2)});
-      case ParamType::Float: return non_negative(Rgb(v.numbers.at(0)));
+      case ParamType::Rgb: return non_negative(Rgb{v.numbers[0], v.numbers[1], v.numbers[2]});
+      case ParamType::Float: return non_negative(Rgb(v.numbers[0]));
       case ParamType::Blackbody:
         warn(p->loc, what + ": blackbody spectra are rendered as white of the same luminance (RGB renderer)");
         return Rgb(1.0);
@@ -241,8 +241,8 @@ class Builder {
     } else if (m.type == "dielectric" || m.type == "thindielectric") {
       if (m.type == "thindielectric") warn(m.loc, what + ": thindielectric is rendered as a dielectric");
       double eta = 1.5;
-      if (const Param* p = ps.find("eta")) {
-        if (p->type == ParamType::Float) eta = p->values->numbers.at(0);
+      if (const Param* p = ps.find_single("eta")) {
+        if (p->type == ParamType::Float) eta = p->values->numbers[0];
         else if (p->type == ParamType::Spectrum && !p->values->strings.empty()) {
           const auto g = named_glasses().find(p->values->strings[0]);
           if (g != named_glasses().end()) eta = g->second;
@@ -268,7 +268,7 @@ class Builder {
 
   // Conductor η/k: rgb, or a named spectrum "metal-X-eta" / "metal-X-k".
   void named_or_rgb(const ParamSet& ps, const char* name, const std::string& what, Rgb& value, bool is_eta) const {
-    const Param* p = ps.find(name);
+    const Param* p = ps.find_single(name);
     if (!p) return;
     if (p->type == ParamType::Spectrum && !p->values->strings.empty()) {
       std::string s = p->values->strings[0];
@@ -283,8 +283,8 @@ class Builder {
       warn(p->loc, what + ": unknown spectrum '" + s + "'; using copper");
       return;
     }
-    if (p->type == ParamType::Rgb) value = {p->values->numbers.at(0), p->values->numbers.at(1), p->values->numbers.at(2)};
-    else if (p->type == ParamType::Float) value = Rgb(p->values->numbers.at(0));
+    if (p->type == ParamType::Rgb) value = {p->values->numbers[0], p->values->numbers[1], p->values->numbers[2]};
+    else if (p->type == ParamType::Float) value = Rgb(p->values->numbers[0]);
     else warn(p->loc, what + ": '" + std::string(name) + "' must be rgb or a named spectrum; using copper");
     for (double c : {value.r, value.g, value.b})
       if (!((is_eta ? c > 0.0 : c >= 0.0) && c <= kMaxOpticalConstant))

@@ -31,6 +31,7 @@ namespace ruleta::io {
 namespace {
 
 using testing::ScratchDir;
+using testing::slurp;
 namespace fs = std::filesystem;
 
 // A deterministic pattern with structure in x, y and c, values spread over [lo, hi).
@@ -43,13 +44,6 @@ Image pattern(int w, int h, float lo = 0.0f, float hi = 1.0f) {
         im.at(x, y, c) = static_cast<float>(lo + (hi - lo) * t);
       }
   return im;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
 }
 
 // `f` throws an ImageError whose message is one line, names `path` and contains `needle`.

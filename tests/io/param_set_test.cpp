@@ -64,8 +64,8 @@ TEST(ParamSet, DefaultsWhenAbsent) {
 TEST(ParamSet, TypeMismatchIsALocatedError) {
   ParamSet p = shape_params("  \"integer fov\" 45 \"float two\" [1 2] \"rgb L\" [1 1 1 2 2 2]");
   EXPECT_EQ(error_of([&] { p.get_float("fov", 1); }).rfind("p.pbrt:3:3: parameter 'fov' is declared integer but must be float", 0), 0u);
-  EXPECT_EQ(error_of([&] { p.get_float("two", 1); }).rfind("p.pbrt:3:20: parameter 'two' needs exactly one value", 0), 0u);
-  EXPECT_EQ(error_of([&] { p.get_rgb("L"); }).rfind("p.pbrt:3:38: parameter 'L' needs exactly 3 values", 0), 0u);
+  EXPECT_EQ(error_of([&] { p.get_float("two", 1); }).rfind("p.pbrt:3:20: parameter 'two' (float) needs exactly one value, found 2 values", 0), 0u);
+  EXPECT_EQ(error_of([&] { p.get_rgb("L"); }).rfind("p.pbrt:3:38: parameter 'L' (rgb) needs one rgb triple (r g b), found 6 values", 0), 0u);
   EXPECT_EQ(p.get_int("fov", 0), 45);
 }
 

@@ -105,8 +105,10 @@ TEST(Ply, TruncationNamesTheFileAndWhatWasExpected) {
   const std::string full = binary_quad(true);
   // Cut inside the second face's index list.
   const std::string e = error_of(full.substr(0, full.size() - 2));
-  EXPECT_EQ(e.rfind("m.ply: file is truncated: unexpected end of data while reading property "
-                    "'vertex_indices' of face 1 (of 2)", 0), 0u) << e;
+  // (the list length, 1 byte, then 3 ints: 13 bytes, of which 11 are there)
+  EXPECT_EQ(e, "m.ply: byte " + std::to_string(full.size() - 13) +
+                   ": file is truncated: the list length of property 'vertex_indices' of face 1 (of 2) declares 3 "
+                   "entries, but only 10 bytes remain");
   // Every cut point fails cleanly (or, at the very end, succeeds).
   for (std::size_t n = 0; n < full.size(); ++n) EXPECT_THROW(parse_ply(full.substr(0, n), "m.ply"), PlyError) << n;
   // A count the file cannot hold is reported before anything is allocated.
@@ -121,10 +123,82 @@ TEST(Ply, IndicesAreBoundsChecked) {
   const std::string s = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                         "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
                         "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n";
-  EXPECT_EQ(error_of(s), "m.ply: face 0: vertex index 3 out of range (3 vertices)");
+  EXPECT_EQ(error_of(s), "m.ply:13:7: face 0: vertex index 3 out of range (3 vertices)");
   std::string neg = s;
   neg.replace(neg.find("3 0 1 3"), 7, "3 0 -1 2");
-  EXPECT_EQ(error_of(neg), "m.ply: face 0: vertex index -1 out of range (3 vertices)");
+  EXPECT_EQ(error_of(neg), "m.ply:13:5: face 0: vertex index -1 out of range (3 vertices)");
+}
+
+// An ASCII mesh of 3 vertices whose face line is `face` (line 11 of the file).
+std::string ascii_triangle(const std::string& face, const std::string& count_type = "uchar") {
+  return "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+         "property float z\nelement face 1\nproperty list " + count_type + " int vertex_indices\n"
+         "end_header\n0 0 0\n1 0 0\n0 1 0\n" + face + "\n";
+}
+
+// Every list count and index is a checked integer of its declared type: a count of 1e30, inf,
+// nan, −1, 2.5 or beyond the type's range is an error at its line and column, never a value cast
+// to an integer (undefined behaviour that read as 0, dropped the face with a warning about
+// faces of fewer than 3 vertices and went on parsing the next line as the next face).
+TEST(Ply, ListCountsAndIndicesAreCheckedIntegers) {
+  std::vector<std::string> warnings;
+  const auto error_warning = [&](const std::string& bytes) {
+    warnings.clear();
+    try {
+      parse_ply(bytes, "m.ply", [&](const std::string& w) { warnings.push_back(w); });
+    } catch (const PlyError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  for (const char* count : {"1e30", "inf", "-inf", "nan", "-1", "2.5", "256", "1e3"}) {
+    const std::string e = error_warning(ascii_triangle(std::string(count) + " 0 1 2"));
+    EXPECT_EQ(e.rfind("m.ply:13:1: the list length of property 'vertex_indices' of face 0 (of 1) must be an "
+                      "integer in [0, 255] (uchar), found '" + std::string(count) + "'", 0), 0u) << e;
+    EXPECT_TRUE(warnings.empty()) << count;
+  }
+  for (const char* index : {"1e30", "inf", "nan", "0.5", "-1", "3", "4294967296"}) {
+    const std::string e = error_warning(ascii_triangle(std::string("3 0 1 ") + index));
+    EXPECT_EQ(e.rfind("m.ply:13:7: ", 0), 0u) << e;
+    EXPECT_TRUE(e.find("vertex index") != std::string::npos || e.find("'vertex_indices'") != std::string::npos) << e;
+  }
+  // A count larger than the data that follows: the file ends early, at its location.
+  const std::string big = error_warning(ascii_triangle("200 0 1 2", "uint"));
+  EXPECT_EQ(big.rfind("m.ply:13:1: file is truncated: the list length of property 'vertex_indices' of face 0 "
+                      "(of 1) declares 200 entries, but only 7 bytes remain", 0), 0u) << big;
+  const std::string huge = error_warning(ascii_triangle("4000000000 0 1 2", "uint"));
+  EXPECT_NE(huge.find("declares 4000000000 entries, but only 7 bytes remain"), std::string::npos) << huge;
+  // Every integer-typed value, not only counts, is within its type.
+  std::string flags = ascii_triangle("3 0 1 2");
+  flags.replace(flags.find("element face 1\n"), 15, "element face 1\nproperty uchar flags\n");
+  flags.replace(flags.find("3 0 1 2"), 7, "300 3 0 1 2");
+  EXPECT_EQ(error_warning(flags).rfind("m.ply:14:1: property 'flags' of face 0 (of 1) must be an integer in "
+                                       "[0, 255] (uchar), found '300'", 0), 0u) << error_warning(flags);
+  // A valid file still reads, and a short final line is truncation at the end of the file.
+  EXPECT_EQ(error_warning(ascii_triangle("3 0 1 2")), "(no error)");
+  EXPECT_EQ(error_warning(ascii_triangle("3 0 1")).rfind("m.ply:14:1: file is truncated", 0), 0u)
+      << error_warning(ascii_triangle("3 0 1"));
+}
+
+// Binary files: a negative count of a signed type, an index beyond the vertices and a count
+// beyond the data are errors at their byte offset.
+TEST(Ply, BinaryCountsAreCheckedAtTheirOffset) {
+  const std::string header = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                             "property float y\nproperty float z\nelement face 1\n"
+                             "property list int int vertex_indices\nend_header\n";
+  std::string data = header;
+  for (int i = 0; i < 9; ++i) put<float>(data, static_cast<float>(i % 2), true);
+  const std::size_t face_at = data.size();
+  std::string negative = data;
+  put<std::int32_t>(negative, -3, true);
+  EXPECT_EQ(error_of(negative), "m.ply: byte " + std::to_string(face_at) +
+                                    ": the list length of property 'vertex_indices' of face 0 (of 1) must be "
+                                    "an integer in [0, 2147483647] (int32), found -3");
+  std::string long_list = data;
+  put<std::int32_t>(long_list, 1000000, true);
+  for (int i = 0; i < 3; ++i) put<std::int32_t>(long_list, i, true);
+  EXPECT_EQ(error_of(long_list).rfind("m.ply: byte " + std::to_string(face_at) + ": file is truncated", 0), 0u)
+      << error_of(long_list);
 }
 
 TEST(Ply, HeaderErrors) {
@@ -132,14 +206,14 @@ TEST(Ply, HeaderErrors) {
   EXPECT_EQ(error_of("ply\nformat ascii 1.0\nelement vertex 1\n"),
             "m.ply: the header has no 'end_header' line (file truncated?)");
   EXPECT_EQ(error_of("ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n"),
-            "m.ply: header line 4: unknown property type 'quad'");
+            "m.ply:4:10: unknown property type 'quad'");
   EXPECT_EQ(error_of("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nelement face 0\n"
                      "property list uchar int vertex_indices\nend_header\n"),
             "m.ply: the vertex element lacks x, y or z");
   EXPECT_EQ(error_of("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
                      "property float z\nelement face 0\nproperty list uchar int vertex_indices\n"
                      "end_header\nabc 0 0\n"),
-            "m.ply: expected a number for property 'x' of vertex 0 (of 1), found 'abc'");
+            "m.ply:10:1: expected a number for property 'x' of vertex 0 (of 1), found 'abc'");
 }
 
 TEST(Ply, PlymeshShapesLoadThroughTheSceneFolder) {
@@ -154,7 +228,7 @@ TEST(Ply, PlymeshShapesLoadThroughTheSceneFolder) {
     FAIL();
   } catch (const ParseError& e) {
     EXPECT_EQ(std::string(e.what()).rfind(dir.file("s.pbrt") + ":3:1: " + dir.file("models/none.ply") +
-                                              ": cannot open PLY file", 0), 0u) << e.what();
+                                              ": cannot open: No such file or directory", 0), 0u) << e.what();
   }
 }
 

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <typeinfo>
+#include <vector>
 
 #include "io/pbrt/diagnostics.h"
 #include "render/render_scene_util.h"
@@ -128,6 +130,84 @@ TEST(SceneValidation, AFarButTraceableSceneRendersWithoutNaN) {
     const Rendered r = render_scene(*scene, integrator, 2, s, 1, 1);
     EXPECT_EQ(r.stats.nan_samples, 0u) << integrator;
   }
+}
+
+// Every parameter the builder reads, given with an empty list or with one value too many for a
+// single value, is refused with one ParseError at the parameter's declaration — never an
+// std::out_of_range from an unchecked value, never a silent default. Each directive is placed
+// on line 6 with the parameter's declaration at a known column.
+TEST(SceneValidation, EveryParameterChecksItsValueCountAtItsLocation) {
+  struct Site {
+    std::string directive;  // up to the parameter list
+    std::vector<std::string> names;
+    bool before_world = false;
+  };
+  const std::vector<Site> sites = {
+      {"Material \"diffuse\"", {"reflectance", "displacement", "normalmap"}},
+      {"Material \"conductor\"",
+       {"eta", "k", "reflectance", "roughness", "uroughness", "vroughness", "remaproughness"}},
+      {"Material \"dielectric\"", {"eta", "roughness", "uroughness", "vroughness", "remaproughness"}},
+      {"Material \"thindielectric\"", {"eta"}},
+      {"LightSource \"point\"", {"I", "scale", "power", "from"}},
+      {"LightSource \"distant\"", {"L", "scale", "from", "to"}},
+      {"LightSource \"infinite\"", {"L", "scale", "filename"}},
+      {"AreaLightSource \"diffuse\"", {"L", "scale", "twosided"}},
+      {"Shape \"sphere\"", {"radius", "zmin", "zmax", "phimax"}},
+      {"Camera \"perspective\"", {"fov", "lensradius"}, true},
+      {"Film \"rgb\"", {"xresolution", "yresolution", "filename"}, true},
+      {"Sampler \"halton\"", {"pixelsamples"}, true},
+      {"Integrator \"path\"", {"maxdepth"}, true},
+      {"PixelFilter \"gaussian\"", {"xradius", "yradius", "sigma"}, true},
+  };
+  // Types whose empty list the parser itself accepts, and one-too-many lists per type.
+  const std::vector<std::pair<std::string, std::string>> lists = {
+      {"float", "[ ]"},           {"integer", "[ ]"},       {"bool", "[ ]"},
+      {"string", "[ ]"},          {"point3", "[ ]"},        {"float", "[ 1 2 ]"},
+      {"integer", "[ 1 2 ]"},     {"bool", "[ true false ]"}, {"string", "[ \"a\" \"b\" ]"},
+      {"point3", "[ 0 0 0 1 1 1 ]"}, {"rgb", "[ 1 1 1 1 1 1 ]"}, {"spectrum", "[ ]"},
+  };
+  int refused = 0, cases = 0;
+  for (const Site& site : sites)
+    for (const std::string& name : site.names)
+      for (const auto& [type, list] : lists) {
+        const std::string param = "\"" + type + " " + name + "\" " + list;
+        const std::string line = site.directive + " " + param + "\n";
+        const std::string column = std::to_string(site.directive.size() + 2);
+        // Line 6 holds the directive: before WorldBegin (line 7) for the options, after it otherwise.
+        const bool camera = site.directive.rfind("Camera", 0) == 0, film = site.directive.rfind("Film", 0) == 0;
+        const std::string text =
+            site.before_world
+                ? "LookAt 0 0 -5  0 0 0  0 1 0\n" + std::string(camera ? "#\n" : "Camera \"perspective\"\n") +
+                      (film ? "#\n" : "Film \"rgb\" \"integer xresolution\" [ 4 ] \"integer yresolution\" [ 4 ]\n") +
+                      "#\n#\n" + line + "WorldBegin\n" + kLight + kTriangle
+                : kHeader + "#\n" + line + kTriangle + kLight;
+        ++cases;
+        std::string what;
+        bool warned_here = false;
+        try {
+          io::BuildOptions b;
+          b.warn = [&](const io::SourceLocation& loc, const std::string&) {
+            warned_here = warned_here || (loc.line == 6 && std::to_string(loc.column) == column);
+          };
+          io::build_scene(io::parse_pbrt_string(text, "test.pbrt", "."), b);
+        } catch (const io::ParseError& e) {
+          what = e.what();
+        } catch (const std::exception& e) {
+          ADD_FAILURE() << line << "escaped as " << typeid(e).name() << ": " << e.what();
+          continue;
+        }
+        if (what.empty()) {
+          // Built: only with a warning at the parameter (a type the directive does not read for
+          // that name is ignored, loudly), never with a value read from a list of the wrong length.
+          EXPECT_TRUE(warned_here) << line << "built without a word";
+          continue;
+        }
+        ++refused;
+        EXPECT_EQ(what.rfind("test.pbrt:6:" + column + ": ", 0), 0u) << line << "  got: " << what;
+      }
+  // A lower bound that fails if the checks were dropped: the right-typed empty and long lists
+  // of every name (at least one per name and length) are refused.
+  EXPECT_GE(refused, 2 * 44) << "of " << cases;
 }
 
 }  // namespace

@@ -65,6 +65,36 @@ std::size_t Param::size() const {
   }
 }
 
+std::size_t Param::count() const {
+  if (!values) return 0;
+  const std::size_t n = values->numbers.size();
+  switch (type) {
+    case ParamType::Point2:
+    case ParamType::Vector2: return n / 2;
+    case ParamType::Point3:
+    case ParamType::Vector3:
+    case ParamType::Normal:
+    case ParamType::Rgb: return n / 3;
+    case ParamType::Spectrum:
+      if (values->strings.size() == 1 && n == 0) return 1;
+      return values->strings.empty() && n >= 2 && n % 2 == 0 ? 1 : 0;
+    default: return size();
+  }
+}
+
+void Param::require_single() const {
+  if (count() == 1) return;
+  const std::size_t n = size();
+  const char* what = type == ParamType::Rgb ? "one rgb triple (r g b)"
+                     : type == ParamType::Point2 || type == ParamType::Vector2 ? "one pair"
+                     : type == ParamType::Point3 || type == ParamType::Vector3 || type == ParamType::Normal
+                         ? "one triple"
+                     : type == ParamType::Spectrum ? "one spectrum (a name, or wavelength-value pairs)"
+                                                   : "exactly one value";
+  throw ParseError(loc, "parameter '" + quote_for_message(name) + "' (" + param_type_name(type) + ") needs " +
+                            what + ", found " + (n == 0 ? std::string("an empty list") : std::to_string(n) + " values"));
+}
+
 std::string Param::declaration() const { return std::string(param_type_name(type)) + " " + name; }
 
 void ParamSet::add(Param p) {
@@ -97,6 +127,12 @@ const Param* ParamSet::find(std::string_view name) const {
   return nullptr;
 }
 
+const Param* ParamSet::find_single(std::string_view name) const {
+  const Param* p = find(name);
+  if (p) p->require_single();
+  return p;
+}
+
 const Param* ParamSet::typed(std::string_view name,
                              std::initializer_list<ParamType> types) const {
   const Param* p = find(name);
@@ -109,9 +145,7 @@ const Param* ParamSet::typed(std::string_view name,
 
 const Param* ParamSet::single(std::string_view name, ParamType type) const {
   const Param* p = typed(name, {type});
-  if (p && p->size() != 1)
-    throw ParseError(p->loc, "parameter '" + p->name + "' needs exactly one value, found " +
-                                 std::to_string(p->size()));
+  if (p) p->require_single();
   return p;
 }
 
@@ -136,33 +170,19 @@ std::string ParamSet::get_string(std::string_view name, const std::string& fallb
 }
 
 Double3 ParamSet::get_point3(std::string_view name, const Double3& fallback) const {
-  const Param* p = typed(name, {ParamType::Point3});
-  if (!p) return fallback;
-  auto v = tuples<3>(p);
-  if (v.size() != 1)
-    throw ParseError(p->loc, "parameter '" + p->name + "' needs exactly one point3, found " +
-                                 std::to_string(v.size()));
-  return v[0];
+  const Param* p = single(name, ParamType::Point3);
+  return p ? tuples<3>(p)[0] : fallback;
 }
 
 Double3 ParamSet::get_vector3(std::string_view name, const Double3& fallback) const {
-  const Param* p = typed(name, {ParamType::Vector3});
-  if (!p) return fallback;
-  auto v = tuples<3>(p);
-  if (v.size() != 1)
-    throw ParseError(p->loc, "parameter '" + p->name + "' needs exactly one vector3, found " +
-                                 std::to_string(v.size()));
-  return v[0];
+  const Param* p = single(name, ParamType::Vector3);
+  return p ? tuples<3>(p)[0] : fallback;
 }
 
 std::optional<Double3> ParamSet::get_rgb(std::string_view name) const {
-  const Param* p = typed(name, {ParamType::Rgb});
+  const Param* p = single(name, ParamType::Rgb);
   if (!p) return std::nullopt;
-  const auto& v = p->values->numbers;
-  if (v.size() != 3)
-    throw ParseError(p->loc, "parameter '" + p->name + "' needs exactly 3 values (r g b), found " +
-                                 std::to_string(v.size()));
-  return Double3{v[0], v[1], v[2]};
+  return tuples<3>(p)[0];
 }
 
 std::optional<std::string> ParamSet::get_texture(std::string_view name) const {

@@ -47,6 +47,13 @@ struct Param {
 
   // Number of scalar values (numbers, integers, strings or bools, whichever the type holds).
   std::size_t size() const;
+  // Number of values of its type: one per number, integer, bool or string; one per pair of a
+  // point2/vector2, triple of a point3/vector3/normal/rgb; a blackbody is one temperature; a
+  // spectrum is one value (a name, or (wavelength, value) pairs). Partial tuples do not count.
+  std::size_t count() const;
+  // Throws ParseError at `loc` unless it holds exactly one value of its type (count() == 1):
+  // the one check every lookup of a single value goes through.
+  void require_single() const;
   std::string declaration() const;  // "float radius"
 };
 
@@ -63,6 +70,9 @@ class ParamSet {
   bool has(std::string_view name) const;  // does not mark
   // The parameter, marked as looked up; nullptr when absent.
   const Param* find(std::string_view name) const;
+  // The same, for a parameter that must hold exactly one value of whatever type it has
+  // (Param::require_single): a caller that dispatches on the type reads values[0..] safely.
+  const Param* find_single(std::string_view name) const;
   const std::vector<Param>& params() const { return params_; }
   bool empty() const { return params_.empty(); }
 

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <variant>
 
+#include "io/file_reading.h"
 #include "io/pbrt/tokenizer.h"
 
 namespace ruleta::io {
@@ -40,27 +41,12 @@ const std::set<std::string>& directive_names() {
 bool is_letter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
 
 std::optional<std::string> read_whole_file(const std::string& path, std::string& error) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) {
-    error = "is a directory";
+  try {
+    return read_regular_file(path);
+  } catch (const FileError& e) {
+    error = e.what();
     return std::nullopt;
   }
-  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec)) {
-    error = "not a regular file";
-    return std::nullopt;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = std::strerror(errno);
-    return std::nullopt;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) {
-    error = "read error";
-    return std::nullopt;
-  }
-  return std::move(ss).str();
 }
 
 std::string canonical_or_same(const std::string& path) {

@@ -75,6 +75,13 @@ struct FredholmProblem {
   Transition transition{};
 };
 
+// Deduction from braced initialisers: C++20 deduces aggregates itself (P1816), but clang 14
+// does not implement that yet.
+template <class Kernel, class Source>
+FredholmProblem(Kernel, Source, std::size_t) -> FredholmProblem<Kernel, Source>;
+template <class Kernel, class Source, class Transition>
+FredholmProblem(Kernel, Source, std::size_t, Transition) -> FredholmProblem<Kernel, Source, Transition>;
+
 // Throws std::invalid_argument unless dim ∈ {1, 2, 3}.
 inline void check_dimension(std::size_t dim, const char* who) {
   if (dim < 1 || dim > max_dim)

@@ -38,9 +38,11 @@ struct PeakedProduct {
 // φ(t) = e^{−t²/w²}/(w√π): a separable grid cannot isolate both peaks, so most of the variance
 // sits in a few hypercubes. TwoCorners (w = 0.05) is bench/genz.h "corners", narrower;
 // BroadCorners (w = 0.2) is that integrand at d = 8.
-template <double W>
+// Width is a type with `static constexpr double value` (clang 14 takes no double template
+// arguments).
+template <class Width>
 struct CornerPair {
-  static constexpr double w = W;
+  static constexpr double w = Width::value;
   double operator()(std::span<const double> x) const {
     double a = 1.0, b = 1.0;
     const double norm = 1.0 / (w * std::sqrt(std::numbers::pi));
@@ -56,8 +58,12 @@ struct CornerPair {
     return std::pow(one, static_cast<double>(d));
   }
 };
-using TwoCorners = CornerPair<0.05>;
-using BroadCorners = CornerPair<0.2>;
+template <auto Numerator, auto Denominator>
+struct Ratio {
+  static constexpr double value = static_cast<double>(Numerator) / static_cast<double>(Denominator);
+};
+using TwoCorners = CornerPair<Ratio<1, 20>>;
+using BroadCorners = CornerPair<Ratio<1, 5>>;
 
 // Four Gaussians along the diagonal, ¼ Σ_k Πφ(xᵢ − c_k), c_k = (k + ½)/4, with φ as in CornerPair
 // and w = 0.2: bench/genz.h "diagonal" at d = 8. A separable grid sees 4 peaks per axis, 4^d
@@ -947,7 +953,10 @@ TEST(Vegas, UniformFallbackReplacesUntrustworthyAdaptation) {
 //    b₂ ≥ c₂ + 5√(b₂ + c₂) (< 1e-6 as in FewDegreesOfFreedomSwitchToPredictedWeights).
 // Measured: 189 fallbacks, t = −0.12, the smaller error in 156 of 189, 143 against 25 runs within
 // 2σ̂ (b₂ = 121, c₂ = 3).
-using WideCorners = CornerPair<0.24494897427831781>;
+struct SqrtOfSixHundredths {  // w = √0.06
+  static constexpr double value = 0.24494897427831781;
+};
+using WideCorners = CornerPair<SqrtOfSixHundredths>;
 TEST(Vegas, UniformFallbackRescuesImportanceSamplingInHighDimensions) {
   const std::size_t d = 12;
   const Box box(d);

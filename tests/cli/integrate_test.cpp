@@ -81,7 +81,9 @@ TEST(IntegrateCli, HeavyTailsAreMeasuredAndWarnedOf) {
       }
       const bool warned = r.err.find("heavy tail") != std::string::npos;
       EXPECT_EQ(warned, k >= 0.7) << c.expr << " " << method << ": " << r.err;
-      if (c.warns >= 0) EXPECT_EQ(warned, c.warns == 1) << c.expr << " " << method << ": " << r.err;
+      if (c.warns >= 0) {
+        EXPECT_EQ(warned, c.warns == 1) << c.expr << " " << method << ": " << r.err;
+      }
     }
   }
   // Importance sampling: the sample value is f/p with x ~ p. f = 1 with p = 2x gives f/p = 1/(2x),
@@ -100,7 +102,9 @@ TEST(IntegrateCli, HeavyTailsAreMeasuredAndWarnedOf) {
     const double k = json_number(r.out, "tail_shape");
     EXPECT_NEAR(k, c.k, 5.3 * (1.0 + c.k) / std::sqrt(m)) << c.args;
     EXPECT_EQ(r.err.find("heavy tail") != std::string::npos, k >= 0.7) << c.args << ": " << r.err;
-    if (c.k > 1.0) EXPECT_NE(r.err.find("density is too light"), std::string::npos) << r.err;
+    if (c.k > 1.0) {
+      EXPECT_NE(r.err.find("density is too light"), std::string::npos) << r.err;
+    }
   }
   EXPECT_NE(ruleta("integrate '1/sqrt(x)' --method importance --pdf '0.5/sqrt(x)' --inverse-cdf 'u^2' --json").out.find(
                 "\"tail_shape\": null"),
@@ -117,6 +121,17 @@ TEST(IntegrateCli, HumanOutputHasIntervalAndRate) {
   EXPECT_NE(r.out.find("±"), std::string::npos);
   EXPECT_NE(r.out.find("95% CI"), std::string::npos);
   EXPECT_NE(r.out.find("evaluations/s"), std::string::npos);
+}
+
+// A logical operator between constants is true for any nonzero operand, as between variables:
+// each of these integrands is the constant 1, so every method gives exactly 1 ± 0.
+TEST(IntegrateCli, LogicalOperatorsOfConstantsIntegrateAsTheyEvaluate) {
+  for (const char* expr : {"0.5 && 1", "0.5 || 0", "(0*x+0.5) && 1", "2^44 || 4", "x < 2 && 0.25"}) {
+    const auto r = ruleta(std::string("integrate '") + expr + "' --samples 1000 --json");
+    ASSERT_EQ(r.exit_code, 0) << expr << "\n" << r.err;
+    EXPECT_EQ(json_number(r.out, "estimate"), 1.0) << expr << "\n" << r.out;
+    EXPECT_EQ(json_number(r.out, "stderr"), 0.0) << expr << "\n" << r.out;
+  }
 }
 
 // Bad input: exit code 2 and exactly one line on stderr that says what is wrong.

@@ -3,15 +3,15 @@
 //   # expect-error: FILE:LINE:COLUMN: text      (ParseError; what() starts with the location
 //                                                of FILE in that folder and contains text)
 //   # expect-warning: FILE:LINE:COLUMN: text    (parses; a warning with that location and text)
-// Parsing is followed by what a scene builder does first: reading every mesh and looking up
-// the camera's "fov" as a float — so PLY problems and lookup type mismatches count too.
+// Parsing is followed by the scene builder (meshes, materials, lights into Embree), so PLY
+// problems, parameter lookups and value checks count too.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "io/pbrt/parser.h"
-#include "io/pbrt/shape_mesh.h"
+#include "io/scene_builder.h"
 #include "io_test_util.h"
 
 namespace ruleta::io {
@@ -22,10 +22,9 @@ namespace fs = std::filesystem;
 const fs::path kCorpus = fs::path(RULETA_SOURCE_DIR) / "tests" / "io" / "malformed";
 
 void load_like_a_builder(const std::string& path, const WarningSink& warn) {
-  SceneDescription s = parse_pbrt_file(path, warn);
-  (void)s.camera.params.get_float("fov", 90);
-  for (const auto& shape : s.shapes)
-    if (is_mesh_shape(shape.type)) (void)shape_triangle_mesh(shape, warn);
+  BuildOptions options;
+  options.warn = warn;
+  (void)build_scene(parse_pbrt_file(path, warn), options);
 }
 
 TEST(Malformed, EveryCaseGivesItsLocatedMessage) {

@@ -52,13 +52,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID STREQ
   target_link_libraries(ruleta_mc PUBLIC mvec)
 endif()
 
-# ---- ruleta_render: light transport on top of ruleta_mc (Embree geometry) ----
-file(GLOB_RECURSE RULETA_RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
-add_library(ruleta_render STATIC ${RULETA_RENDER_SOURCES})
-target_include_directories(ruleta_render PUBLIC src)
-target_link_libraries(ruleta_render PUBLIC ruleta_mc embree)
-
-# ---- ruleta_io: files in and out (pbrt-v4 scenes, PLY, images) and the scene builder ----
+# ---- ruleta_io: file formats (pbrt-v4 scenes, PLY, images); knows nothing about rendering ----
 file(GLOB_RECURSE RULETA_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
 set(RULETA_BUILTIN_SCENE_FILE ${CMAKE_SOURCE_DIR}/scenes/mis-plates.pbrt)
 file(READ ${RULETA_BUILTIN_SCENE_FILE} RULETA_BUILTIN_SCENE)
@@ -66,7 +60,13 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RULETA_BUILTIN_
 configure_file(cmake/builtin_scene.cpp.in ${CMAKE_BINARY_DIR}/generated/builtin_scene.cpp @ONLY)
 add_library(ruleta_io STATIC ${RULETA_IO_SOURCES} ${CMAKE_BINARY_DIR}/generated/builtin_scene.cpp)
 target_include_directories(ruleta_io PUBLIC src)
-target_link_libraries(ruleta_io PUBLIC ruleta_render OpenEXR::OpenEXR PNG::PNG)
+target_link_libraries(ruleta_io PUBLIC OpenEXR::OpenEXR PNG::PNG)
+
+# ---- ruleta_render: light transport on ruleta_mc (Embree geometry), built from ruleta_io's scenes ----
+file(GLOB_RECURSE RULETA_RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
+add_library(ruleta_render STATIC ${RULETA_RENDER_SOURCES})
+target_include_directories(ruleta_render PUBLIC src)
+target_link_libraries(ruleta_render PUBLIC ruleta_mc ruleta_io embree)
 
 # ---- ruleta: the command-line tool, one file per subcommand ----
 file(GLOB RULETA_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "io/pbrt/parser.h"
-#include "io/scene_builder.h"
+#include "render/scene_builder.h"
 #include "render/film.h"
 #include "render/integrators/integrator.h"
 #include "render/render_driver.h"
@@ -41,10 +41,10 @@ const render::Scene* cornell() {
   static std::unique_ptr<render::Scene> scene = [] {
     std::unique_ptr<render::Scene> s;
     if (!std::filesystem::exists(kCornell)) return s;
-    io::BuildOptions b;
+    render::BuildOptions b;
     b.resolution = std::make_pair(128, 128);
-    b.warn = [](const io::SourceLocation&, const std::string&) {};
-    return io::build_scene(io::parse_pbrt_file(kCornell, b.warn), b);
+    b.diag = [](const io::SourceLocation&, const std::string&) {};
+    return render::build_scene(io::parse_pbrt_file(kCornell, b.diag), b);
   }();
   return scene.get();
 }

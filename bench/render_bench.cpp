@@ -31,7 +31,7 @@
 
 #include "embree_ray.h"
 #include "io/pbrt/parser.h"
-#include "io/scene_builder.h"
+#include "render/scene_builder.h"
 #include "render/film.h"
 #include "render/integrators/integrator.h"
 #include "render/render_driver.h"
@@ -331,20 +331,20 @@ class RatioReporter : public benchmark::ConsoleReporter {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   static std::vector<Case> cases;
-  const io::BuildOptions quiet;  // no warnings printed
+  const render::BuildOptions quiet;  // no warnings printed
   auto add_file = [&](const std::string& name, const std::string& rel, int w, int h, int spp) {
     const std::string path = shared_scenes() + "/" + rel;
     if (!std::filesystem::exists(path)) {
       std::fprintf(stderr, "render_bench: %s not found, scene '%s' skipped\n", path.c_str(), name.c_str());
       return;
     }
-    io::BuildOptions b = quiet;
+    render::BuildOptions b = quiet;
     b.resolution = std::make_pair(w, h);
-    cases.push_back({name, io::build_scene(io::parse_pbrt_file(path), b), spp});
+    cases.push_back({name, render::build_scene(io::parse_pbrt_file(path), b), spp});
   };
   add_file("cornell", "cornell-box/scene-v4.pbrt", 128, 128, 4);
   add_file("veach-mis", "veach-mis/scene-v4.pbrt", 256, 144, 4);
-  cases.push_back({"smallvcm", io::build_scene(io::parse_pbrt_string(kSmallVcmBox, "smallvcm.pbrt", "."), quiet), 8});
+  cases.push_back({"smallvcm", render::build_scene(io::parse_pbrt_string(kSmallVcmBox, "smallvcm.pbrt", "."), quiet), 8});
 
   for (const Case& c : cases)
     for (const Variant& v : kVariants) {

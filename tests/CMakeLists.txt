@@ -22,5 +22,5 @@ endfunction()
 
 ruleta_test_binary(ruleta_mc_tests mc ruleta_mc)
 ruleta_test_binary(ruleta_cli_tests cli ruleta_cli)
-ruleta_test_binary(ruleta_io_tests io ruleta_io)
+ruleta_test_binary(ruleta_io_tests io ruleta_io ruleta_render)  # malformed scenes go through the builder
 ruleta_test_binary(ruleta_render_tests render ruleta_render ruleta_io)

@@ -33,7 +33,7 @@
 #include "io/image.h"
 #include "io/pbrt/diagnostics.h"
 #include "io/pbrt/parser.h"
-#include "io/scene_builder.h"
+#include "render/scene_builder.h"
 #include "render/film.h"
 #include "render/integrators/bdpt_recorder.h"
 #include "render/integrators/integrator.h"
@@ -77,6 +77,7 @@ struct Args {
   std::optional<int> sample;
   std::string write_strategies, strategies_format = "exr", png;
   bool verbose = false;
+  bool strict = false;
 };
 
 // "A<sep>B" with whole numbers in [lo, hi] (through parse_whole, so no overflow and no
@@ -145,22 +146,30 @@ class ProgressBar {
 };
 
 int run(const Args& a) {
-  const io::WarningSink warn = [quiet = a.quiet](const io::SourceLocation& loc, const std::string& msg) {
+  const io::WarningSink note = [quiet = a.quiet](const io::SourceLocation& loc, const std::string& msg) {
     if (!quiet) std::cerr << io::format_warning(loc, msg) << '\n';
   };
+  // Each valid pbrt-v4 feature rendered otherwise: counted for the last line, an error with --strict.
+  int unsupported = 0;
+  const io::WarningSink not_supported = [&](const io::SourceLocation& loc, const std::string& msg) {
+    if (a.strict) throw io::ParseError(loc, msg + " (--strict)");
+    ++unsupported;
+    if (!a.quiet) std::cerr << io::format_warning(loc, msg) << '\n';
+  };
+  const io::Diagnostics diag(note, not_supported);
   io::SceneDescription description;
   try {
-    description = a.scene.empty() ? io::parse_pbrt_string(io::builtin_scene_text(), io::builtin_scene_name(), "", warn)
-                                  : io::parse_pbrt_file(a.scene, warn);
+    description = a.scene.empty() ? io::parse_pbrt_string(io::builtin_scene_text(), io::builtin_scene_name(), "", diag)
+                                  : io::parse_pbrt_file(a.scene, diag);
   } catch (const io::ParseError& e) {
     throw LocatedError(e.what());
   }
-  io::BuildOptions build;
+  render::BuildOptions build;
   if (!a.resolution.empty()) build.resolution = parse_resolution(a.resolution);
-  build.warn = warn;
+  build.diag = diag;
   std::unique_ptr<render::Scene> scene;
   try {
-    scene = io::build_scene(description, build);
+    scene = render::build_scene(description, build);
   } catch (const io::ParseError& e) {
     throw LocatedError(e.what());
   }
@@ -278,6 +287,9 @@ int run(const Args& a) {
               << "rays        " << stats.rays << " (" << format_rate(stats.rays_per_second()) << " rays/s)\n";
     if (stats.nan_samples) std::cout << "nan/inf     " << stats.nan_samples << " samples kept out of the film\n";
   }
+  if (unsupported > 0 && !a.quiet)
+    std::cerr << "rendered with " << unsupported << " unsupported feature" << (unsupported == 1 ? "" : "s")
+              << " (see warnings; --strict makes them errors)\n";
   return stats.interrupted ? exit_interrupted : exit_ok;
 }
 
@@ -288,8 +300,10 @@ void register_render(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("render", "Render a pbrt-v4 scene (default: the built-in scene)");
   cmd->add_option("SCENE", a->scene, "scene file in pbrt-v4 format");
   cmd->add_option("--spp", a->spp, "samples per pixel (overrides the scene's Sampler pixelsamples)");
-  cmd->add_option("--integrator", a->integrator,
-                  "randomwalk, path, lighttracer or bdpt (default: the scene's Integrator)");
+  std::string integrators = "integrator (default: the scene's Integrator):";
+  for (const auto& p : render::integrator_registry().plugins())
+    integrators += "\n  " + std::string(p.name) + ": " + std::string(p.summary);
+  cmd->add_option("--integrator", a->integrator, integrators);
   cmd->add_option("--strategy", a->strategy, "path: bsdf, light or mis")->capture_default_str();
   cmd->add_option("--heuristic", a->heuristic, "MIS weights: balance or power (β = 2)")->capture_default_str();
   cmd->add_option("--maxdepth", a->maxdepth, "maximum path depth as pbrt counts it (1 = direct light)");
@@ -310,6 +324,8 @@ void register_render(CLI::App& app, int& exit_code) {
   cmd->add_flag("--verbose", a->verbose,
                 "with --pixel: print camera samples and (bdpt, lighttracer, path) path vertices, pdfs, MIS weights");
   cmd->add_flag("--quiet", a->quiet, "no progress bar, warnings or summary");
+  cmd->add_flag("--strict", a->strict,
+                "a valid pbrt-v4 feature that Ruleta does not support (a warning otherwise) is an error");
   cmd->callback([a, &exit_code] { exit_code = run(*a); });
 }
 

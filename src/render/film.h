@@ -19,7 +19,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "render/filter.h"
+#include "render/filters/filter.h"
 #include "render/spectrum.h"
 
 namespace ruleta::render {

@@ -1,6 +1,6 @@
 // Scene: everything an integrator may ask about — geometry (Embree), materials, lights and
 // their power-proportional selection, the camera and the film settings. Built from a pbrt-v4
-// description by io::build_scene (src/io/scene_builder.h) or by hand in tests.
+// description by render::build_scene (src/io/scene_builder.h) or by hand in tests.
 #pragma once
 
 #include <memory>
@@ -10,8 +10,8 @@
 
 #include "render/accel.h"
 #include "render/bsdf.h"
-#include "render/camera.h"
-#include "render/filter.h"
+#include "render/cameras/perspective.h"
+#include "render/filters/filter.h"
 #include "render/light.h"
 #include "render/lights/light_sampler.h"
 

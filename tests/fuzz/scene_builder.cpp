@@ -3,7 +3,7 @@
 // infinite sample from a scene the builder accepted is a defect.
 #include "fuzz_support.h"
 #include "io/pbrt/parser.h"
-#include "io/scene_builder.h"
+#include "render/scene_builder.h"
 #include "render/film.h"
 #include "render/integrators/integrator.h"
 #include "render/render_driver.h"
@@ -13,10 +13,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(fuzz::as_text(data, size));
   std::unique_ptr<render::Scene> scene;
   try {
-    io::BuildOptions options;
+    render::BuildOptions options;
     options.resolution = std::make_pair(4, 4);
-    options.warn = [](const io::SourceLocation&, const std::string&) {};
-    scene = io::build_scene(io::parse_pbrt_string(text, "fuzz.pbrt", "/nonexistent-fuzz-dir", options.warn), options);
+    options.diag = [](const io::SourceLocation&, const std::string&) {};
+    scene = render::build_scene(io::parse_pbrt_string(text, "fuzz.pbrt", "/nonexistent-fuzz-dir", options.diag), options);
   } catch (const io::ParseError&) {
     return 0;
   } catch (const std::exception& e) {

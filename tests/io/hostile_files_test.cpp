@@ -19,7 +19,7 @@
 #include "io/pbrt/parser.h"
 #include "io/pbrt/shape_mesh.h"
 #include "io/ply.h"
-#include "io/scene_builder.h"
+#include "render/scene_builder.h"
 #include "io_test_util.h"
 
 namespace ruleta::io {
@@ -86,7 +86,7 @@ TEST(HostileFiles, NamesThatAreNotRegularFilesAreRefused) {
   EXPECT_EQ(error_of([&] { (void)shape_triangle_mesh(d.shapes.at(0)); }),
             scene + ":2:1: " + dir.file("zero.ply") + ": not a regular file (a character device)");
   const std::string lit = dir.write("l.pbrt", "WorldBegin\nLightSource \"infinite\" \"string filename\" \"fifo.exr\"\n");
-  EXPECT_EQ(error_of([&] { (void)build_scene(parse_pbrt_file(lit), BuildOptions{}); }),
+  EXPECT_EQ(error_of([&] { (void)render::build_scene(parse_pbrt_file(lit), render::BuildOptions{}); }),
             lit + ":2:1: " + dir.file("fifo.exr") + ": not a regular file (a FIFO)");
   const std::string inc = dir.write("i.pbrt", "Include \"fifo.pbrt\"\n");
   EXPECT_TRUE(contains(error_of([&] { (void)parse_pbrt_file(inc); }), inc + ":1:1: "));

@@ -11,7 +11,7 @@
 #include <fstream>
 
 #include "io/pbrt/parser.h"
-#include "io/scene_builder.h"
+#include "render/scene_builder.h"
 #include "io_test_util.h"
 
 namespace ruleta::io {
@@ -22,9 +22,9 @@ namespace fs = std::filesystem;
 const fs::path kCorpus = fs::path(RULETA_SOURCE_DIR) / "tests" / "io" / "malformed";
 
 void load_like_a_builder(const std::string& path, const WarningSink& warn) {
-  BuildOptions options;
-  options.warn = warn;
-  (void)build_scene(parse_pbrt_file(path, warn), options);
+  render::BuildOptions options;
+  options.diag = warn;
+  (void)render::build_scene(parse_pbrt_file(path, warn), options);
 }
 
 TEST(Malformed, EveryCaseGivesItsLocatedMessage) {

@@ -266,7 +266,7 @@ TEST(Parser, TexturesAreStored) {
 TEST(Parser, WarnsAndGoesOn) {
   testing::Warnings w;
   SceneDescription s = parse(
-      "Frobnicate \"x\" [ 1 2 \"y\" ] 3 true \"float q\" 2\n"
+      "#\n"
       "TransformTimes 0 2\n"
       "WorldBegin\n"
       "MakeNamedMedium \"fog\" \"string type\" \"homogeneous\"\n"
@@ -277,10 +277,19 @@ TEST(Parser, WarnsAndGoesOn) {
   ASSERT_EQ(s.shapes.size(), 1u);
   EXPECT_EQ(s.shapes[0].inside_medium, "fog");
   EXPECT_EQ(s.shapes[0].outside_medium, "");
-  EXPECT_TRUE(w.contains("s.pbrt:1:1: warning: unknown directive 'Frobnicate'"));
   EXPECT_TRUE(w.contains("s.pbrt:2:1: warning: TransformTimes"));
   EXPECT_TRUE(w.contains("s.pbrt:4:1: warning: participating media are not supported"));
   EXPECT_TRUE(w.contains("s.pbrt:7:1: warning: WorldEnd"));
+}
+
+// An unknown directive is an error, as in pbrt-v4, with the closest directive name when it is
+// one typo away.
+TEST(Parser, UnknownDirectivesAreErrorsWithASuggestion) {
+  EXPECT_EQ(error_of("WorldBegin\nShpe \"sphere\"\n"), "s.pbrt:2:1: unknown directive 'Shpe' (did you mean 'Shape'?)");
+  EXPECT_EQ(error_of("LookAt 0 0 1 0 0 0 0 1 0\nCamrea \"perspective\"\nWorldBegin\n"),
+            "s.pbrt:2:1: unknown directive 'Camrea' (did you mean 'Camera'?)");
+  EXPECT_EQ(error_of("Frobnicate \"x\" [ 1 ]\nWorldBegin\n"), "s.pbrt:1:1: unknown directive 'Frobnicate'");
+  EXPECT_EQ(error_of("ColorSpace \"srbg\"\nWorldBegin\n").rfind("s.pbrt:1:1: unknown color space 'srbg' (did you mean 'srgb'?)", 0), 0u);
 }
 
 TEST(Parser, ActiveTransformKeepsTheStartTransform) {

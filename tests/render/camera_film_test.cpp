@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "render/camera.h"
+#include "render/cameras/perspective.h"
 #include "render/film.h"
-#include "render/filter.h"
+#include "render/filters/filter.h"
 #include "support/chi_square.h"
 
 namespace ruleta::render {

@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "io/pbrt/parser.h"
-#include "io/scene_builder.h"
+#include "render/scene_builder.h"
 #include "mc/mis.h"
 #include "mc/statistics.h"
 #include "render/film.h"
@@ -25,15 +25,15 @@ struct Rendered {
 };
 
 inline std::unique_ptr<render::Scene> scene_from_text(const std::string& text, int w = 0, int h = 0) {
-  io::BuildOptions b;
+  render::BuildOptions b;
   if (w > 0) b.resolution = std::make_pair(w, h);
-  return io::build_scene(io::parse_pbrt_string(text, "test.pbrt", "."), b);
+  return render::build_scene(io::parse_pbrt_string(text, "test.pbrt", "."), b);
 }
 
 inline std::unique_ptr<render::Scene> scene_from_file(const std::string& path, int w = 0, int h = 0) {
-  io::BuildOptions b;
+  render::BuildOptions b;
   if (w > 0) b.resolution = std::make_pair(w, h);
-  return io::build_scene(io::parse_pbrt_file(path), b);
+  return render::build_scene(io::parse_pbrt_file(path), b);
 }
 
 inline Rendered render_scene(const render::Scene& scene, const std::string& integrator, int spp,

@@ -25,9 +25,9 @@ const std::string kTriangle = "Shape \"trianglemesh\" \"point3 P\" [ -1 -1 0  1 
 // Builds `text` and returns the ParseError's what() ("" when it builds).
 std::string build_error(const std::string& text) {
   try {
-    io::BuildOptions b;
-    b.warn = [](const io::SourceLocation&, const std::string&) {};
-    io::build_scene(io::parse_pbrt_string(text, "test.pbrt", "."), b);
+    render::BuildOptions b;
+    b.diag = [](const io::SourceLocation&, const std::string&) {};
+    render::build_scene(io::parse_pbrt_string(text, "test.pbrt", "."), b);
   } catch (const io::ParseError& e) {
     return e.what();
   }
@@ -85,11 +85,11 @@ TEST(SceneValidation, BsdfChecksAreLocatedAndDegenerateEmittersSkipped) {
                "3:1", "filter 'box': filter radius must be positive");
   // An emitting mesh with a zero-area triangle: that one emits nothing, with one warning.
   std::vector<std::string> warnings;
-  io::BuildOptions b;
-  b.warn = [&](const io::SourceLocation& loc, const std::string& m) {
+  render::BuildOptions b;
+  b.diag = [&](const io::SourceLocation& loc, const std::string& m) {
     warnings.push_back(std::to_string(loc.line) + ":" + std::to_string(loc.column) + " " + m);
   };
-  const auto scene = io::build_scene(
+  const auto scene = render::build_scene(
       io::parse_pbrt_string(kHeader + "AreaLightSource \"diffuse\" \"rgb L\" [ 1 1 1 ]\n"
                                 "Shape \"trianglemesh\" \"point3 P\" [ -1 -1 0  1 -1 0  0 1 0  2 2 0 ]\n"
                                 "  \"integer indices\" [ 0 1 2  0 1 1 ]\n",
@@ -102,11 +102,11 @@ TEST(SceneValidation, BsdfChecksAreLocatedAndDegenerateEmittersSkipped) {
 
 TEST(SceneValidation, ReflectanceAboveOneIsClampedWithAWarning) {
   std::vector<std::string> warnings;
-  io::BuildOptions b;
-  b.warn = [&](const io::SourceLocation& loc, const std::string& m) {
+  render::BuildOptions b;
+  b.diag = [&](const io::SourceLocation& loc, const std::string& m) {
     warnings.push_back(std::to_string(loc.line) + ":" + std::to_string(loc.column) + " " + m);
   };
-  const auto scene = io::build_scene(
+  const auto scene = render::build_scene(
       io::parse_pbrt_string(kHeader + kLight + "Material \"diffuse\" \"rgb reflectance\" [ 1.5 0.5 0.5 ]\n" + kTriangle,
                             "test.pbrt", "."),
       b);
@@ -185,11 +185,11 @@ TEST(SceneValidation, EveryParameterChecksItsValueCountAtItsLocation) {
         std::string what;
         bool warned_here = false;
         try {
-          io::BuildOptions b;
-          b.warn = [&](const io::SourceLocation& loc, const std::string&) {
+          render::BuildOptions b;
+          b.diag = [&](const io::SourceLocation& loc, const std::string&) {
             warned_here = warned_here || (loc.line == 6 && std::to_string(loc.column) == column);
           };
-          io::build_scene(io::parse_pbrt_string(text, "test.pbrt", "."), b);
+          render::build_scene(io::parse_pbrt_string(text, "test.pbrt", "."), b);
         } catch (const io::ParseError& e) {
           what = e.what();
         } catch (const std::exception& e) {

@@ -1,5 +1,6 @@
 #include "io/pbrt/param_set.h"
 
+#include <algorithm>
 #include <filesystem>
 
 namespace ruleta::io {
@@ -119,6 +120,7 @@ bool ParamSet::has(std::string_view name) const {
 }
 
 const Param* ParamSet::find(std::string_view name) const {
+  if (std::find(asked_.begin(), asked_.end(), name) == asked_.end()) asked_.emplace_back(name);
   for (const auto& p : params_)
     if (p.name == name) {
       p.looked_up = true;
@@ -245,8 +247,8 @@ void ParamSet::report_unused(const WarningSink& warn, const std::string& what) c
   if (!warn) return;
   for (const auto& p : params_)
     if (!p.looked_up && !p.from_attribute)
-      warn(p.loc, "unknown parameter '" + quote_for_message(p.name) + "' (" +
-                      param_type_name(p.type) + ") for " + what);
+      warn(p.loc, "unknown parameter '" + quote_for_message(p.name) + "' (" + param_type_name(p.type) + ") for " +
+                      what + did_you_mean(p.name, asked_));
 }
 
 }  // namespace ruleta::io

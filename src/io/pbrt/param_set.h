@@ -103,8 +103,8 @@ class ParamSet {
   std::vector<Double3> get_normals(std::string_view name) const;
 
   // Calls warn(loc, "unknown parameter 'NAME' for WHAT") for every parameter of this set that
-  // was never looked up (Attribute-inherited ones excepted). `what` reads like
-  // "shape 'sphere'".
+  // was never looked up (Attribute-inherited ones excepted), with the closest name that was
+  // asked for ("did you mean 'radius'?"). `what` reads like "shape 'sphere'".
   void report_unused(const WarningSink& warn, const std::string& what) const;
 
   // Folder against which get_filename() resolves relative names (set by the parser).
@@ -116,6 +116,7 @@ class ParamSet {
 
   std::vector<Param> params_;
   std::shared_ptr<const std::string> search_dir_;
+  mutable std::vector<std::string> asked_;  // every name looked up, present or not
 };
 
 }  // namespace ruleta::io

@@ -1,19 +1,16 @@
 #include "io/pbrt/parser.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <limits>
 #include <memory>
 #include <optional>
-#include <set>
-#include <sstream>
-#include <variant>
 
 #include "io/file_reading.h"
+#include "io/pbrt/directive_arguments.h"
+#include "io/pbrt/directives.h"
+#include "io/pbrt/shape_list.h"
 #include "io/pbrt/tokenizer.h"
 
 namespace ruleta::io {
@@ -24,19 +21,6 @@ namespace fs = std::filesystem;
 
 constexpr int kMaxIncludeDepth = 64;
 constexpr std::size_t kMaxAttributeDepth = 10000;
-constexpr std::size_t kMaxInstancedShapes = 2'000'000;
-
-const std::set<std::string>& directive_names() {
-  static const std::set<std::string> names = {
-      "Accelerator", "ActiveTransform", "AreaLightSource", "Attribute", "AttributeBegin",
-      "AttributeEnd", "Camera", "ColorSpace", "ConcatTransform", "CoordinateSystem",
-      "CoordSysTransform", "Film", "Identity", "Import", "Include", "Integrator", "LightSource",
-      "LookAt", "MakeNamedMaterial", "MakeNamedMedium", "Material", "MediumInterface",
-      "NamedMaterial", "ObjectBegin", "ObjectEnd", "ObjectInstance", "Option", "PixelFilter",
-      "ReverseOrientation", "Rotate", "Sampler", "Scale", "Shape", "Texture", "Transform",
-      "TransformBegin", "TransformEnd", "TransformTimes", "Translate", "WorldBegin", "WorldEnd"};
-  return names;
-}
 
 bool is_letter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
 
@@ -69,20 +53,6 @@ struct GraphicsState {
   std::string inside_medium, outside_medium;
 };
 
-struct PendingShape {
-  ShapeDescription shape;
-  std::string material_name;  // "" = shape.material is final
-  SourceLocation material_loc;
-};
-
-struct InstanceUse {
-  std::string name;
-  Matrix4 world_from_instance;
-  SourceLocation loc;
-};
-
-using SceneItem = std::variant<PendingShape, InstanceUse>;
-
 struct Frame {
   std::unique_ptr<Tokenizer> tokens;
   std::string canonical;  // for include-cycle detection
@@ -94,7 +64,7 @@ struct Frame {
 
 class Parser {
  public:
-  Parser(WarningSink warn, std::string search_dir) : warn_(std::move(warn)) {
+  Parser(Diagnostics diag, std::string search_dir) : diag_(std::move(diag)) {
     scene_.search_dir = search_dir;
     search_dir_ = std::make_shared<const std::string>(std::move(search_dir));
     scene_.camera.type = "perspective";
@@ -128,9 +98,11 @@ class Parser {
   // ---- tokens ----
   Tokenizer& cur() { return *files_.back().tokens; }
 
-  void warn(const SourceLocation& loc, const std::string& msg) {
-    if (warn_) warn_(loc, msg);
-  }
+  Token take(const std::string& what, const Token& d) { return take_token(cur(), what, d); }
+  std::string take_string(const std::string& what, const Token& d) { return io::take_string(cur(), what, d); }
+  std::vector<double> take_numbers(const Token& d, int n) { return io::take_numbers(cur(), d, n); }
+  Matrix4 take_matrix(const Token& d) { return io::take_matrix(cur(), d); }
+  ParamSet take_params() { return io::take_params(cur(), search_dir_, diag_); }
 
   // The next token that starts a directive, popping finished files (ending Imports).
   Token next_directive() {
@@ -145,245 +117,6 @@ class Parser {
     Token end;
     end.loc = end_loc_;
     return end;
-  }
-
-  // An argument of the current directive: must come from the same file.
-  Token take(const std::string& what, const Token& directive) {
-    Token t = cur().next();
-    if (t.kind == TokenKind::End)
-      throw ParseError(t.loc, "unexpected end of file: " + directive.text + " needs " + what);
-    return t;
-  }
-
-  std::string take_string(const std::string& what, const Token& directive) {
-    Token t = take(what, directive);
-    if (t.kind != TokenKind::String)
-      throw ParseError(t.loc, directive.text + " needs " + what + " (a quoted string), found " +
-                                  t.describe());
-    return t.text;
-  }
-
-  // A finite decimal number (pbrt accepts no "inf" or "nan"); nullopt otherwise. Sets
-  // `out_of_range` for numbers beyond double.
-  static std::optional<double> parse_number(const Token& t, bool& out_of_range) {
-    out_of_range = false;
-    if (t.kind != TokenKind::Word) return std::nullopt;
-    const char* b = t.text.data();
-    const char* e = b + t.text.size();
-    if (b != e && *b == '+') ++b;
-    double v = 0.0;
-    auto [p, ec] = std::from_chars(b, e, v);
-    if (ec == std::errc::result_out_of_range && p == e) out_of_range = true;
-    if (ec != std::errc() || p != e || b == e || !std::isfinite(v)) return std::nullopt;
-    return v;
-  }
-
-  static double to_number(const Token& t) {
-    bool out_of_range = false;
-    if (auto v = parse_number(t, out_of_range)) return *v;
-    if (out_of_range)
-      throw ParseError(t.loc, "number out of range: '" + quote_for_message(t.text) + "'");
-    throw ParseError(t.loc, "expected a number, found " + t.describe());
-  }
-
-  static int to_integer(const Token& t) {
-    if (t.kind != TokenKind::Word)
-      throw ParseError(t.loc, "expected an integer, found " + t.describe());
-    const char* b = t.text.data();
-    const char* e = b + t.text.size();
-    if (b != e && *b == '+') ++b;
-    long long v = 0;
-    auto [p, ec] = std::from_chars(b, e, v);
-    if (ec == std::errc() && p == e && b != e) {
-      if (v > std::numeric_limits<int>::max() || v < std::numeric_limits<int>::min())
-        throw ParseError(t.loc, "integer '" + quote_for_message(t.text) +
-                                    "' does not fit in 32 bits");
-      return static_cast<int>(v);
-    }
-    if (ec == std::errc::result_out_of_range)
-      throw ParseError(t.loc, "integer '" + quote_for_message(t.text) + "' does not fit in 32 bits");
-    throw ParseError(t.loc, "expected an integer, found " + t.describe());
-  }
-
-  double take_number(const Token& directive, const char* what) {
-    Token t = take(what, directive);
-    bool out_of_range = false;
-    if (auto v = parse_number(t, out_of_range)) return *v;
-    if (out_of_range) return to_number(t);  // throws the range message
-    throw ParseError(t.loc, directive.text + " needs " + what + ", found " + t.describe());
-  }
-
-  std::vector<double> take_numbers(const Token& directive, int n) {
-    std::vector<double> v(n);
-    for (int i = 0; i < n; ++i)
-      v[i] = take_number(directive, (std::to_string(n) + " numbers").c_str());
-    return v;
-  }
-
-  // `[ 16 numbers ]` for Transform and ConcatTransform.
-  Matrix4 take_matrix(const Token& directive) {
-    Token open = take("'[' and 16 numbers", directive);
-    if (open.kind != TokenKind::LeftBracket)
-      throw ParseError(open.loc, directive.text + " needs '[' followed by 16 numbers, found " +
-                                     open.describe());
-    double v[16];
-    for (int i = 0; i < 16; ++i) {
-      Token t = cur().next();
-      if (t.kind == TokenKind::RightBracket)
-        throw ParseError(t.loc, directive.text + " needs 16 numbers, found " + std::to_string(i));
-      if (t.kind == TokenKind::End ||
-          (t.kind == TokenKind::Word && directive_names().count(t.text)))
-        throw ParseError(open.loc, "missing ']' for the list opened here (found " +
-                                       t.describe() + " at " + t.loc.str() + ")");
-      v[i] = to_number(t);
-    }
-    Token close = cur().next();
-    if (close.kind == TokenKind::End ||
-        (close.kind == TokenKind::Word && directive_names().count(close.text)))
-      throw ParseError(open.loc, "missing ']' for the list opened here (found " +
-                                     close.describe() + " at " + close.loc.str() + ")");
-    if (close.kind != TokenKind::RightBracket)
-      throw ParseError(close.loc, directive.text + " takes exactly 16 numbers; expected ']', found " +
-                                      close.describe());
-    return Matrix4::from_pbrt_list(std::span<const double, 16>(v, 16));
-  }
-
-  // ---- parameter lists ----
-  // "type name" [ values ] ... ; ends at the first token that is not a quoted string.
-  ParamSet take_params() {
-    ParamSet set;
-    set.set_search_dir(search_dir_);
-    while (cur().peek().kind == TokenKind::String) {
-      Token decl = cur().next();
-      set.add(take_param(decl));
-    }
-    return set;
-  }
-
-  Param take_param(const Token& decl) {
-    std::istringstream words(decl.text);
-    std::string type_name, name, extra;
-    words >> type_name >> name >> extra;
-    if (name.empty() || !extra.empty())
-      throw ParseError(decl.loc, "parameter declaration \"" + quote_for_message(decl.text) +
-                                     "\" must be \"type name\"");
-    std::optional<ParamType> type = param_type_from_name(type_name);
-    if (!type) {
-      const std::pair<const char*, ParamType> v3[] = {
-          {"point", ParamType::Point3}, {"vector", ParamType::Vector3}, {"color", ParamType::Rgb}};
-      for (const auto& [old, t] : v3)
-        if (type_name == old) {
-          type = t;
-          warn(decl.loc, "parameter type '" + type_name + "' is pbrt-v3 spelling; read as '" +
-                             param_type_name(t) + "'");
-        }
-      if (!type)
-        throw ParseError(decl.loc, "unknown parameter type '" + quote_for_message(type_name) +
-                                       "' in \"" + quote_for_message(decl.text) + "\"");
-    }
-    Param p;
-    p.type = *type;
-    p.name = name;
-    p.loc = decl.loc;
-    auto values = std::make_shared<ParamValues>();
-
-    auto add_value = [&](const Token& t) {
-      const auto wrong = [&](const char* expected) {
-        throw ParseError(t.loc, "parameter '" + name + "' (" + type_name + ") expects " +
-                                    expected + ", found " + t.describe());
-      };
-      switch (p.type) {
-        case ParamType::Integer:
-          if (t.kind == TokenKind::String) wrong("an integer");
-          values->integers.push_back(to_integer(t));
-          break;
-        case ParamType::Bool:
-          if (t.text == "true" || t.text == "false")
-            values->bools.push_back(t.text == "true");
-          else
-            wrong("true or false");
-          break;
-        case ParamType::String:
-        case ParamType::Texture:
-          if (t.kind != TokenKind::String) wrong("a quoted string");
-          values->strings.push_back(t.text);
-          break;
-        case ParamType::Spectrum:
-          if (t.kind == TokenKind::String) {
-            if (!values->numbers.empty()) wrong("a number");
-            values->strings.push_back(t.text);
-          } else {
-            if (!values->strings.empty()) wrong("a quoted string");
-            values->numbers.push_back(to_number(t));
-          }
-          break;
-        default:
-          if (t.kind == TokenKind::String) wrong("a number");
-          values->numbers.push_back(to_number(t));
-      }
-    };
-
-    Token t = cur().next();
-    if (t.kind == TokenKind::LeftBracket) {
-      const Token open = t;
-      while (true) {
-        Token v = cur().next();
-        if (v.kind == TokenKind::RightBracket) break;
-        if (v.kind == TokenKind::End ||
-            (v.kind == TokenKind::Word && directive_names().count(v.text)))
-          throw ParseError(open.loc, "missing ']' for the list opened here (found " +
-                                         v.describe() + " at " + v.loc.str() + ")");
-        if (v.kind == TokenKind::LeftBracket)
-          throw ParseError(v.loc, "unexpected '[' inside the list opened at " + open.loc.str());
-        add_value(v);
-      }
-    } else if (t.kind == TokenKind::String || t.kind == TokenKind::Word) {
-      if (t.kind == TokenKind::Word && directive_names().count(t.text))
-        throw ParseError(t.loc, "parameter '" + name + "' has no value (found directive " +
-                                    t.describe() + ")");
-      add_value(t);
-    } else {
-      throw ParseError(t.loc, "parameter '" + name + "' has no value (found " + t.describe() + ")");
-    }
-
-    // Arity of the tuple types.
-    const std::size_t n = p.type == ParamType::Integer ? values->integers.size()
-                          : p.type == ParamType::Bool  ? values->bools.size()
-                                                       : values->numbers.size();
-    const auto arity_error = [&](const std::string& rule) {
-      throw ParseError(decl.loc, "parameter '" + name + "' (" + type_name + ") " + rule +
-                                     ", found " + std::to_string(n));
-    };
-    switch (p.type) {
-      case ParamType::Point2:
-      case ParamType::Vector2:
-        if (n % 2) arity_error("needs values in pairs");
-        break;
-      case ParamType::Point3:
-      case ParamType::Vector3:
-      case ParamType::Normal:
-        if (n % 3) arity_error("needs values in triples");
-        break;
-      case ParamType::Rgb:
-        if (n == 0 || n % 3) arity_error("needs 3 values (r g b)");
-        break;
-      case ParamType::Blackbody:
-        if (n != 1) arity_error("needs 1 value (temperature in kelvin)");
-        break;
-      case ParamType::Spectrum:
-        if (values->strings.size() > 1)
-          throw ParseError(decl.loc, "parameter '" + name + "' (spectrum) takes one name or file");
-        if (values->strings.empty() && (n == 0 || n % 2))
-          arity_error("needs (wavelength, value) pairs or a quoted name");
-        break;
-      case ParamType::Texture:
-        if (values->strings.size() != 1)
-          throw ParseError(decl.loc, "parameter '" + name + "' (texture) takes one texture name");
-        break;
-      default: break;
-    }
-    p.values = std::move(values);
-    return p;
   }
 
   static void merge_attributes(ParamSet& set, const std::vector<Param>& attrs) {
@@ -405,7 +138,7 @@ class Parser {
   void warn_if_animated(const SourceLocation& loc) {
     if (!(gs_.ctm[0] == gs_.ctm[1]) && !warned_animated_) {
       warned_animated_ = true;
-      warn(loc, "animated transforms are not supported; the start transform is used");
+      diag_.not_supported(loc, "animated transforms are not supported; the start transform is used");
     }
   }
 
@@ -465,7 +198,7 @@ class Parser {
       std::string name = take_string("a name", d);
       auto it = named_ctms_.find(name);
       if (it == named_ctms_.end())
-        warn(d.loc, "unknown coordinate system '" + quote_for_message(name) + "' (ignored)");
+        diag_.note(d.loc, "unknown coordinate system '" + quote_for_message(name) + "' (ignored, as pbrt-v4 does)");
       else {
         gs_.ctm[0] = it->second.first;
         gs_.ctm[1] = it->second.second;
@@ -474,7 +207,7 @@ class Parser {
       options_only(d);
       auto v = take_numbers(d, 2);
       if (v[0] != 0.0 || v[1] != 1.0)
-        warn(d.loc, "TransformTimes: motion blur is not supported (times ignored)");
+        diag_.not_supported(d.loc, "TransformTimes: motion blur is not supported (times ignored)");
     } else if (n == "ActiveTransform") {
       Token a = take("All, StartTime or EndTime", d);
       if (a.is_word("All"))
@@ -487,7 +220,7 @@ class Parser {
         throw ParseError(a.loc, "ActiveTransform needs All, StartTime or EndTime, found " +
                                     a.describe());
       if (gs_.active != 3)
-        warn(d.loc, "ActiveTransform " + a.text +
+        diag_.not_supported(d.loc, "ActiveTransform " + a.text +
                         ": animated transforms are not supported; the start transform is used");
     } else if (n == "ReverseOrientation") {
       world_only(d);
@@ -507,12 +240,15 @@ class Parser {
       e.params = take_params();
       e.loc = d.loc;
     } else if (n == "ColorSpace") {
+      // pbrt-v4's named RGB colour spaces; Ruleta renders in sRGB primaries, so the others are
+      // read as sRGB (unsupported).
       std::string cs = take_string("a color space name", d);
-      static const std::set<std::string> known = {"srgb", "aces2065-1", "rec2020", "dci-p3"};
-      if (!known.count(cs))
-        warn(d.loc, "unknown color space '" + quote_for_message(cs) + "' (ignored)");
-      else
-        gs_.color_space = scene_.color_space = cs;
+      static const std::vector<std::string> known = {"srgb", "aces2065-1", "rec2020", "dci-p3"};
+      if (std::find(known.begin(), known.end(), cs) == known.end())
+        throw ParseError(d.loc, "unknown color space '" + quote_for_message(cs) + "'" + did_you_mean(cs, known) +
+                                    " (pbrt-v4 knows srgb, aces2065-1, rec2020, dci-p3)");
+      if (cs != "srgb") diag_.not_supported(d.loc, "color space '" + cs + "' is rendered as srgb");
+      gs_.color_space = scene_.color_space = cs;
     } else if (n == "Option") {
       OptionDescription o;
       o.name = take_string("an option name", d);
@@ -529,12 +265,12 @@ class Parser {
       gs_.active = 3;
       named_ctms_["world"] = {gs_.ctm[0], gs_.ctm[1]};
     } else if (n == "WorldEnd") {
-      warn(d.loc, "WorldEnd is not a pbrt-v4 directive (ignored)");
+      diag_.note(d.loc, "WorldEnd is not a pbrt-v4 directive (ignored)");
     } else if (n == "AttributeBegin" || n == "TransformBegin") {
       world_only(d);
       if (n == "TransformBegin" && !warned_transform_begin_) {
         warned_transform_begin_ = true;
-        warn(d.loc, "TransformBegin/TransformEnd are deprecated; read as AttributeBegin/End");
+        diag_.note(d.loc, "TransformBegin/TransformEnd are deprecated; read as AttributeBegin/End");
       }
       push_state('a', d.loc);
     } else if (n == "AttributeEnd" || n == "TransformEnd") {
@@ -602,7 +338,7 @@ class Parser {
         if (other.name == m.name)
           throw ParseError(d.loc, "named medium '" + quote_for_message(m.name) +
                                       "' redefined (first at " + other.loc.str() + ")");
-      warn(d.loc, "participating media are not supported; medium '" +
+      diag_.not_supported(d.loc, "participating media are not supported; medium '" +
                       quote_for_message(m.name) + "' is ignored");
       scene_.media.push_back(std::move(m));
     } else if (n == "MediumInterface") {
@@ -617,14 +353,10 @@ class Parser {
       if (in_definition_)
         throw ParseError(d.loc, "ObjectBegin inside the definition of '" + current_object_ +
                                     "' (nested instance definitions are not allowed)");
-      if (prototypes_.count(name))
-        throw ParseError(d.loc, "object '" + quote_for_message(name) +
-                                    "' redefined (first at " + prototype_locs_[name].str() + ")");
+      shapes_.begin_prototype(name, d.loc);
       push_state('o', d.loc);
       in_definition_ = true;
       current_object_ = name;
-      prototypes_[name];
-      prototype_locs_[name] = d.loc;
     } else if (n == "ObjectEnd") {
       world_only(d);
       if (!in_definition_) throw ParseError(d.loc, "ObjectEnd without a matching ObjectBegin");
@@ -642,36 +374,11 @@ class Parser {
         throw ParseError(d.loc, "ObjectInstance inside the definition of '" + current_object_ +
                                     "' is not allowed");
       warn_if_animated(d.loc);
-      items_.push_back(InstanceUse{name, gs_.ctm[0], d.loc});
-    } else if (directive_names().count(n) == 0) {
-      warn(d.loc, "unknown directive '" + quote_for_message(n) + "' (skipped with its arguments)");
-      skip_arguments();
+      shapes_.instance(name, gs_.ctm[0], d.loc);
+    } else if (!is_directive(n)) {
+      throw ParseError(d.loc, "unknown directive '" + quote_for_message(n) + "'" + did_you_mean(n, directive_names()));
     } else {
       throw ParseError(d.loc, "internal: unhandled directive '" + n + "'");
-    }
-  }
-
-  // After an unknown directive: everything up to the next word that starts with a letter
-  // (a directive) — strings, numbers, true/false and bracketed lists.
-  void skip_arguments() {
-    while (true) {
-      const Token& t = cur().peek();
-      if (t.kind == TokenKind::End) return;
-      if (t.kind == TokenKind::Word && is_letter(t.text[0]) && t.text != "true" &&
-          t.text != "false")
-        return;
-      if (t.kind == TokenKind::RightBracket)
-        throw ParseError(t.loc, "unexpected ']'");
-      Token u = cur().next();
-      if (u.kind == TokenKind::LeftBracket) {
-        while (true) {
-          Token v = cur().next();
-          if (v.kind == TokenKind::RightBracket) break;
-          if (v.kind == TokenKind::End || (v.kind == TokenKind::Word && directive_names().count(v.text)))
-            throw ParseError(u.loc, "missing ']' for the list opened here (found " +
-                                        v.describe() + " at " + v.loc.str() + ")");
-        }
-      }
     }
   }
 
@@ -763,15 +470,15 @@ class Parser {
     s.outside_medium = gs_.outside_medium;
     if (gs_.area_light >= 0) {
       if (in_definition_)
-        warn(d.loc, "area lights are not supported with object instancing (light dropped)");
+        diag_.not_supported(d.loc, "area lights are not supported with object instancing (light dropped)");
       else
         s.area_light = gs_.area_light;
     }
     if (in_definition_) {
       s.instance = current_object_;
-      prototypes_[current_object_].push_back(std::move(ps));
+      shapes_.add_to_prototype(current_object_, std::move(ps));
     } else {
-      items_.push_back(std::move(ps));
+      shapes_.add(std::move(ps));
     }
   }
 
@@ -829,49 +536,13 @@ class Parser {
   }
 
   // ---- the end ----
-  int resolve_material(const PendingShape& p) {
-    if (p.material_name.empty()) return p.shape.material;
-    auto it = scene_.named_materials.find(p.material_name);
-    if (it == scene_.named_materials.end())
-      throw ParseError(p.material_loc, "named material '" + quote_for_message(p.material_name) +
-                                           "' is not defined");
-    return it->second;
-  }
-
   void finish() {
     if (!world_) throw ParseError(end_loc_, "end of file before WorldBegin");
     if (!stack_.empty())
       throw ParseError(stack_.back().loc, stack_.back().kind == 'o'
                                               ? "ObjectBegin without a matching ObjectEnd"
                                               : "AttributeBegin without a matching AttributeEnd");
-    // Count first, so that a refused scene never allocates its copies.
-    std::size_t instanced = 0;
-    for (const auto& item : items_) {
-      const auto* use = std::get_if<InstanceUse>(&item);
-      if (!use) continue;
-      auto it = prototypes_.find(use->name);
-      if (it == prototypes_.end())
-        throw ParseError(use->loc, "object '" + quote_for_message(use->name) + "' is not defined");
-      instanced += it->second.size();
-      if (instanced > kMaxInstancedShapes)
-        throw ParseError(use->loc, "object instancing makes more than " +
-                                       std::to_string(kMaxInstancedShapes) + " shapes");
-    }
-    for (auto& item : items_) {
-      if (auto* p = std::get_if<PendingShape>(&item)) {
-        p->shape.material = resolve_material(*p);
-        scene_.shapes.push_back(std::move(p->shape));
-        continue;
-      }
-      const InstanceUse& use = std::get<InstanceUse>(item);
-      const auto it = prototypes_.find(use.name);
-      for (const PendingShape& proto : it->second) {
-        ShapeDescription s = proto.shape;
-        s.material = resolve_material(proto);
-        s.object_to_world = use.world_from_instance * proto.shape.object_to_world;
-        scene_.shapes.push_back(std::move(s));
-      }
-    }
+    shapes_.flatten_into(scene_);
     for (const auto& [name, ctms] : named_ctms_) scene_.named_coordinate_systems[name] = ctms.first;
   }
 
@@ -881,7 +552,7 @@ class Parser {
     SourceLocation loc;
   };
 
-  WarningSink warn_;
+  Diagnostics diag_;
   std::shared_ptr<const std::string> search_dir_;
   std::shared_ptr<const std::string> main_file_;
   SourceLocation end_loc_;
@@ -890,9 +561,7 @@ class Parser {
   GraphicsState gs_;
   std::vector<Pushed> stack_;
   std::map<std::string, std::pair<Matrix4, Matrix4>> named_ctms_;
-  std::vector<SceneItem> items_;
-  std::map<std::string, std::vector<PendingShape>> prototypes_;
-  std::map<std::string, SourceLocation> prototype_locs_;
+  ShapeList shapes_;
   bool world_ = false;
   bool in_definition_ = false;
   std::string current_object_;
@@ -902,19 +571,19 @@ class Parser {
 
 }  // namespace
 
-SceneDescription parse_pbrt_file(const std::string& path, const WarningSink& warn) {
+SceneDescription parse_pbrt_file(const std::string& path, const Diagnostics& diag) {
   std::string error;
   std::optional<std::string> text = read_whole_file(path, error);
   if (!text) throw ParseError(SourceLocation{std::make_shared<const std::string>(path), 1, 1},
                               "cannot read scene file: " + error);
   const std::string dir = fs::path(path).parent_path().string();
-  Parser parser(warn, dir);
+  Parser parser(diag, dir);
   return parser.run(std::move(*text), path, canonical_or_same(path));
 }
 
 SceneDescription parse_pbrt_string(const std::string& text, const std::string& virtual_name,
-                                   const std::string& base_dir, const WarningSink& warn) {
-  Parser parser(warn, base_dir);
+                                   const std::string& base_dir, const Diagnostics& diag) {
+  Parser parser(diag, base_dir);
   return parser.run(text, virtual_name, "<string>:" + virtual_name);
 }
 

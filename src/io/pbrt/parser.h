@@ -13,12 +13,14 @@
 // TransformTimes and WorldBegin only before WorldBegin; ReverseOrientation, attribute blocks,
 // materials, textures, shapes, lights and instancing only after it; the rest anywhere.
 //
-// Errors throw ParseError ("file:line:column: message"): a syntax error, a bad number, a
-// missing ']', a directive in the wrong block, AttributeEnd without AttributeBegin, an
-// unreadable file (also an Include'd one), an include cycle, a parameter type mismatch,
-// an undefined named material or object. Warnings (WarningSink; an empty sink drops them):
-// an unknown directive — skipped together with its arguments — , unsupported media, animated
-// transforms (the start transform is used), pbrt-v3 spellings.
+// Errors throw ParseError ("file:line:column: message"): a syntax error, an unknown directive
+// (with the closest directive name, "did you mean …"), a bad number, a missing ']', a
+// directive in the wrong block, AttributeEnd without AttributeBegin, an unreadable file (also
+// an Include'd one), an include cycle, a parameter type mismatch, an undefined named material
+// or object, an unknown colour space. Diagnostics (an empty sink drops them): notes for
+// pbrt-v3 spellings and deprecated directives; unsupported for media, animated transforms
+// (the start transform is used), motion blur, colour spaces other than srgb, area lights in
+// object prototypes.
 //
 // File names: relative names (Include, Import, ParamSet::get_filename) resolve as in
 // pbrt-v4 against the search directory — the folder of the top-level file — and, when the
@@ -35,11 +37,11 @@
 
 namespace ruleta::io {
 
-SceneDescription parse_pbrt_file(const std::string& path, const WarningSink& warn = {});
+SceneDescription parse_pbrt_file(const std::string& path, const Diagnostics& diag = {});
 
 // `virtual_name` names the text in locations; `base_dir` is the search directory for
 // relative file names ("" = the current directory).
 SceneDescription parse_pbrt_string(const std::string& text, const std::string& virtual_name,
-                                   const std::string& base_dir, const WarningSink& warn = {});
+                                   const std::string& base_dir, const Diagnostics& diag = {});
 
 }  // namespace ruleta::io

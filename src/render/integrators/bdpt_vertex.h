@@ -16,7 +16,7 @@
 #include <cmath>
 
 #include "render/bsdf.h"
-#include "render/camera.h"
+#include "render/cameras/perspective.h"
 #include "render/interaction.h"
 #include "render/light.h"
 #include "render/spectrum.h"

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <optional>
 
-#include "render/camera.h"
-#include "render/filter.h"
+#include "render/cameras/perspective.h"
+#include "render/filters/filter.h"
 #include "render/interaction.h"
 
 namespace ruleta::render {

@@ -23,6 +23,7 @@
 #include "render/pixel_sampler.h"
 #include "render/scene.h"
 #include "render/spectrum.h"
+#include "render/plugin_registry.h"
 
 namespace ruleta::render {
 
@@ -93,10 +94,15 @@ class Integrator {
   }
 };
 
-// The registry: "randomwalk", "path", … → a new integrator for `scene`; throws
-// std::invalid_argument for an unknown name (listing the known ones).
+// Integrators by name (registry.cpp; the CLI's --integrator choices and help come from it).
+// Adding one: its class and factory in one file of this folder, one line in registry.cpp, and
+// its test (docs/architecture.md, "Adding a plugin").
+using IntegratorFactory = std::unique_ptr<Integrator> (*)(const Scene&, const IntegratorSettings&);
+const PluginRegistry<IntegratorFactory>& integrator_registry();
+
+// A new integrator of that name for `scene`; std::invalid_argument for a name the registry
+// does not implement (naming the closest one).
 std::unique_ptr<Integrator> make_integrator(const std::string& name, const Scene& scene,
                                             const IntegratorSettings& settings);
-std::vector<std::string> integrator_names();
 
 }  // namespace ruleta::render

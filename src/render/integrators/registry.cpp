@@ -1,7 +1,5 @@
 // The integrators by name: one line each.
-#include <functional>
 #include <stdexcept>
-#include <utility>
 
 #include "render/integrators/integrator.h"
 
@@ -12,29 +10,24 @@ std::unique_ptr<Integrator> make_path_integrator(const Scene&, const IntegratorS
 std::unique_ptr<Integrator> make_light_tracer(const Scene&, const IntegratorSettings&);
 std::unique_ptr<Integrator> make_bdpt_integrator(const Scene&, const IntegratorSettings&);
 
-namespace {
-using Factory = std::unique_ptr<Integrator> (*)(const Scene&, const IntegratorSettings&);
-const std::pair<const char*, Factory> kIntegrators[] = {
-    {"randomwalk", make_random_walk_integrator},
-    {"path", make_path_integrator},
-    {"lighttracer", make_light_tracer},
-    {"bdpt", make_bdpt_integrator},
-};
-}  // namespace
+const PluginRegistry<IntegratorFactory>& integrator_registry() {
+  static const PluginRegistry<IntegratorFactory> registry(
+      "integrator",
+      {
+          {"randomwalk", make_random_walk_integrator, "unidirectional, BSDF sampling only (no light sampling)"},
+          {"path", make_path_integrator, "path tracing with next-event estimation (--strategy, --heuristic)"},
+          {"lighttracer", make_light_tracer, "light tracing: paths from the lights, connected to the camera"},
+          {"lightpath", make_light_tracer, "pbrt-v4's name for lighttracer"},
+          {"bdpt", make_bdpt_integrator, "bidirectional path tracing with MIS over all strategies"},
+      },
+      {"volpath", "simplepath", "simplevolpath", "ambientocclusion", "aov", "mlt", "sppm"});
+  return registry;
+}
 
 std::unique_ptr<Integrator> make_integrator(const std::string& name, const Scene& scene,
                                             const IntegratorSettings& settings) {
-  for (const auto& [known, factory] : kIntegrators)
-    if (name == known) return factory(scene, settings);
-  std::string list;
-  for (const auto& [known, factory] : kIntegrators) list += (list.empty() ? "" : ", ") + std::string(known);
-  throw std::invalid_argument("unknown integrator '" + name + "' (known: " + list + ")");
-}
-
-std::vector<std::string> integrator_names() {
-  std::vector<std::string> names;
-  for (const auto& [known, factory] : kIntegrators) names.emplace_back(known);
-  return names;
+  if (const auto* p = integrator_registry().find(name)) return p->create(scene, settings);
+  throw std::invalid_argument(integrator_registry().unknown(name));
 }
 
 }  // namespace ruleta::render

@@ -4,6 +4,8 @@
 #include <stdexcept>
 
 #include "mc/warps.h"
+#include "render/factory_support.h"
+#include "render/spectrum_params.h"
 
 namespace ruleta::render {
 
@@ -129,5 +131,20 @@ LightLePdf DiffuseAreaLight::pdf_le(const Ray& ray, Vec3 n_light) const {
 }
 
 Rgb DiffuseAreaLight::power() const { return Le_ * (kPi * area_ * (twosided_ ? 2.0 : 1.0)); }
+
+AreaEmission area_emission_params(const io::AreaLightDescription& light, const io::Diagnostics& diag) {
+  if (light.type != "diffuse")
+    throw io::ParseError(light.loc, "unknown area light type '" + io::quote_for_message(light.type) +
+                                        "'; pbrt-v4 and Ruleta have 'diffuse'");
+  AreaEmission e;
+  e.L = spectrum_param(light.params, "L", "area light", diag).value_or(Rgb(1.0));
+  e.scale = light.params.get_float("scale", 1.0);
+  e.twosided = light.params.get_bool("twosided", false);
+  if (const io::Param* p = light.params.find("filename"))
+    diag.not_supported(p->loc, "area light: image-textured emission is not supported");
+  if (e.L.r < 0 || e.L.g < 0 || e.L.b < 0 || !(e.scale >= 0))
+    throw io::ParseError(light.loc, "area light: L and scale must be non-negative");
+  return e;
+}
 
 }  // namespace ruleta::render

@@ -13,6 +13,10 @@
 //   power            Φ = π A L·scale (×2 when twosided)
 #pragma once
 
+#include <optional>
+
+#include "io/pbrt/diagnostics.h"
+#include "io/pbrt/scene_description.h"
 #include "render/light.h"
 #include "render/shapes/sphere.h"
 #include "render/shapes/triangle_mesh.h"
@@ -61,5 +65,15 @@ class DiffuseAreaLight final : public Light {
   // return at once for a reference point behind the light. Zero otherwise.
   Vec3 emitting_side_{};
 };
+
+// What an `AreaLightSource "diffuse"` gives the shapes of its block: "L" (default 1), "scale"
+// (default 1), "twosided" (default false); an image "filename" is unsupported. ParseError at the
+// directive for a type other than "diffuse" (the only one pbrt-v4 has) or a negative value.
+struct AreaEmission {
+  Rgb L;
+  double scale = 1.0;
+  bool twosided = false;
+};
+AreaEmission area_emission_params(const io::AreaLightDescription& light, const io::Diagnostics& diag);
 
 }  // namespace ruleta::render

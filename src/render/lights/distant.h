@@ -9,6 +9,7 @@
 #pragma once
 
 #include "render/light.h"
+#include "render/lights/light_factory.h"
 
 namespace ruleta::render {
 
@@ -32,5 +33,9 @@ class DistantLight final : public Light {
   Vec3 center_;
   double radius_ = 0.0;
 };
+
+// pbrt-v4's `distant`: "L" (default 1), light arriving along "from" → "to" (default (0,0,0) →
+// (0,0,1)), "scale".
+std::unique_ptr<Light> create_distant_light(const LightContext& ctx);
 
 }  // namespace ruleta::render

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "mc/warps.h"
+#include "render/spectrum_params.h"
 
 namespace ruleta::render {
 
@@ -174,5 +175,21 @@ LightLePdf InfiniteLight::pdf_le(const Ray& ray, Vec3) const {
 }
 
 Rgb InfiniteLight::power() const { return integral_ * (kPi * radius_ * radius_); }
+
+std::unique_ptr<Light> create_infinite_light(const LightContext& ctx) {
+  const double scale = light_scale_param(ctx);
+  const Transform& t = ctx.light_to_world;
+  const Frame frame{normalize(t.vector({1, 0, 0})), normalize(t.vector({0, 1, 0})), normalize(t.vector({0, 0, 1}))};
+  const std::string file = ctx.params.get_filename("filename");
+  if (file.empty()) {
+    const Rgb L = spectrum_param(ctx.params, "L", "infinite light", ctx.diag).value_or(Rgb(1.0));
+    return std::make_unique<InfiniteLight>(L, scale, frame);
+  }
+  try {
+    return InfiniteLight::from_file(file, scale, frame);
+  } catch (const io::ImageError& e) {
+    throw io::ParseError(ctx.loc, e.what());
+  }
+}
 
 }  // namespace ruleta::render

@@ -26,6 +26,7 @@
 #include "io/image.h"
 #include "mc/distribution2d.h"
 #include "render/light.h"
+#include "render/lights/light_factory.h"
 
 namespace ruleta::render {
 
@@ -82,5 +83,8 @@ class InfiniteLight final : public Light {
   Vec3 center_;
   double radius_ = 0.0;
 };
+
+// pbrt-v4's `infinite`: "filename" (an equal-area or lat-long image) or "L" (default 1), "scale".
+std::unique_ptr<Light> create_infinite_light(const LightContext& ctx);
 
 }  // namespace ruleta::render

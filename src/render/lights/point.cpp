@@ -4,6 +4,8 @@
 #include <stdexcept>
 
 #include "mc/warps.h"
+#include "render/factory_support.h"
+#include "render/spectrum_params.h"
 
 namespace ruleta::render {
 
@@ -45,5 +47,14 @@ LightLePdf PointLight::pdf_le(const Ray& ray, Vec3) const {
 }
 
 Rgb PointLight::power() const { return I_ * (4.0 * kPi); }
+
+std::unique_ptr<Light> create_point_light(const LightContext& ctx) {
+  const double scale = light_scale_param(ctx);
+  const auto from = ctx.params.get_point3("from", {0, 0, 0});
+  const Vec3 position = ctx.light_to_world.point({from[0], from[1], from[2]});
+  check_traceable(position, ctx.loc, "point light: its position");
+  const Rgb I = spectrum_param(ctx.params, "I", "point light", ctx.diag).value_or(Rgb(1.0));
+  return std::make_unique<PointLight>(position, I, scale);
+}
 
 }  // namespace ruleta::render

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "render/light.h"
+#include "render/lights/light_factory.h"
 
 namespace ruleta::render {
 
@@ -30,5 +31,8 @@ class PointLight final : public Light {
   Vec3 position_;
   Rgb I_;
 };
+
+// pbrt-v4's `point`: "I" (default 1), "from" (default the origin), "scale".
+std::unique_ptr<Light> create_point_light(const LightContext& ctx);
 
 }  // namespace ruleta::render

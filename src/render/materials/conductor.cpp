@@ -1,10 +1,12 @@
 #include "render/materials/conductor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
 
 #include "render/materials/fresnel.h"
+#include "render/materials/material_params.h"
 
 namespace ruleta::render {
 
@@ -117,6 +119,30 @@ std::optional<BsdfSample> ConductorBsdf::sample(Vec3 wo, double, Vec2 u, Transpo
   }
   if (below) s.wi = mirror_z(s.wi);
   return s;
+}
+
+ConductorMaterial::ConductorMaterial(Rgb eta, Rgb k, double alpha_x, double alpha_y)
+    : bsdf_(eta, k, TrowbridgeReitz(alpha_x, alpha_y)) {}
+
+ConductorMaterial ConductorMaterial::from_reflectance(Rgb reflectance, double alpha_x, double alpha_y) {
+  Rgb k;
+  double* out[3] = {&k.r, &k.g, &k.b};
+  for (int c = 0; c < 3; ++c) {
+    if (std::isnan(reflectance[c])) throw std::invalid_argument("conductor reflectance must not be NaN");
+    const double r = std::clamp(reflectance[c], 0.0, 0.9999);  // pbrt-v4: avoids k = ∞ at r = 1
+    *out[c] = 2.0 * std::sqrt(r) / std::sqrt(1.0 - r);
+  }
+  return ConductorMaterial(Rgb(1.0), k, alpha_x, alpha_y);
+}
+
+std::unique_ptr<Material> create_conductor_material(const MaterialContext& ctx) {
+  const Roughness a = roughness_params(ctx);
+  if (const auto r = reflectance_param(ctx, 0.9999))
+    return std::make_unique<ConductorMaterial>(ConductorMaterial::from_reflectance(*r, a.alpha_x, a.alpha_y));
+  Rgb eta = ConductorMaterial::kCopperEta, k = ConductorMaterial::kCopperK;
+  conductor_spectrum_param(ctx, "eta", true, eta);
+  conductor_spectrum_param(ctx, "k", false, k);
+  return std::make_unique<ConductorMaterial>(eta, k, a.alpha_x, a.alpha_y);
 }
 
 }  // namespace ruleta::render

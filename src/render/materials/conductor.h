@@ -10,7 +10,10 @@
 // so the transport mode does not matter.
 #pragma once
 
+#include <memory>
+
 #include "render/bsdf.h"
+#include "render/materials/material_factory.h"
 #include "render/materials/fresnel.h"
 #include "render/materials/microfacet.h"
 
@@ -38,5 +41,30 @@ class ConductorBsdf final : public Bsdf {
   ConductorFresnel fresnel_;
   TrowbridgeReitz distribution_;
 };
+
+// pbrt-v4's `conductor`: η and k ("eta", "k": rgb or metal-*-eta/k; default copper) or
+// "reflectance", with the roughness parameters (material_params.h).
+class ConductorMaterial final : public Material {
+ public:
+  // Copper in RGB (pbrt-v4's default conductor is copper's measured spectra "metal-Cu-eta",
+  // "metal-Cu-k"; these are their RGB counterparts).
+  static constexpr Rgb kCopperEta{0.200438, 0.924033, 1.102212};
+  static constexpr Rgb kCopperK{3.912949, 2.452848, 2.142188};
+
+  // α from roughness_to_alpha; smooth (mirror) when max(αx, αy) < 1e−3.
+  ConductorMaterial(Rgb eta = kCopperEta, Rgb k = kCopperK, double alpha_x = 0.0, double alpha_y = 0.0);
+  // pbrt-v4's `reflectance` parameterisation: r clamped to [0, 0.9999] per channel, η = 1 and
+  // k = 2√r/√(1 − r), so that the normal-incidence reflectance ((η−1)² + k²)/((η+1)² + k²)
+  // equals r.
+  static ConductorMaterial from_reflectance(Rgb reflectance, double alpha_x = 0.0, double alpha_y = 0.0);
+
+  const Bsdf& bsdf() const override { return bsdf_; }
+  const char* name() const override { return "conductor"; }
+
+ private:
+  ConductorBsdf bsdf_;
+};
+
+std::unique_ptr<Material> create_conductor_material(const MaterialContext& ctx);
 
 }  // namespace ruleta::render

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "render/materials/fresnel.h"
+#include "render/materials/material_params.h"
 
 namespace ruleta::render {
 
@@ -114,6 +115,17 @@ std::optional<BsdfSample> DielectricBsdf::sample(Vec3 wo, double u_lobe, Vec2 u,
   }
   if (!(s.pdf_solid_angle > 0.0)) return std::nullopt;
   return s;
+}
+
+std::unique_ptr<Material> create_dielectric_material(const MaterialContext& ctx) {
+  const double eta = dielectric_eta_param(ctx);
+  const Roughness a = roughness_params(ctx);
+  return std::make_unique<DielectricMaterial>(eta, a.alpha_x, a.alpha_y);
+}
+
+std::unique_ptr<Material> create_thin_dielectric_material(const MaterialContext& ctx) {
+  ctx.diag.not_supported(ctx.loc, ctx.what + ": thindielectric is rendered as a dielectric");
+  return create_dielectric_material(ctx);
 }
 
 }  // namespace ruleta::render

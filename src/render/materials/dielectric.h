@@ -22,7 +22,10 @@
 // and the weight is G/G1(ωo) (importance), G/(G1(ωo) η'²) (radiance, transmission).
 #pragma once
 
+#include <memory>
+
 #include "render/bsdf.h"
+#include "render/materials/material_factory.h"
 #include "render/materials/microfacet.h"
 
 namespace ruleta::render {
@@ -50,5 +53,24 @@ class DielectricBsdf final : public Bsdf {
   double eta_;
   TrowbridgeReitz distribution_;
 };
+
+// pbrt-v4's `dielectric`: "eta" (a float or glass-*; default 1.5) and the roughness parameters
+// (material_params.h).
+class DielectricMaterial final : public Material {
+ public:
+  // eta = η_inside/η_outside (pbrt-v4 default 1.5); smooth when max(αx, αy) < 1e−3.
+  explicit DielectricMaterial(double eta = 1.5, double alpha_x = 0.0, double alpha_y = 0.0)
+      : bsdf_(eta, TrowbridgeReitz(alpha_x, alpha_y)) {}
+  const Bsdf& bsdf() const override { return bsdf_; }
+  const char* name() const override { return "dielectric"; }
+
+ private:
+  DielectricBsdf bsdf_;
+};
+
+std::unique_ptr<Material> create_dielectric_material(const MaterialContext& ctx);
+// pbrt-v4's `thindielectric` (a slab whose two interfaces are one surface), rendered as a
+// dielectric of the same "eta" (unsupported).
+std::unique_ptr<Material> create_thin_dielectric_material(const MaterialContext& ctx);
 
 }  // namespace ruleta::render

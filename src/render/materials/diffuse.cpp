@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "mc/warps.h"
+#include "render/materials/material_params.h"
 
 namespace ruleta::render {
 
@@ -35,6 +36,10 @@ std::optional<BsdfSample> DiffuseBsdf::sample(Vec3 wo, double, Vec2 u, Transport
   s.weight = reflectance_;  // (R/π)|cosθi| / (|cosθi|/π)
   s.pdf_solid_angle = abs_cos_theta(wi) * kInvPi;
   return s;
+}
+
+std::unique_ptr<Material> create_diffuse_material(const MaterialContext& ctx) {
+  return std::make_unique<DiffuseMaterial>(reflectance_param(ctx, 1.0).value_or(Rgb(0.5)));
 }
 
 }  // namespace ruleta::render

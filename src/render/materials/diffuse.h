@@ -3,7 +3,10 @@
 // (p = |cosθi|/π), so the weight f|cosθi|/p is R.
 #pragma once
 
+#include <memory>
+
 #include "render/bsdf.h"
+#include "render/materials/material_factory.h"
 
 namespace ruleta::render {
 
@@ -22,5 +25,18 @@ class DiffuseBsdf final : public Bsdf {
  private:
   Rgb reflectance_;
 };
+
+// pbrt-v4's `diffuse`: a DiffuseBsdf of "reflectance" (default 0.5).
+class DiffuseMaterial final : public Material {
+ public:
+  explicit DiffuseMaterial(Rgb reflectance = Rgb(0.5)) : bsdf_(reflectance) {}
+  const Bsdf& bsdf() const override { return bsdf_; }
+  const char* name() const override { return "diffuse"; }
+
+ private:
+  DiffuseBsdf bsdf_;
+};
+
+std::unique_ptr<Material> create_diffuse_material(const MaterialContext& ctx);
 
 }  // namespace ruleta::render

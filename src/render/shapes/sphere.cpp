@@ -5,6 +5,9 @@
 #include <stdexcept>
 
 #include "mc/warps.h"
+#include "render/factory_support.h"
+#include "render/scene.h"
+#include "render/shapes/shape_factory.h"
 
 namespace ruleta::render {
 
@@ -204,6 +207,35 @@ double sphere_pdf_solid_angle(const PreparedSphere& ps, Vec3 ref, Vec3 p_on) {
   }
   const double d2 = length_squared(s.center - ref);
   return cone_g(ps, d2, std::sqrt(d2)) * ps.inv_two_pi_r2;
+}
+
+void create_sphere(const ShapeContext& ctx) {
+  const io::ShapeDescription& s = ctx.shape;
+  const double radius = s.params.get_float("radius", 1.0);
+  if (!(radius > 0.0)) throw io::ParseError(s.loc, "sphere: radius must be positive");
+  if (s.params.get_float("zmin", -radius) > -radius || s.params.get_float("zmax", radius) < radius ||
+      s.params.get_float("phimax", 360.0) < 360.0)
+    ctx.diag.not_supported(s.loc, "partial spheres (zmin, zmax, phimax) are rendered whole");
+  const Transform t = affine(s.object_to_world, s.loc, "shape");
+  // A similarity transform keeps a sphere a sphere: the scale is the length of any column.
+  const Vec3 cx = t.vector({1, 0, 0}), cy = t.vector({0, 1, 0}), cz = t.vector({0, 0, 1});
+  const double sx = length(cx), sy = length(cy), sz = length(cz);
+  if (std::abs(sx - sy) > 1e-6 * sx || std::abs(sx - sz) > 1e-6 * sx || std::abs(dot(cx, cy)) > 1e-6 * sx * sy)
+    ctx.diag.not_supported(s.loc, "sphere under a non-uniform scale is rendered as a sphere");
+  SphereShape shape;
+  shape.center = t.point({0, 0, 0});
+  shape.radius = radius * sx;
+  const Vec3 corner{shape.radius, shape.radius, shape.radius};
+  check_traceable(shape.center + corner, s.loc, "sphere: its bounding box");
+  check_traceable(shape.center - corner, s.loc, "sphere: its bounding box");
+  shape.material = ctx.material;
+  shape.reverse_orientation = s.reverse_orientation != s.object_to_world.swaps_handedness();
+  if (const auto& e = ctx.emission) {
+    auto light = located(s.loc, "", [&] { return std::make_unique<DiffuseAreaLight>(shape, e->L, e->scale, e->twosided); });
+    shape.emitter = light.get();
+    ctx.scene.lights.push_back(std::move(light));
+  }
+  located(s.loc, "", [&] { ctx.scene.accel.add_sphere(shape); });
 }
 
 }  // namespace ruleta::render

@@ -72,4 +72,10 @@ PreparedSphere prepare_sphere(const SphereShape& s);
 std::optional<ShapeSample> sphere_sample_solid_angle(const PreparedSphere& s, Vec3 ref, Vec2 u);
 double sphere_pdf_solid_angle(const PreparedSphere& s, Vec3 ref, Vec3 p_on);
 
+struct ShapeContext;
+// pbrt-v4's `sphere`: "radius" (default 1) about the object-space origin; a partial sphere
+// (zmin, zmax, phimax) is rendered whole (unsupported), and a non-uniform scale keeps it a
+// sphere (unsupported).
+void create_sphere(const ShapeContext& ctx);
+
 }  // namespace ruleta::render

@@ -6,6 +6,10 @@
 #include <string>
 
 #include "mc/warps.h"
+#include "io/pbrt/shape_mesh.h"
+#include "render/factory_support.h"
+#include "render/scene.h"
+#include "render/shapes/shape_factory.h"
 
 namespace ruleta::render {
 
@@ -374,6 +378,50 @@ double triangle_pdf_solid_angle(const PreparedTriangle& pt, Vec3 ref, Vec3 p_on)
     if (use_spherical(terms)) return 1.0 / (2.0 * std::atan2(terms.num, terms.den));  // 1/Ω, as sampled
   }
   return area_density_as_solid_angle(pt, pt.n, p_on - ref);
+}
+
+void create_triangle_mesh(const ShapeContext& ctx) {
+  const io::ShapeDescription& s = ctx.shape;
+  io::TriangleMesh m = io::shape_triangle_mesh(s, ctx.diag.warn);
+  const Transform t = affine(s.object_to_world, s.loc, "shape");
+  const auto inv = s.object_to_world.inverse();
+  if (!inv) throw io::ParseError(s.loc, "shape: singular transform");
+  const Transform ti = affine(*inv, s.loc, "shape");
+  TriangleMeshShape shape;
+  shape.positions.reserve(m.positions.size() * 3);
+  for (const auto& p : m.positions) {
+    const Vec3 w = t.point({p[0], p[1], p[2]});
+    if (!traceable(w)) throw untraceable(w, s.loc, "shape '" + s.type + "': a vertex");
+    shape.positions.insert(shape.positions.end(), {float(w.x), float(w.y), float(w.z)});
+  }
+  for (const auto& n : m.normals) {
+    const Vec3 w = normalize(ti.transpose_vector({n[0], n[1], n[2]}));
+    shape.normals.insert(shape.normals.end(), {float(w.x), float(w.y), float(w.z)});
+  }
+  for (const auto& uv : m.uvs) shape.uvs.insert(shape.uvs.end(), {uv[0], uv[1]});
+  shape.indices = std::move(m.indices);
+  shape.material = ctx.material;
+  shape.flip_normals = s.reverse_orientation != s.object_to_world.swaps_handedness();
+  if (const io::Param* alpha = s.params.find("alpha"))
+    ctx.diag.not_supported(alpha->loc, "shape '" + s.type + "': alpha cut-outs are not supported");
+  if (const auto& e = ctx.emission) {
+    shape.emitters.assign(shape.triangle_count(), nullptr);
+    std::size_t degenerate = 0;
+    for (std::size_t i = 0; i < shape.triangle_count(); ++i) {
+      const Triangle tri = triangle(shape, i);
+      if (!(tri.area() > 0.0 && std::isfinite(tri.area()))) {
+        ++degenerate;
+        continue;
+      }
+      auto light = located(s.loc, "", [&] { return std::make_unique<DiffuseAreaLight>(tri, e->L, e->scale, e->twosided); });
+      shape.emitters[i] = light.get();
+      ctx.scene.lights.push_back(std::move(light));
+    }
+    if (degenerate > 0)
+      ctx.diag.note(s.loc, "shape '" + s.type + "': " + std::to_string(degenerate) + " of " +
+                               std::to_string(shape.triangle_count()) + " emitting triangles have no area and emit nothing");
+  }
+  located(s.loc, "", [&] { ctx.scene.accel.add_mesh(std::move(shape)); });
 }
 
 }  // namespace ruleta::render

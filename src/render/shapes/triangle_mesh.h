@@ -184,4 +184,9 @@ inline bool triangle_samples_by_area(const PreparedTriangle& t, Vec3 ref) {
   return length_squared(ref - t.centroid) > t.area_sampling_distance2;
 }
 
+struct ShapeContext;
+// pbrt-v4's `trianglemesh` and `plymesh` (io/pbrt/shape_mesh.h reads their vertices); a zero-area
+// emitting triangle emits nothing (a note), since real meshes have some.
+void create_triangle_mesh(const ShapeContext& ctx);
+
 }  // namespace ruleta::render

@@ -8,7 +8,10 @@
 #include "bsdf_test_util.h"
 #include "mc/rng.h"
 #include "mc/warps.h"
-#include "render/materials/material.h"
+#include "render/materials/conductor.h"
+#include "render/materials/dielectric.h"
+#include "render/materials/diffuse.h"
+#include "render/materials/microfacet.h"
 
 namespace ruleta::render::testing {
 namespace {

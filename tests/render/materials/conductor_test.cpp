@@ -11,7 +11,10 @@
 
 #include "bsdf_test_util.h"
 #include "render/materials/fresnel.h"
-#include "render/materials/material.h"
+#include "render/materials/conductor.h"
+#include "render/materials/dielectric.h"
+#include "render/materials/diffuse.h"
+#include "render/materials/microfacet.h"
 #include "support/param_name.h"
 
 namespace ruleta::render {

@@ -1,6 +1,9 @@
 // Materials: the pbrt-v4 parameterisations (defaults, conductor `reflectance` mapping whose
 // normal-incidence Fresnel reflectance equals r, roughness → smooth/rough), names, validation.
-#include "render/materials/material.h"
+#include "render/materials/conductor.h"
+#include "render/materials/dielectric.h"
+#include "render/materials/diffuse.h"
+#include "render/materials/microfacet.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "render/filter.h"
+#include "render/filters/filter.h"
 
 #include <algorithm>
 #include <cmath>

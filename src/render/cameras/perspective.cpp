@@ -1,7 +1,10 @@
-#include "render/camera.h"
+#include "render/cameras/perspective.h"
 
 #include <cmath>
 #include <stdexcept>
+
+#include "render/cameras/camera_factory.h"
+#include "render/factory_support.h"
 
 namespace ruleta::render {
 
@@ -65,6 +68,15 @@ double PerspectiveCamera::pdf_direction(Vec3 w, Vec2 margin) const {
   if (!raster_of_direction(w, margin)) return 0.0;
   const double c = dot(normalize(w), forward_);
   return 1.0 / (image_area_ * c * c * c);
+}
+
+PerspectiveCamera create_perspective_camera(const CameraContext& ctx) {
+  const double fov = ctx.params.get_float("fov", 90.0);
+  if (!(fov > 0.0 && fov < 180.0)) throw io::ParseError(ctx.loc, "fov must lie in (0, 180)");
+  if (ctx.params.get_float("lensradius", 0.0) > 0.0)
+    ctx.diag.not_supported(ctx.loc, "depth of field (lensradius) is not supported");
+  check_traceable(ctx.world_from_camera.point({0, 0, 0}), ctx.loc, "camera: its position");
+  return PerspectiveCamera(ctx.world_from_camera, ctx.width, ctx.height, fov);
 }
 
 }  // namespace ruleta::render

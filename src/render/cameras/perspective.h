@@ -62,4 +62,9 @@ class PerspectiveCamera {
   Vec3 origin_, forward_;
 };
 
+struct CameraContext;
+// pbrt-v4's `perspective`: "fov" (degrees, default 90, spanning the shorter image axis); a
+// "lensradius" above 0 is unsupported (no depth of field).
+PerspectiveCamera create_perspective_camera(const CameraContext& ctx);
+
 }  // namespace ruleta::render

@@ -1,0 +1,14 @@
+// The cameras by name: one line each.
+#include "render/cameras/camera_factory.h"
+#include "render/cameras/perspective.h"
+
+namespace ruleta::render {
+
+const PluginRegistry<CameraFactory>& camera_registry() {
+  static const PluginRegistry<CameraFactory> registry(
+      "camera", {{"perspective", create_perspective_camera, "pinhole camera of a field of view 'fov'"}},
+      {"orthographic", "realistic", "spherical"});
+  return registry;
+}
+
+}  // namespace ruleta::render

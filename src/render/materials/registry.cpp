@@ -1,0 +1,23 @@
+// The materials by name: one line each.
+#include "render/materials/conductor.h"
+#include "render/materials/dielectric.h"
+#include "render/materials/diffuse.h"
+#include "render/materials/material_factory.h"
+
+namespace ruleta::render {
+
+const PluginRegistry<MaterialFactory>& material_registry() {
+  static const PluginRegistry<MaterialFactory> registry(
+      "material",
+      {
+          {"diffuse", create_diffuse_material, "Lambertian reflection"},
+          {"conductor", create_conductor_material, "metal: Fresnel reflection of eta + i k, smooth or rough"},
+          {"dielectric", create_dielectric_material, "glass: Fresnel reflection and refraction, smooth or rough"},
+          {"thindielectric", create_thin_dielectric_material, "a thin slab, rendered as a dielectric"},
+      },
+      {"coateddiffuse", "coatedconductor", "diffusetransmission", "hair", "interface", "measured", "mix",
+       "subsurface"});
+  return registry;
+}
+
+}  // namespace ruleta::render

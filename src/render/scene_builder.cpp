@@ -1,0 +1,255 @@
+#include "render/scene_builder.h"
+
+#include <algorithm>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "render/cameras/camera_factory.h"
+#include "render/factory_support.h"
+#include "render/filters/filter_factory.h"
+#include "render/integrators/integrator.h"
+#include "render/lights/light_factory.h"
+#include "render/materials/diffuse.h"
+#include "render/materials/material_factory.h"
+#include "render/shapes/shape_factory.h"
+
+namespace ruleta::render {
+
+namespace {
+
+// pbrt-v4's names for the kinds Ruleta has no registry for yet.
+const std::vector<std::string> kPbrtFilms = {"rgb", "gbuffer", "spectral"};
+const std::vector<std::string> kPbrtSamplers = {"halton", "independent", "paddedsobol", "pmj02bn",
+                                                "sobol",  "stratified",  "zsobol"};
+const std::vector<std::string> kPbrtAccelerators = {"bvh", "kdtree"};
+const std::vector<std::string> kPbrtTextures = {"bilerp", "checkerboard", "constant", "directionmix", "dots",
+                                                "fbm",    "imagemap",     "marble",   "mix",          "ptex",
+                                                "scale",  "windy",        "wrinkled"};
+const std::vector<std::string> kPbrtMedia = {"homogeneous", "uniformgrid", "rgbgrid", "cloud", "nanovdb"};
+const std::vector<std::string> kPbrtOptions = {
+    "disablepixeljitter", "disabletexturefiltering", "disablewavelengthjitter", "displacementedgescale",
+    "forcediffuse",       "msereferenceimage",       "msereferenceout",         "pixelstats",
+    "rendercoordsys",     "seed",                    "wavefront"};
+
+bool listed(const std::vector<std::string>& names, std::string_view name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// ParseError at `loc` unless `type` is one of pbrt-v4's names of that kind.
+void check_pbrt_name(const std::vector<std::string>& names, const std::string& type, const char* kind,
+                     const io::SourceLocation& loc) {
+  if (listed(names, type)) return;
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw io::ParseError(loc, std::string("unknown ") + kind + " type '" + io::quote_for_message(type) + "'" +
+                                io::did_you_mean(type, names) + "; pbrt-v4 has " + known);
+}
+
+class Builder {
+ public:
+  Builder(const io::SceneDescription& d, const BuildOptions& o) : d_(d), o_(o), diag_(o.diag) {}
+
+  std::unique_ptr<Scene> build() {
+    scene_ = std::make_unique<Scene>();
+    film();
+    sampler();
+    integrator();
+    filter();
+    accelerator();
+    options();
+    camera();
+    textures_and_media();
+    materials();
+    shapes();
+    lights();
+    scene_->finalize();
+    return std::move(scene_);
+  }
+
+ private:
+  void report_unused(const io::ParamSet& ps, const std::string& what) const { ps.report_unused(diag_.unsupported, what); }
+
+  // The plugin `type` names; for a pbrt-v4 name that Ruleta lacks, the `stand_in` plugin
+  // (nullptr: none, the directive is skipped) after the unsupported diagnostic `why`; a
+  // ParseError for any other name.
+  template <class Factory>
+  const Plugin<Factory>* resolve(const PluginRegistry<Factory>& registry, const std::string& type,
+                                 const io::SourceLocation& loc, const char* stand_in, const std::string& why) const {
+    if (const auto* p = registry.find(type)) return p;
+    if (!registry.is_pbrt_only(type)) throw io::ParseError(loc, registry.unknown(type));
+    diag_.not_supported(loc, why);
+    return stand_in ? registry.find(stand_in) : nullptr;
+  }
+
+  void film() {
+    const io::Entity& f = d_.film;
+    check_pbrt_name(kPbrtFilms, f.type, "film", f.loc);
+    if (f.type != "rgb") diag_.not_supported(f.loc, "film '" + f.type + "' is rendered as an rgb film");
+    width_ = f.params.get_int("xresolution", 1280);
+    height_ = f.params.get_int("yresolution", 720);
+    if (o_.resolution) std::tie(width_, height_) = *o_.resolution;
+    if (width_ < 1 || height_ < 1 || width_ > 32768 || height_ > 32768)
+      throw io::ParseError(f.loc, "film resolution must lie in [1, 32768]");
+    scene_->settings.outfile = f.params.get_string("filename", "pbrt.exr");
+    report_unused(f.params, "film");
+  }
+
+  // Ruleta's camera samples are independent uniform numbers (pixel_sampler.h): every other
+  // pbrt-v4 sampler is read for its sample count only.
+  void sampler() {
+    const io::Entity& s = d_.sampler;
+    check_pbrt_name(kPbrtSamplers, s.type, "sampler", s.loc);
+    int& spp = scene_->settings.spp;
+    if (s.type == "stratified") {
+      spp = s.params.get_int("xsamples", 4) * s.params.get_int("ysamples", 4);
+      s.params.get_bool("jitter", true);
+    } else {
+      spp = s.params.get_int("pixelsamples", 16);
+    }
+    if (spp < 1) throw io::ParseError(s.loc, "pixelsamples must be positive");
+    if (s.specified() && s.type != "independent")
+      diag_.not_supported(s.loc, "sampler '" + s.type + "' is rendered with independent uniform samples");
+    report_unused(s.params, "sampler");
+  }
+
+  void integrator() {
+    const io::Entity& i = d_.integrator;
+    auto& s = scene_->settings;
+    s.maxdepth = i.params.get_int("maxdepth", 5);
+    if (s.maxdepth < 0) throw io::ParseError(i.loc, "maxdepth must be non-negative");
+    const auto& registry = integrator_registry();
+    if (registry.find(i.type) || !i.specified()) {
+      s.integrator = registry.find(i.type) ? i.type : "path";  // pbrt-v4's default is volpath
+    } else {
+      s.integrator = resolve(registry, i.type, i.loc, "path", "integrator '" + i.type + "' is rendered with 'path'")->name;
+    }
+    report_unused(i.params, "integrator '" + i.type + "'");
+  }
+
+  void filter() {
+    const io::Entity& f = d_.filter;
+    const auto* plugin =
+        resolve(filter_registry(), f.type, f.loc, "gaussian", "filter '" + f.type + "' is rendered as a gaussian filter");
+    const FilterContext ctx{f.params, f.loc, diag_};
+    scene_->filter = located(f.loc, "filter '" + f.type + "': ", [&] { return plugin->create(ctx); });
+    report_unused(f.params, "filter");
+  }
+
+  // Embree builds the acceleration structure; pbrt-v4's accelerator parameters change its
+  // speed, not the image, and are not reported.
+  void accelerator() {
+    const io::Entity& a = d_.accelerator;
+    check_pbrt_name(kPbrtAccelerators, a.type, "accelerator", a.loc);
+    for (const auto& p : a.params.params()) a.params.find(p.name);
+  }
+
+  void options() {
+    for (const io::OptionDescription& o : d_.options) {
+      if (!listed(kPbrtOptions, o.name))
+        throw io::ParseError(o.loc, "unknown option '" + io::quote_for_message(o.name) + "'" +
+                                        io::did_you_mean(o.name, kPbrtOptions));
+      diag_.not_supported(o.loc, "Option '" + o.name + "' is not supported (ignored)");
+    }
+  }
+
+  void camera() {
+    const io::CameraDescription& c = d_.camera;
+    const auto* plugin = resolve(camera_registry(), c.type, c.loc, "perspective",
+                                 "camera '" + c.type + "' is rendered as a perspective camera");
+    const Transform world_from_camera = affine(c.world_from_camera, c.loc, "camera");
+    const CameraContext ctx{c.params, c.loc, world_from_camera, width_, height_, diag_};
+    scene_->camera.emplace(located(c.loc, "camera: ", [&] { return plugin->create(ctx); }));
+    report_unused(c.params, "camera");
+  }
+
+  // Textures and media are parsed but not rendered: their type names are checked, and each
+  // parameter that uses a texture, and each medium, is reported unsupported where it is used.
+  void textures_and_media() {
+    for (const io::TextureDescription& t : d_.textures) check_pbrt_name(kPbrtTextures, t.type, "texture", t.loc);
+    for (const io::MediumDescription& m : d_.media) {
+      const std::string type = m.params.get_string("type", "");
+      if (type.empty()) throw io::ParseError(m.loc, "medium '" + io::quote_for_message(m.name) + "' has no \"string type\"");
+      check_pbrt_name(kPbrtMedia, type, "medium", m.loc);
+    }
+  }
+
+  std::unique_ptr<Material> material(const io::MaterialDescription& m) {
+    const std::string what = "material '" + (m.name.empty() ? m.type : m.name) + "'";
+    const auto* plugin = resolve(material_registry(), m.type.empty() ? std::string("diffuse") : m.type, m.loc,
+                                 nullptr, what + ": material type '" + m.type + "' is not supported; using a diffuse stand-in");
+    if (!plugin) return std::make_unique<DiffuseMaterial>(Rgb(0.5));  // its parameters are not ours to judge
+    const MaterialContext ctx{m.params, m.loc, what, diag_};
+    auto out = located(m.loc, what + ": ", [&] { return plugin->create(ctx); });
+    // Parameters every pbrt-v4 material takes.
+    for (const char* name : {"displacement", "normalmap"})
+      if (const io::Param* p = m.params.find(name))
+        diag_.not_supported(p->loc, what + ": '" + name + "' (bump and normal mapping) is not supported");
+    report_unused(m.params, what);
+    return out;
+  }
+
+  void materials() {
+    for (const io::MaterialDescription& m : d_.materials) scene_->materials.push_back(material(m));
+  }
+
+  void shapes() {
+    for (const io::ShapeDescription& s : d_.shapes) {
+      const auto* plugin =
+          resolve(shape_registry(), s.type, s.loc, nullptr, "shape '" + s.type + "' is not supported; skipped");
+      if (!plugin) continue;
+      const ShapeContext ctx{s, scene_->materials.at(std::size_t(s.material)).get(), emission(s), diag_, *scene_};
+      alpha(s);
+      plugin->create(ctx);
+      report_unused(s.params, "shape '" + s.type + "'");
+    }
+  }
+
+  // "alpha", which every pbrt-v4 shape takes: 1 (opaque) is what Ruleta renders.
+  void alpha(const io::ShapeDescription& s) const {
+    const io::Param* p = s.params.find("alpha");
+    if (!p) return;
+    if (p->type == io::ParamType::Float && s.params.get_float("alpha", 1.0) == 1.0) return;
+    s.params.get_texture("alpha");
+    diag_.not_supported(p->loc, "shape '" + s.type + "': alpha cut-outs are not supported");
+  }
+
+  std::optional<AreaEmission> emission(const io::ShapeDescription& s) {
+    if (s.area_light < 0) return std::nullopt;
+    const io::AreaLightDescription& a = d_.area_lights.at(std::size_t(s.area_light));
+    const AreaEmission e = area_emission_params(a, diag_);
+    if (!reported_area_lights_.contains(s.area_light)) {
+      report_unused(a.params, "area light");
+      reported_area_lights_.insert({s.area_light, true});
+    }
+    return e;
+  }
+
+  void lights() {
+    for (const io::LightDescription& l : d_.lights) {
+      const auto* plugin =
+          resolve(light_registry(), l.type, l.loc, nullptr, "light '" + l.type + "' is not supported; skipped");
+      if (!plugin) continue;
+      const Transform light_to_world = affine(l.light_to_world, l.loc, "light");
+      const LightContext ctx{l.params, l.loc, light_to_world, diag_};
+      scene_->lights.push_back(located(l.loc, "", [&] { return plugin->create(ctx); }));
+      report_unused(l.params, "light '" + l.type + "'");
+    }
+  }
+
+  const io::SceneDescription& d_;
+  const BuildOptions& o_;
+  const io::Diagnostics& diag_;
+  std::unique_ptr<Scene> scene_;
+  int width_ = 1280, height_ = 720;
+  std::map<int, bool> reported_area_lights_;
+};
+
+}  // namespace
+
+std::unique_ptr<Scene> build_scene(const io::SceneDescription& description, const BuildOptions& options) {
+  return Builder(description, options).build();
+}
+
+}  // namespace ruleta::render

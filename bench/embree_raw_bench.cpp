@@ -1,5 +1,5 @@
 // Raw Embree 3 ray throughput: the limit the renderer's ray rate is compared against
-// (issue 3: path tracer rays/s ≥ 50 % of this for the same mix).
+// (the target: path tracer rays/s ≥ 50 % of this for the same mix; docs/rendering.md).
 //
 // Geometry: a Cornell-box-like scene of 32 triangles (room without front wall: 10, two open
 // boxes: 2 × 10, two ceiling-light quads... as listed in cornell_box()), and a set of spheres

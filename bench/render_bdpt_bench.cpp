@@ -1,6 +1,6 @@
 // Cost per camera sample of lighttracer and bdpt against path on the shared Cornell box
-// (../shared/scenes/cornell-box, skipped when absent) at maxdepth 8, 128×128 (issue 4's speed
-// target: bdpt ≤ 3× path per sample).
+// (../shared/scenes/cornell-box, skipped when absent) at maxdepth 8, 128×128 (the speed
+// target: bdpt ≤ 3× path per sample; docs/bidirectional.md).
 //
 // The machine is shared, so the three integrators are rendered *interleaved in the same
 // iterations* (the order reversed every other iteration, so a drift of the load weighs on all

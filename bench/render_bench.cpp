@@ -1,5 +1,5 @@
-// Path-tracer throughput against the limit of this machine (issue 3, "Veach's figure and
-// speed"): camera samples/s and rays/s of `path --strategy mis` and `randomwalk` on
+// Path-tracer throughput against the limit of this machine (docs/rendering.md,
+// "Performance"): camera samples/s and rays/s of `path --strategy mis` and `randomwalk` on
 //   cornell    ../shared/scenes/cornell-box/scene-v4.pbrt (maxdepth 65, as in the file), 128²
 //   veach-mis  ../shared/scenes/veach-mis/scene-v4.pbrt   (maxdepth 3, as in the file), 256×144
 //   smallvcm   our own Cornell box laid out like SmallVCM's (5 wall quads, 2 spheres — mirror
@@ -297,7 +297,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
                     *s2 / *s1, *w2 / *w1, reference(c.name, v, *s1 * 1e6, *s2 * 1e6).c_str());
       }
     std::printf(
-        "\nReferences (issue 3, measured on a machine like this one): pbrt-v4 veach-mis 0.47 M and Cornell box "
+        "\nReferences (measured on a machine like this one): pbrt-v4 veach-mis 0.47 M and Cornell box "
         "(maxdepth 65) 0.41 M camera samples/s on two cores (target 3×); SmallVCM's path tracer 0.7 M paths/s per "
         "core on its Cornell box.\n");
   }

@@ -45,7 +45,7 @@ inline void sincos_quarter(double t, double& s, double& c) {
   // Estrin's scheme in x = θ²: the pairs (a + b·x) are independent and are combined by x² and
   // x⁴, so the dependent chain is 4 multiply–adds deep instead of Horner's 8. The warps sit on
   // a path's critical chain (direction → ray → query); with BsdfSample's field order, Cornell box
-  // +3 % samples/s (session 11, docs/rendering.md).
+  // +3 % samples/s (bench/render_bench; docs/rendering.md).
   const double x = t * t, x2 = x * x, x4 = x2 * x2;
   const double s01 = 1.0 + x * (-1.0 / 6), s23 = 1.0 / 120 + x * (-1.0 / 5040),
                s45 = 1.0 / 362880 + x * (-1.0 / 39916800), s67 = 1.0 / 6227020800 + x * (-1.0 / 1307674368000);

@@ -101,7 +101,7 @@ RTCRay to_embree(const Ray& r) {
   // (org, tnear), (dir, time) and (tfar, mask, id, flags) as 16-byte stores: Embree reads them
   // with 16-byte loads, which the CPU cannot forward from four scalar stores still in its store
   // buffer, so each such load waits for the stores to retire. Built field by field, the
-  // Accel replay of render_bench ran at 70–78 % of raw Embree on the Cornell box; now 82–85 %.
+  // Accel replay of render_bench runs at 70–78 % of raw Embree on the Cornell box, not 82–85 %.
   const __m128 o = _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(&r.o.x)), _mm_cvtpd_ps(_mm_set_sd(r.o.z)));
   const __m128 d = _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(&r.d.x)), _mm_cvtpd_ps(_mm_set_sd(r.d.z)));
   const __m128i rest = _mm_set_epi32(0, 0, -1, std::bit_cast<int>(to_float_below(r.tmax)));

@@ -24,7 +24,7 @@ namespace ruleta::render {
 enum class TransportMode { radiance, importance };
 
 // weight first: the path loop reads (r, g) with one 16-byte load, which the store buffer can
-// forward only when the callee's 16-byte store covered the same bytes (session 11).
+// forward only when the callee's 16-byte store covered the same bytes (docs/rendering.md).
 struct BsdfSample {
   Rgb weight;                    // f·|cos θ_i| / pdf
   Vec3 wi;                       // local frame

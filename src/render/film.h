@@ -1,7 +1,7 @@
 // Film: per-pixel accumulators of camera samples — the pixel value is the mean of its samples
 // (filter importance sampling, see filter.h), and each pixel carries its own error: the
 // sample variance gives the variance of the pixel mean, s²/n, per channel (--variance).
-// A separate splat buffer collects light-tracing contributions (issue 4), normalised by the
+// A separate splat buffer collects light-tracing contributions, normalised by the
 // number of light paths per pixel, so brightness does not depend on spp.
 //
 // Splats and the pixel filter: a camera sample of pixel j lands at c_j + δ with δ ~ p_f (the

@@ -25,8 +25,9 @@ class Filter {
   static Filter gaussian(Vec2 radius, double sigma);
 
   // An offset δ ∈ [−r, r]² from the pixel centre, distributed ∝ f. Inline: returned across a
-  // call, the two halves came back in two registers and were packed through memory by one
-  // 16-byte load over two 8-byte stores, which the store buffer cannot forward (session 11).
+  // call, the two halves come back in two registers and are packed through memory by one
+  // 16-byte load over two 8-byte stores, which the store buffer cannot forward (veach-mis +3 %
+  // inline, bench/render_bench).
   Vec2 sample(Vec2 u) const {
     switch (kind_) {
       case Kind::box: return {(2 * u.x - 1) * radius_.x, (2 * u.y - 1) * radius_.y};

@@ -1,7 +1,7 @@
 // Values the scene builder must refuse, each with the location of the directive or parameter
-// that carries it (found by fuzzing the shared scenes' numbers in session 16): positions beyond
-// the range Embree can trace rays in (a vertex at 1e30 aborted the renderer inside Embree),
-// optical constants whose Fresnel terms overflow (η = 1e308 gave NaN samples), negative colours.
+// that carries it (what scripts/fuzz-scenes finds): positions beyond the range Embree can trace
+// rays in (Embree aborts on a vertex at 1e30), optical constants whose Fresnel terms overflow
+// (η = 1e308 gives NaN samples), negative colours.
 // A reflectance above 1 is clamped with a warning, as pbrt-v4 clamps it. And a scene just inside
 // the range renders without a NaN.
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // The chi-square goodness-of-fit harness: one test for every sampling routine in Ruleta
-// (warps and distributions now; BSDFs, lights and the camera later), in the style of
-// Mitsuba's ChiSquareTest.
+// (warps, distributions, importance techniques, BSDFs, lights, shapes and the pixel filters),
+// in the style of Mitsuba's ChiSquareTest.
 //
 // A *domain* says where samples live and how to cut it into cells: it maps each point to a
 // parameter rectangle (an interval, a square, (r², φ) for the disk, (cosθ, φ) for the sphere,

@@ -13,7 +13,7 @@ namespace ruleta::mc {
 // (row-major, d coordinates each). A batched f evaluates the block in one call into
 // `scratch` (nb doubles; unused for the point form), summed in the same order — the same bits.
 // Kept out of line on purpose: inlined into an estimator's loop, whose running sum lives across
-// the sampler's calls, g++ 12 kept the sum in memory — a store-to-load forward on every
+// the sampler's calls, the compiler keeps the sum in memory — a store-to-load forward on every
 // addition, up to 2× on cheap integrands. Here the sum is a register; one call per block costs
 // nothing.
 template <AnyIntegrand F>

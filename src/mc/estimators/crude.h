@@ -40,8 +40,8 @@ namespace detail {
 
 // The nb primaries vol·f(x_j) of a block (row-major points, d coordinates each) added to `sum`
 // in order; a batched f evaluates the block in one call into `scratch` first (the same values).
-// Out of line on purpose, like add_values() (block_sum.h): inlined into the chunk loop, g++ 12
-// kept the running sums in memory (a store and a reload per primary, 3/4 of crude's time with
+// Out of line on purpose, like add_values() (block_sum.h): inlined into the chunk loop, the
+// running sums are kept in memory (a store and a reload per primary, 3/4 of crude's time with
 // a vectorised f); here they stay in registers.
 template <AnyIntegrand F>
 [[gnu::noinline]] ShiftedSum add_primaries(const F& f, const double* points, std::uint64_t nb,

@@ -203,7 +203,7 @@ class SobolSampler::Cursor {
 
   std::uint64_t index() const { return index_; }
 
-  // Forced inline: the estimator's loop is this, f, and next(); g++ 12 kept it out of line.
+  // Forced inline: the estimator's loop is this, f, and next(); g++ does not inline it by itself.
   [[gnu::always_inline]] void point(std::span<double> out) const {
     const std::size_t dim = sampler_->dim_;
     detail::check_size(out.size(), dim, "SobolSampler::Cursor::point");

@@ -66,7 +66,7 @@ class PathIntegrator final : public Integrator {
 
       // Continue the walk by sampling the BSDF. It needs nothing of the light sample, so it is
       // drawn before the shadow ray is traced, where its arithmetic can overlap the light
-      // sample's (measured within ±1 % of the other order, docs/rendering.md "Session 12"); the
+      // sample's (measured within ±1 % of the other order by bench/render_bench); the
       // same random numbers in the same order, so the same image to the bit.
       const double u_lobe = sampler.get1d();
       const auto bs = bsdf.sample(wo, u_lobe, sampler.get2d(), TransportMode::radiance);

@@ -16,10 +16,10 @@
 // threads (default 1; 0 = the library default, all hardware threads; with T ≠ 1 every
 // benchmark reports wall time instead of CPU time). After the runs, tables of ratios are
 // printed: method / floor and method / GSL plain (evaluations per second; with
-// --benchmark_repetitions, of the medians), the count of cells meeting issue 2's targets
+// --benchmark_repetitions, of the medians), the count of cells meeting the speed targets
 // (≥ 0.7 of the floor, ≥ 4× GSL plain) per method and form, and the absolute error of the last
-// run of each. Usage:
-//   build/bench/estimators_bench [--ruleta_threads=T] [--benchmark_repetitions=5]
+// run of each; --ruleta_results=FILE also writes that report to FILE. Usage:
+//   build/bench/estimators_bench [--ruleta_threads=T] [--ruleta_results=FILE] [--benchmark_repetitions=5]
 //                                [--benchmark_min_time=0.05] [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 #include <gsl/gsl_monte_miser.h>
@@ -30,9 +30,11 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "genz.h"
@@ -53,6 +55,45 @@ constexpr std::uint64_t kCalls = 1 << 16;
 // form's row (GSL cannot take a block).
 constexpr const char* kBatched = "_batched";
 int ruleta_threads = 1;
+// --ruleta_results=FILE: the report is also written to FILE, headed by the command line and the
+// machine (bench/results/estimators_bench.md is the copy docs/estimators.md links to).
+std::string results_path, command_line;
+
+// The CPU model, logical CPUs and load average, so a results file says where it was measured.
+std::string machine() {
+  std::string model = "unknown CPU";
+  if (FILE* f = std::fopen("/proc/cpuinfo", "r")) {
+    char line[512];
+    while (std::fgets(line, sizeof line, f))
+      if (std::strncmp(line, "model name", 10) == 0) {
+        const char* colon = std::strchr(line, ':');
+        if (colon != nullptr) model.assign(colon + 2, std::strcspn(colon + 2, "\n"));
+        break;
+      }
+    std::fclose(f);
+  }
+  double load[3] = {0, 0, 0};
+  const int got = getloadavg(load, 3);
+  char text[768];
+  std::snprintf(text, sizeof text, "%s, %u logical CPUs, load average %.2f %.2f %.2f at the end of the run",
+                model.c_str(), std::thread::hardware_concurrency(), got > 0 ? load[0] : 0.0, got > 1 ? load[1] : 0.0,
+                got > 2 ? load[2] : 0.0);
+  return text;
+}
+
+void write_results(const char* report) {
+  FILE* f = std::fopen(results_path.c_str(), "w");
+  if (f == nullptr) {
+    std::fprintf(stderr, "estimators_bench: cannot write %s\n", results_path.c_str());
+    return;
+  }
+  std::fprintf(f,
+               "# estimators_bench results\n\nWritten by `%s` (bench/README.md). Machine: %s. "
+               "Each cell: evaluations per second as a fraction of the floor and as a multiple of GSL plain.\n",
+               command_line.c_str(), machine().c_str());
+  std::fputs(report, f);
+  std::fclose(f);
+}
 
 mc::RunOptions options(std::uint64_t seed) {
   mc::RunOptions o;
@@ -68,7 +109,7 @@ void finish(benchmark::State& state, double value, double exact, double error) {
   state.counters["reported_error"] = error;
 }
 
-// The floor of issue 2 §6 taken literally: one point drawn, f evaluated, in a tight loop.
+// The fused floor: one point drawn, f evaluated, in a tight loop.
 template <class G>
 void floor_loop(benchmark::State& state, const G& f) {
   std::array<double, G::max_dim> buffer{};
@@ -122,8 +163,8 @@ void ruleta_method(benchmark::State& state, const G& f, Run run) {
   const mc::Box box(f.dim());
   for (auto _ : state) {
     e = run(f, box, options(seed++));
-    // The whole struct (constraint "+m"): DoNotOptimize on the double alone ("+m,r") was
-    // miscompiled here by g++ 12 at -O3 (e.value read back as garbage).
+    // The whole struct (constraint "+m"): with the double alone ("+m,r"), g++ at -O3 reads
+    // e.value back as garbage here.
     benchmark::DoNotOptimize(e);
   }
   finish(state, e.value, f.exact(), e.standard_error);
@@ -182,40 +223,51 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
-    std::printf("\nEvaluations per second relative to the floor (RNG + f), and to GSL plain "
-                "(Ruleta threads: %d%s):\n", ruleta_threads, ruleta_threads == 0 ? " = all" : "");
+    // The report goes to stdout and, with --ruleta_results=FILE, into FILE (bench/results/).
+    char* text = nullptr;
+    std::size_t size = 0;
+    FILE* report = open_memstream(&text, &size);
+    if (report == nullptr) return;
+    std::fprintf(report,
+                 "\nEvaluations per second relative to the floor (RNG + f), and to GSL plain "
+                 "(Ruleta threads: %d%s):\n",
+                 ruleta_threads, ruleta_threads == 0 ? " = all" : "");
     for (const bool batched : {false, true}) {
-      std::printf(batched ? "\nBatched integrands (genz_batched.h: one call per block, vectorised; the floor "
-                            "evaluates the same blocks; GSL plain is the point form's, the one GSL can call):\n\n"
-                          : "\nPoint integrands (GenzIntegrand: one call per point):\n\n");
-      std::printf("| integrand | floor Mevals/s | floor × GSL | fused floor Mevals/s |");
-      for (const char* m : methods_) std::printf(" %s |", m);
-      std::printf("\n|---|---|---|---|");
-      for (std::size_t i = 0; i < std::size(methods_); ++i) std::printf("---|");
-      std::printf("\n");
+      std::fprintf(report, batched
+                               ? "\nBatched integrands (genz_batched.h: one call per block, vectorised; the floor "
+                                 "evaluates the same blocks; GSL plain is the point form's, the one GSL can call):\n\n"
+                               : "\nPoint integrands (GenzIntegrand: one call per point):\n\n");
+      std::fprintf(report, "| integrand | floor Mevals/s | floor × GSL | fused floor Mevals/s |");
+      for (const char* m : methods_) std::fprintf(report, " %s |", m);
+      std::fprintf(report, "\n|---|---|---|---|");
+      for (std::size_t i = 0; i < std::size(methods_); ++i) std::fprintf(report, "---|");
+      std::fprintf(report, "\n");
       for (const auto& [integrand, rates] : rates_) {
         if (is_batched(integrand) != batched) continue;
         const double floor = rate(integrand, "floor"), gsl = gsl_plain(integrand);
         if (floor == 0.0 || gsl == 0.0) continue;
-        std::printf("| %s | %.1f | %.1f× | %.1f |", integrand.c_str(), floor / 1e6, floor / gsl,
-                    rate(integrand, "floor_fused") / 1e6);
+        std::fprintf(report, "| %s | %.1f | %.1f× |", integrand.c_str(), floor / 1e6, floor / gsl);
+        const double fused = rate(integrand, "floor_fused");  // point form only
+        if (fused == 0.0) std::fprintf(report, " — |");
+        else std::fprintf(report, " %.1f |", fused / 1e6);
         for (const char* m : methods_) {
           const double r = rate(integrand, m);
-          if (r == 0.0) std::printf(" — |");
-          else std::printf(" %.2f floor, %.1f× GSL |", r / floor, r / gsl);
+          if (r == 0.0) std::fprintf(report, " — |");
+          else std::fprintf(report, " %.2f floor, %.1f× GSL |", r / floor, r / gsl);
         }
-        std::printf("\n");
+        std::fprintf(report, "\n");
       }
     }
-    // Issue 2's targets per method: ≥ 0.7 of the floor, ≥ 4× GSL plain; "reachable" counts the
+    // The speed targets per method: ≥ 0.7 of the floor, ≥ 4× GSL plain; "reachable" counts the
     // cells whose floor itself is ≥ 4× GSL plain. "Either form": per cell, the faster of the
     // point and the batched form (its own floor for the first count) — what a user choosing the
     // form gets.
-    std::printf("\nTargets (cells: integrand × dimension): at >= 0.7 of the floor | at >= 4x GSL plain "
-                "(of them where the floor itself is >= 4x GSL)\n\n| method | point form | batched | either form |\n"
-                "|---|---|---|---|\n");
+    std::fprintf(report,
+                 "\nTargets (cells: integrand × dimension): at >= 0.7 of the floor | at >= 4x GSL plain "
+                 "(of them where the floor itself is >= 4x GSL)\n\n| method | point form | batched | either form |\n"
+                 "|---|---|---|---|\n");
     for (const char* m : {"crude", "stratified", "lhs", "sobol", "halton"}) {
-      std::printf("| %s |", m);
+      std::fprintf(report, "| %s |", m);
       for (const int form : {0, 1, 2}) {  // point, batched, the faster of the two
         int cells = 0, at_floor = 0, at_gsl = 0, reachable = 0, reached = 0;
         for (const auto& [integrand, rates] : rates_) {
@@ -231,24 +283,29 @@ class RatioReporter : public benchmark::ConsoleReporter {
           at_gsl += r >= 4.0 * gsl;
           if (floor >= 4.0 * gsl) ++reachable, reached += r >= 4.0 * gsl;
         }
-        std::printf(" %d/%d, %d/%d (%d/%d) |", at_floor, cells, at_gsl, cells, reached, reachable);
+        std::fprintf(report, " %d/%d, %d/%d (%d/%d) |", at_floor, cells, at_gsl, cells, reached, reachable);
       }
-      std::printf("\n");
+      std::fprintf(report, "\n");
     }
-    std::printf("\nAbsolute error of the last run (%llu calls):\n\n| integrand |", static_cast<unsigned long long>(kCalls));
-    for (const char* m : methods_) std::printf(" %s |", m);
-    std::printf("\n|---|");
-    for (std::size_t i = 0; i < std::size(methods_); ++i) std::printf("---|");
-    std::printf("\n");
+    std::fprintf(report, "\nAbsolute error of the last run (%llu calls):\n\n| integrand |",
+                 static_cast<unsigned long long>(kCalls));
+    for (const char* m : methods_) std::fprintf(report, " %s |", m);
+    std::fprintf(report, "\n|---|");
+    for (std::size_t i = 0; i < std::size(methods_); ++i) std::fprintf(report, "---|");
+    std::fprintf(report, "\n");
     for (const auto& [integrand, errs] : errors_) {
-      std::printf("| %s |", integrand.c_str());
+      std::fprintf(report, "| %s |", integrand.c_str());
       for (const char* m : methods_) {
         const auto r = errs.find(m);
-        if (r == errs.end()) std::printf(" — |");
-        else std::printf(" %.2e |", r->second);
+        if (r == errs.end()) std::fprintf(report, " — |");
+        else std::fprintf(report, " %.2e |", r->second);
       }
-      std::printf("\n");
+      std::fprintf(report, "\n");
     }
+    std::fclose(report);
+    std::fputs(text, stdout);
+    if (!results_path.empty()) write_results(text);
+    std::free(text);
   }
 
  private:
@@ -322,10 +379,13 @@ void register_methods(const G& f, const std::string& tag) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Our one flag, taken out before Google Benchmark parses the rest.
+  // Our flags, taken out before Google Benchmark parses the rest.
+  command_line = "build/bench/estimators_bench";
+  for (int i = 1; i < argc; ++i) command_line += std::string(" ") + argv[i];
   int kept = 1;
   for (int i = 1; i < argc; ++i) {
     if (std::strncmp(argv[i], "--ruleta_threads=", 17) == 0) ruleta_threads = std::atoi(argv[i] + 17);
+    else if (std::strncmp(argv[i], "--ruleta_results=", 17) == 0) results_path = argv[i] + 17;
     else argv[kept++] = argv[i];
   }
   argc = kept;

@@ -27,6 +27,11 @@ if(RULETA_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# GCC 12 reports -Wrestrict on std::string concatenation in inlined code that cannot overlap
+# (GCC bug 105329, fixed in GCC 13).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 # Nothing reads errno after a math call; without this, every std::sqrt carries a test and an
 # out-of-line call for negative arguments, and lane-wise roots cannot become sqrtpd.
 add_compile_options(-fno-math-errno)

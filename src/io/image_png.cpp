@@ -8,6 +8,7 @@
 // skips a destructor.
 #include <png.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -87,6 +88,27 @@ void read_png_bytes(png_structp png, png_bytep out, png_size_t n) {
   src->at += n;
 }
 
+// Walks the chunk list (4-byte big-endian length, 4-byte type, the data, a 4-byte CRC) up to
+// IEND and refuses a chunk longer than what follows it: libpng allocates an ancillary chunk
+// from its length field before reading it (a 70-byte file claimed 788 MB of iTXt).
+bool png_chunks_fit(std::string_view bytes, PngErrorState* error) {
+  std::size_t at = 8;
+  while (at + 8 <= bytes.size()) {
+    std::uint32_t length = 0;
+    for (int k = 0; k < 4; ++k) length = (length << 8) | static_cast<unsigned char>(bytes[at + k]);
+    const std::string_view type = bytes.substr(at + 4, 4);
+    if (length > bytes.size() - at - 8 || bytes.size() - at - 8 - length < 4) {
+      std::snprintf(error->message, sizeof error->message,
+                    "chunk at byte %zu claims %u bytes, the file has %zu after it", at, static_cast<unsigned>(length),
+                    bytes.size() - at - 8);
+      return false;
+    }
+    if (type == "IEND") return true;
+    at += 12 + static_cast<std::size_t>(length);
+  }
+  return true;
+}
+
 // Deflate (RFC 1951) encodes at most 258 bytes in a length/distance pair of at least 2 bits, so
 // n bytes of zlib data inflate to at most 1032·n bytes.
 constexpr std::uint64_t kMaxInflateRatio = 1032;
@@ -104,6 +126,9 @@ bool read_png_rows(PngSource* source, PngPixels* out, PngErrorState* error) {
     return false;
   }
   png_set_read_fn(png, source, read_png_bytes);
+  // A compressed ancillary chunk (zTXt, iTXt, iCCP) inflates to at most this much; beyond it
+  // the chunk is dropped.
+  png_set_chunk_malloc_max(png, static_cast<png_alloc_size_t>(std::max<std::size_t>(source->size, 4096)));
   png_read_info(png, info);
   {
     // The filtered rows (one filter byte each) come from the compressed data that follows the
@@ -195,7 +220,7 @@ Image decode_png(std::string_view bytes) {
   PngSource source{reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()};
   PngPixels pixels;
   PngErrorState error;
-  if (!read_png_rows(&source, &pixels, &error))
+  if (!png_chunks_fit(bytes, &error) || !read_png_rows(&source, &pixels, &error))
     throw ImageError(std::string("corrupt or truncated PNG: ") + (error.message[0] ? error.message : "libpng could not start"));
 
   // sRGB decode: a table for 8 bits, the formula for 16.

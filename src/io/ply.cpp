@@ -368,6 +368,7 @@ TriangleMesh parse_ply(std::string_view bytes, const std::string& name, const Pl
     if (min_bytes > 0 && e.count > in.remaining() / min_bytes)
       fail("file is truncated: element '" + e.name + "' declares " + std::to_string(e.count) +
            " entries but only " + std::to_string(in.remaining()) + " bytes of data remain");
+    if (e.props.empty()) continue;  // entries of no bytes: nothing to read, whatever their count
     const bool is_vertex = &e == vertex_el, is_face = &e == face_el;
     if (is_vertex) {
       mesh.positions.reserve(e.count);

@@ -17,7 +17,7 @@ namespace ruleta::fuzz {
 
 struct ArgumentRules {
   std::vector<std::string> removed;                  // the option and its value are dropped
-  std::map<std::string, std::size_t> longest_value;  // kept only when the value is this short
+  std::map<std::string, std::size_t> longest_value;  // kept only when the value has at most this many digits
   std::vector<std::string> budget;                   // appended, e.g. {"--threads", "1"}
   std::vector<std::pair<std::string, std::string>> defaults;  // appended when the option is absent
 };
@@ -34,7 +34,8 @@ inline std::vector<std::string> filtered(const std::vector<std::string>& tokens,
       const bool inline_value = t.find('=') != std::string::npos;
       const std::string value = inline_value ? t.substr(t.find('=') + 1) : (i + 1 < tokens.size() ? tokens[i + 1] : "");
       if (!inline_value) ++i;
-      if (!removed && value.size() <= limit->second) {
+      const bool digits = !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
+      if (!removed && digits && value.size() <= limit->second) {
         out.push_back(name);
         out.push_back(value);
       }

@@ -25,6 +25,7 @@
 namespace ruleta::io {
 namespace {
 
+using testing::Deadline;
 using testing::ScratchDir;
 using testing::slurp;
 namespace fs = std::filesystem;
@@ -35,12 +36,6 @@ double peak_mib() {
   getrusage(RUSAGE_SELF, &u);
   return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
-
-// A blocked read ends the test process (SIGALRM) instead of hanging the suite.
-struct Deadline {
-  explicit Deadline(unsigned seconds) { alarm(seconds); }
-  ~Deadline() { alarm(0); }
-};
 
 template <class F>
 std::string error_of(F&& f) {
@@ -141,6 +136,9 @@ TEST(HostileFiles, ImageHeadersThatPromiseMoreThanTheDataAllocateNothing) {
   const std::string zlib = deflated_zeros(4096);
   const std::string grey = png_header(4096, 4096, 8, 0) + png_chunk("IDAT", zlib) + png_chunk("IEND", "");
   EXPECT_TRUE(contains(error_of([&] { (void)read_image(dir.write("grey.png", grey)); }), "more than the"));
+  // PNG: a valid 3×2 header, then an iTXt chunk whose length claims 788 MB (70 bytes in all).
+  const std::string text = png_header(3, 2, 16, 2) + std::string("\x2f\x00\x00\x20iTXt", 8);
+  EXPECT_TRUE(contains(error_of([&] { (void)read_image(dir.write("text.png", text)); }), "text.png: ")) << text.size();
   // PFM: 16384² RGB floats promised, none there.
   EXPECT_TRUE(contains(error_of([&] { (void)read_image(dir.write("empty.pfm", "PF\n16384 16384\n-1\n")); }),
                        "truncated"));

@@ -46,6 +46,14 @@ inline std::string slurp(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
 }
 
+// A blocked read or an endless loop ends the test process (SIGALRM) instead of hanging the suite.
+struct Deadline {
+  explicit Deadline(unsigned seconds) { alarm(seconds); }
+  ~Deadline() { alarm(0); }
+  Deadline(const Deadline&) = delete;
+  Deadline& operator=(const Deadline&) = delete;
+};
+
 struct Warnings {
   std::vector<std::string> lines;  // "file:line:column: warning: message"
   WarningSink sink() {

@@ -201,6 +201,16 @@ TEST(Ply, BinaryCountsAreCheckedAtTheirOffset) {
       << error_of(long_list);
 }
 
+// An element of no properties takes no bytes, so any count of it is consistent with the file;
+// reading it costs nothing (a count of 1.1e19 looped for ever).
+TEST(Ply, ElementsWithoutPropertiesCostNothing) {
+  const testing::Deadline deadline(30);
+  std::string s = ascii_triangle("3 0 1 2");
+  s.replace(s.find("element vertex 3\n"), 17, "element nothing 11111111111111111111\nelement vertex 3\n");
+  const TriangleMesh m = parse_ply(s, "m.ply");
+  EXPECT_EQ(m.indices.size(), 3u);
+}
+
 TEST(Ply, HeaderErrors) {
   EXPECT_EQ(error_of("plx\n"), "m.ply: not a PLY file (the first line must be 'ply')");
   EXPECT_EQ(error_of("ply\nformat ascii 1.0\nelement vertex 1\n"),

@@ -72,10 +72,9 @@ TEST(Expression, OperatorsMeanTheSameForConstantAndVariableOperands) {
         EXPECT_TRUE(same(left, both)) << text << " with x: " << left << " against " << both;
         EXPECT_TRUE(same(right, both)) << text << " with y: " << right << " against " << both;
         const std::string ops(op);
-        if (ops == "&&") EXPECT_EQ(both, (a != 0.0 && b != 0.0) ? 1.0 : 0.0) << text;
-        if (ops == "||") EXPECT_EQ(both, (a != 0.0 || b != 0.0) ? 1.0 : 0.0) << text;
-        if (ops == "<") EXPECT_EQ(both, a < b ? 1.0 : 0.0) << text;
-        if (ops == "==") EXPECT_EQ(both, a == b ? 1.0 : 0.0) << text;
+        const double truth = ops == "&&" ? (a != 0.0 && b != 0.0) : ops == "||" ? (a != 0.0 || b != 0.0)
+                             : ops == "<"  ? a < b : ops == "==" ? a == b : both;
+        EXPECT_TRUE(same(both, truth)) << text;  // C's meaning, for the logical and two comparison operators
         ++checked;
       }
   EXPECT_EQ(checked, 13 * 14 * 14);

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 #include "cli/command.h"
@@ -44,6 +45,11 @@ std::uint64_t parse_whole(const std::string& text, const std::string& option, st
   v = static_cast<std::uint64_t>(d);
   if (v < lo || v > hi) throw range_error();
   return v;
+}
+
+std::uint64_t parse_seed(const std::string& text) {
+  if (!text.empty() && text[0] == '-') throw UsageError("--seed must be a whole number ≥ 0, got '" + text + "'");
+  return parse_whole(text, "--seed", 0, UINT64_MAX);
 }
 
 std::vector<std::string> split(const std::string& text, char separator) {

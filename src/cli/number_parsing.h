@@ -16,6 +16,10 @@ double parse_finite(const std::string& text, const std::string& option);
 // else UsageError naming the option and the range.
 std::uint64_t parse_whole(const std::string& text, const std::string& option, std::uint64_t lo, std::uint64_t hi);
 
+// A seed: a whole number in [0, 2^64 − 1] (negative seeds are refused), the same rule for every
+// subcommand.
+std::uint64_t parse_seed(const std::string& text);
+
 // "a,b,,c" → {"a", "b", "", "c"} (a trailing separator gives a trailing empty item).
 std::vector<std::string> split(const std::string& text, char separator);
 // Without leading and trailing blanks and tabs.

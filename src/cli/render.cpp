@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cctype>
 #include <filesystem>
 #include <csignal>
 #include <cstdio>
@@ -30,6 +31,7 @@
 #include "cli/json.h"
 #include "cli/number_parsing.h"
 #include "io/builtin_scenes.h"
+#include "io/files.h"
 #include "io/image.h"
 #include "io/pbrt/diagnostics.h"
 #include "io/pbrt/parser.h"
@@ -66,18 +68,15 @@ class SignalGuard {
 
 struct Args {
   std::string scene;
-  std::optional<int> spp, maxdepth;
+  std::string spp, maxdepth, threads = "0", seed = "0", time_limit, sample;
   std::string integrator, strategy = "mis", heuristic = "power";
   std::string resolution, outfile, variance, stats_json;
-  int threads = 0;
-  std::uint64_t seed = 0;
-  double time_limit = 0.0;
   bool quiet = false;
   std::string pixel;
-  std::optional<int> sample;
   std::string write_strategies, strategies_format = "exr", png;
   bool verbose = false;
   bool strict = false;
+  bool strategy_given = false, heuristic_given = false;
 };
 
 // "A<sep>B" with whole numbers in [lo, hi] (through parse_whole, so no overflow and no
@@ -101,6 +100,12 @@ std::pair<int, int> parse_resolution(const std::string& text) {
 
 std::pair<int, int> parse_pixel(const std::string& text) {
   return parse_int_pair(text, ",", "--pixel", 0, 1 << 30, "X,Y (non-negative integers)");
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
 }
 
 render::Strategy parse_strategy(const std::string& s) {
@@ -127,6 +132,7 @@ class ProgressBar {
   explicit ProgressBar(bool enabled) : enabled_(enabled) {}
   void update(int done, int target, double seconds) {
     if (!enabled_) return;
+    started_ = true;
     if (target > 0) {
       const int width = 30, filled = int(double(done) / target * width);
       const double eta = done > 0 ? seconds / done * (target - done) : 0.0;
@@ -137,12 +143,16 @@ class ProgressBar {
     }
     std::fflush(stderr);
   }
-  ~ProgressBar() {
-    if (enabled_) std::fprintf(stderr, "\n");
+  // Ends the line (once), so that what prints next starts on its own.
+  void finish() {
+    if (enabled_ && started_) std::fprintf(stderr, "\n");
+    started_ = false;
   }
+  ~ProgressBar() { finish(); }
 
  private:
   bool enabled_;
+  bool started_ = false;
 };
 
 int run(const Args& a) {
@@ -175,13 +185,22 @@ int run(const Args& a) {
   }
 
   render::IntegratorSettings settings;
-  settings.maxdepth = a.maxdepth.value_or(scene->settings.maxdepth);
-  if (settings.maxdepth < 0 || settings.maxdepth > 100000) throw UsageError("--maxdepth must lie in [0, 100000]");
+  settings.maxdepth = a.maxdepth.empty() ? scene->settings.maxdepth
+                                         : static_cast<int>(parse_whole(a.maxdepth, "--maxdepth", 0, 100000));
   settings.strategy = parse_strategy(a.strategy);
   if (a.heuristic == "balance") settings.heuristic = mc::mis::balance();
   else if (a.heuristic == "power") settings.heuristic = mc::mis::power(2.0);
   else throw UsageError("--heuristic must be balance or power, got '" + a.heuristic + "'");
   const std::string integrator_name = a.integrator.empty() ? scene->settings.integrator : a.integrator;
+  if (!render::integrator_registry().find(integrator_name))
+    throw UsageError("--integrator: " + render::integrator_registry().unknown(integrator_name));
+  // Options that the chosen integrator does not read are errors, not silently ignored.
+  if (a.strategy_given && integrator_name != "path")
+    throw UsageError("--strategy applies to --integrator path only (the integrator is " + integrator_name + ")");
+  if (a.heuristic_given && integrator_name != "path" && integrator_name != "bdpt")
+    throw UsageError("--heuristic applies to --integrator path and bdpt only (the integrator is " + integrator_name + ")");
+  if (a.heuristic_given && integrator_name == "path" && settings.strategy != render::Strategy::mis)
+    throw UsageError("--heuristic weights the two strategies of --strategy mis (the strategy is " + a.strategy + ")");
   std::unique_ptr<render::StrategyImages> strategy_images;
   std::unique_ptr<render::PathPrinter> printer;
   if (!a.write_strategies.empty()) {
@@ -214,24 +233,36 @@ int run(const Args& a) {
   }
 
   render::RenderOptions options;
-  options.spp = a.spp.value_or(a.time_limit > 0 ? 0 : scene->settings.spp);
-  if (options.spp < 0 || (options.spp == 0 && !(a.time_limit > 0))) throw UsageError("--spp must be positive");
-  if (a.time_limit < 0) throw UsageError("--time-limit must be positive");
-  options.time_limit = a.time_limit;
-  options.seed = a.seed;
-  options.threads = resolve_threads(a.threads);
+  if (!a.time_limit.empty()) {
+    options.time_limit = parse_finite(a.time_limit, "--time-limit");
+    if (!(options.time_limit > 0)) throw UsageError("--time-limit must be positive, got '" + a.time_limit + "'");
+  }
+  // With --time-limit, --spp caps the passes (none by default).
+  options.spp = !a.spp.empty() ? static_cast<int>(parse_whole(a.spp, "--spp", 1, 1u << 30))
+                : options.time_limit > 0 ? 0 : scene->settings.spp;
+  options.seed = parse_seed(a.seed);
+  options.threads = resolve_threads(static_cast<int>(parse_whole(a.threads, "--threads", 0, 4096)));
   options.cancel = &g_cancel;
   if (!a.pixel.empty()) options.only_pixel = parse_pixel(a.pixel);
-  if (a.sample) {
+  if (!a.sample.empty()) {
     if (!options.only_pixel) throw UsageError("--sample needs --pixel X,Y");
-    if (*a.sample < 0) throw UsageError("--sample must be non-negative");
-    options.only_sample = *a.sample;
+    options.only_sample = static_cast<int>(parse_whole(a.sample, "--sample", 0, 1u << 30));
   }
   const std::string outfile = a.outfile.empty() ? scene->settings.outfile : a.outfile;
   if (!io::is_writable_image(outfile)) throw UsageError("--outfile '" + outfile + "': use .exr, .png or .pfm");
-  if (!a.png.empty() && !io::is_writable_image(a.png)) throw UsageError("--png '" + a.png + "': use .png");
+  if (!a.png.empty() && lower_extension(a.png) != ".png") throw UsageError("--png '" + a.png + "': the file must end in .png");
   if (!a.variance.empty() && !io::is_writable_image(a.variance))
     throw UsageError("--variance '" + a.variance + "': use .exr, .png or .pfm");
+  // Every output must be creatable before the render starts, not fail at its end.
+  for (const auto& [option, path] : {std::pair<const char*, std::string>{"--outfile", outfile}, {"--png", a.png},
+                                     {"--variance", a.variance}, {"--stats-json", a.stats_json}}) {
+    if (path.empty()) continue;
+    try {
+      io::check_can_create(path);
+    } catch (const io::FileError& e) {
+      throw UsageError(std::string(option) + " '" + path + "': " + e.what());
+    }
+  }
 
   if (a.verbose)
     options.on_sample = [](const render::CameraSample& cs, const render::Ray& ray, const render::Rgb& L) {
@@ -252,6 +283,7 @@ int run(const Args& a) {
       throw UsageError(e.what());
     }
   }
+  bar.finish();
   write_output(outfile, film, false);
   if (!a.png.empty()) write_output(a.png, film, false);
   if (!a.variance.empty()) write_output(a.variance, film, true);
@@ -273,7 +305,7 @@ int run(const Args& a) {
         .add("samples_per_second", stats.samples_per_second()).add("rays", stats.rays)
         .add("shadow_rays", stats.shadow_rays).add("rays_per_second", stats.rays_per_second())
         .add("nan_samples", stats.nan_samples).add("interrupted", stats.interrupted).add("threads", options.threads)
-        .add("seed", a.seed).add("outfile", outfile);
+        .add("seed", options.seed).add("outfile", outfile);
     std::ofstream f(a.stats_json);
     if (!f) throw UsageError("--stats-json: cannot write '" + a.stats_json + "'");
     f << j.str() << '\n';
@@ -299,18 +331,19 @@ void register_render(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("render", "Render a pbrt-v4 scene (default: the built-in scene)");
   cmd->add_option("SCENE", a->scene, "scene file in pbrt-v4 format");
-  cmd->add_option("--spp", a->spp, "samples per pixel (overrides the scene's Sampler pixelsamples)");
+  cmd->add_option("--spp", a->spp, "samples per pixel (overrides the scene's Sampler pixelsamples; 1e3 and 2^10 work)");
   std::string integrators = "integrator (default: the scene's Integrator):";
   for (const auto& p : render::integrator_registry().plugins())
     integrators += "\n  " + std::string(p.name) + ": " + std::string(p.summary);
   cmd->add_option("--integrator", a->integrator, integrators);
   cmd->add_option("--strategy", a->strategy, "path: bsdf, light or mis")->capture_default_str();
-  cmd->add_option("--heuristic", a->heuristic, "MIS weights: balance or power (β = 2)")->capture_default_str();
+  cmd->add_option("--heuristic", a->heuristic, "path (with --strategy mis) and bdpt: MIS weights, balance or power (β = 2)")
+      ->capture_default_str();
   cmd->add_option("--maxdepth", a->maxdepth, "maximum path depth as pbrt counts it (1 = direct light)");
   cmd->add_option("--resolution", a->resolution, "WxH (overrides the scene's Film)");
   cmd->add_option("--outfile", a->outfile, "output image: .exr (linear), .png (sRGB) or .pfm");
-  cmd->add_option("--threads", a->threads, "worker threads (0 = all cores)")->capture_default_str();
-  cmd->add_option("--seed", a->seed, "seed: the same seed gives the same image with any --threads")->capture_default_str();
+  cmd->add_option("--threads,--nthreads", a->threads, "worker threads (0 = all cores)")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "seed ≥ 0: the same seed gives the same image with any --threads")->capture_default_str();
   cmd->add_option("--time-limit", a->time_limit, "render passes until SECONDS have passed");
   cmd->add_option("--variance", a->variance, "also write the per-pixel variance of the mean to this image");
   cmd->add_option("--stats-json", a->stats_json, "write render statistics as one JSON object to this file");
@@ -320,13 +353,17 @@ void register_render(CLI::App& app, int& exit_code) {
                   "bdpt, lighttracer: write DIR/sS_tT.exr (MIS-weighted) and DIR/sS_tT_unweighted.exr per strategy");
   cmd->add_option("--strategies-format", a->strategies_format, "--write-strategies images: exr, pfm or png")
       ->capture_default_str();
-  cmd->add_option("--png", a->png, "also write the image to this file (any image format; for figures)");
+  cmd->add_option("--png", a->png, "also write the image to this .png file (sRGB, for figures)");
   cmd->add_flag("--verbose", a->verbose,
                 "with --pixel: print camera samples and (bdpt, lighttracer, path) path vertices, pdfs, MIS weights");
   cmd->add_flag("--quiet", a->quiet, "no progress bar, warnings or summary");
   cmd->add_flag("--strict", a->strict,
                 "a valid pbrt-v4 feature that Ruleta does not support (a warning otherwise) is an error");
-  cmd->callback([a, &exit_code] { exit_code = run(*a); });
+  cmd->callback([a, cmd, &exit_code] {
+    a->strategy_given = cmd->count("--strategy") > 0;
+    a->heuristic_given = cmd->count("--heuristic") > 0;
+    exit_code = run(*a);
+  });
 }
 
 }  // namespace ruleta::cli

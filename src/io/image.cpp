@@ -14,7 +14,7 @@
 #include <filesystem>
 #include <new>
 
-#include "io/file_reading.h"
+#include "io/files.h"
 #include "io/image_formats.h"
 
 namespace ruleta::io {

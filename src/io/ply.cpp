@@ -1,6 +1,6 @@
 #include "io/ply.h"
 
-#include "io/file_reading.h"
+#include "io/files.h"
 
 #include <bit>
 #include <charconv>

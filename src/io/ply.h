@@ -19,7 +19,7 @@
 // anything is allocated. Errors name where they happen: "file:line:column: message" in the
 // header and in ASCII data, "file: byte N: message" in binary data.
 //
-// read_ply reads regular files only (io/file_reading.h): a device or FIFO is refused.
+// read_ply reads regular files only (io/files.h): a device or FIFO is refused.
 #pragma once
 
 #include <functional>

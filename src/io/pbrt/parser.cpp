@@ -7,7 +7,7 @@
 #include <memory>
 #include <optional>
 
-#include "io/file_reading.h"
+#include "io/files.h"
 #include "io/pbrt/directive_arguments.h"
 #include "io/pbrt/directives.h"
 #include "io/pbrt/shape_list.h"

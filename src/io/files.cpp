@@ -1,10 +1,13 @@
-#include "io/file_reading.h"
+#include "io/files.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
+#include <filesystem>
+#include <string>
 #include <cstring>
 
 namespace ruleta::io {
@@ -61,6 +64,19 @@ std::string read_regular_file(const std::string& path) {
     done += static_cast<std::size_t>(n);
   }
   return bytes;
+}
+
+void check_can_create(const std::string& path) {
+  const std::filesystem::path target(path);
+  const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if (std::filesystem::is_directory(target, ec)) throw FileError("is a directory");
+  if (!std::filesystem::is_directory(folder, ec)) throw FileError("cannot create: folder '" + folder.string() + "' does not exist");
+  const std::string probe = (folder / ("." + target.filename().string() + ".ruleta-probe-" + std::to_string(::getpid()))).string();
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) throw FileError("cannot create a file in '" + folder.string() + "': " + std::strerror(errno));
+  ::close(fd);
+  std::remove(probe.c_str());
 }
 
 }  // namespace ruleta::io

@@ -5,8 +5,8 @@
 // the budget leaves a few samples per hypercube, an adapted iteration's σ_k² rests on a few
 // hypercubes: its Welch–Satterthwaite ν_k is small (IterationEstimate::variance_dof), its
 // distribution is right-skewed, and a run whose iterations all missed the rare large values
-// reports a small σ̂ about a low estimate — no statistic of its own samples shows it
-// (docs/adaptive-history.md, "Session 11", "Session 13"). In higher dimensions (d = 10, 12 at N = 10⁴)
+// reports a small σ̂ about a low estimate — no statistic of its own samples shows it. In
+// higher dimensions (d = 10, 12 at N = 10⁴)
 // the lattice is one hypercube and the iteration is classic importance sampling, ν_k = n − 1,
 // with the same failure. Plain Monte Carlo's σ̂ rests on all N points instead. So after each
 // kept iteration but the last, adaptation has to show, with confidence, that it beats the
@@ -17,16 +17,14 @@
 // and V_plain,k = V_box·∫f² dx − I_k² plain Monte Carlo's variance per evaluation, estimated from
 // the same points (∫f² dx = E_y[f²J], IterationEstimate::plain_variance). Both sides come from the
 // same points, so an iteration that missed the large values underestimates both. (V_plain from
-// the first, uniform iteration instead misses a narrow peak as plain Monte Carlo does: on a
-// product peak at d = 8, N = 10⁴ that rule fell back in 146 of 200 runs and made the error 8×
-// worse; this one falls back in 3.)
+// a uniform iteration's points would miss a narrow peak as plain Monte Carlo does, and judge a
+// grid that found it a failure.)
 // On fallback the remaining evaluations are drawn as one uniform iteration — stratified on equal
 // cubes of ≥ 16 points with proportional allocation (uniform_iteration, below), no antithetic
 // pairs (a reflection through the centre of a cube maps an f symmetric about it onto itself and
 // doubles the variance per evaluation) — and the adapted iterations are discarded. Those points
 // are independent of everything before them, so their estimate is unbiased whether or not the
-// rule fired. (Against i.i.d. points over the whole box: 20 % smaller median error on `corners`
-// at d = 8, N = 10⁴, the same elsewhere; docs/adaptive-history.md, "Session 14".)
+// rule fired. What the fallback buys: docs/adaptive.md, "Policies", row `fallback`.
 #pragma once
 
 #include <algorithm>
@@ -48,22 +46,11 @@ namespace ruleta::mc::vegas_detail {
 // The lower 5 % quantile of χ² with ν degrees of freedom (Wilson–Hilferty: (χ²/ν)^{1/3} is
 // nearly normal with mean 1 − 2/(9ν) and variance 2/(9ν); 0.2 % low at ν = 10, 1.5 % at ν = 5,
 // 7 % at ν = 3 — a slightly wider bound). ν below 1 is taken as 1.
-inline double chi2_lower_5_percent(double nu) {
-  constexpr double z = -1.6448536269514722;  // Φ⁻¹(0.05)
-  const double a = 2.0 / (9.0 * std::max(nu, 1.0));
-  const double c = 1.0 - a + z * std::sqrt(a);
-  return std::max(nu, 1.0) * std::max(c * c * c, 1e-3);
-}
+double chi2_lower_5_percent(double nu);
 
 // Whether kept iteration `it` fails to beat plain Monte Carlo with confidence (see top). An
 // iteration without variance (σ_k = 0) or without V_plain (not measured) never fails.
-inline bool adaptation_fails(const IterationEstimate& it) {
-  if (!(it.plain_variance > 0.0) || !(it.standard_error > 0.0)) return false;
-  const double per_evaluation = it.standard_error * it.standard_error * static_cast<double>(it.evaluations);
-  const double nu = it.variance_dof;
-  const double bound = std::isfinite(nu) ? nu / chi2_lower_5_percent(nu) : 1.0;
-  return per_evaluation * bound >= it.plain_variance;
-}
+bool adaptation_fails(const IterationEstimate& it);
 
 // The fallback's uniform iteration of n evaluations, stratified: M^d equal cubes of the box
 // (M = `strata`, chosen by the caller as ⌊(n/fallback_points_per_cube)^{1/d}⌋ within the

@@ -1,0 +1,257 @@
+// The sampling kernel of VEGAS+: one chunk of hypercubes of one iteration, for a point or a
+// batched integrand (vegas.h runs the chunks, vegas_lattice.h makes them).
+//
+// A sample of hypercube h (lower corner c_h in y, side 1/M) is a uniform y in it and, with
+// antithetic pairs, its reflection y' = 2c_h + 1/M − y through the cube's centre (Hammersley &
+// Morton 1956); x = grid(y) (vegas_grid.h) and its value is the pair mean of
+// g = f(box(x))·J(y)·vol(box). Per sample the kernel
+//   • adds g (the pair mean) to the cube's ShiftedSum (its ḡ_h and s_h², CubeStat),
+//   • trains the grid with w·g² per axis increment of each point, w = V/(evaluations in the
+//     cube) (VegasTraining: the estimate of ∫(fJ)² dy per increment),
+//   • adds w·f·g to Σ w f g, the estimate of ∫f² dx = E_y[f²J] for plain Monte Carlo's variance
+//     (IterationEstimate::plain_variance),
+//   • with defensive sampling (vegas_defensive.h), counts 0 for a point the uniform points own,
+//   • when the lattice records (lattice_samples.h), records the sample on the candidate lattices.
+// The point form evaluates f inside the loop; the batched form draws blocks of samples,
+// evaluates each block in one call and consumes it in generation order — the same arithmetic,
+// bit for bit. Recording is a template parameter, so the usual loop carries no trace of it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "mc/accumulator.h"
+#include "mc/adaptive/lattice_samples.h"
+#include "mc/adaptive/vegas_defensive.h"
+#include "mc/adaptive/vegas_grid.h"
+#include "mc/adaptive/vegas_lattice.h"
+#include "mc/box.h"
+#include "mc/integrand.h"
+#include "mc/rng.h"
+
+namespace ruleta::mc::vegas_detail {
+
+// What every chunk of one iteration shares.
+struct IterationSetup {
+  const Box& box;
+  const VegasGrid& grid;
+  VegasLattice& lattice;
+  std::size_t group;  // evaluations per sample: 2 with antithetic pairs, else 1
+  double box_volume;
+  std::uint64_t n_uniform;  // defensive points of the iteration (0: no defensive sampling)
+  DefensiveRule defensive;
+  bool train_grid;
+};
+
+// The mixed-radix digits of a hypercube (its stratum per axis) and its lower corner in y,
+// stepped through the cubes in index order.
+class CubeCursor {
+ public:
+  CubeCursor(std::uint64_t cube, std::size_t dim, std::size_t strata)
+      : strata_(strata), inv_strata_(1.0 / static_cast<double>(strata)), digits_(dim), corner_(dim) {
+    for (std::size_t a = 0; a < dim; ++a) {
+      digits_[a] = static_cast<std::size_t>(cube % strata);
+      corner_[a] = static_cast<double>(digits_[a]) * inv_strata_;
+      cube /= strata;
+    }
+  }
+  void next() {
+    for (std::size_t a = 0; a < digits_.size(); ++a) {
+      if (++digits_[a] < strata_) {
+        corner_[a] = static_cast<double>(digits_[a]) * inv_strata_;
+        return;
+      }
+      digits_[a] = 0;
+      corner_[a] = 0.0;
+    }
+  }
+  double corner(std::size_t a) const { return corner_[a]; }
+
+ private:
+  std::size_t strata_;
+  double inv_strata_;
+  std::vector<std::size_t> digits_;
+  std::vector<double> corner_;
+};
+
+template <AnyIntegrand F>
+class ChunkSampler {
+ public:
+  ChunkSampler(const F& f, const IterationSetup& setup, std::uint64_t chunk, VegasTraining& train)
+      : f_(f),
+        s_(setup),
+        d_(setup.box.dim()),
+        strata_(setup.lattice.strata()),
+        inv_strata_(1.0 / static_cast<double>(strata_)),
+        cube_volume_(1.0 / static_cast<double>(setup.lattice.cubes())),
+        count_(setup.lattice.count()),
+        stat_(setup.lattice.stat()),
+        begin_(setup.lattice.chunk_begin(chunk)),
+        end_(setup.lattice.chunk_begin(chunk + 1)),
+        recs_(setup.lattice.records(chunk)),
+        train_(train),
+        cursor_(begin_, d_, strata_) {
+    if (recs_) {
+      recs_->clear();
+      std::uint64_t n = 0;  // the chunk's samples: one record each, no regrowth
+      for (std::uint64_t h = begin_; h < end_; ++h) n += count_[h];
+      recs_->reserve(n);
+    }
+  }
+
+  // Samples the chunk's cubes into their CubeStat with the numbers of RandomStream(seed,
+  // stream); returns Σ w·f·g over its points.
+  double run(std::uint64_t seed, std::uint64_t stream) {
+    RandomStream rng(seed, stream);
+    if constexpr (Integrand<F>) {
+      if (recs_) sample_points<true>(rng);
+      else sample_points<false>(rng);
+    } else {
+      if (recs_) sample_blocks<true>(rng);
+      else sample_blocks<false>(rng);
+    }
+    return second_;
+  }
+
+ private:
+  static constexpr std::size_t block_samples = 128;
+
+  double weight(std::uint64_t h) const { return cube_volume_ / static_cast<double>(count_[h] * s_.group); }
+
+  // One sample of the current hypercube: a uniform y in it (x = grid(y), its bins and J·vol)
+  // and, antithetic, the reflection 2c_h − y in the second slot.
+  void draw(RandomStream& rng, double* x, std::uint32_t* bins, double* jac) {
+    const Box& box = s_.box;
+    const VegasGrid& grid = s_.grid;
+    const std::size_t group = s_.group;
+    double j0 = s_.box_volume, j1 = s_.box_volume;
+    for (std::size_t a = 0; a < d_; ++a) {
+      const double u = rng.uniform();
+      const double corner = cursor_.corner(a);
+      std::size_t bin;
+      x[a] = box.lower(a) + box.width(a) * grid.map(a, corner + u * inv_strata_, bin, j0);
+      bins[a] = static_cast<std::uint32_t>(bin);
+      if (group == 2) {
+        x[d_ + a] = box.lower(a) + box.width(a) * grid.map(a, corner + (1.0 - u) * inv_strata_, bin, j1);
+        bins[d_ + a] = static_cast<std::uint32_t>(bin);
+      }
+    }
+    jac[0] = j0;
+    if (group == 2) jac[1] = j1;
+  }
+
+  // The values g = f·J of one sample's points: training Σ w g² per axis increment, with
+  // w = V/(evaluations in the cube), and the sample (the pair mean, returned) into the cube's
+  // sums. With defensive sampling, a point where the uniform points own the integrand counts 0.
+  // (g₀, g₁ by value: copying a just-written g[2] as one 16-byte load stalls store forwarding.)
+  double consume(ShiftedSum& sums, double w, double g0, double g1, const double* jac, std::uint64_t n_h,
+                 const std::uint32_t* bins) {
+    const std::size_t group = s_.group;
+    double gw0 = g0, gw1 = g1;
+    if (s_.n_uniform > 0) {
+      if (s_.defensive.uniform_owns(jac[0], n_h)) gw0 = 0.0;
+      if (group == 2 && s_.defensive.uniform_owns(jac[1], n_h)) gw1 = 0.0;
+    }
+    if (s_.train_grid) {
+      const double t0 = w * g0 * gw0;
+      for (std::size_t a = 0; a < d_; ++a) train_.add(a, bins[a], t0);
+      if (group == 2) {
+        const double t1 = w * g1 * gw1;
+        for (std::size_t a = 0; a < d_; ++a) train_.add(a, bins[d_ + a], t1);
+      }
+    }
+    const double sample = group == 2 ? 0.5 * (gw0 + gw1) : gw0;
+    sums.add(sample);
+    return sample;
+  }
+
+  void record(const double* x, const std::uint32_t* bins, double sample, double w) {
+    recs_->push_back(s_.lattice.recording().record(s_.grid, s_.box, x, bins, sample, w));
+  }
+
+  // Point integrand: f inlined into the loop, no buffers.
+  template <bool Record>
+  void sample_points(RandomStream& rng) {
+    const std::size_t group = s_.group;
+    std::vector<double> x(group * d_);
+    std::vector<std::uint32_t> bins(group * d_);
+    for (std::uint64_t h = begin_; h < end_; ++h, cursor_.next()) {
+      ShiftedSum sums;
+      const double w = weight(h);
+      double fg = 0.0;  // Σ f·g in the cube
+      for (std::uint64_t q = 0; q < count_[h]; ++q) {
+        double jac[2] = {}, g[2] = {};
+        draw(rng, x.data(), bins.data(), jac);
+        for (std::size_t i = 0; i < group; ++i) {
+          const double fx = static_cast<double>(f_(std::span<const double>(x.data() + i * d_, d_)));
+          g[i] = fx * jac[i];
+          fg += fx * g[i];
+        }
+        const double sample = consume(sums, w, g[0], g[1], jac, count_[h], bins.data());
+        if constexpr (Record) record(x.data(), bins.data(), sample, w);
+      }
+      second_ += w * fg;
+      stat_[h] = CubeStat(sums);
+    }
+  }
+
+  // Batched integrand: blocks of samples, evaluated in one call, consumed in generation order.
+  template <bool Record>
+  void sample_blocks(RandomStream& rng) {
+    const std::size_t group = s_.group;
+    std::vector<double> xs(block_samples * group * d_), values(block_samples * group), jac(block_samples * group);
+    std::vector<std::uint32_t> bins(block_samples * group * d_);
+    std::vector<std::uint64_t> cube_of(block_samples);
+    std::size_t filled = 0;  // samples in the block
+    ShiftedSum sums;
+    double fg = 0.0;  // Σ f·g in the current cube (summed as the point form does)
+    std::uint64_t current = begin_;
+    auto flush = [&] {
+      evaluate_block(f_, d_, std::span<const double>(xs.data(), filled * group * d_),
+                     std::span<double>(values.data(), filled * group));
+      for (std::size_t q = 0; q < filled; ++q) {
+        if (cube_of[q] != current) {
+          stat_[current] = CubeStat(sums);
+          second_ += weight(current) * fg;
+          sums = ShiftedSum{};
+          fg = 0.0;
+          current = cube_of[q];
+        }
+        double g[2] = {};
+        for (std::size_t i = 0; i < group; ++i) {
+          g[i] = values[q * group + i] * jac[q * group + i];
+          fg += values[q * group + i] * g[i];
+        }
+        const double sample =
+            consume(sums, weight(current), g[0], g[1], &jac[q * group], count_[current], &bins[q * group * d_]);
+        if constexpr (Record) record(&xs[q * group * d_], &bins[q * group * d_], sample, weight(current));
+      }
+      filled = 0;
+    };
+    for (std::uint64_t h = begin_; h < end_; ++h, cursor_.next())
+      for (std::uint64_t q = 0; q < count_[h]; ++q) {
+        cube_of[filled] = h;
+        draw(rng, &xs[filled * group * d_], &bins[filled * group * d_], &jac[filled * group]);
+        if (++filled == block_samples) flush();
+      }
+    if (filled > 0) flush();
+    stat_[current] = CubeStat(sums);
+    second_ += weight(current) * fg;
+  }
+
+  const F& f_;
+  const IterationSetup& s_;
+  const std::size_t d_, strata_;
+  const double inv_strata_, cube_volume_;
+  const std::span<const std::uint64_t> count_;
+  const std::span<CubeStat> stat_;
+  const std::uint64_t begin_, end_;
+  std::vector<LatticeSample>* const recs_;
+  VegasTraining& train_;
+  CubeCursor cursor_;
+  double second_ = 0.0;  // Σ w·f·g over the chunk's points
+};
+
+}  // namespace ruleta::mc::vegas_detail

@@ -67,7 +67,7 @@ class CubeCursor {
       corner_[a] = 0.0;
     }
   }
-  double corner(std::size_t a) const { return corner_[a]; }
+  const double* corner() const { return corner_.data(); }
 
  private:
   std::size_t strata_;
@@ -91,8 +91,7 @@ class ChunkSampler {
         begin_(setup.lattice.chunk_begin(chunk)),
         end_(setup.lattice.chunk_begin(chunk + 1)),
         recs_(setup.lattice.records(chunk)),
-        train_(train),
-        cursor_(begin_, d_, strata_) {
+        train_(train) {
     if (recs_) {
       recs_->clear();
       std::uint64_t n = 0;  // the chunk's samples: one record each, no regrowth
@@ -104,13 +103,12 @@ class ChunkSampler {
   // Samples the chunk's cubes into their CubeStat with the numbers of RandomStream(seed,
   // stream); returns Σ w·f·g over its points.
   double run(std::uint64_t seed, std::uint64_t stream) {
-    RandomStream rng(seed, stream);
     if constexpr (Integrand<F>) {
-      if (recs_) sample_points<true>(rng);
-      else sample_points<false>(rng);
+      if (recs_) sample_points<true>(seed, stream);
+      else sample_points<false>(seed, stream);
     } else {
-      if (recs_) sample_blocks<true>(rng);
-      else sample_blocks<false>(rng);
+      if (recs_) sample_blocks<true>(seed, stream);
+      else sample_blocks<false>(seed, stream);
     }
     return second_;
   }
@@ -118,51 +116,65 @@ class ChunkSampler {
  private:
   static constexpr std::size_t block_samples = 128;
 
+  // The constants of the sampling loop, copied into the loop's frame: a local the loop's
+  // stores through double* cannot alias, so they stay in registers.
+  struct Loop {
+    const Box* box;
+    const VegasGrid* grid;
+    std::size_t d, group;
+    double inv_strata, box_volume;
+    std::uint64_t n_uniform;
+    DefensiveRule defensive;
+    bool train_grid;
+  };
+  Loop loop() const {
+    return {&s_.box, &s_.grid, d_, s_.group, inv_strata_, s_.box_volume, s_.n_uniform, s_.defensive, s_.train_grid};
+  }
+
   double weight(std::uint64_t h) const { return cube_volume_ / static_cast<double>(count_[h] * s_.group); }
 
   // One sample of the current hypercube: a uniform y in it (x = grid(y), its bins and J·vol)
   // and, antithetic, the reflection 2c_h − y in the second slot.
-  void draw(RandomStream& rng, double* x, std::uint32_t* bins, double* jac) {
-    const Box& box = s_.box;
-    const VegasGrid& grid = s_.grid;
-    const std::size_t group = s_.group;
-    double j0 = s_.box_volume, j1 = s_.box_volume;
-    for (std::size_t a = 0; a < d_; ++a) {
+  static void draw(const Loop& k, RandomStream& rng, const double* corner, double* x, std::uint32_t* bins,
+                   double* jac) {
+    const std::size_t d = k.d;
+    const Box& box = *k.box;
+    const VegasGrid& grid = *k.grid;
+    double j0 = k.box_volume, j1 = k.box_volume;
+    for (std::size_t a = 0; a < d; ++a) {
       const double u = rng.uniform();
-      const double corner = cursor_.corner(a);
       std::size_t bin;
-      x[a] = box.lower(a) + box.width(a) * grid.map(a, corner + u * inv_strata_, bin, j0);
+      x[a] = box.lower(a) + box.width(a) * grid.map(a, corner[a] + u * k.inv_strata, bin, j0);
       bins[a] = static_cast<std::uint32_t>(bin);
-      if (group == 2) {
-        x[d_ + a] = box.lower(a) + box.width(a) * grid.map(a, corner + (1.0 - u) * inv_strata_, bin, j1);
-        bins[d_ + a] = static_cast<std::uint32_t>(bin);
+      if (k.group == 2) {
+        x[d + a] = box.lower(a) + box.width(a) * grid.map(a, corner[a] + (1.0 - u) * k.inv_strata, bin, j1);
+        bins[d + a] = static_cast<std::uint32_t>(bin);
       }
-    }
-    jac[0] = j0;
-    if (group == 2) jac[1] = j1;
+    }    jac[0] = j0;
+    if (k.group == 2) jac[1] = j1;
   }
 
   // The values g = f·J of one sample's points: training Σ w g² per axis increment, with
   // w = V/(evaluations in the cube), and the sample (the pair mean, returned) into the cube's
   // sums. With defensive sampling, a point where the uniform points own the integrand counts 0.
   // (g₀, g₁ by value: copying a just-written g[2] as one 16-byte load stalls store forwarding.)
-  double consume(ShiftedSum& sums, double w, double g0, double g1, const double* jac, std::uint64_t n_h,
-                 const std::uint32_t* bins) {
-    const std::size_t group = s_.group;
+  static double consume(const Loop& k, VegasTraining& train, ShiftedSum& sums, double w, double g0, double g1,
+                        const double* jac, std::uint64_t n_h, const std::uint32_t* bins) {
+    const std::size_t d = k.d;
     double gw0 = g0, gw1 = g1;
-    if (s_.n_uniform > 0) {
-      if (s_.defensive.uniform_owns(jac[0], n_h)) gw0 = 0.0;
-      if (group == 2 && s_.defensive.uniform_owns(jac[1], n_h)) gw1 = 0.0;
+    if (k.n_uniform > 0) {
+      if (k.defensive.uniform_owns(jac[0], n_h)) gw0 = 0.0;
+      if (k.group == 2 && k.defensive.uniform_owns(jac[1], n_h)) gw1 = 0.0;
     }
-    if (s_.train_grid) {
+    if (k.train_grid) {
       const double t0 = w * g0 * gw0;
-      for (std::size_t a = 0; a < d_; ++a) train_.add(a, bins[a], t0);
-      if (group == 2) {
+      for (std::size_t a = 0; a < d; ++a) train.add(a, bins[a], t0);
+      if (k.group == 2) {
         const double t1 = w * g1 * gw1;
-        for (std::size_t a = 0; a < d_; ++a) train_.add(a, bins[d_ + a], t1);
+        for (std::size_t a = 0; a < d; ++a) train.add(a, bins[d + a], t1);
       }
     }
-    const double sample = group == 2 ? 0.5 * (gw0 + gw1) : gw0;
+    const double sample = k.group == 2 ? 0.5 * (gw0 + gw1) : gw0;
     sums.add(sample);
     return sample;
   }
@@ -173,23 +185,26 @@ class ChunkSampler {
 
   // Point integrand: f inlined into the loop, no buffers.
   template <bool Record>
-  void sample_points(RandomStream& rng) {
-    const std::size_t group = s_.group;
-    std::vector<double> x(group * d_);
-    std::vector<std::uint32_t> bins(group * d_);
-    for (std::uint64_t h = begin_; h < end_; ++h, cursor_.next()) {
+  void sample_points(std::uint64_t seed, std::uint64_t stream) {
+    RandomStream rng(seed, stream);
+    const Loop k = loop();
+    const std::size_t group = k.group, d = k.d;
+    CubeCursor cube(begin_, d, strata_);
+    std::vector<double> x(group * d);
+    std::vector<std::uint32_t> bins(group * d);
+    for (std::uint64_t h = begin_; h < end_; ++h, cube.next()) {
       ShiftedSum sums;
       const double w = weight(h);
       double fg = 0.0;  // Σ f·g in the cube
       for (std::uint64_t q = 0; q < count_[h]; ++q) {
         double jac[2] = {}, g[2] = {};
-        draw(rng, x.data(), bins.data(), jac);
+        draw(k, rng, cube.corner(), x.data(), bins.data(), jac);
         for (std::size_t i = 0; i < group; ++i) {
-          const double fx = static_cast<double>(f_(std::span<const double>(x.data() + i * d_, d_)));
+          const double fx = static_cast<double>(f_(std::span<const double>(x.data() + i * d, d)));
           g[i] = fx * jac[i];
           fg += fx * g[i];
         }
-        const double sample = consume(sums, w, g[0], g[1], jac, count_[h], bins.data());
+        const double sample = consume(k, train_, sums, w, g[0], g[1], jac, count_[h], bins.data());
         if constexpr (Record) record(x.data(), bins.data(), sample, w);
       }
       second_ += w * fg;
@@ -199,17 +214,20 @@ class ChunkSampler {
 
   // Batched integrand: blocks of samples, evaluated in one call, consumed in generation order.
   template <bool Record>
-  void sample_blocks(RandomStream& rng) {
-    const std::size_t group = s_.group;
-    std::vector<double> xs(block_samples * group * d_), values(block_samples * group), jac(block_samples * group);
-    std::vector<std::uint32_t> bins(block_samples * group * d_);
+  void sample_blocks(std::uint64_t seed, std::uint64_t stream) {
+    RandomStream rng(seed, stream);
+    const Loop k = loop();
+    const std::size_t group = k.group, d = k.d;
+    CubeCursor cube(begin_, d, strata_);
+    std::vector<double> xs(block_samples * group * d), values(block_samples * group), jac(block_samples * group);
+    std::vector<std::uint32_t> bins(block_samples * group * d);
     std::vector<std::uint64_t> cube_of(block_samples);
     std::size_t filled = 0;  // samples in the block
     ShiftedSum sums;
     double fg = 0.0;  // Σ f·g in the current cube (summed as the point form does)
     std::uint64_t current = begin_;
     auto flush = [&] {
-      evaluate_block(f_, d_, std::span<const double>(xs.data(), filled * group * d_),
+      evaluate_block(f_, d, std::span<const double>(xs.data(), filled * group * d),
                      std::span<double>(values.data(), filled * group));
       for (std::size_t q = 0; q < filled; ++q) {
         if (cube_of[q] != current) {
@@ -225,15 +243,16 @@ class ChunkSampler {
           fg += values[q * group + i] * g[i];
         }
         const double sample =
-            consume(sums, weight(current), g[0], g[1], &jac[q * group], count_[current], &bins[q * group * d_]);
-        if constexpr (Record) record(&xs[q * group * d_], &bins[q * group * d_], sample, weight(current));
+            consume(k, train_, sums, weight(current), g[0], g[1], &jac[q * group], count_[current],
+                    &bins[q * group * d]);
+        if constexpr (Record) record(&xs[q * group * d], &bins[q * group * d], sample, weight(current));
       }
       filled = 0;
     };
-    for (std::uint64_t h = begin_; h < end_; ++h, cursor_.next())
+    for (std::uint64_t h = begin_; h < end_; ++h, cube.next())
       for (std::uint64_t q = 0; q < count_[h]; ++q) {
         cube_of[filled] = h;
-        draw(rng, &xs[filled * group * d_], &bins[filled * group * d_], &jac[filled * group]);
+        draw(k, rng, cube.corner(), &xs[filled * group * d], &bins[filled * group * d], &jac[filled * group]);
         if (++filled == block_samples) flush();
       }
     if (filled > 0) flush();
@@ -250,7 +269,6 @@ class ChunkSampler {
   const std::uint64_t begin_, end_;
   std::vector<LatticeSample>* const recs_;
   VegasTraining& train_;
-  CubeCursor cursor_;
   double second_ = 0.0;  // Σ w·f·g over the chunk's points
 };
 

@@ -1,27 +1,9 @@
 #include "mc/adaptive/vegas_lattice.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 
 namespace ruleta::mc::vegas_detail {
-
-double approx_pow(double x, double e) {
-  if (!(x > 0.0)) return 0.0;
-  if (!std::isfinite(x)) return x;
-  const auto bits = std::bit_cast<std::uint64_t>(x);
-  const int biased = static_cast<int>((bits >> 52) & 0x7ff);
-  if (biased == 0) return std::pow(x, e);  // subnormal
-  // x = (1 + t)·2^E, t ∈ [0, 1): log2(1 + t) ≈ t(1.3465553 − 0.3465553 t), max error ~4e-3.
-  const double t = std::bit_cast<double>((bits & 0x000fffffffffffffull) | 0x3ff0000000000000ull) - 1.0;
-  const double l = static_cast<double>(biased - 1023) + t * (1.3465553 - 0.3465553 * t);
-  const double y = e * l;
-  const double fl = std::floor(y), r = y - fl;  // 2^r ≈ 1 + r(0.6565 + 0.3435 r) for r ∈ [0, 1)
-  const double mantissa = 1.0 + r * (0.6565 + 0.3435 * r);
-  if (fl > -1022.0 && fl < 1023.0)
-    return mantissa * std::bit_cast<double>(static_cast<std::uint64_t>(static_cast<int>(fl) + 1023) << 52);
-  return std::ldexp(mantissa, static_cast<int>(fl));
-}
 
 void allocate(std::span<const double> weight, std::uint64_t total, std::vector<std::uint64_t>& n) {
   const std::size_t m = weight.size();
@@ -133,24 +115,31 @@ void VegasLattice::move_statistics(std::size_t m_new) {
 double VegasLattice::finish(int k, IterationSums& sums) {
   const bool more = k + 1 < o_.iterations;
   const double cube_volume = 1.0 / static_cast<double>(cubes_);
-  double sum_sigma = 0.0, sum_var = 0.0;  // Σσ̃_h, Σσ̃_h² for the Neyman gain
+  const bool weigh_next = o_.beta > 0.0 && more;
+  const double exponent = 0.5 * o_.beta;
   const bool measure_gain = may_coarsen_ && more;
+  // Locals, so that the stores into the pooled statistics cannot alias them.
+  double value = sums.value, variance = sums.variance, a2_over_dof = sums.a2_over_dof;
+  double sum_sigma = 0.0, sum_var = 0.0;  // Σσ̃_h, Σσ̃_h² for the Neyman gain
+  const CubeStat* stat = s_.stat.data();
+  double *pooled_m2 = s_.pooled_m2.data(), *pooled_dof = s_.pooled_dof.data(), *sigf = s_.sigf.data();
   for (std::uint64_t h = 0; h < cubes_; ++h) {
-    const CubeStat& s = s_.stat[h];
+    const CubeStat& s = stat[h];
     const double var_g = s.n > 1 ? s.m2 / static_cast<double>(s.n - 1) : 0.0;
-    sums.value += cube_volume * s.mean;
+    value += cube_volume * s.mean;
     const double a = cube_volume * cube_volume * var_g / static_cast<double>(s.n);
-    sums.variance += a;
-    if (s.n > 1) sums.a2_over_dof += a * a / static_cast<double>(s.n - 1);
-    s_.pooled_m2[h] = allocation_memory * s_.pooled_m2[h] + s.m2;
-    s_.pooled_dof[h] = allocation_memory * s_.pooled_dof[h] + static_cast<double>(s.n - 1);
-    if (o_.beta > 0.0 && more) s_.sigf[h] = approx_pow(s_.pooled_m2[h] / s_.pooled_dof[h], 0.5 * o_.beta);
+    variance += a;
+    if (s.n > 1) a2_over_dof += a * a / static_cast<double>(s.n - 1);
+    pooled_m2[h] = allocation_memory * pooled_m2[h] + s.m2;
+    pooled_dof[h] = allocation_memory * pooled_dof[h] + static_cast<double>(s.n - 1);
+    if (weigh_next) sigf[h] = approx_pow(pooled_m2[h] / pooled_dof[h], exponent);
     if (measure_gain) {
-      const double v = s_.pooled_m2[h] / s_.pooled_dof[h];
+      const double v = pooled_m2[h] / pooled_dof[h];
       sum_var += v;
       sum_sigma += std::sqrt(v);
     }
   }
+  sums = {value, variance, a2_over_dof};
   // Ĝ = (uniform-allocation variance) / (Neyman-allocation variance) on this lattice.
   const double gain =
       measure_gain && sum_sigma > 0.0 ? static_cast<double>(cubes_) * sum_var / (sum_sigma * sum_sigma) : 0.0;

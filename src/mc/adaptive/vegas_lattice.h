@@ -27,6 +27,8 @@
 // same bits for any number of threads.
 #pragma once
 
+#include <bit>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -45,8 +47,25 @@ inline constexpr double allocation_memory = 0.5;
 // x^e for x ≥ 0 to ~0.5 % (log2 from the exponent bits and a quadratic in the mantissa, 2^r
 // by a quadratic; 0.52 % at e = 0.375, 0.84 % at e = 1, test Vegas.ApproxPowIsWithinItsStatedError):
 // the allocation weights are a heuristic and need no more, and std::pow per hypercube costs
-// more than the integrand in low dimensions.
-double approx_pow(double x, double e);
+// more than the integrand in low dimensions. Inline: it runs once per hypercube in the serial
+// pass of every iteration (VegasLattice::finish).
+inline double approx_pow(double x, double e) {
+  if (!(x > 0.0)) return 0.0;
+  if (!std::isfinite(x)) return x;
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  const int biased = static_cast<int>((bits >> 52) & 0x7ff);
+  if (biased == 0) return std::pow(x, e);  // subnormal
+  // x = (1 + t)·2^E, t ∈ [0, 1): log2(1 + t) ≈ t(1.3465553 − 0.3465553 t), max error ~4e-3.
+  const double t = std::bit_cast<double>((bits & 0x000fffffffffffffull) | 0x3ff0000000000000ull) - 1.0;
+  const double l = static_cast<double>(biased - 1023) + t * (1.3465553 - 0.3465553 * t);
+  const double y = e * l;
+  const double fl = std::floor(y), r = y - fl;  // 2^r ≈ 1 + r(0.6565 + 0.3435 r) for r ∈ [0, 1)
+  const double mantissa = 1.0 + r * (0.6565 + 0.3435 * r);
+  if (fl > -1022.0 && fl < 1023.0)
+    return mantissa * std::bit_cast<double>(static_cast<std::uint64_t>(static_cast<int>(fl) + 1023) << 52);
+  return std::ldexp(mantissa, static_cast<int>(fl));
+}
+
 
 // One hypercube's samples in an iteration: ḡ, Σ(g − ḡ)² and n, from sums shifted by the first
 // sample (ShiftedSum, accumulator.h), so a cube whose samples all lie near a large value keeps

@@ -4,25 +4,37 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
 
 #include "mc/statistics.h"
 
 namespace ruleta::mc {
+namespace {
 
-void combine_iterations(AdaptiveResult& result, IterationWeighting weighting) {
-  double sw = 0.0, swi = 0.0, sw2v = 0.0;
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// The combination of the kept iterations among `its`.
+struct Combination {
+  double value = nan, standard_error = std::numeric_limits<double>::infinity();
+  double chi2_dof = nan, chi2_q = nan;
+  int degrees_of_freedom = 0;
+  bool suspect = true;
   std::uint64_t evaluations = 0, kept_evaluations = 0;
+};
+
+Combination combine(std::span<const IterationEstimate> its, IterationWeighting weighting) {
+  Combination c;
+  double sw = 0.0, swi = 0.0, sw2v = 0.0;
   int kept = 0;
   bool any_zero_error = false;
-  for (const auto& it : result.per_iteration) {
-    evaluations += it.evaluations;
+  for (const auto& it : its) {
+    c.evaluations += it.evaluations;
     if (it.warmup) continue;
     ++kept;
-    kept_evaluations += it.evaluations;
+    c.kept_evaluations += it.evaluations;
     if (!(it.standard_error > 0.0)) any_zero_error = true;
   }
   // σ_{k−1}²·N_{k−1}/N_k for kept iteration k (the first iteration has no predecessor: its own).
-  const auto& its = result.per_iteration;
   const auto predicted = [&](std::size_t k) {
     const IterationEstimate& p = its[k > 0 ? k - 1 : k];
     return p.standard_error * p.standard_error * static_cast<double>(p.evaluations) /
@@ -57,41 +69,56 @@ void combine_iterations(AdaptiveResult& result, IterationWeighting weighting) {
     swi += w * it.value;
     sw2v += w * w * var;
   }
-  Estimate& e = result.estimate;
-  e.evaluations = evaluations;
-  e.samples = kept_evaluations;
-  if (kept == 0 || !(sw > 0.0)) {
-    e.value = std::numeric_limits<double>::quiet_NaN();
-    e.standard_error = std::numeric_limits<double>::infinity();
-    result.chi2_dof = std::numeric_limits<double>::quiet_NaN();
-    result.chi2_q = std::numeric_limits<double>::quiet_NaN();
-    result.suspect = true;
-    return;
-  }
-  e.value = swi / sw;
-  e.standard_error = by_own_variance ? std::sqrt(1.0 / sw) : std::sqrt(sw2v) / sw;
+  if (kept == 0 || !(sw > 0.0)) return c;
+  c.value = swi / sw;
+  c.standard_error = by_own_variance ? std::sqrt(1.0 / sw) : std::sqrt(sw2v) / sw;
+  c.degrees_of_freedom = kept - 1;
+  c.suspect = false;
+  if (kept < 2) return c;  // χ² has no degree of freedom
   // Rounding noise is not disagreement: a sum of n terms of one sign is off by at most about
   // n·2⁻⁵³ of its value, and that bound (n = the iteration's evaluations, at least 100) is
   // added to each variance so an integrand integrated exactly is not flagged.
   double chi2 = 0.0;
-  for (const auto& it : result.per_iteration) {
+  for (const auto& it : its) {
     if (it.warmup) continue;
-    const double d = it.value - e.value;
-    const double rounding = static_cast<double>(std::max<std::uint64_t>(it.evaluations, 100)) * 0x1p-53 * std::abs(e.value);
+    const double d = it.value - c.value;
+    const double rounding = static_cast<double>(std::max<std::uint64_t>(it.evaluations, 100)) * 0x1p-53 * std::abs(c.value);
     const double var = it.standard_error * it.standard_error + rounding * rounding;
     if (var > 0.0) chi2 += d * d / var;
     else if (d != 0.0) chi2 = std::numeric_limits<double>::infinity();
   }
-  result.chi2_dof = kept > 1 ? chi2 / (kept - 1) : 0.0;
-  if (kept < 2) result.chi2_q = 1.0;
-  else if (std::isnan(chi2)) result.chi2_q = std::numeric_limits<double>::quiet_NaN();
-  else result.chi2_q = std::isinf(chi2) ? 0.0 : chi_square_survival(chi2, kept - 1);
-  result.suspect = !(result.chi2_dof < chi2_dof_warning);
+  c.chi2_dof = chi2 / (kept - 1);
+  if (std::isnan(chi2)) c.chi2_q = nan;
+  else c.chi2_q = std::isinf(chi2) ? 0.0 : chi_square_survival(chi2, kept - 1);
+  c.suspect = !(c.chi2_dof < chi2_dof_warning);
   // Birge ratio (the Particle Data Group's scale factor): when the iterations scatter more
   // than their error bars allow (χ²/dof > 1), the σ_k are taken to be underestimated by a
   // common factor, which √(χ²/dof) estimates, and σ̄ is scaled by it. Never scaled down.
-  if (result.chi2_dof > 1.0 && std::isfinite(result.chi2_dof))
-    e.standard_error *= std::sqrt(result.chi2_dof);
+  if (c.chi2_dof > 1.0 && std::isfinite(c.chi2_dof)) c.standard_error *= std::sqrt(c.chi2_dof);
+  return c;
+}
+
+}  // namespace
+
+void combine_iterations(AdaptiveResult& result, IterationWeighting weighting) {
+  const std::span<const IterationEstimate> its(result.per_iteration);
+  const Combination all = combine(its, weighting);
+  Estimate& e = result.estimate;
+  e.evaluations = all.evaluations;
+  e.samples = all.kept_evaluations;
+  e.value = all.value;
+  e.standard_error = all.standard_error;
+  result.chi2_dof = all.chi2_dof;
+  result.chi2_q = all.chi2_q;
+  result.chi2_degrees_of_freedom = all.degrees_of_freedom;
+  result.suspect = all.suspect;
+  result.summary.clear();
+  for (std::size_t k = 0; k < its.size(); ++k) {
+    if (its[k].warmup) continue;
+    const Combination so_far = k + 1 == its.size() ? all : combine(its.first(k + 1), weighting);
+    result.summary.push_back({k, its[k].value, its[k].standard_error, its[k].evaluations, so_far.value,
+                              so_far.standard_error, so_far.degrees_of_freedom, so_far.chi2_dof, so_far.chi2_q});
+  }
 }
 
 }  // namespace ruleta::mc

@@ -11,7 +11,8 @@
 // underestimated where the grid cannot fit the integrand (discontinuities, narrow peaks) — and
 // the result is flagged `suspect`. For χ²/dof > 1 the reported σ̄ is multiplied by √(χ²/dof)
 // (the Birge ratio: the external scatter of the iterations, where it exceeds their internal
-// error bars).
+// error bars). With one kept iteration χ² has no degree of freedom and is undefined:
+// chi2_degrees_of_freedom = 0, chi2_dof and chi2_q are NaN, and the result is not suspect.
 //
 // Weights from estimated variances are only as good as those estimates (Cochran 1954, "The
 // combination of estimates from different experiments"). When σ_k² rests on few effective
@@ -22,7 +23,7 @@
 // by the variance *predicted before* it ran, σ_{k−1}²·N_{k−1}/N_k from the iteration before it
 // (warm-up included) — a weight independent of its own samples — and the others by 1/σ_k²
 // (also an iteration whose predecessor is a kept iteration on another lattice).
-// σ̄² = Σ w_k² σ_k² / (Σ w_k)² then.
+// σ̄² = Σ w_k² σ_k² / (Σ w_k)² then. What it buys: docs/adaptive.md, "Policies".
 #pragma once
 
 #include <cstdint>
@@ -58,16 +59,35 @@ struct IterationEstimate {
   double plain_variance = 0.0;
 };
 
+// One kept iteration and the combination of the kept iterations up to and including it — the
+// line Lepage's `vegas` prints per iteration in summary(). The last entry's combination is the
+// result's estimate, chi2_dof and chi2_q.
+struct IterationSummary {
+  std::size_t iteration = 0;  // its index in AdaptiveResult::per_iteration (warm-ups counted)
+  double value = 0.0, standard_error = 0.0;  // the iteration's own I_k ± σ_k
+  std::uint64_t evaluations = 0;             // the iteration's own N_k
+  // The weighted average of the kept iterations so far and its error (Birge ratio included).
+  double average = 0.0, average_error = 0.0;
+  // χ² of the kept iterations so far about their average: kept − 1 degrees of freedom; with
+  // 0 (the first kept iteration) χ²/dof and Q are undefined, NaN.
+  int chi2_degrees_of_freedom = 0;
+  double chi2_dof = std::numeric_limits<double>::quiet_NaN();
+  double chi2_q = std::numeric_limits<double>::quiet_NaN();
+};
+
 struct AdaptiveResult {
   Estimate estimate;
-  // χ²/dof of the kept iterations about their combined value; 0 with one kept iteration
-  // (no degrees of freedom), NaN when not applicable (MISER).
-  double chi2_dof = 0.0;
+  // χ²/dof of the kept iterations about their combined value; NaN when undefined:
+  // chi2_degrees_of_freedom = 0 (one kept iteration — also after the uniform fallback — or MISER).
+  double chi2_dof = std::numeric_limits<double>::quiet_NaN();
   // Q = P(χ²_{K−1} ≥ χ²): how often K honest iterations scatter at least this much (Lepage's
   // vegas reports it as Q). The χ²/dof ≥ 2 flag is Q ≤ e⁻² = 0.135 at K = 3 and Q ≤ 0.046 at
-  // K = 5, so a flagged run with Q near 0.1 may be honest; Q below 10⁻³ is not chance. 1 with one
-  // kept iteration, NaN when not applicable (MISER).
-  double chi2_q = 1.0;
+  // K = 5, so a flagged run with Q near 0.1 may be honest; Q below 10⁻³ is not chance. NaN when
+  // chi2_degrees_of_freedom = 0.
+  double chi2_q = std::numeric_limits<double>::quiet_NaN();
+  // Degrees of freedom of χ²: kept iterations − 1. 0: χ² is undefined, and chi2_dof, chi2_q
+  // are NaN — no agreement between iterations was tested.
+  int chi2_degrees_of_freedom = 0;
   int iterations = 0;          // iterations run, warm-up included
   int warmup_iterations = 0;   // of which the schedule's warm-up (discarded). With uniform_fallback the
                                // adapted iterations after them are discarded too: only the last counts.
@@ -75,7 +95,8 @@ struct AdaptiveResult {
   // VEGAS+: adaptation did not beat plain Monte Carlo with confidence, so the last iteration
   // is uniform stratified sampling and the adapted ones before it are discarded (vegas_fallback.h).
   bool uniform_fallback = false;
-  std::vector<IterationEstimate> per_iteration;
+  std::vector<IterationEstimate> per_iteration;  // every iteration run, warm-ups included
+  std::vector<IterationSummary> summary;         // the kept ones, with the running combination
 };
 
 // How the kept iterations are combined into one estimate.
@@ -94,7 +115,8 @@ enum class IterationWeighting {
   evaluations,
 };
 
-// Combines `iterations` (warm-up entries skipped) into result.estimate / chi2_dof / suspect.
+// Combines result.per_iteration (warm-up entries skipped) into result.estimate, chi2_dof,
+// chi2_q, chi2_degrees_of_freedom and suspect, and fills result.summary.
 void combine_iterations(AdaptiveResult& result, IterationWeighting weighting);
 
 }  // namespace ruleta::mc

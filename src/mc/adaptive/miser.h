@@ -243,7 +243,8 @@ Result recurse(F& f, const Config& c, std::vector<double> lo, std::vector<double
 
 }  // namespace miser_detail
 
-// MISER estimate of ∫_box f. The result has one "iteration"; chi2_dof and chi2_q are NaN (no iterations).
+// MISER estimate of ∫_box f. The result has one "iteration" (and one summary row); χ² is
+// undefined: chi2_degrees_of_freedom = 0, chi2_dof and chi2_q NaN.
 template <AnyIntegrand F>
 AdaptiveResult miser(F&& f, const Box& box, const MiserOptions& opt) {
   const std::size_t d = box.dim();
@@ -287,9 +288,8 @@ AdaptiveResult miser(F&& f, const Box& box, const MiserOptions& opt) {
   AdaptiveResult result;
   result.estimate = Estimate{r.value, std::sqrt(r.variance), r.samples, r.evaluations, clock.seconds()};
   result.iterations = 1;
-  result.chi2_dof = std::numeric_limits<double>::quiet_NaN();
-  result.chi2_q = std::numeric_limits<double>::quiet_NaN();
   result.per_iteration.push_back({r.value, std::sqrt(r.variance), r.evaluations, false});
+  result.summary.push_back({0, r.value, std::sqrt(r.variance), r.evaluations, r.value, std::sqrt(r.variance)});
   return result;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "mc/adaptive/miser.h"
 #include "mc/adaptive/vegas.h"
 #include "vegas_test_support.h"
 
@@ -88,9 +89,101 @@ TEST(AdaptiveResult, CombinesIterationsAndFlagsDisagreement) {
   combine_iterations(r, IterationWeighting::inverse_variance);
   EXPECT_NEAR(r.chi2_dof, 1.0, 1e-12);
   EXPECT_NEAR(r.chi2_q, std::exp(-1.0), 1e-12);
+  EXPECT_EQ(r.chi2_degrees_of_freedom, 2);
+  // One kept iteration: χ² has no degree of freedom, so it is undefined, and not a warning.
   r.per_iteration = {{1.0, 1.0, 10, false}};
   combine_iterations(r, IterationWeighting::inverse_variance);
-  EXPECT_EQ(r.chi2_q, 1.0);  // one kept iteration: nothing to disagree
+  EXPECT_EQ(r.chi2_degrees_of_freedom, 0);
+  EXPECT_TRUE(std::isnan(r.chi2_dof));
+  EXPECT_TRUE(std::isnan(r.chi2_q));
+  EXPECT_FALSE(r.suspect);
+  EXPECT_EQ(r.estimate.value, 1.0);
+  EXPECT_EQ(r.estimate.standard_error, 1.0);
+}
+
+// The summary: per kept iteration its own I_k ± σ_k and N_k, and the combination of the kept
+// iterations up to it (Lepage's summary()). Hand-made: a warm-up, then 1 ± 1, 2 ± 2, 3 ± 1.
+TEST(AdaptiveResult, SummaryCarriesTheRunningCombination) {
+  AdaptiveResult r;
+  r.per_iteration = {{5.0, 1.0, 10, true}, {1.0, 1.0, 10, false}, {2.0, 2.0, 10, false}, {3.0, 1.0, 20, false}};
+  combine_iterations(r, IterationWeighting::inverse_variance);
+  ASSERT_EQ(r.summary.size(), 3u);
+  const IterationSummary &first = r.summary[0], &second = r.summary[1], &third = r.summary[2];
+  EXPECT_EQ(first.iteration, 1u);
+  EXPECT_EQ(second.iteration, 2u);
+  EXPECT_EQ(third.iteration, 3u);
+  EXPECT_EQ(third.value, 3.0);
+  EXPECT_EQ(third.standard_error, 1.0);
+  EXPECT_EQ(third.evaluations, 20u);
+  // The first kept iteration alone: its own value, χ² undefined.
+  EXPECT_EQ(first.average, 1.0);
+  EXPECT_EQ(first.average_error, 1.0);
+  EXPECT_EQ(first.chi2_degrees_of_freedom, 0);
+  EXPECT_TRUE(std::isnan(first.chi2_dof));
+  EXPECT_TRUE(std::isnan(first.chi2_q));
+  // Two: w = 1, ¼, Ī = 1.2, σ̄ = 1/√1.25, χ² = 0.2 on 1 dof, Q = P(|Z| ≥ √0.2).
+  EXPECT_DOUBLE_EQ(second.average, 1.2);
+  EXPECT_DOUBLE_EQ(second.average_error, 1.0 / std::sqrt(1.25));
+  EXPECT_EQ(second.chi2_degrees_of_freedom, 1);
+  EXPECT_NEAR(second.chi2_dof, 0.2, 1e-12);
+  EXPECT_NEAR(second.chi2_q, std::erfc(std::sqrt(0.1)), 1e-12);
+  // Three: w = 1, ¼, 1, Ī = 4.5/2.25 = 2, σ̄ = 2/3, χ² = 1 + 0 + 1 = 2 on 2 dof, Q = e⁻¹; the
+  // result's own figures.
+  EXPECT_DOUBLE_EQ(third.average, 2.0);
+  EXPECT_DOUBLE_EQ(third.average_error, 2.0 / 3.0);
+  EXPECT_EQ(third.chi2_degrees_of_freedom, 2);
+  EXPECT_NEAR(third.chi2_dof, 1.0, 1e-12);
+  EXPECT_NEAR(third.chi2_q, std::exp(-1.0), 1e-12);
+  EXPECT_EQ(third.average, r.estimate.value);
+  EXPECT_EQ(third.average_error, r.estimate.standard_error);
+  EXPECT_EQ(third.chi2_dof, r.chi2_dof);
+  EXPECT_EQ(third.chi2_q, r.chi2_q);
+  // The Birge ratio applies to the running error too: 1 and 9 (σ = 1) give χ² = 32 on 1 dof.
+  r.per_iteration = {{1.0, 1.0, 10, false}, {9.0, 1.0, 10, false}};
+  combine_iterations(r, IterationWeighting::inverse_variance);
+  ASSERT_EQ(r.summary.size(), 2u);
+  EXPECT_EQ(r.summary[0].iteration, 0u);
+  EXPECT_NEAR(r.summary[1].average_error, std::sqrt(0.5) * std::sqrt(32.0), 1e-12);
+}
+
+// A VEGAS+ run's summary: one row per kept iteration, its own figures those of per_iteration,
+// the last row the result. With the uniform fallback one iteration is kept and χ² is undefined;
+// MISER has one row and no χ². (Deterministic: fixed seeds.)
+TEST(AdaptiveResult, VegasAndMiserRunsCarryTheSummary) {
+  const auto run = vegas(PeakedProduct{}, Box(3), small(5));
+  ASSERT_EQ(run.summary.size(), static_cast<std::size_t>(run.iterations - run.warmup_iterations));
+  for (std::size_t j = 0; j < run.summary.size(); ++j) {
+    const IterationSummary& row = run.summary[j];
+    ASSERT_LT(row.iteration, run.per_iteration.size());
+    EXPECT_FALSE(run.per_iteration[row.iteration].warmup);
+    EXPECT_EQ(row.value, run.per_iteration[row.iteration].value);
+    EXPECT_EQ(row.standard_error, run.per_iteration[row.iteration].standard_error);
+    EXPECT_EQ(row.evaluations, run.per_iteration[row.iteration].evaluations);
+    EXPECT_EQ(row.chi2_degrees_of_freedom, static_cast<int>(j));
+  }
+  EXPECT_EQ(run.summary.back().average, run.estimate.value);
+  EXPECT_EQ(run.summary.back().average_error, run.estimate.standard_error);
+  EXPECT_EQ(run.summary.back().chi2_q, run.chi2_q);
+  EXPECT_EQ(run.chi2_degrees_of_freedom, 2);
+
+  VegasOptions peaks = small(11, 10000);
+  const auto fell_back = vegas(DiagonalRidge{}, Box(8), peaks);
+  ASSERT_TRUE(fell_back.uniform_fallback);
+  ASSERT_EQ(fell_back.summary.size(), 1u);
+  EXPECT_EQ(fell_back.summary[0].iteration, fell_back.per_iteration.size() - 1);
+  EXPECT_EQ(fell_back.chi2_degrees_of_freedom, 0);
+  EXPECT_TRUE(std::isnan(fell_back.chi2_dof));
+  EXPECT_TRUE(std::isnan(fell_back.chi2_q));
+  EXPECT_FALSE(fell_back.suspect);
+
+  MiserOptions m;
+  m.evaluations = 20000;
+  m.threads = 1;
+  const auto miser_run = miser(PeakedProduct{}, Box(3), m);
+  ASSERT_EQ(miser_run.summary.size(), 1u);
+  EXPECT_EQ(miser_run.summary[0].average, miser_run.estimate.value);
+  EXPECT_EQ(miser_run.chi2_degrees_of_freedom, 0);
+  EXPECT_TRUE(std::isnan(miser_run.chi2_dof));
 }
 
 // The automatic weighting on hand-made iterations: 1/σ_k² while every kept σ_k² has at least

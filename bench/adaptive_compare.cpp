@@ -1,18 +1,21 @@
-// adaptive_compare: the results table of docs/adaptive.md — Ruleta's VEGAS+ and MISER against
-// GSL's gsl_monte_vegas, gsl_monte_miser and gsl_monte_plain at equal integrand evaluations.
+// adaptive_compare: the results tables of docs/adaptive.md — Ruleta's VEGAS+ and MISER against
+// GSL's gsl_monte_vegas, gsl_monte_miser and gsl_monte_plain at equal integrand evaluations —
+// and, with --policies, what each VEGAS+ policy buys (adaptive_policies.h).
 //
 //   build/bench/adaptive_compare [--seeds 20] [--dims 2,4,8] [--evals 1e4,1e5,1e6]
 //                                [--families all|name,name] [--plot docs/adaptive_error.png]
+//                                [--results bench/results/adaptive_compare.md]
+//   build/bench/adaptive_compare --policies all|name,name [--results bench/results/adaptive_policies.md]
 //
 // For every integrand of bench/genz.h, dimension d and budget N it runs each method with
 // `seeds` independent seeds (single-threaded, so times compare per core) and prints
 //   median |error|, coverage = fraction of runs with |error| < 2σ̂ (VEGAS: among runs whose
-//   χ²/dof < 2; the flagged runs are counted apart), median time and evaluations per second.
-// GSL runs with its default parameters; its VEGAS gets N/5 calls per call of
-// gsl_monte_vegas_integrate (it runs its default 5 iterations of that many calls), and every
-// method's evaluations are counted by a wrapper (the table reports them).
+//   χ²/dof < 2; the flagged runs are counted apart), median time and evaluations per second,
+// one row per cell (to --results FILE when given, else stdout), then the summary tables
+// (stdout, and FILE).
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -22,174 +25,15 @@
 #include <string>
 #include <vector>
 
+#include "adaptive_policies.h"
+#include "adaptive_runs.h"
 #include "genz.h"
-#include "mc/adaptive/miser.h"
-#include "mc/adaptive/vegas.h"
-#include "mc/parallel.h"
 #include "png_plot.h"
 
-#ifdef RULETA_HAVE_GSL
-#include <gsl/gsl_monte_miser.h>
-#include <gsl/gsl_monte_plain.h>
-#include <gsl/gsl_monte_vegas.h>
-#include <gsl/gsl_rng.h>
-#endif
-
 using namespace ruleta;
-using bench::TestFamily;
-using bench::TestFunction;
+using namespace ruleta::bench;
 
 namespace {
-
-struct Run {
-  double error, sigma, seconds;
-  std::uint64_t evaluations;
-  bool flagged;
-};
-
-struct Summary {
-  double median_error = 0, median_sigma = 0, coverage = 0, median_seconds = 0, evals_per_second = 0;
-  int flagged = 0, kept = 0, covered = 0;
-  int covered_all = 0;   // runs within 2σ̂, flagged ones included (their σ̂ carries the Birge ratio)
-  double sum_z2 = 0;  // Σ (error/σ̂)² over the kept runs
-  std::uint64_t evaluations = 0;
-};
-
-// P(X/n < 0.9) for X ~ Binomial(n, p): the chance that a cell of n honest runs, each covered
-// with probability p, shows coverage below 90 %.
-double chance_below_90(int n, double p) {
-  double total = 0;
-  for (int k = 0; k <= n; ++k) {
-    if (!(static_cast<double>(k) < 0.9 * n)) break;
-    total += std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) + k * std::log(p) +
-                      (n - k) * std::log1p(-p));
-  }
-  return total;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-Summary summarise(const std::vector<Run>& runs) {
-  Summary s;
-  std::vector<double> err, sec, sig;
-  int covered = 0;
-  double evals = 0, time = 0;
-  for (const Run& r : runs) {
-    err.push_back(r.error);
-    sec.push_back(r.seconds);
-    sig.push_back(r.sigma);
-    evals += static_cast<double>(r.evaluations);
-    time += r.seconds;
-    if (std::abs(r.error) < 2.0 * r.sigma) ++s.covered_all;
-    if (r.flagged) {
-      ++s.flagged;
-      continue;
-    }
-    ++s.kept;
-    if (std::abs(r.error) < 2.0 * r.sigma) ++covered;
-    s.sum_z2 += r.sigma > 0 ? (r.error / r.sigma) * (r.error / r.sigma) : std::numeric_limits<double>::infinity();
-  }
-  for (double& e : err) e = std::abs(e);
-  s.median_error = median(err);
-  s.median_seconds = median(sec);
-  s.median_sigma = median(sig);
-  s.covered = covered;
-  s.coverage = s.kept > 0 ? static_cast<double>(covered) / s.kept : std::nan("");
-  s.evals_per_second = time > 0 ? evals / time : 0;
-  s.evaluations = static_cast<std::uint64_t>(evals / static_cast<double>(runs.size()));
-  return s;
-}
-
-#ifdef RULETA_HAVE_GSL
-struct GslContext {
-  const TestFunction* f;
-  std::uint64_t count = 0;
-};
-double gsl_integrand(double* x, size_t dim, void* p) {
-  auto* c = static_cast<GslContext*>(p);
-  ++c->count;
-  return (*c->f)(std::span<const double>(x, dim));
-}
-
-enum class GslMethod { vegas, miser, plain };
-
-Run run_gsl(GslMethod m, const TestFunction& f, std::uint64_t n, std::uint64_t seed) {
-  const std::size_t d = f.dim();
-  std::vector<double> lo(d, 0.0), hi(d, 1.0);
-  GslContext ctx{&f};
-  gsl_monte_function g{&gsl_integrand, d, &ctx};
-  gsl_rng* r = gsl_rng_alloc(gsl_rng_mt19937);
-  gsl_rng_set(r, static_cast<unsigned long>(seed));
-  double value = 0, err = 0;
-  bool flagged = false;
-  mc::Stopwatch clock;
-  if (m == GslMethod::vegas) {
-    gsl_monte_vegas_state* s = gsl_monte_vegas_alloc(d);
-    gsl_monte_vegas_params params;
-    gsl_monte_vegas_params_get(s, &params);
-    gsl_monte_vegas_integrate(&g, lo.data(), hi.data(), d, n / params.iterations, r, s, &value, &err);
-    flagged = !(gsl_monte_vegas_chisq(s) < 2.0);
-    gsl_monte_vegas_free(s);
-  } else if (m == GslMethod::miser) {
-    gsl_monte_miser_state* s = gsl_monte_miser_alloc(d);
-    gsl_monte_miser_integrate(&g, lo.data(), hi.data(), d, n, r, s, &value, &err);
-    gsl_monte_miser_free(s);
-  } else {
-    gsl_monte_plain_state* s = gsl_monte_plain_alloc(d);
-    gsl_monte_plain_integrate(&g, lo.data(), hi.data(), d, n, r, s, &value, &err);
-    gsl_monte_plain_free(s);
-  }
-  const double seconds = clock.seconds();
-  gsl_rng_free(r);
-  return {value - f.exact(), err, seconds, ctx.count, flagged};
-}
-#endif
-
-// Ruleta's VEGAS options for the run (defaults unless --alpha/--beta/... override them).
-mc::VegasOptions vegas_options;
-// --dump FILE: Ruleta VEGAS's per-iteration estimates of every run (to study combination rules).
-std::FILE* iteration_dump = nullptr;
-
-Run run_vegas(const TestFunction& f, std::uint64_t n, std::uint64_t seed) {
-  mc::VegasOptions o = vegas_options;
-  o.evaluations = n;
-  o.seed = seed;
-  o.threads = 1;
-  const mc::Box box(f.dim());
-  const auto r = mc::vegas(f, box, o);
-  if (iteration_dump) {
-    // One line per run: integrand, d, N, seed, exact, then per iteration: value σ evaluations
-    // warm-up hypercubes Ĝ (the Neyman gain measured after it) ν (Satterthwaite dof of σ²)
-    // V_plain (plain Monte Carlo's variance per evaluation, estimated from its points); then
-    // "R", the combined value and σ̂, and whether the run was flagged and fell back (0/1).
-    std::fprintf(iteration_dump, "%s %zu %llu %llu %.17g", f.name().c_str(), f.dim(),
-                 static_cast<unsigned long long>(n), static_cast<unsigned long long>(seed), f.exact());
-    for (const auto& it : r.per_iteration)
-      std::fprintf(iteration_dump, " %.17g %.17g %llu %d %llu %.6g %.6g %.6g", it.value, it.standard_error,
-                   static_cast<unsigned long long>(it.evaluations), it.warmup ? 1 : 0,
-                   static_cast<unsigned long long>(it.hypercubes), it.neyman_gain, it.variance_dof,
-                   it.plain_variance);
-    std::fprintf(iteration_dump, " R %.17g %.17g %d %d\n", r.estimate.value, r.estimate.standard_error,
-                 r.suspect ? 1 : 0, r.uniform_fallback ? 1 : 0);
-  }
-  return {r.estimate.value - f.exact(), r.estimate.standard_error, r.estimate.seconds,
-          r.estimate.evaluations, r.suspect};
-}
-
-Run run_miser(const TestFunction& f, std::uint64_t n, std::uint64_t seed) {
-  mc::MiserOptions o;
-  o.evaluations = n;
-  o.seed = seed;
-  o.threads = 1;
-  const mc::Box box(f.dim());
-  const auto r = mc::miser(f, box, o);
-  return {r.estimate.value - f.exact(), r.estimate.standard_error, r.estimate.seconds,
-          r.estimate.evaluations, false};
-}
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -203,6 +47,20 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
+// printf to stdout and, when open, to the results file.
+std::FILE* results = nullptr;
+void both(const char* format, ...) {
+  std::va_list args;
+  va_start(args, format);
+  std::vprintf(format, args);
+  va_end(args);
+  if (results) {
+    va_start(args, format);
+    std::vfprintf(results, format, args);
+    va_end(args);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -210,9 +68,13 @@ int main(int argc, char** argv) {
   std::uint64_t first_seed = 1000;  // --first-seed: seeds first_seed … first_seed + seeds − 1
   std::vector<std::size_t> dims = {2, 4, 8};
   std::vector<std::uint64_t> budgets = {10000, 100000, 1000000};
-  std::vector<TestFamily> families(std::begin(bench::all_test_families), std::end(bench::all_test_families));
+  std::vector<TestFamily> families(std::begin(all_test_families), std::end(all_test_families));
   std::string plot_path;
   std::string only;
+  std::string policies;   // --policies: names, or "all"
+  std::string results_path;
+  std::FILE* iteration_dump = nullptr;  // --dump FILE: per-iteration estimates of every VEGAS+ run
+  mc::VegasOptions vegas_options;       // Ruleta VEGAS+ (defaults unless --alpha/--beta/... override them)
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -235,11 +97,13 @@ int main(int argc, char** argv) {
       if (v != "all") {
         families.clear();
         for (const auto& s : split(v))
-          for (TestFamily f : bench::all_test_families)
-            if (s == bench::family_name(f)) families.push_back(f);
+          for (TestFamily f : all_test_families)
+            if (s == family_name(f)) families.push_back(f);
       }
     } else if (a == "--plot") plot_path = next();
     else if (a == "--methods") only = next();
+    else if (a == "--policies") policies = next();
+    else if (a == "--results") results_path = next();
     else if (a == "--alpha") vegas_options.alpha = std::stod(next());
     else if (a == "--beta") vegas_options.beta = std::stod(next());
     else if (a == "--iterations") vegas_options.iterations = std::atoi(next().c_str());
@@ -271,18 +135,40 @@ int main(int argc, char** argv) {
     } else if (a == "--antithetic") vegas_options.antithetic = std::atoi(next().c_str()) != 0;
     else {
       std::fprintf(stderr, "usage: adaptive_compare [--seeds N] [--first-seed S] [--dims 2,4,8] [--evals 1e4,1e5,1e6] "
-                           "[--families all|a,b] [--methods a,b] [--plot out.png]\n"
+                           "[--families all|a,b] [--methods a,b] [--plot out.png] [--results out.md]\n"
+                           "       [--policies all|a,b]  (VEGAS+ with and without each policy)\n"
                            "       [--alpha A] [--beta B] [--iterations K] [--warmup W] [--increments N] [--nu NU] [--gain G]\n"
                            "       [--warmup-share S] [--growth G] [--defensive L] [--fallback 0|1] [--weighting automatic|inverse_variance|predicted_variance|evaluations] [--antithetic 0|1] [--dump FILE]  (Ruleta VEGAS)\n");
       return 2;
     }
   }
 
+  if (!results_path.empty()) {
+    results = std::fopen(results_path.c_str(), "w");
+    if (!results) {
+      std::fprintf(stderr, "adaptive_compare: cannot write %s\n", results_path.c_str());
+      return 2;
+    }
+  }
+  std::string command = "build/bench/adaptive_compare";
+  for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+  if (results) std::fprintf(results, "Written by `%s`.\n\n", command.c_str());
+  if (!policies.empty()) {
+    std::printf("# VEGAS+ with and without each policy, %d seeds per cell (seeds %llu …)\n", seeds,
+                static_cast<unsigned long long>(first_seed));
+    compare_policies(policies == "all" ? std::vector<std::string>{} : split(policies), families, dims, budgets, seeds,
+                     first_seed, vegas_options, results);
+    if (results) std::fclose(results);
+    return 0;
+  }
+
   struct Method {
     std::string name;
     std::function<Run(const TestFunction&, std::uint64_t, std::uint64_t)> run;
   };
-  std::vector<Method> methods = {{"ruleta vegas", run_vegas}, {"ruleta miser", run_miser}};
+  std::vector<Method> methods = {
+      {"ruleta vegas", [&](auto& f, auto n, auto s) { return run_vegas(f, n, s, vegas_options, iteration_dump); }},
+      {"ruleta miser", run_miser}};
 #ifdef RULETA_HAVE_GSL
   methods.push_back({"gsl vegas", [](auto& f, auto n, auto s) { return run_gsl(GslMethod::vegas, f, n, s); }});
   methods.push_back({"gsl miser", [](auto& f, auto n, auto s) { return run_gsl(GslMethod::miser, f, n, s); }});
@@ -296,12 +182,13 @@ int main(int argc, char** argv) {
         if (m.name == name) keep.push_back(m);
     methods = keep;
   }
-  std::printf("# %d seeds per cell; error = median |I_hat - I|; cov = fraction of runs with |error| < 2 sigma_hat\n"
+  std::FILE* rows = results ? results : stdout;
+  std::fprintf(rows, "# %d seeds per cell; error = median |I_hat - I|; cov = fraction of runs with |error| < 2 sigma_hat\n"
               "# among runs not flagged (chi2/dof >= 2, VEGAS only; flagged count in parentheses);\n"
               "# cov, all runs = the same fraction with the flagged runs included\n",
               seeds);
-  std::printf("| integrand | d | N | method | median abs error | median sigma | cov (flagged) | cov, all runs | median time [ms] | Meval/s |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  std::fprintf(rows, "| integrand | d | N | method | median abs error | median sigma | cov (flagged) | cov, all runs | median time [ms] | Meval/s |\n");
+  std::fprintf(rows, "|---|---|---|---|---|---|---|---|---|---|\n");
   std::map<std::string, std::vector<std::pair<double, double>>> curves;  // method/family → (N, err)
   std::map<std::string, Summary> cells;  // "family|d|N|method"
   auto key = [](const std::string& fam, std::size_t d, std::uint64_t n, const std::string& m) {
@@ -315,11 +202,11 @@ int main(int argc, char** argv) {
           std::vector<Run> runs;
           for (int s = 0; s < seeds; ++s) runs.push_back(m.run(f, n, first_seed + static_cast<std::uint64_t>(s)));
           const Summary sm = summarise(runs);
-          std::printf("| %s | %zu | %.0e | %s | %.3e | %.3e | %.2f (%d) | %.2f | %.2f | %.1f |\n", f.name().c_str(), d,
+          std::fprintf(rows, "| %s | %zu | %.0e | %s | %.3e | %.3e | %.2f (%d) | %.2f | %.2f | %.1f |\n", f.name().c_str(), d,
                       static_cast<double>(n), m.name.c_str(), sm.median_error, sm.median_sigma, sm.coverage, sm.flagged,
                       static_cast<double>(sm.covered_all) / std::max<std::size_t>(runs.size(), 1),
                       sm.median_seconds * 1e3, sm.evals_per_second / 1e6);
-          std::fflush(stdout);
+          std::fflush(rows);
           cells[key(f.name(), d, n, m.name)] = sm;
           curves[m.name + "|" + f.name() + "|" + std::to_string(d)].push_back(
               {static_cast<double>(n), sm.median_error / std::abs(f.exact())});
@@ -331,34 +218,34 @@ int main(int argc, char** argv) {
   auto has = [&](const std::string& k) { return cells.count(k) > 0; };
   for (const auto& [ours, theirs] : {std::pair<std::string, std::string>{"ruleta vegas", "gsl vegas"},
                                      std::pair<std::string, std::string>{"ruleta miser", "gsl miser"}}) {
-    std::printf("\n**%s: median |error| of Ruleta ÷ GSL** (≤ 1: Ruleta at least as accurate; bold where > 1)\n\n",
+    both("\n**%s: median |error| of Ruleta ÷ GSL** (≤ 1: Ruleta at least as accurate; bold where > 1)\n\n",
                 ours == "ruleta vegas" ? "VEGAS+" : "MISER");
-    std::printf("| d | N |");
-    for (TestFamily fam : families) std::printf(" %s |", bench::family_name(fam));
-    std::printf(" Genz ≤ GSL |\n|---|---|");
-    for (std::size_t i = 0; i <= families.size(); ++i) std::printf("---|");
-    std::printf("\n");
+    both("| d | N |");
+    for (TestFamily fam : families) both(" %s |", family_name(fam));
+    both(" Genz ≤ GSL |\n|---|---|");
+    for (std::size_t i = 0; i <= families.size(); ++i) both("---|");
+    both("\n");
     for (std::size_t d : dims)
       for (std::uint64_t n : budgets) {
-        std::printf("| %zu | %.0e |", d, static_cast<double>(n));
+        both("| %zu | %.0e |", d, static_cast<double>(n));
         int wins = 0, genz = 0;
         for (TestFamily fam : families) {
           const TestFunction f(fam, d);
           const std::string a = key(f.name(), d, n, ours), b = key(f.name(), d, n, theirs);
           if (!has(a) || !has(b)) {
-            std::printf(" – |");
+            both(" – |");
             continue;
           }
           const double r = cells[a].median_error / cells[b].median_error;
           const bool is_genz = fam != TestFamily::diagonal && fam != TestFamily::corners;
           genz += is_genz;
           wins += is_genz && r <= 1.0;
-          std::printf(r > 1.0 ? " **%.2f** |" : " %.2f |", r);
+          both(r > 1.0 ? " **%.2f** |" : " %.2f |", r);
         }
-        std::printf(" %d/%d |\n", wins, genz);
+        both(" %d/%d |\n", wins, genz);
       }
   }
-  std::printf("\n**Coverage below 90 %% (runs within 2σ̂ among unflagged runs):**\n\n");
+  both("\n**Coverage below 90 %% (runs within 2σ̂ among unflagged runs):**\n\n");
   for (const Method& m : methods) {
     std::string list;
     int misses = 0, total = 0;
@@ -379,12 +266,12 @@ int main(int argc, char** argv) {
             list += buf;
           }
         }
-    std::printf("- %s (%d of %d cells): %s\n", m.name.c_str(), misses, total, list.empty() ? "none" : list.c_str());
+    both("- %s (%d of %d cells): %s\n", m.name.c_str(), misses, total, list.empty() ? "none" : list.c_str());
   }
   // Calibration: are the misses above more than honest error bars would show by chance? With
   // Gaussian errors and exact σ a run is covered with probability 0.9545, so a cell of 20 runs
   // falls below 90 % with probability 0.062 — a few of 72 cells by chance alone.
-  std::printf("\n**Calibration of σ̂ (all cells pooled, unflagged runs):** pooled coverage, rms of z = error/σ̂ (1 for "
+  both("\n**Calibration of σ̂ (all cells pooled, unflagged runs):** pooled coverage, rms of z = error/σ̂ (1 for "
               "honest Gaussian errors), cells below 90 %% observed and expected by chance if every run were covered with "
               "probability 0.9545; and the pooled coverage of all runs, flagged ones included\n\n"
               "| method | runs | pooled coverage | rms z | cells < 90 %% | expected by chance | all runs: coverage |\n"
@@ -401,22 +288,22 @@ int main(int argc, char** argv) {
       expected += chance_below_90(sm.kept, 0.9545);
     }
     if (runs == 0) continue;
-    std::printf("| %s | %d | %.3f | %.2f | %d | %.1f | %.3f |\n", m.name.c_str(), runs, static_cast<double>(covered) / runs,
+    both("| %s | %d | %.3f | %.2f | %d | %.1f | %.3f |\n", m.name.c_str(), runs, static_cast<double>(covered) / runs,
                 std::sqrt(z2 / runs), below, expected, static_cast<double>(all_covered) / std::max(all_runs, 1));
   }
-  std::printf("\n| method |");
-  for (const Method& m : methods) std::printf(" %s |", m.name.c_str());
-  std::printf("\n|---|");
-  for (std::size_t i = 0; i < methods.size(); ++i) std::printf("---|");
-  std::printf("\n| median Meval/s |");
+  both("\n| method |");
+  for (const Method& m : methods) both(" %s |", m.name.c_str());
+  both("\n|---|");
+  for (std::size_t i = 0; i < methods.size(); ++i) both("---|");
+  both("\n| median Meval/s |");
   for (const Method& m : methods) {
     std::vector<double> rates;
     for (const auto& [k, sm] : cells)
       if (k.size() > m.name.size() && k.compare(k.size() - m.name.size(), m.name.size(), m.name) == 0)
         rates.push_back(sm.evals_per_second / 1e6);
-    std::printf(" %.1f |", rates.empty() ? 0.0 : median(rates));
+    both(" %.1f |", rates.empty() ? 0.0 : median(rates));
   }
-  std::printf("\n");
+  both("\n");
 
   if (!plot_path.empty()) {
     if (!bench::plot_error_curves(plot_path, curves)) {
@@ -425,5 +312,6 @@ int main(int argc, char** argv) {
     }
     std::printf("# plot written to %s\n", plot_path.c_str());
   }
+  if (results) std::fclose(results);
   return 0;
 }

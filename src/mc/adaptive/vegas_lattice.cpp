@@ -51,7 +51,7 @@ void VegasLattice::begin(int k, std::uint64_t samples, std::size_t group, std::u
   // A coarse iteration records each sample's cube on the next iteration's candidate lattices
   // that differ from its own (lattice_samples.h).
   recording_ = LatticeRecording{};
-  if (coarsen_ && k + 1 < o_.iterations && o_.beta > 0.0 && dim_ <= max_recorded_dim &&
+  if (o_.lattice_samples && coarsen_ && k + 1 < o_.iterations && o_.beta > 0.0 && dim_ <= max_recorded_dim &&
       samples <= max_lattice_samples) {
     const std::size_t next[2] = {plan_.strata[ku + 1], plan_.coarse_strata[ku + 1]};
     for (int r = 0; r < 2; ++r)

@@ -40,6 +40,9 @@ struct VegasOptions {
   // and wants the refinement. hold_gain = 0 or hold_cubes = 0: never hold.
   double hold_gain = 32.0;
   double hold_cubes = 8.0;
+  // Lattice samples (VEGAS+, lattice_samples.h): after a coarse iteration, a new lattice's cubes
+  // start from the variances of the samples that fell in them instead of the centre rule.
+  bool lattice_samples = true;
   // Antithetic pairs: each draw u in a hypercube is used twice, at y and at its reflection
   // through the hypercube's centre; the pair mean is the sample (Hammersley & Morton 1956).
   // For smooth f·J the pair cancels the linear term, so the in-cube variance falls from

@@ -15,7 +15,6 @@
 // (stdout, and FILE).
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -47,19 +46,8 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-// printf to stdout and, when open, to the results file.
+// --results FILE: the per-cell rows, then the summary tables printed to stdout too (print_to).
 std::FILE* results = nullptr;
-void both(const char* format, ...) {
-  std::va_list args;
-  va_start(args, format);
-  std::vprintf(format, args);
-  va_end(args);
-  if (results) {
-    va_start(args, format);
-    std::vfprintf(results, format, args);
-    va_end(args);
-  }
-}
 
 }  // namespace
 
@@ -218,34 +206,34 @@ int main(int argc, char** argv) {
   auto has = [&](const std::string& k) { return cells.count(k) > 0; };
   for (const auto& [ours, theirs] : {std::pair<std::string, std::string>{"ruleta vegas", "gsl vegas"},
                                      std::pair<std::string, std::string>{"ruleta miser", "gsl miser"}}) {
-    both("\n**%s: median |error| of Ruleta ÷ GSL** (≤ 1: Ruleta at least as accurate; bold where > 1)\n\n",
+    print_to(results, "\n**%s: median |error| of Ruleta ÷ GSL** (≤ 1: Ruleta at least as accurate; bold where > 1)\n\n",
                 ours == "ruleta vegas" ? "VEGAS+" : "MISER");
-    both("| d | N |");
-    for (TestFamily fam : families) both(" %s |", family_name(fam));
-    both(" Genz ≤ GSL |\n|---|---|");
-    for (std::size_t i = 0; i <= families.size(); ++i) both("---|");
-    both("\n");
+    print_to(results, "| d | N |");
+    for (TestFamily fam : families) print_to(results, " %s |", family_name(fam));
+    print_to(results, " Genz ≤ GSL |\n|---|---|");
+    for (std::size_t i = 0; i <= families.size(); ++i) print_to(results, "---|");
+    print_to(results, "\n");
     for (std::size_t d : dims)
       for (std::uint64_t n : budgets) {
-        both("| %zu | %.0e |", d, static_cast<double>(n));
+        print_to(results, "| %zu | %.0e |", d, static_cast<double>(n));
         int wins = 0, genz = 0;
         for (TestFamily fam : families) {
           const TestFunction f(fam, d);
           const std::string a = key(f.name(), d, n, ours), b = key(f.name(), d, n, theirs);
           if (!has(a) || !has(b)) {
-            both(" – |");
+            print_to(results, " – |");
             continue;
           }
           const double r = cells[a].median_error / cells[b].median_error;
           const bool is_genz = fam != TestFamily::diagonal && fam != TestFamily::corners;
           genz += is_genz;
           wins += is_genz && r <= 1.0;
-          both(r > 1.0 ? " **%.2f** |" : " %.2f |", r);
+          print_to(results, r > 1.0 ? " **%.2f** |" : " %.2f |", r);
         }
-        both(" %d/%d |\n", wins, genz);
+        print_to(results, " %d/%d |\n", wins, genz);
       }
   }
-  both("\n**Coverage below 90 %% (runs within 2σ̂ among unflagged runs):**\n\n");
+  print_to(results, "\n**Coverage below 90 %% (runs within 2σ̂ among unflagged runs):**\n\n");
   for (const Method& m : methods) {
     std::string list;
     int misses = 0, total = 0;
@@ -266,12 +254,12 @@ int main(int argc, char** argv) {
             list += buf;
           }
         }
-    both("- %s (%d of %d cells): %s\n", m.name.c_str(), misses, total, list.empty() ? "none" : list.c_str());
+    print_to(results, "- %s (%d of %d cells): %s\n", m.name.c_str(), misses, total, list.empty() ? "none" : list.c_str());
   }
   // Calibration: are the misses above more than honest error bars would show by chance? With
   // Gaussian errors and exact σ a run is covered with probability 0.9545, so a cell of 20 runs
   // falls below 90 % with probability 0.062 — a few of 72 cells by chance alone.
-  both("\n**Calibration of σ̂ (all cells pooled, unflagged runs):** pooled coverage, rms of z = error/σ̂ (1 for "
+  print_to(results, "\n**Calibration of σ̂ (all cells pooled, unflagged runs):** pooled coverage, rms of z = error/σ̂ (1 for "
               "honest Gaussian errors), cells below 90 %% observed and expected by chance if every run were covered with "
               "probability 0.9545; and the pooled coverage of all runs, flagged ones included\n\n"
               "| method | runs | pooled coverage | rms z | cells < 90 %% | expected by chance | all runs: coverage |\n"
@@ -288,22 +276,22 @@ int main(int argc, char** argv) {
       expected += chance_below_90(sm.kept, 0.9545);
     }
     if (runs == 0) continue;
-    both("| %s | %d | %.3f | %.2f | %d | %.1f | %.3f |\n", m.name.c_str(), runs, static_cast<double>(covered) / runs,
+    print_to(results, "| %s | %d | %.3f | %.2f | %d | %.1f | %.3f |\n", m.name.c_str(), runs, static_cast<double>(covered) / runs,
                 std::sqrt(z2 / runs), below, expected, static_cast<double>(all_covered) / std::max(all_runs, 1));
   }
-  both("\n| method |");
-  for (const Method& m : methods) both(" %s |", m.name.c_str());
-  both("\n|---|");
-  for (std::size_t i = 0; i < methods.size(); ++i) both("---|");
-  both("\n| median Meval/s |");
+  print_to(results, "\n| method |");
+  for (const Method& m : methods) print_to(results, " %s |", m.name.c_str());
+  print_to(results, "\n|---|");
+  for (std::size_t i = 0; i < methods.size(); ++i) print_to(results, "---|");
+  print_to(results, "\n| median Meval/s |");
   for (const Method& m : methods) {
     std::vector<double> rates;
     for (const auto& [k, sm] : cells)
       if (k.size() > m.name.size() && k.compare(k.size() - m.name.size(), m.name.size(), m.name) == 0)
         rates.push_back(sm.evals_per_second / 1e6);
-    both(" %.1f |", rates.empty() ? 0.0 : median(rates));
+    print_to(results, " %.1f |", rates.empty() ? 0.0 : median(rates));
   }
-  both("\n");
+  print_to(results, "\n");
 
   if (!plot_path.empty()) {
     if (!bench::plot_error_curves(plot_path, curves)) {

@@ -90,11 +90,7 @@ inline void compare_policies(const std::vector<std::string>& names, const std::v
       }
     }
   // The summary goes to stdout and `detail`, the changed cells after it to `detail`.
-  const auto print = [&](const char* format, auto... args) {
-    std::printf(format, args...);
-    if (detail) std::fprintf(detail, format, args...);
-  };
-  print("| policy | without it | cells changed | median error without ÷ with: geometric mean over changed cells | "
+  print_to(detail, "| policy | without it | cells changed | median error without ÷ with: geometric mean over changed cells | "
         "largest (cell) | smallest (cell) | cells > 1.1 / < 0.9 | coverage with / without | cells < 90 %% with / "
         "without | time without ÷ with |\n|---|---|---|---|---|---|---|---|---|---|\n");
   std::string rows = "\n| policy | integrand | d | N | error with | error without | without ÷ with | cov with | "
@@ -127,7 +123,7 @@ inline void compare_policies(const std::vector<std::string>& names, const std::v
       rows += row;
     }
     const auto ratio = [](int a, int b) { return b > 0 ? static_cast<double>(a) / b : std::nan(""); };
-    print("| %s | %s | %d of %zu | %.2f | %.2f (%s) | %.2f (%s) | %d / %d | %.3f / %.3f | %d / %d | %.2f |\n",
+    print_to(detail, "| %s | %s | %d of %zu | %.2f | %.2f (%s) | %.2f (%s) | %d / %d | %.3f / %.3f | %d / %d | %.2f |\n",
           chosen[i].name, chosen[i].without, changed, cells[i].size(), changed ? std::exp(log_sum / changed) : 1.0,
           changed ? best : 1.0, best_cell.c_str(), changed ? worst : 1.0, worst_cell.c_str(), better, worse,
           ratio(covered_with, kept_with), ratio(covered_without, kept_without), below_with, below_without,

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
@@ -28,6 +29,19 @@
 #endif
 
 namespace ruleta::bench {
+
+// printf to stdout and, when `also` is open, to it.
+[[gnu::format(printf, 2, 3)]] inline void print_to(std::FILE* also, const char* format, ...) {
+  std::va_list args;
+  va_start(args, format);
+  std::vprintf(format, args);
+  va_end(args);
+  if (also) {
+    va_start(args, format);
+    std::vfprintf(also, format, args);
+    va_end(args);
+  }
+}
 
 struct Run {
   double error, sigma, seconds;

@@ -103,17 +103,24 @@ class ChunkSampler {
   // Samples the chunk's cubes into their CubeStat with the numbers of RandomStream(seed,
   // stream); returns Σ w·f·g over its points.
   double run(std::uint64_t seed, std::uint64_t stream) {
-    if constexpr (Integrand<F>) {
-      if (recs_) sample_points<true>(seed, stream);
-      else sample_points<false>(seed, stream);
-    } else {
-      if (recs_) sample_blocks<true>(seed, stream);
-      else sample_blocks<false>(seed, stream);
-    }
+    if (s_.group == 2) run<2>(seed, stream);
+    else run<1>(seed, stream);
     return second_;
   }
 
  private:
+  // The evaluations per sample are a template parameter, so the loops know them.
+  template <std::size_t Group>
+  void run(std::uint64_t seed, std::uint64_t stream) {
+    if constexpr (Integrand<F>) {
+      if (recs_) sample_points<true, Group>(seed, stream);
+      else sample_points<false, Group>(seed, stream);
+    } else {
+      if (recs_) sample_blocks<true, Group>(seed, stream);
+      else sample_blocks<false, Group>(seed, stream);
+    }
+  }
+
   static constexpr std::size_t block_samples = 128;
 
   // The constants of the sampling loop, copied into the loop's frame: a local the loop's
@@ -121,20 +128,21 @@ class ChunkSampler {
   struct Loop {
     const Box* box;
     const VegasGrid* grid;
-    std::size_t d, group;
+    std::size_t d;
     double inv_strata, box_volume;
     std::uint64_t n_uniform;
     DefensiveRule defensive;
     bool train_grid;
   };
   Loop loop() const {
-    return {&s_.box, &s_.grid, d_, s_.group, inv_strata_, s_.box_volume, s_.n_uniform, s_.defensive, s_.train_grid};
+    return {&s_.box, &s_.grid, d_, inv_strata_, s_.box_volume, s_.n_uniform, s_.defensive, s_.train_grid};
   }
 
   double weight(std::uint64_t h) const { return cube_volume_ / static_cast<double>(count_[h] * s_.group); }
 
   // One sample of the current hypercube: a uniform y in it (x = grid(y), its bins and J·vol)
   // and, antithetic, the reflection 2c_h − y in the second slot.
+  template <std::size_t Group>
   static void draw(const Loop& k, RandomStream& rng, const double* corner, double* x, std::uint32_t* bins,
                    double* jac) {
     const std::size_t d = k.d;
@@ -146,35 +154,36 @@ class ChunkSampler {
       std::size_t bin;
       x[a] = box.lower(a) + box.width(a) * grid.map(a, corner[a] + u * k.inv_strata, bin, j0);
       bins[a] = static_cast<std::uint32_t>(bin);
-      if (k.group == 2) {
+      if (Group == 2) {
         x[d + a] = box.lower(a) + box.width(a) * grid.map(a, corner[a] + (1.0 - u) * k.inv_strata, bin, j1);
         bins[d + a] = static_cast<std::uint32_t>(bin);
       }
     }    jac[0] = j0;
-    if (k.group == 2) jac[1] = j1;
+    if (Group == 2) jac[1] = j1;
   }
 
   // The values g = f·J of one sample's points: training Σ w g² per axis increment, with
   // w = V/(evaluations in the cube), and the sample (the pair mean, returned) into the cube's
   // sums. With defensive sampling, a point where the uniform points own the integrand counts 0.
   // (g₀, g₁ by value: copying a just-written g[2] as one 16-byte load stalls store forwarding.)
+  template <std::size_t Group>
   static double consume(const Loop& k, VegasTraining& train, ShiftedSum& sums, double w, double g0, double g1,
                         const double* jac, std::uint64_t n_h, const std::uint32_t* bins) {
     const std::size_t d = k.d;
     double gw0 = g0, gw1 = g1;
     if (k.n_uniform > 0) {
       if (k.defensive.uniform_owns(jac[0], n_h)) gw0 = 0.0;
-      if (k.group == 2 && k.defensive.uniform_owns(jac[1], n_h)) gw1 = 0.0;
+      if (Group == 2 && k.defensive.uniform_owns(jac[1], n_h)) gw1 = 0.0;
     }
     if (k.train_grid) {
       const double t0 = w * g0 * gw0;
       for (std::size_t a = 0; a < d; ++a) train.add(a, bins[a], t0);
-      if (k.group == 2) {
+      if (Group == 2) {
         const double t1 = w * g1 * gw1;
         for (std::size_t a = 0; a < d; ++a) train.add(a, bins[d + a], t1);
       }
     }
-    const double sample = k.group == 2 ? 0.5 * (gw0 + gw1) : gw0;
+    const double sample = Group == 2 ? 0.5 * (gw0 + gw1) : gw0;
     sums.add(sample);
     return sample;
   }
@@ -184,11 +193,12 @@ class ChunkSampler {
   }
 
   // Point integrand: f inlined into the loop, no buffers.
-  template <bool Record>
+  template <bool Record, std::size_t Group>
   void sample_points(std::uint64_t seed, std::uint64_t stream) {
     RandomStream rng(seed, stream);
     const Loop k = loop();
-    const std::size_t group = k.group, d = k.d;
+    constexpr std::size_t group = Group;
+    const std::size_t d = k.d;
     CubeCursor cube(begin_, d, strata_);
     std::vector<double> x(group * d);
     std::vector<std::uint32_t> bins(group * d);
@@ -198,13 +208,13 @@ class ChunkSampler {
       double fg = 0.0;  // Σ f·g in the cube
       for (std::uint64_t q = 0; q < count_[h]; ++q) {
         double jac[2] = {}, g[2] = {};
-        draw(k, rng, cube.corner(), x.data(), bins.data(), jac);
+        draw<Group>(k, rng, cube.corner(), x.data(), bins.data(), jac);
         for (std::size_t i = 0; i < group; ++i) {
           const double fx = static_cast<double>(f_(std::span<const double>(x.data() + i * d, d)));
           g[i] = fx * jac[i];
           fg += fx * g[i];
         }
-        const double sample = consume(k, train_, sums, w, g[0], g[1], jac, count_[h], bins.data());
+        const double sample = consume<Group>(k, train_, sums, w, g[0], g[1], jac, count_[h], bins.data());
         if constexpr (Record) record(x.data(), bins.data(), sample, w);
       }
       second_ += w * fg;
@@ -213,11 +223,12 @@ class ChunkSampler {
   }
 
   // Batched integrand: blocks of samples, evaluated in one call, consumed in generation order.
-  template <bool Record>
+  template <bool Record, std::size_t Group>
   void sample_blocks(std::uint64_t seed, std::uint64_t stream) {
     RandomStream rng(seed, stream);
     const Loop k = loop();
-    const std::size_t group = k.group, d = k.d;
+    constexpr std::size_t group = Group;
+    const std::size_t d = k.d;
     CubeCursor cube(begin_, d, strata_);
     std::vector<double> xs(block_samples * group * d), values(block_samples * group), jac(block_samples * group);
     std::vector<std::uint32_t> bins(block_samples * group * d);
@@ -243,8 +254,8 @@ class ChunkSampler {
           fg += values[q * group + i] * g[i];
         }
         const double sample =
-            consume(k, train_, sums, weight(current), g[0], g[1], &jac[q * group], count_[current],
-                    &bins[q * group * d]);
+            consume<Group>(k, train_, sums, weight(current), g[0], g[1], &jac[q * group], count_[current],
+                           &bins[q * group * d]);
         if constexpr (Record) record(&xs[q * group * d], &bins[q * group * d], sample, weight(current));
       }
       filled = 0;
@@ -252,7 +263,8 @@ class ChunkSampler {
     for (std::uint64_t h = begin_; h < end_; ++h, cube.next())
       for (std::uint64_t q = 0; q < count_[h]; ++q) {
         cube_of[filled] = h;
-        draw(k, rng, cube.corner(), &xs[filled * group * d], &bins[filled * group * d], &jac[filled * group]);
+        draw<Group>(k, rng, cube.corner(), &xs[filled * group * d], &bins[filled * group * d],
+                    &jac[filled * group]);
         if (++filled == block_samples) flush();
       }
     if (filled > 0) flush();

@@ -14,7 +14,8 @@
 //   • when the lattice records (lattice_samples.h), records the sample on the candidate lattices.
 // The point form evaluates f inside the loop; the batched form draws blocks of samples,
 // evaluates each block in one call and consumes it in generation order — the same arithmetic,
-// bit for bit. Recording is a template parameter, so the usual loop carries no trace of it.
+// bit for bit. Recording and the evaluations per sample (1, or 2 with antithetic pairs) are
+// template parameters, so the usual loop carries no trace of recording and no branch on pairs.
 #pragma once
 
 #include <cstddef>

@@ -57,6 +57,16 @@ class CellGrid {
   std::size_t dim_, n_, size_;
 };
 
+// Row x of a kernel tabulated at the cell centres: row[j] = K(x, c_j), j in cell order.
+template <KernelFunction Kernel>
+void kernel_row(const CellGrid& grid, const Kernel& kernel, std::span<const double> x, std::span<double> row) {
+  Point y{};
+  for (std::size_t j = 0; j < grid.size(); ++j) {
+    grid.center(j, coords(y, grid.dim()));
+    row[j] = kernel(x, coords(y, grid.dim()));
+  }
+}
+
 // Inclusive running sums of `weights` normalised to end at 1 (empty if the total is 0).
 inline std::vector<double> normalized_cdf(std::span<const double> weights) {
   std::vector<double> cdf(weights.size());

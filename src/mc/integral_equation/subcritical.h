@@ -56,15 +56,16 @@ class KernelProportionalTransition {
     Point x{}, y{};
     for (std::size_t r = 0; r < m; ++r) {
       grid_.center(r, coords(x, dim));
+      kernel_row(grid_, kernel, coords(x, dim), row);
       double sum = 0.0;
       for (std::size_t j = 0; j < m; ++j) {
-        grid_.center(j, coords(y, dim));
-        const double k = kernel(coords(x, dim), coords(y, dim));
-        if (!(k >= 0.0) || !std::isfinite(k))
+        const double k = row[j];
+        if (!(k >= 0.0) || !std::isfinite(k)) {
+          grid_.center(j, coords(y, dim));
           throw std::invalid_argument("subcritical transition needs a finite kernel K >= 0; K(" +
                                       describe(x, dim) + ", " + describe(y, dim) +
                                       ") = " + std::to_string(k));
-        row[j] = k;
+        }
         sum += k;
       }
       const double p = integral_ ? integral_(coords(x, dim)) : sum * grid_.cell_volume();

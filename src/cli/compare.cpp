@@ -104,18 +104,18 @@ void run(const Args& a) {
         .add("relmse_epsilon", io::relmse_epsilon).add("nonfinite", c.nonfinite);
     if (variance) j.add("relmse_noise", noise(io::whole(image)));
     if (!regions.empty()) {
-      std::string list = "[";
-      for (std::size_t i = 0; i < regions.size(); ++i) {
-        const io::PixelRect& r = regions[i].rect;
+      std::vector<JsonObject> list;
+      for (const NamedRegion& region : regions) {
+        const io::PixelRect& r = region.rect;
         const io::ImageComparison rc = io::compare_images(image, reference, r);
         JsonObject o;
-        o.add("name", regions[i].name).add("x0", r.x0).add("y0", r.y0).add("x1", r.x1).add("y1", r.y1)
+        o.add("name", region.name).add("x0", r.x0).add("y0", r.y0).add("x1", r.x1).add("y1", r.y1)
             .add("mean", rc.mean).add("mean_reference", rc.mean_reference).add("ratio", rc.mean / rc.mean_reference)
             .add("rmse", rc.rmse).add("relmse", rc.relmse).add("mae", rc.mae);
         if (variance) o.add("relmse_noise", noise(r));
-        list += (i ? ", " : "") + o.str();
+        list.push_back(o);
       }
-      j.raw("regions", list + "]");
+      j.add("regions", list);
     }
     std::cout << j.str() << '\n';
     return;

@@ -7,12 +7,16 @@
 #include <stdexcept>
 
 #include "cli/command.h"
+#include "cli/value_with_error.h"
 #include "mc/adaptive/miser.h"
 #include "mc/adaptive/vegas.h"
 
 namespace ruleta::cli {
 
 namespace {
+
+// "1 iteration", "3 iterations".
+std::string plural(int n, const std::string& noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
 
 mc::VegasOptions vegas_options(const AdaptiveOptions& o) {
   mc::VegasOptions v;
@@ -40,12 +44,6 @@ mc::MiserOptions miser_options(const AdaptiveOptions& o) {
   return m;
 }
 
-std::string number(double x) {
-  if (!std::isfinite(x)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
 
 }  // namespace
 
@@ -56,7 +54,7 @@ void validate_adaptive_options(const AdaptiveOptions& o, std::size_t dim) {
     throw UsageError("--method: unknown adaptive method '" + o.method + "' (expected vegas or miser)");
   if (o.threads < 0) throw UsageError("--threads must be >= 0 (0 = all hardware threads)");
   if (o.alpha && !(*o.alpha >= 0.0 && std::isfinite(*o.alpha)))
-    throw UsageError("--alpha must be a finite number >= 0 (got " + number(*o.alpha) + ")");
+    throw UsageError("--alpha must be a finite number >= 0 (got " + format_number(*o.alpha) + ")");
   if (o.method == "miser") {
     if (o.iterations) throw UsageError("--iterations applies to --method vegas only");
     if (o.beta) throw UsageError("--beta applies to --method vegas only");
@@ -68,11 +66,11 @@ void validate_adaptive_options(const AdaptiveOptions& o, std::size_t dim) {
   if (o.iterations && *o.iterations < 1)
     throw UsageError("--iterations must be at least 1 (got " + std::to_string(*o.iterations) + ")");
   if (o.beta && !(*o.beta >= 0.0 && *o.beta <= 1.0))
-    throw UsageError("--beta must be in [0, 1] (got " + number(*o.beta) + ")");
+    throw UsageError("--beta must be in [0, 1] (got " + format_number(*o.beta) + ")");
   if (o.defensive && !(*o.defensive >= 0.0 && *o.defensive < 1.0))
-    throw UsageError("--defensive must be in [0, 1) (got " + number(*o.defensive) + ")");
+    throw UsageError("--defensive must be in [0, 1) (got " + format_number(*o.defensive) + ")");
   if (o.growth && !(*o.growth > 0.0 && std::isfinite(*o.growth)))
-    throw UsageError("--growth must be a finite number > 0 (got " + number(*o.growth) + ")");
+    throw UsageError("--growth must be a finite number > 0 (got " + format_number(*o.growth) + ")");
   if (o.warmup && *o.warmup < 0)
     throw UsageError("--warmup must be >= 0 (got " + std::to_string(*o.warmup) + ")");
   // The remaining checks (warm-up < iterations, enough samples per iteration / hypercube)
@@ -111,11 +109,75 @@ mc::AdaptiveResult integrate_adaptive(const Expression& integrand, const mc::Box
   }
 }
 
-std::string adaptive_json_fields(const mc::AdaptiveResult& r) {
-  return "\"chi2_dof\": " + number(r.chi2_dof) + ", \"chi2_q\": " + number(r.chi2_q) + ", \"iterations\": " + std::to_string(r.iterations) +
-         ", \"warmup_iterations\": " + std::to_string(r.warmup_iterations) +
-         ", \"suspect\": " + (r.suspect ? "true" : "false") +
-         ", \"uniform_fallback\": " + (r.uniform_fallback ? "true" : "false");
+JsonObject adaptive_json(const mc::AdaptiveResult& r) {
+  std::vector<JsonObject> rows;
+  for (const mc::IterationSummary& it : r.summary) {
+    JsonObject row;
+    row.add("iteration", static_cast<std::uint64_t>(it.iteration + 1)).add("evaluations", it.evaluations)
+        .add("estimate", it.value).add("stderr", it.standard_error).add("average", it.average)
+        .add("average_stderr", it.average_error).add("chi2_dof", it.chi2_dof).add("chi2_q", it.chi2_q);
+    rows.push_back(row);
+  }
+  JsonObject j;
+  j.add("chi2_dof", r.chi2_dof).add("chi2_q", r.chi2_q).add("chi2_degrees_of_freedom", r.chi2_degrees_of_freedom)
+      .add("iterations", r.iterations).add("warmup_iterations", r.warmup_iterations).add("suspect", r.suspect)
+      .add("uniform_fallback", r.uniform_fallback).add("per_iteration", rows);
+  return j;
+}
+
+std::string adaptive_design(const mc::AdaptiveResult& r, const std::string& method) {
+  if (method == "miser") return "one recursive pass, no iterations: no χ² test of agreement";
+  const std::string iterations = plural(r.iterations, "iteration") + ", " + std::to_string(r.warmup_iterations) + " warm-up";
+  if (r.uniform_fallback)
+    return "uniform fallback after iteration " + std::to_string(r.iterations - 1) +
+           ": adaptation did not beat plain Monte Carlo (docs/adaptive.md, \"Uniform fallback\"), so the estimate is "
+           "uniform stratified sampling on the last " + std::to_string(r.per_iteration.back().evaluations) +
+           " evaluations; --method miser may suit this integrand better (docs/adaptive.md, \"Which method\")";
+  if (r.chi2_degrees_of_freedom == 0)
+    return iterations + "; χ²/dof needs two kept iterations and this run keeps one: raise --iterations";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, ", χ²/dof = %.3g, Q = %.3g", r.chi2_dof, r.chi2_q);
+  return iterations + buf;
+}
+
+std::string adaptive_samples_note(const mc::AdaptiveResult& r, const std::string& method) {
+  const mc::Estimate& e = r.estimate;
+  if (e.samples >= e.evaluations) return "";
+  const std::string left_out = " (" + std::to_string(e.evaluations - e.samples) + " evaluations)";
+  if (method == "miser")
+    return "--samples counts every evaluation: the pre-samples that choose the bisections" + left_out +
+           " are not in the estimate";
+  if (r.uniform_fallback)
+    return "--samples counts every evaluation: after the uniform fallback the estimate is the last iteration alone; "
+           "the iterations before it" + left_out + " are discarded";
+  const bool one = r.warmup_iterations == 1;
+  return "--samples counts every evaluation: the " + plural(r.warmup_iterations, "warm-up iteration") + left_out +
+         (one ? " is" : " are") + " discarded";
+}
+
+std::string iteration_table(const mc::AdaptiveResult& r) {
+  const auto chi2 = [](double x) {
+    char buf[32];
+    if (std::isnan(x)) return std::string("-");
+    std::snprintf(buf, sizeof buf, "%.3g", x);
+    return std::string(buf);
+  };
+  std::string table = "iteration  evaluations  integral              average               chi2/dof         Q\n";
+  const std::size_t discarded = static_cast<std::size_t>(r.iterations) - r.summary.size();
+  if (discarded > 0)
+    table = "(the " + plural(static_cast<int>(discarded), "iteration") + " not listed " +
+            (discarded == 1 ? "is" : "are") + " discarded: " +
+            (r.uniform_fallback ? "warm-up, and adapted before the uniform fallback" : "warm-up") + ")\n" + table;
+  for (const mc::IterationSummary& it : r.summary) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%9zu  %11llu  %-20s  %-20s  %8s  %8s\n", it.iteration + 1,
+                  static_cast<unsigned long long>(it.evaluations),
+                  format_value_with_error(it.value, it.standard_error).c_str(),
+                  format_value_with_error(it.average, it.average_error).c_str(), chi2(it.chi2_dof).c_str(),
+                  chi2(it.chi2_q).c_str());
+    table += buf;
+  }
+  return table;
 }
 
 std::string adaptive_warning(const mc::AdaptiveResult& r) {

@@ -3,7 +3,7 @@
 //
 //   validate_adaptive_options(o);                         // UsageError naming the flag
 //   mc::AdaptiveResult r = integrate_adaptive(expr, box, o);
-//   json: ..., <adaptive_json_fields(r)>                  // "chi2_dof", "iterations", ...
+//   json.merge(adaptive_json(r));                         // "chi2_dof", "iterations", ...
 //   if (auto w = adaptive_warning(r); !w.empty()) std::cerr << w << '\n';
 //
 // Flags: --samples (total evaluations, warm-up included), --iterations, --alpha, --beta,
@@ -18,6 +18,7 @@
 #include <string_view>
 
 #include "cli/expression.h"
+#include "cli/json.h"
 #include "mc/adaptive/adaptive_result.h"
 #include "mc/box.h"
 
@@ -49,11 +50,27 @@ void validate_adaptive_options(const AdaptiveOptions& options, std::size_t dim);
 mc::AdaptiveResult integrate_adaptive(const Expression& integrand, const mc::Box& box,
                                       const AdaptiveOptions& options);
 
-// The extra JSON members, without braces or surrounding commas, e.g.
-//   "chi2_dof": 0.93, "chi2_q": 0.52, "iterations": 10, "warmup_iterations": 1, "suspect": false,
-//   "uniform_fallback": false
-// chi2_dof and chi2_q are null for miser (no iterations to compare).
-std::string adaptive_json_fields(const mc::AdaptiveResult& result);
+// The extra JSON members:
+//   "chi2_dof": 0.93, "chi2_q": 0.52, "chi2_degrees_of_freedom": 2, "iterations": 10,
+//   "warmup_iterations": 1, "suspect": false, "uniform_fallback": false, "per_iteration": [...]
+// chi2_dof and chi2_q are null when χ² is undefined (one kept iteration; miser). per_iteration
+// has one object per kept iteration (result.summary): iteration (1-based, warm-ups counted),
+// evaluations, estimate, stderr, and the running average, average_stderr, chi2_dof, chi2_q.
+JsonObject adaptive_json(const mc::AdaptiveResult& result);
+
+// The human `method` row's detail: "4 iterations (1 warm-up), χ²/dof = 0.93, Q = 0.52"; with one
+// kept iteration, that χ² needs two; after the uniform fallback, what was used instead; for
+// miser, its one recursive pass.
+std::string adaptive_design(const mc::AdaptiveResult& result, const std::string& method);
+
+// Why the estimate's samples are fewer than --samples (which counts every evaluation): the
+// discarded warm-up or adapted iterations (vegas), the pre-samples (miser); "" when all count.
+std::string adaptive_samples_note(const mc::AdaptiveResult& result, const std::string& method);
+
+// The kept iterations as Lepage's vegas prints them in summary(): per row the iteration, its
+// evaluations, its integral and the weighted average so far, each as value(error), and χ²/dof
+// and Q so far ("-" while undefined). For --verbose.
+std::string iteration_table(const mc::AdaptiveResult& result);
 
 // A one-line warning when the iterations disagree (χ²/dof ≥ 2), else "".
 std::string adaptive_warning(const mc::AdaptiveResult& result);

@@ -139,18 +139,19 @@ TEST(IntegrateAdaptive, JsonFieldsAndWarning) {
   r.chi2_q = 0.75;
   r.iterations = 7;
   r.warmup_iterations = 1;
-  EXPECT_EQ(adaptive_json_fields(r),
-            "\"chi2_dof\": 0.5, \"chi2_q\": 0.75, \"iterations\": 7, \"warmup_iterations\": 1, \"suspect\": false, "
-            "\"uniform_fallback\": false");
+  r.chi2_degrees_of_freedom = 2;
+  EXPECT_EQ(adaptive_json(r).str(),
+            "{\"chi2_dof\": 0.5, \"chi2_q\": 0.75, \"chi2_degrees_of_freedom\": 2, \"iterations\": 7, "
+            "\"warmup_iterations\": 1, \"suspect\": false, \"uniform_fallback\": false, \"per_iteration\": []}");
   EXPECT_EQ(adaptive_warning(r), "");
   r.chi2_dof = 3.25;
   r.chi2_q = 0.039;
   r.suspect = true;
-  EXPECT_NE(adaptive_json_fields(r).find("\"suspect\": true"), std::string::npos);
+  EXPECT_NE(adaptive_json(r).str().find("\"suspect\": true"), std::string::npos);
   EXPECT_NE(adaptive_warning(r).find("3.25"), std::string::npos);
   EXPECT_NE(adaptive_warning(r).find("Q = 0.039"), std::string::npos);
   r.chi2_dof = std::nan("");
-  EXPECT_NE(adaptive_json_fields(r).find("\"chi2_dof\": null"), std::string::npos);
+  EXPECT_NE(adaptive_json(r).str().find("\"chi2_dof\": null"), std::string::npos);
 }
 
 }  // namespace

@@ -118,7 +118,7 @@ TEST(IntegrateCli, HeavyTailsAreMeasuredAndWarnedOf) {
 TEST(IntegrateCli, HumanOutputHasIntervalAndRate) {
   const auto r = ruleta("integrate x^2 --samples 10000");
   ASSERT_EQ(r.exit_code, 0);
-  EXPECT_NE(r.out.find("±"), std::string::npos);
+  EXPECT_NE(r.out.find("(standard error "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("95% CI"), std::string::npos);
   EXPECT_NE(r.out.find("evaluations/s"), std::string::npos);
 }

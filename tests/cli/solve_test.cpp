@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -189,6 +190,30 @@ TEST(SolveCli, BadInputIsOneLineAndExitCodeTwo) {
   expect_usage_error("--kernel '1/(x-y)' --source 1 --at 0.5", "not finite");
 }
 
+// Options the method does not read, checked against the method table (cli/solve_methods.h);
+// each of these ran before and ignored the option.
+TEST(SolveCli, OptionsTheMethodDoesNotReadAreErrors) {
+  const std::string p = "--kernel 0.5 --source 1 --at 0.5 ";
+  expect_usage_error(p + "--method nystrom --walks 100", "--walks does not apply to --method nystrom");
+  expect_usage_error(p + "--method nystrom --seed 2", "--seed does not apply to --method nystrom");
+  expect_usage_error(p + "--method nystrom --nthreads 2", "--threads does not apply to --method nystrom");
+  expect_usage_error(p + "--nodes 8", "--nodes applies to --method nystrom only (the method is roulette)");
+  expect_usage_error(p + "--method subcritical --survival 0.5",
+                     "--survival applies to --method roulette, nee and adjoint only (the method is subcritical)");
+  expect_usage_error(p + "--method nee --length 3", "--length applies to --method series only (the method is nee)");
+  expect_usage_error(p + "--method roulete", "unknown method 'roulete' (did you mean 'roulette'?)");
+}
+
+// The seed rule of every subcommand, and --nthreads for --threads.
+TEST(SolveCli, OneSeedRuleAndThreadsAlias) {
+  expect_usage_error("--kernel 0.5 --source 1 --at 0.5 --seed -1", "--seed must be a whole number ≥ 0");
+  const CliRun a = ruleta("solve --kernel 0.5 --source x --at 0.5 --walks 1e4 --seed 1e3 --nthreads 2 --json");
+  const CliRun b = ruleta("solve --kernel 0.5 --source x --at 0.5 --walks 10000 --seed 1000 --threads 1 --json");
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_EQ(parse_json(a.out).at("estimate").number(), parse_json(b.out).at("estimate").number());
+}
+
 TEST(SolveCli, DivergentKernelsAreAClearError) {
   expect_usage_error("--kernel 1.5 --source 1 --at 0.5 --method subcritical", "not subcritical");
   expect_usage_error("--kernel 2 --source 1 --at 0.5 --walks 10", "does not converge");
@@ -224,8 +249,8 @@ TEST(SolveCli, HeavyTailedScoresWarn) {
 TEST(SolveCli, JsonOutputOfEveryMethod) {
   for (const std::string method : {"roulette", "subcritical", "nee", "series", "nystrom"}) {
     SCOPED_TRACE(method);
-    const CliRun r = ruleta("solve --kernel 0.5 --source x --at 0.25 --walks 20000 --json --method " + method +
-                         (method == "series" ? " --length 40" : ""));
+    const CliRun r = ruleta("solve --kernel 0.5 --source x --at 0.25 --json --method " + method +
+                         (method == "series" ? " --length 40" : "") + (method == "nystrom" ? "" : " --walks 20000"));
     ASSERT_EQ(r.code, 0) << r.err;
     const Json j = parse_json(r.out);
     for (const char* key : {"method", "estimate", "stderr", "walks", "mean_length", "seconds"})
@@ -278,12 +303,46 @@ TEST(SolveCli, SeveralPointsIn2DGiveArrays) {
   EXPECT_EQ(parse_json(grouped.out).at("estimate").array()[1].number(), est[1].number());
 }
 
+// The layout of `integrate`: method, then per point the estimate to the precision of its error
+// and its 95 % interval, then samples and time; nystrom, deterministic, has no interval.
+TEST(SolveCli, HumanOutputHasTheLayoutOfIntegrate) {
+  const CliRun r = ruleta("solve --kernel 0.5 --source x --at 0.25,0.75 --walks 10000");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::regex block(
+      "method      roulette \\(survival from the weight\\), dim 1\n"
+      "estimate    f\\(0\\.25\\) = 0\\.7[0-9]+\\([0-9]{2}\\) \\(standard error 0\\.00[0-9]+\\)\n"
+      "95% CI      \\[0\\.7[0-9]+, 0\\.7[0-9]+\\]\n"
+      "estimate    f\\(0\\.75\\) = 1\\.2[0-9]+\\([0-9]{2}\\) \\(standard error 0\\.00[0-9]+\\)\n"
+      "95% CI      \\[1\\.2[0-9]+, 1\\.2[0-9]+\\]\n"
+      "samples     10000 walks per point \\(mean walk length [0-9.]+\\)\n"
+      "time        [0-9.e-]+ s, [0-9.]+ [kMG]? ?walks/s\n");
+  EXPECT_TRUE(std::regex_match(r.out, block)) << r.out;
+  const CliRun n = ruleta("solve --kernel 0.5 --source x --at 0.25 --method nystrom");
+  ASSERT_EQ(n.code, 0) << n.err;
+  EXPECT_NE(n.out.find("samples     none: deterministic quadrature\n"), std::string::npos) << n.out;
+  EXPECT_EQ(n.out.find("95% CI"), std::string::npos) << n.out;
+}
+
+// JSON: the 95 % interval per point, value ∓ 1.959964·stderr (normal: the walks are iid).
+TEST(SolveCli, JsonHasTheIntervalPerPoint) {
+  const CliRun r = ruleta("solve --kernel 0.5 --source x --at 0.25,0.75 --walks 10000 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Json j = parse_json(r.out);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const double v = j.at("estimate").array()[i].number(), se = j.at("stderr").array()[i].number();
+    const auto& ci = j.at("ci95").array()[i].array();
+    EXPECT_DOUBLE_EQ(ci[0].number(), v - 1.959963984540054 * se);
+    EXPECT_DOUBLE_EQ(ci[1].number(), v + 1.959963984540054 * se);
+  }
+  EXPECT_FALSE(parse_json(ruleta("solve --kernel 0.5 --source x --at 0.25 --method nystrom --json").out).has("ci95"));
+}
+
 TEST(SolveCli, HumanOutput) {
   const CliRun r = ruleta("solve --kernel 'exp(-abs(x-y))/4' --source 1 --at 0,0.5 --walks 5000");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("f(0) = "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("f(0.5) = "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("+-"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(standard error "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("walks/s"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("mean walk length"), std::string::npos) << r.out;
 }

@@ -15,6 +15,7 @@
 // --json: one object {method, estimate, stderr, ci95, walks, mean_length, seconds, ...}, with
 // arrays for estimate, stderr, ci95 and tail_shape when there are several points. Bad input:
 // one line, exit 2.
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>

@@ -50,7 +50,14 @@ void Expression::build() {
     if (text_.find("&&") != std::string::npos || text_.find("||") != std::string::npos)
       parser_->EnableOptimizer(false);
     parser_->SetExpr(text_);
-    (void)parser_->Eval();  // muparser parses lazily: force the parse (and its errors) now
+    // muparser parses lazily: force the parse (and its errors) now. It also takes several
+    // comma-separated expressions ("x1, x2"), returning the last, and a misplaced ternary after
+    // such a comma evaluates to garbage: a formula here is one expression.
+    int results = 0;
+    (void)parser_->Eval(results);
+    if (results != 1)
+      throw UsageError(context_ + ": bad expression '" + text_ + "': it has " + std::to_string(results) +
+                       " comma-separated parts; give one expression (commas belong inside function arguments)");
   } catch (const mu::Parser::exception_type& e) {
     std::string msg;
     if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN)

@@ -34,6 +34,22 @@ TEST(Expression, RejectsUnknownVariableWithItsName) {
   }
 }
 
+// muparser evaluates "a, b" as two results (and a ternary after such a comma to garbage): a
+// formula is one expression, while commas inside function arguments stay.
+TEST(Expression, RejectsSeveralCommaSeparatedExpressions) {
+  const std::vector<std::vector<std::string>> slots = {{"x1", "x"}, {"x2"}};
+  for (const char* text : {"x1, x2", "x1*x2 > 0.25, ? 1 : 0", "1, 2, 3"}) {
+    try {
+      Expression e(text, slots, "EXPR");
+      ADD_FAILURE() << text << " accepted";
+    } catch (const UsageError& err) {
+      EXPECT_NE(std::string(err.what()).find("comma-separated parts"), std::string::npos) << err.what();
+    }
+  }
+  const double v[] = {0.25, 0.5};
+  EXPECT_EQ(Expression("min(x1, x2) + max(x1, x2, 1)", slots, "EXPR")(v), 1.25);
+}
+
 TEST(Expression, RejectsSyntaxErrorsAndEmptyText) {
   EXPECT_THROW(Expression("x +* 2", point_variables(1), "EXPR"), UsageError);
   EXPECT_THROW(Expression("sin(x", point_variables(1), "EXPR"), UsageError);

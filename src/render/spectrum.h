@@ -1,6 +1,6 @@
 // Rgb: radiance, importance, reflectance and throughput in linear sRGB. Ruleta renders in RGB
-// (pbrt-v4 is spectral; on the shared scenes the difference is ~1 % on diffuse surfaces and a
-// little more on coloured conductors, see ../shared/PBRT-V4-NOTES.md).
+// (pbrt-v4 is spectral; against its renders of Bitterli's scenes the difference is ~1 % on
+// diffuse surfaces and a little more on coloured conductors: docs/rendering.md).
 #pragma once
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Perspective (pinhole) camera with pbrt-v4's conventions (../shared/PBRT-V4-NOTES.md):
+// Perspective (pinhole) camera with pbrt-v4's conventions (pbrt-v4 PerspectiveCamera, pbrt.org/fileformat-v4):
 // camera space is left-handed (+x right, +y up, +z forward); `fov` spans the shorter image
 // axis; raster (0,0) is the top-left corner and raster +y runs down the image.
 //

@@ -20,12 +20,14 @@
 #include "io/pbrt/shape_mesh.h"
 #include "io/ply.h"
 #include "render/scene_builder.h"
+#include "image_test_support.h"
 #include "io_test_util.h"
 
 namespace ruleta::io {
 namespace {
 
 using testing::Deadline;
+using testing::png_chunk;
 using testing::ScratchDir;
 using testing::slurp;
 namespace fs = std::filesystem;
@@ -85,19 +87,6 @@ TEST(HostileFiles, NamesThatAreNotRegularFilesAreRefused) {
             lit + ":2:1: " + dir.file("fifo.exr") + ": not a regular file (a FIFO)");
   const std::string inc = dir.write("i.pbrt", "Include \"fifo.pbrt\"\n");
   EXPECT_TRUE(contains(error_of([&] { (void)parse_pbrt_file(inc); }), inc + ":1:1: "));
-}
-
-// A PNG chunk: length, type, data, CRC-32 of type and data.
-std::string png_chunk(const std::string& type, const std::string& data) {
-  std::string out;
-  const auto be32 = [&](std::uint32_t v) {
-    for (int s = 24; s >= 0; s -= 8) out += static_cast<char>((v >> s) & 0xff);
-  };
-  be32(static_cast<std::uint32_t>(data.size()));
-  const std::string body = type + data;
-  out += body;
-  be32(static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
-  return out;
 }
 
 std::string png_header(std::uint32_t w, std::uint32_t h, int bit_depth, int colour_type) {

@@ -13,8 +13,13 @@ namespace ruleta::cli {
 namespace {
 std::string known_names(const std::vector<std::vector<std::string>>& slots) {
   std::string s;
-  for (const auto& names : slots)
-    for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  // One entry per slot, its other names in parentheses: "x1 (or x), x2".
+  for (const auto& names : slots) {
+    if (names.empty()) continue;
+    s += (s.empty() ? "" : ", ") + names[0];
+    for (std::size_t i = 1; i < names.size(); ++i) s += (i == 1 ? " (or " : ", ") + names[i];
+    if (names.size() > 1) s += ")";
+  }
   return s.empty() ? "none" : s;
 }
 }  // namespace

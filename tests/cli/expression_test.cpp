@@ -34,6 +34,16 @@ TEST(Expression, RejectsUnknownVariableWithItsName) {
   }
 }
 
+TEST(Expression, ListsTheVariablesOnePerDimension) {
+  try {
+    Expression e("x*y", point_variables(2), "EXPR");
+    FAIL() << "accepted an unknown variable";
+  } catch (const UsageError& err) {
+    const std::string msg = err.what();
+    EXPECT_NE(msg.find("(variables here: x1 (or x), x2)"), std::string::npos) << msg;
+  }
+}
+
 // muparser evaluates "a, b" as two results (and a ternary after such a comma to garbage): a
 // formula is one expression, while commas inside function arguments stay.
 TEST(Expression, RejectsSeveralCommaSeparatedExpressions) {

@@ -79,14 +79,36 @@ void BM_RuletaVegas_Cheap(benchmark::State& s) { ruleta_vegas(s, Cheap{}); }
 void BM_RuletaMiser_Cheap(benchmark::State& s) { ruleta_miser(s, Cheap{}); }
 void BM_RuletaVegas_Gaussian(benchmark::State& s) { ruleta_vegas(s, genz_gaussian()); }
 void BM_RuletaMiser_Gaussian(benchmark::State& s) { ruleta_miser(s, genz_gaussian()); }
-BENCHMARK(BM_RuletaVegas_Cheap)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_RuletaMiser_Cheap)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_RuletaVegas_Gaussian)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_RuletaMiser_Gaussian)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RuletaVegas_Cheap)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_RuletaMiser_Cheap)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_RuletaVegas_Gaussian)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_RuletaMiser_Gaussian)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 #ifdef RULETA_HAVE_GSL
 double gsl_cheap(double* x, size_t d, void*) { return Cheap{}(std::span<const double>(x, d)); }
-double gsl_gaussian(double* x, size_t d, void*) { return genz_gaussian()(std::span<const double>(x, d)); }
+double gsl_gaussian(double* x, size_t d, void*) {
+  return genz_gaussian()(std::span<const double>(x, d));
+}
 
 enum class Gsl { vegas, miser, plain };
 
@@ -103,7 +125,8 @@ void gsl_run(benchmark::State& state, Gsl method, double (*fn)(double*, size_t, 
       gsl_monte_vegas_params p;
       gsl_monte_vegas_params_get(s, &p);
       // calls per gsl_monte_vegas_integrate iteration × its default iterations = calls.
-      gsl_monte_vegas_integrate(&g, lo.data(), hi.data(), dim, calls / p.iterations, r, s, &value, &err);
+      gsl_monte_vegas_integrate(&g, lo.data(), hi.data(), dim, calls / p.iterations, r, s, &value,
+                                &err);
       gsl_monte_vegas_free(s);
     } else if (method == Gsl::miser) {
       gsl_monte_miser_state* s = gsl_monte_miser_alloc(dim);

@@ -19,18 +19,21 @@ namespace ruleta::bench {
 
 struct Policy {
   const char* name;
-  const char* without;                  // what the run without it changes
-  void (*with)(mc::VegasOptions&);      // the run with it (nullptr: the options as given)
-  void (*remove)(mc::VegasOptions&);    // the run without it
+  const char* without;                // what the run without it changes
+  void (*with)(mc::VegasOptions&);    // the run with it (nullptr: the options as given)
+  void (*remove)(mc::VegasOptions&);  // the run without it
 };
 
 inline const std::vector<Policy>& vegas_policies() {
   static const std::vector<Policy> p = {
-      {"coarsen", "redistribution_gain = 0", nullptr, [](mc::VegasOptions& o) { o.redistribution_gain = 0.0; }},
+      {"coarsen", "redistribution_gain = 0", nullptr,
+       [](mc::VegasOptions& o) { o.redistribution_gain = 0.0; }},
       {"hold", "hold_gain = 0", nullptr, [](mc::VegasOptions& o) { o.hold_gain = 0.0; }},
-      {"lattice_samples", "lattice_samples = false", nullptr, [](mc::VegasOptions& o) { o.lattice_samples = false; }},
+      {"lattice_samples", "lattice_samples = false", nullptr,
+       [](mc::VegasOptions& o) { o.lattice_samples = false; }},
       {"warmups", "warmup = 1", nullptr, [](mc::VegasOptions& o) { o.warmup = 1; }},
-      {"antithetic", "antithetic = false", nullptr, [](mc::VegasOptions& o) { o.antithetic = false; }},
+      {"antithetic", "antithetic = false", nullptr,
+       [](mc::VegasOptions& o) { o.antithetic = false; }},
       {"weighting", "weighting = inverse_variance", nullptr,
        [](mc::VegasOptions& o) { o.weighting = mc::IterationWeighting::inverse_variance; }},
       {"fallback", "fallback = false", nullptr, [](mc::VegasOptions& o) { o.fallback = false; }},
@@ -45,18 +48,22 @@ struct PolicyCell {
   std::size_t dim;
   std::uint64_t n;
   Summary with, without;
-  int changed = 0;  // runs whose estimate differs
+  int changed = 0;        // runs whose estimate differs
   double time_ratio = 0;  // median time without ÷ with
 };
 
 // Runs every policy named in `names` (all when empty) on the cells; prints the summary table to
 // stdout and, when `detail` is given, every changed cell to it.
-inline void compare_policies(const std::vector<std::string>& names, const std::vector<TestFamily>& families,
-                             const std::vector<std::size_t>& dims, const std::vector<std::uint64_t>& budgets,
-                             int seeds, std::uint64_t first_seed, const mc::VegasOptions& base, std::FILE* detail) {
+inline void compare_policies(const std::vector<std::string>& names,
+                             const std::vector<TestFamily>& families,
+                             const std::vector<std::size_t>& dims,
+                             const std::vector<std::uint64_t>& budgets, int seeds,
+                             std::uint64_t first_seed, const mc::VegasOptions& base,
+                             std::FILE* detail) {
   std::vector<Policy> chosen;
   for (const Policy& p : vegas_policies())
-    if (names.empty() || std::find(names.begin(), names.end(), p.name) != names.end()) chosen.push_back(p);
+    if (names.empty() || std::find(names.begin(), names.end(), p.name) != names.end())
+      chosen.push_back(p);
   std::vector<std::vector<PolicyCell>> cells(chosen.size());
   for (TestFamily fam : families)
     for (std::size_t d : dims) {
@@ -80,21 +87,27 @@ inline void compare_policies(const std::vector<std::string>& names, const std::v
           PolicyCell c{f.name(), d, n, summarise(with[i]), summarise(without[i])};
           std::vector<double> times;
           for (int s = 0; s < seeds; ++s) {
-            c.changed += with[i][s].error != without[i][s].error || with[i][s].sigma != without[i][s].sigma;
+            c.changed +=
+                with[i][s].error != without[i][s].error || with[i][s].sigma != without[i][s].sigma;
             times.push_back(without[i][s].seconds / with[i][s].seconds);
           }
           c.time_ratio = median(times);
           cells[i].push_back(c);
         }
-        std::fprintf(stderr, "policies: %s d=%zu N=%.0e done\n", f.name().c_str(), d, static_cast<double>(n));
+        std::fprintf(stderr, "policies: %s d=%zu N=%.0e done\n", f.name().c_str(), d,
+                     static_cast<double>(n));
       }
     }
   // The summary goes to stdout and `detail`, the changed cells after it to `detail`.
-  print_to(detail, "| policy | without it | cells changed | median error without ÷ with: geometric mean over changed cells | "
-        "largest (cell) | smallest (cell) | cells > 1.1 / < 0.9 | coverage with / without | cells < 90 %% with / "
-        "without | time without ÷ with |\n|---|---|---|---|---|---|---|---|---|---|\n");
-  std::string rows = "\n| policy | integrand | d | N | error with | error without | without ÷ with | cov with | "
-                     "cov without | runs changed |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  print_to(detail,
+           "| policy | without it | cells changed | median error without ÷ with: geometric mean "
+           "over changed cells | "
+           "largest (cell) | smallest (cell) | cells > 1.1 / < 0.9 | coverage with / without | "
+           "cells < 90 %% with / "
+           "without | time without ÷ with |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  std::string rows =
+      "\n| policy | integrand | d | N | error with | error without | without ÷ with | cov with | "
+      "cov without | runs changed |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < chosen.size(); ++i) {
     int changed = 0, better = 0, worse = 0, below_with = 0, below_without = 0;
     int kept_with = 0, covered_with = 0, kept_without = 0, covered_without = 0;
@@ -113,21 +126,28 @@ inline void compare_policies(const std::vector<std::string>& names, const std::v
       log_sum += std::log(r);
       better += r > 1.1, worse += r < 0.9;
       char name[96];
-      std::snprintf(name, sizeof name, "%s d=%zu N=%.0e", c.integrand.c_str(), c.dim, static_cast<double>(c.n));
+      std::snprintf(name, sizeof name, "%s d=%zu N=%.0e", c.integrand.c_str(), c.dim,
+                    static_cast<double>(c.n));
       if (r > best) best = r, best_cell = name;
       if (r < worst) worst = r, worst_cell = name;
       char row[256];
-      std::snprintf(row, sizeof row, "| %s | %s | %zu | %.0e | %.3e | %.3e | %.2f | %.2f | %.2f | %d |\n",
-                    chosen[i].name, c.integrand.c_str(), c.dim, static_cast<double>(c.n), c.with.median_error,
-                    c.without.median_error, r, c.with.coverage, c.without.coverage, c.changed);
+      std::snprintf(
+          row, sizeof row, "| %s | %s | %zu | %.0e | %.3e | %.3e | %.2f | %.2f | %.2f | %d |\n",
+          chosen[i].name, c.integrand.c_str(), c.dim, static_cast<double>(c.n), c.with.median_error,
+          c.without.median_error, r, c.with.coverage, c.without.coverage, c.changed);
       rows += row;
     }
-    const auto ratio = [](int a, int b) { return b > 0 ? static_cast<double>(a) / b : std::nan(""); };
-    print_to(detail, "| %s | %s | %d of %zu | %.2f | %.2f (%s) | %.2f (%s) | %d / %d | %.3f / %.3f | %d / %d | %.2f |\n",
-          chosen[i].name, chosen[i].without, changed, cells[i].size(), changed ? std::exp(log_sum / changed) : 1.0,
-          changed ? best : 1.0, best_cell.c_str(), changed ? worst : 1.0, worst_cell.c_str(), better, worse,
-          ratio(covered_with, kept_with), ratio(covered_without, kept_without), below_with, below_without,
-          median(times));
+    const auto ratio = [](int a, int b) {
+      return b > 0 ? static_cast<double>(a) / b : std::nan("");
+    };
+    print_to(detail,
+             "| %s | %s | %d of %zu | %.2f | %.2f (%s) | %.2f (%s) | %d / %d | %.3f / %.3f | %d / "
+             "%d | %.2f |\n",
+             chosen[i].name, chosen[i].without, changed, cells[i].size(),
+             changed ? std::exp(log_sum / changed) : 1.0, changed ? best : 1.0, best_cell.c_str(),
+             changed ? worst : 1.0, worst_cell.c_str(), better, worse,
+             ratio(covered_with, kept_with), ratio(covered_without, kept_without), below_with,
+             below_without, median(times));
     std::fflush(stdout);
   }
   if (detail) std::fputs(rows.c_str(), detail);

@@ -52,7 +52,7 @@ struct Run {
 struct Summary {
   double median_error = 0, median_sigma = 0, coverage = 0, median_seconds = 0, evals_per_second = 0;
   int flagged = 0, kept = 0, covered = 0;
-  int covered_all = 0;   // runs within 2σ̂, flagged ones included (their σ̂ carries the Birge ratio)
+  int covered_all = 0;  // runs within 2σ̂, flagged ones included (their σ̂ carries the Birge ratio)
   double sum_z2 = 0;  // Σ (error/σ̂)² over the kept runs
   std::uint64_t evaluations = 0;
 };
@@ -63,8 +63,8 @@ inline double chance_below_90(int n, double p) {
   double total = 0;
   for (int k = 0; k <= n; ++k) {
     if (!(static_cast<double>(k) < 0.9 * n)) break;
-    total += std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) + k * std::log(p) +
-                      (n - k) * std::log1p(-p));
+    total += std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) +
+                      k * std::log(p) + (n - k) * std::log1p(-p));
   }
   return total;
 }
@@ -93,7 +93,8 @@ inline Summary summarise(const std::vector<Run>& runs) {
     }
     ++s.kept;
     if (std::abs(r.error) < 2.0 * r.sigma) ++covered;
-    s.sum_z2 += r.sigma > 0 ? (r.error / r.sigma) * (r.error / r.sigma) : std::numeric_limits<double>::infinity();
+    s.sum_z2 += r.sigma > 0 ? (r.error / r.sigma) * (r.error / r.sigma)
+                            : std::numeric_limits<double>::infinity();
   }
   for (double& e : err) e = std::abs(e);
   s.median_error = median(err);
@@ -133,7 +134,8 @@ inline Run run_gsl(GslMethod m, const TestFunction& f, std::uint64_t n, std::uin
     gsl_monte_vegas_state* s = gsl_monte_vegas_alloc(d);
     gsl_monte_vegas_params params;
     gsl_monte_vegas_params_get(s, &params);
-    gsl_monte_vegas_integrate(&g, lo.data(), hi.data(), d, n / params.iterations, r, s, &value, &err);
+    gsl_monte_vegas_integrate(&g, lo.data(), hi.data(), d, n / params.iterations, r, s, &value,
+                              &err);
     flagged = !(gsl_monte_vegas_chisq(s) < 2.0);
     gsl_monte_vegas_free(s);
   } else if (m == GslMethod::miser) {
@@ -164,18 +166,19 @@ inline Run run_vegas(const TestFunction& f, std::uint64_t n, std::uint64_t seed,
   const mc::Box box(f.dim());
   const auto r = mc::vegas(f, box, o);
   if (dump) {
-    std::fprintf(dump, "%s %zu %llu %llu %.17g", f.name().c_str(), f.dim(), static_cast<unsigned long long>(n),
-                 static_cast<unsigned long long>(seed), f.exact());
+    std::fprintf(dump, "%s %zu %llu %llu %.17g", f.name().c_str(), f.dim(),
+                 static_cast<unsigned long long>(n), static_cast<unsigned long long>(seed),
+                 f.exact());
     for (const auto& it : r.per_iteration)
       std::fprintf(dump, " %.17g %.17g %llu %d %llu %.6g %.6g %.6g", it.value, it.standard_error,
                    static_cast<unsigned long long>(it.evaluations), it.warmup ? 1 : 0,
                    static_cast<unsigned long long>(it.hypercubes), it.neyman_gain, it.variance_dof,
                    it.plain_variance);
-    std::fprintf(dump, " R %.17g %.17g %d %d\n", r.estimate.value, r.estimate.standard_error, r.suspect ? 1 : 0,
-                 r.uniform_fallback ? 1 : 0);
+    std::fprintf(dump, " R %.17g %.17g %d %d\n", r.estimate.value, r.estimate.standard_error,
+                 r.suspect ? 1 : 0, r.uniform_fallback ? 1 : 0);
   }
-  return {r.estimate.value - f.exact(), r.estimate.standard_error, r.estimate.seconds, r.estimate.evaluations,
-          r.suspect};
+  return {r.estimate.value - f.exact(), r.estimate.standard_error, r.estimate.seconds,
+          r.estimate.evaluations, r.suspect};
 }
 
 inline Run run_miser(const TestFunction& f, std::uint64_t n, std::uint64_t seed) {
@@ -185,7 +188,8 @@ inline Run run_miser(const TestFunction& f, std::uint64_t n, std::uint64_t seed)
   o.threads = 1;
   const mc::Box box(f.dim());
   const auto r = mc::miser(f, box, o);
-  return {r.estimate.value - f.exact(), r.estimate.standard_error, r.estimate.seconds, r.estimate.evaluations, false};
+  return {r.estimate.value - f.exact(), r.estimate.standard_error, r.estimate.seconds,
+          r.estimate.evaluations, false};
 }
 
 }  // namespace ruleta::bench

@@ -33,17 +33,23 @@ using ruleta::render::Vec3;
 
 void add_quad(TriangleMeshShape& m, Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
   const auto base = static_cast<std::uint32_t>(m.vertex_count());
-  for (Vec3 p : {a, b, c, d}) m.positions.insert(m.positions.end(), {float(p.x), float(p.y), float(p.z)});
+  for (Vec3 p : {a, b, c, d})
+    m.positions.insert(m.positions.end(), {float(p.x), float(p.y), float(p.z)});
   m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
 }
 
 // An axis-aligned box without its bottom face (5 quads = 10 triangles).
 void add_open_box(TriangleMeshShape& m, Vec3 lo, Vec3 hi) {
-  add_quad(m, {lo.x, hi.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z});  // top
-  add_quad(m, {lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z});  // −z
-  add_quad(m, {lo.x, lo.y, hi.z}, {lo.x, hi.y, hi.z}, {hi.x, hi.y, hi.z}, {hi.x, lo.y, hi.z});  // +z
-  add_quad(m, {lo.x, lo.y, lo.z}, {lo.x, hi.y, lo.z}, {lo.x, hi.y, hi.z}, {lo.x, lo.y, hi.z});  // −x
-  add_quad(m, {hi.x, lo.y, lo.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {hi.x, hi.y, lo.z});  // +x
+  add_quad(m, {lo.x, hi.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, hi.y, hi.z},
+           {lo.x, hi.y, hi.z});  // top
+  add_quad(m, {lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z},
+           {lo.x, hi.y, lo.z});  // −z
+  add_quad(m, {lo.x, lo.y, hi.z}, {lo.x, hi.y, hi.z}, {hi.x, hi.y, hi.z},
+           {hi.x, lo.y, hi.z});  // +z
+  add_quad(m, {lo.x, lo.y, lo.z}, {lo.x, hi.y, lo.z}, {lo.x, hi.y, hi.z},
+           {lo.x, lo.y, hi.z});  // −x
+  add_quad(m, {hi.x, lo.y, lo.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z},
+           {hi.x, hi.y, lo.z});  // +x
 }
 
 // 32 triangles: floor, ceiling, back, left, right (10), a short and a tall box (20), a light (2).
@@ -79,11 +85,15 @@ struct RawScene {
     scene = rtcNewScene(device);
     rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
     TriangleMeshShape m;
-    if (spheres) add_quad(m, {-1, 0, -1}, {2, 0, -1}, {2, 0, 2}, {-1, 0, 2});
-    else m = cornell_box();
+    if (spheres)
+      add_quad(m, {-1, 0, -1}, {2, 0, -1}, {2, 0, 2}, {-1, 0, 2});
+    else
+      m = cornell_box();
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, m.vertex_count()));
-    auto* ix = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, m.triangle_count()));
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                          RTC_FORMAT_FLOAT3, 12, m.vertex_count()));
+    auto* ix = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, m.triangle_count()));
     std::copy(m.positions.begin(), m.positions.end(), v);
     std::copy(m.indices.begin(), m.indices.end(), ix);
     rtcCommitGeometry(g);
@@ -92,7 +102,8 @@ struct RawScene {
     if (spheres) {
       const auto set = sphere_set();
       RTCGeometry sg = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-      auto* p = static_cast<float*>(rtcSetNewGeometryBuffer(sg, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 16, set.size()));
+      auto* p = static_cast<float*>(rtcSetNewGeometryBuffer(sg, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                            RTC_FORMAT_FLOAT4, 16, set.size()));
       for (std::size_t i = 0; i < set.size(); ++i) {
         p[4 * i] = float(set[i].center.x);
         p[4 * i + 1] = float(set[i].center.y);
@@ -135,7 +146,8 @@ std::vector<Ray> make_rays(bool spheres, bool shadow) {
   RandomStream rng(42, spheres ? 1 : 0);
   std::vector<ruleta::render::SurfaceInteraction> points;
   while (points.size() < (1u << 14)) {
-    const Vec3 o{0.05 + 0.9 * rng.uniform(), 0.02 + 0.9 * rng.uniform(), 0.05 + 0.9 * rng.uniform()};
+    const Vec3 o{0.05 + 0.9 * rng.uniform(), 0.02 + 0.9 * rng.uniform(),
+                 0.05 + 0.9 * rng.uniform()};
     const Vec3 d = ruleta::mc::square_to_uniform_sphere({rng.uniform(), rng.uniform()});
     if (auto si = a.intersect({o, d, ruleta::render::kInfinity})) points.push_back(*si);
   }
@@ -149,7 +161,8 @@ std::vector<Ray> make_rays(bool spheres, bool shadow) {
       const Ray r = p.spawn_ray_to(q.offset_origin(p.p - q.p));
       rays.push_back({r.o, r.d, 1.0 - 1e-4});
     } else {
-      const Vec3 w = Frame::from_normal(n).to_world(ruleta::mc::square_to_cosine_hemisphere({rng.uniform(), rng.uniform()}));
+      const Vec3 w = Frame::from_normal(n).to_world(
+          ruleta::mc::square_to_cosine_hemisphere({rng.uniform(), rng.uniform()}));
       rays.push_back(p.spawn_ray(w));
     }
   }
@@ -184,7 +197,8 @@ void raw(benchmark::State& state, bool spheres, bool shadow) {
     i = (i + 1) & (rtc.size() - 1);
   }
   benchmark::DoNotOptimize(hits);
-  state.counters["rays_per_second"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["rays_per_second"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void ours(benchmark::State& state, bool spheres, bool shadow) {
@@ -192,12 +206,15 @@ void ours(benchmark::State& state, bool spheres, bool shadow) {
   const std::vector<Ray> rays = make_rays(spheres, shadow);
   std::size_t i = 0, hits = 0;
   for (auto _ : state) {
-    if (shadow) hits += a.occluded(rays[i]);
-    else hits += a.intersect(rays[i]).has_value();
+    if (shadow)
+      hits += a.occluded(rays[i]);
+    else
+      hits += a.intersect(rays[i]).has_value();
     i = (i + 1) & (rays.size() - 1);
   }
   benchmark::DoNotOptimize(hits);
-  state.counters["rays_per_second"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["rays_per_second"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_RawCornellBounce(benchmark::State& s) { raw(s, false, false); }

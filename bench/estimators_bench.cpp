@@ -19,7 +19,8 @@
 // --benchmark_repetitions, of the medians), the count of cells meeting the speed targets
 // (≥ 0.7 of the floor, ≥ 4× GSL plain) per method and form, and the absolute error of the last
 // run of each; --ruleta_results=FILE also writes that report to FILE. Usage:
-//   build/bench/estimators_bench [--ruleta_threads=T] [--ruleta_results=FILE] [--benchmark_repetitions=5]
+//   build/bench/estimators_bench [--ruleta_threads=T] [--ruleta_results=FILE]
+//   [--benchmark_repetitions=5]
 //                                [--benchmark_min_time=0.05] [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 #include <gsl/gsl_monte_miser.h>
@@ -75,9 +76,10 @@ std::string machine() {
   double load[3] = {0, 0, 0};
   const int got = getloadavg(load, 3);
   char text[768];
-  std::snprintf(text, sizeof text, "%s, %u logical CPUs, load average %.2f %.2f %.2f at the end of the run",
-                model.c_str(), std::thread::hardware_concurrency(), got > 0 ? load[0] : 0.0, got > 1 ? load[1] : 0.0,
-                got > 2 ? load[2] : 0.0);
+  std::snprintf(text, sizeof text,
+                "%s, %u logical CPUs, load average %.2f %.2f %.2f at the end of the run",
+                model.c_str(), std::thread::hardware_concurrency(), got > 0 ? load[0] : 0.0,
+                got > 1 ? load[1] : 0.0, got > 2 ? load[2] : 0.0);
   return text;
 }
 
@@ -89,7 +91,8 @@ void write_results(const char* report) {
   }
   std::fprintf(f,
                "# estimators_bench results\n\nWritten by `%s` (bench/README.md). Machine: %s. "
-               "Each cell: evaluations per second as a fraction of the floor and as a multiple of GSL plain.\n",
+               "Each cell: evaluations per second as a fraction of the floor and as a multiple of "
+               "GSL plain.\n",
                command_line.c_str(), machine().c_str());
   std::fputs(report, f);
   std::fclose(f);
@@ -193,7 +196,8 @@ void gsl_method(benchmark::State& state, const G& f, Gsl method) {
       gsl_monte_vegas_state* s = gsl_monte_vegas_alloc(d);
       gsl_monte_vegas_params p;
       gsl_monte_vegas_params_get(s, &p);
-      gsl_monte_vegas_integrate(&g, lo.data(), hi.data(), d, kCalls / p.iterations, r, s, &value, &err);
+      gsl_monte_vegas_integrate(&g, lo.data(), hi.data(), d, kCalls / p.iterations, r, s, &value,
+                                &err);
       gsl_monte_vegas_free(s);
     }
     benchmark::DoNotOptimize(value);
@@ -233,10 +237,13 @@ class RatioReporter : public benchmark::ConsoleReporter {
                  "(Ruleta threads: %d%s):\n",
                  ruleta_threads, ruleta_threads == 0 ? " = all" : "");
     for (const bool batched : {false, true}) {
-      std::fprintf(report, batched
-                               ? "\nBatched integrands (genz_batched.h: one call per block, vectorised; the floor "
-                                 "evaluates the same blocks; GSL plain is the point form's, the one GSL can call):\n\n"
-                               : "\nPoint integrands (GenzIntegrand: one call per point):\n\n");
+      std::fprintf(
+          report,
+          batched
+              ? "\nBatched integrands (genz_batched.h: one call per block, vectorised; the floor "
+                "evaluates the same blocks; GSL plain is the point form's, the one GSL can "
+                "call):\n\n"
+              : "\nPoint integrands (GenzIntegrand: one call per point):\n\n");
       std::fprintf(report, "| integrand | floor Mevals/s | floor × GSL | fused floor Mevals/s |");
       for (const char* m : methods_) std::fprintf(report, " %s |", m);
       std::fprintf(report, "\n|---|---|---|---|");
@@ -248,12 +255,16 @@ class RatioReporter : public benchmark::ConsoleReporter {
         if (floor == 0.0 || gsl == 0.0) continue;
         std::fprintf(report, "| %s | %.1f | %.1f× |", integrand.c_str(), floor / 1e6, floor / gsl);
         const double fused = rate(integrand, "floor_fused");  // point form only
-        if (fused == 0.0) std::fprintf(report, " — |");
-        else std::fprintf(report, " %.1f |", fused / 1e6);
+        if (fused == 0.0)
+          std::fprintf(report, " — |");
+        else
+          std::fprintf(report, " %.1f |", fused / 1e6);
         for (const char* m : methods_) {
           const double r = rate(integrand, m);
-          if (r == 0.0) std::fprintf(report, " — |");
-          else std::fprintf(report, " %.2f floor, %.1f× GSL |", r / floor, r / gsl);
+          if (r == 0.0)
+            std::fprintf(report, " — |");
+          else
+            std::fprintf(report, " %.2f floor, %.1f× GSL |", r / floor, r / gsl);
         }
         std::fprintf(report, "\n");
       }
@@ -262,10 +273,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
     // cells whose floor itself is ≥ 4× GSL plain. "Either form": per cell, the faster of the
     // point and the batched form (its own floor for the first count) — what a user choosing the
     // form gets.
-    std::fprintf(report,
-                 "\nTargets (cells: integrand × dimension): at >= 0.7 of the floor | at >= 4x GSL plain "
-                 "(of them where the floor itself is >= 4x GSL)\n\n| method | point form | batched | either form |\n"
-                 "|---|---|---|---|\n");
+    std::fprintf(
+        report,
+        "\nTargets (cells: integrand × dimension): at >= 0.7 of the floor | at >= 4x GSL plain "
+        "(of them where the floor itself is >= 4x GSL)\n\n| method | point form | batched | either "
+        "form |\n"
+        "|---|---|---|---|\n");
     for (const char* m : {"crude", "stratified", "lhs", "sobol", "halton"}) {
       std::fprintf(report, "| %s |", m);
       for (const int form : {0, 1, 2}) {  // point, batched, the faster of the two
@@ -283,7 +296,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
           at_gsl += r >= 4.0 * gsl;
           if (floor >= 4.0 * gsl) ++reachable, reached += r >= 4.0 * gsl;
         }
-        std::fprintf(report, " %d/%d, %d/%d (%d/%d) |", at_floor, cells, at_gsl, cells, reached, reachable);
+        std::fprintf(report, " %d/%d, %d/%d (%d/%d) |", at_floor, cells, at_gsl, cells, reached,
+                     reachable);
       }
       std::fprintf(report, "\n");
     }
@@ -297,8 +311,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
       std::fprintf(report, "| %s |", integrand.c_str());
       for (const char* m : methods_) {
         const auto r = errs.find(m);
-        if (r == errs.end()) std::fprintf(report, " — |");
-        else std::fprintf(report, " %.2e |", r->second);
+        if (r == errs.end())
+          std::fprintf(report, " — |");
+        else
+          std::fprintf(report, " %.2e |", r->second);
       }
       std::fprintf(report, "\n");
     }
@@ -309,8 +325,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
 
  private:
-  static constexpr const char* methods_[] = {"crude",     "stratified", "lhs",      "sobol",
-                                             "halton",    "gsl_plain",  "gsl_miser", "gsl_vegas"};
+  static constexpr const char* methods_[] = {"crude",  "stratified", "lhs",       "sobol",
+                                             "halton", "gsl_plain",  "gsl_miser", "gsl_vegas"};
   static bool is_batched(const std::string& integrand) {
     const std::string suffix = kBatched;
     return integrand.size() > suffix.size() &&
@@ -344,12 +360,15 @@ void register_methods(const G& f, const std::string& tag) {
   if constexpr (mc::Integrand<G>)
     reg("floor_fused", [](benchmark::State& s, const G& g) { floor_loop(s, g); });
   reg("crude", [](benchmark::State& s, const G& g) {
-    ruleta_method(s, g, [](const G& h, const mc::Box& b, mc::RunOptions o) { return mc::crude(h, b, kCalls, o); });
+    ruleta_method(s, g, [](const G& h, const mc::Box& b, mc::RunOptions o) {
+      return mc::crude(h, b, kCalls, o);
+    });
   });
   reg("stratified", [](benchmark::State& s, const G& g) {
     ruleta_method(s, g, [](const G& h, const mc::Box& b, mc::RunOptions o) {
       // k^d strata with m = kCalls/k^d ≥ 2 samples each.
-      const auto k = static_cast<std::uint32_t>(std::floor(std::pow(kCalls / 2.0, 1.0 / double(b.dim())) + 1e-9));
+      const auto k = static_cast<std::uint32_t>(
+          std::floor(std::pow(kCalls / 2.0, 1.0 / double(b.dim())) + 1e-9));
       const auto m = static_cast<std::uint32_t>(kCalls / std::pow(double(k), double(b.dim())));
       return mc::stratified(h, b, mc::StratifiedDesign{k, m, 0}, o);
     });
@@ -384,9 +403,12 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) command_line += std::string(" ") + argv[i];
   int kept = 1;
   for (int i = 1; i < argc; ++i) {
-    if (std::strncmp(argv[i], "--ruleta_threads=", 17) == 0) ruleta_threads = std::atoi(argv[i] + 17);
-    else if (std::strncmp(argv[i], "--ruleta_results=", 17) == 0) results_path = argv[i] + 17;
-    else argv[kept++] = argv[i];
+    if (std::strncmp(argv[i], "--ruleta_threads=", 17) == 0)
+      ruleta_threads = std::atoi(argv[i] + 17);
+    else if (std::strncmp(argv[i], "--ruleta_results=", 17) == 0)
+      results_path = argv[i] + 17;
+    else
+      argv[kept++] = argv[i];
   }
   argc = kept;
   for (std::size_t d : {2u, 4u, 8u})

@@ -5,11 +5,13 @@
 // difficulty vector a (aᵢ > 0) and shift u (uᵢ ∈ [0,1]):
 //   oscillatory    f = cos(2π u₁ + Σ aᵢxᵢ)          I = Re[e^{2πi u₁} Πᵢ (e^{i aᵢ} − 1)/(i aᵢ)]
 //   product peak   f = Πᵢ 1/(aᵢ⁻² + (xᵢ − uᵢ)²)     I = Πᵢ aᵢ [atan(aᵢ(1 − uᵢ)) + atan(aᵢuᵢ)]
-//   corner peak    f = (1 + Σ aᵢxᵢ)^{−(d+1)}        I = 1/(d! Π aᵢ) Σ_{S⊆{1..d}} (−1)^{|S|}/(1 + Σ_{i∈S} aᵢ)
-//   gaussian       f = exp(−Σ aᵢ²(xᵢ − uᵢ)²)         I = Πᵢ √π/(2aᵢ) [erf(aᵢ(1 − uᵢ)) + erf(aᵢuᵢ)]
-//   continuous     f = exp(−Σ aᵢ|xᵢ − uᵢ|)           I = Πᵢ (2 − e^{−aᵢuᵢ} − e^{−aᵢ(1−uᵢ)})/aᵢ
-//   discontinuous  f = exp(Σ aᵢxᵢ) if x₁ ≤ u₁ and x₂ ≤ u₂ (x₁ ≤ u₁ only when d = 1), else 0
-//                                                    I = Πᵢ (e^{aᵢcᵢ} − 1)/aᵢ, cᵢ = uᵢ (i ≤ 2), 1 otherwise
+//   corner peak    f = (1 + Σ aᵢxᵢ)^{−(d+1)}        I = 1/(d! Π aᵢ) Σ_{S⊆{1..d}} (−1)^{|S|}/(1 +
+//   Σ_{i∈S} aᵢ) gaussian       f = exp(−Σ aᵢ²(xᵢ − uᵢ)²)         I = Πᵢ √π/(2aᵢ) [erf(aᵢ(1 − uᵢ)) +
+//   erf(aᵢuᵢ)] continuous     f = exp(−Σ aᵢ|xᵢ − uᵢ|)           I = Πᵢ (2 − e^{−aᵢuᵢ} −
+//   e^{−aᵢ(1−uᵢ)})/aᵢ discontinuous  f = exp(Σ aᵢxᵢ) if x₁ ≤ u₁ and x₂ ≤ u₂ (x₁ ≤ u₁ only when d =
+//   1), else 0
+//                                                    I = Πᵢ (e^{aᵢcᵢ} − 1)/aᵢ, cᵢ = uᵢ (i ≤ 2), 1
+//                                                    otherwise
 // Difficulty: the standard scaling of Genz's test package — a' ~ U(0,1)^d rescaled so that
 // Σ aᵢ = h with h = 9.0, 7.25, 1.85, 7.03, 20.4, 4.3 for the six families in the order above;
 // u ~ U(0,1)^d. Both are drawn from RandomStream(parameter_seed, family) so a (family, d, seed)
@@ -19,8 +21,8 @@
 // the points a separable grid puts near it; each normalised so that its integral over R^d is 1):
 //   diagonal  f = (1/K) Σ_k Πᵢ φ(xᵢ − c_k),  c_k = (k + ½)/K, K = 4: a ridge of Gaussians along
 //             the diagonal; a separable grid sees K peaks per axis, i.e. K^d candidate cells.
-//   corners   f = ½ Πᵢ φ(xᵢ − 0.2) + ½ Πᵢ φ(xᵢ − 0.8): two Gaussians in opposite corners (2^d cells).
-//   with φ(t) = exp(−t²/w²)/(w√π);  I = (1/K) Σ_k Πᵢ ½[erf((1 − c_k)/w) + erf(c_k/w)].
+//   corners   f = ½ Πᵢ φ(xᵢ − 0.2) + ½ Πᵢ φ(xᵢ − 0.8): two Gaussians in opposite corners (2^d
+//   cells). with φ(t) = exp(−t²/w²)/(w√π);  I = (1/K) Σ_k Πᵢ ½[erf((1 − c_k)/w) + erf(c_k/w)].
 #pragma once
 
 #include <cmath>
@@ -48,24 +50,32 @@ enum class TestFamily {
   corners,
 };
 
-inline constexpr TestFamily genz_families[] = {
-    TestFamily::oscillatory, TestFamily::product_peak, TestFamily::corner_peak,
-    TestFamily::gaussian,    TestFamily::continuous,   TestFamily::discontinuous};
+inline constexpr TestFamily genz_families[] = {TestFamily::oscillatory, TestFamily::product_peak,
+                                               TestFamily::corner_peak, TestFamily::gaussian,
+                                               TestFamily::continuous,  TestFamily::discontinuous};
 inline constexpr TestFamily all_test_families[] = {
-    TestFamily::oscillatory, TestFamily::product_peak,  TestFamily::corner_peak,
-    TestFamily::gaussian,    TestFamily::continuous,    TestFamily::discontinuous,
+    TestFamily::oscillatory, TestFamily::product_peak, TestFamily::corner_peak,
+    TestFamily::gaussian,    TestFamily::continuous,   TestFamily::discontinuous,
     TestFamily::diagonal,    TestFamily::corners};
 
 inline const char* family_name(TestFamily f) {
   switch (f) {
-    case TestFamily::oscillatory: return "oscillatory";
-    case TestFamily::product_peak: return "product_peak";
-    case TestFamily::corner_peak: return "corner_peak";
-    case TestFamily::gaussian: return "gaussian";
-    case TestFamily::continuous: return "continuous";
-    case TestFamily::discontinuous: return "discontinuous";
-    case TestFamily::diagonal: return "diagonal";
-    case TestFamily::corners: return "corners";
+    case TestFamily::oscillatory:
+      return "oscillatory";
+    case TestFamily::product_peak:
+      return "product_peak";
+    case TestFamily::corner_peak:
+      return "corner_peak";
+    case TestFamily::gaussian:
+      return "gaussian";
+    case TestFamily::continuous:
+      return "continuous";
+    case TestFamily::discontinuous:
+      return "discontinuous";
+    case TestFamily::diagonal:
+      return "diagonal";
+    case TestFamily::corners:
+      return "corners";
   }
   return "?";
 }
@@ -73,13 +83,20 @@ inline const char* family_name(TestFamily f) {
 // Σ aᵢ of the Genz family (Genz's standard difficulty); 0 for the peaked integrands.
 inline double genz_difficulty(TestFamily f) {
   switch (f) {
-    case TestFamily::oscillatory: return 9.0;
-    case TestFamily::product_peak: return 7.25;
-    case TestFamily::corner_peak: return 1.85;
-    case TestFamily::gaussian: return 7.03;
-    case TestFamily::continuous: return 20.4;
-    case TestFamily::discontinuous: return 4.3;
-    default: return 0.0;
+    case TestFamily::oscillatory:
+      return 9.0;
+    case TestFamily::product_peak:
+      return 7.25;
+    case TestFamily::corner_peak:
+      return 1.85;
+    case TestFamily::gaussian:
+      return 7.03;
+    case TestFamily::continuous:
+      return 20.4;
+    case TestFamily::discontinuous:
+      return 4.3;
+    default:
+      return 0.0;
   }
 }
 
@@ -87,7 +104,9 @@ inline double genz_difficulty(TestFamily f) {
 class TestFunction {
  public:
   // Width w of the peaked integrands at dimension d.
-  static double peak_width(std::size_t dim) { return 0.1 * std::sqrt(static_cast<double>(dim) / 2.0); }
+  static double peak_width(std::size_t dim) {
+    return 0.1 * std::sqrt(static_cast<double>(dim) / 2.0);
+  }
 
   TestFunction(TestFamily family, std::size_t dim, std::uint64_t parameter_seed = 2026)
       : family_(family), dim_(dim), a_(dim), u_(dim) {
@@ -247,7 +266,6 @@ class TestFunction {
   double norm_ = 1.0, inv_w2_ = 1.0;
 };
 
-
 // A compiled Genz integrand: one concrete functor type per family, its constants precomputed
 // (the phase 2πu₁, aᵢ⁻², the exponent d + 1), stored inline (no std::vector indirection), and
 // no dispatch per call. Same parameters as TestFunction(family, d, seed) and mathematically the
@@ -302,7 +320,7 @@ class GenzIntegrand {
       double s = 1.0;
       for (std::size_t i = 0; i < d; ++i) s += a_[i] * x[i];
       double p = 1.0;  // s^(d+1) by squaring
-      for (std::size_t e = d + 1;; ) {
+      for (std::size_t e = d + 1;;) {
         if (e & 1) p *= s;
         e >>= 1;
         if (e == 0) break;
@@ -348,13 +366,20 @@ double gsl_callback(double* x, std::size_t dim, void* params) {
 template <template <TestFamily> class Form, class Fn>
 decltype(auto) with_genz_form(const TestFunction& f, Fn&& fn) {
   switch (f.family()) {
-    case TestFamily::oscillatory: return fn(Form<TestFamily::oscillatory>(f));
-    case TestFamily::product_peak: return fn(Form<TestFamily::product_peak>(f));
-    case TestFamily::corner_peak: return fn(Form<TestFamily::corner_peak>(f));
-    case TestFamily::gaussian: return fn(Form<TestFamily::gaussian>(f));
-    case TestFamily::continuous: return fn(Form<TestFamily::continuous>(f));
-    case TestFamily::discontinuous: return fn(Form<TestFamily::discontinuous>(f));
-    default: throw std::invalid_argument("with_genz_form: not a Genz family");
+    case TestFamily::oscillatory:
+      return fn(Form<TestFamily::oscillatory>(f));
+    case TestFamily::product_peak:
+      return fn(Form<TestFamily::product_peak>(f));
+    case TestFamily::corner_peak:
+      return fn(Form<TestFamily::corner_peak>(f));
+    case TestFamily::gaussian:
+      return fn(Form<TestFamily::gaussian>(f));
+    case TestFamily::continuous:
+      return fn(Form<TestFamily::continuous>(f));
+    case TestFamily::discontinuous:
+      return fn(Form<TestFamily::discontinuous>(f));
+    default:
+      throw std::invalid_argument("with_genz_form: not a Genz family");
   }
 }
 

@@ -36,15 +36,24 @@ class GenzBatch {
   RULETA_VECTOR_CLONES
   void operator()(std::span<const double> xs, std::span<double> values) const {
     switch (g_.dim()) {
-      case 1: return evaluate<1>(xs, values);
-      case 2: return evaluate<2>(xs, values);
-      case 3: return evaluate<3>(xs, values);
-      case 4: return evaluate<4>(xs, values);
-      case 5: return evaluate<5>(xs, values);
-      case 6: return evaluate<6>(xs, values);
-      case 7: return evaluate<7>(xs, values);
-      case 8: return evaluate<8>(xs, values);
-      default: return evaluate<0>(xs, values);
+      case 1:
+        return evaluate<1>(xs, values);
+      case 2:
+        return evaluate<2>(xs, values);
+      case 3:
+        return evaluate<3>(xs, values);
+      case 4:
+        return evaluate<4>(xs, values);
+      case 5:
+        return evaluate<5>(xs, values);
+      case 6:
+        return evaluate<6>(xs, values);
+      case 7:
+        return evaluate<7>(xs, values);
+      case 8:
+        return evaluate<8>(xs, values);
+      default:
+        return evaluate<0>(xs, values);
     }
   }
 
@@ -52,7 +61,8 @@ class GenzBatch {
   // The block for dimension D (0: g_.dim() at run time). Inlined into the cloned operator(), so
   // it is compiled for each clone's instruction set.
   template <std::size_t D>
-  [[gnu::always_inline]] inline void evaluate(std::span<const double> xs, std::span<double> values) const {
+  [[gnu::always_inline]] inline void evaluate(std::span<const double> xs,
+                                              std::span<double> values) const {
     const std::size_t n = values.size(), d = D != 0 ? D : g_.dim();
     const double* x = xs.data();
     const double* a = g_.a();

@@ -66,26 +66,41 @@ void run(benchmark::State& state, const Problem& problem, Method method) {
     ruleta::mc::RandomStream rng = ie::walk_stream(1, 0, walk++);
     ie::WalkScore s;
     switch (method) {
-      case Method::baseline: s = ie::neumann_series_score(problem, x0, 0, rng); break;
-      case Method::series: s = ie::neumann_series_score(problem, x0, 10, rng); break;
-      case Method::roulette_weight: s = ie::random_walk_score(problem, x0, rng, weight); break;
-      case Method::roulette_fixed: s = ie::random_walk_score(problem, x0, rng, fixed); break;
-      case Method::subcritical: s = ie::random_walk_score(sub, x0, rng, subcritical); break;
-      case Method::nee: s = ie::next_event_score(problem, h, x0, rng, {weight}); break;
-      case Method::adjoint: s = ie::adjoint_score(problem, One{}, h, rng, weight); break;
+      case Method::baseline:
+        s = ie::neumann_series_score(problem, x0, 0, rng);
+        break;
+      case Method::series:
+        s = ie::neumann_series_score(problem, x0, 10, rng);
+        break;
+      case Method::roulette_weight:
+        s = ie::random_walk_score(problem, x0, rng, weight);
+        break;
+      case Method::roulette_fixed:
+        s = ie::random_walk_score(problem, x0, rng, fixed);
+        break;
+      case Method::subcritical:
+        s = ie::random_walk_score(sub, x0, rng, subcritical);
+        break;
+      case Method::nee:
+        s = ie::next_event_score(problem, h, x0, rng, {weight});
+        break;
+      case Method::adjoint:
+        s = ie::adjoint_score(problem, One{}, h, rng, weight);
+        break;
     }
     sink += s.value;
     steps += s.length;
   }
   benchmark::DoNotOptimize(sink);
-  state.counters["walks_per_s"] = benchmark::Counter(static_cast<double>(walk), benchmark::Counter::kIsRate);
+  state.counters["walks_per_s"] =
+      benchmark::Counter(static_cast<double>(walk), benchmark::Counter::kIsRate);
   state.counters["mean_length"] = static_cast<double>(steps) / static_cast<double>(walk);
 }
 
-#define RULETA_IE_BENCH(name, method)                                                   \
-  void BM_1D_##name(benchmark::State& s) { run(s, problem1, Method::method); }         \
-  void BM_3D_##name(benchmark::State& s) { run(s, problem3, Method::method); }         \
-  BENCHMARK(BM_1D_##name);                                                              \
+#define RULETA_IE_BENCH(name, method)                                          \
+  void BM_1D_##name(benchmark::State& s) { run(s, problem1, Method::method); } \
+  void BM_3D_##name(benchmark::State& s) { run(s, problem3, Method::method); } \
+  BENCHMARK(BM_1D_##name);                                                     \
   BENCHMARK(BM_3D_##name);
 
 RULETA_IE_BENCH(Baseline_SourceOnly, baseline)

@@ -1,5 +1,6 @@
 // A dependency-free log–log line plot written as PNG (4-bit palette of at most 16 colours,
-// zlib "stored" blocks: no compression library needed). Used by adaptive_compare --plot for docs/adaptive.md.
+// zlib "stored" blocks: no compression library needed). Used by adaptive_compare --plot for
+// docs/adaptive.md.
 //
 // Layout: one panel per integrand (4 columns), x = evaluations N, y = median relative error,
 // both log10; one colour per method, in the order the methods first appear:
@@ -27,7 +28,8 @@ class PngImage {
     auto* p = &rgb_[(static_cast<std::size_t>(y) * w_ + x) * 3];
     p[0] = c[0], p[1] = c[1], p[2] = c[2];
   }
-  void line(double x0, double y0, double x1, double y1, std::array<std::uint8_t, 3> c, int thick = 1) {
+  void line(double x0, double y0, double x1, double y1, std::array<std::uint8_t, 3> c,
+            int thick = 1) {
     const int steps = static_cast<int>(std::max(std::abs(x1 - x0), std::abs(y1 - y0))) + 1;
     for (int i = 0; i <= steps; ++i) {
       const double t = static_cast<double>(i) / steps;
@@ -124,9 +126,10 @@ class PngImage {
 };
 
 // curves["method|integrand|d"] = [(N, median relative error)]; plots dimension `dim`.
-inline bool plot_error_curves(const std::string& path,
-                              const std::map<std::string, std::vector<std::pair<double, double>>>& curves,
-                              const std::string& dim = "4") {
+inline bool plot_error_curves(
+    const std::string& path,
+    const std::map<std::string, std::vector<std::pair<double, double>>>& curves,
+    const std::string& dim = "4") {
   const std::array<std::pair<const char*, std::array<std::uint8_t, 3>>, 5> palette = {{
       {"ruleta vegas", {220, 30, 30}},
       {"ruleta miser", {240, 150, 0}},
@@ -142,7 +145,9 @@ inline bool plot_error_curves(const std::string& path,
     const std::string fam = key.substr(a + 1, b - a - 1);
     if (std::find(panels.begin(), panels.end(), fam) == panels.end()) panels.push_back(fam);
     for (auto [x, y] : pts)
-      if (y > 0 && std::isfinite(y)) ymin = std::min(ymin, y), ymax = std::max(ymax, y), xmin = std::min(xmin, x), xmax = std::max(xmax, x);
+      if (y > 0 && std::isfinite(y))
+        ymin = std::min(ymin, y), ymax = std::max(ymax, y), xmin = std::min(xmin, x),
+        xmax = std::max(xmax, x);
   }
   if (panels.empty() || !(ymax > 0)) return false;
   const double ly0 = std::floor(std::log10(ymin)), ly1 = std::ceil(std::log10(ymax));
@@ -155,12 +160,15 @@ inline bool plot_error_curves(const std::string& path,
     img.rect(margin + static_cast<int>(m) * 60, rows * ph + margin + 4,
              margin + static_cast<int>(m) * 60 + 40, rows * ph + margin + 14, palette[m].second);
   for (std::size_t p = 0; p < panels.size(); ++p) {
-    const int ox = margin + static_cast<int>(p % cols) * pw, oy = margin + static_cast<int>(p / cols) * ph;
+    const int ox = margin + static_cast<int>(p % cols) * pw,
+              oy = margin + static_cast<int>(p / cols) * ph;
     const int w = pw - margin, h = ph - margin;
     auto X = [&](double x) { return ox + (std::log10(x) - lx0) / (lx1 - lx0) * w; };
     auto Y = [&](double y) { return oy + h - (std::log10(y) - ly0) / (ly1 - ly0) * h; };
-    for (double e = lx0; e <= lx1; e += 1) img.line(X(std::pow(10, e)), oy, X(std::pow(10, e)), oy + h, {225, 225, 225});
-    for (double e = ly0; e <= ly1; e += 1) img.line(ox, Y(std::pow(10, e)), ox + w, Y(std::pow(10, e)), {225, 225, 225});
+    for (double e = lx0; e <= lx1; e += 1)
+      img.line(X(std::pow(10, e)), oy, X(std::pow(10, e)), oy + h, {225, 225, 225});
+    for (double e = ly0; e <= ly1; e += 1)
+      img.line(ox, Y(std::pow(10, e)), ox + w, Y(std::pow(10, e)), {225, 225, 225});
     img.line(ox, oy, ox, oy + h, {0, 0, 0});
     img.line(ox, oy + h, ox + w, oy + h, {0, 0, 0});
     img.line(ox, oy, ox + w, oy, {0, 0, 0});
@@ -172,9 +180,11 @@ inline bool plot_error_curves(const std::string& path,
       for (std::size_t i = 0; i < pts.size(); ++i) {
         if (!(pts[i].second > 0)) continue;
         img.rect(static_cast<int>(X(pts[i].first)) - 2, static_cast<int>(Y(pts[i].second)) - 2,
-                 static_cast<int>(X(pts[i].first)) + 2, static_cast<int>(Y(pts[i].second)) + 2, colour);
+                 static_cast<int>(X(pts[i].first)) + 2, static_cast<int>(Y(pts[i].second)) + 2,
+                 colour);
         if (i + 1 < pts.size() && pts[i + 1].second > 0)
-          img.line(X(pts[i].first), Y(pts[i].second), X(pts[i + 1].first), Y(pts[i + 1].second), colour, 2);
+          img.line(X(pts[i].first), Y(pts[i].second), X(pts[i + 1].first), Y(pts[i + 1].second),
+                   colour, 2);
       }
     }
   }

@@ -22,10 +22,10 @@
 #include <vector>
 
 #include "io/pbrt/parser.h"
-#include "render/scene_builder.h"
 #include "render/film.h"
 #include "render/integrators/integrator.h"
 #include "render/render_driver.h"
+#include "render/scene_builder.h"
 
 namespace {
 
@@ -95,7 +95,8 @@ void interleaved(benchmark::State& state) {
       const double cpu = process_cpu_seconds() - c0;
       benchmark::DoNotOptimize(film.mean(0, 0));
       Totals& t = res.total[k];
-      t.cpu += cpu, t.samples += double(st.camera_samples), t.rays += double(st.rays), t.shadow += double(st.shadow_rays);
+      t.cpu += cpu, t.samples += double(st.camera_samples), t.rays += double(st.rays),
+          t.shadow += double(st.shadow_rays);
       cost[k] = cpu / double(st.camera_samples);
     }
     for (int k = 0; k < kCount; ++k) res.ratio[k].push_back(cost[k] / cost[0]);
@@ -142,16 +143,20 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
   const Results& r = results();
   if (r.ratio[0].empty()) return 0;
-  std::printf("\nCornell box 128x128, maxdepth 8, %d spp per render, 1 thread, %zu interleaved rounds, process CPU time\n",
-              g_spp, r.ratio[0].size());
-  std::printf("| integrator | k samples/CPU s | rays/sample (shadow) | cost/sample ÷ path: median [quartiles] (min–max) |\n");
+  std::printf(
+      "\nCornell box 128x128, maxdepth 8, %d spp per render, 1 thread, %zu interleaved rounds, "
+      "process CPU time\n",
+      g_spp, r.ratio[0].size());
+  std::printf(
+      "| integrator | k samples/CPU s | rays/sample (shadow) | cost/sample ÷ path: median "
+      "[quartiles] (min–max) |\n");
   std::printf("|---|---|---|---|\n");
   for (int k = 0; k < kCount; ++k) {
     const Totals& t = r.total[k];
     const auto& v = r.ratio[k];
-    std::printf("| %s | %.1f | %.2f (%.2f) | %.2f [%.2f, %.2f] (%.2f–%.2f) |\n", kNames[k], t.samples / t.cpu / 1e3,
-                t.rays / t.samples, t.shadow / t.samples, quantile(v, 0.5), quantile(v, 0.25), quantile(v, 0.75),
-                quantile(v, 0.0), quantile(v, 1.0));
+    std::printf("| %s | %.1f | %.2f (%.2f) | %.2f [%.2f, %.2f] (%.2f–%.2f) |\n", kNames[k],
+                t.samples / t.cpu / 1e3, t.rays / t.samples, t.shadow / t.samples, quantile(v, 0.5),
+                quantile(v, 0.25), quantile(v, 0.75), quantile(v, 0.0), quantile(v, 1.0));
   }
   std::printf("target: bdpt/path <= 3\n");
   return 0;

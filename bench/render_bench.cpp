@@ -24,17 +24,17 @@
 #include <ctime>
 #include <filesystem>
 #include <map>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "embree_ray.h"
 #include "io/pbrt/parser.h"
-#include "render/scene_builder.h"
 #include "render/film.h"
 #include "render/integrators/integrator.h"
 #include "render/render_driver.h"
+#include "render/scene_builder.h"
 
 #ifndef RULETA_SHARED_SCENES
 #define RULETA_SHARED_SCENES "../shared/scenes"
@@ -127,17 +127,19 @@ struct RawScene {
       if (accel.kind(g) == render::GeometryKind::triangle_mesh) {
         const auto& m = accel.mesh(g);
         geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        auto* v = static_cast<float*>(
-            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, m.vertex_count()));
-        auto* ix = static_cast<unsigned*>(
-            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, m.triangle_count()));
+        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+            geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, m.vertex_count()));
+        auto* ix = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+            geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, m.triangle_count()));
         std::copy(m.positions.begin(), m.positions.end(), v);
         std::copy(m.indices.begin(), m.indices.end(), ix);
       } else {
         const auto& s = accel.sphere(g);
         geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-        auto* p = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 16, 1));
-        p[0] = float(s.center.x), p[1] = float(s.center.y), p[2] = float(s.center.z), p[3] = float(s.radius);
+        auto* p = static_cast<float*>(
+            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 16, 1));
+        p[0] = float(s.center.x), p[1] = float(s.center.y), p[2] = float(s.center.z),
+        p[3] = float(s.radius);
       }
       rtcCommitGeometry(geom);
       rtcAttachGeometry(scene, geom);
@@ -176,7 +178,8 @@ double process_cpu_seconds() {
 }
 
 // One replay of the logged rays through raw Embree; returns the hit count (kept alive).
-std::uint64_t replay_raw(const RawScene& raw, const std::vector<RTCRay>& rays, const std::vector<bool>& shadow) {
+std::uint64_t replay_raw(const RawScene& raw, const std::vector<RTCRay>& rays,
+                         const std::vector<bool>& shadow) {
   std::uint64_t hits = 0;
   for (std::size_t i = 0; i < rays.size(); ++i) {
     RTCIntersectContext ctx;
@@ -219,7 +222,8 @@ void bench_scene(benchmark::State& state, const Case& c, const Variant& v) {
   for (bool sh : log.shadow) shadow += sh;
   const auto integ = render::make_integrator(v.integrator, *c.scene, settings_for(c, v));
   double cpu_raw = 0, cpu_accel = 0, replayed = 0;
-  double cpu[3] = {0, 0, 0}, wall[3] = {0, 0, 0}, rays[3] = {0, 0, 0}, samples[3] = {0, 0, 0}, shadows = 0;
+  double cpu[3] = {0, 0, 0}, wall[3] = {0, 0, 0}, rays[3] = {0, 0, 0}, samples[3] = {0, 0, 0},
+         shadows = 0;
   for (auto _ : state) {
     for (int threads : {1, 2}) {
       render::RenderOptions o;
@@ -278,27 +282,36 @@ class RatioReporter : public benchmark::ConsoleReporter {
   void Finalize() override {
     ConsoleReporter::Finalize();
     std::printf(
-        "\nRates per second of process CPU time, all four measured interleaved in the same iterations (the machine "
-        "is shared; see bench/README.md). 2T: samples per CPU second × 2 (what two free cores give); 2T ÷ 1T is "
+        "\nRates per second of process CPU time, all four measured interleaved in the same "
+        "iterations (the machine "
+        "is shared; see bench/README.md). 2T: samples per CPU second × 2 (what two free cores "
+        "give); 2T ÷ 1T is "
         "the scaling; in parentheses the wall-clock ratio under the current load.\n\n"
-        "| scene | integrator | rays/sample (shadow) | 1T M samples/s | 1T M rays/s | raw Embree M rays/s |"
+        "| scene | integrator | rays/sample (shadow) | 1T M samples/s | 1T M rays/s | raw Embree M "
+        "rays/s |"
         " rays/s ÷ raw | Accel replay ÷ raw | 2T M samples/s | 2T ÷ 1T (wall) | vs reference |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Case& c : *cases_)
       for (const Variant& v : kVariants) {
         const std::string key = c.name + "/" + v.label;
         const auto raw = get(key, "raw_Mrays_s"), acc = get(key, "accel_Mrays_s");
-        const auto r1 = get(key, "1T_Mrays_s"), s1 = get(key, "1T_Msamples_s"), s2 = get(key, "2T_Msamples_s");
+        const auto r1 = get(key, "1T_Mrays_s"), s1 = get(key, "1T_Msamples_s"),
+                   s2 = get(key, "2T_Msamples_s");
         const auto w1 = get(key, "wall_1T_Msamples_s"), w2 = get(key, "wall_2T_Msamples_s");
         const auto rps = get(key, "rays_per_sample"), shf = get(key, "shadow_fraction");
         if (!s1 || !raw || !acc || !r1 || !s2 || !w1 || !w2 || !rps || !shf) continue;
-        std::printf("| %s | %s | %.2f (%.0f %%) | %.3f | %.2f | %.2f | %.0f %% | %.0f %% | %.3f | %.2f× (%.2f×) | %s |\n",
-                    c.name.c_str(), v.label, *rps, 100 * *shf, *s1, *r1, *raw, 100 * *r1 / *raw, 100 * *acc / *raw, *s2,
-                    *s2 / *s1, *w2 / *w1, reference(c.name, v, *s1 * 1e6, *s2 * 1e6).c_str());
+        std::printf(
+            "| %s | %s | %.2f (%.0f %%) | %.3f | %.2f | %.2f | %.0f %% | %.0f %% | %.3f | %.2f× "
+            "(%.2f×) | %s |\n",
+            c.name.c_str(), v.label, *rps, 100 * *shf, *s1, *r1, *raw, 100 * *r1 / *raw,
+            100 * *acc / *raw, *s2, *s2 / *s1, *w2 / *w1,
+            reference(c.name, v, *s1 * 1e6, *s2 * 1e6).c_str());
       }
     std::printf(
-        "\nReferences (measured on a machine like this one): pbrt-v4 veach-mis 0.47 M and Cornell box "
-        "(maxdepth 65) 0.41 M camera samples/s on two cores (target 3×); SmallVCM's path tracer 0.7 M paths/s per "
+        "\nReferences (measured on a machine like this one): pbrt-v4 veach-mis 0.47 M and Cornell "
+        "box "
+        "(maxdepth 65) 0.41 M camera samples/s on two cores (target 3×); SmallVCM's path tracer "
+        "0.7 M paths/s per "
         "core on its Cornell box.\n");
   }
 
@@ -335,7 +348,8 @@ int main(int argc, char** argv) {
   auto add_file = [&](const std::string& name, const std::string& rel, int w, int h, int spp) {
     const std::string path = shared_scenes() + "/" + rel;
     if (!std::filesystem::exists(path)) {
-      std::fprintf(stderr, "render_bench: %s not found, scene '%s' skipped\n", path.c_str(), name.c_str());
+      std::fprintf(stderr, "render_bench: %s not found, scene '%s' skipped\n", path.c_str(),
+                   name.c_str());
       return;
     }
     render::BuildOptions b = quiet;
@@ -344,14 +358,17 @@ int main(int argc, char** argv) {
   };
   add_file("cornell", "cornell-box/scene-v4.pbrt", 128, 128, 4);
   add_file("veach-mis", "veach-mis/scene-v4.pbrt", 256, 144, 4);
-  cases.push_back({"smallvcm", render::build_scene(io::parse_pbrt_string(kSmallVcmBox, "smallvcm.pbrt", "."), quiet), 8});
+  cases.push_back(
+      {"smallvcm",
+       render::build_scene(io::parse_pbrt_string(kSmallVcmBox, "smallvcm.pbrt", "."), quiet), 8});
 
   for (const Case& c : cases)
     for (const Variant& v : kVariants) {
       const std::string key = c.name + "/" + v.label;
       const Case* pc = &c;
       const Variant* pv = &v;
-      benchmark::RegisterBenchmark(key.c_str(), [pc, pv](benchmark::State& s) { bench_scene(s, *pc, *pv); })
+      benchmark::RegisterBenchmark(key.c_str(),
+                                   [pc, pv](benchmark::State& s) { bench_scene(s, *pc, *pv); })
           ->Unit(benchmark::kMillisecond)
           ->MeasureProcessCPUTime()
           ->MinTime(2.0);

@@ -19,8 +19,9 @@ using namespace ruleta::mc;
 
 void set_counters(benchmark::State& state, std::int64_t points) {
   state.SetItemsProcessed(points);
-  state.counters["ns_per_point"] = benchmark::Counter(
-      static_cast<double>(points) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_point"] =
+      benchmark::Counter(static_cast<double>(points) * 1e-9,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // A sum of the coordinates keeps the stores alive without costing much.

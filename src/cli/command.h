@@ -21,8 +21,8 @@ struct LocatedError : UsageError {
 
 // Exit codes shared by every subcommand.
 inline constexpr int exit_ok = 0;
-inline constexpr int exit_failure = 1;     // a failure that is not the user's input
-inline constexpr int exit_usage = 2;       // bad input: option, expression, scene file
+inline constexpr int exit_failure = 1;  // a failure that is not the user's input
+inline constexpr int exit_usage = 2;    // bad input: option, expression, scene file
 inline constexpr int exit_interrupted = 130;
 
 // Each register_* adds one subcommand to the app; the callback sets `exit_code`.

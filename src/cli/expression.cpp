@@ -61,13 +61,14 @@ void Expression::build() {
     int results = 0;
     (void)parser_->Eval(results);
     if (results != 1)
-      throw UsageError(context_ + ": bad expression '" + text_ + "': it has " + std::to_string(results) +
-                       " comma-separated parts; give one expression (commas belong inside function arguments)");
+      throw UsageError(
+          context_ + ": bad expression '" + text_ + "': it has " + std::to_string(results) +
+          " comma-separated parts; give one expression (commas belong inside function arguments)");
   } catch (const mu::Parser::exception_type& e) {
     std::string msg;
     if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN)
-      msg = "unknown variable '" + e.GetToken() + "' at position " + std::to_string(e.GetPos() + 1) +
-            " (variables here: " + known_names(slot_names_) + ")";
+      msg = "unknown variable '" + e.GetToken() + "' at position " +
+            std::to_string(e.GetPos() + 1) + " (variables here: " + known_names(slot_names_) + ")";
     else
       msg = e.GetMsg();
     throw UsageError(context_ + ": bad expression '" + text_ + "': " + msg);
@@ -96,7 +97,8 @@ std::size_t ThreadLocalExpression::current_slot() {
 }
 
 Expression& ThreadLocalExpression::at(std::size_t slot) {
-  if (slot >= copies_.size()) throw std::logic_error("ThreadLocalExpression: more threads than copies");
+  if (slot >= copies_.size())
+    throw std::logic_error("ThreadLocalExpression: more threads than copies");
   return copies_[slot];
 }
 

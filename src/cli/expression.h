@@ -46,7 +46,8 @@ class Expression {
 };
 
 // Variable names for a D-dimensional point: slot i is "x<i+1>", and slot 0 is also "x".
-std::vector<std::vector<std::string>> point_variables(std::size_t dim, const std::string& base = "x");
+std::vector<std::vector<std::string>> point_variables(std::size_t dim,
+                                                      const std::string& base = "x");
 
 // One Expression per worker thread, indexed by TBB's thread index in the current arena (O(1),
 // no hashing in the hot loop); `slots` must be at least the arena's concurrency.

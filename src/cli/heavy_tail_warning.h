@@ -15,6 +15,7 @@ namespace ruleta::cli {
 //   k ≥ 0.5: no finite variance, k ≥ 1: no finite mean): the standard error is not to be
 //   trusted; <advice>
 // with "at H of P points" and "k up to" when there are several estimates.
-std::string heavy_tail_warning(std::span<const double> shapes, const std::string& values, const std::string& advice);
+std::string heavy_tail_warning(std::span<const double> shapes, const std::string& values,
+                               const std::string& advice);
 
 }  // namespace ruleta::cli

@@ -47,7 +47,15 @@ Result run(const IntegrateArgs& a) {
   TailRecorder tail(n, threads);
   if (row.run.tail == TailValues::over_density) tail.divide_by_density();
   const bool measure_tail = row.run.tail != TailValues::none;
-  IntegrateRun r{a, d, box, n, threads, threads_option, mc::RunOptions{}, f_expr, tail,
+  IntegrateRun r{a,
+                 d,
+                 box,
+                 n,
+                 threads,
+                 threads_option,
+                 mc::RunOptions{},
+                 f_expr,
+                 tail,
                  ExpressionIntegrand{&f_expr, measure_tail ? &tail : nullptr}};
   r.options.seed = seed;
   r.options.threads = threads;
@@ -64,9 +72,11 @@ Result run(const IntegrateArgs& a) {
     const bool over_density = row.run.tail == TailValues::over_density;
     const std::string warning = heavy_tail_warning(
         std::span<const double>(&result.tail_shape, 1), over_density ? "f/p" : "the integrand",
-        over_density ? "the density is too light where the integrand is not (f/p grows without bound)"
-                     : "remove the singularity (a change of variables, --method importance)");
-    if (!warning.empty()) result.outcome.warning += (result.outcome.warning.empty() ? "" : "\n") + warning;
+        over_density
+            ? "the density is too light where the integrand is not (f/p grows without bound)"
+            : "remove the singularity (a change of variables, --method importance)");
+    if (!warning.empty())
+      result.outcome.warning += (result.outcome.warning.empty() ? "" : "\n") + warning;
   }
   return result;
 }
@@ -76,11 +86,18 @@ void print_json(const Result& res) {
   const mc::Estimate& e = out.estimate;
   const double z = confidence_z(e.replicates);
   JsonObject j;
-  j.add("method", res.method).add("estimate", e.value).add("stderr", e.standard_error)
-      .add("ci95", std::vector<double>{e.value - z * e.standard_error, e.value + z * e.standard_error})
-      .add("samples", e.samples).add("samples_requested", res.samples_requested).add("evaluations", e.evaluations)
-      .add("seconds", e.seconds).add("evaluations_per_second", e.seconds > 0 ? double(e.evaluations) / e.seconds : 0.0)
-      .add("dim", static_cast<std::uint64_t>(res.dim)).add("seed", res.seed);
+  j.add("method", res.method)
+      .add("estimate", e.value)
+      .add("stderr", e.standard_error)
+      .add("ci95",
+           std::vector<double>{e.value - z * e.standard_error, e.value + z * e.standard_error})
+      .add("samples", e.samples)
+      .add("samples_requested", res.samples_requested)
+      .add("evaluations", e.evaluations)
+      .add("seconds", e.seconds)
+      .add("evaluations_per_second", e.seconds > 0 ? double(e.evaluations) / e.seconds : 0.0)
+      .add("dim", static_cast<std::uint64_t>(res.dim))
+      .add("seed", res.seed);
   if (!out.samples_note.empty()) j.add("samples_note", out.samples_note);
   if (e.replicates) j.add("replicates", e.replicates);
   j.merge(out.extra);
@@ -92,19 +109,26 @@ void print_text(const Result& res, bool verbose) {
   const Outcome& out = res.outcome;
   const mc::Estimate& e = out.estimate;
   if (verbose && !out.verbose.empty()) std::cout << out.verbose << '\n';
-  const std::string dof = e.replicates > 1 ? " (Student t, " + std::to_string(e.replicates - 1) + " dof)" : "";
+  const std::string dof =
+      e.replicates > 1 ? " (Student t, " + std::to_string(e.replicates - 1) + " dof)" : "";
   std::cout << text_row("method", res.method + (out.design.empty() ? "" : " (" + out.design + ")"))
-            << estimate_rows("", e.value, e.standard_error, confidence_z(e.replicates), "standard error", dof)
-            << text_row("samples", std::to_string(e.samples) + " (" + std::to_string(e.evaluations) + " evaluations)" +
+            << estimate_rows("", e.value, e.standard_error, confidence_z(e.replicates),
+                             "standard error", dof)
+            << text_row("samples", std::to_string(e.samples) + " (" +
+                                       std::to_string(e.evaluations) + " evaluations)" +
                                        (out.samples_note.empty() ? "" : "; " + out.samples_note))
-            << text_row("time", format_number(e.seconds) + " s, " +
-                                    format_rate(e.seconds > 0 ? double(e.evaluations) / e.seconds : 0.0) + " evaluations/s");
+            << text_row("time",
+                        format_number(e.seconds) + " s, " +
+                            format_rate(e.seconds > 0 ? double(e.evaluations) / e.seconds : 0.0) +
+                            " evaluations/s");
   if (verbose && res.tail_measured) {
     char k[32];
     std::snprintf(k, sizeof k, "%.2f", res.tail_shape);
-    std::cout << text_row("tail", std::string("k = ") + k +
-                                      ", the Pareto shape of the largest sample values (≥ 0.7: the error bar is not to "
-                                      "be trusted)");
+    std::cout << text_row(
+        "tail",
+        std::string("k = ") + k +
+            ", the Pareto shape of the largest sample values (≥ 0.7: the error bar is not to "
+            "be trusted)");
   }
 }
 
@@ -113,49 +137,83 @@ void print_text(const Result& res, bool verbose) {
 void register_integrate(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<IntegrateArgs>();
   const auto& methods = integrate_methods();
-  auto* cmd = app.add_subcommand("integrate", "Monte Carlo estimate of an integral, with its standard error");
-  cmd->add_option("EXPR", a->expression, "integrand: muparser expression in x (d = 1) or x1..xD")->required();
+  auto* cmd = app.add_subcommand("integrate",
+                                 "Monte Carlo estimate of an integral, with its standard error");
+  cmd->add_option("EXPR", a->expression, "integrand: muparser expression in x (d = 1) or x1..xD")
+      ->required();
   cmd->add_option("--dim", a->dim, "dimension D")->capture_default_str();
-  cmd->add_option("--lower", a->lower, "lower bound(s): one number, or D comma-separated")->capture_default_str();
-  cmd->add_option("--upper", a->upper, "upper bound(s): one number, or D comma-separated")->capture_default_str();
+  cmd->add_option("--lower", a->lower, "lower bound(s): one number, or D comma-separated")
+      ->capture_default_str();
+  cmd->add_option("--upper", a->upper, "upper bound(s): one number, or D comma-separated")
+      ->capture_default_str();
   cmd->add_option("--method", a->method, methods.names() + " (below)")->capture_default_str();
-  cmd->add_option("--samples", a->samples, "number of samples N (1e6 and 2^20 are whole numbers too)")->capture_default_str();
-  cmd->add_option("--seed", a->seed, "seed ≥ 0: the same seed gives the same bits with any --threads")->capture_default_str();
+  cmd->add_option("--samples", a->samples,
+                  "number of samples N (1e6 and 2^20 are whole numbers too)")
+      ->capture_default_str();
+  cmd->add_option("--seed", a->seed,
+                  "seed ≥ 0: the same seed gives the same bits with any --threads")
+      ->capture_default_str();
   cmd->add_option("--pdf", a->pdfs, "importance density in x on [lower, upper] (repeat for MIS)");
-  cmd->add_option("--inverse-cdf", a->inverse_cdfs, "inverse CDF of the matching --pdf, in u ∈ [0,1)");
-  cmd->add_option("--tabulate", a->tabulate, "tabulate each --pdf on BINS cells instead of an inverse CDF");
-  cmd->add_option("--heuristic", a->heuristic, "MIS weights: average, maximum, balance, power, cutoff")->capture_default_str();
+  cmd->add_option("--inverse-cdf", a->inverse_cdfs,
+                  "inverse CDF of the matching --pdf, in u ∈ [0,1)");
+  cmd->add_option("--tabulate", a->tabulate,
+                  "tabulate each --pdf on BINS cells instead of an inverse CDF");
+  cmd->add_option("--heuristic", a->heuristic,
+                  "MIS weights: average, maximum, balance, power, cutoff")
+      ->capture_default_str();
   cmd->add_option("--beta", a->beta,
-                  "mis: power heuristic exponent β (default 2), or α with --heuristic cutoff; vegas: stratification damping β");
-  cmd->add_option("--iterations", a->iterations, "vegas: iterations (warm-up included; default: the warm-up + 3)");
+                  "mis: power heuristic exponent β (default 2), or α with --heuristic cutoff; "
+                  "vegas: stratification damping β");
+  cmd->add_option("--iterations", a->iterations,
+                  "vegas: iterations (warm-up included; default: the warm-up + 3)");
   cmd->add_option("--warmup", a->warmup,
-                  "vegas: warm-up iterations discarded from the result (default: 1, up to 3 when the lattice is coarse; docs/adaptive.md)");
-  cmd->add_option("--alpha", a->alpha, "vegas: grid damping α; miser: variance exponent of the allocation");
+                  "vegas: warm-up iterations discarded from the result (default: 1, up to 3 when "
+                  "the lattice is coarse; docs/adaptive.md)");
+  cmd->add_option("--alpha", a->alpha,
+                  "vegas: grid damping α; miser: variance exponent of the allocation");
   cmd->add_option("--growth", a->growth,
-                  "vegas: each main iteration gets this many times the evaluations of the one before (default 1)");
+                  "vegas: each main iteration gets this many times the evaluations of the one "
+                  "before (default 1)");
   cmd->add_option("--defensive", a->defensive,
-                  "vegas: fraction λ ∈ [0, 1) of the evaluations drawn uniformly; they alone cover where the grid "
-                  "samples more sparsely (defensive sampling: honest error bars where the grid starves a region)");
+                  "vegas: fraction λ ∈ [0, 1) of the evaluations drawn uniformly; they alone cover "
+                  "where the grid "
+                  "samples more sparsely (defensive sampling: honest error bars where the grid "
+                  "starves a region)");
   cmd->add_flag("--no-fallback", a->no_fallback,
-                "vegas: keep adapting even when an iteration does not beat plain Monte Carlo at 95 % confidence "
-                "(by default the rest of the run then samples uniformly; docs/adaptive.md, \"Uniform fallback\")");
+                "vegas: keep adapting even when an iteration does not beat plain Monte Carlo at 95 "
+                "% confidence "
+                "(by default the rest of the run then samples uniformly; docs/adaptive.md, "
+                "\"Uniform fallback\")");
   cmd->add_option("--control", a->control, "control variate g(x) with known integral");
-  cmd->add_option("--control-integral", a->control_integral, "the exact integral J of --control over the box");
-  cmd->add_option("--coefficient", a->coefficient, "fixed control coefficient c (default: estimated optimum)");
-  cmd->add_option("--survival", a->survival, "Russian roulette survival probability P")->capture_default_str();
-  cmd->add_option("--replicates", a->replicates, "independent replicates for lhs, halton, sobol (and stratified with 1 sample per stratum)")->capture_default_str();
-  cmd->add_option("--threads,--nthreads", a->threads, "worker threads (0 = all cores)")->capture_default_str();
+  cmd->add_option("--control-integral", a->control_integral,
+                  "the exact integral J of --control over the box");
+  cmd->add_option("--coefficient", a->coefficient,
+                  "fixed control coefficient c (default: estimated optimum)");
+  cmd->add_option("--survival", a->survival, "Russian roulette survival probability P")
+      ->capture_default_str();
+  cmd->add_option(
+         "--replicates", a->replicates,
+         "independent replicates for lhs, halton, sobol (and stratified with 1 sample per stratum)")
+      ->capture_default_str();
+  cmd->add_option("--threads,--nthreads", a->threads, "worker threads (0 = all cores)")
+      ->capture_default_str();
   cmd->add_flag("--json", a->json, "print one JSON object");
-  cmd->add_flag("--verbose", a->verbose, "vegas, miser: the per-iteration table; uniform points and importance: the tail shape");
+  cmd->add_flag(
+      "--verbose", a->verbose,
+      "vegas, miser: the per-iteration table; uniform points and importance: the tail shape");
   cmd->footer(methods.help("crude"));
   cmd->callback([a, cmd, &exit_code] {
     a->given = [cmd](const std::string& option) { return cmd->count(option) > 0; };
     if (a->verbose && a->json)
-      throw UsageError("--verbose adds rows to the text output; --json already carries per_iteration and tail_shape");
+      throw UsageError(
+          "--verbose adds rows to the text output; --json already carries per_iteration and "
+          "tail_shape");
     const Result result = run(*a);
     if (!result.outcome.warning.empty()) std::cerr << result.outcome.warning << '\n';
-    if (a->json) print_json(result);
-    else print_text(result, a->verbose);
+    if (a->json)
+      print_json(result);
+    else
+      print_text(result, a->verbose);
     exit_code = exit_ok;
   });
 }

@@ -16,7 +16,9 @@ namespace ruleta::cli {
 namespace {
 
 // "1 iteration", "3 iterations".
-std::string plural(int n, const std::string& noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
+std::string plural(int n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
 
 mc::VegasOptions vegas_options(const AdaptiveOptions& o) {
   mc::VegasOptions v;
@@ -44,14 +46,14 @@ mc::MiserOptions miser_options(const AdaptiveOptions& o) {
   return m;
 }
 
-
 }  // namespace
 
 bool is_adaptive_method(std::string_view method) { return method == "vegas" || method == "miser"; }
 
 void validate_adaptive_options(const AdaptiveOptions& o, std::size_t dim) {
   if (!is_adaptive_method(o.method))
-    throw UsageError("--method: unknown adaptive method '" + o.method + "' (expected vegas or miser)");
+    throw UsageError("--method: unknown adaptive method '" + o.method +
+                     "' (expected vegas or miser)");
   if (o.threads < 0) throw UsageError("--threads must be >= 0 (0 = all hardware threads)");
   if (o.alpha && !(*o.alpha >= 0.0 && std::isfinite(*o.alpha)))
     throw UsageError("--alpha must be a finite number >= 0 (got " + format_number(*o.alpha) + ")");
@@ -80,11 +82,13 @@ void validate_adaptive_options(const AdaptiveOptions& o, std::size_t dim) {
     if (o.method == "vegas") {
       const mc::VegasOptions v = mc::vegas_detail::resolve_schedule(vegas_options(o), dim);
       if (v.warmup >= v.iterations)
-        throw UsageError("--warmup (" + std::to_string(v.warmup) + ") must be less than --iterations (" +
-                         std::to_string(v.iterations) + ")");
+        throw UsageError("--warmup (" + std::to_string(v.warmup) +
+                         ") must be less than --iterations (" + std::to_string(v.iterations) + ")");
       (void)mc::vegas_detail::plan(v, dim);
     } else {
-      if (o.samples < 2) throw UsageError("--samples must be at least 2 for miser (got " + std::to_string(o.samples) + ")");
+      if (o.samples < 2)
+        throw UsageError("--samples must be at least 2 for miser (got " +
+                         std::to_string(o.samples) + ")");
     }
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--samples/--iterations: ") + e.what());
@@ -113,28 +117,43 @@ JsonObject adaptive_json(const mc::AdaptiveResult& r) {
   std::vector<JsonObject> rows;
   for (const mc::IterationSummary& it : r.summary) {
     JsonObject row;
-    row.add("iteration", static_cast<std::uint64_t>(it.iteration + 1)).add("evaluations", it.evaluations)
-        .add("estimate", it.value).add("stderr", it.standard_error).add("average", it.average)
-        .add("average_stderr", it.average_error).add("chi2_dof", it.chi2_dof).add("chi2_q", it.chi2_q);
+    row.add("iteration", static_cast<std::uint64_t>(it.iteration + 1))
+        .add("evaluations", it.evaluations)
+        .add("estimate", it.value)
+        .add("stderr", it.standard_error)
+        .add("average", it.average)
+        .add("average_stderr", it.average_error)
+        .add("chi2_dof", it.chi2_dof)
+        .add("chi2_q", it.chi2_q);
     rows.push_back(row);
   }
   JsonObject j;
-  j.add("chi2_dof", r.chi2_dof).add("chi2_q", r.chi2_q).add("chi2_degrees_of_freedom", r.chi2_degrees_of_freedom)
-      .add("iterations", r.iterations).add("warmup_iterations", r.warmup_iterations).add("suspect", r.suspect)
-      .add("uniform_fallback", r.uniform_fallback).add("per_iteration", rows);
+  j.add("chi2_dof", r.chi2_dof)
+      .add("chi2_q", r.chi2_q)
+      .add("chi2_degrees_of_freedom", r.chi2_degrees_of_freedom)
+      .add("iterations", r.iterations)
+      .add("warmup_iterations", r.warmup_iterations)
+      .add("suspect", r.suspect)
+      .add("uniform_fallback", r.uniform_fallback)
+      .add("per_iteration", rows);
   return j;
 }
 
 std::string adaptive_design(const mc::AdaptiveResult& r, const std::string& method) {
   if (method == "miser") return "one recursive pass, no iterations: no χ² test of agreement";
-  const std::string iterations = plural(r.iterations, "iteration") + ", " + std::to_string(r.warmup_iterations) + " warm-up";
+  const std::string iterations =
+      plural(r.iterations, "iteration") + ", " + std::to_string(r.warmup_iterations) + " warm-up";
   if (r.uniform_fallback)
     return "uniform fallback after iteration " + std::to_string(r.iterations - 1) +
-           ": adaptation did not beat plain Monte Carlo (docs/adaptive.md, \"Uniform fallback\"), so the estimate is "
-           "uniform stratified sampling on the last " + std::to_string(r.per_iteration.back().evaluations) +
-           " evaluations; --method miser may suit this integrand better (docs/adaptive.md, \"Which method\")";
+           ": adaptation did not beat plain Monte Carlo (docs/adaptive.md, \"Uniform fallback\"), "
+           "so the estimate is "
+           "uniform stratified sampling on the last " +
+           std::to_string(r.per_iteration.back().evaluations) +
+           " evaluations; --method miser may suit this integrand better (docs/adaptive.md, \"Which "
+           "method\")";
   if (r.chi2_degrees_of_freedom == 0)
-    return iterations + "; χ²/dof needs two kept iterations and this run keeps one: raise --iterations";
+    return iterations +
+           "; χ²/dof needs two kept iterations and this run keeps one: raise --iterations";
   char buf[96];
   std::snprintf(buf, sizeof buf, ", χ²/dof = %.3g, Q = %.3g", r.chi2_dof, r.chi2_q);
   return iterations + buf;
@@ -145,14 +164,17 @@ std::string adaptive_samples_note(const mc::AdaptiveResult& r, const std::string
   if (e.samples >= e.evaluations) return "";
   const std::string left_out = " (" + std::to_string(e.evaluations - e.samples) + " evaluations)";
   if (method == "miser")
-    return "--samples counts every evaluation: the pre-samples that choose the bisections" + left_out +
-           " are not in the estimate";
+    return "--samples counts every evaluation: the pre-samples that choose the bisections" +
+           left_out + " are not in the estimate";
   if (r.uniform_fallback)
-    return "--samples counts every evaluation: after the uniform fallback the estimate is the last iteration alone; "
-           "the iterations before it" + left_out + " are discarded";
+    return "--samples counts every evaluation: after the uniform fallback the estimate is the last "
+           "iteration alone; "
+           "the iterations before it" +
+           left_out + " are discarded";
   const bool one = r.warmup_iterations == 1;
-  return "--samples counts every evaluation: the " + plural(r.warmup_iterations, "warm-up iteration") + left_out +
-         (one ? " is" : " are") + " discarded";
+  return "--samples counts every evaluation: the " +
+         plural(r.warmup_iterations, "warm-up iteration") + left_out + (one ? " is" : " are") +
+         " discarded";
 }
 
 std::string iteration_table(const mc::AdaptiveResult& r) {
@@ -162,19 +184,21 @@ std::string iteration_table(const mc::AdaptiveResult& r) {
     std::snprintf(buf, sizeof buf, "%.3g", x);
     return std::string(buf);
   };
-  std::string table = "iteration  evaluations  integral              average               chi2/dof         Q\n";
+  std::string table =
+      "iteration  evaluations  integral              average               chi2/dof         Q\n";
   const std::size_t discarded = static_cast<std::size_t>(r.iterations) - r.summary.size();
   if (discarded > 0)
     table = "(the " + plural(static_cast<int>(discarded), "iteration") + " not listed " +
             (discarded == 1 ? "is" : "are") + " discarded: " +
-            (r.uniform_fallback ? "warm-up, and adapted before the uniform fallback" : "warm-up") + ")\n" + table;
+            (r.uniform_fallback ? "warm-up, and adapted before the uniform fallback" : "warm-up") +
+            ")\n" + table;
   for (const mc::IterationSummary& it : r.summary) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "%9zu  %11llu  %-20s  %-20s  %8s  %8s\n", it.iteration + 1,
                   static_cast<unsigned long long>(it.evaluations),
                   format_value_with_error(it.value, it.standard_error).c_str(),
-                  format_value_with_error(it.average, it.average_error).c_str(), chi2(it.chi2_dof).c_str(),
-                  chi2(it.chi2_q).c_str());
+                  format_value_with_error(it.average, it.average_error).c_str(),
+                  chi2(it.chi2_dof).c_str(), chi2(it.chi2_q).c_str());
     table += buf;
   }
   return table;
@@ -183,10 +207,11 @@ std::string iteration_table(const mc::AdaptiveResult& r) {
 std::string adaptive_warning(const mc::AdaptiveResult& r) {
   if (!r.suspect) return "";
   char buf[240];
-  std::snprintf(buf, sizeof buf,
-                "warning: iterations disagree (chi2/dof = %.3g >= %.3g, Q = %.2g): the standard error "
-                "(widened by sqrt(chi2/dof)) is not to be trusted; raise --samples or --warmup",
-                r.chi2_dof, mc::chi2_dof_warning, r.chi2_q);
+  std::snprintf(
+      buf, sizeof buf,
+      "warning: iterations disagree (chi2/dof = %.3g >= %.3g, Q = %.2g): the standard error "
+      "(widened by sqrt(chi2/dof)) is not to be trusted; raise --samples or --warmup",
+      r.chi2_dof, mc::chi2_dof_warning, r.chi2_q);
   return buf;
 }
 

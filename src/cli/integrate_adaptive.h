@@ -25,17 +25,17 @@
 namespace ruleta::cli {
 
 struct AdaptiveOptions {
-  std::string method = "vegas";          // "vegas" (VEGAS+; classic VEGAS with --beta 0) | "miser"
-  std::uint64_t samples = 1'000'000;     // total integrand evaluations, warm-up included
-  std::optional<int> iterations;         // vegas
-  std::optional<double> alpha;           // vegas: grid damping α ≥ 0; miser: allocation α ≥ 0
-  std::optional<double> beta;            // vegas: stratification damping β ∈ [0, 1]
-  std::optional<int> warmup;             // vegas: discarded iterations, in [0, iterations)
-  std::optional<double> defensive;       // vegas: defensive (uniform) fraction λ ∈ [0, 1)
-  std::optional<double> growth;          // vegas: size ratio of consecutive main iterations (> 0)
-  bool no_fallback = false;              // vegas: turn the uniform fallback off (--no-fallback)
+  std::string method = "vegas";       // "vegas" (VEGAS+; classic VEGAS with --beta 0) | "miser"
+  std::uint64_t samples = 1'000'000;  // total integrand evaluations, warm-up included
+  std::optional<int> iterations;      // vegas
+  std::optional<double> alpha;        // vegas: grid damping α ≥ 0; miser: allocation α ≥ 0
+  std::optional<double> beta;         // vegas: stratification damping β ∈ [0, 1]
+  std::optional<int> warmup;          // vegas: discarded iterations, in [0, iterations)
+  std::optional<double> defensive;    // vegas: defensive (uniform) fraction λ ∈ [0, 1)
+  std::optional<double> growth;       // vegas: size ratio of consecutive main iterations (> 0)
+  bool no_fallback = false;           // vegas: turn the uniform fallback off (--no-fallback)
   std::uint64_t seed = 1;
-  int threads = 0;                       // 0 = all hardware threads
+  int threads = 0;  // 0 = all hardware threads
 };
 
 // True for the method names this file handles ("vegas", "miser").

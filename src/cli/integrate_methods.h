@@ -22,8 +22,8 @@ namespace ruleta::cli {
 // (cli/number_parsing.h), so every bad number is one UsageError naming its option.
 struct IntegrateArgs {
   std::string expression;
-  std::string dim = "1", lower = "0", upper = "1", method = "crude", samples = "1000000", seed = "1",
-              threads = "0";
+  std::string dim = "1", lower = "0", upper = "1", method = "crude", samples = "1000000",
+              seed = "1", threads = "0";
   std::vector<std::string> pdfs, inverse_cdfs;
   std::string tabulate, heuristic = "power", beta;
   std::string control, control_integral, coefficient;
@@ -58,8 +58,8 @@ struct Outcome {
 
 // Which values a method's Pareto tail diagnostic measures (mc/pareto_tail.h).
 enum class TailValues {
-  none,        // its sample values are not f at uniform points nor f/p (roulette, control, mis, adaptive)
-  integrand,   // uniform points: the sample values are f
+  none,  // its sample values are not f at uniform points nor f/p (roulette, control, mis, adaptive)
+  integrand,     // uniform points: the sample values are f
   over_density,  // importance sampling: the sample values are f/p
 };
 

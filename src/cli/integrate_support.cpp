@@ -30,13 +30,16 @@ mc::Box parse_box(const std::string& lower, const std::string& upper, std::size_
   if (a.size() == 1) a.assign(dim, a[0]);
   if (b.size() == 1) b.assign(dim, b[0]);
   if (a.size() != dim)
-    throw UsageError("--lower has " + std::to_string(a.size()) + " values but --dim is " + std::to_string(dim));
+    throw UsageError("--lower has " + std::to_string(a.size()) + " values but --dim is " +
+                     std::to_string(dim));
   if (b.size() != dim)
-    throw UsageError("--upper has " + std::to_string(b.size()) + " values but --dim is " + std::to_string(dim));
+    throw UsageError("--upper has " + std::to_string(b.size()) + " values but --dim is " +
+                     std::to_string(dim));
   for (std::size_t i = 0; i < dim; ++i)
     if (!(b[i] > a[i]))
-      throw UsageError("--upper must exceed --lower in every dimension (dimension " + std::to_string(i + 1) +
-                       ": " + format_number(a[i]) + " ≥ " + format_number(b[i]) + ")");
+      throw UsageError("--upper must exceed --lower in every dimension (dimension " +
+                       std::to_string(i + 1) + ": " + format_number(a[i]) + " ≥ " +
+                       format_number(b[i]) + ")");
   return mc::Box(std::move(a), std::move(b));
 }
 
@@ -52,7 +55,8 @@ std::uint32_t parse_replicates(const std::string& text) {
 
 int resolve_threads(int requested) {
   if (requested < 0 || requested > 4096)
-    throw UsageError("--threads must lie in [0, 4096] (0 = all cores), got " + std::to_string(requested));
+    throw UsageError("--threads must lie in [0, 4096] (0 = all cores), got " +
+                     std::to_string(requested));
   if (requested == 0) return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return requested;
 }
@@ -64,12 +68,13 @@ mc::StratifiedDesign stratified_design(std::uint64_t n, std::size_t dim, std::ui
   while (k > 1 && std::pow(double(k), double(dim)) > per_pattern) --k;
   if (k < 1) throw UsageError("--samples too small for one stratum per pattern");
   if (dim > 1 && k < 2)
-    throw UsageError("--samples too small to stratify " + std::to_string(dim) + " dimensions (need at least " +
-                     std::to_string(2ull << dim) + ")");
+    throw UsageError("--samples too small to stratify " + std::to_string(dim) +
+                     " dimensions (need at least " + std::to_string(2ull << dim) + ")");
   design.strata_per_axis = static_cast<std::uint32_t>(std::min<std::uint64_t>(k, 1u << 30));
   const double strata = std::pow(double(design.strata_per_axis), double(dim));
   design.replicates = replicates;
-  design.samples_per_stratum = replicates ? 1 : static_cast<std::uint32_t>(std::max(2.0, std::floor(double(n) / strata)));
+  design.samples_per_stratum =
+      replicates ? 1 : static_cast<std::uint32_t>(std::max(2.0, std::floor(double(n) / strata)));
   return design;
 }
 
@@ -81,10 +86,14 @@ std::string format_number(double v) {
 
 std::string format_rate(double r) {
   char buf[64];
-  if (r >= 1e9) std::snprintf(buf, sizeof buf, "%.3g G", r / 1e9);
-  else if (r >= 1e6) std::snprintf(buf, sizeof buf, "%.3g M", r / 1e6);
-  else if (r >= 1e3) std::snprintf(buf, sizeof buf, "%.3g k", r / 1e3);
-  else std::snprintf(buf, sizeof buf, "%.3g ", r);
+  if (r >= 1e9)
+    std::snprintf(buf, sizeof buf, "%.3g G", r / 1e9);
+  else if (r >= 1e6)
+    std::snprintf(buf, sizeof buf, "%.3g M", r / 1e6);
+  else if (r >= 1e3)
+    std::snprintf(buf, sizeof buf, "%.3g k", r / 1e3);
+  else
+    std::snprintf(buf, sizeof buf, "%.3g ", r);
   return buf;
 }
 
@@ -99,7 +108,8 @@ double ExpressionIntegrand::operator()(std::span<const double> x) const {
 }
 
 TailRecorder::TailRecorder(std::uint64_t evaluations, int slots)
-    : capacity_(mc::pareto_tail_count(evaluations) + 1), slots_(static_cast<std::size_t>(std::max(slots, 1))) {
+    : capacity_(mc::pareto_tail_count(evaluations) + 1),
+      slots_(static_cast<std::size_t>(std::max(slots, 1))) {
   for (Slot& s : slots_) s.largest = mc::LargestMagnitudes(capacity_);
 }
 
@@ -117,8 +127,8 @@ double TailRecorder::tail_shape() const {
   return mc::pareto_tail_shape(largest);
 }
 
-ExpressionTechnique::ExpressionTechnique(ThreadLocalExpression* pdf, ThreadLocalExpression* inverse_cdf,
-                                         double a, double b)
+ExpressionTechnique::ExpressionTechnique(ThreadLocalExpression* pdf,
+                                         ThreadLocalExpression* inverse_cdf, double a, double b)
     : pdf_(pdf), inverse_cdf_(inverse_cdf), a_(a), b_(b) {}
 
 ExpressionTechnique::ExpressionTechnique(mc::TabulatedTechnique table, double a, double b)
@@ -128,8 +138,9 @@ double ExpressionTechnique::sample(std::span<const double> u, std::span<double> 
   if (table_) return table_->sample(u, x);
   x[0] = inverse_cdf_->local()(u[0]);
   if (!(x[0] >= a_ && x[0] <= b_))
-    throw UsageError("--inverse-cdf gives x = " + format_number(x[0]) + " at u = " + format_number(u[0]) +
-                     ", outside [" + format_number(a_) + ", " + format_number(b_) + "]");
+    throw UsageError("--inverse-cdf gives x = " + format_number(x[0]) +
+                     " at u = " + format_number(u[0]) + ", outside [" + format_number(a_) + ", " +
+                     format_number(b_) + "]");
   return pdf(x);
 }
 
@@ -153,7 +164,8 @@ double integrate_midpoint(const Expression& g, double a, double b) {
   for (int i = 0; i < cells; ++i) {
     const double v = g(a + (i + 0.5) * h);
     if (!std::isfinite(v) || v < 0.0)
-      throw UsageError("--pdf '" + g.text() + "' is " + format_number(v) + " at x = " + format_number(a + (i + 0.5) * h) +
+      throw UsageError("--pdf '" + g.text() + "' is " + format_number(v) +
+                       " at x = " + format_number(a + (i + 0.5) * h) +
                        " (a density must be finite and non-negative)");
     s += v;
   }
@@ -161,15 +173,20 @@ double integrate_midpoint(const Expression& g, double a, double b) {
 }
 }  // namespace
 
-TechniqueSet::TechniqueSet(const std::vector<std::string>& pdfs, const std::vector<std::string>& inverse_cdfs,
+TechniqueSet::TechniqueSet(const std::vector<std::string>& pdfs,
+                           const std::vector<std::string>& inverse_cdfs,
                            const std::string& tabulate, const mc::Box& box, int threads) {
   const double a = box.lower(0), b = box.upper(0);
-  if (pdfs.empty()) throw UsageError("importance sampling needs --pdf EXPR (with --inverse-cdf EXPR, or --tabulate BINS)");
+  if (pdfs.empty())
+    throw UsageError(
+        "importance sampling needs --pdf EXPR (with --inverse-cdf EXPR, or --tabulate BINS)");
   const bool tabulated = !tabulate.empty();
   if (!tabulated && inverse_cdfs.size() != pdfs.size())
-    throw UsageError("every --pdf needs its --inverse-cdf (got " + std::to_string(pdfs.size()) + " --pdf and " +
-                     std::to_string(inverse_cdfs.size()) + " --inverse-cdf); or tabulate the pdfs with --tabulate BINS");
-  if (tabulated && !inverse_cdfs.empty()) throw UsageError("--tabulate replaces --inverse-cdf: give one or the other");
+    throw UsageError("every --pdf needs its --inverse-cdf (got " + std::to_string(pdfs.size()) +
+                     " --pdf and " + std::to_string(inverse_cdfs.size()) +
+                     " --inverse-cdf); or tabulate the pdfs with --tabulate BINS");
+  if (tabulated && !inverse_cdfs.empty())
+    throw UsageError("--tabulate replaces --inverse-cdf: give one or the other");
   const std::uint64_t bins = tabulated ? parse_count(tabulate, "--tabulate") : 0;
   if (tabulated && bins > (1u << 24)) throw UsageError("--tabulate: at most 2^24 bins");
   storage_.reserve(2 * pdfs.size());
@@ -179,16 +196,18 @@ TechniqueSet::TechniqueSet(const std::vector<std::string>& pdfs, const std::vect
     Expression p(pdfs[i], point_variables(1), "--pdf" + which);
     if (tabulated) {
       try {
-        techniques_.emplace_back(mc::TabulatedTechnique(
-                                     [&](double x) {
-                                       const double v = p(x);
-                                       if (!(v >= 0.0) || std::isinf(v))
-                                         throw UsageError("--pdf" + which + " is " + format_number(v) + " at x = " +
-                                                          format_number(x) + " (a density must be finite and non-negative)");
-                                       return v;
-                                     },
-                                     a, b, bins),
-                                 a, b);
+        techniques_.emplace_back(
+            mc::TabulatedTechnique(
+                [&](double x) {
+                  const double v = p(x);
+                  if (!(v >= 0.0) || std::isinf(v))
+                    throw UsageError("--pdf" + which + " is " + format_number(v) +
+                                     " at x = " + format_number(x) +
+                                     " (a density must be finite and non-negative)");
+                  return v;
+                },
+                a, b, bins),
+            a, b);
       } catch (const std::invalid_argument& e) {
         throw UsageError("--pdf" + which + ": " + e.what());
       }
@@ -196,22 +215,26 @@ TechniqueSet::TechniqueSet(const std::vector<std::string>& pdfs, const std::vect
     }
     const double total = integrate_midpoint(p, a, b);
     if (std::abs(total - 1.0) > 1e-2)
-      throw UsageError("--pdf" + which + " '" + pdfs[i] + "' integrates to " + format_number(total) + " over [" +
-                       format_number(a) + ", " + format_number(b) + "], not 1");
+      throw UsageError("--pdf" + which + " '" + pdfs[i] + "' integrates to " +
+                       format_number(total) + " over [" + format_number(a) + ", " +
+                       format_number(b) + "], not 1");
     Expression icdf(inverse_cdfs[i], {{"u"}}, "--inverse-cdf" + which);
     // The inverse CDF must invert the pdf's CDF: ∫_a^{P⁻¹(u)} p = u at a few u.
     for (double u : {0.1, 0.3, 0.5, 0.7, 0.9}) {
       const double x = icdf(u);
       if (!(x >= a && x <= b))
-        throw UsageError("--inverse-cdf" + which + " gives x = " + format_number(x) + " at u = " + format_number(u) +
-                         ", outside [" + format_number(a) + ", " + format_number(b) + "]");
+        throw UsageError("--inverse-cdf" + which + " gives x = " + format_number(x) +
+                         " at u = " + format_number(u) + ", outside [" + format_number(a) + ", " +
+                         format_number(b) + "]");
       const double cdf = x > a ? integrate_midpoint(p, a, x) : 0.0;
       if (std::abs(cdf - u) > 1e-2)
-        throw UsageError("--inverse-cdf" + which + " does not invert the CDF of --pdf" + which + ": at u = " +
-                         format_number(u) + " it gives x = " + format_number(x) + " where the CDF is " + format_number(cdf));
+        throw UsageError("--inverse-cdf" + which + " does not invert the CDF of --pdf" + which +
+                         ": at u = " + format_number(u) + " it gives x = " + format_number(x) +
+                         " where the CDF is " + format_number(cdf));
     }
     auto* pdf = storage_.emplace_back(std::make_unique<ThreadLocalExpression>(p, threads)).get();
-    auto* inverse = storage_.emplace_back(std::make_unique<ThreadLocalExpression>(icdf, threads)).get();
+    auto* inverse =
+        storage_.emplace_back(std::make_unique<ThreadLocalExpression>(icdf, threads)).get();
     techniques_.emplace_back(pdf, inverse, a, b);
   }
 }

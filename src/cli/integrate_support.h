@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "cli/expression.h"
-#include "mc/pareto_tail.h"
 #include "mc/box.h"
-#include "mc/technique.h"
 #include "mc/estimators/stratified.h"
+#include "mc/pareto_tail.h"
+#include "mc/technique.h"
 
 namespace ruleta::cli {
 
@@ -28,7 +28,7 @@ int resolve_threads(int requested);
 // with replicates R ≥ 2, one sample per stratum and k = ⌊(n/R)^{1/d}⌋.
 mc::StratifiedDesign stratified_design(std::uint64_t n, std::size_t dim, std::uint32_t replicates);
 
-std::string format_number(double v);  // 10 significant digits
+std::string format_number(double v);         // 10 significant digits
 std::string format_rate(double per_second);  // "81.3 M"
 
 // EXPR as an Integrand; a NaN or infinite value is an error naming the point.
@@ -68,7 +68,8 @@ struct ExpressionIntegrand {
 // finite and non-negative.
 class ExpressionTechnique {
  public:
-  ExpressionTechnique(ThreadLocalExpression* pdf, ThreadLocalExpression* inverse_cdf, double a, double b);
+  ExpressionTechnique(ThreadLocalExpression* pdf, ThreadLocalExpression* inverse_cdf, double a,
+                      double b);
   ExpressionTechnique(mc::TabulatedTechnique table, double a, double b);
   std::size_t dim() const { return 1; }
   double sample(std::span<const double> u, std::span<double> x) const;

@@ -15,12 +15,16 @@ namespace ruleta::cli {
 class JsonObject {
  public:
   JsonObject& add(const std::string& key, double v) { return member(key, number(v)); }
-  JsonObject& add(const std::string& key, std::uint64_t v) { return member(key, std::to_string(v)); }
+  JsonObject& add(const std::string& key, std::uint64_t v) {
+    return member(key, std::to_string(v));
+  }
   JsonObject& add(const std::string& key, int v) { return member(key, std::to_string(v)); }
   JsonObject& add(const std::string& key, bool v) { return member(key, v ? "true" : "false"); }
   JsonObject& add(const std::string& key, const std::string& v) { return member(key, quote(v)); }
   JsonObject& add(const std::string& key, const char* v) { return member(key, quote(v)); }
-  JsonObject& add(const std::string& key, const std::vector<double>& v) { return member(key, array(v)); }
+  JsonObject& add(const std::string& key, const std::vector<double>& v) {
+    return member(key, array(v));
+  }
   JsonObject& add(const std::string& key, const std::vector<std::vector<double>>& v) {
     std::vector<std::string> rows;
     for (const auto& row : v) rows.push_back(array(row));
@@ -50,10 +54,18 @@ class JsonObject {
     std::string s = "\"";
     for (char c : v) {
       switch (c) {
-        case '"': s += "\\\""; break;
-        case '\\': s += "\\\\"; break;
-        case '\n': s += "\\n"; break;
-        case '\t': s += "\\t"; break;
+        case '"':
+          s += "\\\"";
+          break;
+        case '\\':
+          s += "\\\\";
+          break;
+        case '\n':
+          s += "\\n";
+          break;
+        case '\t':
+          s += "\\t";
+          break;
         default:
           if (static_cast<unsigned char>(c) < 0x20) {
             char buf[8];

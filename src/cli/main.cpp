@@ -16,7 +16,8 @@ using namespace ruleta;
 
 std::vector<std::string> subcommand_names(const CLI::App& app) {
   std::vector<std::string> names;
-  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) names.push_back(sub->get_name());
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    names.push_back(sub->get_name());
   return names;
 }
 
@@ -38,8 +39,8 @@ std::string unknown_subcommand(const CLI::App& app, int argc, char** argv) {
     if (n == argv[1]) return "";
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  return "unknown subcommand '" + io::quote_for_message(argv[1]) + "'" + io::did_you_mean(argv[1], names) +
-         "; the subcommands are " + list;
+  return "unknown subcommand '" + io::quote_for_message(argv[1]) + "'" +
+         io::did_you_mean(argv[1], names) + "; the subcommands are " + list;
 }
 
 // The first option of the command line that its subcommand does not have, with the closest one.
@@ -53,13 +54,14 @@ std::string unknown_option(const CLI::App& app, int argc, char** argv) {
   for (int i = 2; i < argc; ++i) {
     std::string word = argv[i];
     if (word == "--") break;
-    if (word.size() < 2 || word[0] != '-' || (word[1] >= '0' && word[1] <= '9') || word[1] == '.') continue;
+    if (word.size() < 2 || word[0] != '-' || (word[1] >= '0' && word[1] <= '9') || word[1] == '.')
+      continue;
     word = word.substr(0, word.find('='));
     bool known = false;
     for (const auto& n : names) known = known || n == word;
     if (!known)
-      return std::string(argv[1]) + ": error: unknown option '" + io::quote_for_message(word) + "'" +
-             io::did_you_mean(word, names) + " (see ruleta " + argv[1] + " --help)";
+      return std::string(argv[1]) + ": error: unknown option '" + io::quote_for_message(word) +
+             "'" + io::did_you_mean(word, names) + " (see ruleta " + argv[1] + " --help)";
   }
   return "";
 }
@@ -88,8 +90,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     const std::string option = unknown_option(app, argc, argv);
-    if (!option.empty()) std::cerr << "ruleta " << option << '\n';
-    else std::cerr << "ruleta: error: " << e.what() << " (see --help)\n";
+    if (!option.empty())
+      std::cerr << "ruleta " << option << '\n';
+    else
+      std::cerr << "ruleta: error: " << e.what() << " (see --help)\n";
     return exit_usage;
   } catch (const LocatedError& e) {
     std::cerr << e.what() << '\n';

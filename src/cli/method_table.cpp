@@ -29,11 +29,12 @@ std::size_t find_method(const std::vector<MethodInfo>& methods, const std::strin
     if (methods[i].name == name) return i;
     names.push_back(methods[i].name);
   }
-  throw UsageError("--method: unknown method '" + io::quote_for_message(name) + "'" + io::did_you_mean(name, names) +
-                   "; the methods are " + method_names(methods));
+  throw UsageError("--method: unknown method '" + io::quote_for_message(name) + "'" +
+                   io::did_you_mean(name, names) + "; the methods are " + method_names(methods));
 }
 
-void refuse_unread_options(const std::vector<MethodInfo>& methods, std::size_t chosen, const OptionGiven& given) {
+void refuse_unread_options(const std::vector<MethodInfo>& methods, std::size_t chosen,
+                           const OptionGiven& given) {
   std::vector<std::string> checked;
   for (const MethodInfo& m : methods)
     for (const std::string& option : m.options) {
@@ -43,10 +44,11 @@ void refuse_unread_options(const std::vector<MethodInfo>& methods, std::size_t c
       std::vector<std::string> readers, others;
       for (const MethodInfo& r : methods) (reads(r, option) ? readers : others).push_back(r.name);
       if (readers.size() > others.size())
-        throw UsageError(option + " does not apply to --method " + spoken_list(others, "or") +
-                         (others.size() > 1 ? " (the method is " + methods[chosen].name + ")" : ""));
-      throw UsageError(option + " applies to --method " + spoken_list(readers, "and") + " only (the method is " +
-                       methods[chosen].name + ")");
+        throw UsageError(
+            option + " does not apply to --method " + spoken_list(others, "or") +
+            (others.size() > 1 ? " (the method is " + methods[chosen].name + ")" : ""));
+      throw UsageError(option + " applies to --method " + spoken_list(readers, "and") +
+                       " only (the method is " + methods[chosen].name + ")");
     }
 }
 

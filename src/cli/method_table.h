@@ -28,7 +28,8 @@ std::size_t find_method(const std::vector<MethodInfo>& methods, const std::strin
 // not read is a UsageError naming it: "--survival applies to --method roulette only (the
 // method is crude)", or, for an option most methods read, "--walks does not apply to --method
 // nystrom". The first such option in table order is reported.
-void refuse_unread_options(const std::vector<MethodInfo>& methods, std::size_t chosen, const OptionGiven& given);
+void refuse_unread_options(const std::vector<MethodInfo>& methods, std::size_t chosen,
+                           const OptionGiven& given);
 
 // "crude, stratified, …, miser".
 std::string method_names(const std::vector<MethodInfo>& methods);
@@ -55,7 +56,9 @@ class MethodTable {
   }
   const std::vector<MethodInfo>& info() const { return info_; }
   std::string names() const { return method_names(info_); }
-  std::string help(const std::string& default_name) const { return methods_help(info_, default_name); }
+  std::string help(const std::string& default_name) const {
+    return methods_help(info_, default_name);
+  }
 
  private:
   std::vector<Row> rows_;

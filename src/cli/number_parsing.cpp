@@ -22,7 +22,8 @@ double parse_finite(const std::string& text, const std::string& option) {
   return v;
 }
 
-std::uint64_t parse_whole(const std::string& text, const std::string& option, std::uint64_t lo, std::uint64_t hi) {
+std::uint64_t parse_whole(const std::string& text, const std::string& option, std::uint64_t lo,
+                          std::uint64_t hi) {
   const auto range_error = [&] {
     const std::string range = hi >= (std::uint64_t{1} << 62)
                                   ? "≥ " + std::to_string(lo)
@@ -38,7 +39,8 @@ std::uint64_t parse_whole(const std::string& text, const std::string& option, st
   // Scientific ("1e6") or power ("2^20") notation, exact only below 2^53.
   double d = 0.0;
   if (const auto caret = text.find('^'); caret != std::string::npos)
-    d = std::pow(parse_finite(text.substr(0, caret), option), parse_finite(text.substr(caret + 1), option));
+    d = std::pow(parse_finite(text.substr(0, caret), option),
+                 parse_finite(text.substr(caret + 1), option));
   else
     d = parse_finite(text, option);
   if (!(d >= 0.0) || d != std::floor(d) || d > 9007199254740992.0) throw range_error();
@@ -48,7 +50,8 @@ std::uint64_t parse_whole(const std::string& text, const std::string& option, st
 }
 
 std::uint64_t parse_seed(const std::string& text) {
-  if (!text.empty() && text[0] == '-') throw UsageError("--seed must be a whole number ≥ 0, got '" + text + "'");
+  if (!text.empty() && text[0] == '-')
+    throw UsageError("--seed must be a whole number ≥ 0, got '" + text + "'");
   return parse_whole(text, "--seed", 0, UINT64_MAX);
 }
 

@@ -14,7 +14,8 @@ double parse_finite(const std::string& text, const std::string& option);
 
 // A whole number in [lo, hi]: "1000000", "1e6" or "2^20" (the last two exact up to 2^53);
 // else UsageError naming the option and the range.
-std::uint64_t parse_whole(const std::string& text, const std::string& option, std::uint64_t lo, std::uint64_t hi);
+std::uint64_t parse_whole(const std::string& text, const std::string& option, std::uint64_t lo,
+                          std::uint64_t hi);
 
 // A seed: a whole number in [0, 2^64 − 1] (negative seeds are refused), the same rule for every
 // subcommand.

@@ -17,9 +17,12 @@ double confidence_z(std::uint64_t replicates) {
 std::string estimate_rows(const std::string& prefix, double value, double error, double z,
                           const std::string& error_name, const std::string& ci_note) {
   std::string text = prefix + format_value_with_error(value, error);
-  if (error_in_parentheses(value, error)) text += " (" + error_name + " " + format_error(value, error) + ")";
+  if (error_in_parentheses(value, error))
+    text += " (" + error_name + " " + format_error(value, error) + ")";
   std::string rows = text_row("estimate", text);
-  if (z > 0.0) rows += text_row("95% CI", format_interval(value - z * error, value + z * error, value, error) + ci_note);
+  if (z > 0.0)
+    rows += text_row("95% CI",
+                     format_interval(value - z * error, value + z * error, value, error) + ci_note);
   return rows;
 }
 

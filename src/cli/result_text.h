@@ -27,6 +27,7 @@ double confidence_z(std::uint64_t replicates);
 //   95% CI      [0.99938, 0.99990]<ci_note>
 // An exact value (error 0) reads "1 (exact)" and its interval [1, 1].
 std::string estimate_rows(const std::string& prefix, double value, double error, double z,
-                          const std::string& error_name = "standard error", const std::string& ci_note = "");
+                          const std::string& error_name = "standard error",
+                          const std::string& ci_note = "");
 
 }  // namespace ruleta::cli

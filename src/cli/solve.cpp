@@ -49,7 +49,9 @@ struct Solved {
   double mean_length() const {
     return outcome.total_walks ? double(outcome.steps) / double(outcome.total_walks) : 0.0;
   }
-  double walks_per_second() const { return seconds > 0 ? double(outcome.total_walks) / seconds : 0.0; }
+  double walks_per_second() const {
+    return seconds > 0 ? double(outcome.total_walks) / seconds : 0.0;
+  }
 };
 
 Solved solve(const SolveArgs& o) {
@@ -58,17 +60,20 @@ Solved solve(const SolveArgs& o) {
   if (o.source.empty()) throw UsageError("--source EXPR(x) is required");
   const std::size_t dim = parse_whole(o.dim, "--dim", 1, ie::max_dim);
   const bool want_functional = !o.functional.empty();
-  if (want_functional && !o.at.empty()) throw UsageError("give either --at (points) or --functional, not both");
+  if (want_functional && !o.at.empty())
+    throw UsageError("give either --at (points) or --functional, not both");
   if (o.method == "adjoint" && !want_functional)
     throw UsageError("--method adjoint estimates a functional: give --functional EXPR(x)");
-  if (!want_functional && o.at.empty()) throw UsageError("--at X0[,X0b...] (or --functional EXPR(x)) is required");
+  if (!want_functional && o.at.empty())
+    throw UsageError("--at X0[,X0b...] (or --functional EXPR(x)) is required");
   Solved s;
   s.method = row.info.name;
   s.dim = dim;
   s.points = want_functional ? std::vector<ie::Point>{} : parse_points(o.at, dim);
   const std::uint64_t walks = parse_whole(o.walks, "--walks", 2, std::uint64_t{1} << 40);
   s.seed = parse_seed(o.seed);
-  const int threads = resolve_threads(static_cast<int>(parse_whole(o.threads, "--threads", 0, 1024)));
+  const int threads =
+      resolve_threads(static_cast<int>(parse_whole(o.threads, "--threads", 0, 1024)));
   ie::Roulette roulette = ie::Roulette::from_weight();
   if (!o.survival.empty()) {
     const double p = parse_finite(o.survival, "--survival");
@@ -82,15 +87,22 @@ Solved solve(const SolveArgs& o) {
   ThreadLocalExpression kernel_expr(Expression(o.kernel, kernel_slots, "--kernel"), threads);
   ThreadLocalExpression source_expr(Expression(o.source, x_slots, "--source"), threads);
   std::optional<ThreadLocalExpression> weight_expr;
-  if (want_functional) weight_expr.emplace(Expression(o.functional, x_slots, "--functional"), threads);
+  if (want_functional)
+    weight_expr.emplace(Expression(o.functional, x_slots, "--functional"), threads);
   const ExpressionKernel kernel{&kernel_expr, dim};
   const ExpressionFunction source{&source_expr};
   check_finite(kernel, source, dim);
   if (!o.survival.empty()) check_row_norm_for_fixed_survival(kernel, dim);
 
   const ExpressionProblem problem{kernel, source, dim};
-  const SolveRun run{o,     dim,  s.points, problem, ExpressionFunction{want_functional ? &*weight_expr : nullptr},
-                     walks, mc::RunOptions{s.seed, threads, 1u << 12}, roulette};
+  const SolveRun run{o,
+                     dim,
+                     s.points,
+                     problem,
+                     ExpressionFunction{want_functional ? &*weight_expr : nullptr},
+                     walks,
+                     mc::RunOptions{s.seed, threads, 1u << 12},
+                     roulette};
   const mc::Stopwatch clock;
   try {
     s.outcome = row.run(run);
@@ -112,8 +124,10 @@ void print_json(const Solved& s, const SolveArgs& o) {
     ci.push_back({out.value[i] - z * out.error[i], out.value[i] + z * out.error[i]});
   // One number per estimate, or an array of them with several points.
   const auto per_point = [&](JsonObject& j, const std::string& key, const std::vector<double>& v) {
-    if (many) j.add(key, v);
-    else j.add(key, v[0]);
+    if (many)
+      j.add(key, v);
+    else
+      j.add(key, v[0]);
   };
   JsonObject j;
   j.add("method", s.method).add("dim", static_cast<std::uint64_t>(s.dim));
@@ -121,16 +135,21 @@ void print_json(const Solved& s, const SolveArgs& o) {
     j.add("functional", o.functional);
   } else {
     std::vector<std::vector<double>> at;
-    for (const ie::Point& p : s.points) at.emplace_back(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(s.dim));
+    for (const ie::Point& p : s.points)
+      at.emplace_back(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(s.dim));
     j.add("at", at);
   }
   per_point(j, "estimate", out.value);
   per_point(j, "stderr", out.error);
   if (!out.deterministic) {
-    if (many) j.add("ci95", ci);
-    else j.add("ci95", ci[0]);
+    if (many)
+      j.add("ci95", ci);
+    else
+      j.add("ci95", ci[0]);
   }
-  j.add("walks", out.walks).add("mean_length", s.mean_length()).add("seconds", s.seconds)
+  j.add("walks", out.walks)
+      .add("mean_length", s.mean_length())
+      .add("seconds", s.seconds)
       .add("walks_per_second", s.walks_per_second());
   if (!out.deterministic) j.add("seed", s.seed);
   if (!out.tail_shape.empty()) per_point(j, "tail_shape", out.tail_shape);
@@ -140,21 +159,26 @@ void print_json(const Solved& s, const SolveArgs& o) {
 
 void print_text(const Solved& s) {
   const SolveOutcome& out = s.outcome;
-  std::string text = text_row("method", s.method + " (" + out.detail + "), dim " + std::to_string(s.dim));
+  std::string text =
+      text_row("method", s.method + " (" + out.detail + "), dim " + std::to_string(s.dim));
   for (std::size_t i = 0; i < out.value.size(); ++i) {
     const std::string where = s.points.empty() ? "<w, f>" : describe_point(s.points[i], s.dim);
     text += out.deterministic
-                ? estimate_rows(where + " = ", out.value[i], out.error[i], 0.0, "error estimate |f_n - f_n/2|")
+                ? estimate_rows(where + " = ", out.value[i], out.error[i], 0.0,
+                                "error estimate |f_n - f_n/2|")
                 : estimate_rows(where + " = ", out.value[i], out.error[i], confidence_z(0));
   }
   if (out.deterministic) {
-    text += text_row("samples", "none: deterministic quadrature") + text_row("time", format_number(s.seconds) + " s");
+    text += text_row("samples", "none: deterministic quadrature") +
+            text_row("time", format_number(s.seconds) + " s");
   } else {
     char length[32];
     std::snprintf(length, sizeof length, "%.4g", s.mean_length());
-    text += text_row("samples", std::to_string(out.walks) + " walks" + (s.points.empty() ? "" : " per point") +
-                                    " (mean walk length " + length + ")") +
-            text_row("time", format_number(s.seconds) + " s, " + format_rate(s.walks_per_second()) + " walks/s");
+    text += text_row("samples", std::to_string(out.walks) + " walks" +
+                                    (s.points.empty() ? "" : " per point") + " (mean walk length " +
+                                    length + ")") +
+            text_row("time", format_number(s.seconds) + " s, " + format_rate(s.walks_per_second()) +
+                                 " walks/s");
   }
   std::cout << text;
 }
@@ -163,7 +187,8 @@ void print_text(const Solved& s) {
 
 void register_solve(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
-      "solve", "Fredholm equation f(x) = g(x) + integral of K(x,y) f(y) dy on [0,1]^d by random walks");
+      "solve",
+      "Fredholm equation f(x) = g(x) + integral of K(x,y) f(y) dy on [0,1]^d by random walks");
   auto o = std::make_shared<SolveArgs>();
   const auto& methods = solve_methods();
   cmd->add_option("--kernel", o->kernel, "K(x,y): muparser expression of x, y (or x1..xD, y1..yD)");
@@ -174,24 +199,29 @@ void register_solve(CLI::App& app, int& exit_code) {
                   "joined by ':'");
   cmd->add_option("--functional", o->functional, "w(x): estimate <w, f> = integral of w f instead");
   cmd->add_option("--method", o->method, methods.names() + " (below; default roulette)");
-  cmd->add_option("--length", o->length, "terms of the truncated series (method series; default 10)");
+  cmd->add_option("--length", o->length,
+                  "terms of the truncated series (method series; default 10)");
   cmd->add_option("--survival", o->survival,
                   "fixed survival probability P in (0,1) (default: survival from the weight)");
-  cmd->add_option("--walks", o->walks, "walks per point (default 100000; 1e5 is a whole number too)");
+  cmd->add_option("--walks", o->walks,
+                  "walks per point (default 100000; 1e5 is a whole number too)");
   cmd->add_option("--seed", o->seed, "seed ≥ 0 (default 1)");
   cmd->add_option("--nodes", o->nodes, "Gauss-Legendre nodes per axis (method nystrom)");
-  cmd->add_option("--threads,--nthreads", o->threads, "threads (default 0: all); results do not depend on it");
+  cmd->add_option("--threads,--nthreads", o->threads,
+                  "threads (default 0: all); results do not depend on it");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->footer(methods.help("roulette"));
   cmd->callback([o, cmd, &exit_code] {
     o->given = [cmd](const std::string& option) { return cmd->count(option) > 0; };
     const Solved s = solve(*o);
     const SolveOutcome& out = s.outcome;
-    const std::string warning = heavy_tail_warning(out.tail_shape, "the walks' scores",
-                                                   "look for a singularity in the source or kernel");
+    const std::string warning = heavy_tail_warning(
+        out.tail_shape, "the walks' scores", "look for a singularity in the source or kernel");
     if (!warning.empty()) std::cerr << warning << '\n';
-    if (o->json) print_json(s, *o);
-    else print_text(s);
+    if (o->json)
+      print_json(s, *o);
+    else
+      print_text(s);
     exit_code = exit_ok;
   });
 }

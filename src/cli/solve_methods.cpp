@@ -39,13 +39,15 @@ SolveOutcome pointwise(const SolveRun& r, std::string detail, const Score& score
     record(out, ie::functional(r.dim, r.weight, r.walks, r.run, score));
   } else {
     for (std::size_t k = 0; k < r.points.size(); ++k)
-      record(out, ie::run_walks(r.walks, k, r.run, [&](mc::RandomStream& rng) { return score(r.points[k], rng); }));
+      record(out, ie::run_walks(r.walks, k, r.run,
+                                [&](mc::RandomStream& rng) { return score(r.points[k], rng); }));
   }
   return out;
 }
 
 std::string survival_text(const SolveRun& r) {
-  return r.roulette.kind == ie::Roulette::Kind::fixed ? "survival " + r.args.survival : "survival from the weight";
+  return r.roulette.kind == ie::Roulette::Kind::fixed ? "survival " + r.args.survival
+                                                      : "survival from the weight";
 }
 
 SolveOutcome series(const SolveRun& r) {
@@ -67,7 +69,8 @@ SolveOutcome roulette(const SolveRun& r) {
 SolveOutcome subcritical(const SolveRun& r) {
   const auto sub = ie::with_subcritical_transition(r.problem);
   std::ostringstream d;
-  d << "survival P(x) = integral of K(x,y) dy, tabulated; max P = " << sub.transition.max_survival();
+  d << "survival P(x) = integral of K(x,y) dy, tabulated; max P = "
+    << sub.transition.max_survival();
   const ie::WalkOptions walk{ie::Roulette::subcritical()};
   return pointwise(r, d.str(), [&](const ie::Point& x0, mc::RandomStream& rng) {
     return ie::random_walk_score(sub, x0, rng, walk);
@@ -96,7 +99,8 @@ SolveOutcome nystrom(const SolveRun& r) {
   const std::size_t dim = r.dim;
   const std::size_t default_nodes = dim == 1 ? 128 : dim == 2 ? 32 : 10;
   const std::size_t max_axis = dim == 1 ? ie::max_nystrom_nodes : dim == 2 ? 64 : 16;
-  const std::size_t n = r.args.nodes.empty() ? default_nodes : parse_whole(r.args.nodes, "--nodes", 2, max_axis);
+  const std::size_t n =
+      r.args.nodes.empty() ? default_nodes : parse_whole(r.args.nodes, "--nodes", 2, max_axis);
   SolveOutcome out;
   out.deterministic = true;
   out.detail = std::to_string(n) + " Gauss-Legendre nodes per axis; error estimate |f_n - f_n/2|";
@@ -129,19 +133,24 @@ const MethodTable<SolveMethod>& solve_methods() {
     return own;
   };
   static const MethodTable<SolveMethod> table = {
-      {{"series", "Neumann series truncated after --length terms (default 10): biased", with_walk({"--length"})},
+      {{"series", "Neumann series truncated after --length terms (default 10): biased",
+        with_walk({"--length"})},
        series},
       {{"roulette", "random walk, Russian roulette with survival --survival P or from the weight",
         with_walk({"--survival"})},
        roulette},
-      {{"subcritical", "survival P(x) = ∫K(x,y)dy, y ~ K(x,·)/P(x), tabulated (K ≥ 0, P < 1)", with_walk({})},
+      {{"subcritical", "survival P(x) = ∫K(x,y)dy, y ~ K(x,·)/P(x), tabulated (K ≥ 0, P < 1)",
+        with_walk({})},
        subcritical},
-      {{"nee", "next-event estimation: g sampled from a table of |g| at every vertex", with_walk({"--survival"})},
+      {{"nee", "next-event estimation: g sampled from a table of |g| at every vertex",
+        with_walk({"--survival"})},
        nee},
       {{"adjoint", "walks from the source scoring --functional (light tracing); needs --functional",
         with_walk({"--survival"})},
        adjoint},
-      {{"nystrom", "deterministic Gauss–Legendre Nyström, --nodes per axis; error |f_n − f_n/2|", {"--nodes"}},
+      {{"nystrom",
+        "deterministic Gauss–Legendre Nyström, --nodes per axis; error |f_n − f_n/2|",
+        {"--nodes"}},
        nystrom},
   };
   return table;

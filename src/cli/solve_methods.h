@@ -40,8 +40,8 @@ struct SolveOutcome {
   std::vector<double> tail_shape;    // per point (walk methods)
   std::uint64_t walks = 0;           // per point; 0 for the deterministic nystrom
   std::uint64_t steps = 0, total_walks = 0;
-  std::string detail;                // for the `method` row, e.g. "survival from the weight"
-  bool deterministic = false;        // nystrom: `error` is |f_n − f_⌈n/2⌉|, not a standard error
+  std::string detail;          // for the `method` row, e.g. "survival from the weight"
+  bool deterministic = false;  // nystrom: `error` is |f_n − f_⌈n/2⌉|, not a standard error
 };
 
 using SolveMethod = SolveOutcome (*)(const SolveRun&);

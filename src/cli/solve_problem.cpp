@@ -31,8 +31,9 @@ std::vector<ie::Point> parse_points(const std::string& text, std::size_t dim) {
   }
   if (!colons) {
     if (numbers.size() % dim != 0)
-      throw UsageError("--at: " + std::to_string(numbers.size()) + " numbers do not make points of dimension " +
-                       std::to_string(dim) + " (give D numbers per point, or join coordinates with ':')");
+      throw UsageError("--at: " + std::to_string(numbers.size()) +
+                       " numbers do not make points of dimension " + std::to_string(dim) +
+                       " (give D numbers per point, or join coordinates with ':')");
     for (std::size_t i = 0; i < numbers.size(); i += dim) {
       ie::Point p{};
       for (std::size_t k = 0; k < dim; ++k) p[k] = numbers[i + k];
@@ -43,7 +44,8 @@ std::vector<ie::Point> parse_points(const std::string& text, std::size_t dim) {
   for (const ie::Point& p : points)
     for (std::size_t k = 0; k < dim; ++k)
       if (!(p[k] >= 0.0 && p[k] <= 1.0))
-        throw UsageError("--at: coordinate " + std::to_string(p[k]) + " is outside the domain [0, 1]");
+        throw UsageError("--at: coordinate " + std::to_string(p[k]) +
+                         " is outside the domain [0, 1]");
   return points;
 }
 
@@ -61,13 +63,14 @@ void check_finite(const ExpressionKernel& k, const ExpressionFunction& g, std::s
     grid.center(i, ie::coords(x, dim));
     const double gx = g(ie::coords(x, dim));
     if (!std::isfinite(gx))
-      throw UsageError("--source is not finite (" + std::to_string(gx) + ") at x1 = " + std::to_string(x[0]));
+      throw UsageError("--source is not finite (" + std::to_string(gx) +
+                       ") at x1 = " + std::to_string(x[0]));
     ie::kernel_row(grid, k, ie::coords(x, dim), row);
     for (std::size_t j = 0; j < grid.size(); ++j) {
       if (std::isfinite(row[j])) continue;
       grid.center(j, ie::coords(y, dim));
-      throw UsageError("--kernel is not finite (" + std::to_string(row[j]) + ") at x1 = " + std::to_string(x[0]) +
-                       ", y1 = " + std::to_string(y[0]));
+      throw UsageError("--kernel is not finite (" + std::to_string(row[j]) +
+                       ") at x1 = " + std::to_string(x[0]) + ", y1 = " + std::to_string(y[0]));
     }
   }
 }
@@ -75,10 +78,11 @@ void check_finite(const ExpressionKernel& k, const ExpressionFunction& g, std::s
 void check_row_norm_for_fixed_survival(const ExpressionKernel& k, std::size_t dim) {
   const ie::RowNorm norm = ie::row_norm(k, dim);
   if (!ie::neumann_series_converges(norm))
-    throw UsageError("with a fixed --survival a divergent walk cannot be detected, and sup_x ∫|K(x,y)| dy ≈ " +
-                     std::to_string(norm.value) + " ≥ 1 (at x1 = " + std::to_string(norm.at[0]) +
-                     "): the Neumann series may diverge; omit --survival (weight roulette), or use --method "
-                     "subcritical or nystrom");
+    throw UsageError(
+        "with a fixed --survival a divergent walk cannot be detected, and sup_x ∫|K(x,y)| dy ≈ " +
+        std::to_string(norm.value) + " ≥ 1 (at x1 = " + std::to_string(norm.at[0]) +
+        "): the Neumann series may diverge; omit --survival (weight roulette), or use --method "
+        "subcritical or nystrom");
 }
 
 std::string describe_point(const ie::Point& p, std::size_t dim) {

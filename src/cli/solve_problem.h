@@ -31,7 +31,8 @@ struct ExpressionFunction {
   double operator()(std::span<const double> x) const { return expr->local()(x); }
 };
 
-using ExpressionProblem = mc::integral_equation::FredholmProblem<ExpressionKernel, ExpressionFunction>;
+using ExpressionProblem =
+    mc::integral_equation::FredholmProblem<ExpressionKernel, ExpressionFunction>;
 
 // The kernel and the source are finite on a grid of interior points; else UsageError.
 void check_finite(const ExpressionKernel& k, const ExpressionFunction& g, std::size_t dim);

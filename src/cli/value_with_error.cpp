@@ -30,7 +30,8 @@ std::string decimal(long long m, bool negative, int place, int shift) {
   const int decimals = shift - place;
   std::string digits = std::to_string(m);
   if (decimals > 0) {
-    if (static_cast<int>(digits.size()) <= decimals) digits.insert(0, decimals + 1 - digits.size(), '0');
+    if (static_cast<int>(digits.size()) <= decimals)
+      digits.insert(0, decimals + 1 - digits.size(), '0');
     digits.insert(digits.size() - decimals, ".");
   } else {
     digits.append(-decimals, '0');
@@ -85,7 +86,8 @@ std::string format_to_precision(double x, const ErrorPrecision& p) {
 
 std::string format_value_with_error(double value, double error) {
   if (!std::isfinite(value)) return format_shortest(value);
-  if (!(error >= 0.0) || std::isinf(error)) return printf_g(value, 10) + " ± " + (std::isinf(error) ? "inf" : "nan");
+  if (!(error >= 0.0) || std::isinf(error))
+    return printf_g(value, 10) + " ± " + (std::isinf(error) ? "inf" : "nan");
   if (error == 0.0) return format_shortest(value) + " (exact)";
   if (beyond_double(value, error)) return printf_g(value, 17) + " ± " + printf_g(error, 2);
   const ErrorPrecision p = precision_of(value, error);
@@ -95,7 +97,8 @@ std::string format_value_with_error(double value, double error) {
 }
 
 bool error_in_parentheses(double value, double error) {
-  return std::isfinite(value) && std::isfinite(error) && error > 0.0 && !beyond_double(value, error);
+  return std::isfinite(value) && std::isfinite(error) && error > 0.0 &&
+         !beyond_double(value, error);
 }
 
 std::string format_error(double value, double error) {

@@ -6,9 +6,9 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <string>
-#include <cstring>
 
 namespace ruleta::io {
 
@@ -35,9 +35,11 @@ struct Descriptor {
 
 void require_regular_file(const std::string& path) {
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw FileError(std::string("cannot open: ") + std::strerror(errno));
+  if (::stat(path.c_str(), &st) != 0)
+    throw FileError(std::string("cannot open: ") + std::strerror(errno));
   if (!S_ISREG(st.st_mode)) throw FileError(kind_of(st.st_mode));
-  if (::access(path.c_str(), R_OK) != 0) throw FileError(std::string("cannot open: ") + std::strerror(errno));
+  if (::access(path.c_str(), R_OK) != 0)
+    throw FileError(std::string("cannot open: ") + std::strerror(errno));
 }
 
 std::string read_regular_file(const std::string& path) {
@@ -46,11 +48,13 @@ std::string read_regular_file(const std::string& path) {
   if (file.fd < 0) {
     const int err = errno;
     struct stat st {};
-    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) throw FileError(kind_of(st.st_mode));
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+      throw FileError(kind_of(st.st_mode));
     throw FileError(std::string("cannot open: ") + std::strerror(err));
   }
   struct stat st {};
-  if (::fstat(file.fd, &st) != 0) throw FileError(std::string("cannot read: ") + std::strerror(errno));
+  if (::fstat(file.fd, &st) != 0)
+    throw FileError(std::string("cannot read: ") + std::strerror(errno));
   if (!S_ISREG(st.st_mode)) throw FileError(kind_of(st.st_mode));
   std::string bytes(static_cast<std::size_t>(st.st_size), '\0');
   std::size_t done = 0;
@@ -68,13 +72,18 @@ std::string read_regular_file(const std::string& path) {
 
 void check_can_create(const std::string& path) {
   const std::filesystem::path target(path);
-  const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+  const std::filesystem::path folder =
+      target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
   std::error_code ec;
   if (std::filesystem::is_directory(target, ec)) throw FileError("is a directory");
-  if (!std::filesystem::is_directory(folder, ec)) throw FileError("cannot create: folder '" + folder.string() + "' does not exist");
-  const std::string probe = (folder / ("." + target.filename().string() + ".ruleta-probe-" + std::to_string(::getpid()))).string();
+  if (!std::filesystem::is_directory(folder, ec))
+    throw FileError("cannot create: folder '" + folder.string() + "' does not exist");
+  const std::string probe =
+      (folder / ("." + target.filename().string() + ".ruleta-probe-" + std::to_string(::getpid())))
+          .string();
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
-  if (fd < 0) throw FileError("cannot create a file in '" + folder.string() + "': " + std::strerror(errno));
+  if (fd < 0)
+    throw FileError("cannot create a file in '" + folder.string() + "': " + std::strerror(errno));
   ::close(fd);
   std::remove(probe.c_str());
 }

@@ -66,8 +66,10 @@ auto naming_file(const std::string& path, F&& f) {
 std::string create_temporary_beside(const std::string& path) {
   static std::atomic<unsigned> counter{0};
   const std::filesystem::path target(path);
-  const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-  const auto tick = static_cast<unsigned long long>(std::chrono::steady_clock::now().time_since_epoch().count());
+  const std::filesystem::path folder =
+      target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+  const auto tick =
+      static_cast<unsigned long long>(std::chrono::steady_clock::now().time_since_epoch().count());
   for (int attempt = 0; attempt < 100; ++attempt) {
     std::string name(1, '.');  // (built by appending: GCC 12 warns falsely on "." + std::string)
     name += target.filename().string();
@@ -80,14 +82,16 @@ std::string create_temporary_beside(const std::string& path) {
       return candidate;
     }
     if (errno != EEXIST)
-      throw ImageError("cannot create a temporary file in '" + folder.string() + "': " + std::strerror(errno));
+      throw ImageError("cannot create a temporary file in '" + folder.string() +
+                       "': " + std::strerror(errno));
   }
   throw ImageError("cannot create a temporary file in '" + folder.string() + "'");
 }
 
 void sync_file(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw ImageError(std::string("cannot reopen the temporary file: ") + std::strerror(errno));
+  if (fd < 0)
+    throw ImageError(std::string("cannot reopen the temporary file: ") + std::strerror(errno));
   const int rc = ::fsync(fd);
   const int err = errno;
   ::close(fd);
@@ -111,7 +115,8 @@ void check_image_size(std::int64_t width, std::int64_t height) {
 Image make_image(int width, int height) {
   if (width <= 0 || height <= 0 ||
       static_cast<std::uint64_t>(width) > max_image_pixels / static_cast<std::uint64_t>(height))
-    throw std::invalid_argument("make_image: bad size " + std::to_string(width) + "×" + std::to_string(height));
+    throw std::invalid_argument("make_image: bad size " + std::to_string(width) + "×" +
+                                std::to_string(height));
   Image image;
   image.width = width;
   image.height = height;
@@ -122,43 +127,59 @@ Image make_image(int width, int height) {
 Image read_image(const std::string& path) {
   const Format format = format_of(path);
   if (format == Format::unknown)
-    fail(path, "unknown image extension '" + lower_extension(path) + "' (expected .exr, .pfm, .png, .hdr)");
+    fail(path, "unknown image extension '" + lower_extension(path) +
+                   "' (expected .exr, .pfm, .png, .hdr)");
   return naming_file(path, [&] {
     const std::string bytes = read_regular_file(path);  // FileError: a directory, a device, …
     switch (format) {
-      case Format::exr: return detail::decode_exr(bytes);
-      case Format::pfm: return detail::decode_pfm(bytes);
-      case Format::png: return detail::decode_png(bytes);
-      default: return detail::decode_hdr(bytes);
+      case Format::exr:
+        return detail::decode_exr(bytes);
+      case Format::pfm:
+        return detail::decode_pfm(bytes);
+      case Format::png:
+        return detail::decode_png(bytes);
+      default:
+        return detail::decode_hdr(bytes);
     }
   });
 }
 
-void write_image(const std::string& path, const Image& image) { write_image(path, image, ImageWriteOptions{}); }
+void write_image(const std::string& path, const Image& image) {
+  write_image(path, image, ImageWriteOptions{});
+}
 
 void write_image(const std::string& path, const Image& image, const ImageWriteOptions& options) {
   if (image.width <= 0 || image.height <= 0 ||
-      image.rgb.size() != 3 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height))
-    throw std::invalid_argument("write_image: image " + std::to_string(image.width) + "×" +
-                                std::to_string(image.height) + " holds " + std::to_string(image.rgb.size()) +
-                                " floats (expected 3 per pixel)");
+      image.rgb.size() !=
+          3 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height))
+    throw std::invalid_argument(
+        "write_image: image " + std::to_string(image.width) + "×" + std::to_string(image.height) +
+        " holds " + std::to_string(image.rgb.size()) + " floats (expected 3 per pixel)");
   if (options.png_bit_depth != 8 && options.png_bit_depth != 16)
     throw std::invalid_argument("write_image: png_bit_depth must be 8 or 16");
   const Format format = format_of(path);
   if (format == Format::unknown || format == Format::hdr)
-    fail(path, "cannot write images with extension '" + lower_extension(path) + "' (expected .exr, .pfm, .png)");
+    fail(path, "cannot write images with extension '" + lower_extension(path) +
+                   "' (expected .exr, .pfm, .png)");
   naming_file(path, [&] {
     detail::check_image_size(image.width, image.height);
     const std::string temporary = create_temporary_beside(path);
     try {
       switch (format) {
-        case Format::exr: detail::write_exr(temporary, image); break;
-        case Format::pfm: detail::write_pfm(temporary, image); break;
-        default: detail::write_png(temporary, image, options.png_bit_depth); break;
+        case Format::exr:
+          detail::write_exr(temporary, image);
+          break;
+        case Format::pfm:
+          detail::write_pfm(temporary, image);
+          break;
+        default:
+          detail::write_png(temporary, image, options.png_bit_depth);
+          break;
       }
       sync_file(temporary);
       if (std::rename(temporary.c_str(), path.c_str()) != 0)
-        throw ImageError(std::string("cannot rename the temporary file into place: ") + std::strerror(errno));
+        throw ImageError(std::string("cannot rename the temporary file into place: ") +
+                         std::strerror(errno));
     } catch (...) {
       std::remove(temporary.c_str());
       throw;

@@ -35,7 +35,9 @@ struct Image {
   int width = 0, height = 0;
   std::vector<float> rgb;  // 3 floats per pixel, linear
   float& at(int x, int y, int c) { return rgb[3 * (static_cast<std::size_t>(y) * width + x) + c]; }
-  float at(int x, int y, int c) const { return rgb[3 * (static_cast<std::size_t>(y) * width + x) + c]; }
+  float at(int x, int y, int c) const {
+    return rgb[3 * (static_cast<std::size_t>(y) * width + x) + c];
+  }
 };
 
 // A black image of the given size (throws std::invalid_argument unless 0 < w·h ≤ max_image_pixels).

@@ -29,5 +29,4 @@ Image decode_hdr(std::string_view bytes);
 // Throws ImageError unless 0 < width, 0 < height and width·height ≤ max_image_pixels.
 void check_image_size(std::int64_t width, std::int64_t height);
 
-
 }  // namespace ruleta::io::detail

@@ -38,7 +38,9 @@ struct Reader {
 };
 
 float decode(std::uint8_t mantissa, std::uint8_t exponent) {
-  return exponent == 0 ? 0.0f : std::ldexp(static_cast<float>(mantissa) + 0.5f, static_cast<int>(exponent) - 136);
+  return exponent == 0
+             ? 0.0f
+             : std::ldexp(static_cast<float>(mantissa) + 0.5f, static_cast<int>(exponent) - 136);
 }
 
 // One axis of the resolution line: "-Y", "+Y", "-X" or "+X", then a count.
@@ -74,8 +76,8 @@ void read_scanline(Reader& r, std::size_t length, std::uint8_t* out, std::uint8_
     const std::size_t high = r.byte();
     const std::size_t encoded = (high << 8) | r.byte();
     if (encoded != length)
-      throw ImageError("corrupt Radiance HDR scanline (length " + std::to_string(encoded) + ", expected " +
-                       std::to_string(length) + ")");
+      throw ImageError("corrupt Radiance HDR scanline (length " + std::to_string(encoded) +
+                       ", expected " + std::to_string(length) + ")");
     for (int c = 0; c < 4; ++c) {
       std::size_t x = 0;
       while (x < length) {
@@ -86,7 +88,8 @@ void read_scanline(Reader& r, std::size_t length, std::uint8_t* out, std::uint8_
           const std::uint8_t v = r.byte();
           for (std::size_t i = 0; i < count; ++i) out[4 * (x++) + c] = v;
         } else {
-          if (count == 0 || count > length - x) throw ImageError("corrupt Radiance HDR scanline (bad count)");
+          if (count == 0 || count > length - x)
+            throw ImageError("corrupt Radiance HDR scanline (bad count)");
           for (std::size_t i = 0; i < count; ++i) out[4 * (x++) + c] = r.byte();
         }
       }
@@ -130,7 +133,8 @@ Image decode_hdr(std::string_view bytes) {
     if (s.rfind("FORMAT=", 0) == 0) {
       const std::string format = s.substr(7);
       if (format != "32-bit_rle_rgbe")
-        throw ImageError("unsupported Radiance HDR format '" + format.substr(0, 40) + "' (expected 32-bit_rle_rgbe)");
+        throw ImageError("unsupported Radiance HDR format '" + format.substr(0, 40) +
+                         "' (expected 32-bit_rle_rgbe)");
     }
     // EXPOSURE, GAMMA, PRIMARIES, comments and the rest: ignored.
   }
@@ -161,8 +165,8 @@ Image decode_hdr(std::string_view bytes) {
   const std::size_t length = static_cast<std::size_t>(fast.count);
   const std::size_t remaining = bytes.size() - r.at;
   if (static_cast<std::uint64_t>(slow.count) > remaining / 4)
-    throw ImageError("truncated Radiance HDR pixel data: " + std::to_string(slow.count) + " scanlines in " +
-                     std::to_string(remaining) + " bytes");
+    throw ImageError("truncated Radiance HDR pixel data: " + std::to_string(slow.count) +
+                     " scanlines in " + std::to_string(remaining) + " bytes");
   std::vector<std::uint8_t> rgbe;
   for (std::int64_t i = 0; i < slow.count; ++i) {
     const std::size_t at = rgbe.size();
@@ -175,8 +179,9 @@ Image decode_hdr(std::string_view bytes) {
     for (std::size_t j = 0; j < length; ++j) {
       // Radiance's Y axis points up (memory rows run down); −Y scans top to bottom.
       const std::int64_t along_slow = slow.positive == (slow.name == 'X') ? i : slow.count - 1 - i;
-      const std::int64_t along_fast =
-          fast.positive == (fast.name == 'X') ? static_cast<std::int64_t>(j) : fast.count - 1 - static_cast<std::int64_t>(j);
+      const std::int64_t along_fast = fast.positive == (fast.name == 'X')
+                                          ? static_cast<std::int64_t>(j)
+                                          : fast.count - 1 - static_cast<std::int64_t>(j);
       const int x = static_cast<int>(slow.name == 'X' ? along_slow : along_fast);
       const int y = static_cast<int>(slow.name == 'Y' ? along_slow : along_fast);
       const std::uint8_t* p = &rgbe[4 * (static_cast<std::size_t>(i) * length + j)];

@@ -11,12 +11,16 @@ namespace {
 
 void check_consistent(const Image& image, const char* what) {
   if (image.width <= 0 || image.height <= 0 ||
-      image.rgb.size() != 3 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height))
-    throw std::invalid_argument(std::string(what) + " is empty or inconsistent (" + std::to_string(image.width) + "×" +
-                                std::to_string(image.height) + ", " + std::to_string(image.rgb.size()) + " floats)");
+      image.rgb.size() !=
+          3 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height))
+    throw std::invalid_argument(std::string(what) + " is empty or inconsistent (" +
+                                std::to_string(image.width) + "×" + std::to_string(image.height) +
+                                ", " + std::to_string(image.rgb.size()) + " floats)");
 }
 
-std::string size_text(const Image& image) { return std::to_string(image.width) + "×" + std::to_string(image.height); }
+std::string size_text(const Image& image) {
+  return std::to_string(image.width) + "×" + std::to_string(image.height);
+}
 
 }  // namespace
 
@@ -30,11 +34,13 @@ void check_rect(const Image& image, const Image& reference, const PixelRect& r) 
   check_consistent(image, "image");
   check_consistent(reference, "reference");
   if (image.width != reference.width || image.height != reference.height)
-    throw std::invalid_argument("image sizes differ: " + size_text(image) + " vs reference " + size_text(reference));
-  if (!(0 <= r.x0 && r.x0 < r.x1 && r.x1 <= image.width && 0 <= r.y0 && r.y0 < r.y1 && r.y1 <= image.height))
-    throw std::invalid_argument("region [" + std::to_string(r.x0) + "," + std::to_string(r.x1) + ")×[" +
-                                std::to_string(r.y0) + "," + std::to_string(r.y1) + ") is empty or not inside the " +
-                                size_text(image) + " image");
+    throw std::invalid_argument("image sizes differ: " + size_text(image) + " vs reference " +
+                                size_text(reference));
+  if (!(0 <= r.x0 && r.x0 < r.x1 && r.x1 <= image.width && 0 <= r.y0 && r.y0 < r.y1 &&
+        r.y1 <= image.height))
+    throw std::invalid_argument("region [" + std::to_string(r.x0) + "," + std::to_string(r.x1) +
+                                ")×[" + std::to_string(r.y0) + "," + std::to_string(r.y1) +
+                                ") is empty or not inside the " + size_text(image) + " image");
 }
 }  // namespace
 
@@ -74,7 +80,9 @@ double expected_relmse(const Image& variance, const Image& reference, const Pixe
     for (int x = rect.x0; x < rect.x1; ++x)
       for (int c = 0; c < 3; ++c) {
         const double v = variance.at(x, y, c), b = reference.at(x, y, c);
-        if (v < 0) throw std::invalid_argument("expected_relmse: negative variance at pixel " + std::to_string(x) + "," + std::to_string(y));
+        if (v < 0)
+          throw std::invalid_argument("expected_relmse: negative variance at pixel " +
+                                      std::to_string(x) + "," + std::to_string(y));
         sum += v / (b * b + relmse_epsilon);
       }
   return sum / (3.0 * (rect.x1 - rect.x0) * (rect.y1 - rect.y0));
@@ -120,7 +128,9 @@ std::vector<double> region_means(const Image& image, int nx, int ny) {
 
 Image downsample_box(const Image& image, int factor) {
   check_consistent(image, "image");
-  if (factor < 1) throw std::invalid_argument("downsample_box: factor must be at least 1, got " + std::to_string(factor));
+  if (factor < 1)
+    throw std::invalid_argument("downsample_box: factor must be at least 1, got " +
+                                std::to_string(factor));
   const int w = (image.width + factor - 1) / factor, h = (image.height + factor - 1) / factor;
   Image out = make_image(w, h);
   for (int oy = 0; oy < h; ++oy) {

@@ -23,17 +23,21 @@ struct HeaderCursor {
   std::string token(const char* what) {
     while (at < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[at]))) ++at;
     const std::size_t start = at;
-    while (at < bytes.size() && !std::isspace(static_cast<unsigned char>(bytes[at])) && at - start < 64) ++at;
+    while (at < bytes.size() && !std::isspace(static_cast<unsigned char>(bytes[at])) &&
+           at - start < 64)
+      ++at;
     if (at == start) throw ImageError(std::string("PFM header ends before the ") + what);
     return std::string(bytes.substr(start, at - start));
   }
 };
 
 std::int64_t parse_size(const std::string& s, const char* what) {
-  if (s.empty() || s.size() > 12) throw ImageError(std::string("PFM header: bad ") + what + " '" + s + "'");
+  if (s.empty() || s.size() > 12)
+    throw ImageError(std::string("PFM header: bad ") + what + " '" + s + "'");
   std::int64_t v = 0;
   for (char c : s) {
-    if (c < '0' || c > '9') throw ImageError(std::string("PFM header: bad ") + what + " '" + s + "'");
+    if (c < '0' || c > '9')
+      throw ImageError(std::string("PFM header: bad ") + what + " '" + s + "'");
     v = 10 * v + (c - '0');
   }
   return v;
@@ -48,7 +52,8 @@ std::uint32_t byte_swap(std::uint32_t v) {
 Image decode_pfm(std::string_view bytes) {
   HeaderCursor cursor{bytes};
   const std::string magic = cursor.token("magic number");
-  if (magic != "PF" && magic != "Pf") throw ImageError("not a PFM file (magic '" + magic.substr(0, 8) + "', expected PF or Pf)");
+  if (magic != "PF" && magic != "Pf")
+    throw ImageError("not a PFM file (magic '" + magic.substr(0, 8) + "', expected PF or Pf)");
   const int channels = magic == "PF" ? 3 : 1;
   const std::int64_t width = parse_size(cursor.token("width"), "width");
   const std::int64_t height = parse_size(cursor.token("height"), "height");
@@ -57,15 +62,17 @@ Image decode_pfm(std::string_view bytes) {
   char* end = nullptr;
   const double scale = std::strtod(scale_text.c_str(), &end);
   if (end != scale_text.c_str() + scale_text.size() || !std::isfinite(scale) || scale == 0.0)
-    throw ImageError("PFM header: bad scale '" + scale_text + "' (a nonzero number; its sign gives the byte order)");
+    throw ImageError("PFM header: bad scale '" + scale_text +
+                     "' (a nonzero number; its sign gives the byte order)");
   // Exactly one whitespace byte separates the header from the data.
   if (cursor.at >= bytes.size() || !std::isspace(static_cast<unsigned char>(bytes[cursor.at])))
     throw ImageError("PFM header is not followed by pixel data");
   const std::size_t data = cursor.at + 1;
-  const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * channels;
+  const std::size_t count =
+      static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * channels;
   if (bytes.size() - data < 4 * count)
-    throw ImageError("truncated PFM data: " + std::to_string(bytes.size() - data) + " bytes, expected " +
-                     std::to_string(4 * count));
+    throw ImageError("truncated PFM data: " + std::to_string(bytes.size() - data) +
+                     " bytes, expected " + std::to_string(4 * count));
 
   const bool file_little = scale < 0.0;
   const bool swap = file_little != (std::endian::native == std::endian::little);
@@ -77,7 +84,9 @@ Image decode_pfm(std::string_view bytes) {
     for (int x = 0; x < w; ++x)
       for (int c = 0; c < channels; ++c) {
         std::uint32_t u;
-        std::memcpy(&u, bytes.data() + data + 4 * ((static_cast<std::size_t>(row) * w + x) * channels + c), 4);
+        std::memcpy(
+            &u, bytes.data() + data + 4 * ((static_cast<std::size_t>(row) * w + x) * channels + c),
+            4);
         if (swap) u = byte_swap(u);
         float v = std::bit_cast<float>(u);
         if (magnitude != 1.0f) v *= magnitude;

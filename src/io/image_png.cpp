@@ -32,7 +32,8 @@ void on_png_error(png_structp png, png_const_charp message) {
   std::snprintf(state->message, sizeof state->message, "%s", message ? message : "libpng error");
   png_longjmp(png, 1);
 }
-void on_png_warning(png_structp, png_const_charp) {}  // warnings (bad ancillary chunks) are not errors
+void on_png_warning(png_structp, png_const_charp) {
+}  // warnings (bad ancillary chunks) are not errors
 
 // A FILE* that closes itself.
 struct File {
@@ -47,7 +48,8 @@ struct File {
 
 bool write_png_rows(std::FILE* fp, int width, int height, int bit_depth, const unsigned char* data,
                     std::size_t row_bytes, PngErrorState* error) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, error, on_png_error, on_png_warning);
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, error, on_png_error, on_png_warning);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
   if (!info) {
@@ -59,11 +61,13 @@ bool write_png_rows(std::FILE* fp, int width, int height, int bit_depth, const u
     return false;
   }
   png_init_io(png, fp);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bit_depth,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height),
+               bit_depth, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_write_info(png, info);
-  for (int y = 0; y < height; ++y) png_write_row(png, data + static_cast<std::size_t>(y) * row_bytes);
+  for (int y = 0; y < height; ++y)
+    png_write_row(png, data + static_cast<std::size_t>(y) * row_bytes);
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return true;
@@ -99,8 +103,8 @@ bool png_chunks_fit(std::string_view bytes, PngErrorState* error) {
     const std::string_view type = bytes.substr(at + 4, 4);
     if (length > bytes.size() - at - 8 || bytes.size() - at - 8 - length < 4) {
       std::snprintf(error->message, sizeof error->message,
-                    "chunk at byte %zu claims %u bytes, the file has %zu after it", at, static_cast<unsigned>(length),
-                    bytes.size() - at - 8);
+                    "chunk at byte %zu claims %u bytes, the file has %zu after it", at,
+                    static_cast<unsigned>(length), bytes.size() - at - 8);
       return false;
     }
     if (type == "IEND") return true;
@@ -114,7 +118,8 @@ bool png_chunks_fit(std::string_view bytes, PngErrorState* error) {
 constexpr std::uint64_t kMaxInflateRatio = 1032;
 
 bool read_png_rows(PngSource* source, PngPixels* out, PngErrorState* error) {
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, error, on_png_error, on_png_warning);
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, error, on_png_error, on_png_warning);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
   if (!info) {
@@ -128,22 +133,26 @@ bool read_png_rows(PngSource* source, PngPixels* out, PngErrorState* error) {
   png_set_read_fn(png, source, read_png_bytes);
   // A compressed ancillary chunk (zTXt, iTXt, iCCP) inflates to at most this much; beyond it
   // the chunk is dropped.
-  png_set_chunk_malloc_max(png, static_cast<png_alloc_size_t>(std::max<std::size_t>(source->size, 4096)));
+  png_set_chunk_malloc_max(
+      png, static_cast<png_alloc_size_t>(std::max<std::size_t>(source->size, 4096)));
   png_read_info(png, info);
   {
     // The filtered rows (one filter byte each) come from the compressed data that follows the
     // header: a header that promises more than that data can inflate to is refused before any
     // row is allocated (a 68-byte file claiming 16384² 16-bit pixels asked for 1.6 GB).
     const std::uint64_t w0 = png_get_image_width(png, info), h0 = png_get_image_height(png, info);
-    const std::uint64_t bits = static_cast<std::uint64_t>(png_get_channels(png, info)) * png_get_bit_depth(png, info);
+    const std::uint64_t bits =
+        static_cast<std::uint64_t>(png_get_channels(png, info)) * png_get_bit_depth(png, info);
     const std::uint64_t raw = h0 * (1 + (w0 * bits + 7) / 8);
     const std::uint64_t compressed = source->size - source->at;
     if (w0 == 0 || h0 == 0 || w0 * h0 > max_image_pixels || raw > kMaxInflateRatio * compressed) {
       std::snprintf(error->message, sizeof error->message,
-                    "the header's %llu×%llu pixels need %llu bytes of rows, more than the %llu bytes of data that "
+                    "the header's %llu×%llu pixels need %llu bytes of rows, more than the %llu "
+                    "bytes of data that "
                     "follow can hold",
                     static_cast<unsigned long long>(w0), static_cast<unsigned long long>(h0),
-                    static_cast<unsigned long long>(raw), static_cast<unsigned long long>(compressed));
+                    static_cast<unsigned long long>(raw),
+                    static_cast<unsigned long long>(compressed));
       png_destroy_read_struct(&png, &info, nullptr);
       return false;
     }
@@ -155,10 +164,12 @@ bool read_png_rows(PngSource* source, PngPixels* out, PngErrorState* error) {
   const png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
   const int channels = png_get_channels(png, info), depth = png_get_bit_depth(png, info);
   const std::size_t row_bytes = png_get_rowbytes(png, info);
-  if (w == 0 || h == 0 || static_cast<std::uint64_t>(w) * h > max_image_pixels || (channels != 1 && channels != 3) ||
-      (depth != 8 && depth != 16) || row_bytes != static_cast<std::size_t>(w) * channels * (depth / 8)) {
-    std::snprintf(error->message, sizeof error->message, "unsupported PNG (%u×%u, %d channels, %d bits)",
-                  static_cast<unsigned>(w), static_cast<unsigned>(h), channels, depth);
+  if (w == 0 || h == 0 || static_cast<std::uint64_t>(w) * h > max_image_pixels ||
+      (channels != 1 && channels != 3) || (depth != 8 && depth != 16) ||
+      row_bytes != static_cast<std::size_t>(w) * channels * (depth / 8)) {
+    std::snprintf(error->message, sizeof error->message,
+                  "unsupported PNG (%u×%u, %d channels, %d bits)", static_cast<unsigned>(w),
+                  static_cast<unsigned>(h), channels, depth);
     png_destroy_read_struct(&png, &info, nullptr);
     return false;
   }
@@ -200,14 +211,16 @@ void write_png(const std::string& path, const Image& image, int bit_depth) {
         double s = linear_to_srgb(image.at(x, y, c));  // NaN and v ≤ 0 give 0
         s = s > 1.0 ? 1.0 : s;
         const unsigned q = static_cast<unsigned>(std::floor(s * top + 0.5));
-        if (bit_depth == 16) *p++ = static_cast<unsigned char>(q >> 8);  // PNG samples are big endian
+        if (bit_depth == 16)
+          *p++ = static_cast<unsigned char>(q >> 8);  // PNG samples are big endian
         *p++ = static_cast<unsigned char>(q & 0xff);
       }
   File file(path, "wb");
   if (!file.f) throw ImageError(std::string("cannot open for writing: ") + std::strerror(errno));
   PngErrorState error;
   if (!write_png_rows(file.f, w, h, bit_depth, data.data(), row_bytes, &error))
-    throw ImageError(std::string("PNG write failed: ") + (error.message[0] ? error.message : "libpng could not start"));
+    throw ImageError(std::string("PNG write failed: ") +
+                     (error.message[0] ? error.message : "libpng could not start"));
   const bool flushed = std::fflush(file.f) == 0 && !std::ferror(file.f);
   const int closed = std::fclose(file.f);
   file.f = nullptr;
@@ -221,7 +234,8 @@ Image decode_png(std::string_view bytes) {
   PngPixels pixels;
   PngErrorState error;
   if (!png_chunks_fit(bytes, &error) || !read_png_rows(&source, &pixels, &error))
-    throw ImageError(std::string("corrupt or truncated PNG: ") + (error.message[0] ? error.message : "libpng could not start"));
+    throw ImageError(std::string("corrupt or truncated PNG: ") +
+                     (error.message[0] ? error.message : "libpng could not start"));
 
   // sRGB decode: a table for 8 bits, the formula for 16.
   std::array<float, 256> table8;
@@ -233,8 +247,10 @@ Image decode_png(std::string_view bytes) {
     for (int x = 0; x < pixels.width; ++x)
       for (int c = 0; c < 3; ++c) {
         const int k = x * n + (n == 3 ? c : 0);
-        const float v = pixels.bit_depth == 8 ? table8[row[k]]
-                                              : srgb_to_linear(static_cast<float>(((row[2 * k] << 8) | row[2 * k + 1]) / 65535.0));
+        const float v = pixels.bit_depth == 8
+                            ? table8[row[k]]
+                            : srgb_to_linear(static_cast<float>(
+                                  ((row[2 * k] << 8) | row[2 * k + 1]) / 65535.0));
         image.at(x, y, c) = v;
       }
   }

@@ -10,8 +10,8 @@
 #include <cstring>
 #include <limits>
 #include <optional>
-#include <utility>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 namespace ruleta::io {
@@ -35,13 +35,17 @@ std::optional<Scalar> scalar_from_name(const std::string& s) {
 std::size_t scalar_size(Scalar s) {
   switch (s) {
     case Scalar::Int8:
-    case Scalar::UInt8: return 1;
+    case Scalar::UInt8:
+      return 1;
     case Scalar::Int16:
-    case Scalar::UInt16: return 2;
+    case Scalar::UInt16:
+      return 2;
     case Scalar::Int32:
     case Scalar::UInt32:
-    case Scalar::Float32: return 4;
-    case Scalar::Float64: return 8;
+    case Scalar::Float32:
+      return 4;
+    case Scalar::Float64:
+      return 8;
   }
   return 1;
 }
@@ -65,14 +69,22 @@ enum class Format { Ascii, BinaryLittle, BinaryBig };
 
 const char* scalar_name(Scalar s) {
   switch (s) {
-    case Scalar::Int8: return "int8";
-    case Scalar::UInt8: return "uchar";
-    case Scalar::Int16: return "int16";
-    case Scalar::UInt16: return "uint16";
-    case Scalar::Int32: return "int32";
-    case Scalar::UInt32: return "uint32";
-    case Scalar::Float32: return "float32";
-    case Scalar::Float64: return "float64";
+    case Scalar::Int8:
+      return "int8";
+    case Scalar::UInt8:
+      return "uchar";
+    case Scalar::Int16:
+      return "int16";
+    case Scalar::UInt16:
+      return "uint16";
+    case Scalar::Int32:
+      return "int32";
+    case Scalar::UInt32:
+      return "uint32";
+    case Scalar::Float32:
+      return "float32";
+    case Scalar::Float64:
+      return "float64";
   }
   return "?";
 }
@@ -80,12 +92,18 @@ const char* scalar_name(Scalar s) {
 // The range of an integer type: every value of it is exact in a double.
 std::pair<double, double> integer_range(Scalar s) {
   switch (s) {
-    case Scalar::Int8: return {-128.0, 127.0};
-    case Scalar::UInt8: return {0.0, 255.0};
-    case Scalar::Int16: return {-32768.0, 32767.0};
-    case Scalar::UInt16: return {0.0, 65535.0};
-    case Scalar::Int32: return {-2147483648.0, 2147483647.0};
-    default: return {0.0, 4294967295.0};
+    case Scalar::Int8:
+      return {-128.0, 127.0};
+    case Scalar::UInt8:
+      return {0.0, 255.0};
+    case Scalar::Int16:
+      return {-32768.0, 32767.0};
+    case Scalar::UInt16:
+      return {0.0, 65535.0};
+    case Scalar::Int32:
+      return {-2147483648.0, 2147483647.0};
+    default:
+      return {0.0, 4294967295.0};
   }
 }
 
@@ -126,12 +144,14 @@ class DataReader {
     if (*b == '+') ++b;
     const auto [p, ec] = std::from_chars(b, e, v);
     if (ec != std::errc() || p != e)
-      fail_here("expected a number for " + what.str() + ", found '" + std::string(tok.substr(0, 40)) + "'");
+      fail_here("expected a number for " + what.str() + ", found '" +
+                std::string(tok.substr(0, 40)) + "'");
     if (is_integer(type)) {
       const auto [lo, hi] = integer_range(type);
       if (!(v >= lo && v <= hi && v == std::floor(v)))
-        fail_here(what.str() + " must be an integer in [" + format_integer(lo) + ", " + format_integer(hi) +
-                  "] (" + scalar_name(type) + "), found '" + std::string(tok.substr(0, 40)) + "'");
+        fail_here(what.str() + " must be an integer in [" + format_integer(lo) + ", " +
+                  format_integer(hi) + "] (" + scalar_name(type) + "), found '" +
+                  std::string(tok.substr(0, 40)) + "'");
     }
     return v;
   }
@@ -142,13 +162,14 @@ class DataReader {
     const double c = read(type, what);
     const auto [lo, hi] = integer_range(type);
     if (c < 0.0)  // binary signed types (ASCII values were checked against [lo, hi] by read)
-      fail_here(what.str() + " must be an integer in [0, " + format_integer(hi) + "] (" + scalar_name(type) +
-                "), found " + format_integer(c));
+      fail_here(what.str() + " must be an integer in [0, " + format_integer(hi) + "] (" +
+                scalar_name(type) + "), found " + format_integer(c));
     const auto n = static_cast<std::uint64_t>(c);
-    const std::uint64_t need = format_ == Format::Ascii ? (n == 0 ? 0 : 2 * n - 1) : n * scalar_size(item);
+    const std::uint64_t need =
+        format_ == Format::Ascii ? (n == 0 ? 0 : 2 * n - 1) : n * scalar_size(item);
     if (need > remaining())
-      fail_here("file is truncated: " + what.str() + " declares " + std::to_string(n) + " entries, but only " +
-                std::to_string(remaining()) + " bytes remain");
+      fail_here("file is truncated: " + what.str() + " declares " + std::to_string(n) +
+                " entries, but only " + std::to_string(remaining()) + " bytes remain");
     (void)lo;
     return n;
   }
@@ -160,7 +181,8 @@ class DataReader {
 
  private:
   [[noreturn]] void fail_at(std::size_t at, const std::string& message) const {
-    if (format_ != Format::Ascii) throw PlyError(name_ + ": byte " + std::to_string(at) + ": " + message);
+    if (format_ != Format::Ascii)
+      throw PlyError(name_ + ": byte " + std::to_string(at) + ": " + message);
     std::size_t line = 1, column = 1;
     for (std::size_t i = 0; i < at && i < data_.size(); ++i) {
       if (data_[i] == '\n') {
@@ -170,13 +192,15 @@ class DataReader {
         ++column;
       }
     }
-    throw PlyError(name_ + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + message);
+    throw PlyError(name_ + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
+                   message);
   }
 
   std::string_view token(const Context& what) {
     while (pos_ < data_.size() && std::isspace(static_cast<unsigned char>(data_[pos_]))) ++pos_;
     start_ = pos_;
-    if (pos_ >= data_.size()) fail_here("file is truncated: unexpected end of data while reading " + what.str());
+    if (pos_ >= data_.size())
+      fail_here("file is truncated: unexpected end of data while reading " + what.str());
     std::size_t end = pos_;
     while (end < data_.size() && !std::isspace(static_cast<unsigned char>(data_[end]))) ++end;
     const std::string_view tok = data_.substr(pos_, end - pos_);
@@ -195,14 +219,43 @@ class DataReader {
     if (file_little != (std::endian::native == std::endian::little))
       for (std::size_t i = 0; i < n / 2; ++i) std::swap(b[i], b[n - 1 - i]);
     switch (type) {
-      case Scalar::Int8: { std::int8_t v; std::memcpy(&v, b, 1); return v; }
-      case Scalar::UInt8: return b[0];
-      case Scalar::Int16: { std::int16_t v; std::memcpy(&v, b, 2); return v; }
-      case Scalar::UInt16: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
-      case Scalar::Int32: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
-      case Scalar::UInt32: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
-      case Scalar::Float32: { float v; std::memcpy(&v, b, 4); return v; }
-      case Scalar::Float64: { double v; std::memcpy(&v, b, 8); return v; }
+      case Scalar::Int8: {
+        std::int8_t v;
+        std::memcpy(&v, b, 1);
+        return v;
+      }
+      case Scalar::UInt8:
+        return b[0];
+      case Scalar::Int16: {
+        std::int16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case Scalar::UInt16: {
+        std::uint16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case Scalar::Int32: {
+        std::int32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Scalar::UInt32: {
+        std::uint32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Scalar::Float32: {
+        float v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Scalar::Float64: {
+        double v;
+        std::memcpy(&v, b, 8);
+        return v;
+      }
     }
     return 0.0;
   }
@@ -233,7 +286,8 @@ std::vector<std::string> split_words(const std::string& line, std::vector<std::s
 
 }  // namespace
 
-TriangleMesh parse_ply(std::string_view bytes, const std::string& name, const PlyWarningSink& warn) {
+TriangleMesh parse_ply(std::string_view bytes, const std::string& name,
+                       const PlyWarningSink& warn) {
   const auto fail = [&](const std::string& m) -> void { throw PlyError(name + ": " + m); };
 
   // ---- header ----
@@ -262,9 +316,12 @@ TriangleMesh parse_ply(std::string_view bytes, const std::string& name, const Pl
     if (w.empty()) continue;
     // "file:line:column" of word k of this line.
     const auto at = [&](std::size_t k) {
-      return name + ":" + std::to_string(line_no) + ":" + std::to_string(columns[std::min(k, columns.size() - 1)]);
+      return name + ":" + std::to_string(line_no) + ":" +
+             std::to_string(columns[std::min(k, columns.size() - 1)]);
     };
-    const auto fail_word = [&](std::size_t k, const std::string& m) { throw PlyError(at(k) + ": " + m); };
+    const auto fail_word = [&](std::size_t k, const std::string& m) {
+      throw PlyError(at(k) + ": " + m);
+    };
     if (w[0] == "comment" || w[0] == "obj_info") continue;
     if (w[0] == "end_header") {
       ended = true;
@@ -272,10 +329,14 @@ TriangleMesh parse_ply(std::string_view bytes, const std::string& name, const Pl
     }
     if (w[0] == "format") {
       if (w.size() < 2) fail_word(0, "'format' needs a format name");
-      if (w[1] == "ascii") format = Format::Ascii;
-      else if (w[1] == "binary_little_endian") format = Format::BinaryLittle;
-      else if (w[1] == "binary_big_endian") format = Format::BinaryBig;
-      else fail_word(1, "unknown format '" + w[1].substr(0, 40) + "'");
+      if (w[1] == "ascii")
+        format = Format::Ascii;
+      else if (w[1] == "binary_little_endian")
+        format = Format::BinaryLittle;
+      else if (w[1] == "binary_big_endian")
+        format = Format::BinaryBig;
+      else
+        fail_word(1, "unknown format '" + w[1].substr(0, 40) + "'");
     } else if (w[0] == "element") {
       if (w.size() != 3) fail_word(0, "expected 'element <name> <count>'");
       Element e;
@@ -290,8 +351,10 @@ TriangleMesh parse_ply(std::string_view bytes, const std::string& name, const Pl
       if (w.size() == 5 && w[1] == "list") {
         auto ct = scalar_from_name(w[2]);
         auto it = scalar_from_name(w[3]);
-        if (!ct || !it) fail_word(!ct ? 2 : 3, "unknown type in list property '" + w[4].substr(0, 40) + "'");
-        if (!is_integer(*ct)) fail_word(2, "list count type of '" + w[4].substr(0, 40) + "' must be an integer type");
+        if (!ct || !it)
+          fail_word(!ct ? 2 : 3, "unknown type in list property '" + w[4].substr(0, 40) + "'");
+        if (!is_integer(*ct))
+          fail_word(2, "list count type of '" + w[4].substr(0, 40) + "' must be an integer type");
         p.is_list = true;
         p.count_type = *ct;
         p.type = *it;
@@ -302,7 +365,8 @@ TriangleMesh parse_ply(std::string_view bytes, const std::string& name, const Pl
         p.type = *t;
         p.name = w[2];
       } else {
-        fail_word(0, "expected 'property <type> <name>' or 'property list <count type> <type> <name>'");
+        fail_word(
+            0, "expected 'property <type> <name>' or 'property list <count type> <type> <name>'");
       }
       elements.back().props.push_back(std::move(p));
     } else {
@@ -350,8 +414,7 @@ TriangleMesh parse_ply(std::string_view bytes, const std::string& name, const Pl
     for (std::size_t i = 0; i < face_el->props.size() && face_list < 0; ++i)
       if (face_el->props[i].is_list && face_el->props[i].name == n) face_list = static_cast<int>(i);
   if (face_list < 0) fail("the face element has no list property 'vertex_indices'");
-  if (!is_integer(face_el->props[face_list].type))
-    fail("face indices must have an integer type");
+  if (!is_integer(face_el->props[face_list].type)) fail("face indices must have an integer type");
 
   // ---- data ----
   DataReader in(bytes, pos, *format, name);
@@ -363,7 +426,8 @@ TriangleMesh parse_ply(std::string_view bytes, const std::string& name, const Pl
     // Every element needs at least one byte per property (binary: its size; ASCII: a digit),
     // so a count the file cannot hold is truncation — found before allocating anything.
     std::size_t min_bytes = 0;
-    for (const auto& p : e.props) min_bytes += p.is_list ? scalar_size(p.count_type) : scalar_size(p.type);
+    for (const auto& p : e.props)
+      min_bytes += p.is_list ? scalar_size(p.count_type) : scalar_size(p.type);
     if (*format == Format::Ascii) min_bytes = e.props.size();
     if (min_bytes > 0 && e.count > in.remaining() / min_bytes)
       fail("file is truncated: element '" + e.name + "' declares " + std::to_string(e.count) +

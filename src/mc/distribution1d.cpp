@@ -23,7 +23,8 @@ double checked_sum(std::span<const double> f, const char* what) {
                                   " (values must be finite and non-negative)");
     sum += v;
   }
-  if (std::isinf(sum)) throw std::invalid_argument(std::string(what) + ": the sum of the values overflows");
+  if (std::isinf(sum))
+    throw std::invalid_argument(std::string(what) + ": the sum of the values overflows");
   return sum;
 }
 
@@ -32,10 +33,12 @@ double checked_sum(std::span<const double> f, const char* what) {
 Distribution1D::Distribution1D(std::vector<double> f, double min, double max, AllZero all_zero)
     : func_(std::move(f)), min_(min), max_(max) {
   if (!std::isfinite(min) || !std::isfinite(max) || !(min < max))
-    throw std::invalid_argument("Distribution1D: the interval [min, max] must be finite with min < max");
+    throw std::invalid_argument(
+        "Distribution1D: the interval [min, max] must be finite with min < max");
   sum_ = checked_sum(func_, "Distribution1D");
   const std::size_t n = func_.size();
-  if (n >= std::size_t{0xffffffff}) throw std::invalid_argument("Distribution1D: at most 2^32 − 2 values");
+  if (n >= std::size_t{0xffffffff})
+    throw std::invalid_argument("Distribution1D: at most 2^32 − 2 values");
   max_below_ = std::nextafter(max_, min_);
   inv_delta_ = static_cast<double>(n) / (max_ - min_);
   delta_ = (max_ - min_) / static_cast<double>(n);
@@ -50,7 +53,8 @@ Distribution1D::Distribution1D(std::vector<double> f, double min, double max, Al
     integral_ = sum_ * ((max_ - min_) / static_cast<double>(n));
   } else {
     if (all_zero == AllZero::reject)
-      throw std::invalid_argument("Distribution1D: every value is zero, so there is no density to sample");
+      throw std::invalid_argument(
+          "Distribution1D: every value is zero, so there is no density to sample");
     fallback_ = true;
     for (std::size_t i = 0; i <= n; ++i) cdf_[i] = static_cast<double>(i) / static_cast<double>(n);
     integral_ = 0.0;
@@ -63,7 +67,8 @@ Distribution1D::Distribution1D(std::vector<double> f, double min, double max, Al
 void Distribution1D::build_guide() {
   const std::size_t n = func_.size();
   guide_.resize(n + 1);
-  for (std::size_t k = 0; k <= n; ++k) guide_[k] = static_cast<std::uint32_t>(search(0, n, double(k) / double(n)));
+  for (std::size_t k = 0; k <= n; ++k)
+    guide_[k] = static_cast<std::uint32_t>(search(0, n, double(k) / double(n)));
 }
 
 // The largest j in [lo, hi] with cdf[j] ≤ u, given cdf[lo] ≤ u. Branch-free halving (the
@@ -130,7 +135,8 @@ double Distribution1D::invert(double x) const {
 DiscreteSample Distribution1D::sample_discrete(double u) const {
   const std::size_t i = find_bucket(u);
   const double width = cdf_[i + 1] - cdf_[i];
-  const double remapped = width > 0.0 ? std::clamp((u - cdf_[i]) / width, 0.0, one_minus_epsilon) : 0.0;
+  const double remapped =
+      width > 0.0 ? std::clamp((u - cdf_[i]) / width, 0.0, one_minus_epsilon) : 0.0;
   return {i, pmf(i), remapped};
 }
 

@@ -79,12 +79,12 @@ class Distribution1D {
 
   std::vector<double> func_;
   std::vector<double> cdf_;
-  double min_, max_, max_below_;  // max_below_: largest double < max
-  double inv_delta_;              // n / (max − min)
-  double delta_;                  // (max − min) / n
+  double min_, max_, max_below_;      // max_below_: largest double < max
+  double inv_delta_;                  // n / (max − min)
+  double delta_;                      // (max − min) / n
   std::vector<std::uint32_t> guide_;  // guide_[k]: the bucket search's answer for u = k/n
-  double sum_ = 0.0;              // Σ f_i
-  double integral_ = 0.0;         // Σ f_i Δ
+  double sum_ = 0.0;                  // Σ f_i
+  double integral_ = 0.0;             // Σ f_i Δ
   bool fallback_ = false;
 };
 

@@ -27,8 +27,8 @@ class Distribution2D {
   // f holds nu·nv values in rows of constant v: f[iv·nu + iu] (iu along x, iv along y).
   // Throws std::invalid_argument on a size mismatch, a negative / NaN / infinite value, an
   // empty or inverted rectangle, or an all-zero grid. All-zero rows are allowed (never sampled).
-  Distribution2D(std::span<const double> f, std::size_t nu, std::size_t nv,
-                 Vec2 lower = {0.0, 0.0}, Vec2 upper = {1.0, 1.0});
+  Distribution2D(std::span<const double> f, std::size_t nu, std::size_t nv, Vec2 lower = {0.0, 0.0},
+                 Vec2 upper = {1.0, 1.0});
 
   std::size_t nu() const { return nu_; }
   std::size_t nv() const { return conditional_.size(); }

@@ -30,8 +30,9 @@ concept Integrand = requires(const F& f, std::span<const double> x) {
 
 template <class F>
 concept BatchedIntegrand = requires(const F& f, std::span<const double> xs, std::span<double> v) {
-  { f(xs, v) };
-} && !Integrand<F>;
+  {f(xs, v)};
+}
+&&!Integrand<F>;
 
 template <class F>
 concept AnyIntegrand = Integrand<F> || BatchedIntegrand<F>;

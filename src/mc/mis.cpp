@@ -85,11 +85,16 @@ Heuristic parse_heuristic(std::string_view name, double parameter) {
 
 std::string_view name(Kind kind) {
   switch (kind) {
-    case Kind::average: return "average";
-    case Kind::maximum: return "maximum";
-    case Kind::balance: return "balance";
-    case Kind::power: return "power";
-    case Kind::cutoff: return "cutoff";
+    case Kind::average:
+      return "average";
+    case Kind::maximum:
+      return "maximum";
+    case Kind::balance:
+      return "balance";
+    case Kind::power:
+      return "power";
+    case Kind::cutoff:
+      return "cutoff";
   }
   return "?";
 }

@@ -47,7 +47,8 @@ inline std::size_t pareto_tail_count(std::uint64_t samples) {
 class LargestMagnitudes {
  public:
   explicit LargestMagnitudes(std::size_t capacity = 0)
-      : capacity_(capacity), floor_(capacity == 0 ? std::numeric_limits<double>::infinity() : -1.0) {}
+      : capacity_(capacity),
+        floor_(capacity == 0 ? std::numeric_limits<double>::infinity() : -1.0) {}
 
   // Inline fast path: once full, most values are below the smallest kept one.
   void add(double v) {
@@ -107,7 +108,9 @@ inline double pareto_tail_shape(std::span<const double> largest) {
   };
   std::vector<double> b(grid), loglik(grid);
   for (std::size_t j = 0; j < grid; ++j) {
-    b[j] = 1.0 / x_max + (1.0 - std::sqrt(static_cast<double>(grid) / (static_cast<double>(j) + 0.5))) / (3.0 * x_quartile);
+    b[j] = 1.0 / x_max +
+           (1.0 - std::sqrt(static_cast<double>(grid) / (static_cast<double>(j) + 0.5))) /
+               (3.0 * x_quartile);
     const double k = k_of(b[j]);
     loglik[j] = nd * (std::log(-b[j] / k) - k - 1.0);
   }

@@ -31,7 +31,8 @@ double lower_normal_quantile(double p) {
   for (int k = 0; k < 6; ++k) {
     const double e = 0.5 * std::erfc(-x / std::numbers::sqrt2) - p;
     if (e == 0.0) break;
-    const double r = std::copysign(std::exp(std::log(std::abs(e)) + 0.5 * x * x + log_sqrt_two_pi), e);
+    const double r =
+        std::copysign(std::exp(std::log(std::abs(e)) + 0.5 * x * x + log_sqrt_two_pi), e);
     const double step = r / (1.0 + 0.5 * x * r);
     x -= step;
     if (std::abs(step) <= 4.0 * eps * std::abs(x)) break;
@@ -48,7 +49,8 @@ double log_gamma_prefactor(double a, double x) {
   const double d = x - a;
   const double ia = 1.0 / a, ia2 = ia * ia;
   const double s =
-      ia * (1.0 / 12.0 - ia2 * (1.0 / 360.0 - ia2 * (1.0 / 1260.0 - ia2 * (1.0 / 1680.0 - ia2 / 1188.0))));
+      ia * (1.0 / 12.0 -
+            ia2 * (1.0 / 360.0 - ia2 * (1.0 / 1260.0 - ia2 * (1.0 / 1680.0 - ia2 / 1188.0))));
   return a * std::log1p(d / a) - d + 0.5 * std::log(a) - log_sqrt_two_pi - s;
 }
 
@@ -121,8 +123,8 @@ double beta_continued_fraction(double a, double b, double x) {
 double incomplete_beta(double a, double b, double x, double y) {
   if (x <= 0.0) return 0.0;
   if (y <= 0.0) return 1.0;
-  const double log_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) +
-                           a * std::log(x) + b * std::log(y);
+  const double log_front =
+      std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log(y);
   if (x < (a + 1.0) / (a + b + 2.0))
     return std::exp(log_front) * beta_continued_fraction(a, b, x) / a;
   return 1.0 - std::exp(log_front) * beta_continued_fraction(b, a, y) / b;
@@ -220,8 +222,8 @@ double student_t_quantile(double p, double dof) {
   if (dof == 2.0) return (2.0 * p - 1.0) / std::sqrt(2.0 * p * (1.0 - p));
   // Start: Cornish–Fisher expansion about the normal quantile (A&S 26.7.5), clamped below 0.
   const double z = normal_quantile(p), z2 = z * z;
-  double t = z + z * (z2 + 1.0) / (4.0 * dof) +
-             z * ((5.0 * z2 + 16.0) * z2 + 3.0) / (96.0 * dof * dof);
+  double t =
+      z + z * (z2 + 1.0) / (4.0 * dof) + z * ((5.0 * z2 + 16.0) * z2 + 3.0) / (96.0 * dof * dof);
   t = std::min(t, -1e-300);
   // Bracket [lo, hi] with F(lo) ≤ p ≤ F(hi), hi = 0 (F(0) = ½ ≥ p); widen lo geometrically.
   double hi = 0.0, lo = t;
@@ -235,7 +237,10 @@ double student_t_quantile(double p, double dof) {
   for (int k = 0; k < 200; ++k) {
     const double e = student_t_lower_tail(t, dof) - p;
     if (e == 0.0) break;
-    if (e > 0.0) hi = t; else lo = t;
+    if (e > 0.0)
+      hi = t;
+    else
+      lo = t;
     double next = t - e / student_t_pdf(t, dof);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (std::abs(next - t) <= 4.0 * eps * std::abs(t)) {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 #include <cstddef>
-#include <span>
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -69,7 +69,8 @@ class InverseCdfTechnique {
 class TabulatedTechnique {
  public:
   template <class F>
-  TabulatedTechnique(const F& f, double a, double b, std::size_t cells) : table_(tabulate(f, a, b, cells)) {}
+  TabulatedTechnique(const F& f, double a, double b, std::size_t cells)
+      : table_(tabulate(f, a, b, cells)) {}
   explicit TabulatedTechnique(Distribution1D table)
       : table_(std::make_shared<const Distribution1D>(std::move(table))) {}
   std::size_t dim() const { return 1; }
@@ -83,10 +84,12 @@ class TabulatedTechnique {
 
  private:
   template <class F>
-  static std::shared_ptr<const Distribution1D> tabulate(const F& f, double a, double b, std::size_t cells) {
+  static std::shared_ptr<const Distribution1D> tabulate(const F& f, double a, double b,
+                                                        std::size_t cells) {
     if (cells == 0) throw std::invalid_argument("tabulated technique: need at least one cell");
     std::vector<double> values(cells);
-    for (std::size_t k = 0; k < cells; ++k) values[k] = f(a + (b - a) * (double(k) + 0.5) / double(cells));
+    for (std::size_t k = 0; k < cells; ++k)
+      values[k] = f(a + (b - a) * (double(k) + 0.5) / double(cells));
     return std::make_shared<const Distribution1D>(std::move(values), a, b);
   }
   std::shared_ptr<const Distribution1D> table_;
@@ -103,7 +106,8 @@ class ProductTechnique {
   std::size_t dim() const { return axes_.size(); }
   double sample(std::span<const double> u, std::span<double> x) const {
     double p = 1.0;
-    for (std::size_t k = 0; k < axes_.size(); ++k) p *= axes_[k].sample(u.subspan(k, 1), x.subspan(k, 1));
+    for (std::size_t k = 0; k < axes_.size(); ++k)
+      p *= axes_[k].sample(u.subspan(k, 1), x.subspan(k, 1));
     return p;
   }
   double pdf(std::span<const double> x) const {

@@ -16,8 +16,9 @@
 #include <cmath>
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__GLIBC__)
-#define RULETA_VMATH_DECLARE(name) \
-  __attribute__((simd("notinbranch"), const, nothrow, leaf)) double ruleta_vmath_##name(double) __asm__(#name);
+#define RULETA_VMATH_DECLARE(name)                                                       \
+  __attribute__((simd("notinbranch"), const, nothrow, leaf)) double ruleta_vmath_##name( \
+      double) __asm__(#name);
 extern "C" {
 RULETA_VMATH_DECLARE(sin)
 RULETA_VMATH_DECLARE(cos)

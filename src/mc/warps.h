@@ -48,9 +48,11 @@ inline void sincos_quarter(double t, double& s, double& c) {
   // +3 % samples/s (bench/render_bench; docs/rendering.md).
   const double x = t * t, x2 = x * x, x4 = x2 * x2;
   const double s01 = 1.0 + x * (-1.0 / 6), s23 = 1.0 / 120 + x * (-1.0 / 5040),
-               s45 = 1.0 / 362880 + x * (-1.0 / 39916800), s67 = 1.0 / 6227020800 + x * (-1.0 / 1307674368000);
+               s45 = 1.0 / 362880 + x * (-1.0 / 39916800),
+               s67 = 1.0 / 6227020800 + x * (-1.0 / 1307674368000);
   s = t * ((s01 + x2 * s23) + x4 * (s45 + x2 * s67));
-  const double c01 = 1.0 + x * -0.5, c23 = 1.0 / 24 + x * (-1.0 / 720), c45 = 1.0 / 40320 + x * (-1.0 / 3628800),
+  const double c01 = 1.0 + x * -0.5, c23 = 1.0 / 24 + x * (-1.0 / 720),
+               c45 = 1.0 / 40320 + x * (-1.0 / 3628800),
                c67 = 1.0 / 479001600 + x * (-1.0 / 87178291200), c8 = 1.0 / 20922789888000;
   c = (c01 + x2 * c23) + x4 * ((c45 + x2 * c67) + x4 * c8);
 }
@@ -66,7 +68,7 @@ inline void sincos_turn(double v, double& s, double& c) {
   sincos_quarter((4.0 * v - q) * (pi / 2.0), st, ct);
   const int k = static_cast<int>(q) & 3;
   const double x = (k & 1) ? -st : ct, y = (k & 1) ? ct : st;  // a quarter turn: (c, s) → (−s, c)
-  c = (k & 2) ? -x : x;                                       // a half turn: (c, s) → (−c, −s)
+  c = (k & 2) ? -x : x;  // a half turn: (c, s) → (−c, −s)
   s = (k & 2) ? -y : y;
 }
 

@@ -40,7 +40,8 @@ struct QueryContext {
 
 void throw_on_error(RTCDevice device, const char* what) {
   const RTCError e = rtcGetDeviceError(device);
-  if (e != RTC_ERROR_NONE) throw std::runtime_error(std::string("Embree error ") + std::to_string(e) + " in " + what);
+  if (e != RTC_ERROR_NONE)
+    throw std::runtime_error(std::string("Embree error ") + std::to_string(e) + " in " + what);
 }
 
 float to_float_below(double t) {
@@ -102,8 +103,10 @@ RTCRay to_embree(const Ray& r) {
   // with 16-byte loads, which the CPU cannot forward from four scalar stores still in its store
   // buffer, so each such load waits for the stores to retire. Built field by field, the
   // Accel replay of render_bench runs at 70–78 % of raw Embree on the Cornell box, not 82–85 %.
-  const __m128 o = _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(&r.o.x)), _mm_cvtpd_ps(_mm_set_sd(r.o.z)));
-  const __m128 d = _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(&r.d.x)), _mm_cvtpd_ps(_mm_set_sd(r.d.z)));
+  const __m128 o =
+      _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(&r.o.x)), _mm_cvtpd_ps(_mm_set_sd(r.o.z)));
+  const __m128 d =
+      _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(&r.d.x)), _mm_cvtpd_ps(_mm_set_sd(r.d.z)));
   const __m128i rest = _mm_set_epi32(0, 0, -1, std::bit_cast<int>(to_float_below(r.tmax)));
   _mm_storeu_ps(&e.org_x, o);
   _mm_storeu_ps(&e.dir_x, d);
@@ -137,10 +140,10 @@ int Accel::add_mesh(TriangleMeshShape mesh) {
   meshes_.push_back(std::move(mesh));
   const TriangleMeshShape& m = meshes_.back();
   RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                        3 * sizeof(float), m.vertex_count()));
-  auto* ix = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                            3 * sizeof(unsigned), m.triangle_count()));
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.vertex_count()));
+  auto* ix = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.triangle_count()));
   if (!v || !ix) {
     rtcReleaseGeometry(g);
     throw_on_error(device_, "add_mesh");
@@ -201,13 +204,15 @@ void Accel::commit() {
 
 const TriangleMeshShape& Accel::mesh(int geometry) const {
   const Entry& e = entries_.at(geometry);
-  if (e.kind != GeometryKind::triangle_mesh) throw std::invalid_argument("Accel: geometry is not a mesh");
+  if (e.kind != GeometryKind::triangle_mesh)
+    throw std::invalid_argument("Accel: geometry is not a mesh");
   return meshes_[e.index];
 }
 
 const SphereShape& Accel::sphere(int geometry) const {
   const Entry& e = entries_.at(geometry);
-  if (e.kind != GeometryKind::sphere) throw std::invalid_argument("Accel: geometry is not a sphere");
+  if (e.kind != GeometryKind::sphere)
+    throw std::invalid_argument("Accel: geometry is not a sphere");
   return spheres_[e.index];
 }
 
@@ -263,7 +268,8 @@ std::optional<SurfaceInteraction> Accel::intersect(const Ray& ray) const {
   if (!closest_hit(ray, rh, sphere_t)) return std::nullopt;
   const Entry& e = entries_[rh.hit.geomID];
   return std::optional<SurfaceInteraction>(
-      std::in_place, BuildInteraction{meshes_, frames_, spheres_, e.kind, e.index, rh.hit, ray, sphere_t});
+      std::in_place,
+      BuildInteraction{meshes_, frames_, spheres_, e.kind, e.index, rh.hit, ray, sphere_t});
 }
 
 bool Accel::intersect(const Ray& ray, SurfaceInteraction& out) const {
@@ -272,7 +278,8 @@ bool Accel::intersect(const Ray& ray, SurfaceInteraction& out) const {
   if (!closest_hit(ray, rh, sphere_t)) return false;
   const Entry& e = entries_[rh.hit.geomID];
   // SurfaceInteraction is trivially destructible: constructing over `out` ends its lifetime.
-  std::construct_at(&out, BuildInteraction{meshes_, frames_, spheres_, e.kind, e.index, rh.hit, ray, sphere_t});
+  std::construct_at(
+      &out, BuildInteraction{meshes_, frames_, spheres_, e.kind, e.index, rh.hit, ray, sphere_t});
   return true;
 }
 

@@ -59,7 +59,8 @@ class Bsdf {
   virtual Rgb f(Vec3 wo, Vec3 wi, TransportMode mode) const = 0;
   virtual double pdf_solid_angle(Vec3 wo, Vec3 wi, TransportMode mode) const = 0;
   // u_lobe chooses between lobes (reflection/refraction); u the direction within a lobe.
-  virtual std::optional<BsdfSample> sample(Vec3 wo, double u_lobe, Vec2 u, TransportMode mode) const = 0;
+  virtual std::optional<BsdfSample> sample(Vec3 wo, double u_lobe, Vec2 u,
+                                           TransportMode mode) const = 0;
   // True when every lobe is a delta: f and pdf are 0 for any given pair of directions.
   virtual bool is_specular() const { return false; }
   // True when the BSDF has a non-delta (evaluable) part: next-event estimation is useful.

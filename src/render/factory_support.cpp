@@ -6,7 +6,8 @@
 namespace ruleta::render {
 
 bool traceable(Vec3 p) {
-  return std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate && std::abs(p.z) <= kMaxCoordinate;
+  return std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate &&
+         std::abs(p.z) <= kMaxCoordinate;
 }
 
 io::ParseError untraceable(Vec3 p, const io::SourceLocation& loc, const std::string& what) {
@@ -23,7 +24,8 @@ void check_traceable(Vec3 p, const io::SourceLocation& loc, const std::string& w
 }
 
 Transform affine(const io::Matrix4& m, const io::SourceLocation& loc, const char* what) {
-  if (std::abs(m.m[3][0]) + std::abs(m.m[3][1]) + std::abs(m.m[3][2]) > 1e-9 || std::abs(m.m[3][3] - 1.0) > 1e-9)
+  if (std::abs(m.m[3][0]) + std::abs(m.m[3][1]) + std::abs(m.m[3][2]) > 1e-9 ||
+      std::abs(m.m[3][3] - 1.0) > 1e-9)
     throw io::ParseError(loc, std::string(what) + ": projective transforms are not supported");
   Transform t;
   for (int i = 0; i < 3; ++i)

@@ -16,8 +16,10 @@ Film::Film(int width, int height) : width_(width), height_(height) {
 void Film::add_splat(Vec2 raster, const Rgb& value, const Filter& filter, int y0, int y1) {
   const Vec2 r = filter.radius();
   // Pixels j with |raster − (j + ½)| ≤ r per axis.
-  const int xa = std::max(0, int(std::ceil(raster.x - 0.5 - r.x))), xb = std::min(width_ - 1, int(std::floor(raster.x - 0.5 + r.x)));
-  const int ya = std::max(y0, int(std::ceil(raster.y - 0.5 - r.y))), yb = std::min(y1 - 1, int(std::floor(raster.y - 0.5 + r.y)));
+  const int xa = std::max(0, int(std::ceil(raster.x - 0.5 - r.x))),
+            xb = std::min(width_ - 1, int(std::floor(raster.x - 0.5 + r.x)));
+  const int ya = std::max(y0, int(std::ceil(raster.y - 0.5 - r.y))),
+            yb = std::min(y1 - 1, int(std::floor(raster.y - 0.5 + r.y)));
   // The filter is separable: its column factors once, then one product per pixel.
   constexpr int kMaxColumns = 32;
   double wx[kMaxColumns];

@@ -44,7 +44,9 @@ class Film {
   // point (c_j = (x_j + ½, y_j + ½)); the driver splits rows between threads.
   void add_splat(Vec2 raster, const Rgb& value, const Filter& filter, int y0, int y1);
   // Number of light sub-paths (per pixel) the splats are the sum over.
-  void set_splat_normalisation(double paths_per_pixel) { splat_scale_ = paths_per_pixel > 0 ? 1.0 / paths_per_pixel : 0.0; }
+  void set_splat_normalisation(double paths_per_pixel) {
+    splat_scale_ = paths_per_pixel > 0 ? 1.0 / paths_per_pixel : 0.0;
+  }
 
   // Linear RGB, rows top to bottom: mean of camera samples + splats / paths_per_pixel.
   std::vector<float> image() const;

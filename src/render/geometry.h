@@ -11,13 +11,13 @@
 
 namespace ruleta::render {
 
-using mc::Vec2;
-using mc::Vec3;
 using mc::cross;
 using mc::dot;
 using mc::length;
 using mc::length_squared;
 using mc::normalize;
+using mc::Vec2;
+using mc::Vec3;
 
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kInvPi = 1.0 / kPi;
@@ -25,7 +25,9 @@ inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 inline double abs_dot(Vec3 a, Vec3 b) { return std::abs(dot(a, b)); }
 inline Vec3 face_forward(Vec3 n, Vec3 v) { return dot(n, v) < 0.0 ? -n : n; }
-inline double max_abs_component(Vec3 v) { return std::max(std::abs(v.x), std::max(std::abs(v.y), std::abs(v.z))); }
+inline double max_abs_component(Vec3 v) {
+  return std::max(std::abs(v.x), std::max(std::abs(v.y), std::abs(v.z)));
+}
 
 // A ray o + t·d for t ∈ (0, tmax); d need not be normalised (shadow rays use tmax = 1).
 struct Ray {
@@ -43,7 +45,8 @@ struct Frame {
     const double sign = std::copysign(1.0, n.z);
     const double a = -1.0 / (sign + n.z);
     const double b = n.x * n.y * a;
-    return {{1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x}, {b, sign + n.y * n.y * a, -n.y}, n};
+    return {
+        {1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x}, {b, sign + n.y * n.y * a, -n.y}, n};
   }
   // A frame whose s follows the tangent direction dpdu (made orthogonal to n).
   static Frame from_normal_tangent(Vec3 n, Vec3 dpdu) {

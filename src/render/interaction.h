@@ -14,13 +14,13 @@ class Material;
 class Light;
 
 struct SurfaceInteraction {
-  Vec3 p;           // hit point
-  Vec3 ng;          // geometric normal (unit; oriented as the shape's surface normal)
-  Vec3 ns;          // shading normal (unit; on the same side as ng)
-  Frame shading;    // frame around ns, s along dp/du where available
-  Vec2 uv;          // surface parameterisation
-  Vec3 wo;          // direction back toward the ray origin (unit)
-  double t = 0.0;   // ray parameter of the hit
+  Vec3 p;               // hit point
+  Vec3 ng;              // geometric normal (unit; oriented as the shape's surface normal)
+  Vec3 ns;              // shading normal (unit; on the same side as ng)
+  Frame shading;        // frame around ns, s along dp/du where available
+  Vec2 uv;              // surface parameterisation
+  Vec3 wo;              // direction back toward the ray origin (unit)
+  double t = 0.0;       // ray parameter of the hit
   double offset = 0.0;  // self-intersection offset distance along ng
   const Material* material = nullptr;
   const Light* area_light = nullptr;  // the emitter of this surface, or nullptr

@@ -42,11 +42,11 @@ struct LightLiSample {
 };
 
 struct LightLeSample {
-  Ray ray;                          // origin on the light, unit direction
-  Vec3 n_light;                     // surface normal at the origin (zero if none)
-  Rgb radiance;                     // L_e(origin, direction)
-  double pdf_area = 0.0;            // origin density (per area; for delta positions: 1)
-  double pdf_direction = 0.0;       // direction density (per sr; for delta directions: 1)
+  Ray ray;                     // origin on the light, unit direction
+  Vec3 n_light;                // surface normal at the origin (zero if none)
+  Rgb radiance;                // L_e(origin, direction)
+  double pdf_area = 0.0;       // origin density (per area; for delta positions: 1)
+  double pdf_direction = 0.0;  // direction density (per sr; for delta directions: 1)
   bool delta_position = false, delta_direction = false;
 };
 
@@ -60,7 +60,8 @@ class Light {
   virtual std::optional<LightLiSample> sample_li(const LightSampleContext& ref, Vec2 u) const = 0;
   // Density in solid angle at ref of sampling the light point `on_light` (a hit found by a ray
   // from ref in direction wi). 0 for delta lights.
-  virtual double pdf_li(const LightSampleContext& ref, Vec3 wi, const SurfaceInteraction& on_light) const = 0;
+  virtual double pdf_li(const LightSampleContext& ref, Vec3 wi,
+                        const SurfaceInteraction& on_light) const = 0;
   // Emitted radiance leaving `on_light` in direction w (surface lights; 0 on the back of a
   // one-sided emitter).
   virtual Rgb radiance(const SurfaceInteraction& on_light, Vec3 w) const { return {}; }

@@ -12,7 +12,8 @@ namespace ruleta::render {
 
 class PixelSampler {
  public:
-  PixelSampler(std::uint64_t seed, std::uint64_t pixel, std::uint64_t sample) : rng_(keys(seed, pixel, sample)) {}
+  PixelSampler(std::uint64_t seed, std::uint64_t pixel, std::uint64_t sample)
+      : rng_(keys(seed, pixel, sample)) {}
   double get1d() { return rng_.uniform(); }
   Vec2 get2d() {
     const double a = rng_.uniform();
@@ -26,7 +27,8 @@ class PixelSampler {
   // pixel key p is a full hash of (seed, pixel); the Weyl step s = sample·φ·2⁶⁴ is distinct
   // for distinct samples (odd multiplier); mix64 is a bijection, so distinct p + s give
   // distinct states, and the stream selector hashes a different combination of the same two.
-  static mc::RandomStream::Keys keys(std::uint64_t seed, std::uint64_t pixel, std::uint64_t sample) {
+  static mc::RandomStream::Keys keys(std::uint64_t seed, std::uint64_t pixel,
+                                     std::uint64_t sample) {
     const std::uint64_t p = mc::mix64(pixel ^ mc::mix64(seed + 0x632be59bd9b4e019ULL));
     const std::uint64_t s = sample * 0x9e3779b97f4a7c15ULL;
     return {mc::mix64(p + s), mc::mix64(p ^ (s + 0xd1b54a32d192ed03ULL))};

@@ -60,8 +60,8 @@ class PluginRegistry {
   std::string unknown(std::string_view name) const {
     std::vector<std::string> all = names();
     for (const auto& n : pbrt_only_) all.emplace_back(n);
-    return "unknown " + std::string(kind_) + " type '" + io::quote_for_message(std::string(name)) + "'" +
-           io::did_you_mean(name, all) + "; Ruleta has " + names_text();
+    return "unknown " + std::string(kind_) + " type '" + io::quote_for_message(std::string(name)) +
+           "'" + io::did_you_mean(name, all) + "; Ruleta has " + names_text();
   }
 
  private:

@@ -23,9 +23,9 @@ struct TileStats {
 };
 
 // One camera sample of pixel (x, y) with index `sample`; splats go to the tile's buffer.
-inline void render_sample(const Scene& scene, const Integrator& integrator, Film& film, int x, int y,
-                          std::uint64_t sample, std::uint64_t seed, TileStats& stats, SplatBuffer& splats,
-                          const RenderOptions& options) {
+inline void render_sample(const Scene& scene, const Integrator& integrator, Film& film, int x,
+                          int y, std::uint64_t sample, std::uint64_t seed, TileStats& stats,
+                          SplatBuffer& splats, const RenderOptions& options) {
   const std::uint64_t pixel = static_cast<std::uint64_t>(y) * film.width() + x;
   PixelSampler sampler(seed, pixel, sample);
   const Vec2 offset = scene.filter.sample(sampler.get2d());
@@ -44,8 +44,8 @@ inline void render_sample(const Scene& scene, const Integrator& integrator, Film
 // The pass's splats, in tile order and in each tile in the order they were made, so every
 // pixel sums its splats in an order that does not depend on the threads. Rows are split into
 // fixed bands, one task each; every band reads all splats and keeps the rows it owns.
-void add_splats(const Scene& scene, Film& film, const std::vector<Tile>& tiles, std::vector<SplatBuffer>& splats,
-                std::vector<TileStats>& stats, bool serial) {
+void add_splats(const Scene& scene, Film& film, const std::vector<Tile>& tiles,
+                std::vector<SplatBuffer>& splats, std::vector<TileStats>& stats, bool serial) {
   std::size_t count = 0;
   for (std::size_t t = 0; t < tiles.size(); ++t) {
     for (Splat& s : splats[t])
@@ -71,7 +71,8 @@ void add_splats(const Scene& scene, Film& film, const std::vector<Tile>& tiles, 
 }
 }  // namespace
 
-RenderStats render(const Scene& scene, const Integrator& integrator, Film& film, const RenderOptions& options) {
+RenderStats render(const Scene& scene, const Integrator& integrator, Film& film,
+                   const RenderOptions& options) {
   if (!scene.camera) throw std::invalid_argument("render: the scene has no camera");
   if (film.width() != scene.camera->width() || film.height() != scene.camera->height())
     throw std::invalid_argument("render: film and camera resolutions differ");
@@ -112,13 +113,15 @@ RenderStats render(const Scene& scene, const Integrator& integrator, Film& film,
         total.interrupted = true;
         break;
       }
-      const std::uint64_t sample = options.only_sample ? std::uint64_t(*options.only_sample) : std::uint64_t(pass);
+      const std::uint64_t sample =
+          options.only_sample ? std::uint64_t(*options.only_sample) : std::uint64_t(pass);
       auto run_tile = [&](std::size_t t) {
         const Tile& tile = tiles[t];
         tile_splats[t].clear();
         for (int y = tile.y0; y < tile.y1; ++y)
           for (int x = tile.x0; x < tile.x1; ++x)
-            render_sample(scene, integrator, film, x, y, sample, options.seed, tile_stats[t], tile_splats[t], options);
+            render_sample(scene, integrator, film, x, y, sample, options.seed, tile_stats[t],
+                          tile_splats[t], options);
       };
       if (tiles.size() == 1 || options.threads == 1) {
         for (std::size_t t = 0; t < tiles.size(); ++t) run_tile(t);

@@ -21,12 +21,13 @@ namespace ruleta::render {
 struct RenderOptions {
   int spp = 16;
   std::uint64_t seed = 0;
-  int threads = 0;                  // 0 = all cores
-  double time_limit = 0.0;          // seconds; > 0: passes until the time is up (spp is then a cap, 0 = none)
+  int threads = 0;  // 0 = all cores
+  double time_limit =
+      0.0;  // seconds; > 0: passes until the time is up (spp is then a cap, 0 = none)
   int tile_size = 16;
   std::optional<std::pair<int, int>> only_pixel;  // --pixel X,Y
-  std::optional<int> only_sample;                  // --sample I (with only_pixel)
-  const std::atomic<bool>* cancel = nullptr;       // set by a signal handler; checked between passes
+  std::optional<int> only_sample;                 // --sample I (with only_pixel)
+  const std::atomic<bool>* cancel = nullptr;      // set by a signal handler; checked between passes
   // Called after every pass with (spp done, spp target or 0, seconds so far).
   std::function<void(int, int, double)> progress;
   // Debugging (--verbose): called with every camera sample, its ray and estimate.
@@ -34,17 +35,18 @@ struct RenderOptions {
 };
 
 struct RenderStats {
-  int spp = 0;                       // passes completed (samples per pixel)
+  int spp = 0;  // passes completed (samples per pixel)
   double seconds = 0.0;
   std::uint64_t camera_samples = 0;
   std::uint64_t rays = 0, shadow_rays = 0;
-  std::uint64_t nan_samples = 0;     // NaN or infinite estimates, kept out of the film
+  std::uint64_t nan_samples = 0;  // NaN or infinite estimates, kept out of the film
   bool interrupted = false;
   double samples_per_second() const { return seconds > 0 ? double(camera_samples) / seconds : 0.0; }
   double rays_per_second() const { return seconds > 0 ? double(rays) / seconds : 0.0; }
 };
 
 // Renders `scene` with `integrator` into `film` (which must match the camera's resolution).
-RenderStats render(const Scene& scene, const Integrator& integrator, Film& film, const RenderOptions& options);
+RenderStats render(const Scene& scene, const Integrator& integrator, Film& film,
+                   const RenderOptions& options);
 
 }  // namespace ruleta::render

@@ -40,7 +40,9 @@ struct Scene {
   void finalize();
 
   std::optional<SurfaceInteraction> intersect(const Ray& ray) const { return accel.intersect(ray); }
-  bool intersect(const Ray& ray, SurfaceInteraction& out) const { return accel.intersect(ray, out); }
+  bool intersect(const Ray& ray, SurfaceInteraction& out) const {
+    return accel.intersect(ray, out);
+  }
   bool occluded(const Ray& ray) const { return accel.occluded(ray); }
 };
 

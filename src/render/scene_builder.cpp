@@ -24,27 +24,36 @@ const std::vector<std::string> kPbrtFilms = {"rgb", "gbuffer", "spectral"};
 const std::vector<std::string> kPbrtSamplers = {"halton", "independent", "paddedsobol", "pmj02bn",
                                                 "sobol",  "stratified",  "zsobol"};
 const std::vector<std::string> kPbrtAccelerators = {"bvh", "kdtree"};
-const std::vector<std::string> kPbrtTextures = {"bilerp", "checkerboard", "constant", "directionmix", "dots",
-                                                "fbm",    "imagemap",     "marble",   "mix",          "ptex",
-                                                "scale",  "windy",        "wrinkled"};
-const std::vector<std::string> kPbrtMedia = {"homogeneous", "uniformgrid", "rgbgrid", "cloud", "nanovdb"};
-const std::vector<std::string> kPbrtOptions = {
-    "disablepixeljitter", "disabletexturefiltering", "disablewavelengthjitter", "displacementedgescale",
-    "forcediffuse",       "msereferenceimage",       "msereferenceout",         "pixelstats",
-    "rendercoordsys",     "seed",                    "wavefront"};
+const std::vector<std::string> kPbrtTextures = {
+    "bilerp", "checkerboard", "constant", "directionmix", "dots",  "fbm",     "imagemap",
+    "marble", "mix",          "ptex",     "scale",        "windy", "wrinkled"};
+const std::vector<std::string> kPbrtMedia = {"homogeneous", "uniformgrid", "rgbgrid", "cloud",
+                                             "nanovdb"};
+const std::vector<std::string> kPbrtOptions = {"disablepixeljitter",
+                                               "disabletexturefiltering",
+                                               "disablewavelengthjitter",
+                                               "displacementedgescale",
+                                               "forcediffuse",
+                                               "msereferenceimage",
+                                               "msereferenceout",
+                                               "pixelstats",
+                                               "rendercoordsys",
+                                               "seed",
+                                               "wavefront"};
 
 bool listed(const std::vector<std::string>& names, std::string_view name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
 // ParseError at `loc` unless `type` is one of pbrt-v4's names of that kind.
-void check_pbrt_name(const std::vector<std::string>& names, const std::string& type, const char* kind,
-                     const io::SourceLocation& loc) {
+void check_pbrt_name(const std::vector<std::string>& names, const std::string& type,
+                     const char* kind, const io::SourceLocation& loc) {
   if (listed(names, type)) return;
   std::string known;
   for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-  throw io::ParseError(loc, std::string("unknown ") + kind + " type '" + io::quote_for_message(type) + "'" +
-                                io::did_you_mean(type, names) + "; pbrt-v4 has " + known);
+  throw io::ParseError(loc, std::string("unknown ") + kind + " type '" +
+                                io::quote_for_message(type) + "'" + io::did_you_mean(type, names) +
+                                "; pbrt-v4 has " + known);
 }
 
 class Builder {
@@ -69,14 +78,17 @@ class Builder {
   }
 
  private:
-  void report_unused(const io::ParamSet& ps, const std::string& what) const { ps.report_unused(diag_.unsupported, what); }
+  void report_unused(const io::ParamSet& ps, const std::string& what) const {
+    ps.report_unused(diag_.unsupported, what);
+  }
 
   // The plugin `type` names; for a pbrt-v4 name that Ruleta lacks, the `stand_in` plugin
   // (nullptr: none, the directive is skipped) after the unsupported diagnostic `why`; a
   // ParseError for any other name.
   template <class Factory>
   const Plugin<Factory>* resolve(const PluginRegistry<Factory>& registry, const std::string& type,
-                                 const io::SourceLocation& loc, const char* stand_in, const std::string& why) const {
+                                 const io::SourceLocation& loc, const char* stand_in,
+                                 const std::string& why) const {
     if (const auto* p = registry.find(type)) return p;
     if (!registry.is_pbrt_only(type)) throw io::ParseError(loc, registry.unknown(type));
     diag_.not_supported(loc, why);
@@ -86,7 +98,8 @@ class Builder {
   void film() {
     const io::Entity& f = d_.film;
     check_pbrt_name(kPbrtFilms, f.type, "film", f.loc);
-    if (f.type != "rgb") diag_.not_supported(f.loc, "film '" + f.type + "' is rendered as an rgb film");
+    if (f.type != "rgb")
+      diag_.not_supported(f.loc, "film '" + f.type + "' is rendered as an rgb film");
     width_ = f.params.get_int("xresolution", 1280);
     height_ = f.params.get_int("yresolution", 720);
     if (o_.resolution) std::tie(width_, height_) = *o_.resolution;
@@ -110,7 +123,8 @@ class Builder {
     }
     if (spp < 1) throw io::ParseError(s.loc, "pixelsamples must be positive");
     if (s.specified() && s.type != "independent")
-      diag_.not_supported(s.loc, "sampler '" + s.type + "' is rendered with independent uniform samples");
+      diag_.not_supported(s.loc,
+                          "sampler '" + s.type + "' is rendered with independent uniform samples");
     report_unused(s.params, "sampler");
   }
 
@@ -123,17 +137,20 @@ class Builder {
     if (registry.find(i.type) || !i.specified()) {
       s.integrator = registry.find(i.type) ? i.type : "path";  // pbrt-v4's default is volpath
     } else {
-      s.integrator = resolve(registry, i.type, i.loc, "path", "integrator '" + i.type + "' is rendered with 'path'")->name;
+      s.integrator = resolve(registry, i.type, i.loc, "path",
+                             "integrator '" + i.type + "' is rendered with 'path'")
+                         ->name;
     }
     report_unused(i.params, "integrator '" + i.type + "'");
   }
 
   void filter() {
     const io::Entity& f = d_.filter;
-    const auto* plugin =
-        resolve(filter_registry(), f.type, f.loc, "gaussian", "filter '" + f.type + "' is rendered as a gaussian filter");
+    const auto* plugin = resolve(filter_registry(), f.type, f.loc, "gaussian",
+                                 "filter '" + f.type + "' is rendered as a gaussian filter");
     const FilterContext ctx{f.params, f.loc, diag_};
-    scene_->filter = located(f.loc, "filter '" + f.type + "': ", [&] { return plugin->create(ctx); });
+    scene_->filter =
+        located(f.loc, "filter '" + f.type + "': ", [&] { return plugin->create(ctx); });
     report_unused(f.params, "filter");
   }
 
@@ -167,25 +184,31 @@ class Builder {
   // Textures and media are parsed but not rendered: their type names are checked, and each
   // parameter that uses a texture, and each medium, is reported unsupported where it is used.
   void textures_and_media() {
-    for (const io::TextureDescription& t : d_.textures) check_pbrt_name(kPbrtTextures, t.type, "texture", t.loc);
+    for (const io::TextureDescription& t : d_.textures)
+      check_pbrt_name(kPbrtTextures, t.type, "texture", t.loc);
     for (const io::MediumDescription& m : d_.media) {
       const std::string type = m.params.get_string("type", "");
-      if (type.empty()) throw io::ParseError(m.loc, "medium '" + io::quote_for_message(m.name) + "' has no \"string type\"");
+      if (type.empty())
+        throw io::ParseError(
+            m.loc, "medium '" + io::quote_for_message(m.name) + "' has no \"string type\"");
       check_pbrt_name(kPbrtMedia, type, "medium", m.loc);
     }
   }
 
   std::unique_ptr<Material> material(const io::MaterialDescription& m) {
     const std::string what = "material '" + (m.name.empty() ? m.type : m.name) + "'";
-    const auto* plugin = resolve(material_registry(), m.type.empty() ? std::string("diffuse") : m.type, m.loc,
-                                 nullptr, what + ": material type '" + m.type + "' is not supported; using a diffuse stand-in");
-    if (!plugin) return std::make_unique<DiffuseMaterial>(Rgb(0.5));  // its parameters are not ours to judge
+    const auto* plugin = resolve(
+        material_registry(), m.type.empty() ? std::string("diffuse") : m.type, m.loc, nullptr,
+        what + ": material type '" + m.type + "' is not supported; using a diffuse stand-in");
+    if (!plugin)
+      return std::make_unique<DiffuseMaterial>(Rgb(0.5));  // its parameters are not ours to judge
     const MaterialContext ctx{m.params, m.loc, what, diag_};
     auto out = located(m.loc, what + ": ", [&] { return plugin->create(ctx); });
     // Parameters every pbrt-v4 material takes.
     for (const char* name : {"displacement", "normalmap"})
       if (const io::Param* p = m.params.find(name))
-        diag_.not_supported(p->loc, what + ": '" + name + "' (bump and normal mapping) is not supported");
+        diag_.not_supported(p->loc,
+                            what + ": '" + name + "' (bump and normal mapping) is not supported");
     report_unused(m.params, what);
     return out;
   }
@@ -196,10 +219,11 @@ class Builder {
 
   void shapes() {
     for (const io::ShapeDescription& s : d_.shapes) {
-      const auto* plugin =
-          resolve(shape_registry(), s.type, s.loc, nullptr, "shape '" + s.type + "' is not supported; skipped");
+      const auto* plugin = resolve(shape_registry(), s.type, s.loc, nullptr,
+                                   "shape '" + s.type + "' is not supported; skipped");
       if (!plugin) continue;
-      const ShapeContext ctx{s, scene_->materials.at(std::size_t(s.material)).get(), emission(s), diag_, *scene_};
+      const ShapeContext ctx{s, scene_->materials.at(std::size_t(s.material)).get(), emission(s),
+                             diag_, *scene_};
       alpha(s);
       plugin->create(ctx);
       report_unused(s.params, "shape '" + s.type + "'");
@@ -228,8 +252,8 @@ class Builder {
 
   void lights() {
     for (const io::LightDescription& l : d_.lights) {
-      const auto* plugin =
-          resolve(light_registry(), l.type, l.loc, nullptr, "light '" + l.type + "' is not supported; skipped");
+      const auto* plugin = resolve(light_registry(), l.type, l.loc, nullptr,
+                                   "light '" + l.type + "' is not supported; skipped");
       if (!plugin) continue;
       const Transform light_to_world = affine(l.light_to_world, l.loc, "light");
       const LightContext ctx{l.params, l.loc, light_to_world, diag_};
@@ -248,7 +272,8 @@ class Builder {
 
 }  // namespace
 
-std::unique_ptr<Scene> build_scene(const io::SceneDescription& description, const BuildOptions& options) {
+std::unique_ptr<Scene> build_scene(const io::SceneDescription& description,
+                                   const BuildOptions& options) {
   return Builder(description, options).build();
 }
 

@@ -27,6 +27,7 @@ struct BuildOptions {
   io::Diagnostics diag;
 };
 
-std::unique_ptr<Scene> build_scene(const io::SceneDescription& description, const BuildOptions& options);
+std::unique_ptr<Scene> build_scene(const io::SceneDescription& description,
+                                   const BuildOptions& options);
 
 }  // namespace ruleta::render

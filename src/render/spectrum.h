@@ -15,9 +15,24 @@ struct Rgb {
   constexpr Rgb(double r_, double g_, double b_) : r(r_), g(g_), b(b_) {}
   constexpr explicit Rgb(double v) : r(v), g(v), b(v) {}
 
-  constexpr Rgb& operator+=(const Rgb& o) { r += o.r; g += o.g; b += o.b; return *this; }
-  constexpr Rgb& operator*=(const Rgb& o) { r *= o.r; g *= o.g; b *= o.b; return *this; }
-  constexpr Rgb& operator*=(double s) { r *= s; g *= s; b *= s; return *this; }
+  constexpr Rgb& operator+=(const Rgb& o) {
+    r += o.r;
+    g += o.g;
+    b += o.b;
+    return *this;
+  }
+  constexpr Rgb& operator*=(const Rgb& o) {
+    r *= o.r;
+    g *= o.g;
+    b *= o.b;
+    return *this;
+  }
+  constexpr Rgb& operator*=(double s) {
+    r *= s;
+    g *= s;
+    b *= s;
+    return *this;
+  }
   constexpr double operator[](int i) const { return i == 0 ? r : (i == 1 ? g : b); }
 
   constexpr bool is_black() const { return r == 0.0 && g == 0.0 && b == 0.0; }

@@ -21,7 +21,7 @@ namespace ruleta::render {
 
 // The colour, or nullopt when the parameter is absent (or a texture). `what` names the owner
 // in messages ("material 'floor'").
-std::optional<Rgb> spectrum_param(const io::ParamSet& params, std::string_view name, const std::string& what,
-                                  const io::Diagnostics& diag);
+std::optional<Rgb> spectrum_param(const io::ParamSet& params, std::string_view name,
+                                  const std::string& what, const io::Diagnostics& diag);
 
 }  // namespace ruleta::render

@@ -53,7 +53,8 @@ TEST(Expression, RejectsSeveralCommaSeparatedExpressions) {
       Expression e(text, slots, "EXPR");
       ADD_FAILURE() << text << " accepted";
     } catch (const UsageError& err) {
-      EXPECT_NE(std::string(err.what()).find("comma-separated parts"), std::string::npos) << err.what();
+      EXPECT_NE(std::string(err.what()).find("comma-separated parts"), std::string::npos)
+          << err.what();
     }
   }
   const double v[] = {0.25, 0.5};
@@ -80,8 +81,20 @@ bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == 
 // bit for bit. For the comparisons and logical operators the value is also C's: a != 0 is true.
 TEST(Expression, OperatorsMeanTheSameForConstantAndVariableOperands) {
   const char* operators[] = {"+", "-", "*", "/", "^", "<", ">", "<=", ">=", "==", "!=", "&&", "||"};
-  const double values[] = {0.0, 0.5, -0.5, 1.0, -1.0, 2.0, 3.0, 0.25, 17592186044416.0 /* 2^44 */,
-                           -17592186044416.0, 1e300, -1e300, 1e-300, 4294967296.5};
+  const double values[] = {0.0,
+                           0.5,
+                           -0.5,
+                           1.0,
+                           -1.0,
+                           2.0,
+                           3.0,
+                           0.25,
+                           17592186044416.0 /* 2^44 */,
+                           -17592186044416.0,
+                           1e300,
+                           -1e300,
+                           1e-300,
+                           4294967296.5};
   std::vector<std::vector<std::string>> slots = {{"x"}, {"y"}};
   int checked = 0;
   for (const char* op : operators)
@@ -94,13 +107,18 @@ TEST(Expression, OperatorsMeanTheSameForConstantAndVariableOperands) {
         const double right = Expression(A + o + "y", slots, "EXPR")(xy);
         const double both = Expression("x" + o + "y", slots, "EXPR")(xy);
         const std::string text = A + o + B;
-        EXPECT_TRUE(same(constant, both)) << text << ": " << constant << " folded, " << both << " evaluated";
+        EXPECT_TRUE(same(constant, both))
+            << text << ": " << constant << " folded, " << both << " evaluated";
         EXPECT_TRUE(same(left, both)) << text << " with x: " << left << " against " << both;
         EXPECT_TRUE(same(right, both)) << text << " with y: " << right << " against " << both;
         const std::string ops(op);
-        const double truth = ops == "&&" ? (a != 0.0 && b != 0.0) : ops == "||" ? (a != 0.0 || b != 0.0)
-                             : ops == "<"  ? a < b : ops == "==" ? a == b : both;
-        EXPECT_TRUE(same(both, truth)) << text;  // C's meaning, for the logical and two comparison operators
+        const double truth = ops == "&&"   ? (a != 0.0 && b != 0.0)
+                             : ops == "||" ? (a != 0.0 || b != 0.0)
+                             : ops == "<"  ? a < b
+                             : ops == "==" ? a == b
+                                           : both;
+        EXPECT_TRUE(same(both, truth))
+            << text;  // C's meaning, for the logical and two comparison operators
         ++checked;
       }
   EXPECT_EQ(checked, 13 * 14 * 14);

@@ -14,12 +14,15 @@ TEST(HeavyTailWarning, OnlyAtTheThresholdAndSaysWhere) {
   EXPECT_EQ(heavy_tail_warning(light, "f", "do x"), "");
   const std::vector<double> one = {1.15};
   EXPECT_EQ(heavy_tail_warning(one, "the integrand", "remove the singularity"),
-            "warning: the largest values of the integrand have a heavy tail (Pareto shape k = 1.15 ≥ 0.7; k ≥ 0.5: "
-            "no finite variance, k ≥ 1: no finite mean): the standard error is not to be trusted; remove the "
+            "warning: the largest values of the integrand have a heavy tail (Pareto shape k = 1.15 "
+            "≥ 0.7; k ≥ 0.5: "
+            "no finite variance, k ≥ 1: no finite mean): the standard error is not to be trusted; "
+            "remove the "
             "singularity");
   const std::vector<double> points = {0.2, 0.9, 1.4, std::nan("")};
   const std::string several = heavy_tail_warning(points, "the walks' scores", "look");
-  EXPECT_NE(several.find("the walks' scores have a heavy tail at 2 of 4 points (Pareto shape k up to 1.40"),
+  EXPECT_NE(several.find(
+                "the walks' scores have a heavy tail at 2 of 4 points (Pareto shape k up to 1.40"),
             std::string::npos)
       << several;
 }

@@ -63,7 +63,8 @@ TEST(IntegrateAdaptive, OptionsReachTheIntegrator) {
   // --defensive changes which points are drawn (and so the bits), not the evaluation count.
   AdaptiveOptions plain = opts("vegas"), defensive = opts("vegas");
   defensive.defensive = 0.1;
-  const auto rp = integrate_adaptive(e, mc::Box(2), plain), rd = integrate_adaptive(e, mc::Box(2), defensive);
+  const auto rp = integrate_adaptive(e, mc::Box(2), plain),
+             rd = integrate_adaptive(e, mc::Box(2), defensive);
   EXPECT_NE(rp.estimate.value, rd.estimate.value);
   EXPECT_EQ(rp.estimate.evaluations, rd.estimate.evaluations);
   // --growth: the ratio of consecutive main iterations' evaluations (default 1 = equal).
@@ -78,10 +79,14 @@ TEST(IntegrateAdaptive, OptionsReachTheIntegrator) {
   // "diagonal", unnormalised) with 10⁴ samples fall back at the default in most of seeds 1–10,
   // and never with it.
   const Expression ridge(
-      "exp(-((x1-0.125)^2+(x2-0.125)^2+(x3-0.125)^2+(x4-0.125)^2+(x5-0.125)^2+(x6-0.125)^2+(x7-0.125)^2+(x8-0.125)^2)/0.04)"
-      "+exp(-((x1-0.375)^2+(x2-0.375)^2+(x3-0.375)^2+(x4-0.375)^2+(x5-0.375)^2+(x6-0.375)^2+(x7-0.375)^2+(x8-0.375)^2)/0.04)"
-      "+exp(-((x1-0.625)^2+(x2-0.625)^2+(x3-0.625)^2+(x4-0.625)^2+(x5-0.625)^2+(x6-0.625)^2+(x7-0.625)^2+(x8-0.625)^2)/0.04)"
-      "+exp(-((x1-0.875)^2+(x2-0.875)^2+(x3-0.875)^2+(x4-0.875)^2+(x5-0.875)^2+(x6-0.875)^2+(x7-0.875)^2+(x8-0.875)^2)/0.04)",
+      "exp(-((x1-0.125)^2+(x2-0.125)^2+(x3-0.125)^2+(x4-0.125)^2+(x5-0.125)^2+(x6-0.125)^2+(x7-0."
+      "125)^2+(x8-0.125)^2)/0.04)"
+      "+exp(-((x1-0.375)^2+(x2-0.375)^2+(x3-0.375)^2+(x4-0.375)^2+(x5-0.375)^2+(x6-0.375)^2+(x7-0."
+      "375)^2+(x8-0.375)^2)/0.04)"
+      "+exp(-((x1-0.625)^2+(x2-0.625)^2+(x3-0.625)^2+(x4-0.625)^2+(x5-0.625)^2+(x6-0.625)^2+(x7-0."
+      "625)^2+(x8-0.625)^2)/0.04)"
+      "+exp(-((x1-0.875)^2+(x2-0.875)^2+(x3-0.875)^2+(x4-0.875)^2+(x5-0.875)^2+(x6-0.875)^2+(x7-0."
+      "875)^2+(x8-0.875)^2)/0.04)",
       point_variables(8), "EXPR");
   AdaptiveOptions peaks = opts("vegas");
   peaks.samples = 10000;
@@ -115,22 +120,38 @@ TEST(IntegrateAdaptive, ValidationNamesTheFlag) {
     set(o);
     EXPECT_NE(message(o).find(needle), std::string::npos) << needle << ": " << message(o);
   };
-  bad("vegas", [](AdaptiveOptions& o) { o.method = "plain"; }, "--method");
-  bad("vegas", [](AdaptiveOptions& o) { o.alpha = -1.0; }, "--alpha");
-  bad("vegas", [](AdaptiveOptions& o) { o.beta = 2.0; }, "--beta");
-  bad("vegas", [](AdaptiveOptions& o) { o.iterations = 0; }, "--iterations");
-  bad("vegas", [](AdaptiveOptions& o) { o.iterations = 3, o.warmup = 3; }, "--warmup");
-  bad("vegas", [](AdaptiveOptions& o) { o.warmup = -1; }, "--warmup");
-  bad("vegas", [](AdaptiveOptions& o) { o.samples = 10; }, "--samples");  // 1 per iteration
-  bad("miser", [](AdaptiveOptions& o) { o.beta = 0.5; }, "vegas only");
-  bad("vegas", [](AdaptiveOptions& o) { o.defensive = 1.0; }, "--defensive");
-  bad("vegas", [](AdaptiveOptions& o) { o.defensive = -0.5; }, "--defensive");
-  bad("miser", [](AdaptiveOptions& o) { o.defensive = 0.1; }, "vegas only");
-  bad("vegas", [](AdaptiveOptions& o) { o.growth = 0.0; }, "--growth");
-  bad("miser", [](AdaptiveOptions& o) { o.growth = 2.0; }, "vegas only");
-  bad("miser", [](AdaptiveOptions& o) { o.no_fallback = true; }, "vegas only");
-  bad("miser", [](AdaptiveOptions& o) { o.samples = 1; }, "--samples");
-  bad("vegas", [](AdaptiveOptions& o) { o.threads = -2; }, "--threads");
+  bad(
+      "vegas", [](AdaptiveOptions& o) { o.method = "plain"; }, "--method");
+  bad(
+      "vegas", [](AdaptiveOptions& o) { o.alpha = -1.0; }, "--alpha");
+  bad(
+      "vegas", [](AdaptiveOptions& o) { o.beta = 2.0; }, "--beta");
+  bad(
+      "vegas", [](AdaptiveOptions& o) { o.iterations = 0; }, "--iterations");
+  bad(
+      "vegas", [](AdaptiveOptions& o) { o.iterations = 3, o.warmup = 3; }, "--warmup");
+  bad(
+      "vegas", [](AdaptiveOptions& o) { o.warmup = -1; }, "--warmup");
+  bad(
+      "vegas", [](AdaptiveOptions& o) { o.samples = 10; }, "--samples");  // 1 per iteration
+  bad(
+      "miser", [](AdaptiveOptions& o) { o.beta = 0.5; }, "vegas only");
+  bad(
+      "vegas", [](AdaptiveOptions& o) { o.defensive = 1.0; }, "--defensive");
+  bad(
+      "vegas", [](AdaptiveOptions& o) { o.defensive = -0.5; }, "--defensive");
+  bad(
+      "miser", [](AdaptiveOptions& o) { o.defensive = 0.1; }, "vegas only");
+  bad(
+      "vegas", [](AdaptiveOptions& o) { o.growth = 0.0; }, "--growth");
+  bad(
+      "miser", [](AdaptiveOptions& o) { o.growth = 2.0; }, "vegas only");
+  bad(
+      "miser", [](AdaptiveOptions& o) { o.no_fallback = true; }, "vegas only");
+  bad(
+      "miser", [](AdaptiveOptions& o) { o.samples = 1; }, "--samples");
+  bad(
+      "vegas", [](AdaptiveOptions& o) { o.threads = -2; }, "--threads");
 }
 
 TEST(IntegrateAdaptive, JsonFieldsAndWarning) {
@@ -140,9 +161,11 @@ TEST(IntegrateAdaptive, JsonFieldsAndWarning) {
   r.iterations = 7;
   r.warmup_iterations = 1;
   r.chi2_degrees_of_freedom = 2;
-  EXPECT_EQ(adaptive_json(r).str(),
-            "{\"chi2_dof\": 0.5, \"chi2_q\": 0.75, \"chi2_degrees_of_freedom\": 2, \"iterations\": 7, "
-            "\"warmup_iterations\": 1, \"suspect\": false, \"uniform_fallback\": false, \"per_iteration\": []}");
+  EXPECT_EQ(
+      adaptive_json(r).str(),
+      "{\"chi2_dof\": 0.5, \"chi2_q\": 0.75, \"chi2_degrees_of_freedom\": 2, \"iterations\": 7, "
+      "\"warmup_iterations\": 1, \"suspect\": false, \"uniform_fallback\": false, "
+      "\"per_iteration\": []}");
   EXPECT_EQ(adaptive_warning(r), "");
   r.chi2_dof = 3.25;
   r.chi2_q = 0.039;

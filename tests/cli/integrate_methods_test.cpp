@@ -27,17 +27,21 @@ TEST(IntegrateMethods, OptionsTheMethodDoesNotReadAreErrors) {
       {"x --tabulate 64", "--tabulate applies to --method importance and mis only"},
       {"x --inverse-cdf u", "--inverse-cdf applies to --method importance and mis only"},
       {"x --beta 2", "--beta applies to --method mis and vegas only (the method is crude)"},
-      {"x --replicates 8", "--replicates applies to --method stratified, lhs, halton and sobol only"},
+      {"x --replicates 8",
+       "--replicates applies to --method stratified, lhs, halton and sobol only"},
       {"x --control-integral 1", "--control-integral applies to --method control only"},
       {"x --coefficient 1", "--coefficient applies to --method control only"},
-      {"x --heuristic balance --method importance --pdf 1 --inverse-cdf u", "--heuristic applies to --method mis only"},
+      {"x --heuristic balance --method importance --pdf 1 --inverse-cdf u",
+       "--heuristic applies to --method mis only"},
       {"x --method vegas --replicates 4", "--replicates applies to"},
-      {"x --method miser --survival 0.5", "--survival applies to --method roulette only (the method is miser)"},
+      {"x --method miser --survival 0.5",
+       "--survival applies to --method roulette only (the method is miser)"},
       {"x --method roulette --alpha 1", "--alpha applies to --method vegas and miser only"},
       {"x --method sobol --pdf 1", "--pdf applies to --method importance and mis only"},
       {"x --method control --control 1 --control-integral 1 --replicates 4", "--replicates"},
       // mis reads --beta only for the heuristics that have a parameter.
-      {"x --method mis --pdf 1 --inverse-cdf u --pdf 2*x --inverse-cdf 'sqrt(u)' --heuristic balance --beta 3",
+      {"x --method mis --pdf 1 --inverse-cdf u --pdf 2*x --inverse-cdf 'sqrt(u)' --heuristic "
+       "balance --beta 3",
        "--beta applies to --heuristic power and cutoff only (the heuristic is balance)"},
       {"x --verbose --json", "--verbose"},
   };
@@ -47,16 +51,18 @@ TEST(IntegrateMethods, OptionsTheMethodDoesNotReadAreErrors) {
 TEST(IntegrateMethods, UnknownMethodSuggestsTheClosest) {
   expect_usage_error("x --method sobl", "unknown method 'sobl' (did you mean 'sobol'?)");
   expect_usage_error("x --method Vegas", "did you mean 'vegas'?");
-  expect_usage_error("x --method nonsense", "the methods are crude, stratified, lhs, importance, mis, control, "
-                                            "roulette, halton, sobol, vegas, miser");
+  expect_usage_error("x --method nonsense",
+                     "the methods are crude, stratified, lhs, importance, mis, control, "
+                     "roulette, halton, sobol, vegas, miser");
 }
 
 TEST(IntegrateMethods, HelpListsEveryMethodWithTheOptionsItReads) {
   const auto r = ruleta("integrate --help");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("Methods (--method):"), std::string::npos) << r.out;
-  for (const char* line : {"  crude       plain Monte Carlo", "  roulette    Russian roulette", "[--survival]",
-                           "[--replicates]", "[--pdf --inverse-cdf --tabulate --heuristic --beta]", "(default)"})
+  for (const char* line :
+       {"  crude       plain Monte Carlo", "  roulette    Russian roulette", "[--survival]",
+        "[--replicates]", "[--pdf --inverse-cdf --tabulate --heuristic --beta]", "(default)"})
     EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
 }
 

@@ -21,8 +21,12 @@ TEST(IntegrateCli, EveryMethodAgreesWithClosedForm) {
       {"'x1*x2*x3' --dim 3 --method stratified --samples 100000", 0.125},
       {"'x1^2+x2^2' --dim 2 --lower -1 --upper 2 --method lhs --samples 100000", 2 * 3 * 3.0},
       {"'exp(x)' --method importance --pdf '(1+2*x)/2' --inverse-cdf '(sqrt(1+8*u)-1)/2'", e1 - 1},
-      {"'exp(x)' --method mis --pdf '(1+2*x)/2' --inverse-cdf '(sqrt(1+8*u)-1)/2' --pdf 1 --inverse-cdf u", e1 - 1},
-      {"'exp(x)' --method mis --heuristic balance --pdf '(1+2*x)/2' --inverse-cdf '(sqrt(1+8*u)-1)/2' --pdf 1 --inverse-cdf u", e1 - 1},
+      {"'exp(x)' --method mis --pdf '(1+2*x)/2' --inverse-cdf '(sqrt(1+8*u)-1)/2' --pdf 1 "
+       "--inverse-cdf u",
+       e1 - 1},
+      {"'exp(x)' --method mis --heuristic balance --pdf '(1+2*x)/2' --inverse-cdf "
+       "'(sqrt(1+8*u)-1)/2' --pdf 1 --inverse-cdf u",
+       e1 - 1},
       {"'exp(x)' --method importance --pdf 'exp(x)' --tabulate 64 --upper 1", e1 - 1},
       {"'exp(x)' --method control --control '1+x' --control-integral 1.5", e1 - 1},
       {"'exp(x)' --method control --control '1+x' --control-integral 1.5 --coefficient 1", e1 - 1},
@@ -33,7 +37,8 @@ TEST(IntegrateCli, EveryMethodAgreesWithClosedForm) {
       {"'exp(-(x1+x2+x3))' --dim 3 --method miser", std::pow(1 - 1 / e1, 3)},
   };
   for (const Case& c : cases) {
-    const std::string samples = c.args.find("--samples") == std::string::npos ? " --samples 200000" : "";
+    const std::string samples =
+        c.args.find("--samples") == std::string::npos ? " --samples 200000" : "";
     const auto r = ruleta("integrate " + c.args + samples + " --json");
     ASSERT_EQ(r.exit_code, 0) << c.args << "\n" << r.err;
     for (const char* key : {"method", "estimate", "stderr", "samples", "evaluations", "seconds"})
@@ -46,9 +51,12 @@ TEST(IntegrateCli, EveryMethodAgreesWithClosedForm) {
 }
 
 TEST(IntegrateCli, SameSeedSameBitsWithAnyThreadCount) {
-  for (const std::string m : {"crude", "sobol", "mis --pdf 1 --inverse-cdf u --pdf 2*x --inverse-cdf 'sqrt(u)'"}) {
-    const auto one = ruleta("integrate 'sin(3*x)^2' --method " + m + " --samples 300000 --seed 9 --threads 1 --json");
-    const auto two = ruleta("integrate 'sin(3*x)^2' --method " + m + " --samples 300000 --seed 9 --threads 2 --json");
+  for (const std::string m :
+       {"crude", "sobol", "mis --pdf 1 --inverse-cdf u --pdf 2*x --inverse-cdf 'sqrt(u)'"}) {
+    const auto one = ruleta("integrate 'sin(3*x)^2' --method " + m +
+                            " --samples 300000 --seed 9 --threads 1 --json");
+    const auto two = ruleta("integrate 'sin(3*x)^2' --method " + m +
+                            " --samples 300000 --seed 9 --threads 2 --json");
     ASSERT_EQ(one.exit_code, 0) << one.err;
     EXPECT_EQ(json_number(one.out, "estimate"), json_number(two.out, "estimate")) << m;
     EXPECT_EQ(json_number(one.out, "stderr"), json_number(two.out, "stderr")) << m;
@@ -65,13 +73,17 @@ TEST(IntegrateCli, HeavyTailsAreMeasuredAndWarnedOf) {
   const double m = 948.0;
   struct TailCase {
     const char* expr;
-    double k;  // exact; NaN: bounded, only k̂ < 0 is asserted
+    double k;   // exact; NaN: bounded, only k̂ < 0 is asserted
     int warns;  // 1 must warn, 0 must not, −1 either (k near the threshold)
   };
-  for (const TailCase& c : std::vector<TailCase>{{"x^-1.2", 1.2, 1}, {"1/x", 1.0, -1}, {"x^-0.9", 0.9, -1},
-                                                 {"x^-0.4", 0.4, 0}, {"x^2", NAN, 0}}) {
+  for (const TailCase& c : std::vector<TailCase>{{"x^-1.2", 1.2, 1},
+                                                 {"1/x", 1.0, -1},
+                                                 {"x^-0.9", 0.9, -1},
+                                                 {"x^-0.4", 0.4, 0},
+                                                 {"x^2", NAN, 0}}) {
     for (const char* method : {"crude", "stratified", "sobol"}) {
-      const auto r = ruleta(std::string("integrate '") + c.expr + "' --method " + method + " --samples 100000 --json");
+      const auto r = ruleta(std::string("integrate '") + c.expr + "' --method " + method +
+                            " --samples 100000 --json");
       ASSERT_EQ(r.exit_code, 0) << c.expr << "\n" << r.err;
       const double k = json_number(r.out, "tail_shape");
       if (std::isnan(c.k)) {
@@ -94,10 +106,12 @@ TEST(IntegrateCli, HeavyTailsAreMeasuredAndWarnedOf) {
     const char* args;
     double k;
   };
-  for (const IsCase& c : std::vector<IsCase>{{"1 --pdf 2*x --inverse-cdf 'sqrt(u)'", 0.5},
-                                             {"x --pdf '3*x^2' --inverse-cdf 'u^(1/3)'", 1.0 / 3.0},
-                                             {"'x^-1.5' --pdf 2*x --inverse-cdf 'sqrt(u)'", 1.25}}) {
-    const auto r = ruleta(std::string("integrate ") + c.args + " --method importance --samples 100000 --json");
+  for (const IsCase& c :
+       std::vector<IsCase>{{"1 --pdf 2*x --inverse-cdf 'sqrt(u)'", 0.5},
+                           {"x --pdf '3*x^2' --inverse-cdf 'u^(1/3)'", 1.0 / 3.0},
+                           {"'x^-1.5' --pdf 2*x --inverse-cdf 'sqrt(u)'", 1.25}}) {
+    const auto r =
+        ruleta(std::string("integrate ") + c.args + " --method importance --samples 100000 --json");
     ASSERT_EQ(r.exit_code, 0) << c.args << "\n" << r.err;
     const double k = json_number(r.out, "tail_shape");
     EXPECT_NEAR(k, c.k, 5.3 * (1.0 + c.k) / std::sqrt(m)) << c.args;
@@ -106,13 +120,16 @@ TEST(IntegrateCli, HeavyTailsAreMeasuredAndWarnedOf) {
       EXPECT_NE(r.err.find("density is too light"), std::string::npos) << r.err;
     }
   }
-  EXPECT_NE(ruleta("integrate '1/sqrt(x)' --method importance --pdf '0.5/sqrt(x)' --inverse-cdf 'u^2' --json").out.find(
-                "\"tail_shape\": null"),
+  EXPECT_NE(ruleta("integrate '1/sqrt(x)' --method importance --pdf '0.5/sqrt(x)' --inverse-cdf "
+                   "'u^2' --json")
+                .out.find("\"tail_shape\": null"),
             std::string::npos);
   const auto one = ruleta("integrate '1/x' --samples 100000 --seed 3 --threads 1 --json");
   const auto two = ruleta("integrate '1/x' --samples 100000 --seed 3 --threads 2 --json");
   EXPECT_EQ(json_number(one.out, "tail_shape"), json_number(two.out, "tail_shape"));
-  EXPECT_FALSE(json_has(ruleta("integrate x --method roulette --survival 0.5 --samples 1000 --json").out, "tail_shape"));
+  EXPECT_FALSE(
+      json_has(ruleta("integrate x --method roulette --survival 0.5 --samples 1000 --json").out,
+               "tail_shape"));
 }
 
 TEST(IntegrateCli, HumanOutputHasIntervalAndRate) {
@@ -126,7 +143,8 @@ TEST(IntegrateCli, HumanOutputHasIntervalAndRate) {
 // A logical operator between constants is true for any nonzero operand, as between variables:
 // each of these integrands is the constant 1, so every method gives exactly 1 ± 0.
 TEST(IntegrateCli, LogicalOperatorsOfConstantsIntegrateAsTheyEvaluate) {
-  for (const char* expr : {"0.5 && 1", "0.5 || 0", "(0*x+0.5) && 1", "2^44 || 4", "x < 2 && 0.25"}) {
+  for (const char* expr :
+       {"0.5 && 1", "0.5 || 0", "(0*x+0.5) && 1", "2^44 || 4", "x < 2 && 0.25"}) {
     const auto r = ruleta(std::string("integrate '") + expr + "' --samples 1000 --json");
     ASSERT_EQ(r.exit_code, 0) << expr << "\n" << r.err;
     EXPECT_EQ(json_number(r.out, "estimate"), 1.0) << expr << "\n" << r.out;
@@ -157,7 +175,8 @@ TEST(IntegrateCli, BadInputIsOneLineAndExitTwo) {
       {"1 --method importance --pdf '2*(x>0.5)' --inverse-cdf '0.5+u/2'", "--pdf"},
       {"x --method importance --pdf 1 --inverse-cdf 'u+2'", "outside"},
       {"x --method mis --pdf 1 --inverse-cdf u", "two"},
-      {"x --method mis --pdf 1 --inverse-cdf u --pdf 1 --inverse-cdf u --heuristic nope", "heuristic"},
+      {"x --method mis --pdf 1 --inverse-cdf u --pdf 1 --inverse-cdf u --heuristic nope",
+       "heuristic"},
       {"x --method control", "--control"},
       {"x --method control --control x", "--control-integral"},
       {"x --method roulette --survival 0", "--survival"},
@@ -178,7 +197,8 @@ TEST(IntegrateCli, BadInputIsOneLineAndExitTwo) {
       {"x --method crude --no-fallback", "--no-fallback"},
   };
   for (const auto& [args, needle] : cases) {
-    const std::string samples = args.find("--samples") == std::string::npos ? " --samples 1000" : "";
+    const std::string samples =
+        args.find("--samples") == std::string::npos ? " --samples 1000" : "";
     const auto r = ruleta("integrate " + args + samples);
     EXPECT_EQ(r.exit_code, 2) << args << "\nstdout: " << r.out << "\nstderr: " << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << args << "\n" << r.err;

@@ -33,13 +33,18 @@ std::string error_of(const std::string& method, const std::set<std::string>& giv
 TEST(MethodTable, ChoosesTheRowAndRefusesWhatItDoesNotRead) {
   EXPECT_EQ(table().choose("tour", [](const std::string&) { return false; }).run, 3);
   EXPECT_EQ(error_of("walk", {"--walks", "--survival"}), "");
-  EXPECT_EQ(error_of("tour", {"--survival"}), "--survival applies to --method walk only (the method is tour)");
-  EXPECT_EQ(error_of("plain", {"--nodes"}), "--nodes applies to --method grid only (the method is plain)");
+  EXPECT_EQ(error_of("tour", {"--survival"}),
+            "--survival applies to --method walk only (the method is tour)");
+  EXPECT_EQ(error_of("plain", {"--nodes"}),
+            "--nodes applies to --method grid only (the method is plain)");
   // Read by most methods: the ones that do not are named instead.
-  EXPECT_EQ(error_of("grid", {"--walks"}), "--walks applies to --method walk and tour only (the method is grid)");
-  EXPECT_EQ(error_of("walk", {"--nodes", "--survival"}), "--nodes applies to --method grid only (the method is walk)");
-  EXPECT_EQ(error_of("wlak", {}), "--method: unknown method 'wlak' (did you mean 'walk'?); the methods are plain, "
-                                  "walk, tour, grid");
+  EXPECT_EQ(error_of("grid", {"--walks"}),
+            "--walks applies to --method walk and tour only (the method is grid)");
+  EXPECT_EQ(error_of("walk", {"--nodes", "--survival"}),
+            "--nodes applies to --method grid only (the method is walk)");
+  EXPECT_EQ(error_of("wlak", {}),
+            "--method: unknown method 'wlak' (did you mean 'walk'?); the methods are plain, "
+            "walk, tour, grid");
 }
 
 TEST(MethodTable, AnOptionMostMethodsReadNamesTheOnesThatDoNot) {

@@ -27,8 +27,9 @@ TEST(RenderBidirCli, WeightedStrategyImagesSumToTheImage) {
   const fs::path dir = fs::temp_directory_path() / "ruleta-bidir-strategies";
   fs::remove_all(dir);
   const std::string out = (fs::temp_directory_path() / "ruleta-bidir-image.exr").string();
-  const auto r = ruleta("render " + scene + " --integrator bdpt --spp 4 --maxdepth 4 --quiet --outfile " + out +
-                        " --write-strategies " + dir.string());
+  const auto r =
+      ruleta("render " + scene + " --integrator bdpt --spp 4 --maxdepth 4 --quiet --outfile " +
+             out + " --write-strategies " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const io::Image image = io::read_image(out);
   std::vector<double> sum(image.rgb.size(), 0.0);
@@ -39,7 +40,8 @@ TEST(RenderBidirCli, WeightedStrategyImagesSumToTheImage) {
     if (name.find("_unweighted") != std::string::npos) {
       ++unweighted;
       const io::Image u = io::read_image(e.path().string());
-      const io::Image w = io::read_image((dir / (name.substr(0, name.find("_unweighted")) + ".exr")).string());
+      const io::Image w =
+          io::read_image((dir / (name.substr(0, name.find("_unweighted")) + ".exr")).string());
       differs = differs || u.rgb != w.rgb;
       continue;
     }
@@ -66,7 +68,9 @@ TEST(RenderBidirCli, WeightedStrategyImagesSumToTheImage) {
 TEST(RenderBidirCli, VerbosePrintsVerticesPdfsAndWeights) {
   const std::string scene = scene_file("verbose");
   const std::string out = (fs::temp_directory_path() / "ruleta-bidir-verbose.pfm").string();
-  const auto r = ruleta("render " + scene + " --integrator bdpt --maxdepth 3 --pixel 8,6 --sample 2 --verbose --quiet --outfile " + out);
+  const auto r = ruleta(
+      "render " + scene +
+      " --integrator bdpt --maxdepth 3 --pixel 8,6 --sample 2 --verbose --quiet --outfile " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("camera sample: pixel 8,6 sample 2"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("strategy s=1 t=2"), std::string::npos) << r.err;
@@ -74,18 +78,22 @@ TEST(RenderBidirCli, VerbosePrintsVerticesPdfsAndWeights) {
   EXPECT_NE(r.err.find("x0 light"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("pL"), std::string::npos);
   EXPECT_EQ(r.err.find("sample 3"), std::string::npos) << "only sample 2";
-  const auto p = ruleta("render " + scene + " --integrator path --pixel 8,6 --sample 2 --verbose --quiet --outfile " + out);
+  const auto p =
+      ruleta("render " + scene +
+             " --integrator path --pixel 8,6 --sample 2 --verbose --quiet --outfile " + out);
   ASSERT_EQ(p.exit_code, 0) << p.err;
   EXPECT_NE(p.err.find("camera sample: pixel 8,6 sample 2"), std::string::npos) << p.err;
   EXPECT_NE(p.err.find("path vertex 1 p ("), std::string::npos) << p.err;
   EXPECT_NE(p.err.find("light sample: p ("), std::string::npos) << p.err;
   const auto bad = ruleta("render " + scene + " --verbose --quiet --outfile " + out);
   EXPECT_EQ(bad.exit_code, 2);
-  const auto bad2 = ruleta("render " + scene + " --integrator path --write-strategies /tmp/x --quiet --outfile " + out);
+  const auto bad2 = ruleta("render " + scene +
+                           " --integrator path --write-strategies /tmp/x --quiet --outfile " + out);
   EXPECT_EQ(bad2.exit_code, 2);
   EXPECT_NE(bad2.err.find("needs --integrator bdpt or lighttracer"), std::string::npos) << bad2.err;
   const auto bad3 =
-      ruleta("render " + scene + " --integrator randomwalk --write-strategies /tmp/x --quiet --outfile " + out);
+      ruleta("render " + scene +
+             " --integrator randomwalk --write-strategies /tmp/x --quiet --outfile " + out);
   EXPECT_EQ(bad3.exit_code, 2);
   EXPECT_NE(bad3.err.find("randomwalk records no strategies"), std::string::npos) << bad3.err;
 }
@@ -95,7 +103,8 @@ TEST(RenderBidirCli, LightTracerStrategyImagesSumToTheImage) {
   const fs::path dir = fs::temp_directory_path() / "ruleta-lt-strategies";
   fs::remove_all(dir);
   const std::string out = (fs::temp_directory_path() / "ruleta-lt-image.exr").string();
-  const auto r = ruleta("render " + scene + " --integrator lighttracer --spp 4 --maxdepth 4 --quiet --outfile " + out +
+  const auto r = ruleta("render " + scene +
+                        " --integrator lighttracer --spp 4 --maxdepth 4 --quiet --outfile " + out +
                         " --write-strategies " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const io::Image image = io::read_image(out);
@@ -108,7 +117,8 @@ TEST(RenderBidirCli, LightTracerStrategyImagesSumToTheImage) {
     if (name.find("_unweighted") != std::string::npos) {
       ++unweighted;
       const io::Image u = io::read_image(e.path().string());
-      const io::Image w = io::read_image((dir / (name.substr(0, name.find("_unweighted")) + ".exr")).string());
+      const io::Image w =
+          io::read_image((dir / (name.substr(0, name.find("_unweighted")) + ".exr")).string());
       EXPECT_EQ(u.rgb, w.rgb) << name << ": light tracing weighs every strategy by 1";
       continue;
     }
@@ -117,7 +127,8 @@ TEST(RenderBidirCli, LightTracerStrategyImagesSumToTheImage) {
     for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += im.rgb[i];
     ++weighted;
   }
-  for (int s = 1; s <= 5; ++s) EXPECT_TRUE(fs::exists(dir / ("s" + std::to_string(s) + "_t1.exr"))) << "s=" << s;
+  for (int s = 1; s <= 5; ++s)
+    EXPECT_TRUE(fs::exists(dir / ("s" + std::to_string(s) + "_t1.exr"))) << "s=" << s;
   EXPECT_FALSE(fs::exists(dir / "s6_t1.exr")) << "maxdepth 4: s ≤ 5";
   EXPECT_EQ(weighted, 5);
   EXPECT_EQ(weighted, unweighted);
@@ -133,7 +144,10 @@ TEST(RenderBidirCli, LightTracerVerbosePrintsStrategiesAndVertices) {
   const std::string scene = scene_file("lt-verbose");
   const std::string out = (fs::temp_directory_path() / "ruleta-lt-verbose.pfm").string();
   // 8 light paths (the pixel's samples); their splats land anywhere in the image.
-  const auto r = ruleta("render " + scene + " --integrator lighttracer --maxdepth 3 --spp 8 --pixel 8,6 --verbose --quiet --outfile " + out);
+  const auto r = ruleta(
+      "render " + scene +
+      " --integrator lighttracer --maxdepth 3 --spp 8 --pixel 8,6 --verbose --quiet --outfile " +
+      out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("camera sample: pixel 8,6 sample 7"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("strategy s=1 t=1  weight 1 (light tracing)"), std::string::npos) << r.err;

@@ -14,15 +14,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string temp_path(const std::string& name) { return (fs::temp_directory_path() / ("ruleta-cli-" + name)).string(); }
+std::string temp_path(const std::string& name) {
+  return (fs::temp_directory_path() / ("ruleta-cli-" + name)).string();
+}
 
 TEST(RenderCli, BuiltinSceneWithStats) {
   const std::string out = temp_path("builtin.pfm"), stats = temp_path("builtin.json");
-  const auto r = ruleta("render --resolution 64x36 --spp 2 --outfile " + out + " --stats-json " + stats + " --quiet");
+  const auto r = ruleta("render --resolution 64x36 --spp 2 --outfile " + out + " --stats-json " +
+                        stats + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(out));
   const std::string json = read_file(stats);
-  for (const char* key : {"spp", "seconds", "samples_per_second", "rays", "rays_per_second", "nan_samples"})
+  for (const char* key :
+       {"spp", "seconds", "samples_per_second", "rays", "rays_per_second", "nan_samples"})
     EXPECT_TRUE(json_has(json, key)) << key << " missing: " << json;
   EXPECT_EQ(json_number(json, "spp"), 2.0);
   EXPECT_EQ(json_number(json, "camera_samples"), 64.0 * 36 * 2);
@@ -31,8 +35,12 @@ TEST(RenderCli, BuiltinSceneWithStats) {
 
 TEST(RenderCli, SameBitsWithOneAndTwoThreads) {
   const std::string a = temp_path("t1.pfm"), b = temp_path("t2.pfm");
-  ASSERT_EQ(ruleta("render --resolution 48x27 --spp 3 --seed 5 --threads 1 --quiet --outfile " + a).exit_code, 0);
-  ASSERT_EQ(ruleta("render --resolution 48x27 --spp 3 --seed 5 --threads 2 --quiet --outfile " + b).exit_code, 0);
+  ASSERT_EQ(ruleta("render --resolution 48x27 --spp 3 --seed 5 --threads 1 --quiet --outfile " + a)
+                .exit_code,
+            0);
+  ASSERT_EQ(ruleta("render --resolution 48x27 --spp 3 --seed 5 --threads 2 --quiet --outfile " + b)
+                .exit_code,
+            0);
   EXPECT_EQ(read_file(a), read_file(b));
   EXPECT_GT(read_file(a).size(), 48u * 27 * 12);
 }
@@ -48,15 +56,17 @@ TEST(RenderCli, MalformedScenesGiveTheirLocatedError) {
     const std::string tag = "# expect-error: ";
     if (first.rfind(tag, 0) != 0) continue;
     const std::string expected = first.substr(tag.size());
-    const auto r = run_command("cd " + dir.string() + " && " + RULETA_EXE + " render --quiet --outfile " +
-                               temp_path("bad.pfm") + " " + entry.path().filename().string());
+    const auto r =
+        run_command("cd " + dir.string() + " && " + RULETA_EXE + " render --quiet --outfile " +
+                    temp_path("bad.pfm") + " " + entry.path().filename().string());
     EXPECT_EQ(r.exit_code, 2) << entry.path() << "\n" << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << entry.path() << "\n" << r.err;
     // The line is `file:line:column: message`: the location exactly, then the message.
     const auto colon = expected.find(": ");
-    EXPECT_EQ(r.err.rfind(expected.substr(0, colon + 2), 0), 0u) << entry.path() << "\ngot: " << r.err;
-    EXPECT_NE(r.err.find(expected.substr(colon + 2)), std::string::npos) << entry.path() << "\nexpected: " << expected
-                                                                         << "\ngot: " << r.err;
+    EXPECT_EQ(r.err.rfind(expected.substr(0, colon + 2), 0), 0u)
+        << entry.path() << "\ngot: " << r.err;
+    EXPECT_NE(r.err.find(expected.substr(colon + 2)), std::string::npos)
+        << entry.path() << "\nexpected: " << expected << "\ngot: " << r.err;
     ++checked;
   }
   EXPECT_GE(checked, 12);
@@ -86,7 +96,8 @@ TEST(RenderCli, BadOptionsAreOneLineAndExitTwo) {
     // A second --resolution would fail in CLI11 for another reason (two values): the cases
     // that test --resolution itself replace the default one.
     const bool own_resolution = args.find("--resolution") != std::string::npos;
-    const auto r = ruleta("render --quiet " + std::string(own_resolution ? "" : "--resolution 16x9 ") + args);
+    const auto r =
+        ruleta("render --quiet " + std::string(own_resolution ? "" : "--resolution 16x9 ") + args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << args << "\n" << r.err;
     EXPECT_NE(r.err.find(needle), std::string::npos) << args << "\n" << r.err;
@@ -99,8 +110,10 @@ TEST(RenderCli, BadOptionsAreOneLineAndExitTwo) {
 TEST(RenderCli, InterruptKeepsTheWork) {
   const std::string out = temp_path("interrupted.pfm"), stats = temp_path("interrupted.json");
   fs::remove(out);
-  const auto r = run_command("bash -c '" + std::string(RULETA_EXE) + " render --resolution 64x36 --spp 1000000 --quiet --outfile " +
-                             out + " --stats-json " + stats + " & pid=$!; sleep 3; kill -INT $pid; wait $pid'");
+  const auto r =
+      run_command("bash -c '" + std::string(RULETA_EXE) +
+                  " render --resolution 64x36 --spp 1000000 --quiet --outfile " + out +
+                  " --stats-json " + stats + " & pid=$!; sleep 3; kill -INT $pid; wait $pid'");
   EXPECT_EQ(r.exit_code, 130) << r.err;
   ASSERT_TRUE(fs::exists(out));
   const std::string json = read_file(stats);
@@ -109,8 +122,12 @@ TEST(RenderCli, InterruptKeepsTheWork) {
   ASSERT_GE(spp, 1.0);
   EXPECT_LT(spp, 1000000.0);
   const std::string again = temp_path("again.pfm");
-  ASSERT_EQ(ruleta("render --resolution 64x36 --quiet --outfile " + again + " --spp " + std::to_string(int(spp))).exit_code, 0);
-  EXPECT_EQ(read_file(out), read_file(again)) << "the partial image must equal a render of the spp reached";
+  ASSERT_EQ(ruleta("render --resolution 64x36 --quiet --outfile " + again + " --spp " +
+                   std::to_string(int(spp)))
+                .exit_code,
+            0);
+  EXPECT_EQ(read_file(out), read_file(again))
+      << "the partial image must equal a render of the spp reached";
 }
 
 }  // namespace

@@ -43,15 +43,18 @@ AttributeEnd
 
 std::string q(const std::string& s) { return "'" + s + "'"; }
 
-double grey(const io::Image& im, int x, int y) { return (im.at(x, y, 0) + im.at(x, y, 1) + im.at(x, y, 2)) / 3.0; }
+double grey(const io::Image& im, int x, int y) {
+  return (im.at(x, y, 0) + im.at(x, y, 1) + im.at(x, y, 2)) / 3.0;
+}
 
 TEST(RenderCliVariance, VarianceImageIsTheVarianceOfThePixelMean) {
   ScratchDir dir;
   const std::string scene = dir.write("floor.pbrt", kScene);
   const auto render = [&](int spp, int seed, const std::string& tag) {
-    const auto r = ruleta("render " + q(scene) + " --quiet --spp " + std::to_string(spp) + " --seed " +
-                          std::to_string(seed) + " --outfile " + q(dir.file(tag + ".pfm")) + " --variance " +
-                          q(dir.file(tag + "-var.pfm")));
+    const auto r =
+        ruleta("render " + q(scene) + " --quiet --spp " + std::to_string(spp) + " --seed " +
+               std::to_string(seed) + " --outfile " + q(dir.file(tag + ".pfm")) + " --variance " +
+               q(dir.file(tag + "-var.pfm")));
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return io::read_image(dir.file(tag + "-var.pfm"));
   };
@@ -72,15 +75,20 @@ TEST(RenderCliVariance, VarianceImageIsTheVarianceOfThePixelMean) {
   const double mean = sum / n, sd = std::sqrt((sum2 - n * mean * mean) / (n - 1));
   ASSERT_GT(m32, 0.0) << "no noise at all: the test would be empty";
   EXPECT_LT(std::abs(mean), 5.0 * sd / std::sqrt(double(n)))
-      << "mean variance at 8 spp " << m8 / n << ", at 32 spp " << m32 / n << " (ratio " << m8 / m32 << ", expected 4)";
+      << "mean variance at 8 spp " << m8 / n << ", at 32 spp " << m32 / n << " (ratio " << m8 / m32
+      << ", expected 4)";
 }
 
 TEST(RenderCliPixel, OnePixelEqualsTheSamePixelOfAFullRender) {
   ScratchDir dir;
   const std::string scene = dir.write("floor.pbrt", kScene);
   const std::string common = "render " + q(scene) + " --quiet --seed 3 --spp 4";
-  ASSERT_EQ(ruleta(common + " --outfile " + q(dir.file("full.pfm")) + " --variance " + q(dir.file("full-var.pfm"))).exit_code, 0);
-  const io::Image full = io::read_image(dir.file("full.pfm")), var = io::read_image(dir.file("full-var.pfm"));
+  ASSERT_EQ(ruleta(common + " --outfile " + q(dir.file("full.pfm")) + " --variance " +
+                   q(dir.file("full-var.pfm")))
+                .exit_code,
+            0);
+  const io::Image full = io::read_image(dir.file("full.pfm")),
+                  var = io::read_image(dir.file("full-var.pfm"));
   // The noisiest pixel: its 4 samples differ, so --sample has something to show.
   int px = 0, py = 0;
   for (int y = 0; y < 16; ++y)
@@ -97,8 +105,10 @@ TEST(RenderCliPixel, OnePixelEqualsTheSamePixelOfAFullRender) {
   for (int y = 0; y < 16; ++y)
     for (int x = 0; x < 24; ++x)
       for (int c = 0; c < 3; ++c) {
-        if (x == px && y == py) EXPECT_EQ(one.at(x, y, c), full.at(x, y, c)) << "channel " << c;
-        else ASSERT_EQ(one.at(x, y, c), 0.0f) << "pixel " << x << "," << y << " was rendered";
+        if (x == px && y == py)
+          EXPECT_EQ(one.at(x, y, c), full.at(x, y, c)) << "channel " << c;
+        else
+          ASSERT_EQ(one.at(x, y, c), 0.0f) << "pixel " << x << "," << y << " was rendered";
       }
 
   // --sample I: one sample each; their mean is the 4-spp pixel, and they are not all alike.
@@ -106,7 +116,9 @@ TEST(RenderCliPixel, OnePixelEqualsTheSamePixelOfAFullRender) {
   double lo = 1e300, hi = -1e300;
   for (int i = 0; i < 4; ++i) {
     const std::string file = dir.file("sample" + std::to_string(i) + ".pfm");
-    ASSERT_EQ(ruleta(common + pixel + " --sample " + std::to_string(i) + " --outfile " + q(file)).exit_code, 0);
+    ASSERT_EQ(ruleta(common + pixel + " --sample " + std::to_string(i) + " --outfile " + q(file))
+                  .exit_code,
+              0);
     const io::Image s = io::read_image(file);
     for (int c = 0; c < 3; ++c) mean[c] += s.at(px, py, c) / 4.0;
     lo = std::min(lo, grey(s, px, py)), hi = std::max(hi, grey(s, px, py));
@@ -118,7 +130,8 @@ TEST(RenderCliPixel, OnePixelEqualsTheSamePixelOfAFullRender) {
   }
   EXPECT_LT(lo, hi) << "--sample gave the same value for every index";
   // Float rounding only: the film sums in double, the PFM holds floats.
-  for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean[c], full.at(px, py, c), 1e-6 * (1.0 + std::abs(mean[c]))) << "channel " << c;
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(mean[c], full.at(px, py, c), 1e-6 * (1.0 + std::abs(mean[c]))) << "channel " << c;
 }
 
 }  // namespace

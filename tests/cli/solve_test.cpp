@@ -1,18 +1,18 @@
 // ruleta solve, run as a program: exit codes, one-line errors, and the --json contract.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <memory>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <variant>
 #include <vector>
 
@@ -35,8 +35,8 @@ CliRun ruleta(const std::string& args) {
   static int counter = 0;
   const std::string base = ::testing::TempDir() + "solve_test_" + std::to_string(getpid()) + "_" +
                            std::to_string(counter++);
-  const std::string cmd = std::string("'") + RULETA_EXE + "' " + args + " >" + base + ".out 2>" +
-                          base + ".err";
+  const std::string cmd =
+      std::string("'") + RULETA_EXE + "' " + args + " >" + base + ".out 2>" + base + ".err";
   const int status = std::system(cmd.c_str());
   CliRun r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -50,12 +50,16 @@ CliRun ruleta(const std::string& args) {
 // A minimal JSON reader (objects, arrays, strings, numbers, literals): enough to check that
 // the output parses and to read its fields. Throws std::runtime_error on malformed input.
 struct Json {
-  std::variant<std::nullptr_t, bool, double, std::string, std::vector<Json>, std::map<std::string, Json>> v;
+  std::variant<std::nullptr_t, bool, double, std::string, std::vector<Json>,
+               std::map<std::string, Json>>
+      v;
   bool is_number() const { return std::holds_alternative<double>(v); }
   bool is_array() const { return std::holds_alternative<std::vector<Json>>(v); }
   double number() const { return std::get<double>(v); }
   const std::vector<Json>& array() const { return std::get<std::vector<Json>>(v); }
-  const std::map<std::string, Json>& object() const { return std::get<std::map<std::string, Json>>(v); }
+  const std::map<std::string, Json>& object() const {
+    return std::get<std::map<std::string, Json>>(v);
+  }
   const Json& at(const std::string& k) const { return object().at(k); }
   bool has(const std::string& k) const { return object().count(k) > 0; }
 };
@@ -194,21 +198,29 @@ TEST(SolveCli, BadInputIsOneLineAndExitCodeTwo) {
 // each of these ran before and ignored the option.
 TEST(SolveCli, OptionsTheMethodDoesNotReadAreErrors) {
   const std::string p = "--kernel 0.5 --source 1 --at 0.5 ";
-  expect_usage_error(p + "--method nystrom --walks 100", "--walks does not apply to --method nystrom");
+  expect_usage_error(p + "--method nystrom --walks 100",
+                     "--walks does not apply to --method nystrom");
   expect_usage_error(p + "--method nystrom --seed 2", "--seed does not apply to --method nystrom");
-  expect_usage_error(p + "--method nystrom --nthreads 2", "--threads does not apply to --method nystrom");
-  expect_usage_error(p + "--nodes 8", "--nodes applies to --method nystrom only (the method is roulette)");
-  expect_usage_error(p + "--method subcritical --survival 0.5",
-                     "--survival applies to --method roulette, nee and adjoint only (the method is subcritical)");
-  expect_usage_error(p + "--method nee --length 3", "--length applies to --method series only (the method is nee)");
+  expect_usage_error(p + "--method nystrom --nthreads 2",
+                     "--threads does not apply to --method nystrom");
+  expect_usage_error(p + "--nodes 8",
+                     "--nodes applies to --method nystrom only (the method is roulette)");
+  expect_usage_error(
+      p + "--method subcritical --survival 0.5",
+      "--survival applies to --method roulette, nee and adjoint only (the method is subcritical)");
+  expect_usage_error(p + "--method nee --length 3",
+                     "--length applies to --method series only (the method is nee)");
   expect_usage_error(p + "--method roulete", "unknown method 'roulete' (did you mean 'roulette'?)");
 }
 
 // The seed rule of every subcommand, and --nthreads for --threads.
 TEST(SolveCli, OneSeedRuleAndThreadsAlias) {
-  expect_usage_error("--kernel 0.5 --source 1 --at 0.5 --seed -1", "--seed must be a whole number ≥ 0");
-  const CliRun a = ruleta("solve --kernel 0.5 --source x --at 0.5 --walks 1e4 --seed 1e3 --nthreads 2 --json");
-  const CliRun b = ruleta("solve --kernel 0.5 --source x --at 0.5 --walks 10000 --seed 1000 --threads 1 --json");
+  expect_usage_error("--kernel 0.5 --source 1 --at 0.5 --seed -1",
+                     "--seed must be a whole number ≥ 0");
+  const CliRun a =
+      ruleta("solve --kernel 0.5 --source x --at 0.5 --walks 1e4 --seed 1e3 --nthreads 2 --json");
+  const CliRun b =
+      ruleta("solve --kernel 0.5 --source x --at 0.5 --walks 10000 --seed 1000 --threads 1 --json");
   ASSERT_EQ(a.code, 0) << a.err;
   ASSERT_EQ(b.code, 0) << b.err;
   EXPECT_EQ(parse_json(a.out).at("estimate").number(), parse_json(b.out).at("estimate").number());
@@ -219,8 +231,10 @@ TEST(SolveCli, DivergentKernelsAreAClearError) {
   expect_usage_error("--kernel 2 --source 1 --at 0.5 --walks 10", "does not converge");
   expect_usage_error("--kernel 1 --source 1 --at 0.5 --method nystrom", "singular");
   // A fixed survival cannot see the weights explode: the row norm is checked up front.
-  expect_usage_error("--kernel 2 --source 1 --at 0.5 --method roulette --survival 0.5", "fixed --survival");
-  expect_usage_error("--kernel '1.2*x' --source 1 --at 0.5 --method nee --survival 0.7", "fixed --survival");
+  expect_usage_error("--kernel 2 --source 1 --at 0.5 --method roulette --survival 0.5",
+                     "fixed --survival");
+  expect_usage_error("--kernel '1.2*x' --source 1 --at 0.5 --method nee --survival 0.7",
+                     "fixed --survival");
 }
 
 // The Pareto tail shape of the walks' scores (mc/pareto_tail.h). K = 0.5, g = x^−1.2: a walk
@@ -230,12 +244,14 @@ TEST(SolveCli, DivergentKernelsAreAClearError) {
 // (measured 0.05: a walk's length is geometric, so its score's tail is exponential, k = 0) and no
 // warning. The same k̂ for 1 and 2 threads.
 TEST(SolveCli, HeavyTailedScoresWarn) {
-  const CliRun heavy = ruleta("solve --kernel 0.5 --source 'x^-1.2' --at 0.5 --walks 100000 --json --threads 1");
+  const CliRun heavy =
+      ruleta("solve --kernel 0.5 --source 'x^-1.2' --at 0.5 --walks 100000 --json --threads 1");
   ASSERT_EQ(heavy.code, 0) << heavy.err;
   const double k = parse_json(heavy.out).at("tail_shape").number();
   EXPECT_GE(k, 0.7) << heavy.out;
   EXPECT_NE(heavy.err.find("heavy tail"), std::string::npos) << heavy.err;
-  const CliRun two = ruleta("solve --kernel 0.5 --source 'x^-1.2' --at 0.5 --walks 100000 --json --threads 2");
+  const CliRun two =
+      ruleta("solve --kernel 0.5 --source 'x^-1.2' --at 0.5 --walks 100000 --json --threads 2");
   EXPECT_EQ(parse_json(two.out).at("tail_shape").number(), k);
   const CliRun light = ruleta("solve --kernel 0.5 --source x --at 0.5 --walks 100000 --json");
   ASSERT_EQ(light.code, 0) << light.err;
@@ -250,7 +266,8 @@ TEST(SolveCli, JsonOutputOfEveryMethod) {
   for (const std::string method : {"roulette", "subcritical", "nee", "series", "nystrom"}) {
     SCOPED_TRACE(method);
     const CliRun r = ruleta("solve --kernel 0.5 --source x --at 0.25 --json --method " + method +
-                         (method == "series" ? " --length 40" : "") + (method == "nystrom" ? "" : " --walks 20000"));
+                            (method == "series" ? " --length 40" : "") +
+                            (method == "nystrom" ? "" : " --walks 20000"));
     ASSERT_EQ(r.code, 0) << r.err;
     const Json j = parse_json(r.out);
     for (const char* key : {"method", "estimate", "stderr", "walks", "mean_length", "seconds"})
@@ -270,10 +287,12 @@ TEST(SolveCli, JsonOutputOfEveryMethod) {
   }
   // Functional ⟨x, f⟩ = 1/3 + 1/4 by the adjoint walk and by uniform starts.
   for (const std::string method : {"adjoint", "roulette"}) {
-    const CliRun r = ruleta("solve --kernel 0.5 --source x --functional x --walks 40000 --json --method " + method);
+    const CliRun r = ruleta(
+        "solve --kernel 0.5 --source x --functional x --walks 40000 --json --method " + method);
     ASSERT_EQ(r.code, 0) << r.err;
     const Json j = parse_json(r.out);
-    EXPECT_LE(std::abs(j.at("estimate").number() - 7.0 / 12.0), 5 * j.at("stderr").number()) << r.out;
+    EXPECT_LE(std::abs(j.at("estimate").number() - 7.0 / 12.0), 5 * j.at("stderr").number())
+        << r.out;
   }
 }
 
@@ -334,7 +353,9 @@ TEST(SolveCli, JsonHasTheIntervalPerPoint) {
     EXPECT_DOUBLE_EQ(ci[0].number(), v - 1.959963984540054 * se);
     EXPECT_DOUBLE_EQ(ci[1].number(), v + 1.959963984540054 * se);
   }
-  EXPECT_FALSE(parse_json(ruleta("solve --kernel 0.5 --source x --at 0.25 --method nystrom --json").out).has("ci95"));
+  EXPECT_FALSE(
+      parse_json(ruleta("solve --kernel 0.5 --source x --at 0.25 --method nystrom --json").out)
+          .has("ci95"));
 }
 
 TEST(SolveCli, HumanOutput) {

@@ -28,13 +28,15 @@ TEST(ValueWithError, TwoSignificantDigitsOfTheError) {
 
 TEST(ValueWithError, ScientificOutsideTheFixedRange) {
   EXPECT_EQ(format_value_with_error(123456.7, 123.4), "1.2346(12)e+05");
-  EXPECT_EQ(format_value_with_error(12345.0, 123.0), "1.235(12)e+04");  // no ambiguous trailing zeros
+  EXPECT_EQ(format_value_with_error(12345.0, 123.0),
+            "1.235(12)e+04");  // no ambiguous trailing zeros
   EXPECT_EQ(format_value_with_error(1.234e-7, 5.6e-10), "1.2340(56)e-07");
   EXPECT_EQ(format_value_with_error(1.0e-5, 1.0e-7), "1.000(10)e-05");
   EXPECT_EQ(format_value_with_error(9999999.6, 1.2), "9.9999996(12)e+06");
   EXPECT_EQ(format_value_with_error(999999.6, 1.2), "999999.6(12)");
   EXPECT_EQ(format_value_with_error(0.00012345, 0.00000012), "0.00012345(12)");
-  EXPECT_EQ(format_value_with_error(12.0, 345.0), "0.1(35)e+02");  // the error's exponent, the larger
+  EXPECT_EQ(format_value_with_error(12.0, 345.0),
+            "0.1(35)e+02");  // the error's exponent, the larger
 }
 
 TEST(ValueWithError, ExactNonFiniteAndBeyondDoublePrecision) {

@@ -16,13 +16,15 @@
 namespace ruleta::fuzz {
 
 struct ArgumentRules {
-  std::vector<std::string> removed;                  // the option and its value are dropped
-  std::map<std::string, std::size_t> longest_value;  // kept only when the value has at most this many digits
-  std::vector<std::string> budget;                   // appended, e.g. {"--threads", "1"}
+  std::vector<std::string> removed;  // the option and its value are dropped
+  std::map<std::string, std::size_t>
+      longest_value;                // kept only when the value has at most this many digits
+  std::vector<std::string> budget;  // appended, e.g. {"--threads", "1"}
   std::vector<std::pair<std::string, std::string>> defaults;  // appended when the option is absent
 };
 
-inline std::vector<std::string> filtered(const std::vector<std::string>& tokens, const ArgumentRules& rules) {
+inline std::vector<std::string> filtered(const std::vector<std::string>& tokens,
+                                         const ArgumentRules& rules) {
   std::vector<std::string> out;
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const std::string& t = tokens[i];
@@ -32,9 +34,11 @@ inline std::vector<std::string> filtered(const std::vector<std::string>& tokens,
     const auto limit = rules.longest_value.find(name);
     if (removed || limit != rules.longest_value.end()) {
       const bool inline_value = t.find('=') != std::string::npos;
-      const std::string value = inline_value ? t.substr(t.find('=') + 1) : (i + 1 < tokens.size() ? tokens[i + 1] : "");
+      const std::string value =
+          inline_value ? t.substr(t.find('=') + 1) : (i + 1 < tokens.size() ? tokens[i + 1] : "");
       if (!inline_value) ++i;
-      const bool digits = !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
+      const bool digits =
+          !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
       if (!removed && digits && value.size() <= limit->second) {
         out.push_back(name);
         out.push_back(value);
@@ -58,7 +62,8 @@ inline std::vector<std::string> filtered(const std::vector<std::string>& tokens,
 // Parses and runs: a CLI11 parse error or a UsageError is what a user sees for bad input (exit
 // 2); any other exception is a defect.
 template <class Register>
-void run_subcommand(const std::string& name, const std::vector<std::string>& args, Register register_command) {
+void run_subcommand(const std::string& name, const std::vector<std::string>& args,
+                    Register register_command) {
   CLI::App app{"ruleta", "ruleta"};
   app.require_subcommand(1);
   int exit_code = 0;

@@ -12,7 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace ruleta;
   try {
     const io::Image image = RULETA_FUZZ_DECODER(fuzz::as_text(data, size));
-    if (image.rgb.size() != 3 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height))
+    if (image.rgb.size() !=
+        3 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height))
       std::abort();
   } catch (const io::ImageError&) {
   } catch (const Iex::BaseExc&) {

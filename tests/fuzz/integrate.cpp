@@ -28,7 +28,8 @@ std::string substituted(const std::string& text, const std::vector<std::vector<s
       continue;
     }
     std::size_t j = i;
-    while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_')) ++j;
+    while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_'))
+      ++j;
     const std::string word = text.substr(i, j - i);
     std::string replacement = word;
     for (std::size_t k = 0; k < slots.size(); ++k)
@@ -40,7 +41,8 @@ std::string substituted(const std::string& text, const std::vector<std::vector<s
         }
     // Digits or a '.' just before (as in "2x") glue to the name in muparser's reading; leave
     // such text alone rather than change its meaning.
-    if (i > 0 && (std::isdigit(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '.')) replacement = word;
+    if (i > 0 && (std::isdigit(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '.'))
+      replacement = word;
     out += replacement;
     i = j;
   }
@@ -57,7 +59,8 @@ bool same_meaning(double a, double b) {
 void check_folding(const std::string& text, std::size_t dim, std::size_t seed) {
   const auto slots = cli::point_variables(dim);
   std::vector<double> values(dim);
-  for (std::size_t k = 0; k < dim; ++k) values[k] = static_cast<double>((seed + 3 * k) % 9) / 8.0;  // 0, 1/8 … 1
+  for (std::size_t k = 0; k < dim; ++k)
+    values[k] = static_cast<double>((seed + 3 * k) % 9) / 8.0;  // 0, 1/8 … 1
   double evaluated = 0.0, folded = 0.0;
   try {
     evaluated = cli::Expression(text, slots, "EXPR")(values);
@@ -68,8 +71,8 @@ void check_folding(const std::string& text, std::size_t dim, std::size_t seed) {
     fuzz::defect(e);
   }
   if (!same_meaning(evaluated, folded)) {
-    std::fprintf(stderr, "defect: '%s' is %.17g evaluated but %.17g folded ('%s')\n", text.c_str(), evaluated,
-                 folded, substituted(text, slots, values).c_str());
+    std::fprintf(stderr, "defect: '%s' is %.17g evaluated but %.17g folded ('%s')\n", text.c_str(),
+                 evaluated, folded, substituted(text, slots, values).c_str());
     std::abort();
   }
 }
@@ -87,7 +90,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   check_folding(in[0], 1 + size % 8, size);
   fuzz::ArgumentRules rules;
   rules.removed = {"--threads"};
-  rules.longest_value = {{"--samples", 4}, {"--dim", 1},       {"--tabulate", 4},
+  rules.longest_value = {{"--samples", 4},    {"--dim", 1},    {"--tabulate", 4},
                          {"--iterations", 1}, {"--warmup", 1}, {"--replicates", 1}};
   rules.budget = {"--threads", "1"};
   rules.defaults = {{"--samples", "256"}};

@@ -21,7 +21,8 @@ Image pattern(int w, int h) {
   Image im = ruleta::io::make_image(w, h);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      for (int c = 0; c < 3; ++c) im.at(x, y, c) = static_cast<float>(0.1 * (x + 1) + 0.2 * y + 0.3 * c);
+      for (int c = 0; c < 3; ++c)
+        im.at(x, y, c) = static_cast<float>(0.1 * (x + 1) + 0.2 * y + 0.3 * c);
   return im;
 }
 
@@ -40,10 +41,11 @@ void append(std::string& out, T v, bool little) {
 }
 
 std::string binary_quad(bool little) {
-  std::string s = std::string("ply\nformat ") + (little ? "binary_little_endian" : "binary_big_endian") +
-                  " 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-                  "property float u\nproperty float v\nelement face 1\nproperty list uchar int vertex_indices\n"
-                  "end_header\n";
+  std::string s =
+      std::string("ply\nformat ") + (little ? "binary_little_endian" : "binary_big_endian") +
+      " 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+      "property float u\nproperty float v\nelement face 1\nproperty list uchar int vertex_indices\n"
+      "end_header\n";
   const float p[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   for (const auto& q : p) {
     for (float f : {q[0], q[1], 0.0f, q[0], q[1]}) append<float>(s, f, little);
@@ -67,7 +69,8 @@ int main(int argc, char** argv) {
   ruleta::io::write_image((out / "image_exr" / "pattern.exr").string(), pattern(5, 3));
   ruleta::io::write_image((out / "image_exr" / "one.exr").string(), pattern(1, 1));
   ruleta::io::write_image((out / "image_png" / "pattern8.png").string(), pattern(5, 3));
-  ruleta::io::write_image((out / "image_png" / "pattern16.png").string(), pattern(3, 2), ruleta::io::ImageWriteOptions{16});
+  ruleta::io::write_image((out / "image_png" / "pattern16.png").string(), pattern(3, 2),
+                          ruleta::io::ImageWriteOptions{16});
   ruleta::io::write_image((out / "image_pfm" / "pattern.pfm").string(), pattern(4, 3));
   std::string grey = "Pf\n2 1\n1.0\n";
   for (float f : {0.25f, 2.0f}) append<float>(grey, f, false);
@@ -75,12 +78,15 @@ int main(int argc, char** argv) {
 
   // Radiance HDR: flat pixels (2×2), an old-style repeat, and one new-style run-length scanline.
   std::string flat = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\nEXPOSURE=1.0\n\n-Y 2 +X 2\n";
-  flat += std::string{char(128), char(64), char(32), char(129)} + std::string{char(1), char(1), char(1), char(3)};
-  flat += std::string{char(200), char(100), char(50), char(130), char(10), char(20), char(30), char(128)};
+  flat += std::string{char(128), char(64), char(32), char(129)} +
+          std::string{char(1), char(1), char(1), char(3)};
+  flat += std::string{char(200), char(100), char(50), char(130),
+                      char(10),  char(20),  char(30), char(128)};
   put(out / "image_hdr" / "flat.hdr", flat);
   std::string rle = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n+Y 1 -X 10\n" + std::string{2, 2, 0, 10};
   for (int c = 0; c < 4; ++c)
-    rle += std::string{char(128 + 6), char(100 + c)} + std::string{char(4), char(1), char(2), char(3), char(4)};
+    rle += std::string{char(128 + 6), char(100 + c)} +
+           std::string{char(4), char(1), char(2), char(3), char(4)};
   put(out / "image_hdr" / "rle.hdr", rle);
 
   put(out / "ply" / "ascii.ply",

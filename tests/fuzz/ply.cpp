@@ -1,6 +1,6 @@
 // Fuzz target: the PLY reader (ASCII and both binary byte orders) on arbitrary bytes.
-#include "fuzz_support.h"
 #include "io/ply.h"
+#include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace ruleta;

@@ -1,9 +1,9 @@
 // Fuzz target: parse, build (meshes, materials, lights into Embree) and render one sample per
 // pixel at 4×4 with each integrator family in turn. Besides the parser's rule, a NaN or
 // infinite sample from a scene the builder accepted is a defect.
+#include "render/scene_builder.h"
 #include "fuzz_support.h"
 #include "io/pbrt/parser.h"
-#include "render/scene_builder.h"
 #include "render/film.h"
 #include "render/integrators/integrator.h"
 #include "render/render_driver.h"
@@ -16,7 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     render::BuildOptions options;
     options.resolution = std::make_pair(4, 4);
     options.diag = [](const io::SourceLocation&, const std::string&) {};
-    scene = render::build_scene(io::parse_pbrt_string(text, "fuzz.pbrt", "/nonexistent-fuzz-dir", options.diag), options);
+    scene = render::build_scene(
+        io::parse_pbrt_string(text, "fuzz.pbrt", "/nonexistent-fuzz-dir", options.diag), options);
   } catch (const io::ParseError&) {
     return 0;
   } catch (const std::exception& e) {

@@ -17,6 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   rules.longest_value = {{"--walks", 3}, {"--length", 3}, {"--nodes", 2}};
   rules.budget = {"--threads", "1"};
   rules.defaults = {{"--walks", "64"}};
-  fuzz::run_subcommand("solve", fuzz::filtered(fuzz::lines(fuzz::as_text(data, size)), rules), cli::register_solve);
+  fuzz::run_subcommand("solve", fuzz::filtered(fuzz::lines(fuzz::as_text(data, size)), rules),
+                       cli::register_solve);
   return 0;
 }

@@ -15,13 +15,13 @@
 #include <fstream>
 #include <string>
 
+#include "image_test_support.h"
 #include "io/image.h"
 #include "io/pbrt/parser.h"
 #include "io/pbrt/shape_mesh.h"
 #include "io/ply.h"
-#include "render/scene_builder.h"
-#include "image_test_support.h"
 #include "io_test_util.h"
+#include "render/scene_builder.h"
 
 namespace ruleta::io {
 namespace {
@@ -49,7 +49,9 @@ std::string error_of(F&& f) {
   return "(no error)";
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 TEST(HostileFiles, NamesThatAreNotRegularFilesAreRefused) {
   const Deadline deadline(60);
@@ -68,12 +70,16 @@ TEST(HostileFiles, NamesThatAreNotRegularFilesAreRefused) {
   }
   EXPECT_EQ(error_of([&] { (void)read_image(dir.file("fifo.exr")); }),
             dir.file("fifo.exr") + ": not a regular file (a FIFO)");
-  EXPECT_EQ(error_of([&] { (void)read_image(dir.file("folder.png")); }), dir.file("folder.png") + ": is a directory");
+  EXPECT_EQ(error_of([&] { (void)read_image(dir.file("folder.png")); }),
+            dir.file("folder.png") + ": is a directory");
   EXPECT_EQ(error_of([&] { (void)read_ply(dir.file("zero.ply")); }),
             dir.file("zero.ply") + ": not a regular file (a character device)");
-  EXPECT_EQ(error_of([&] { (void)read_ply(dir.file("fifo.ply")); }), dir.file("fifo.ply") + ": not a regular file (a FIFO)");
-  EXPECT_TRUE(contains(error_of([&] { (void)parse_pbrt_file(dir.file("fifo.pbrt")); }), "not a regular file (a FIFO)"));
-  EXPECT_TRUE(contains(error_of([&] { (void)parse_pbrt_file(dir.file("zero.pbrt")); }), "not a regular file"));
+  EXPECT_EQ(error_of([&] { (void)read_ply(dir.file("fifo.ply")); }),
+            dir.file("fifo.ply") + ": not a regular file (a FIFO)");
+  EXPECT_TRUE(contains(error_of([&] { (void)parse_pbrt_file(dir.file("fifo.pbrt")); }),
+                       "not a regular file (a FIFO)"));
+  EXPECT_TRUE(contains(error_of([&] { (void)parse_pbrt_file(dir.file("zero.pbrt")); }),
+                       "not a regular file"));
 
   // The same names in a scene: one error at the directive that names them.
   const std::string scene = dir.write("s.pbrt",
@@ -82,9 +88,11 @@ TEST(HostileFiles, NamesThatAreNotRegularFilesAreRefused) {
   SceneDescription d = parse_pbrt_file(scene);
   EXPECT_EQ(error_of([&] { (void)shape_triangle_mesh(d.shapes.at(0)); }),
             scene + ":2:1: " + dir.file("zero.ply") + ": not a regular file (a character device)");
-  const std::string lit = dir.write("l.pbrt", "WorldBegin\nLightSource \"infinite\" \"string filename\" \"fifo.exr\"\n");
-  EXPECT_EQ(error_of([&] { (void)render::build_scene(parse_pbrt_file(lit), render::BuildOptions{}); }),
-            lit + ":2:1: " + dir.file("fifo.exr") + ": not a regular file (a FIFO)");
+  const std::string lit = dir.write(
+      "l.pbrt", "WorldBegin\nLightSource \"infinite\" \"string filename\" \"fifo.exr\"\n");
+  EXPECT_EQ(
+      error_of([&] { (void)render::build_scene(parse_pbrt_file(lit), render::BuildOptions{}); }),
+      lit + ":2:1: " + dir.file("fifo.exr") + ": not a regular file (a FIFO)");
   const std::string inc = dir.write("i.pbrt", "Include \"fifo.pbrt\"\n");
   EXPECT_TRUE(contains(error_of([&] { (void)parse_pbrt_file(inc); }), inc + ":1:1: "));
 }
@@ -102,8 +110,8 @@ std::string deflated_zeros(std::size_t n) {
   const std::string raw(n, '\0');
   uLongf size = compressBound(static_cast<uLong>(n));
   std::string out(size, '\0');
-  EXPECT_EQ(compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(raw.data()),
-                      static_cast<uLong>(n), 9),
+  EXPECT_EQ(compress2(reinterpret_cast<Bytef*>(out.data()), &size,
+                      reinterpret_cast<const Bytef*>(raw.data()), static_cast<uLong>(n), 9),
             Z_OK);
   out.resize(size);
   return out;
@@ -114,32 +122,43 @@ TEST(HostileFiles, ImageHeadersThatPromiseMoreThanTheDataAllocateNothing) {
   ScratchDir dir;
   // Radiance HDR: 16384² pixels and no data (53 bytes); then the same with 64 KB of pixels.
   const std::string hdr = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 16384 +X 16384\n";
-  EXPECT_TRUE(contains(error_of([&] { (void)read_image(dir.write("empty.hdr", hdr)); }), "truncated"));
+  EXPECT_TRUE(
+      contains(error_of([&] { (void)read_image(dir.write("empty.hdr", hdr)); }), "truncated"));
   std::string some = hdr;
   for (int i = 0; i < 16384; ++i) some += std::string{char(100), char(100), char(100), char(128)};
-  EXPECT_TRUE(contains(error_of([&] { (void)read_image(dir.write("some.hdr", some)); }), "truncated"));
+  EXPECT_TRUE(
+      contains(error_of([&] { (void)read_image(dir.write("some.hdr", some)); }), "truncated"));
   // PNG: 16384² 16-bit RGB and an empty IDAT (69 bytes); 4096² 8-bit grey rows from 30 bytes
   // of zlib data.
-  const std::string png = png_header(16384, 16384, 16, 2) + png_chunk("IDAT", "") + png_chunk("IEND", "");
-  EXPECT_TRUE(contains(error_of([&] { (void)read_image(dir.write("empty.png", png)); }), "more than the"));
+  const std::string png =
+      png_header(16384, 16384, 16, 2) + png_chunk("IDAT", "") + png_chunk("IEND", "");
+  EXPECT_TRUE(
+      contains(error_of([&] { (void)read_image(dir.write("empty.png", png)); }), "more than the"));
   const std::string zlib = deflated_zeros(4096);
-  const std::string grey = png_header(4096, 4096, 8, 0) + png_chunk("IDAT", zlib) + png_chunk("IEND", "");
-  EXPECT_TRUE(contains(error_of([&] { (void)read_image(dir.write("grey.png", grey)); }), "more than the"));
+  const std::string grey =
+      png_header(4096, 4096, 8, 0) + png_chunk("IDAT", zlib) + png_chunk("IEND", "");
+  EXPECT_TRUE(
+      contains(error_of([&] { (void)read_image(dir.write("grey.png", grey)); }), "more than the"));
   // PNG: a valid 3×2 header, then an iTXt chunk whose length claims 788 MB (70 bytes in all).
   const std::string text = png_header(3, 2, 16, 2) + std::string("\x2f\x00\x00\x20iTXt", 8);
-  EXPECT_TRUE(contains(error_of([&] { (void)read_image(dir.write("text.png", text)); }), "text.png: ")) << text.size();
+  EXPECT_TRUE(
+      contains(error_of([&] { (void)read_image(dir.write("text.png", text)); }), "text.png: "))
+      << text.size();
   // PFM: 16384² RGB floats promised, none there.
-  EXPECT_TRUE(contains(error_of([&] { (void)read_image(dir.write("empty.pfm", "PF\n16384 16384\n-1\n")); }),
-                       "truncated"));
+  EXPECT_TRUE(
+      contains(error_of([&] { (void)read_image(dir.write("empty.pfm", "PF\n16384 16384\n-1\n")); }),
+               "truncated"));
   // OpenEXR: a valid 4×4 file whose display and data windows are patched to 16384².
   write_image(dir.file("small.exr"), make_image(4, 4));
   std::string exr = slurp(dir.file("small.exr"));
   for (const std::string window : {"displayWindow", "dataWindow"}) {
     const std::size_t at = exr.find(window + std::string("\0box2i\0", 7));
     ASSERT_NE(at, std::string::npos) << window;
-    const std::size_t box = at + window.size() + 7 + 4;  // name\0 box2i\0 size, then xmin ymin xmax ymax
+    const std::size_t box =
+        at + window.size() + 7 + 4;  // name\0 box2i\0 size, then xmin ymin xmax ymax
     for (int k = 2; k < 4; ++k)
-      for (int i = 0; i < 4; ++i) exr[box + 4 * k + i] = static_cast<char>((16383u >> (8 * i)) & 0xff);
+      for (int i = 0; i < 4; ++i)
+        exr[box + 4 * k + i] = static_cast<char>((16383u >> (8 * i)) & 0xff);
   }
   const std::string e = error_of([&] { (void)read_image(dir.write("wide.exr", exr)); });
   EXPECT_TRUE(contains(e, dir.file("wide.exr") + ": ")) << e;

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "io/image.h"
 #include "image_test_support.h"
+#include "io/image.h"
 #include "io_test_util.h"
 
 namespace ruleta::io {
@@ -46,7 +46,8 @@ TEST(Exr, ReadsHalfRgbaWrittenByOpenExr) {
   const std::string path = dir.file("half.exr");
   const int w = 5, h = 4;
   std::vector<Imf::Rgba> px(w * h);
-  for (int i = 0; i < w * h; ++i) px[i] = Imf::Rgba(half(0.25f * i), half(1.5f), half(-0.125f * i), half(0.5f));
+  for (int i = 0; i < w * h; ++i)
+    px[i] = Imf::Rgba(half(0.25f * i), half(1.5f), half(-0.125f * i), half(0.5f));
   {
     Imf::RgbaOutputFile out(path.c_str(), w, h, Imf::WRITE_RGBA);
     out.setFrameBuffer(px.data(), 1, w);
@@ -66,8 +67,8 @@ TEST(Exr, ReadsHalfRgbaWrittenByOpenExr) {
 
 // Writes an EXR with the given channels (all of one pixel type), windows and per-channel
 // value function v(channel index, x, y) over the data window.
-void write_custom_exr(const std::string& path, const std::vector<std::string>& names, Imf::PixelType type,
-                      const Imath::Box2i& display, const Imath::Box2i& data,
+void write_custom_exr(const std::string& path, const std::vector<std::string>& names,
+                      Imf::PixelType type, const Imath::Box2i& display, const Imath::Box2i& data,
                       const std::function<double(int, int, int)>& v) {
   Imf::Header header(display, data);
   for (const auto& n : names) header.channels().insert(n, Imf::Channel(type));
@@ -85,7 +86,7 @@ void write_custom_exr(const std::string& path, const std::vector<std::string>& n
         hdata[k][y * dw + x] = half(float(value));
       }
     const long shift = long(data.min.x) + long(data.min.y) * dw;
-    char* base = type == Imf::FLOAT ? reinterpret_cast<char*>(fdata[k].data() - shift)
+    char* base = type == Imf::FLOAT  ? reinterpret_cast<char*>(fdata[k].data() - shift)
                  : type == Imf::UINT ? reinterpret_cast<char*>(udata[k].data() - shift)
                                      : reinterpret_cast<char*>(hdata[k].data() - shift);
     const std::size_t size = type == Imf::HALF ? sizeof(half) : 4;
@@ -96,7 +97,9 @@ void write_custom_exr(const std::string& path, const std::vector<std::string>& n
   out.writePixels(dh);
 }
 
-Imath::Box2i box(int x0, int y0, int x1, int y1) { return Imath::Box2i(Imath::V2i(x0, y0), Imath::V2i(x1, y1)); }
+Imath::Box2i box(int x0, int y0, int x1, int y1) {
+  return Imath::Box2i(Imath::V2i(x0, y0), Imath::V2i(x1, y1));
+}
 
 TEST(Exr, ReadsUintChannels) {
   ScratchDir dir;
@@ -161,7 +164,8 @@ TEST(Exr, DataWindowBeyondOffsetDisplayWindowIsCropped) {
   ASSERT_EQ(im.height, 4);
   for (int y = 0; y < 4; ++y)
     for (int x = 0; x < 5; ++x)
-      for (int c = 0; c < 3; ++c) EXPECT_EQ(im.at(x, y, c), float(100 * (y + 20) + (x + 10) + 0.25 * c));
+      for (int c = 0; c < 3; ++c)
+        EXPECT_EQ(im.at(x, y, c), float(100 * (y + 20) + (x + 10) + 0.25 * c));
 }
 
 TEST(Exr, DataWindowOutsideDisplayGivesBlack) {
@@ -191,22 +195,25 @@ TEST(Exr, RefusesAbsurdDataWindow) {
   const std::string bytes = slurp(good);
   const std::size_t at = bytes.find("dataWindow");
   ASSERT_NE(at, std::string::npos);
-  const std::size_t box = at + std::string("dataWindow").size() + 1 + std::string("box2i").size() + 1 + 4;
+  const std::size_t box =
+      at + std::string("dataWindow").size() + 1 + std::string("box2i").size() + 1 + 4;
   auto patched = [&](int index, std::int32_t value) {
     std::string b = bytes;
-    for (int i = 0; i < 4; ++i) b[box + 4 * index + i] = char((std::uint32_t(value) >> (8 * i)) & 0xff);
+    for (int i = 0; i < 4; ++i)
+      b[box + 4 * index + i] = char((std::uint32_t(value) >> (8 * i)) & 0xff);
     return b;
   };
-  expect_read_error(dir.write("wide.exr", patched(2, 1 << 21)));        // xmax: 2^21 wide
-  expect_read_error(dir.write("tall.exr", patched(3, 1 << 30)));        // ymax: 2^30 tall
-  expect_read_error(dir.write("inverted.exr", patched(0, 100)));        // xmin > xmax
+  expect_read_error(dir.write("wide.exr", patched(2, 1 << 21)));         // xmax: 2^21 wide
+  expect_read_error(dir.write("tall.exr", patched(3, 1 << 30)));         // ymax: 2^30 tall
+  expect_read_error(dir.write("inverted.exr", patched(0, 100)));         // xmin > xmax
   expect_read_error(dir.write("negative.exr", patched(1, -(1 << 30))));  // ymin far above
 }
 
 TEST(Exr, NoColourChannelIsAnError) {
   ScratchDir dir;
   const std::string path = dir.file("depth.exr");
-  write_custom_exr(path, {"Z"}, Imf::FLOAT, box(0, 0, 1, 1), box(0, 0, 1, 1), [](int, int, int) { return 1.0; });
+  write_custom_exr(path, {"Z"}, Imf::FLOAT, box(0, 0, 1, 1), box(0, 0, 1, 1),
+                   [](int, int, int) { return 1.0; });
   expect_read_error(path, "Z");
 }
 
@@ -216,8 +223,10 @@ TEST(Exr, TruncatedAndCorruptFilesAreErrors) {
   write_image(good, pattern(64, 48, 0.0f, 4.0f));
   const std::string bytes = slurp(good);
   ASSERT_GT(bytes.size(), 400u);
-  for (std::size_t keep : {std::size_t{0}, std::size_t{3}, std::size_t{40}, bytes.size() / 2, bytes.size() - 7}) {
-    const std::string path = dir.write("cut" + std::to_string(keep) + ".exr", bytes.substr(0, keep));
+  for (std::size_t keep :
+       {std::size_t{0}, std::size_t{3}, std::size_t{40}, bytes.size() / 2, bytes.size() - 7}) {
+    const std::string path =
+        dir.write("cut" + std::to_string(keep) + ".exr", bytes.substr(0, keep));
     expect_read_error(path);
   }
   // Everything after the magic number and version is noise.
@@ -226,7 +235,8 @@ TEST(Exr, TruncatedAndCorruptFilesAreErrors) {
   expect_read_error(dir.write("noise.exr", noise));
   // A valid header, then the chunk data overwritten (offset table and pixels).
   std::string smashed = bytes;
-  for (std::size_t i = smashed.size() / 3; i < smashed.size(); ++i) smashed[i] = char(0xA5 ^ (i & 0xff));
+  for (std::size_t i = smashed.size() / 3; i < smashed.size(); ++i)
+    smashed[i] = char(0xA5 ^ (i & 0xff));
   const std::string path = dir.write("smashed.exr", smashed);
   expect_read_error(path);
   expect_read_error(dir.write("text.exr", "this is not an image\n"));

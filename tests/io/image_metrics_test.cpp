@@ -90,10 +90,10 @@ TEST(ImageMetrics, DownsampleBoxAveragesBlocks) {
   const Image d = downsample_box(im, 2);
   ASSERT_EQ(d.width, 3);
   ASSERT_EQ(d.height, 2);
-  EXPECT_FLOAT_EQ(d.at(0, 0, 0), 5.5f);   // x {0,1}, y {0,1}
-  EXPECT_FLOAT_EQ(d.at(2, 0, 0), 9.0f);   // x {4},   y {0,1}
-  EXPECT_FLOAT_EQ(d.at(0, 1, 0), 20.5f);  // x {0,1}, y {2}
-  EXPECT_FLOAT_EQ(d.at(2, 1, 2), 224.0f); // x {4},   y {2}, blue
+  EXPECT_FLOAT_EQ(d.at(0, 0, 0), 5.5f);    // x {0,1}, y {0,1}
+  EXPECT_FLOAT_EQ(d.at(2, 0, 0), 9.0f);    // x {4},   y {0,1}
+  EXPECT_FLOAT_EQ(d.at(0, 1, 0), 20.5f);   // x {0,1}, y {2}
+  EXPECT_FLOAT_EQ(d.at(2, 1, 2), 224.0f);  // x {4},   y {2}, blue
   EXPECT_EQ(downsample_box(im, 1).rgb, im.rgb);
   EXPECT_THROW(downsample_box(im, 0), std::invalid_argument);
   // Where the factor divides the size, the mean is preserved.
@@ -108,7 +108,8 @@ TEST(ImageMetrics, RegionComparisonUsesOnlyThePixelsOfTheRectangle) {
   for (float& v : a.rgb) v = 1.0f;
   for (float& v : b.rgb) v = 1.0f;
   for (int c = 0; c < 3; ++c) a.at(2, 1, c) = 3.0f;
-  const ImageComparison inside = compare_images(a, b, PixelRect{1, 1, 3, 2});  // pixels (1,1), (2,1)
+  const ImageComparison inside =
+      compare_images(a, b, PixelRect{1, 1, 3, 2});  // pixels (1,1), (2,1)
   EXPECT_EQ(inside.width, 2);
   EXPECT_EQ(inside.height, 1);
   EXPECT_DOUBLE_EQ(inside.mean, 2.0);
@@ -123,9 +124,10 @@ TEST(ImageMetrics, RegionComparisonUsesOnlyThePixelsOfTheRectangle) {
   EXPECT_EQ(all.relmse, plain.relmse);
   EXPECT_EQ(all.mean, plain.mean);
   EXPECT_DOUBLE_EQ(plain.mean, (7.0 + 3.0) / 8.0);
-  for (const PixelRect r : {PixelRect{0, 0, 0, 1}, PixelRect{2, 0, 1, 1}, PixelRect{-1, 0, 2, 1}, PixelRect{0, 0, 5, 2},
-                            PixelRect{0, 1, 4, 3}})
-    EXPECT_THROW(compare_images(a, b, r), std::invalid_argument) << r.x0 << "," << r.y0 << "," << r.x1 << "," << r.y1;
+  for (const PixelRect r : {PixelRect{0, 0, 0, 1}, PixelRect{2, 0, 1, 1}, PixelRect{-1, 0, 2, 1},
+                            PixelRect{0, 0, 5, 2}, PixelRect{0, 1, 4, 3}})
+    EXPECT_THROW(compare_images(a, b, r), std::invalid_argument)
+        << r.x0 << "," << r.y0 << "," << r.x1 << "," << r.y1;
 }
 
 TEST(ImageMetrics, ExpectedRelmseFromAVarianceImage) {
@@ -137,7 +139,8 @@ TEST(ImageMetrics, ExpectedRelmseFromAVarianceImage) {
   // And it predicts the measured relmse of noisy images: a = b + σ·g per value, g ~ N(0, 1).
   // The relmse is then Σ w g² / N with w = σ²/(b² + ε), of mean Σw/N and (Var g² = 2)
   // relative standard error √(2 Σw²)/Σw ≈ 0.3 % here: a 5σ test (false alarm 5.7e-7).
-  Image big_ref = make_image(400, 500), big_var = make_image(400, 500), noisy = make_image(400, 500);
+  Image big_ref = make_image(400, 500), big_var = make_image(400, 500),
+        noisy = make_image(400, 500);
   std::uint64_t state = 12345;
   const auto uniform = [&state] {
     state = state * 6364136223846793005ull + 1442695040888963407ull;
@@ -146,11 +149,13 @@ TEST(ImageMetrics, ExpectedRelmseFromAVarianceImage) {
   double sum_w = 0, sum_w2 = 0;
   for (std::size_t i = 0; i < big_ref.rgb.size(); ++i) {
     const double b = 0.5 + (i % 7) * 0.1, sigma = 0.05 * (1 + i % 3);
-    const double g = std::sqrt(-2.0 * std::log(uniform())) * std::cos(2.0 * 3.14159265358979 * uniform());
+    const double g =
+        std::sqrt(-2.0 * std::log(uniform())) * std::cos(2.0 * 3.14159265358979 * uniform());
     big_ref.rgb[i] = float(b);
     big_var.rgb[i] = float(sigma * sigma);
     noisy.rgb[i] = float(b + sigma * g);
-    const double w = double(big_var.rgb[i]) / (double(big_ref.rgb[i]) * big_ref.rgb[i] + relmse_epsilon);
+    const double w =
+        double(big_var.rgb[i]) / (double(big_ref.rgb[i]) * big_ref.rgb[i] + relmse_epsilon);
     sum_w += w, sum_w2 += w * w;
   }
   const double measured = compare_images(noisy, big_ref).relmse;

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "io/image.h"
 #include "image_test_support.h"
+#include "io/image.h"
 #include "io_test_util.h"
 
 namespace ruleta::io {
@@ -88,7 +88,6 @@ TEST(Pfm, HostileHeadersAreErrors) {
   expect_read_error(dir.write("empty.pfm", ""));
 }
 
-
 // ---------------------------------------------------------------- Radiance HDR
 
 // A tiny RGBE writer for the tests: v = m·2^e with m ∈ [½, 1) for the largest channel, stored
@@ -129,13 +128,16 @@ void rle_plane(const std::vector<unsigned char>& v, std::string& out) {
 }
 
 // A Radiance file of `im`: "-Y H +X W" (or "+Y H +X W" when bottom_up), flat or RLE scanlines.
-std::string hdr_file(const Image& im, bool rle, bool bottom_up, const std::string& extra_header = "") {
-  std::string s = "#?RADIANCE\n# made by image_test\nFORMAT=32-bit_rle_rgbe\nEXPOSURE=2.5\n" + extra_header + "\n" +
-                  (bottom_up ? "+Y " : "-Y ") + std::to_string(im.height) + " +X " + std::to_string(im.width) + "\n";
+std::string hdr_file(const Image& im, bool rle, bool bottom_up,
+                     const std::string& extra_header = "") {
+  std::string s = "#?RADIANCE\n# made by image_test\nFORMAT=32-bit_rle_rgbe\nEXPOSURE=2.5\n" +
+                  extra_header + "\n" + (bottom_up ? "+Y " : "-Y ") + std::to_string(im.height) +
+                  " +X " + std::to_string(im.width) + "\n";
   for (int i = 0; i < im.height; ++i) {
     const int y = bottom_up ? im.height - 1 - i : i;
     std::vector<std::array<unsigned char, 4>> px;
-    for (int x = 0; x < im.width; ++x) px.push_back(to_rgbe(im.at(x, y, 0), im.at(x, y, 1), im.at(x, y, 2)));
+    for (int x = 0; x < im.width; ++x)
+      px.push_back(to_rgbe(im.at(x, y, 0), im.at(x, y, 1), im.at(x, y, 2)));
     if (!rle) {
       for (const auto& p : px) s.append(reinterpret_cast<const char*>(p.data()), 4);
       continue;
@@ -185,7 +187,8 @@ TEST(Hdr, ReadsFlatAndRunLengthScanlinesInBothOrientations) {
   const Image im = hdr_pattern(40, 6);
   for (bool rle : {false, true})
     for (bool bottom_up : {false, true}) {
-      const std::string name = std::string(rle ? "rle" : "flat") + (bottom_up ? "_up" : "_down") + ".hdr";
+      const std::string name =
+          std::string(rle ? "rle" : "flat") + (bottom_up ? "_up" : "_down") + ".hdr";
       const std::string bytes = hdr_file(im, rle, bottom_up);
       if (rle) {
         EXPECT_LT(bytes.size(), 4u * 40 * 6);  // the runs did compress
@@ -218,7 +221,9 @@ TEST(Hdr, HostileFilesAreErrors) {
   expect_read_error(dir.write("cut.hdr", rle.substr(0, rle.size() - 5)), "truncated");
   expect_read_error(dir.write("cuthead.hdr", rle.substr(0, 20)), "truncated");
   expect_read_error(dir.write("absurd.hdr", "#?RADIANCE\n\n-Y 100000 +X 100000\n"), "2^28");
-  expect_read_error(dir.write("xyze.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_xyze\n\n-Y 1 +X 1\n\x80\x80\x80\x80"), "xyze");
+  expect_read_error(
+      dir.write("xyze.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_xyze\n\n-Y 1 +X 1\n\x80\x80\x80\x80"),
+      "xyze");
   expect_read_error(dir.write("badres.hdr", "#?RADIANCE\n\n-Y 2 -Y 2\n"), "resolution");
   expect_read_error(dir.write("nosig.hdr", "RADIANCE\n\n-Y 1 +X 1\n\x80\x80\x80\x80"), "#?");
   // A scanline whose RLE header claims another length, and a run that overflows the line.
@@ -226,13 +231,15 @@ TEST(Hdr, HostileFilesAreErrors) {
   const std::size_t data = wrong.find("+X 20\n") + 6;
   wrong[data + 3] = char(21);
   expect_read_error(dir.write("length.hdr", wrong), "corrupt");
-  std::string overflow = "#?RADIANCE\n\n-Y 1 +X 8\n" + std::string{2, 2, 0, 8} + std::string{char(128 + 9), 5};
+  std::string overflow =
+      "#?RADIANCE\n\n-Y 1 +X 8\n" + std::string{2, 2, 0, 8} + std::string{char(128 + 9), 5};
   expect_read_error(dir.write("overflow.hdr", overflow), "corrupt");
 }
 
 TEST(Hdr, CannotBeWritten) {
   ScratchDir dir;
-  expect_image_error([&] { write_image(dir.file("out.hdr"), pattern(2, 2)); }, dir.file("out.hdr"), ".hdr");
+  expect_image_error([&] { write_image(dir.file("out.hdr"), pattern(2, 2)); }, dir.file("out.hdr"),
+                     ".hdr");
   EXPECT_TRUE(listing(dir.path()).empty());
 }
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "io/image.h"
 #include "image_test_support.h"
+#include "io/image.h"
 #include "io_test_util.h"
 
 namespace ruleta::io {
@@ -75,8 +75,8 @@ TEST(Png, KnownCodeValues) {
 }
 
 // Writes an 8-bit PNG of the given simplified-API format from raw bytes.
-std::string write_raw_png(const ScratchDir& dir, const std::string& name, int w, int h, png_uint_32 format,
-                          const std::vector<unsigned char>& bytes) {
+std::string write_raw_png(const ScratchDir& dir, const std::string& name, int w, int h,
+                          png_uint_32 format, const std::vector<unsigned char>& bytes) {
   const std::string path = dir.file(name);
   png_image p;
   std::memset(&p, 0, sizeof p);
@@ -96,8 +96,10 @@ TEST(Png, ReadsGreyGreyAlphaAndRgba) {
     EXPECT_EQ(grey.at(1, 0, c), 0.0f);
   }
   const Image ga = read_image(write_raw_png(dir, "ga.png", 1, 1, PNG_FORMAT_GA, {64, 10}));
-  for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(ga.at(0, 0, c), srgb_to_linear(64 / 255.0f));  // alpha dropped
-  const Image rgba = read_image(write_raw_png(dir, "rgba.png", 1, 1, PNG_FORMAT_RGBA, {255, 128, 3, 77}));
+  for (int c = 0; c < 3; ++c)
+    EXPECT_FLOAT_EQ(ga.at(0, 0, c), srgb_to_linear(64 / 255.0f));  // alpha dropped
+  const Image rgba =
+      read_image(write_raw_png(dir, "rgba.png", 1, 1, PNG_FORMAT_RGBA, {255, 128, 3, 77}));
   EXPECT_FLOAT_EQ(rgba.at(0, 0, 0), 1.0f);
   EXPECT_FLOAT_EQ(rgba.at(0, 0, 1), srgb_to_linear(128 / 255.0f));
   EXPECT_FLOAT_EQ(rgba.at(0, 0, 2), srgb_to_linear(3 / 255.0f));
@@ -108,17 +110,17 @@ TEST(Png, TruncatedCorruptAndAbsurdFilesAreErrors) {
   const std::string good = dir.file("good.png");
   write_image(good, pattern(40, 30));
   const std::string bytes = slurp(good);
-  for (std::size_t keep : {std::size_t{0}, std::size_t{5}, std::size_t{8}, std::size_t{30}, bytes.size() / 2,
-                           bytes.size() - 13})
+  for (std::size_t keep : {std::size_t{0}, std::size_t{5}, std::size_t{8}, std::size_t{30},
+                           bytes.size() / 2, bytes.size() - 13})
     expect_read_error(dir.write("cut" + std::to_string(keep) + ".png", bytes.substr(0, keep)));
   std::string smashed = bytes;
   for (std::size_t i = 60; i < smashed.size() - 20; ++i) smashed[i] = char(i * 7);
   expect_read_error(dir.write("smashed.png", smashed));
   // A well-formed IHDR claiming 60000 × 60000 RGB (3.6e9 pixels): refused before allocating.
-  const std::string ihdr{char(0), char(0), char(0xEA), char(0x60), char(0), char(0), char(0xEA), char(0x60),
-                         char(8), char(2), char(0), char(0), char(0)};
-  const std::string huge = bytes.substr(0, 8) + png_chunk("IHDR", ihdr) + png_chunk("IDAT", std::string(20, '\0')) +
-                           png_chunk("IEND", "");
+  const std::string ihdr{char(0),    char(0), char(0xEA), char(0x60), char(0), char(0), char(0xEA),
+                         char(0x60), char(8), char(2),    char(0),    char(0), char(0)};
+  const std::string huge = bytes.substr(0, 8) + png_chunk("IHDR", ihdr) +
+                           png_chunk("IDAT", std::string(20, '\0')) + png_chunk("IEND", "");
   expect_read_error(dir.write("huge.png", huge));
   expect_read_error(dir.write("text.png", "not a png at all"), "PNG");
 }

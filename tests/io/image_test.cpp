@@ -10,8 +10,8 @@
 
 #include "io/image_metrics.h"
 
-#include "io/image.h"
 #include "image_test_support.h"
+#include "io/image.h"
 #include "io_test_util.h"
 
 namespace ruleta::io {
@@ -43,7 +43,6 @@ TEST(Srgb, CurveMatchesPublishedValues) {
   }
 }
 
-
 // ---------------------------------------------------------------- dispatch, atomic writes
 
 TEST(ImageFiles, ExtensionsAreCaseInsensitive) {
@@ -64,7 +63,8 @@ TEST(ImageFiles, UnknownExtensionAndMissingFileAreErrors) {
   ScratchDir dir;
   const std::string tiff = dir.write("image.tiff", "II*\0");
   expect_read_error(tiff, ".tiff");
-  expect_image_error([&] { write_image(dir.file("out.jpg"), pattern(2, 2)); }, dir.file("out.jpg"), ".jpg");
+  expect_image_error([&] { write_image(dir.file("out.jpg"), pattern(2, 2)); }, dir.file("out.jpg"),
+                     ".jpg");
   expect_image_error([&] { write_image(dir.file("noext"), pattern(2, 2)); }, dir.file("noext"));
   for (const std::string name : {"missing.exr", "missing.pfm", "missing.png", "missing.hdr"})
     expect_read_error(dir.file(name));
@@ -103,7 +103,8 @@ TEST(ImageFiles, InconsistentImagesAreRefusedOnWrite) {
   bad.height = 4;
   bad.rgb.resize(10);
   EXPECT_THROW(write_image(dir.file("bad.exr"), bad), std::invalid_argument);
-  EXPECT_THROW(write_image(dir.file("bad.png"), pattern(2, 2), ImageWriteOptions{12}), std::invalid_argument);
+  EXPECT_THROW(write_image(dir.file("bad.png"), pattern(2, 2), ImageWriteOptions{12}),
+               std::invalid_argument);
   EXPECT_THROW(make_image(0, 3), std::invalid_argument);
   EXPECT_THROW(make_image(1 << 15, 1 << 14), std::invalid_argument);  // 2^29 pixels
   EXPECT_TRUE(listing(dir.path()).empty());

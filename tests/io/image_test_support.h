@@ -32,7 +32,8 @@ inline Image pattern(int w, int h, float lo = 0.0f, float hi = 1.0f) {
 }
 
 // `f` throws an ImageError whose message is one line, names `path` and contains `needle`.
-inline void expect_image_error(const std::function<void()>& f, const std::string& path, const std::string& needle = "") {
+inline void expect_image_error(const std::function<void()>& f, const std::string& path,
+                               const std::string& needle = "") {
   try {
     f();
     ADD_FAILURE() << "no ImageError for " << path;
@@ -53,7 +54,8 @@ inline void expect_read_error(const std::string& path, const std::string& needle
 // Only the files we put there: no temporary left behind.
 inline std::vector<std::string> listing(const fs::path& folder) {
   std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(folder)) names.push_back(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(folder))
+    names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -61,10 +63,12 @@ inline std::vector<std::string> listing(const fs::path& folder) {
 // A PNG chunk with its CRC.
 inline std::string png_chunk(const std::string& type, const std::string& data) {
   auto be32 = [](std::uint32_t v) {
-    return std::string{char(v >> 24), char((v >> 16) & 0xff), char((v >> 8) & 0xff), char(v & 0xff)};
+    return std::string{char(v >> 24), char((v >> 16) & 0xff), char((v >> 8) & 0xff),
+                       char(v & 0xff)};
   };
   const std::string body = type + data;
-  const auto crc = static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()), body.size()));
+  const auto crc = static_cast<std::uint32_t>(
+      crc32(0, reinterpret_cast<const Bytef*>(body.data()), body.size()));
   return be32(static_cast<std::uint32_t>(data.size())) + body + be32(crc);
 }
 

@@ -11,8 +11,8 @@
 #include <fstream>
 
 #include "io/pbrt/parser.h"
-#include "render/scene_builder.h"
 #include "io_test_util.h"
+#include "render/scene_builder.h"
 
 namespace ruleta::io {
 namespace {
@@ -55,14 +55,16 @@ TEST(Malformed, EveryCaseGivesItsLocatedMessage) {
         ADD_FAILURE() << path << ": no error";
       } catch (const ParseError& e) {
         const std::string what = e.what();
-        EXPECT_EQ(what.rfind(where + ": ", 0), 0u) << path << "\n  got:  " << what << "\n  want: " << where;
-        EXPECT_NE(what.find(text), std::string::npos) << path << "\n  got: " << what << "\n  want text: " << text;
+        EXPECT_EQ(what.rfind(where + ": ", 0), 0u)
+            << path << "\n  got:  " << what << "\n  want: " << where;
+        EXPECT_NE(what.find(text), std::string::npos)
+            << path << "\n  got: " << what << "\n  want text: " << text;
         EXPECT_EQ(what.find('\n'), std::string::npos);
       }
     } else {
       EXPECT_NO_THROW(load_like_a_builder(path, w.sink())) << path;
-      EXPECT_TRUE(w.contains(where + ": warning: " + text)) << path << ": warnings: "
-                                                           << (w.lines.empty() ? "none" : w.lines[0]);
+      EXPECT_TRUE(w.contains(where + ": warning: " + text))
+          << path << ": warnings: " << (w.lines.empty() ? "none" : w.lines[0]);
     }
   }
   EXPECT_GE(cases, 12u);

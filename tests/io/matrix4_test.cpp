@@ -7,7 +7,8 @@
 namespace ruleta::io {
 namespace {
 
-void expect_near(const std::array<double, 3>& a, const std::array<double, 3>& b, double tol = 1e-12) {
+void expect_near(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                 double tol = 1e-12) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], b[i], tol) << "component " << i;
 }
 
@@ -40,8 +41,8 @@ TEST(Matrix4, RotateIsRightHanded) {
 }
 
 TEST(Matrix4, InverseAndDeterminant) {
-  const Matrix4 m = Matrix4::translate(1, -2, 3) * Matrix4::rotate(40, 1, 1, 0) *
-                    Matrix4::scale(2, -3, 0.5);
+  const Matrix4 m =
+      Matrix4::translate(1, -2, 3) * Matrix4::rotate(40, 1, 1, 0) * Matrix4::scale(2, -3, 0.5);
   EXPECT_NEAR(m.determinant(), -3.0, 1e-12);
   EXPECT_TRUE(m.swaps_handedness());
   const auto inv = m.inverse();
@@ -67,7 +68,8 @@ TEST(Matrix4, LookAtFollowsPbrt) {
   const std::array<double, 3> right_raw{1 * dir[2] - 0 * dir[1], 0 * dir[0] - 0 * dir[2],
                                         0 * dir[1] - 1 * dir[0]};
   const double rl = std::hypot(right_raw[0], right_raw[1], right_raw[2]);
-  expect_near(wfc.apply_vector({1, 0, 0}), {right_raw[0] / rl, right_raw[1] / rl, right_raw[2] / rl});
+  expect_near(wfc.apply_vector({1, 0, 0}),
+              {right_raw[0] / rl, right_raw[1] / rl, right_raw[2] / rl});
   expect_near(wfc.apply_vector({0, 0, 1}), dir);
   EXPECT_GT(wfc.apply_vector({0, 1, 0})[1], 0.0);  // camera up has a positive world-y part
   EXPECT_THROW(Matrix4::look_at({0, 0, 0}, {0, 1, 0}, {0, 1, 0}), std::invalid_argument);

@@ -10,9 +10,8 @@ namespace {
 
 // The parameters of the first shape of a small world.
 ParamSet shape_params(const std::string& params, testing::Warnings* w = nullptr) {
-  SceneDescription s =
-      parse_pbrt_string("WorldBegin\nShape \"test\"\n" + params + "\n", "p.pbrt", "",
-                        w ? w->sink() : WarningSink{});
+  SceneDescription s = parse_pbrt_string("WorldBegin\nShape \"test\"\n" + params + "\n", "p.pbrt",
+                                         "", w ? w->sink() : WarningSink{});
   return s.shapes.at(0).params;
 }
 
@@ -63,9 +62,20 @@ TEST(ParamSet, DefaultsWhenAbsent) {
 
 TEST(ParamSet, TypeMismatchIsALocatedError) {
   ParamSet p = shape_params("  \"integer fov\" 45 \"float two\" [1 2] \"rgb L\" [1 1 1 2 2 2]");
-  EXPECT_EQ(error_of([&] { p.get_float("fov", 1); }).rfind("p.pbrt:3:3: parameter 'fov' is declared integer but must be float", 0), 0u);
-  EXPECT_EQ(error_of([&] { p.get_float("two", 1); }).rfind("p.pbrt:3:20: parameter 'two' (float) needs exactly one value, found 2 values", 0), 0u);
-  EXPECT_EQ(error_of([&] { p.get_rgb("L"); }).rfind("p.pbrt:3:38: parameter 'L' (rgb) needs one rgb triple (r g b), found 6 values", 0), 0u);
+  EXPECT_EQ(error_of([&] {
+              p.get_float("fov", 1);
+            }).rfind("p.pbrt:3:3: parameter 'fov' is declared integer but must be float", 0),
+            0u);
+  EXPECT_EQ(
+      error_of([&] {
+        p.get_float("two", 1);
+      }).rfind("p.pbrt:3:20: parameter 'two' (float) needs exactly one value, found 2 values", 0),
+      0u);
+  EXPECT_EQ(
+      error_of([&] {
+        p.get_rgb("L");
+      }).rfind("p.pbrt:3:38: parameter 'L' (rgb) needs one rgb triple (r g b), found 6 values", 0),
+      0u);
   EXPECT_EQ(p.get_int("fov", 0), 45);
 }
 
@@ -76,17 +86,27 @@ TEST(ParamSet, ValueErrorsAtParseTime) {
   EXPECT_EQ(err("\"float x\" \"abc\"").rfind("p.pbrt:3:11: parameter 'x' (float) expects", 0), 0u)
       << err("\"float x\" \"abc\"");
   EXPECT_EQ(err("\"integer n\" 1.5").rfind("p.pbrt:3:13: expected an integer", 0), 0u);
-  EXPECT_EQ(err("\"integer n\" 99999999999").rfind("p.pbrt:3:13: integer '99999999999' does not fit", 0), 0u);
-  EXPECT_EQ(err("\"bool b\" 1").rfind("p.pbrt:3:10: parameter 'b' (bool) expects true or false", 0), 0u);
+  EXPECT_EQ(
+      err("\"integer n\" 99999999999").rfind("p.pbrt:3:13: integer '99999999999' does not fit", 0),
+      0u);
+  EXPECT_EQ(err("\"bool b\" 1").rfind("p.pbrt:3:10: parameter 'b' (bool) expects true or false", 0),
+            0u);
   EXPECT_EQ(err("\"bool b\" \"yes\"").rfind("p.pbrt:3:10:", 0), 0u);
-  EXPECT_EQ(err("\"string s\" abc").rfind("p.pbrt:3:12: parameter 's' (string) expects a quoted string", 0), 0u);
-  EXPECT_EQ(err("\"point3 P\" [1 2]").rfind("p.pbrt:3:1: parameter 'P' (point3) needs values in triples", 0), 0u);
+  EXPECT_EQ(err("\"string s\" abc")
+                .rfind("p.pbrt:3:12: parameter 's' (string) expects a quoted string", 0),
+            0u);
+  EXPECT_EQ(err("\"point3 P\" [1 2]")
+                .rfind("p.pbrt:3:1: parameter 'P' (point3) needs values in triples", 0),
+            0u);
   EXPECT_EQ(err("\"rgb L\" [1 2]").rfind("p.pbrt:3:1: parameter 'L' (rgb) needs 3 values", 0), 0u);
   EXPECT_EQ(err("\"float x\" 1e999").rfind("p.pbrt:3:11: number out of range", 0), 0u);
   EXPECT_EQ(err("\"float x\" nan").rfind("p.pbrt:3:11: expected a number", 0), 0u);
   EXPECT_EQ(err("\"matrix m\" 1").rfind("p.pbrt:3:1: unknown parameter type 'matrix'", 0), 0u);
-  EXPECT_EQ(err("\"radius\" 1").rfind("p.pbrt:3:1: parameter declaration \"radius\" must be \"type name\"", 0), 0u);
-  EXPECT_EQ(err("\"float r\" 1 \"float r\" 2").rfind("p.pbrt:3:13: parameter 'r' is given twice", 0), 0u);
+  EXPECT_EQ(err("\"radius\" 1")
+                .rfind("p.pbrt:3:1: parameter declaration \"radius\" must be \"type name\"", 0),
+            0u);
+  EXPECT_EQ(
+      err("\"float r\" 1 \"float r\" 2").rfind("p.pbrt:3:13: parameter 'r' is given twice", 0), 0u);
 }
 
 TEST(ParamSet, ReportsEveryUnusedParameterOnce) {
@@ -119,10 +139,12 @@ TEST(ParamSet, FilenamesResolveAgainstTheSearchDirectory) {
   testing::ScratchDir dir;
   dir.write("models/a.ply", "x");
   dir.write("sub/models/b.ply", "x");
-  dir.write("sub/part.pbrt", "Shape \"plymesh\" \"string filename\" \"models/b.ply\"\n"
-                             "Shape \"plymesh\" \"string filename\" \"models/a.ply\"\n");
-  dir.write("main.pbrt", "WorldBegin\nShape \"plymesh\" \"string filename\" \"models/a.ply\"\n"
-                         "Include \"sub/part.pbrt\"\n");
+  dir.write("sub/part.pbrt",
+            "Shape \"plymesh\" \"string filename\" \"models/b.ply\"\n"
+            "Shape \"plymesh\" \"string filename\" \"models/a.ply\"\n");
+  dir.write("main.pbrt",
+            "WorldBegin\nShape \"plymesh\" \"string filename\" \"models/a.ply\"\n"
+            "Include \"sub/part.pbrt\"\n");
   SceneDescription s = parse_pbrt_file(dir.file("main.pbrt"));
   ASSERT_EQ(s.shapes.size(), 3u);
   EXPECT_EQ(s.shapes[0].params.get_filename("filename"), dir.file("models/a.ply"));

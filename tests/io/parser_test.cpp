@@ -52,7 +52,8 @@ TEST(Parser, TransformListsColumnsAndReplacesTheCtm) {
       "Shape \"sphere\"\n");
   expect_near(s.camera.camera_from_world, Matrix4::translate(4, 5, 6));
   expect_near(s.camera.world_from_camera, Matrix4::translate(-4, -5, -6));
-  expect_near(s.shapes.at(0).object_to_world, Matrix4::translate(1, 2, 3) * Matrix4::scale(2, 2, 2));
+  expect_near(s.shapes.at(0).object_to_world,
+              Matrix4::translate(1, 2, 3) * Matrix4::scale(2, 2, 2));
 }
 
 TEST(Parser, ConcatTransformAndFriendsPostMultiply) {
@@ -76,7 +77,8 @@ TEST(Parser, ConcatTransformAndFriendsPostMultiply) {
 }
 
 TEST(Parser, LookAtGivesCameraFromWorld) {
-  SceneDescription s = parse("LookAt 0 0 -5  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" 30\nWorldBegin\n");
+  SceneDescription s =
+      parse("LookAt 0 0 -5  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" 30\nWorldBegin\n");
   // The eye maps to the camera origin, the look point to +z.
   const auto e = s.camera.camera_from_world.apply_point({0, 0, -5});
   const auto l = s.camera.camera_from_world.apply_point({0, 0, 0});
@@ -86,7 +88,9 @@ TEST(Parser, LookAtGivesCameraFromWorld) {
   const auto r = s.camera.world_from_camera.apply_vector({1, 0, 0});
   EXPECT_NEAR(r[0], 1, 1e-12);
   EXPECT_DOUBLE_EQ(s.camera.params.get_float("fov", 90), 30);
-  EXPECT_EQ(error_of("LookAt 0 0 0  0 1 0  0 1 0\n").rfind("s.pbrt:1:1: LookAt: the up vector is parallel", 0), 0u);
+  EXPECT_EQ(error_of("LookAt 0 0 0  0 1 0  0 1 0\n")
+                .rfind("s.pbrt:1:1: LookAt: the up vector is parallel", 0),
+            0u);
 }
 
 TEST(Parser, AttributeBlocksRestoreTheGraphicsState) {
@@ -138,17 +142,21 @@ TEST(Parser, NamedMaterialsResolveAtTheEnd) {
   EXPECT_EQ(s.materials.at(s.shapes[0].material).name, "later");
   EXPECT_EQ(s.materials.at(s.shapes[0].material).type, "conductor");
   EXPECT_EQ(s.materials.at(s.shapes[1].material).name, "red");
-  EXPECT_EQ(*s.materials.at(s.shapes[1].material).params.get_rgb("reflectance"), (Double3{.8, 0, 0}));
+  EXPECT_EQ(*s.materials.at(s.shapes[1].material).params.get_rgb("reflectance"),
+            (Double3{.8, 0, 0}));
   EXPECT_EQ(s.materials.at(s.shapes[2].material).name, "");
   EXPECT_EQ(s.materials.at(s.shapes[2].material).type, "dielectric");
   EXPECT_EQ(s.named_materials.size(), 2u);
   EXPECT_EQ(error_of("WorldBegin\nNamedMaterial \"nope\"\nShape \"sphere\"\n")
-                .rfind("s.pbrt:2:1: named material 'nope' is not defined", 0), 0u);
+                .rfind("s.pbrt:2:1: named material 'nope' is not defined", 0),
+            0u);
   EXPECT_EQ(error_of("WorldBegin\nMakeNamedMaterial \"a\" \"string type\" \"diffuse\"\n"
                      "MakeNamedMaterial \"a\" \"string type\" \"diffuse\"\n")
-                .rfind("s.pbrt:3:1: named material 'a' redefined (first at s.pbrt:2:1)", 0), 0u);
+                .rfind("s.pbrt:3:1: named material 'a' redefined (first at s.pbrt:2:1)", 0),
+            0u);
   EXPECT_EQ(error_of("WorldBegin\nMakeNamedMaterial \"a\" \"rgb reflectance\" [1 1 1]\n")
-                .rfind("s.pbrt:2:1: named material 'a' has no \"string type\"", 0), 0u);
+                .rfind("s.pbrt:2:1: named material 'a' has no \"string type\"", 0),
+            0u);
 }
 
 TEST(Parser, CoordinateSystemsAndTheCameraSystem) {
@@ -185,10 +193,12 @@ TEST(Parser, AttributeDefaultsMergeWithoutBeingUnused) {
 
 TEST(Parser, IncludeIsTextualAndRelativeToTheSceneFolder) {
   testing::ScratchDir dir;
-  dir.write("parts/mats.pbrt", "MakeNamedMaterial \"m\" \"string type\" \"diffuse\"\n"
-                               "Translate 0 5 0\n");
-  dir.write("main.pbrt", "WorldBegin\nInclude \"parts/mats.pbrt\"\nNamedMaterial \"m\"\n"
-                         "Shape \"sphere\"\n");
+  dir.write("parts/mats.pbrt",
+            "MakeNamedMaterial \"m\" \"string type\" \"diffuse\"\n"
+            "Translate 0 5 0\n");
+  dir.write("main.pbrt",
+            "WorldBegin\nInclude \"parts/mats.pbrt\"\nNamedMaterial \"m\"\n"
+            "Shape \"sphere\"\n");
   SceneDescription s = parse_pbrt_file(dir.file("main.pbrt"));
   ASSERT_EQ(s.shapes.size(), 1u);
   EXPECT_EQ(s.materials.at(s.shapes[0].material).name, "m");
@@ -233,20 +243,33 @@ TEST(Parser, ObjectInstancesAreFlattenedWithComposedTransforms) {
               Matrix4::translate(0, 10, 0) * Matrix4::scale(2, 2, 2) * Matrix4::translate(2, 0, 0));
   // Copies share their values.
   EXPECT_EQ(s.shapes[2].params.params().size(), 0u);
-  EXPECT_EQ(error_of("WorldBegin\nObjectInstance \"x\"\n").rfind("s.pbrt:2:1: object 'x' is not defined", 0), 0u);
-  EXPECT_EQ(error_of("WorldBegin\nObjectBegin \"a\"\nObjectBegin \"b\"\n").rfind("s.pbrt:3:1: ObjectBegin inside", 0), 0u);
+  EXPECT_EQ(error_of("WorldBegin\nObjectInstance \"x\"\n")
+                .rfind("s.pbrt:2:1: object 'x' is not defined", 0),
+            0u);
+  EXPECT_EQ(error_of("WorldBegin\nObjectBegin \"a\"\nObjectBegin \"b\"\n")
+                .rfind("s.pbrt:3:1: ObjectBegin inside", 0),
+            0u);
   EXPECT_EQ(error_of("WorldBegin\nObjectEnd\n").rfind("s.pbrt:2:1: ObjectEnd without", 0), 0u);
-  EXPECT_EQ(error_of("WorldBegin\nObjectBegin \"a\"\n").rfind("s.pbrt:2:1: ObjectBegin without a matching ObjectEnd", 0), 0u);
-  EXPECT_EQ(error_of("WorldBegin\nObjectBegin \"a\"\nAttributeBegin\nObjectEnd\n").rfind("s.pbrt:4:1: ObjectEnd while the AttributeBegin at s.pbrt:3:1", 0), 0u);
+  EXPECT_EQ(error_of("WorldBegin\nObjectBegin \"a\"\n")
+                .rfind("s.pbrt:2:1: ObjectBegin without a matching ObjectEnd", 0),
+            0u);
+  EXPECT_EQ(error_of("WorldBegin\nObjectBegin \"a\"\nAttributeBegin\nObjectEnd\n")
+                .rfind("s.pbrt:4:1: ObjectEnd while the AttributeBegin at s.pbrt:3:1", 0),
+            0u);
   testing::Warnings w2;
-  SceneDescription l = parse("WorldBegin\nAreaLightSource \"diffuse\"\nObjectBegin \"a\"\nShape \"sphere\"\nObjectEnd\nObjectInstance \"a\"\n", &w2);
+  SceneDescription l = parse(
+      "WorldBegin\nAreaLightSource \"diffuse\"\nObjectBegin \"a\"\nShape "
+      "\"sphere\"\nObjectEnd\nObjectInstance \"a\"\n",
+      &w2);
   EXPECT_EQ(l.shapes.at(0).area_light, -1);
-  EXPECT_TRUE(w2.contains("s.pbrt:4:1: warning: area lights are not supported with object instancing"));
+  EXPECT_TRUE(
+      w2.contains("s.pbrt:4:1: warning: area lights are not supported with object instancing"));
 }
 
 TEST(Parser, LightsCarryTheirTransform) {
-  SceneDescription s = parse("WorldBegin\nTranslate 1 2 3\nLightSource \"point\" \"rgb I\" [1 1 1]\n"
-                             "LightSource \"infinite\" \"rgb L\" [.5 .5 .5]\n");
+  SceneDescription s = parse(
+      "WorldBegin\nTranslate 1 2 3\nLightSource \"point\" \"rgb I\" [1 1 1]\n"
+      "LightSource \"infinite\" \"rgb L\" [.5 .5 .5]\n");
   ASSERT_EQ(s.lights.size(), 2u);
   expect_near(s.lights[0].light_to_world, Matrix4::translate(1, 2, 3));
   EXPECT_EQ(s.lights[1].type, "infinite");
@@ -254,13 +277,16 @@ TEST(Parser, LightsCarryTheirTransform) {
 }
 
 TEST(Parser, TexturesAreStored) {
-  SceneDescription s = parse("WorldBegin\nTexture \"c\" \"spectrum\" \"checkerboard\" \"float uscale\" 4\n"
-                             "Material \"diffuse\" \"texture reflectance\" \"c\"\n");
+  SceneDescription s = parse(
+      "WorldBegin\nTexture \"c\" \"spectrum\" \"checkerboard\" \"float uscale\" 4\n"
+      "Material \"diffuse\" \"texture reflectance\" \"c\"\n");
   ASSERT_EQ(s.textures.size(), 1u);
   ASSERT_NE(s.find_texture("c", "spectrum"), nullptr);
   EXPECT_EQ(s.find_texture("c", "float"), nullptr);
   EXPECT_EQ(s.textures[0].type, "checkerboard");
-  EXPECT_EQ(error_of("WorldBegin\nTexture \"c\" \"color\" \"imagemap\"\n").rfind("s.pbrt:2:1: texture 'c': value type 'color'", 0), 0u);
+  EXPECT_EQ(error_of("WorldBegin\nTexture \"c\" \"color\" \"imagemap\"\n")
+                .rfind("s.pbrt:2:1: texture 'c': value type 'color'", 0),
+            0u);
 }
 
 TEST(Parser, WarnsAndGoesOn) {
@@ -285,30 +311,47 @@ TEST(Parser, WarnsAndGoesOn) {
 // An unknown directive is an error, as in pbrt-v4, with the closest directive name when it is
 // one typo away.
 TEST(Parser, UnknownDirectivesAreErrorsWithASuggestion) {
-  EXPECT_EQ(error_of("WorldBegin\nShpe \"sphere\"\n"), "s.pbrt:2:1: unknown directive 'Shpe' (did you mean 'Shape'?)");
+  EXPECT_EQ(error_of("WorldBegin\nShpe \"sphere\"\n"),
+            "s.pbrt:2:1: unknown directive 'Shpe' (did you mean 'Shape'?)");
   EXPECT_EQ(error_of("LookAt 0 0 1 0 0 0 0 1 0\nCamrea \"perspective\"\nWorldBegin\n"),
             "s.pbrt:2:1: unknown directive 'Camrea' (did you mean 'Camera'?)");
-  EXPECT_EQ(error_of("Frobnicate \"x\" [ 1 ]\nWorldBegin\n"), "s.pbrt:1:1: unknown directive 'Frobnicate'");
-  EXPECT_EQ(error_of("ColorSpace \"srbg\"\nWorldBegin\n").rfind("s.pbrt:1:1: unknown color space 'srbg' (did you mean 'srgb'?)", 0), 0u);
+  EXPECT_EQ(error_of("Frobnicate \"x\" [ 1 ]\nWorldBegin\n"),
+            "s.pbrt:1:1: unknown directive 'Frobnicate'");
+  EXPECT_EQ(error_of("ColorSpace \"srbg\"\nWorldBegin\n")
+                .rfind("s.pbrt:1:1: unknown color space 'srbg' (did you mean 'srgb'?)", 0),
+            0u);
 }
 
 TEST(Parser, ActiveTransformKeepsTheStartTransform) {
   testing::Warnings w;
-  SceneDescription s = parse("WorldBegin\nActiveTransform EndTime\nTranslate 1 0 0\n"
-                             "ActiveTransform All\nShape \"sphere\"\n", &w);
+  SceneDescription s = parse(
+      "WorldBegin\nActiveTransform EndTime\nTranslate 1 0 0\n"
+      "ActiveTransform All\nShape \"sphere\"\n",
+      &w);
   expect_near(s.shapes.at(0).object_to_world, Matrix4::identity());
   EXPECT_TRUE(w.contains("s.pbrt:2:1: warning: ActiveTransform EndTime"));
   EXPECT_TRUE(w.contains("s.pbrt:5:1: warning: animated transforms are not supported"));
 }
 
 TEST(Parser, BlockRules) {
-  EXPECT_EQ(error_of("Shape \"sphere\"\n").rfind("s.pbrt:1:1: 'Shape' is scene description and must come after WorldBegin", 0), 0u);
+  EXPECT_EQ(
+      error_of("Shape \"sphere\"\n")
+          .rfind("s.pbrt:1:1: 'Shape' is scene description and must come after WorldBegin", 0),
+      0u);
   EXPECT_EQ(error_of("AttributeBegin\n").rfind("s.pbrt:1:1: 'AttributeBegin' is scene", 0), 0u);
-  EXPECT_EQ(error_of("WorldBegin\n  Film \"rgb\"\n").rfind("s.pbrt:2:3: options cannot be set inside the world block", 0), 0u);
+  EXPECT_EQ(error_of("WorldBegin\n  Film \"rgb\"\n")
+                .rfind("s.pbrt:2:3: options cannot be set inside the world block", 0),
+            0u);
   EXPECT_EQ(error_of("WorldBegin\nWorldBegin\n").rfind("s.pbrt:2:1: options cannot", 0), 0u);
-  EXPECT_EQ(error_of("Camera \"perspective\"\n").rfind("s.pbrt:2:1: end of file before WorldBegin", 0), 0u);
-  EXPECT_EQ(error_of("WorldBegin\nAttributeBegin\nAttributeBegin\nAttributeEnd\n").rfind("s.pbrt:2:1: AttributeBegin without a matching AttributeEnd", 0), 0u);
-  EXPECT_EQ(error_of("Scale 0 0 0\nCamera \"perspective\"\nWorldBegin\n").rfind("s.pbrt:2:1: the camera transform", 0), 0u);
+  EXPECT_EQ(
+      error_of("Camera \"perspective\"\n").rfind("s.pbrt:2:1: end of file before WorldBegin", 0),
+      0u);
+  EXPECT_EQ(error_of("WorldBegin\nAttributeBegin\nAttributeBegin\nAttributeEnd\n")
+                .rfind("s.pbrt:2:1: AttributeBegin without a matching AttributeEnd", 0),
+            0u);
+  EXPECT_EQ(error_of("Scale 0 0 0\nCamera \"perspective\"\nWorldBegin\n")
+                .rfind("s.pbrt:2:1: the camera transform", 0),
+            0u);
 }
 
 TEST(Parser, IncludeCyclesAndDepthAreCaught) {
@@ -318,11 +361,13 @@ TEST(Parser, IncludeCyclesAndDepthAreCaught) {
     parse_pbrt_file(dir.file("self.pbrt"));
     FAIL();
   } catch (const ParseError& e) {
-    EXPECT_EQ(std::string(e.what()), dir.file("self.pbrt") + ":2:1: include cycle: 'self.pbrt' is already being read");
+    EXPECT_EQ(std::string(e.what()),
+              dir.file("self.pbrt") + ":2:1: include cycle: 'self.pbrt' is already being read");
   }
   // A chain longer than the depth limit (distinct files, no cycle).
   for (int i = 0; i < 70; ++i)
-    dir.write("c" + std::to_string(i) + ".pbrt", "Include \"c" + std::to_string(i + 1) + ".pbrt\"\n");
+    dir.write("c" + std::to_string(i) + ".pbrt",
+              "Include \"c" + std::to_string(i + 1) + ".pbrt\"\n");
   dir.write("c70.pbrt", "WorldBegin\n");
   EXPECT_THROW(parse_pbrt_file(dir.file("c0.pbrt")), ParseError);
   EXPECT_NO_THROW(parse_pbrt_file(dir.file("c20.pbrt")));
@@ -333,7 +378,10 @@ TEST(Parser, UnreadableMainFile) {
     parse_pbrt_file("/nonexistent/dir/scene.pbrt");
     FAIL();
   } catch (const ParseError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent/dir/scene.pbrt:1:1: cannot read scene file", 0), 0u) << e.what();
+    EXPECT_EQ(
+        std::string(e.what()).rfind("/nonexistent/dir/scene.pbrt:1:1: cannot read scene file", 0),
+        0u)
+        << e.what();
   }
   testing::ScratchDir dir;
   EXPECT_THROW(parse_pbrt_file(dir.path().string()), ParseError);  // a directory

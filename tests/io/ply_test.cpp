@@ -30,7 +30,8 @@ std::string binary_quad(bool little) {
   s += " 1.0\ncomment made by a test\n"
        "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
        "property double confidence\n"
-       "property float nx\nproperty float ny\nproperty float nz\nproperty float s\nproperty float t\n"
+       "property float nx\nproperty float ny\nproperty float nz\nproperty float s\nproperty float "
+       "t\n"
        "element junk 2\nproperty list uchar int stuff\nproperty short k\n"
        "element face 2\nproperty uint8 flags\nproperty list uint8 int vertex_indices\n"
        "end_header\n";
@@ -107,22 +108,27 @@ TEST(Ply, TruncationNamesTheFileAndWhatWasExpected) {
   const std::string e = error_of(full.substr(0, full.size() - 2));
   // (the list length, 1 byte, then 3 ints: 13 bytes, of which 11 are there)
   EXPECT_EQ(e, "m.ply: byte " + std::to_string(full.size() - 13) +
-                   ": file is truncated: the list length of property 'vertex_indices' of face 1 (of 2) declares 3 "
+                   ": file is truncated: the list length of property 'vertex_indices' of face 1 "
+                   "(of 2) declares 3 "
                    "entries, but only 10 bytes remain");
   // Every cut point fails cleanly (or, at the very end, succeeds).
-  for (std::size_t n = 0; n < full.size(); ++n) EXPECT_THROW(parse_ply(full.substr(0, n), "m.ply"), PlyError) << n;
+  for (std::size_t n = 0; n < full.size(); ++n)
+    EXPECT_THROW(parse_ply(full.substr(0, n), "m.ply"), PlyError) << n;
   // A count the file cannot hold is reported before anything is allocated.
-  std::string huge = "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\n"
-                     "property float x\nproperty float y\nproperty float z\n"
-                     "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
-  EXPECT_EQ(error_of(huge).rfind("m.ply: file is truncated: element 'vertex' declares 4000000000", 0), 0u)
+  std::string huge =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\n"
+      "property float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  EXPECT_EQ(
+      error_of(huge).rfind("m.ply: file is truncated: element 'vertex' declares 4000000000", 0), 0u)
       << error_of(huge);
 }
 
 TEST(Ply, IndicesAreBoundsChecked) {
-  const std::string s = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                        "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
-                        "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n";
+  const std::string s =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+      "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n";
   EXPECT_EQ(error_of(s), "m.ply:13:7: face 0: vertex index 3 out of range (3 vertices)");
   std::string neg = s;
   neg.replace(neg.find("3 0 1 3"), 7, "3 0 -1 2");
@@ -132,8 +138,11 @@ TEST(Ply, IndicesAreBoundsChecked) {
 // An ASCII mesh of 3 vertices whose face line is `face` (line 11 of the file).
 std::string ascii_triangle(const std::string& face, const std::string& count_type = "uchar") {
   return "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-         "property float z\nelement face 1\nproperty list " + count_type + " int vertex_indices\n"
-         "end_header\n0 0 0\n1 0 0\n0 1 0\n" + face + "\n";
+         "property float z\nelement face 1\nproperty list " +
+         count_type +
+         " int vertex_indices\n"
+         "end_header\n0 0 0\n1 0 0\n0 1 0\n" +
+         face + "\n";
 }
 
 // Every list count and index is a checked integer of its declared type: a count of 1e30, inf,
@@ -153,27 +162,45 @@ TEST(Ply, ListCountsAndIndicesAreCheckedIntegers) {
   };
   for (const char* count : {"1e30", "inf", "-inf", "nan", "-1", "2.5", "256", "1e3"}) {
     const std::string e = error_warning(ascii_triangle(std::string(count) + " 0 1 2"));
-    EXPECT_EQ(e.rfind("m.ply:13:1: the list length of property 'vertex_indices' of face 0 (of 1) must be an "
-                      "integer in [0, 255] (uchar), found '" + std::string(count) + "'", 0), 0u) << e;
+    EXPECT_EQ(
+        e.rfind(
+            "m.ply:13:1: the list length of property 'vertex_indices' of face 0 (of 1) must be an "
+            "integer in [0, 255] (uchar), found '" +
+                std::string(count) + "'",
+            0),
+        0u)
+        << e;
     EXPECT_TRUE(warnings.empty()) << count;
   }
   for (const char* index : {"1e30", "inf", "nan", "0.5", "-1", "3", "4294967296"}) {
     const std::string e = error_warning(ascii_triangle(std::string("3 0 1 ") + index));
     EXPECT_EQ(e.rfind("m.ply:13:7: ", 0), 0u) << e;
-    EXPECT_TRUE(e.find("vertex index") != std::string::npos || e.find("'vertex_indices'") != std::string::npos) << e;
+    EXPECT_TRUE(e.find("vertex index") != std::string::npos ||
+                e.find("'vertex_indices'") != std::string::npos)
+        << e;
   }
   // A count larger than the data that follows: the file ends early, at its location.
   const std::string big = error_warning(ascii_triangle("200 0 1 2", "uint"));
-  EXPECT_EQ(big.rfind("m.ply:13:1: file is truncated: the list length of property 'vertex_indices' of face 0 "
-                      "(of 1) declares 200 entries, but only 7 bytes remain", 0), 0u) << big;
+  EXPECT_EQ(
+      big.rfind(
+          "m.ply:13:1: file is truncated: the list length of property 'vertex_indices' of face 0 "
+          "(of 1) declares 200 entries, but only 7 bytes remain",
+          0),
+      0u)
+      << big;
   const std::string huge = error_warning(ascii_triangle("4000000000 0 1 2", "uint"));
-  EXPECT_NE(huge.find("declares 4000000000 entries, but only 7 bytes remain"), std::string::npos) << huge;
+  EXPECT_NE(huge.find("declares 4000000000 entries, but only 7 bytes remain"), std::string::npos)
+      << huge;
   // Every integer-typed value, not only counts, is within its type.
   std::string flags = ascii_triangle("3 0 1 2");
   flags.replace(flags.find("element face 1\n"), 15, "element face 1\nproperty uchar flags\n");
   flags.replace(flags.find("3 0 1 2"), 7, "300 3 0 1 2");
-  EXPECT_EQ(error_warning(flags).rfind("m.ply:14:1: property 'flags' of face 0 (of 1) must be an integer in "
-                                       "[0, 255] (uchar), found '300'", 0), 0u) << error_warning(flags);
+  EXPECT_EQ(error_warning(flags).rfind(
+                "m.ply:14:1: property 'flags' of face 0 (of 1) must be an integer in "
+                "[0, 255] (uchar), found '300'",
+                0),
+            0u)
+      << error_warning(flags);
   // A valid file still reads, and a short final line is truncation at the end of the file.
   EXPECT_EQ(error_warning(ascii_triangle("3 0 1 2")), "(no error)");
   EXPECT_EQ(error_warning(ascii_triangle("3 0 1")).rfind("m.ply:14:1: file is truncated", 0), 0u)
@@ -183,21 +210,25 @@ TEST(Ply, ListCountsAndIndicesAreCheckedIntegers) {
 // Binary files: a negative count of a signed type, an index beyond the vertices and a count
 // beyond the data are errors at their byte offset.
 TEST(Ply, BinaryCountsAreCheckedAtTheirOffset) {
-  const std::string header = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
-                             "property float y\nproperty float z\nelement face 1\n"
-                             "property list int int vertex_indices\nend_header\n";
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\n"
+      "property list int int vertex_indices\nend_header\n";
   std::string data = header;
   for (int i = 0; i < 9; ++i) put<float>(data, static_cast<float>(i % 2), true);
   const std::size_t face_at = data.size();
   std::string negative = data;
   put<std::int32_t>(negative, -3, true);
-  EXPECT_EQ(error_of(negative), "m.ply: byte " + std::to_string(face_at) +
-                                    ": the list length of property 'vertex_indices' of face 0 (of 1) must be "
-                                    "an integer in [0, 2147483647] (int32), found -3");
+  EXPECT_EQ(error_of(negative),
+            "m.ply: byte " + std::to_string(face_at) +
+                ": the list length of property 'vertex_indices' of face 0 (of 1) must be "
+                "an integer in [0, 2147483647] (int32), found -3");
   std::string long_list = data;
   put<std::int32_t>(long_list, 1000000, true);
   for (int i = 0; i < 3; ++i) put<std::int32_t>(long_list, i, true);
-  EXPECT_EQ(error_of(long_list).rfind("m.ply: byte " + std::to_string(face_at) + ": file is truncated", 0), 0u)
+  EXPECT_EQ(error_of(long_list).rfind(
+                "m.ply: byte " + std::to_string(face_at) + ": file is truncated", 0),
+            0u)
       << error_of(long_list);
 }
 
@@ -206,7 +237,8 @@ TEST(Ply, BinaryCountsAreCheckedAtTheirOffset) {
 TEST(Ply, ElementsWithoutPropertiesCostNothing) {
   const testing::Deadline deadline(30);
   std::string s = ascii_triangle("3 0 1 2");
-  s.replace(s.find("element vertex 3\n"), 17, "element nothing 11111111111111111111\nelement vertex 3\n");
+  s.replace(s.find("element vertex 3\n"), 17,
+            "element nothing 11111111111111111111\nelement vertex 3\n");
   const TriangleMesh m = parse_ply(s, "m.ply");
   EXPECT_EQ(m.indices.size(), 3u);
 }
@@ -229,16 +261,21 @@ TEST(Ply, HeaderErrors) {
 TEST(Ply, PlymeshShapesLoadThroughTheSceneFolder) {
   testing::ScratchDir dir;
   dir.write("models/q.ply", binary_quad(false));
-  dir.write("s.pbrt", "WorldBegin\nShape \"plymesh\" \"string filename\" \"models/q.ply\"\n"
-                      "Shape \"plymesh\" \"string filename\" \"models/none.ply\"\n");
+  dir.write("s.pbrt",
+            "WorldBegin\nShape \"plymesh\" \"string filename\" \"models/q.ply\"\n"
+            "Shape \"plymesh\" \"string filename\" \"models/none.ply\"\n");
   SceneDescription s = parse_pbrt_file(dir.file("s.pbrt"));
   expect_quad(shape_triangle_mesh(s.shapes.at(0)));
   try {
     shape_triangle_mesh(s.shapes.at(1));
     FAIL();
   } catch (const ParseError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(dir.file("s.pbrt") + ":3:1: " + dir.file("models/none.ply") +
-                                              ": cannot open: No such file or directory", 0), 0u) << e.what();
+    EXPECT_EQ(
+        std::string(e.what()).rfind(dir.file("s.pbrt") + ":3:1: " + dir.file("models/none.ply") +
+                                        ": cannot open: No such file or directory",
+                                    0),
+        0u)
+        << e.what();
   }
 }
 
@@ -248,7 +285,8 @@ TEST(Ply, InlineTriangleMeshesAreValidated) {
       "Shape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0]\n"
       "Shape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0 1 1 0] \"integer indices\" [0 1 4]\n"
       "Shape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0 1 1 0]\n"
-      "Shape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0] \"normal N\" [0 0 1] \"point2 uv\" [0 0 1 0 0 1]\n",
+      "Shape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0] \"normal N\" [0 0 1] \"point2 uv\" "
+      "[0 0 1 0 0 1]\n",
       "t.pbrt", "");
   TriangleMesh a = shape_triangle_mesh(s.shapes[0]);
   EXPECT_EQ(a.indices, (std::vector<std::uint32_t>{0, 1, 2}));
@@ -256,7 +294,8 @@ TEST(Ply, InlineTriangleMeshesAreValidated) {
     shape_triangle_mesh(s.shapes[1]);
     FAIL();
   } catch (const ParseError& e) {
-    EXPECT_EQ(std::string(e.what()), "t.pbrt:3:59: parameter 'indices': index 4 out of range (4 vertices)");
+    EXPECT_EQ(std::string(e.what()),
+              "t.pbrt:3:59: parameter 'indices': index 4 out of range (4 vertices)");
   }
   EXPECT_THROW(shape_triangle_mesh(s.shapes[2]), ParseError);
   testing::Warnings w;

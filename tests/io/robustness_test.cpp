@@ -48,7 +48,8 @@ TEST(Robustness, EveryTokenPrefixOfTheCornellBox) {
     int depth = 0;
     for (Token k = t.next(); k.kind != TokenKind::End; k = t.next()) {
       const std::size_t at = line_start[k.loc.line - 1] + k.loc.column - 1;
-      const bool directive = k.kind == TokenKind::Word && std::isupper(static_cast<unsigned char>(k.text[0]));
+      const bool directive =
+          k.kind == TokenKind::Word && std::isupper(static_cast<unsigned char>(k.text[0]));
       cuts.push_back({at, directive && world && depth == 0});
       cuts.push_back({at + 1, false});
       if (k.is_word("WorldBegin")) world = true;
@@ -107,8 +108,10 @@ TEST(Robustness, PathologicalInputs) {
 
 TEST(Robustness, PlyCorruption) {
   const std::string good =
-      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float "
+      "z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 "
+      "0 1 2\n";
   EXPECT_NO_THROW(parse_ply(good, "g.ply"));
   for (std::size_t i = 0; i < good.size(); ++i)
     for (char r : {'9', '-', ' ', '\n', 'z', '\xff'}) {
@@ -116,8 +119,7 @@ TEST(Robustness, PlyCorruption) {
       s[i] = r;
       try {
         parse_ply(s, "g.ply");
-      } catch (const PlyError&) {
-      }
+      } catch (const PlyError&) {}
     }
 }
 

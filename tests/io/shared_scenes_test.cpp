@@ -16,7 +16,7 @@ std::string shared_scene(const std::string& name) {
   return std::string(RULETA_SHARED_SCENES) + "/" + name + "/scene-v4.pbrt";
 }
 
-#define REQUIRE_SHARED_SCENE(path)                                                     \
+#define REQUIRE_SHARED_SCENE(path) \
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "no shared scenes at " << (path)
 
 void expect_matrix(const Matrix4& m, const double (&pbrt_list)[16]) {
@@ -29,8 +29,10 @@ void expect_matrix(const Matrix4& m, const double (&pbrt_list)[16]) {
 std::size_t load_all_meshes(const SceneDescription& s, testing::Warnings& w) {
   std::size_t triangles = 0;
   for (const auto& shape : s.shapes) {
-    if (is_mesh_shape(shape.type)) triangles += shape_triangle_mesh(shape, w.sink()).triangle_count();
-    else (void)shape.params.get_float("radius", 1.0);
+    if (is_mesh_shape(shape.type))
+      triangles += shape_triangle_mesh(shape, w.sink()).triangle_count();
+    else
+      (void)shape.params.get_float("radius", 1.0);
     shape.params.report_unused(w.sink(), "shape '" + shape.type + "'");
   }
   return triangles;
@@ -55,7 +57,8 @@ TEST(SharedScenes, CornellBox) {
   EXPECT_EQ(s.sampler.params.get_int("pixelsamples", 16), 64);
   EXPECT_EQ(s.filter.type, "triangle");
   EXPECT_DOUBLE_EQ(s.filter.params.get_float("xradius", 2), 1.0);
-  expect_matrix(s.camera.camera_from_world, {1, -0., -0., -0., -0., 1, -0., -0., -0., -0., -1, -0., -0., -1, 6.8, 1});
+  expect_matrix(s.camera.camera_from_world,
+                {1, -0., -0., -0., -0., 1, -0., -0., -0., -0., -1, -0., -0., -1, 6.8, 1});
   EXPECT_NEAR(s.camera.camera_from_world.determinant(), -1.0, 1e-12);
   // The eye sits at world (0, 1, 6.8).
   const auto eye = s.camera.world_from_camera.apply_point({0, 0, 0});
@@ -85,8 +88,8 @@ TEST(SharedScenes, VeachMis) {
   EXPECT_EQ(s.film.params.get_int("yresolution", 0), 720);
   EXPECT_NEAR(s.camera.params.get_float("fov", 90), 20.114292, 1e-12);
   EXPECT_EQ(s.integrator.params.get_int("maxdepth", 5), 3);
-  expect_matrix(s.camera.camera_from_world,
-                {4.37113e-8, -0., -1, -0., -0., 1, -0., -0., -1, -0., -4.37113e-8, -0., -0., -3.5, 28.2792, 1});
+  expect_matrix(s.camera.camera_from_world, {4.37113e-8, -0., -1, -0., -0., 1, -0., -0., -1, -0.,
+                                             -4.37113e-8, -0., -0., -3.5, 28.2792, 1});
   int spheres = 0;
   for (const auto& sh : s.shapes) {
     if (sh.type != "sphere") continue;
@@ -122,8 +125,8 @@ TEST(SharedScenes, VeachBidirWithBinaryPly) {
   EXPECT_DOUBLE_EQ(s.camera.params.get_float("fov", 90), 35);
   EXPECT_EQ(s.film.params.get_int("xresolution", 0), 1024);
   expect_matrix(s.camera.camera_from_world,
-                {0.00502469, -0.00467005, -0.999977, -0., -0., 0.999989, -0.00467011, -0., -0.999987,
-                 -0.0000233837, -0.00500703, -0., -0.0699916, -3.9759, 16.2341, 1});
+                {0.00502469, -0.00467005, -0.999977, -0., -0., 0.999989, -0.00467011, -0.,
+                 -0.999987, -0.0000233837, -0.00500703, -0., -0.0699916, -3.9759, 16.2341, 1});
   EXPECT_EQ(s.materials.at(s.named_materials.at("Glass")).type, "dielectric");
   EXPECT_EQ(s.materials.at(s.shapes[0].material).name, "Lamp");
   // Triangle counts from the PLY headers (quads split in two).

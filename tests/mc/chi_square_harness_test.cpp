@@ -122,7 +122,8 @@ TEST(ChiSquareHarness, RejectsWrongDiscreteFrequencies) {
   EXPECT_LT(r.p_value, 1e-30) << r.report();
   // A pmf that does not sum to 1.
   const auto s = chi_square_discrete_test(
-      4, [&](double u) { return t.sample(u).index; }, [&](std::size_t i) { return t.pmf(i) * 0.999; });
+      4, [&](double u) { return t.sample(u).index; },
+      [&](std::size_t i) { return t.pmf(i) * 0.999; });
   EXPECT_TRUE(has_failure_containing(s, "integrates to")) << s.report();
 }
 
@@ -136,19 +137,20 @@ TEST(ChiSquareHarness, DiscretePartIsCountedSeparately) {
   ChiSquareOptions with_delta;
   with_delta.discrete_part = true;
   with_delta.subtests = 2;
-  const auto ok = chi_square_test(IntervalDomain(0.0, 1.0, 20), sample, [](double) { return 0.7; },
-                                  with_delta);
+  const auto ok = chi_square_test(
+      IntervalDomain(0.0, 1.0, 20), sample, [](double) { return 0.7; }, with_delta);
   EXPECT_TRUE(ok.passed()) << ok.report();
   EXPECT_TRUE(ok.residual_cell);
   EXPECT_NEAR(ok.observed.back() / 1e6, 0.3, 0.003);
   // The same sampler with a pdf that claims a delta mass of 0.25 instead of 0.3.
   with_delta.seed = 2;
-  const auto wrong = chi_square_test(IntervalDomain(0.0, 1.0, 20), sample,
-                                     [](double) { return 0.75; }, with_delta);
+  const auto wrong = chi_square_test(
+      IntervalDomain(0.0, 1.0, 20), sample, [](double) { return 0.75; }, with_delta);
   EXPECT_FALSE(wrong.passed());
   EXPECT_LT(wrong.p_value, 1e-30) << wrong.report();
   // Without discrete_part, nullopt samples and a pdf integrating to 0.7 are failures.
-  const auto strict = chi_square_test(IntervalDomain(0.0, 1.0, 20), sample, [](double) { return 0.7; });
+  const auto strict =
+      chi_square_test(IntervalDomain(0.0, 1.0, 20), sample, [](double) { return 0.7; });
   EXPECT_FALSE(strict.passed());
   EXPECT_TRUE(has_failure_containing(strict, "returned no point"));
   EXPECT_TRUE(has_failure_containing(strict, "integrates to"));
@@ -157,15 +159,16 @@ TEST(ChiSquareHarness, DiscretePartIsCountedSeparately) {
 TEST(ChiSquareHarness, QuadratureIsAccurateOnSmoothAndDiscontinuousPdfs) {
   // p(x) = 2x on [0,1]: cell masses x₁² − x₀² exactly.
   test::ChiSquareResult r;
-  test::integrate_cells(IntervalDomain(0.0, 1.0, 10), [](double x) { return 2.0 * x; }, r);
+  test::integrate_cells(
+      IntervalDomain(0.0, 1.0, 10), [](double x) { return 2.0 * x; }, r);
   for (std::size_t i = 0; i < 10; ++i) {
     const double x0 = 0.1 * static_cast<double>(i), x1 = 0.1 * static_cast<double>(i + 1);
     EXPECT_NEAR(r.expected[i], x1 * x1 - x0 * x0, 1e-13);
   }
   // The indicator of the unit disk over π on a square grid that the circle cuts.
   test::ChiSquareResult d;
-  test::integrate_cells(SquareDomain({-1, -1}, {1, 1}, 10, 10),
-                        [](Vec2 p) { return uniform_disk_pdf_area(p); }, d);
+  test::integrate_cells(
+      SquareDomain({-1, -1}, {1, 1}, 10, 10), [](Vec2 p) { return uniform_disk_pdf_area(p); }, d);
   EXPECT_NEAR(d.pdf_integral, 1.0, 1e-7);
   // A cell entirely outside the disk integrates to exactly 0.
   EXPECT_EQ(d.expected[0], 0.0);

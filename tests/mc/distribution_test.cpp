@@ -34,7 +34,8 @@ ChiSquareOptions subtests(double m, std::uint64_t seed = 1) {
 // 37 values with zero runs, a spike and a slow trend: f_i = 1 + sin(i)² except zeros.
 std::vector<double> lumpy(std::size_t n = 37) {
   std::vector<double> f(n);
-  for (std::size_t i = 0; i < n; ++i) f[i] = 1.0 + std::sin(static_cast<double>(i)) * std::sin(static_cast<double>(i));
+  for (std::size_t i = 0; i < n; ++i)
+    f[i] = 1.0 + std::sin(static_cast<double>(i)) * std::sin(static_cast<double>(i));
   f[0] = 0.0;
   f[5] = f[6] = f[7] = 0.0;
   f[n - 1] = 0.0;
@@ -65,7 +66,8 @@ TEST(Distribution1D, RejectsInvalidInput) {
 // and two buckets; u random, at every CDF value and one ulp either side of it, and at the
 // guide cells' edges k/n.
 TEST(Distribution1D, GuidedSearchFindsTheFullSearchsBucket) {
-  std::vector<std::vector<double>> tables = {{1.0}, {0.0, 1.0}, {3.0, 0.0, 0.0, 1.0, 0.0, 2.0, 0.0}};
+  std::vector<std::vector<double>> tables = {
+      {1.0}, {0.0, 1.0}, {3.0, 0.0, 0.0, 1.0, 0.0, 2.0, 0.0}};
   std::vector<double> spike(1000, 1e-9);
   spike[400] = 1.0;
   tables.push_back(spike);
@@ -78,7 +80,8 @@ TEST(Distribution1D, GuidedSearchFindsTheFullSearchsBucket) {
     const auto cdf = d.cdf();
     const std::size_t n = d.size();
     auto expected = [&](double u) {
-      const auto j = static_cast<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin()) - 1;
+      const auto j =
+          static_cast<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin()) - 1;
       return std::min(j, n - 1);
     };
     std::vector<double> us;
@@ -86,7 +89,8 @@ TEST(Distribution1D, GuidedSearchFindsTheFullSearchsBucket) {
     for (double c : cdf)
       for (double u : {std::nextafter(c, 0.0), c, std::nextafter(c, 1.0)}) us.push_back(u);
     for (std::size_t k = 0; k <= n; ++k)
-      for (double u : {std::nextafter(double(k) / double(n), 0.0), double(k) / double(n)}) us.push_back(u);
+      for (double u : {std::nextafter(double(k) / double(n), 0.0), double(k) / double(n)})
+        us.push_back(u);
     for (double u : us) {
       if (!(u >= 0.0 && u < 1.0)) continue;
       ASSERT_EQ(d.sample_discrete(u).index, expected(u)) << "n = " << n << ", u = " << u;
@@ -131,7 +135,8 @@ TEST(Distribution1D, ContinuousChiSquare) {
   // Cells aligned with the buckets, and misaligned cells (the pdf jumps inside them).
   for (std::size_t cells : {37u, 50u}) {
     SCOPED_TRACE(cells);
-    const auto r = chi_square_test(IntervalDomain(-2.0, 5.0, cells), sample, pdf, subtests(2, cells));
+    const auto r =
+        chi_square_test(IntervalDomain(-2.0, 5.0, cells), sample, pdf, subtests(2, cells));
     EXPECT_TRUE(r.passed()) << r.report();
     EXPECT_NEAR(r.pdf_integral, 1.0, 1e-6);
   }
@@ -144,7 +149,7 @@ TEST(Distribution1D, SamplesAreConsistentAndInvertible) {
   for (int k = 0; k < 100000; ++k) {
     const double u = rng.uniform53();
     const ContinuousSample s = d.sample_continuous(u);
-    ASSERT_GT(f[s.index], 0.0);                 // empty buckets are never drawn
+    ASSERT_GT(f[s.index], 0.0);  // empty buckets are never drawn
     ASSERT_EQ(d.bucket(s.x), s.index);
     ASSERT_GE(s.x, -2.0);
     ASSERT_LT(s.x, 5.0);
@@ -217,8 +222,8 @@ TEST(AliasTable, FrequenciesMatchPmf) {
   }
   EXPECT_NEAR(sum, 1.0, 1e-14);
   const auto freq = chi_square_discrete_test(
-      t.size(), [&](double u) { return t.sample(u).index; }, [&](std::size_t i) { return t.pmf(i); },
-      subtests(2, 1));
+      t.size(), [&](double u) { return t.sample(u).index; },
+      [&](std::size_t i) { return t.pmf(i); }, subtests(2, 1));
   EXPECT_TRUE(freq.passed()) << freq.report();
   const auto remap = chi_square_test(
       IntervalDomain(0.0, 1.0, 50), [&](Vec2 u) { return t.sample(u.x).u_remapped; },
@@ -231,7 +236,11 @@ TEST(AliasTable, FrequenciesMatchPmf) {
     ASSERT_EQ(s.pmf, t.pmf(s.index));
   }
   for (int k = 0; k < 100000; ++k) {  // pick() is sample() without the remapped fraction
-    const double u = k < 4 ? (k == 0 ? 0.0 : k == 1 ? one_minus_epsilon : k == 2 ? 0.5 : 1e-300) : rng.uniform();
+    const double u = k < 4 ? (k == 0   ? 0.0
+                              : k == 1 ? one_minus_epsilon
+                              : k == 2 ? 0.5
+                                       : 1e-300)
+                           : rng.uniform();
     const AliasSample s = t.sample(u);
     const AliasTable::Pick p = t.pick(u);
     ASSERT_EQ(p.index, s.index) << u;
@@ -253,7 +262,8 @@ std::vector<double> grid_values(std::size_t nu = 7, std::size_t nv = 5) {
   std::vector<double> f(nu * nv);
   for (std::size_t iv = 0; iv < nv; ++iv)
     for (std::size_t iu = 0; iu < nu; ++iu)
-      f[iv * nu + iu] = (iv == 2 || (iu + iv) % 4 == 0) ? 0.0 : 1.0 + static_cast<double>((iu * 3 + iv * 5) % 7);
+      f[iv * nu + iu] =
+          (iv == 2 || (iu + iv) % 4 == 0) ? 0.0 : 1.0 + static_cast<double>((iu * 3 + iv * 5) % 7);
   return f;
 }
 
@@ -289,9 +299,11 @@ TEST(Distribution2D, ChiSquare) {
   auto sample = [&](Vec2 u) { return d.sample(u).x; };
   auto pdf = [&](Vec2 x) { return d.pdf(x); };
   // Aligned cells (two per grid cell each way) and misaligned ones.
-  const auto a = chi_square_test(SquareDomain({-1.0, 0.5}, {2.0, 1.5}, 14, 10), sample, pdf, subtests(2, 1));
+  const auto a =
+      chi_square_test(SquareDomain({-1.0, 0.5}, {2.0, 1.5}, 14, 10), sample, pdf, subtests(2, 1));
   EXPECT_TRUE(a.passed()) << a.report();
-  const auto b = chi_square_test(SquareDomain({-1.0, 0.5}, {2.0, 1.5}, 9, 13), sample, pdf, subtests(2, 2));
+  const auto b =
+      chi_square_test(SquareDomain({-1.0, 0.5}, {2.0, 1.5}, 9, 13), sample, pdf, subtests(2, 2));
   EXPECT_TRUE(b.passed()) << b.report();
 }
 

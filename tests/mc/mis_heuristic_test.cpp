@@ -19,10 +19,12 @@ namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 std::vector<Heuristic> all_heuristics() {
-  return {average(), maximum(), balance(), power(2.0), power(3.5), cutoff(0.1), cutoff(0.0), cutoff(1.0)};
+  return {average(),  maximum(),   balance(),   power(2.0),
+          power(3.5), cutoff(0.1), cutoff(0.0), cutoff(1.0)};
 }
 
-double weight_sum(const Heuristic& h, const std::vector<double>& q, const std::vector<double>& share) {
+double weight_sum(const Heuristic& h, const std::vector<double>& q,
+                  const std::vector<double>& share) {
   double s = 0.0;
   for (std::size_t i = 0; i < q.size(); ++i) {
     const double w = h.weight(i, q, share);
@@ -38,7 +40,8 @@ TEST(MisHeuristic, WeightsSumToOneOverWideRanges) {
   for (int trial = 0; trial < 2000; ++trial) {
     const std::size_t k = 2 + trial % 4;
     std::vector<double> q(k), share(k, 1.0 / static_cast<double>(k));
-    for (double& v : q) v = rng.uniform() < 0.2 ? 0.0 : std::pow(10.0, -300.0 + 600.0 * rng.uniform53());
+    for (double& v : q)
+      v = rng.uniform() < 0.2 ? 0.0 : std::pow(10.0, -300.0 + 600.0 * rng.uniform53());
     bool any = false;
     for (double v : q) any = any || v > 0.0;
     for (const auto& h : all_heuristics()) {
@@ -66,7 +69,8 @@ TEST(MisHeuristic, MatchTheirFormulas) {
   const std::vector<double> tie = {2.0, 5.0, 5.0};
   EXPECT_EQ(maximum().weight(1, tie, share), 1.0);
   EXPECT_EQ(maximum().weight(2, tie, share), 0.0);
-  // Large β and large densities do not overflow: (q/q_max)^β; nor does a sum near the largest double.
+  // Large β and large densities do not overflow: (q/q_max)^β; nor does a sum near the largest
+  // double.
   const std::vector<double> big = {1e300, 5e299};
   EXPECT_NEAR(power(8.0).weight(0, big, share), 256.0 / 257.0, 1e-15);
   const std::vector<double> huge = {1.5e308, 1.5e308, 0.0};
@@ -91,7 +95,8 @@ TEST(MisHeuristic, InfiniteDensitiesShareTheWeight) {
 }
 
 TEST(MisHeuristic, TwoTechniqueFormsAgreeWithTheGeneralOne) {
-  const std::vector<double> values = {0.0, 1e-300, 1e-160, 0.3, 1.0, 7.5, 1e160, 1e300, 1.5e308, inf};
+  const std::vector<double> values = {0.0, 1e-300, 1e-160, 0.3,     1.0,
+                                      7.5, 1e160,  1e300,  1.5e308, inf};
   const std::vector<double> share = {0.5, 0.5};
   for (double f : values)
     for (double g : values) {
@@ -99,11 +104,14 @@ TEST(MisHeuristic, TwoTechniqueFormsAgreeWithTheGeneralOne) {
       EXPECT_EQ(balance_heuristic(1.0, f, 1.0, g), balance().weight(0, q, share)) << f << " " << g;
       for (double beta : {2.0, 3.0}) {
         const double general = power(beta).weight(0, q, share);
-        EXPECT_NEAR(power_heuristic(beta, 1.0, f, 1.0, g), general, 1e-15) << f << " " << g << " beta " << beta;
+        EXPECT_NEAR(power_heuristic(beta, 1.0, f, 1.0, g), general, 1e-15)
+            << f << " " << g << " beta " << beta;
       }
       if (f > 0.0 || g > 0.0) {
-        EXPECT_NEAR(balance_heuristic(1.0, f, 1.0, g) + balance_heuristic(1.0, g, 1.0, f), 1.0, 1e-15);
-        EXPECT_NEAR(power_heuristic(2.0, 1.0, f, 1.0, g) + power_heuristic(2.0, 1.0, g, 1.0, f), 1.0, 1e-15);
+        EXPECT_NEAR(balance_heuristic(1.0, f, 1.0, g) + balance_heuristic(1.0, g, 1.0, f), 1.0,
+                    1e-15);
+        EXPECT_NEAR(power_heuristic(2.0, 1.0, f, 1.0, g) + power_heuristic(2.0, 1.0, g, 1.0, f),
+                    1.0, 1e-15);
       }
     }
 }

@@ -18,13 +18,16 @@ namespace {
 
 constexpr std::size_t kSamples = 100000;
 
-std::vector<double> draw(std::uint64_t seed, double (*inverse_cdf)(double, double), double parameter) {
+std::vector<double> draw(std::uint64_t seed, double (*inverse_cdf)(double, double),
+                         double parameter) {
   RandomStream rng(seed, 0);
   std::vector<double> v(kSamples);
   for (double& x : v) x = inverse_cdf(rng.uniform53(), parameter);
   return v;
 }
-double pareto(double u, double alpha) { return std::pow(1.0 - u, -1.0 / alpha); }  // P(X > x) = x^−α
+double pareto(double u, double alpha) {
+  return std::pow(1.0 - u, -1.0 / alpha);
+}  // P(X > x) = x^−α
 double exponential(double u, double) { return -std::log1p(-u); }
 double uniform(double u, double) { return u; }
 
@@ -36,7 +39,8 @@ TEST(ParetoTail, RecoversTheShapeOfParetoSamples) {
   for (double alpha : {1.0, 1.25, 2.0, 4.0}) {
     const double k = 1.0 / alpha;
     for (std::uint64_t seed = 1; seed <= 3; ++seed)
-      EXPECT_NEAR(pareto_tail_shape_of(draw(seed, pareto, alpha)), k, tolerance(k)) << "alpha " << alpha << " seed " << seed;
+      EXPECT_NEAR(pareto_tail_shape_of(draw(seed, pareto, alpha)), k, tolerance(k))
+          << "alpha " << alpha << " seed " << seed;
   }
 }
 
@@ -60,7 +64,8 @@ TEST(ParetoTail, LargestMagnitudesDoNotDependOnTheMergeOrder) {
   const std::size_t capacity = pareto_tail_count(v.size()) + 1;
   auto sorted = v;
   std::sort(sorted.begin(), sorted.end());
-  const std::vector<double> reference(sorted.end() - static_cast<std::ptrdiff_t>(capacity), sorted.end());
+  const std::vector<double> reference(sorted.end() - static_cast<std::ptrdiff_t>(capacity),
+                                      sorted.end());
   std::vector<LargestMagnitudes> chunks;
   for (std::size_t b = 0; b < v.size(); b += 1000) {
     LargestMagnitudes c(capacity);

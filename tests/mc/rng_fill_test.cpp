@@ -13,9 +13,11 @@ namespace {
 // starting points: the same numbers, and afterwards the same stream state.
 TEST(RandomStream, FillMatchesOneAtATime) {
   for (std::uint64_t address : {0ull, 1ull, 977ull})
-    for (std::size_t n : {0u, 1u, 7u, 8u, 9u, 15u, 16u, 17u, 23u, 24u, 31u, 32u, 40u, 64u, 255u, 256u, 1001u}) {
+    for (std::size_t n :
+         {0u, 1u, 7u, 8u, 9u, 15u, 16u, 17u, 23u, 24u, 31u, 32u, 40u, 64u, 255u, 256u, 1001u}) {
       RandomStream a(31, address), b(31, address);
-      for (int skip = 0; skip < static_cast<int>(address % 5); ++skip) (void)a.next_u32(), (void)b.next_u32();
+      for (int skip = 0; skip < static_cast<int>(address % 5); ++skip)
+        (void)a.next_u32(), (void)b.next_u32();
       std::vector<std::uint32_t> got(n), want(n);
       a.fill_u32(got);
       for (auto& w : want) w = b.next_u32();

@@ -44,16 +44,20 @@ TEST(RandomStream, NeighbouringStreamsUncorrelated) {
   for (std::uint64_t s = 0; s < 4; ++s) {
     double sx = 0, sy = 0, sxy = 0, sxx = 0, syy = 0;
     for (int i = 0; i < n; ++i) {
-      RandomStream a(123, 2 * static_cast<std::uint64_t>(i) + s), b(123, 2 * static_cast<std::uint64_t>(i) + s + 1);
+      RandomStream a(123, 2 * static_cast<std::uint64_t>(i) + s),
+          b(123, 2 * static_cast<std::uint64_t>(i) + s + 1);
       const double x = a.uniform(), y = b.uniform();
-      sx += x; sy += y; sxy += x * y; sxx += x * x; syy += y * y;
+      sx += x;
+      sy += y;
+      sxy += x * y;
+      sxx += x * x;
+      syy += y * y;
     }
     const double cov = sxy / n - sx / n * sy / n;
     const double r = cov / std::sqrt((sxx / n - sx / n * sx / n) * (syy / n - sy / n * sy / n));
     EXPECT_LT(std::abs(r), 5.0 / std::sqrt(static_cast<double>(n)));
   }
 }
-
 
 // bounded(b) is uniform on [0, b): a chi-square test of 2·10⁵ draws per bound, on the values
 // themselves for small b, and on v mod 3 for b = 3·2³⁰, where multiply-without-rejection

@@ -35,7 +35,8 @@ TEST(NormalDistribution, QuantileInvertsCdfFromFarTailToCentre) {
     const double x = normal_quantile(p);
     EXPECT_LT(relative_error(normal_cdf(x), p), 1e-15 + 8.0 * 2.2e-16 * x * x) << p;
     if (p > 1e-15) {  // otherwise 1 − p rounds to 1
-      EXPECT_NEAR(normal_quantile(1.0 - p), -normal_quantile(1.0 - (1.0 - p)), 1e-12 * std::abs(x)) << p;
+      EXPECT_NEAR(normal_quantile(1.0 - p), -normal_quantile(1.0 - (1.0 - p)), 1e-12 * std::abs(x))
+          << p;
     }
   }
   for (double p = 0.01; p < 1.0; p += 0.0137)
@@ -52,7 +53,8 @@ TEST(ChiSquare, ClosedFormsForOneAndTwoDegreesOfFreedom) {
   for (double x : {1e-8, 0.01, 0.5, 1.0, 3.0, 10.0, 50.0, 200.0, 1000.0}) {
     // k = 2: Q = e^{−x/2};  k = 1: Q = erfc(√(x/2)).
     EXPECT_LT(relative_error(chi_square_survival(x, 2.0), std::exp(-0.5 * x)), 1e-13) << x;
-    EXPECT_LT(relative_error(chi_square_survival(x, 1.0), std::erfc(std::sqrt(0.5 * x))), 1e-12) << x;
+    EXPECT_LT(relative_error(chi_square_survival(x, 1.0), std::erfc(std::sqrt(0.5 * x))), 1e-12)
+        << x;
     EXPECT_NEAR(chi_square_cdf(x, 3.0) + chi_square_survival(x, 3.0), 1.0, 1e-15);
   }
   EXPECT_EQ(chi_square_survival(0.0, 4.0), 1.0);
@@ -88,7 +90,8 @@ TEST(ChiSquare, LargeDegreesOfFreedomMatchPoissonSums) {
       // The reference accumulates m rounded increments ln y − ln j, so its own relative error
       // grows like m·ε·(|ln y| + 1); allow twice that on top of 1e−12.
       const double reference_error = 2.0 * m * 2.2e-16 * (std::abs(std::log(0.5 * x)) + 1.0);
-      EXPECT_LT(relative_error(chi_square_survival(x, k), expected), 1e-12 + reference_error) << k << " " << z;
+      EXPECT_LT(relative_error(chi_square_survival(x, k), expected), 1e-12 + reference_error)
+          << k << " " << z;
     }
   }
 }
@@ -96,7 +99,8 @@ TEST(ChiSquare, LargeDegreesOfFreedomMatchPoissonSums) {
 TEST(ChiSquare, RejectsInvalidArguments) {
   EXPECT_THROW(chi_square_survival(1.0, 0.0), std::invalid_argument);
   EXPECT_THROW(chi_square_survival(1.0, -2.0), std::invalid_argument);
-  EXPECT_THROW(chi_square_survival(std::numeric_limits<double>::quiet_NaN(), 2.0), std::invalid_argument);
+  EXPECT_THROW(chi_square_survival(std::numeric_limits<double>::quiet_NaN(), 2.0),
+               std::invalid_argument);
   EXPECT_THROW(regularized_gamma_p(-1.0, 1.0), std::invalid_argument);
 }
 

@@ -14,11 +14,20 @@ namespace ruleta::mc {
 namespace {
 
 TEST(Technique, InverseCdfSamplesItsPdf) {
-  const auto t = InverseCdfTechnique([](double x) { return 2.0 * x; }, [](double u) { return std::sqrt(u); });
+  const auto t =
+      InverseCdfTechnique([](double x) { return 2.0 * x; }, [](double u) { return std::sqrt(u); });
   const auto r = ruleta::test::chi_square_test(
       ruleta::test::IntervalDomain(0.0, 1.0, 40),
-      [&](Vec2 u) { const double us[] = {u.x}; double x[1] = {}; t.sample(us, x); return x[0]; },
-      [&](double x) { const double xs[] = {x}; return t.pdf(xs); });
+      [&](Vec2 u) {
+        const double us[] = {u.x};
+        double x[1] = {};
+        t.sample(us, x);
+        return x[0];
+      },
+      [&](double x) {
+        const double xs[] = {x};
+        return t.pdf(xs);
+      });
   EXPECT_TRUE(r.passed()) << r.report();
 }
 
@@ -26,19 +35,36 @@ TEST(Technique, TabulatedSamplesItsPiecewiseConstantPdf) {
   const TabulatedTechnique t([](double x) { return std::exp(-3.0 * x) + 0.1; }, -1.0, 2.0, 17);
   const auto r = ruleta::test::chi_square_test(
       ruleta::test::IntervalDomain(-1.0, 2.0, 51),
-      [&](Vec2 u) { const double us[] = {u.x}; double x[1] = {}; t.sample(us, x); return x[0]; },
-      [&](double x) { const double xs[] = {x}; return t.pdf(xs); });
+      [&](Vec2 u) {
+        const double us[] = {u.x};
+        double x[1] = {};
+        t.sample(us, x);
+        return x[0];
+      },
+      [&](double x) {
+        const double xs[] = {x};
+        return t.pdf(xs);
+      });
   EXPECT_TRUE(r.passed()) << r.report();
 }
 
 TEST(Technique, ProductSamplesItsPdfInTwoDimensions) {
   using Lin = InverseCdfTechnique<double (*)(double), double (*)(double)>;
-  const ProductTechnique<Lin> t({Lin([](double x) { return 2.0 * x; }, [](double u) { return std::sqrt(u); }),
-                                 Lin([](double) { return 1.0; }, [](double u) { return u; })});
+  const ProductTechnique<Lin> t(
+      {Lin([](double x) { return 2.0 * x; }, [](double u) { return std::sqrt(u); }),
+       Lin([](double) { return 1.0; }, [](double u) { return u; })});
   const auto r = ruleta::test::chi_square_test(
       ruleta::test::SquareDomain({0.0, 0.0}, {1.0, 1.0}, 16, 16),
-      [&](Vec2 u) { const double us[] = {u.x, u.y}; double x[2] = {}; t.sample(us, x); return Vec2{x[0], x[1]}; },
-      [&](Vec2 p) { const double xs[] = {p.x, p.y}; return t.pdf(xs); });
+      [&](Vec2 u) {
+        const double us[] = {u.x, u.y};
+        double x[2] = {};
+        t.sample(us, x);
+        return Vec2{x[0], x[1]};
+      },
+      [&](Vec2 p) {
+        const double xs[] = {p.x, p.y};
+        return t.pdf(xs);
+      });
   EXPECT_TRUE(r.passed()) << r.report();
 }
 

@@ -46,24 +46,45 @@ void expect_close(const char* name, double lo, double hi, V vector_fn, S scalar_
   for (std::size_t i = 0; i < x.size(); ++i) {
     const double want = scalar_fn(x[i]);
     // Near a zero of the function compare absolutely, in ulps of 1 (cos near π/2 etc.).
-    const double e = std::abs(want) < 1e-3 ? std::abs(y[i] - want) / std::numeric_limits<double>::epsilon()
-                                           : ulps(y[i], want);
+    const double e = std::abs(want) < 1e-3
+                         ? std::abs(y[i] - want) / std::numeric_limits<double>::epsilon()
+                         : ulps(y[i], want);
     worst = std::max(worst, e);
   }
   EXPECT_LE(worst, 5.0) << name << " on [" << lo << ", " << hi << "]";
 }
 
 TEST(VectorMath, WithinFiveUlpOfTheScalarFunctions) {
-  expect_close("cos", -100.0, 100.0, [](double x) { return vmath::cos(x); }, [](double x) { return std::cos(x); });
-  expect_close("sin", -100.0, 100.0, [](double x) { return vmath::sin(x); }, [](double x) { return std::sin(x); });
-  expect_close("tan", -1.5, 1.5, [](double x) { return vmath::tan(x); }, [](double x) { return std::tan(x); });
-  expect_close("exp", -700.0, 700.0, [](double x) { return vmath::exp(x); }, [](double x) { return std::exp(x); });
-  expect_close("expm1", -5.0, 5.0, [](double x) { return vmath::expm1(x); }, [](double x) { return std::expm1(x); });
-  expect_close("log", 1e-300, 1e300, [](double x) { return vmath::log(x); }, [](double x) { return std::log(x); });
-  expect_close("log1p", -0.9, 10.0, [](double x) { return vmath::log1p(x); }, [](double x) { return std::log1p(x); });
-  expect_close("atan", -50.0, 50.0, [](double x) { return vmath::atan(x); }, [](double x) { return std::atan(x); });
-  expect_close("erf", -5.0, 5.0, [](double x) { return vmath::erf(x); }, [](double x) { return std::erf(x); });
-  expect_close("tanh", -20.0, 20.0, [](double x) { return vmath::tanh(x); }, [](double x) { return std::tanh(x); });
+  expect_close(
+      "cos", -100.0, 100.0, [](double x) { return vmath::cos(x); },
+      [](double x) { return std::cos(x); });
+  expect_close(
+      "sin", -100.0, 100.0, [](double x) { return vmath::sin(x); },
+      [](double x) { return std::sin(x); });
+  expect_close(
+      "tan", -1.5, 1.5, [](double x) { return vmath::tan(x); },
+      [](double x) { return std::tan(x); });
+  expect_close(
+      "exp", -700.0, 700.0, [](double x) { return vmath::exp(x); },
+      [](double x) { return std::exp(x); });
+  expect_close(
+      "expm1", -5.0, 5.0, [](double x) { return vmath::expm1(x); },
+      [](double x) { return std::expm1(x); });
+  expect_close(
+      "log", 1e-300, 1e300, [](double x) { return vmath::log(x); },
+      [](double x) { return std::log(x); });
+  expect_close(
+      "log1p", -0.9, 10.0, [](double x) { return vmath::log1p(x); },
+      [](double x) { return std::log1p(x); });
+  expect_close(
+      "atan", -50.0, 50.0, [](double x) { return vmath::atan(x); },
+      [](double x) { return std::atan(x); });
+  expect_close(
+      "erf", -5.0, 5.0, [](double x) { return vmath::erf(x); },
+      [](double x) { return std::erf(x); });
+  expect_close(
+      "tanh", -20.0, 20.0, [](double x) { return vmath::tanh(x); },
+      [](double x) { return std::tanh(x); });
 }
 
 TEST(VectorMath, ExactValues) {

@@ -38,8 +38,8 @@ ChiSquareOptions subtests(double m, std::uint64_t seed = 1) {
 }
 
 // Values of u that stress the maps: both ends of [0,1), the centre, tiny values.
-const std::vector<double> edge_values = {0.0, 0x1p-53, 0x1p-32, 1e-300, 0.25, 0.5, 0.75,
-                                         1.0 - 0x1p-32, one_minus_epsilon};
+const std::vector<double> edge_values = {0.0, 0x1p-53, 0x1p-32,       1e-300,           0.25,
+                                         0.5, 0.75,    1.0 - 0x1p-32, one_minus_epsilon};
 
 // Distance on the circle of circumference 1 (for the azimuth coordinate).
 double periodic_distance(double a, double b) {
@@ -62,11 +62,13 @@ TEST(WarpSinCos, MatchesTheLibraryWithinTwoUlp) {
     warp_detail::sincos_quarter(t, s, c);
     // References in long double: 2πv rounded to double alone is off by up to 7e-16 near 2π.
     const long double tl = t;
-    worst_q = std::max({worst_q, double(std::abs(s - std::sin(tl))), double(std::abs(c - std::cos(tl)))});
+    worst_q =
+        std::max({worst_q, double(std::abs(s - std::sin(tl))), double(std::abs(c - std::cos(tl)))});
     const double v = k == 0 ? 0.0 : (k == 1 ? one_minus_epsilon : rng.uniform());
     warp_detail::sincos_turn(v, s, c);
     const long double phi = 2.0L * std::numbers::pi_v<long double> * v;
-    worst_t = std::max({worst_t, double(std::abs(s - std::sin(phi))), double(std::abs(c - std::cos(phi)))});
+    worst_t = std::max(
+        {worst_t, double(std::abs(s - std::sin(phi))), double(std::abs(c - std::cos(phi)))});
   }
   EXPECT_LT(worst_q, 3e-16);
   EXPECT_LT(worst_t, 3e-16);
@@ -162,7 +164,8 @@ TEST_P(WarpCosineHemisphere, EdgeValuesHavePositivePdf) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Maps, WarpCosineHemisphere,
-                         ::testing::Values(CosineMap{"concentric", square_to_cosine_hemisphere, invert_cosine_hemisphere},
+                         ::testing::Values(CosineMap{"concentric", square_to_cosine_hemisphere,
+                                                     invert_cosine_hemisphere},
                                            CosineMap{"polar", square_to_cosine_hemisphere_polar,
                                                      invert_cosine_hemisphere_polar}),
                          [](const auto& info) { return std::string(info.param.name); });
@@ -199,7 +202,8 @@ TEST(WarpUniformHemisphereAndSphere, InversionRoundTrip) {
 TEST(WarpUniformHemisphereAndSphere, EdgeValues) {
   for (double a : edge_values)
     for (double b : edge_values) {
-      for (const Vec3 w : {square_to_uniform_hemisphere({a, b}), square_to_uniform_sphere({a, b})}) {
+      for (const Vec3 w :
+           {square_to_uniform_hemisphere({a, b}), square_to_uniform_sphere({a, b})}) {
         ASSERT_TRUE(std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z));
         EXPECT_NEAR(length(w), 1.0, 1e-15) << a << " " << b;
       }
@@ -216,7 +220,10 @@ TEST(WarpUniformHemisphereAndSphere, EdgeValues) {
 TEST(WarpUniformCone, ChiSquare) {
   // A wide cone on the whole sphere (its rim cuts through cells; nothing may land outside),
   // one wider than a hemisphere, and narrow ones resolved on their own cap.
-  struct Case { double cos_max; SphereDomain domain; };
+  struct Case {
+    double cos_max;
+    SphereDomain domain;
+  };
   const std::vector<Case> cases = {{0.3, SphereDomain(20, 40)},
                                    {-0.5, SphereDomain(20, 40)},
                                    {0.99, SphereDomain(10, 40, 0.99, 1.0)},

@@ -37,7 +37,8 @@ TEST(Accel, AgreesWithBruteForce) {
     }
   }
   std::vector<SphereShape> spheres;
-  for (int i = 0; i < 20; ++i) spheres.push_back({random_point(rng, -1, 1), 0.02 + 0.2 * rng.uniform()});
+  for (int i = 0; i < 20; ++i)
+    spheres.push_back({random_point(rng, -1, 1), 0.02 + 0.2 * rng.uniform()});
   Accel accel;
   const int mesh_id = accel.add_mesh(mesh);
   for (const auto& s : spheres) accel.add_sphere(s);
@@ -141,7 +142,8 @@ TEST_P(OffsetRobustness, FlatQuadNeverReHit) {
   const Vec3 a{1.1 * S, 0.13 * S, 0.2 * S}, b{-0.07 * S, 0.9 * S, 0.31 * S};  // not axis aligned
   TriangleMeshShape quad;
   const Vec3 v[4] = {c - a - b, c + a - b, c + a + b, c - a + b};
-  for (const Vec3& p : v) quad.positions.insert(quad.positions.end(), {float(p.x), float(p.y), float(p.z)});
+  for (const Vec3& p : v)
+    quad.positions.insert(quad.positions.end(), {float(p.x), float(p.y), float(p.z)});
   quad.indices = {0, 1, 2, 0, 2, 3};
   Accel accel;
   accel.add_mesh(quad);
@@ -152,7 +154,8 @@ TEST_P(OffsetRobustness, FlatQuadNeverReHit) {
   for (int k = 0; k < 60000; ++k) {
     // A random point of the quad, found by a ray from above or below.
     const Vec3 target = c + a * (1.8 * rng.uniform() - 0.9) + b * (1.8 * rng.uniform() - 0.9);
-    const Vec3 from = target + n * ((rng.uniform() < 0.5 ? 1.0 : -1.0) * S) + a * (0.5 * rng.uniform());
+    const Vec3 from =
+        target + n * ((rng.uniform() < 0.5 ? 1.0 : -1.0) * S) + a * (0.5 * rng.uniform());
     const auto si = accel.intersect({from, target - from, render::kInfinity});
     if (!si) continue;
     ++origins;
@@ -187,7 +190,8 @@ TEST_P(OffsetRobustness, SphereNeverReHit) {
   for (int k = 0; k < 60000; ++k) {
     const Vec3 dir = mc::square_to_uniform_sphere(u2(rng));
     const bool from_inside = rng.uniform() < 0.5;
-    const Vec3 from = from_inside ? s.center + random_point(rng, -0.3, 0.3) * S : s.center - dir * (3.0 * S);
+    const Vec3 from =
+        from_inside ? s.center + random_point(rng, -0.3, 0.3) * S : s.center - dir * (3.0 * S);
     const auto si = accel.intersect({from, dir, render::kInfinity});
     if (!si) continue;
     const Vec3 outward = normalize(si->p - s.center);
@@ -207,8 +211,10 @@ TEST_P(OffsetRobustness, SphereNeverReHit) {
       } else {
         // Inward: the far side, at chord length 2r√(cos²θ + 2δ/r) from an origin δ = offset
         // below the surface — never a point next to the one it left.
-        const double chord = 2.0 * s.radius * std::sqrt(local.z * local.z + 2.0 * si->offset / s.radius);
-        if (!h || !occ || length(h->p - si->p) < 1000.0 * si->offset || h->t > 2.0 * chord) ++failures;
+        const double chord =
+            2.0 * s.radius * std::sqrt(local.z * local.z + 2.0 * si->offset / s.radius);
+        if (!h || !occ || length(h->p - si->p) < 1000.0 * si->offset || h->t > 2.0 * chord)
+          ++failures;
       }
     }
   }
@@ -238,7 +244,8 @@ TEST_P(OffsetRobustness, ClosedBoxNeverLeaks) {
     // From near the center toward a random direction (or toward an edge), the wall hit.
     Vec3 dir = mc::square_to_uniform_sphere(u2(rng));
     if (near_edge) {
-      const Vec3 edge{rng.uniform() < 0.5 ? lo.x : hi.x, center.y + (hi.y - lo.y) * (rng.uniform() - 0.5),
+      const Vec3 edge{rng.uniform() < 0.5 ? lo.x : hi.x,
+                      center.y + (hi.y - lo.y) * (rng.uniform() - 0.5),
                       rng.uniform() < 0.5 ? lo.z : hi.z};
       dir = normalize(edge + mc::square_to_uniform_sphere(u2(rng)) * (1e-4 * S) - center);
     }
@@ -260,21 +267,25 @@ TEST_P(OffsetRobustness, ClosedBoxNeverLeaks) {
       Vec3 local = mc::square_to_cosine_hemisphere(u2(rng));
       if (j == 2) local = normalize(Vec3{local.x, local.y, 1e-4});
       const auto h = accel.intersect(p1->spawn_ray(f.to_world(local)));
-      if (!h) ++leaks;
-      else if (std::abs(dot(h->p - p1->p, inward)) < 1e-7 * S) ++own_wall;
+      if (!h)
+        ++leaks;
+      else if (std::abs(dot(h->p - p1->p, inward)) < 1e-7 * S)
+        ++own_wall;
     }
     // Shadow ray p1 → p2 (p2 offset toward p1, as a light sample is).
     const Vec3 target = p2->offset_origin(p1->p - p2->p);
     if (accel.occluded(p1->spawn_ray_to(target))) ++blocked;
     // Same wall: a second point on p1's wall.
     const Vec3 along = normalize(cross(inward, Vec3{0.3, 0.5, 0.7}));
-    const auto q = accel.intersect({p1->p + inward * (0.01 * S) + along * (0.05 * S), -inward, render::kInfinity});
+    const auto q = accel.intersect(
+        {p1->p + inward * (0.01 * S) + along * (0.05 * S), -inward, render::kInfinity});
     if (q && std::abs(dot(q->p - p1->p, inward)) < 1e-6 * S) {
       if (accel.occluded(p1->spawn_ray_to(q->offset_origin(p1->p - q->p)))) ++blocked;
     }
     // A point outside the box in front of p1's wall: the segment crosses another wall.
     Vec3 outside = center + mc::square_to_uniform_sphere(u2(rng)) * (2.0 * S);
-    if (dot(outside - p1->p, inward) < 0.0) outside = outside - inward * (2.0 * dot(outside - p1->p, inward));
+    if (dot(outside - p1->p, inward) < 0.0)
+      outside = outside - inward * (2.0 * dot(outside - p1->p, inward));
     if (!accel.occluded(p1->spawn_ray_to(outside))) ++unblocked;
   }
   EXPECT_GT(points, 39000);
@@ -286,7 +297,9 @@ TEST_P(OffsetRobustness, ClosedBoxNeverLeaks) {
 
 INSTANTIATE_TEST_SUITE_P(Scales, OffsetRobustness, ::testing::Values(1e-2, 1.0, 1e4),
                          [](const auto& info) {
-                           return info.param < 0.1 ? std::string("centi") : info.param > 10 ? std::string("tenthousand") : std::string("unit");
+                           return info.param < 0.1  ? std::string("centi")
+                                  : info.param > 10 ? std::string("tenthousand")
+                                                    : std::string("unit");
                          });
 
 }  // namespace

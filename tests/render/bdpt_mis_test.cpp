@@ -21,11 +21,11 @@
 #include <filesystem>
 #include <mutex>
 
+#include "io/image.h"
 #include "render/bidir_scenes.h"
 #include "render/integrators/bdpt_connect.h"
 #include "render/integrators/bdpt_recorder.h"
 #include "render/integrators/camera_connection.h"
-#include "io/image.h"
 #include "render/render_scene_util.h"
 #include "support/param_name.h"
 
@@ -49,7 +49,11 @@ class Collector final : public render::BdptRecorder {
   void record(const render::StrategyRecord& r) override {
     std::lock_guard<std::mutex> lock(m_);
     if (records.size() >= 4000) return;
-    Recorded c{r.s, r.t, r.weight, {r.path.begin(), r.path.end()}, {r.mis->vertices.begin(), r.mis->vertices.end()},
+    Recorded c{r.s,
+               r.t,
+               r.weight,
+               {r.path.begin(), r.path.end()},
+               {r.mis->vertices.begin(), r.mis->vertices.end()},
                *r.mis};
     records.push_back(std::move(c));
   }
@@ -108,18 +112,22 @@ bool ill_conditioned_segment(const PathVertex& a, const PathVertex& b) {
   return false;
 }
 
-bool close(double a, double b, double rel) { return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b)) + 1e-300; }
+bool close(double a, double b, double rel) {
+  return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b)) + 1e-300;
+}
 
 // Scenes lit by an infinite light alone (through the open front of the box): a constant one, or
 // a 2:1 lat-long image with a bright patch (so pdf_dir varies strongly with the direction).
 enum class Sky { none, constant, image };
 
 std::string sky_map_file() {
-  const std::string path = (std::filesystem::path(::testing::TempDir()) / "ruleta_bdpt_sky.pfm").string();
+  const std::string path =
+      (std::filesystem::path(::testing::TempDir()) / "ruleta_bdpt_sky.pfm").string();
   io::Image img = io::make_image(16, 8);
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 16; ++x)
-      for (int c = 0; c < 3; ++c) img.at(x, y, c) = float(0.2 + 0.1 * c + ((x == 11 && y == 4) ? 40.0 : 0.0));
+      for (int c = 0; c < 3; ++c)
+        img.at(x, y, c) = float(0.2 + 0.1 * c + ((x == 11 && y == 4) ? 40.0 : 0.0));
   io::write_image(path, img);
   return path;
 }
@@ -129,9 +137,10 @@ std::string sky_scene(Sky sky, BidirObject object, int w, int h) {
   std::string s = bidir_scene(BidirLight::distant, object, w, h);
   const auto at = s.find("LightSource \"distant\"");
   const auto end = s.find('\n', at);
-  const std::string light = sky == Sky::constant
-                                ? "LightSource \"infinite\" \"rgb L\" [ 0.5 0.6 0.8 ]"
-                                : "LightSource \"infinite\" \"string filename\" [ \"" + sky_map_file() + "\" ]";
+  const std::string light =
+      sky == Sky::constant
+          ? "LightSource \"infinite\" \"rgb L\" [ 0.5 0.6 0.8 ]"
+          : "LightSource \"infinite\" \"string filename\" [ \"" + sky_map_file() + "\" ]";
   return s.replace(at, end - at, light);
 }
 
@@ -182,33 +191,41 @@ TEST_P(BdptMis, WeightsOfEveryPathSumToOne) {
       }
       // Incremental densities = recomputed ones (where they enter a weight).
       for (int i = 0; i < n; ++i) {
-        EXPECT_EQ(used.vertices[i].delta, full.vertices[i].delta) << c.label << " s=" << r.s << " t=" << r.t << " i=" << i;
+        EXPECT_EQ(used.vertices[i].delta, full.vertices[i].delta)
+            << c.label << " s=" << r.s << " t=" << r.t << " i=" << i;
         if (i >= 1 && !ill_conditioned_segment(r.path[i], r.path[i - 1])) {
-          EXPECT_TRUE(close(used.vertices[i].pdf_light, full.vertices[i].pdf_light, kGeometryTolerance))
-              << c.label << " pL s=" << r.s << " t=" << r.t << " i=" << i << ": " << used.vertices[i].pdf_light
-              << " vs " << full.vertices[i].pdf_light;
+          EXPECT_TRUE(
+              close(used.vertices[i].pdf_light, full.vertices[i].pdf_light, kGeometryTolerance))
+              << c.label << " pL s=" << r.s << " t=" << r.t << " i=" << i << ": "
+              << used.vertices[i].pdf_light << " vs " << full.vertices[i].pdf_light;
         }
-        if (i <= n - 2 && !(full.delta_light && i == 0) && !ill_conditioned_segment(r.path[i], r.path[i + 1])) {
-          EXPECT_TRUE(close(used.vertices[i].pdf_camera, full.vertices[i].pdf_camera, kGeometryTolerance))
-              << c.label << " pE s=" << r.s << " t=" << r.t << " i=" << i << ": " << used.vertices[i].pdf_camera
-              << " vs " << full.vertices[i].pdf_camera;
+        if (i <= n - 2 && !(full.delta_light && i == 0) &&
+            !ill_conditioned_segment(r.path[i], r.path[i + 1])) {
+          EXPECT_TRUE(
+              close(used.vertices[i].pdf_camera, full.vertices[i].pdf_camera, kGeometryTolerance))
+              << c.label << " pE s=" << r.s << " t=" << r.t << " i=" << i << ": "
+              << used.vertices[i].pdf_camera << " vs " << full.vertices[i].pdf_camera;
         }
       }
       EXPECT_TRUE(close(used.pdf_origin, full.pdf_origin, 1e-6))
-          << c.label << " pO s=" << r.s << " t=" << r.t << ": " << used.pdf_origin << " vs " << full.pdf_origin;
+          << c.label << " pO s=" << r.s << " t=" << r.t << ": " << used.pdf_origin << " vs "
+          << full.pdf_origin;
       from_infinity += r.s >= 2 && full.light_at_infinity && r.weight > 0.0;
       bool has_unreliable = false;
-      for (int i = 0; i + 1 < n; ++i) has_unreliable = has_unreliable || ill_conditioned_segment(r.path[i], r.path[i + 1]);
+      for (int i = 0; i + 1 < n; ++i)
+        has_unreliable = has_unreliable || ill_conditioned_segment(r.path[i], r.path[i + 1]);
       if (!ill_conditioned_segment(r.path[0], r.path[1])) {
         EXPECT_TRUE(close(used.pdf_nee, full.pdf_nee, kGeometryTolerance))
-          << c.label << " pN s=" << r.s << " t=" << r.t << ": " << used.pdf_nee << " vs " << full.pdf_nee;
+            << c.label << " pN s=" << r.s << " t=" << r.t << ": " << used.pdf_nee << " vs "
+            << full.pdf_nee;
       }
       EXPECT_EQ(used.delta_light, full.delta_light);
       EXPECT_EQ(used.light_at_infinity, full.light_at_infinity);
       // The weight used = the plain-product weight of the full path.
       if (!has_unreliable) {
         EXPECT_TRUE(close(r.weight, direct_weight(full, r.s, beta), 1e-2))
-          << c.label << " s=" << r.s << " t=" << r.t << ": " << r.weight << " vs " << direct_weight(full, r.s, beta);
+            << c.label << " s=" << r.s << " t=" << r.t << ": " << r.weight << " vs "
+            << direct_weight(full, r.s, beta);
       }
       // Sum over every strategy that can make this path.
       double sum = 0.0;
@@ -234,18 +251,19 @@ TEST_P(BdptMis, WeightsOfEveryPathSumToOne) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, BdptMis,
-                         ::testing::Values(MisCase{BidirLight::area, BidirObject::diffuse, "area diffuse"},
-                                           MisCase{BidirLight::point, BidirObject::mirror, "point mirror"},
-                                           MisCase{BidirLight::sphere, BidirObject::glass, "sphere glass"},
-                                           MisCase{BidirLight::area, BidirObject::glossy, "area glossy"},
-                                           MisCase{BidirLight::area_and_infinite, BidirObject::glass, "infinite glass"},
-                                           MisCase{BidirLight::distant, BidirObject::diffuse, "distant diffuse"},
-                                           MisCase{BidirLight::distant, BidirObject::glass, "distant glass"},
-                                           MisCase{BidirLight::area, BidirObject::diffuse, "sky diffuse", Sky::constant},
-                                           MisCase{BidirLight::area, BidirObject::glass, "sky glass", Sky::constant},
-                                           MisCase{BidirLight::area, BidirObject::glossy, "sky map glossy", Sky::image}),
-                         [](const auto& info) { return test::name_part(info.param.label); });
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, BdptMis,
+    ::testing::Values(MisCase{BidirLight::area, BidirObject::diffuse, "area diffuse"},
+                      MisCase{BidirLight::point, BidirObject::mirror, "point mirror"},
+                      MisCase{BidirLight::sphere, BidirObject::glass, "sphere glass"},
+                      MisCase{BidirLight::area, BidirObject::glossy, "area glossy"},
+                      MisCase{BidirLight::area_and_infinite, BidirObject::glass, "infinite glass"},
+                      MisCase{BidirLight::distant, BidirObject::diffuse, "distant diffuse"},
+                      MisCase{BidirLight::distant, BidirObject::glass, "distant glass"},
+                      MisCase{BidirLight::area, BidirObject::diffuse, "sky diffuse", Sky::constant},
+                      MisCase{BidirLight::area, BidirObject::glass, "sky glass", Sky::constant},
+                      MisCase{BidirLight::area, BidirObject::glossy, "sky map glossy", Sky::image}),
+    [](const auto& info) { return test::name_part(info.param.label); });
 
 // Long paths do not overflow: a path of 200 vertices with densities spanning 1e±150 gives
 // finite weights that sum to 1.

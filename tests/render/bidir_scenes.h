@@ -14,17 +14,24 @@ inline std::string bidir_scene(BidirLight light, BidirObject object, int w, int 
                                const std::string& filter = "\"gaussian\"") {
   std::string s =
       "LookAt 0 1 -3.4  0 1 0  0 1 0\nCamera \"perspective\" \"float fov\" [ 40 ]\n"
-      "Film \"rgb\" \"integer xresolution\" [ " + std::to_string(w) + " ] \"integer yresolution\" [ " +
-      std::to_string(h) + " ]\nPixelFilter " + filter + "\nWorldBegin\n"
+      "Film \"rgb\" \"integer xresolution\" [ " +
+      std::to_string(w) + " ] \"integer yresolution\" [ " + std::to_string(h) + " ]\nPixelFilter " +
+      filter +
+      "\nWorldBegin\n"
       "Material \"diffuse\" \"rgb reflectance\" [ 0.7 0.7 0.7 ]\n"
-      "Shape \"trianglemesh\" \"point3 P\" [ -1 0 -1  1 0 -1  1 0 1  -1 0 1 ] \"integer indices\" [ 0 1 2 0 2 3 ]"
+      "Shape \"trianglemesh\" \"point3 P\" [ -1 0 -1  1 0 -1  1 0 1  -1 0 1 ] \"integer indices\" "
+      "[ 0 1 2 0 2 3 ]"
       " \"normal N\" [ 0.3 1 0  0 1 0.3  -0.2 1 0  0 1 -0.1 ]\n"
-      "Shape \"trianglemesh\" \"point3 P\" [ -1 2 -1  1 2 -1  1 2 1  -1 2 1 ] \"integer indices\" [ 0 1 2 0 2 3 ]\n"
-      "Shape \"trianglemesh\" \"point3 P\" [ -1 0 1  1 0 1  1 2 1  -1 2 1 ] \"integer indices\" [ 0 1 2 0 2 3 ]\n"
+      "Shape \"trianglemesh\" \"point3 P\" [ -1 2 -1  1 2 -1  1 2 1  -1 2 1 ] \"integer indices\" "
+      "[ 0 1 2 0 2 3 ]\n"
+      "Shape \"trianglemesh\" \"point3 P\" [ -1 0 1  1 0 1  1 2 1  -1 2 1 ] \"integer indices\" [ "
+      "0 1 2 0 2 3 ]\n"
       "AttributeBegin\nMaterial \"diffuse\" \"rgb reflectance\" [ 0.7 0.15 0.1 ]\n"
-      "Shape \"trianglemesh\" \"point3 P\" [ -1 0 -1  -1 0 1  -1 2 1  -1 2 -1 ] \"integer indices\" [ 0 1 2 0 2 3 ]\n"
+      "Shape \"trianglemesh\" \"point3 P\" [ -1 0 -1  -1 0 1  -1 2 1  -1 2 -1 ] \"integer "
+      "indices\" [ 0 1 2 0 2 3 ]\n"
       "AttributeEnd\nAttributeBegin\nMaterial \"diffuse\" \"rgb reflectance\" [ 0.1 0.6 0.15 ]\n"
-      "Shape \"trianglemesh\" \"point3 P\" [ 1 0 -1  1 0 1  1 2 1  1 2 -1 ] \"integer indices\" [ 0 1 2 0 2 3 ]\n"
+      "Shape \"trianglemesh\" \"point3 P\" [ 1 0 -1  1 0 1  1 2 1  1 2 -1 ] \"integer indices\" [ "
+      "0 1 2 0 2 3 ]\n"
       "AttributeEnd\n";
   switch (light) {
     case BidirLight::area_and_infinite:
@@ -32,24 +39,38 @@ inline std::string bidir_scene(BidirLight light, BidirObject object, int w, int 
       [[fallthrough]];
     case BidirLight::area:
       s += "AttributeBegin\nAreaLightSource \"diffuse\" \"rgb L\" [ 8 8 8 ]\n"
-           "Shape \"trianglemesh\" \"point3 P\" [ -0.3 1.98 -0.3  0.3 1.98 -0.3  0.3 1.98 0.3  -0.3 1.98 0.3 ]"
-           " \"integer indices\" [ 0 1 2 0 2 3 ] \"normal N\" [ 0 -1 0  0 -1 0  0 -1 0  0 -1 0 ]\nAttributeEnd\n";
+           "Shape \"trianglemesh\" \"point3 P\" [ -0.3 1.98 -0.3  0.3 1.98 -0.3  0.3 1.98 0.3  "
+           "-0.3 1.98 0.3 ]"
+           " \"integer indices\" [ 0 1 2 0 2 3 ] \"normal N\" [ 0 -1 0  0 -1 0  0 -1 0  0 -1 0 "
+           "]\nAttributeEnd\n";
       break;
     case BidirLight::distant:
-      s += "LightSource \"distant\" \"point3 from\" [ 0.3 1 -1 ] \"point3 to\" [ 0 0 0 ] \"rgb L\" [ 2 2 2 ]\n";
+      s += "LightSource \"distant\" \"point3 from\" [ 0.3 1 -1 ] \"point3 to\" [ 0 0 0 ] \"rgb L\" "
+           "[ 2 2 2 ]\n";
       break;
-    case BidirLight::point: s += "LightSource \"point\" \"point3 from\" [ 0.2 1.7 -0.1 ] \"rgb I\" [ 2 2 2 ]\n"; break;
+    case BidirLight::point:
+      s += "LightSource \"point\" \"point3 from\" [ 0.2 1.7 -0.1 ] \"rgb I\" [ 2 2 2 ]\n";
+      break;
     case BidirLight::sphere:
-      s += "AttributeBegin\nAreaLightSource \"diffuse\" \"rgb L\" [ 10 10 10 ]\nTranslate 0.3 1.6 0.2\n"
+      s += "AttributeBegin\nAreaLightSource \"diffuse\" \"rgb L\" [ 10 10 10 ]\nTranslate 0.3 1.6 "
+           "0.2\n"
            "Shape \"sphere\" \"float radius\" [ 0.15 ]\nAttributeEnd\n";
       break;
   }
   s += "AttributeBegin\n";
   switch (object) {
-    case BidirObject::diffuse: s += "Material \"diffuse\" \"rgb reflectance\" [ 0.5 0.5 0.6 ]\n"; break;
-    case BidirObject::glossy: s += "Material \"conductor\" \"float roughness\" [ 0.3 ]\n"; break;
-    case BidirObject::glass: s += "Material \"dielectric\" \"float eta\" [ 1.5 ]\n"; break;
-    case BidirObject::mirror: s += "Material \"conductor\" \"float roughness\" [ 0 ]\n"; break;
+    case BidirObject::diffuse:
+      s += "Material \"diffuse\" \"rgb reflectance\" [ 0.5 0.5 0.6 ]\n";
+      break;
+    case BidirObject::glossy:
+      s += "Material \"conductor\" \"float roughness\" [ 0.3 ]\n";
+      break;
+    case BidirObject::glass:
+      s += "Material \"dielectric\" \"float eta\" [ 1.5 ]\n";
+      break;
+    case BidirObject::mirror:
+      s += "Material \"conductor\" \"float roughness\" [ 0 ]\n";
+      break;
   }
   s += "Translate -0.35 0.4 0.1\nShape \"sphere\" \"float radius\" [ 0.38 ]\nAttributeEnd\n";
   return s;

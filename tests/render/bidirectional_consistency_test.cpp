@@ -92,22 +92,28 @@ class BidirConsistency : public ::testing::TestWithParam<ConsistencyCase> {};
 
 TEST_P(BidirConsistency, PathLightTracerAndBdptAgree) {
   const ConsistencyCase c = GetParam();
-  const auto scene =
-      scene_from_text(c.sky ? sky_scene(c.object, kRes, kRes) : bidir_scene(c.light, c.object, kRes, kRes));
+  const auto scene = scene_from_text(c.sky ? sky_scene(c.object, kRes, kRes)
+                                           : bidir_scene(c.light, c.object, kRes, kRes));
   render::IntegratorSettings s;
   s.maxdepth = 5;
   const bool specular = c.object == BidirObject::glass || c.object == BidirObject::mirror;
   std::vector<char> all(kRes * kRes, 1);
-  if (c.light == BidirLight::point) mask_point_image(*scene, {0.2, 1.7, -0.1}, all);  // bidir_scenes.h
+  if (c.light == BidirLight::point)
+    mask_point_image(*scene, {0.2, 1.7, -0.1}, all);  // bidir_scenes.h
   std::vector<char> mask = specular ? no_specular_in_view(*scene) : all;
   for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = mask[i] && all[i];
-  const auto path = replicate_regions(*scene, "path", s, kSpp, kReplicates, kGrid, kGrid, 1000, &all);
-  const auto path_masked = replicate_regions(*scene, "path", s, kSpp, kReplicates, kGrid, kGrid, 1000, &mask);
-  const auto bdpt = replicate_regions(*scene, "bdpt", s, kSpp, kReplicates, kGrid, kGrid, 2000, &all);
-  const auto light = replicate_regions(*scene, "lighttracer", s, kSpp, kReplicates, kGrid, kGrid, 3000, &mask);
+  const auto path =
+      replicate_regions(*scene, "path", s, kSpp, kReplicates, kGrid, kGrid, 1000, &all);
+  const auto path_masked =
+      replicate_regions(*scene, "path", s, kSpp, kReplicates, kGrid, kGrid, 1000, &mask);
+  const auto bdpt =
+      replicate_regions(*scene, "bdpt", s, kSpp, kReplicates, kGrid, kGrid, 2000, &all);
+  const auto light =
+      replicate_regions(*scene, "lighttracer", s, kSpp, kReplicates, kGrid, kGrid, 3000, &mask);
   render::IntegratorSettings s1 = s;
   s1.max_light_vertices = 1;
-  const auto bdpt1 = replicate_regions(*scene, "bdpt", s1, kSpp, kReplicates, kGrid, kGrid, 4000, &all);
+  const auto bdpt1 =
+      replicate_regions(*scene, "bdpt", s1, kSpp, kReplicates, kGrid, kGrid, 4000, &all);
   const int tests = 3 * int(path.mean.size());
   const double z = replicate_critical_value(1e-6, tests, kReplicates, kReplicates);
   auto check = [&](const ReplicateRegions& a, const ReplicateRegions& ref, const char* name) {
@@ -115,9 +121,10 @@ TEST_P(BidirConsistency, PathLightTracerAndBdptAgree) {
     for (std::size_t k = 0; k < a.mean.size(); ++k) {
       if (std::isnan(a.mean[k]) || std::isnan(ref.mean[k])) continue;
       ++compared;
-      EXPECT_LT(std::abs(a.mean[k] - ref.mean[k]), z * std::hypot(a.standard_error[k], ref.standard_error[k]))
-          << c.label << ": " << name << " region " << k << ": " << a.mean[k] << " ± " << a.standard_error[k]
-          << " vs path " << ref.mean[k] << " ± " << ref.standard_error[k];
+      EXPECT_LT(std::abs(a.mean[k] - ref.mean[k]),
+                z * std::hypot(a.standard_error[k], ref.standard_error[k]))
+          << c.label << ": " << name << " region " << k << ": " << a.mean[k] << " ± "
+          << a.standard_error[k] << " vs path " << ref.mean[k] << " ± " << ref.standard_error[k];
     }
     EXPECT_GE(compared, 5) << c.label << " " << name;
   };
@@ -132,9 +139,11 @@ TEST_P(BidirConsistency, PathLightTracerAndBdptAgree) {
     render::IntegratorSettings sr = s;
     sr.recorder = &rec;
     const auto r = render_scene(*scene, "bdpt", 2, sr, 5000, 1);
-    const double total = region_mean(*r.film, 0, 0, kRes, kRes).mean * kRes * kRes * 2;  // Σ over samples
+    const double total =
+        region_mean(*r.film, 0, 0, kRes, kRes).mean * kRes * kRes * 2;  // Σ over samples
     EXPECT_GT(rec.count, 100) << c.label;
-    EXPECT_GT(rec.weighted, 0.01 * total) << c.label << ": s ≥ 2 from infinity " << rec.weighted << " of " << total;
+    EXPECT_GT(rec.weighted, 0.01 * total)
+        << c.label << ": s ≥ 2 from infinity " << rec.weighted << " of " << total;
   }
 }
 
@@ -145,7 +154,8 @@ INSTANTIATE_TEST_SUITE_P(
                       ConsistencyCase{BidirLight::sphere, BidirObject::diffuse, "sphere light"},
                       ConsistencyCase{BidirLight::area, BidirObject::glossy, "glossy"},
                       ConsistencyCase{BidirLight::area, BidirObject::glass, "dielectric"},
-                      ConsistencyCase{BidirLight::area_and_infinite, BidirObject::diffuse, "infinite light"},
+                      ConsistencyCase{BidirLight::area_and_infinite, BidirObject::diffuse,
+                                      "infinite light"},
                       ConsistencyCase{BidirLight::area, BidirObject::glossy, "sky alone", true},
                       ConsistencyCase{BidirLight::distant, BidirObject::diffuse, "distant light"}),
     [](const auto& info) { return test::name_part(info.param.label); });

@@ -33,14 +33,18 @@ std::string furnace_scene(double albedo, double Le) {
   return "LookAt 0 0 0  0 0 1  0 1 0\nCamera \"perspective\" \"float fov\" [ 90 ]\n"
          "Film \"rgb\" \"integer xresolution\" [ 4 ] \"integer yresolution\" [ 4 ]\n"
          "PixelFilter \"box\"\nWorldBegin\n"
-         "Material \"diffuse\" \"rgb reflectance\" [ " + a + " " + a + " " + a + " ]\n"
-         "AreaLightSource \"diffuse\" \"rgb L\" [ " + l + " " + l + " " + l + " ] \"bool twosided\" true\n"
+         "Material \"diffuse\" \"rgb reflectance\" [ " +
+         a + " " + a + " " + a +
+         " ]\n"
+         "AreaLightSource \"diffuse\" \"rgb L\" [ " +
+         l + " " + l + " " + l +
+         " ] \"bool twosided\" true\n"
          "Shape \"sphere\" \"float radius\" [ 3 ]\n";
 }
 
 #if defined(__SANITIZE_ADDRESS__)
-constexpr int kSampleDivisor = 9;      // standard error × 3 …
-constexpr double kBoundFactor = 3.0;   // … and the bound with it
+constexpr int kSampleDivisor = 9;     // standard error × 3 …
+constexpr double kBoundFactor = 3.0;  // … and the bound with it
 #else
 constexpr int kSampleDivisor = 1;
 constexpr double kBoundFactor = 1.0;
@@ -56,7 +60,9 @@ struct FurnaceCase {
   int replicates = 40;
 };
 
-void PrintTo(const FurnaceCase& c, std::ostream* os) { *os << c.integrator << " rho " << c.albedo << " spp " << c.spp; }
+void PrintTo(const FurnaceCase& c, std::ostream* os) {
+  *os << c.integrator << " rho " << c.albedo << " spp " << c.spp;
+}
 
 class BidirFurnace : public ::testing::TestWithParam<FurnaceCase> {};
 
@@ -68,12 +74,15 @@ TEST_P(BidirFurnace, SeesLeOverOneMinusRho) {
   s.maxdepth = 400;  // ρ^401 < 1e-18
   s.heuristic = c.heuristic;
   const int replicates = c.replicates;
-  const auto r = replicate_regions(*scene, c.integrator, s, c.spp / kSampleDivisor, replicates, 1, 1);
+  const auto r =
+      replicate_regions(*scene, c.integrator, s, c.spp / kSampleDivisor, replicates, 1, 1);
   const double t = mc::student_t_quantile(1.0 - 0.5e-6, replicates - 1);
   EXPECT_LT(std::abs(r.mean.back() - exact), t * r.standard_error.back())
-      << c.integrator << " ρ=" << c.albedo << ": " << r.mean.back() << " ± " << r.standard_error.back();
-  std::printf("  furnace %s rho %.1f: mean %.5f (exact %.5f), relative standard error %.4f %%\n", c.integrator, c.albedo,
-              r.mean.back(), exact, 100.0 * r.standard_error.back() / exact);
+      << c.integrator << " ρ=" << c.albedo << ": " << r.mean.back() << " ± "
+      << r.standard_error.back();
+  std::printf("  furnace %s rho %.1f: mean %.5f (exact %.5f), relative standard error %.4f %%\n",
+              c.integrator, c.albedo, r.mean.back(), exact,
+              100.0 * r.standard_error.back() / exact);
   EXPECT_LT(r.standard_error.back(), kBoundFactor * c.max_relative_error * exact)
       << c.integrator << " ρ=" << c.albedo;
 }
@@ -100,7 +109,8 @@ TEST(LightTracer, BrightnessDoesNotDependOnSpp) {
   const auto b = replicate_regions(*scene, "lighttracer", s, 16, 12, 2, 2, 400);
   const double z = replicate_critical_value(1e-6, 5, a.replicates, b.replicates);
   for (std::size_t k = 0; k < a.mean.size(); ++k)
-    EXPECT_LT(std::abs(a.mean[k] - b.mean[k]), z * std::hypot(a.standard_error[k], b.standard_error[k]))
+    EXPECT_LT(std::abs(a.mean[k] - b.mean[k]),
+              z * std::hypot(a.standard_error[k], b.standard_error[k]))
         << "region " << k << ": " << a.mean[k] << " vs " << b.mean[k];
   EXPECT_GT(a.mean.back(), 0.0);
 }

@@ -58,11 +58,12 @@ TEST(Camera, DirectionPdfIsNormalised) {
 }
 
 TEST(Filter, SamplesFollowTheirPdf) {
-  for (const Filter& f : {Filter::box({0.5, 0.5}), Filter::triangle({1.0, 2.0}), Filter::gaussian({1.5, 1.5}, 0.5)}) {
+  for (const Filter& f :
+       {Filter::box({0.5, 0.5}), Filter::triangle({1.0, 2.0}), Filter::gaussian({1.5, 1.5}, 0.5)}) {
     const Vec2 r = f.radius();
     const auto result = ruleta::test::chi_square_test(
-        ruleta::test::SquareDomain({-r.x, -r.y}, {r.x, r.y}, 24, 24), [&](Vec2 u) { return f.sample(u); },
-        [&](Vec2 d) { return f.pdf(d); });
+        ruleta::test::SquareDomain({-r.x, -r.y}, {r.x, r.y}, 24, 24),
+        [&](Vec2 u) { return f.sample(u); }, [&](Vec2 d) { return f.pdf(d); });
     EXPECT_TRUE(result.passed()) << result.report();
   }
 }

@@ -13,7 +13,8 @@ TEST(Determinism, SameImageWithOneAndTwoThreads) {
       "AttributeBegin\nAreaLightSource \"diffuse\" \"rgb L\" [ 4 4 4 ]\nTranslate 0 3 0\n"
       "Shape \"sphere\" \"float radius\" [ 0.5 ]\nAttributeEnd\n"
       "Material \"conductor\" \"float roughness\" [ 0.2 ]\n"
-      "Shape \"trianglemesh\" \"point3 P\" [ -3 0 -3  3 0 -3  3 0 3  -3 0 3 ] \"integer indices\" [ 0 1 2 0 2 3 ]\n"
+      "Shape \"trianglemesh\" \"point3 P\" [ -3 0 -3  3 0 -3  3 0 3  -3 0 3 ] \"integer indices\" "
+      "[ 0 1 2 0 2 3 ]\n"
       "Material \"diffuse\"\nShape \"sphere\" \"float radius\" [ 0.7 ]\n";
   const auto scene = scene_from_text(scene_text);
   for (const char* integrator : {"path", "randomwalk"}) {

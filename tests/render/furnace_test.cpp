@@ -1,8 +1,8 @@
 // White furnace: the camera inside a closed diffuse sphere of albedo ρ that emits L_e
 // everywhere sees L = L_e/(1 − ρ) in every pixel (the Neumann series Σ ρᵏ L_e), for every
 // integrator and strategy. Two checks per case: the image mean within 0.5 % of the exact
-// value (its standard error is below 0.1 %, asserted, so this is a 5σ test), and every pixel within a z-test at a
-// Bonferroni-corrected false-alarm rate of 1e-6 for the whole image.
+// value (its standard error is below 0.1 %, asserted, so this is a 5σ test), and every pixel within
+// a z-test at a Bonferroni-corrected false-alarm rate of 1e-6 for the whole image.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,10 +17,12 @@ std::string furnace_scene(double albedo, double Le) {
   return "LookAt 0 0 0  0 0 1  0 1 0\nCamera \"perspective\" \"float fov\" [ 60 ]\n"
          "Film \"rgb\" \"integer xresolution\" [ 4 ] \"integer yresolution\" [ 4 ]\n"
          "PixelFilter \"box\"\nWorldBegin\n"
-         "Material \"diffuse\" \"rgb reflectance\" [ " + std::to_string(albedo) + " " + std::to_string(albedo) + " " +
-         std::to_string(albedo) + " ]\n"
-         "AreaLightSource \"diffuse\" \"rgb L\" [ " + std::to_string(Le) + " " + std::to_string(Le) + " " +
-         std::to_string(Le) + " ] \"bool twosided\" true\n"
+         "Material \"diffuse\" \"rgb reflectance\" [ " +
+         std::to_string(albedo) + " " + std::to_string(albedo) + " " + std::to_string(albedo) +
+         " ]\n"
+         "AreaLightSource \"diffuse\" \"rgb L\" [ " +
+         std::to_string(Le) + " " + std::to_string(Le) + " " + std::to_string(Le) +
+         " ] \"bool twosided\" true\n"
          "Shape \"sphere\" \"float radius\" [ 3 ]\n";
 }
 

@@ -84,30 +84,36 @@ TEST(GlossyAgreement, AllIntegratorsAndStrategiesConvergeToTheSameImage) {
     s.maxdepth = 4;
     s.strategy = v.strategy;
     if (v.balance) s.heuristic = mc::mis::balance();
-    const int spp = std::string(v.integrator) == "randomwalk" || v.strategy == render::Strategy::bsdf ? 1024 : 512;
+    const int spp =
+        std::string(v.integrator) == "randomwalk" || v.strategy == render::Strategy::bsdf ? 1024
+                                                                                          : 512;
     const auto r = render_scene(*scene, v.integrator, spp, s, seed++);
     EXPECT_EQ(r.stats.nan_samples, 0u) << v.name;
     std::vector<RegionMean> rm;
     for (int j = 0; j < grid; ++j)
       for (int i = 0; i < grid; ++i)
-        rm.push_back(region_mean(*r.film, i * w / grid, j * h / grid, (i + 1) * w / grid, (j + 1) * h / grid));
+        rm.push_back(region_mean(*r.film, i * w / grid, j * h / grid, (i + 1) * w / grid,
+                                 (j + 1) * h / grid));
     rm.push_back(region_mean(*r.film, 0, 0, w, h));
     // Power: BSDF sampling alone finds the lights from the diffuse wall rarely, so it may be
     // 2.5× noisier than the strategies with light sampling.
     const double max_relative_se = v.strategy == render::Strategy::bsdf ? 0.025 : 0.01;
     for (std::size_t k = 0; k < rm.size(); ++k) {
       ASSERT_GT(rm[k].mean, 0.0) << v.name << " region " << k;
-      EXPECT_LT(rm[k].standard_error, max_relative_se * rm[k].mean) << v.name << " region " << k << ": too noisy to test";
+      EXPECT_LT(rm[k].standard_error, max_relative_se * rm[k].mean)
+          << v.name << " region " << k << ": too noisy to test";
     }
     EXPECT_LT(rm.back().standard_error, 0.003 * rm.back().mean) << v.name << " whole image";
     regions.push_back(rm);
   }
-  // Bonferroni over (variants − 1) × (9 regions + the image) = 40 tests, z ≈ 5.6: two-sided 1e-6 in all.
+  // Bonferroni over (variants − 1) × (9 regions + the image) = 40 tests, z ≈ 5.6: two-sided 1e-6 in
+  // all.
   std::vector<std::string> names;
   for (const auto& v : variants) names.push_back(v.name);
   expect_regions_agree(regions, 0, names, [&](std::size_t k) {
-    return k == regions[0].size() - 1 ? std::string("whole image")
-                                      : "region " + std::to_string(k % grid) + "," + std::to_string(k / grid);
+    return k == regions[0].size() - 1
+               ? std::string("whole image")
+               : "region " + std::to_string(k % grid) + "," + std::to_string(k / grid);
   });
 }
 

@@ -18,8 +18,8 @@ namespace ruleta::test {
 namespace {
 
 using render::Frame;
-using render::Ray;
 using render::InfiniteLight;
+using render::Ray;
 using render::Rgb;
 
 TEST(EqualAreaMap, OrientationAndRoundTrip) {
@@ -107,7 +107,8 @@ ChiSquareResult li_test(const InfiniteLight& light, double subtests, const Domai
       [&](Vec2 u) -> std::optional<Vec3> {
         const auto s = light.sample_li(ctx, u);
         if (!s) return std::nullopt;
-        EXPECT_NEAR(s->pdf_solid_angle, light.pdf_li_escaped(ctx, s->wi), 1e-9 * s->pdf_solid_angle);
+        EXPECT_NEAR(s->pdf_solid_angle, light.pdf_li_escaped(ctx, s->wi),
+                    1e-9 * s->pdf_solid_angle);
         return s->wi;
       },
       [&](Vec3 w) { return light.pdf_li_escaped(ctx, w); }, opt, "infinite sample_li");
@@ -128,9 +129,12 @@ TEST(InfiniteLight, ImageMapsSampleLiChiSquare) {
     const io::Image img = kind == 0 ? test_image(64, 32) : test_image(32, 32);
     InfiniteLight light(img, 2.0, rotated_frame());
     light.preprocess({0, 0, 0}, 1.0);
-    EXPECT_EQ(light.mapping(), kind == 0 ? InfiniteLight::Mapping::lat_long : InfiniteLight::Mapping::equal_area);
-    const auto r = li_test(light, 2, MapDomain{kind == 0, rotated_frame(), static_cast<std::size_t>(img.width),
-                                               static_cast<std::size_t>(img.height)});
+    EXPECT_EQ(light.mapping(),
+              kind == 0 ? InfiniteLight::Mapping::lat_long : InfiniteLight::Mapping::equal_area);
+    const auto r =
+        li_test(light, 2,
+                MapDomain{kind == 0, rotated_frame(), static_cast<std::size_t>(img.width),
+                          static_cast<std::size_t>(img.height)});
     EXPECT_TRUE(r.passed()) << "kind " << kind << "\n" << r.report();
   }
 }
@@ -143,7 +147,8 @@ TEST(InfiniteLight, LatLongOrientationAndLookup) {
   for (int y : {0, 7, 20, 31})
     for (int x : {0, 13, 40, 63}) {
       const double theta = render::kPi * (y + 0.5) / 32, phi = 2 * render::kPi * (x + 0.5) / 64;
-      const Vec3 w{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
+      const Vec3 w{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                   std::cos(theta)};
       const Rgb L = light.escaped_radiance(Ray{{5, 5, 5}, w * 3.0});
       EXPECT_NEAR(L.r, img.at(x, y, 0), 1e-6);
       EXPECT_NEAR(L.b, img.at(x, y, 2), 1e-6);
@@ -182,7 +187,10 @@ TEST(InfiniteLight, SampleLeAndPower) {
         EXPECT_LE(length_squared(rel + le->ray.d * 2.0), 4.0 + 1e-9);
         return -le->ray.d;  // toward the light
       },
-      [&](Vec3 w) { return light.pdf_le(Ray{{}, -w}, {}).direction; }, opt, "infinite sample_le");
+      [&](Vec3 w) {
+        return light.pdf_le(Ray{{}, -w}, {}).direction;
+      },
+      opt, "infinite sample_le");
   EXPECT_TRUE(r.passed()) << r.report();
   const auto le = light.sample_le({0.3, 0.6}, {0.2, 0.7});
   EXPECT_NEAR(le->pdf_area, 1.0 / (render::kPi * 4.0), 1e-12);
@@ -196,7 +204,8 @@ TEST(InfiniteLight, SampleLeAndPower) {
       const Vec3 w = mc::square_to_uniform_sphere({rng.uniform(), rng.uniform()});
       acc.add(light.radiance_from(w)[c] * 4.0 * render::kPi * render::kPi * 4.0);
     }
-    EXPECT_NEAR(light.power()[c], acc.mean(), 5.0 * acc.standard_error() + 1e-12) << "channel " << c;
+    EXPECT_NEAR(light.power()[c], acc.mean(), 5.0 * acc.standard_error() + 1e-12)
+        << "channel " << c;
   }
 }
 

@@ -41,7 +41,8 @@ struct AreaLightUnderTest {
 AreaLightUnderTest triangle_light(bool twosided, TriangleSampling sampling, bool flip = false) {
   AreaLightUnderTest t;
   t.mesh = one_triangle_mesh({-0.5, -0.4, 1.0}, {0.6, -0.3, 1.1}, {0.0, 0.7, 0.9}, flip);
-  t.light = std::make_unique<DiffuseAreaLight>(render::triangle(*t.mesh, 0), Rgb{1, 2, 3}, 1.5, twosided, sampling);
+  t.light = std::make_unique<DiffuseAreaLight>(render::triangle(*t.mesh, 0), Rgb{1, 2, 3}, 1.5,
+                                               twosided, sampling);
   return t;
 }
 
@@ -59,70 +60,83 @@ ChiSquareResult li_test(const AreaLightUnderTest& t, Vec3 ref, double subtests) 
   opt.subtests = subtests;
   opt.samples = 300'000;
   // Aim the grid's pole at the light so its cells resolve the light's solid angle.
-  const Vec3 aim = t.mesh ? normalize(Vec3{0.03, 0.0, 1.0} - ref) : normalize(t.sphere->center - ref);
+  const Vec3 aim =
+      t.mesh ? normalize(Vec3{0.03, 0.0, 1.0} - ref) : normalize(t.sphere->center - ref);
   const Frame f = Frame::from_normal(length_squared(aim) > 0 ? aim : Vec3{0, 0, 1});
   auto sample = [&](Vec2 u) -> std::optional<Vec3> {
-        const auto s = t.light->sample_li(ctx, u);
-        if (!s) return std::nullopt;
-        EXPECT_NEAR(length(s->wi), 1.0, 1e-12);
-        // pdf_li of the sampled point is the pdf sample_li reported (the same function).
-        const auto si = t.hit(ref, s->wi);
-        if (si && std::abs(si->t - s->distance) < 1e-9 * (1 + s->distance)) {
-          const double p = t.light->pdf_li(ctx, s->wi, *si);
-          EXPECT_NEAR(p, s->pdf_solid_angle, 1e-6 * s->pdf_solid_angle);
-        }
-        return t.mesh ? s->wi : f.to_local(s->wi);
-      };
+    const auto s = t.light->sample_li(ctx, u);
+    if (!s) return std::nullopt;
+    EXPECT_NEAR(length(s->wi), 1.0, 1e-12);
+    // pdf_li of the sampled point is the pdf sample_li reported (the same function).
+    const auto si = t.hit(ref, s->wi);
+    if (si && std::abs(si->t - s->distance) < 1e-9 * (1 + s->distance)) {
+      const double p = t.light->pdf_li(ctx, s->wi, *si);
+      EXPECT_NEAR(p, s->pdf_solid_angle, 1e-6 * s->pdf_solid_angle);
+    }
+    return t.mesh ? s->wi : f.to_local(s->wi);
+  };
   auto pdf = [&](Vec3 wl) {
-        const Vec3 w = t.mesh ? wl : f.to_world(wl);
-        const auto si = t.hit(ref, w);
-        if (!si) return 0.0;
-        // Only front-facing (emitting) points are returned by sample_li.
-        if (t.light->radiance(*si, -w).is_black()) return 0.0;
-        return t.light->pdf_li(ctx, w, *si);
-      };
+    const Vec3 w = t.mesh ? wl : f.to_world(wl);
+    const auto si = t.hit(ref, w);
+    if (!si) return 0.0;
+    // Only front-facing (emitting) points are returned by sample_li.
+    if (t.light->radiance(*si, -w).is_black()) return 0.0;
+    return t.light->pdf_li(ctx, w, *si);
+  };
   if (t.mesh)
-    return chi_square_test(TrianglePlaneDomain(render::triangle(*t.mesh, 0), ref, 32, 32), sample, pdf, opt,
-                           "triangle light sample_li");
+    return chi_square_test(TrianglePlaneDomain(render::triangle(*t.mesh, 0), ref, 32, 32), sample,
+                           pdf, opt, "triangle light sample_li");
   return chi_square_test(SphereDomain(32, 48), sample, pdf, opt, "sphere light sample_li");
 }
 
 void triangle_li_tests(TriangleSampling sampling, bool twosided) {
   int runs = 0;
   {
-      const auto t = triangle_light(twosided, sampling, /*flip=*/true);  // flip: emits toward −z
-      const Triangle tri = render::triangle(*t.mesh, 0);
-      const Vec3 n = tri.geometric_normal({0.3, 0.3}), c = (tri.p0 + tri.p1 + tri.p2) / 3.0;
-      const Vec3 tangent = normalize(tri.p1 - tri.p0);
-      // In front (the emitting side): above, oblique, very close, grazing; behind when two-sided.
-      std::vector<Vec3> refs = {c + n, c + n * 0.3 + tangent * 1.5, c + n * 0.001, c + n * 0.08,
-                             c + n * 0.03 + tangent * 4.0};
-      if (twosided) refs.push_back(c - n * 0.5 + tangent * 0.2);
-      for (Vec3 ref : refs) {
-        ++runs;
-        const auto r = li_test(t, ref, twosided ? 6.0 : 5.0);
-        EXPECT_TRUE(r.passed()) << "twosided " << twosided << " ref (" << ref.x << "," << ref.y << "," << ref.z
-                                << ")\n" << r.report();
-      }
+    const auto t = triangle_light(twosided, sampling, /*flip=*/true);  // flip: emits toward −z
+    const Triangle tri = render::triangle(*t.mesh, 0);
+    const Vec3 n = tri.geometric_normal({0.3, 0.3}), c = (tri.p0 + tri.p1 + tri.p2) / 3.0;
+    const Vec3 tangent = normalize(tri.p1 - tri.p0);
+    // In front (the emitting side): above, oblique, very close, grazing; behind when two-sided.
+    std::vector<Vec3> refs = {c + n, c + n * 0.3 + tangent * 1.5, c + n * 0.001, c + n * 0.08,
+                              c + n * 0.03 + tangent * 4.0};
+    if (twosided) refs.push_back(c - n * 0.5 + tangent * 0.2);
+    for (Vec3 ref : refs) {
+      ++runs;
+      const auto r = li_test(t, ref, twosided ? 6.0 : 5.0);
+      EXPECT_TRUE(r.passed()) << "twosided " << twosided << " ref (" << ref.x << "," << ref.y << ","
+                              << ref.z << ")\n"
+                              << r.report();
     }
+  }
   EXPECT_EQ(runs, twosided ? 6 : 5);
 }
 
-TEST(DiffuseAreaLight, TriangleSolidAngleOneSidedSampleLiChiSquare) { triangle_li_tests(TriangleSampling::solid_angle, false); }
-TEST(DiffuseAreaLight, TriangleSolidAngleTwoSidedSampleLiChiSquare) { triangle_li_tests(TriangleSampling::solid_angle, true); }
-TEST(DiffuseAreaLight, TriangleAreaOneSidedSampleLiChiSquare) { triangle_li_tests(TriangleSampling::area, false); }
-TEST(DiffuseAreaLight, TriangleAreaTwoSidedSampleLiChiSquare) { triangle_li_tests(TriangleSampling::area, true); }
+TEST(DiffuseAreaLight, TriangleSolidAngleOneSidedSampleLiChiSquare) {
+  triangle_li_tests(TriangleSampling::solid_angle, false);
+}
+TEST(DiffuseAreaLight, TriangleSolidAngleTwoSidedSampleLiChiSquare) {
+  triangle_li_tests(TriangleSampling::solid_angle, true);
+}
+TEST(DiffuseAreaLight, TriangleAreaOneSidedSampleLiChiSquare) {
+  triangle_li_tests(TriangleSampling::area, false);
+}
+TEST(DiffuseAreaLight, TriangleAreaTwoSidedSampleLiChiSquare) {
+  triangle_li_tests(TriangleSampling::area, true);
+}
 
 TEST(DiffuseAreaLight, SphereSampleLiChiSquare) {
   // Outside (cone), grazing close to the surface, and inside with the inward-facing
   // (reverse_orientation) light.
-  const std::vector<std::pair<Vec3, bool>> cases = {
-      {{0.2, 0.1, -1.0}, false}, {{0.2, 0.61, 1.5}, false}, {{3.0, -2.0, 1.0}, false},
-      {{0.3, 0.0, 1.6}, true},   {{0.2, 0.1, 1.5}, true}};
+  const std::vector<std::pair<Vec3, bool>> cases = {{{0.2, 0.1, -1.0}, false},
+                                                    {{0.2, 0.61, 1.5}, false},
+                                                    {{3.0, -2.0, 1.0}, false},
+                                                    {{0.3, 0.0, 1.6}, true},
+                                                    {{0.2, 0.1, 1.5}, true}};
   for (const auto& [ref, reverse] : cases) {
     const auto t = sphere_light(false, reverse);
     const auto r = li_test(t, ref, static_cast<double>(cases.size()));
-    EXPECT_TRUE(r.passed()) << "reverse " << reverse << " ref (" << ref.x << "," << ref.y << "," << ref.z << ")\n"
+    EXPECT_TRUE(r.passed()) << "reverse " << reverse << " ref (" << ref.x << "," << ref.y << ","
+                            << ref.z << ")\n"
                             << r.report();
   }
 }
@@ -168,12 +182,17 @@ TEST(DiffuseAreaLight, PowerAndEmissionNormalisation) {
   // Φ = ∫∫ L cos dA dω; each sample_le gives L|cos|/(p_A p_ω) = π A L exactly (×2 twosided).
   for (bool twosided : {false, true})
     for (int shape = 0; shape < 2; ++shape) {
-      const auto t = shape == 0 ? triangle_light(twosided, TriangleSampling::area) : sphere_light(twosided, false);
+      const auto t = shape == 0 ? triangle_light(twosided, TriangleSampling::area)
+                                : sphere_light(twosided, false);
       const Rgb phi = t.light->power();
-      EXPECT_NEAR(phi.r, t.light->emitted(Vec3{0, 0, 1}, Vec3{0, 0, 1}).r * render::kPi * t.light->area() * (twosided ? 2 : 1), 1e-9);
+      EXPECT_NEAR(phi.r,
+                  t.light->emitted(Vec3{0, 0, 1}, Vec3{0, 0, 1}).r * render::kPi * t.light->area() *
+                      (twosided ? 2 : 1),
+                  1e-9);
       mc::RandomStream rng(7, 0);
       for (int i = 0; i < 2000; ++i) {
-        const auto le = t.light->sample_le({rng.uniform(), rng.uniform()}, {rng.uniform(), rng.uniform()});
+        const auto le =
+            t.light->sample_le({rng.uniform(), rng.uniform()}, {rng.uniform(), rng.uniform()});
         ASSERT_TRUE(le);
         const double cos = std::abs(dot(le->n_light, le->ray.d));
         const double est = le->radiance.r * cos / (le->pdf_area * le->pdf_direction);
@@ -190,7 +209,8 @@ TEST(DiffuseAreaLight, SampleLeDirectionChiSquare) {
   int runs = 0;
   for (bool twosided : {false, true})
     for (int shape = 0; shape < 2; ++shape) {
-      const auto t = shape == 0 ? triangle_light(twosided, TriangleSampling::area) : sphere_light(twosided, true);
+      const auto t = shape == 0 ? triangle_light(twosided, TriangleSampling::area)
+                                : sphere_light(twosided, true);
       mc::RandomStream pos(9, static_cast<std::uint64_t>(runs));
       ChiSquareOptions opt;
       opt.subtests = 4;
@@ -201,7 +221,10 @@ TEST(DiffuseAreaLight, SampleLeDirectionChiSquare) {
             const auto le = t.light->sample_le({pos.uniform(), pos.uniform()}, u);
             return Frame::from_normal(le->n_light).to_local(le->ray.d);
           },
-          [&](Vec3 wl) { return t.light->pdf_le(Ray{{}, wl}, Vec3{0, 0, 1}).direction; }, opt, "sample_le direction");
+          [&](Vec3 wl) {
+            return t.light->pdf_le(Ray{{}, wl}, Vec3{0, 0, 1}).direction;
+          },
+          opt, "sample_le direction");
       EXPECT_TRUE(r.passed()) << r.report();
       ++runs;
     }
@@ -216,13 +239,18 @@ TEST(DiffuseAreaLight, SampleLePositionChiSquare) {
     const auto r = chi_square_test(
         TriangleDomain(16, 16),
         [&](mc::RandomStream& rng) {
-          const auto le = t.light->sample_le({rng.uniform(), rng.uniform()}, {rng.uniform(), rng.uniform()});
+          const auto le =
+              t.light->sample_le({rng.uniform(), rng.uniform()}, {rng.uniform(), rng.uniform()});
           const Vec3 e0 = tri.p0 - tri.p2, e1 = tri.p1 - tri.p2, d = le->ray.o - tri.p2;
-          const double a = dot(e0, e0), b = dot(e0, e1), c = dot(e1, e1), x = dot(d, e0), y = dot(d, e1);
+          const double a = dot(e0, e0), b = dot(e0, e1), c = dot(e1, e1), x = dot(d, e0),
+                       y = dot(d, e1);
           const double det = a * c - b * b;
           return Vec2{(c * x - b * y) / det, (a * y - b * x) / det};
         },
-        [&](Vec2) { return t.light->pdf_le(Ray{tri.p0, {0, 0, 1}}, tri.geometric_normal({0.3, 0.3})).area * 2.0 * tri.area(); },
+        [&](Vec2) {
+          return t.light->pdf_le(Ray{tri.p0, {0, 0, 1}}, tri.geometric_normal({0.3, 0.3})).area *
+                 2.0 * tri.area();
+        },
         opt, "sample_le position (triangle)");
     EXPECT_TRUE(r.passed()) << r.report();
   }
@@ -233,10 +261,13 @@ TEST(DiffuseAreaLight, SampleLePositionChiSquare) {
     const auto r = chi_square_test(
         SphereDomain(24, 48),
         [&](mc::RandomStream& rng) {
-          const auto le = t.light->sample_le({rng.uniform(), rng.uniform()}, {rng.uniform(), rng.uniform()});
+          const auto le =
+              t.light->sample_le({rng.uniform(), rng.uniform()}, {rng.uniform(), rng.uniform()});
           return normalize(le->ray.o - t.sphere->center);
         },
-        [&](Vec3) { return t.light->pdf_le(Ray{}, Vec3{0, 0, 1}).area * t.sphere->radius * t.sphere->radius; },
+        [&](Vec3) {
+          return t.light->pdf_le(Ray{}, Vec3{0, 0, 1}).area * t.sphere->radius * t.sphere->radius;
+        },
         opt, "sample_le position (sphere)");
     EXPECT_TRUE(r.passed()) << r.report();
   }
@@ -255,8 +286,14 @@ TEST(PointLight, InverseSquareAndEmission) {
   EXPECT_TRUE(light.is_delta());
   ChiSquareOptions opt;
   const auto r = chi_square_test(
-      SphereDomain(20, 40), [&](Vec2 u) { return light.sample_le({0.1, 0.2}, u)->ray.d; },
-      [&](Vec3 w) { return light.pdf_le(Ray{{1, 2, 3}, w}, {}).direction; }, opt, "point sample_le");
+      SphereDomain(20, 40),
+      [&](Vec2 u) {
+        return light.sample_le({0.1, 0.2}, u)->ray.d;
+      },
+      [&](Vec3 w) {
+        return light.pdf_le(Ray{{1, 2, 3}, w}, {}).direction;
+      },
+      opt, "point sample_le");
   EXPECT_TRUE(r.passed()) << r.report();
   const auto le = light.sample_le({0.1, 0.2}, {0.3, 0.4});
   EXPECT_TRUE(le->delta_position);
@@ -288,7 +325,8 @@ TEST(DistantLight, DirectionPowerAndEmissionDisk) {
 }
 
 TEST(LightSampler, FrequenciesMatchPmf) {
-  render::PointLight a({0, 0, 0}, Rgb{1, 1, 1}), b({0, 0, 0}, Rgb{0, 0, 0}), c({0, 0, 0}, Rgb{5, 1, 0});
+  render::PointLight a({0, 0, 0}, Rgb{1, 1, 1}), b({0, 0, 0}, Rgb{0, 0, 0}),
+      c({0, 0, 0}, Rgb{5, 1, 0});
   const auto tri = triangle_light(false, TriangleSampling::area);
   std::vector<render::Light*> lights = {&a, &b, &c, tri.light.get()};
   for (auto selection : {render::LightSelection::power, render::LightSelection::uniform}) {
@@ -297,7 +335,8 @@ TEST(LightSampler, FrequenciesMatchPmf) {
     ChiSquareOptions opt;
     opt.subtests = 2;
     const auto r = chi_square_discrete_test(
-        lights.size(), [&](double u) { return static_cast<std::size_t>(sampler.sample(u)->light->index); },
+        lights.size(),
+        [&](double u) { return static_cast<std::size_t>(sampler.sample(u)->light->index); },
         [&](std::size_t i) { return sampler.pmf(*lights[i]); }, opt, "light selection");
     EXPECT_TRUE(r.passed()) << r.report();
     // The pmf returned with a sample is pmf(light).
@@ -307,7 +346,8 @@ TEST(LightSampler, FrequenciesMatchPmf) {
     }
     if (selection == render::LightSelection::power) {
       EXPECT_EQ(sampler.pmf(b), 0.0);  // zero power: never chosen
-      const double ya = a.power().luminance(), yc = c.power().luminance(), yt = tri.light->power().luminance();
+      const double ya = a.power().luminance(), yc = c.power().luminance(),
+                   yt = tri.light->power().luminance();
       EXPECT_NEAR(sampler.pmf(c), yc / (ya + yc + yt), 1e-12);
     } else {
       EXPECT_EQ(sampler.pmf(b), 0.25);

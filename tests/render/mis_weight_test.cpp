@@ -14,10 +14,13 @@ namespace {
 
 TEST(MisWeightOverPdf, EqualsTheWeightOverTheDensity) {
   mc::RandomStream rng(17, 0);
-  for (const mc::mis::Heuristic h : {mc::mis::balance(), mc::mis::power(2.0), mc::mis::power(3.0)}) {
+  for (const mc::mis::Heuristic h :
+       {mc::mis::balance(), mc::mis::power(2.0), mc::mis::power(3.0)}) {
     for (int i = 0; i < 20000; ++i) {
       const double pf = std::pow(10.0, 60.0 * rng.uniform() - 30.0);
-      const double pg = i % 97 == 0 ? INFINITY : i % 89 == 0 ? 0.0 : std::pow(10.0, 60.0 * rng.uniform() - 30.0);
+      const double pg = i % 97 == 0   ? INFINITY
+                        : i % 89 == 0 ? 0.0
+                                      : std::pow(10.0, 60.0 * rng.uniform() - 30.0);
       const double expected = mis_weight(h, pf, pg) / pf, got = mis_weight_over_pdf(h, pf, pg);
       ASSERT_TRUE(std::isfinite(got)) << pf << " " << pg;
       ASSERT_NEAR(got, expected, 1e-14 * expected) << pf << " " << pg;

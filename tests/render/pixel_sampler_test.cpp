@@ -50,7 +50,8 @@ TEST(PixelSampler, NeighbouringStreamsAreIndependent) {
       for (int j = 0; j < kPairs; ++j) {
         // Addresses walk a 512-pixel row block and 256 sample indices.
         const std::uint64_t pixel = 1000 + (j % 512), sample = j / 512, seed = 42;
-        PixelSampler a(seed, pixel, sample), b(seed + nb.dseed, pixel + nb.dpixel, sample + nb.dsample);
+        PixelSampler a(seed, pixel, sample),
+            b(seed + nb.dseed, pixel + nb.dpixel, sample + nb.dsample);
         double x = 0, y = 0;
         for (int m = 0; m <= k; ++m) x = a.get1d(), y = b.get1d();
         ++counts[static_cast<int>(x * kBins) * kBins + static_cast<int>(y * kBins)];

@@ -10,12 +10,12 @@
 #include <gtest/gtest.h>
 
 #include "io/pbrt/parser.h"
-#include "render/scene_builder.h"
 #include "mc/mis.h"
 #include "mc/statistics.h"
 #include "render/film.h"
 #include "render/integrators/integrator.h"
 #include "render/render_driver.h"
+#include "render/scene_builder.h"
 
 namespace ruleta::test {
 
@@ -24,21 +24,23 @@ struct Rendered {
   render::RenderStats stats;
 };
 
-inline std::unique_ptr<render::Scene> scene_from_text(const std::string& text, int w = 0, int h = 0) {
+inline std::unique_ptr<render::Scene> scene_from_text(const std::string& text, int w = 0,
+                                                      int h = 0) {
   render::BuildOptions b;
   if (w > 0) b.resolution = std::make_pair(w, h);
   return render::build_scene(io::parse_pbrt_string(text, "test.pbrt", "."), b);
 }
 
-inline std::unique_ptr<render::Scene> scene_from_file(const std::string& path, int w = 0, int h = 0) {
+inline std::unique_ptr<render::Scene> scene_from_file(const std::string& path, int w = 0,
+                                                      int h = 0) {
   render::BuildOptions b;
   if (w > 0) b.resolution = std::make_pair(w, h);
   return render::build_scene(io::parse_pbrt_file(path), b);
 }
 
 inline Rendered render_scene(const render::Scene& scene, const std::string& integrator, int spp,
-                             render::IntegratorSettings settings, std::uint64_t seed = 1, int threads = 0,
-                             int tile_size = 16) {
+                             render::IntegratorSettings settings, std::uint64_t seed = 1,
+                             int threads = 0, int tile_size = 16) {
   const auto integ = render::make_integrator(integrator, scene, settings);
   Rendered r;
   r.film = std::make_unique<render::Film>(scene.camera->width(), scene.camera->height());
@@ -78,8 +80,9 @@ inline RegionMean region_mean(const render::Film& film, int x0, int y0, int x1, 
 // (variants − 1) × regions comparisons so the family's false-alarm rate is `alpha`.
 // regions[v][k] is region k of variant v; names[v] and region_name(k) label failures.
 template <typename RegionName>
-void expect_regions_agree(const std::vector<std::vector<RegionMean>>& regions, std::size_t reference,
-                          const std::vector<std::string>& names, RegionName region_name, double alpha = 1e-6) {
+void expect_regions_agree(const std::vector<std::vector<RegionMean>>& regions,
+                          std::size_t reference, const std::vector<std::string>& names,
+                          RegionName region_name, double alpha = 1e-6) {
   ASSERT_GE(regions.size(), 2u);
   ASSERT_EQ(names.size(), regions.size());
   const std::size_t tests = (regions.size() - 1) * regions[reference].size();
@@ -91,8 +94,8 @@ void expect_regions_agree(const std::vector<std::vector<RegionMean>>& regions, s
       const RegionMean& a = regions[v][k];
       const RegionMean& b = regions[reference][k];
       EXPECT_LT(std::abs(a.mean - b.mean), z * std::hypot(a.standard_error, b.standard_error))
-          << names[v] << " vs " << names[reference] << ", " << region_name(k) << ": " << a.mean << " ± "
-          << a.standard_error << " vs " << b.mean << " ± " << b.standard_error;
+          << names[v] << " vs " << names[reference] << ", " << region_name(k) << ": " << a.mean
+          << " ± " << a.standard_error << " vs " << b.mean << " ± " << b.standard_error;
     }
   }
 }

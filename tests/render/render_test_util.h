@@ -28,15 +28,16 @@ using render::TriangleMeshShape;
 
 inline TriangleMeshShape one_triangle_mesh(Vec3 a, Vec3 b, Vec3 c, bool flip = false) {
   TriangleMeshShape m;
-  m.positions = {float(a.x), float(a.y), float(a.z), float(b.x), float(b.y), float(b.z),
-                 float(c.x), float(c.y), float(c.z)};
+  m.positions = {float(a.x), float(a.y), float(a.z), float(b.x), float(b.y),
+                 float(b.z), float(c.x), float(c.y), float(c.z)};
   m.indices = {0, 1, 2};
   m.flip_normals = flip;
   return m;
 }
 
 // The interaction where the ray (ref, w) meets the mesh's only triangle, or nullopt.
-inline std::optional<SurfaceInteraction> hit_triangle(const TriangleMeshShape& m, Vec3 ref, Vec3 w) {
+inline std::optional<SurfaceInteraction> hit_triangle(const TriangleMeshShape& m, Vec3 ref,
+                                                      Vec3 w) {
   const Ray ray{ref, w, render::kInfinity};
   const auto h = render::intersect(render::triangle(m, 0), ray);
   if (!h) return std::nullopt;

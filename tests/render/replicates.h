@@ -18,8 +18,8 @@ struct ReplicateRegions {
 };
 
 inline ReplicateRegions replicate_regions(const render::Scene& scene, const std::string& integrator,
-                                          const render::IntegratorSettings& settings, int spp, int replicates, int gx,
-                                          int gy, std::uint64_t seed0 = 100,
+                                          const render::IntegratorSettings& settings, int spp,
+                                          int replicates, int gx, int gy, std::uint64_t seed0 = 100,
                                           const std::vector<char>* mask = nullptr) {
   const int w = scene.camera->width(), h = scene.camera->height();
   const std::size_t m = std::size_t(gx * gy + 1);
@@ -54,7 +54,8 @@ inline ReplicateRegions replicate_regions(const render::Scene& scene, const std:
 // Two-sided critical value for `tests` comparisons of two replicate estimates at a total
 // false-alarm rate `alpha` (Bonferroni), using the smaller degrees of freedom (conservative
 // for Welch's t).
-inline double replicate_critical_value(double alpha, int tests, int replicates_a, int replicates_b) {
+inline double replicate_critical_value(double alpha, int tests, int replicates_a,
+                                       int replicates_b) {
   const double dof = std::min(replicates_a, replicates_b) - 1;
   return mc::student_t_quantile(1.0 - alpha / (2.0 * tests), dof);
 }

@@ -16,9 +16,12 @@
 namespace ruleta::test {
 namespace {
 
+// Lines 1–4 of every scene here.
 const std::string kHeader =
-    "LookAt 0 0 -5  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" [ 45 ]\n"
-    "Film \"rgb\" \"integer xresolution\" [ 4 ] \"integer yresolution\" [ 4 ]\nWorldBegin\n";  // lines 1–4
+    "LookAt 0 0 -5  0 0 0  0 1 0\n"
+    "Camera \"perspective\" \"float fov\" [ 45 ]\n"
+    "Film \"rgb\" \"integer xresolution\" [ 4 ] \"integer yresolution\" [ 4 ]\n"
+    "WorldBegin\n";
 const std::string kLight = "LightSource \"point\" \"point3 from\" [ 0 0 -4 ] \"rgb I\" [ 5 5 5 ]\n";
 const std::string kTriangle = "Shape \"trianglemesh\" \"point3 P\" [ -1 -1 0  1 -1 0  0 1 0 ]\n";
 
@@ -42,47 +45,64 @@ void expect_error(const std::string& text, const std::string& where, const std::
 
 TEST(SceneValidation, PositionsBeyondTheTraceableRange) {
   const std::string range = "outside the range rays can be traced in";
-  expect_error(kHeader + kLight + "Shape \"trianglemesh\" \"point3 P\" [ -1 -1 0  1e30 -1 0  0 1 0 ]\n", "6:1",
-               "a vertex lies at (1e+30, -1, 0) in world space, " + range);
+  expect_error(
+      kHeader + kLight + "Shape \"trianglemesh\" \"point3 P\" [ -1 -1 0  1e30 -1 0  0 1 0 ]\n",
+      "6:1", "a vertex lies at (1e+30, -1, 0) in world space, " + range);
   // Finite in the file, beyond the range after the transform.
   expect_error(kHeader + kLight + "Translate 2e15 0 0\n" + kTriangle, "7:1", range);
-  expect_error(kHeader + kLight + "Shape \"sphere\" \"float radius\" [ 1e16 ]\n", "6:1", "sphere: its bounding box");
+  expect_error(kHeader + kLight + "Shape \"sphere\" \"float radius\" [ 1e16 ]\n", "6:1",
+               "sphere: its bounding box");
   expect_error(kHeader + "LightSource \"point\" \"point3 from\" [ 0 0 -2e15 ]\n" + kTriangle, "5:1",
                "point light: its position");
-  expect_error("LookAt 0 0 -2e15  0 0 0  0 1 0\nCamera \"perspective\"\nWorldBegin\n" + kLight + kTriangle, "2:1",
-               "camera: its position");
+  expect_error(
+      "LookAt 0 0 -2e15  0 0 0  0 1 0\nCamera \"perspective\"\nWorldBegin\n" + kLight + kTriangle,
+      "2:1", "camera: its position");
 }
 
 TEST(SceneValidation, OpticalConstantsAndColours) {
-  expect_error(kHeader + kLight + "Material \"conductor\" \"rgb eta\" [ 0.2 1e308 1.1 ] \"rgb k\" [ 3 2 2 ]\n" + kTriangle,
+  expect_error(kHeader + kLight +
+                   "Material \"conductor\" \"rgb eta\" [ 0.2 1e308 1.1 ] \"rgb k\" [ 3 2 2 ]\n" +
+                   kTriangle,
                "6:22", "'eta' must lie in (0, 10000], got 1e+308");
-  expect_error(kHeader + kLight + "Material \"conductor\" \"rgb eta\" [ 0.2 0.9 1.1 ] \"rgb k\" [ 3 -2 2 ]\n" + kTriangle,
+  expect_error(kHeader + kLight +
+                   "Material \"conductor\" \"rgb eta\" [ 0.2 0.9 1.1 ] \"rgb k\" [ 3 -2 2 ]\n" +
+                   kTriangle,
                "6:48", "'k' must lie in [0, 10000], got -2");
-  expect_error(kHeader + kLight + "Material \"conductor\" \"float eta\" [ 0 ]\n" + kTriangle, "6:22",
-               "'eta' must lie in (0, 10000]");
-  expect_error(kHeader + kLight + "Material \"dielectric\" \"float eta\" [ 1e5 ]\n" + kTriangle, "6:1",
-               "eta must lie in (0, 10000], got 100000");
-  expect_error(kHeader + kLight + "Material \"diffuse\" \"rgb reflectance\" [ 0.5 -0.1 0.5 ]\n" + kTriangle, "6:20",
-               "'reflectance' must not be negative, got -0.1");
-  expect_error(kHeader + "LightSource \"point\" \"rgb I\" [ -1 1 1 ]\n" + kTriangle, "5:21", "'I' must not be negative");
-  expect_error(kHeader + kLight + "AreaLightSource \"diffuse\" \"rgb L\" [ 1 1 -3 ]\n" + kTriangle, "6:27",
-               "'L' must not be negative");
+  expect_error(kHeader + kLight + "Material \"conductor\" \"float eta\" [ 0 ]\n" + kTriangle,
+               "6:22", "'eta' must lie in (0, 10000]");
+  expect_error(kHeader + kLight + "Material \"dielectric\" \"float eta\" [ 1e5 ]\n" + kTriangle,
+               "6:1", "eta must lie in (0, 10000], got 100000");
+  expect_error(
+      kHeader + kLight + "Material \"diffuse\" \"rgb reflectance\" [ 0.5 -0.1 0.5 ]\n" + kTriangle,
+      "6:20", "'reflectance' must not be negative, got -0.1");
+  expect_error(kHeader + "LightSource \"point\" \"rgb I\" [ -1 1 1 ]\n" + kTriangle, "5:21",
+               "'I' must not be negative");
+  expect_error(kHeader + kLight + "AreaLightSource \"diffuse\" \"rgb L\" [ 1 1 -3 ]\n" + kTriangle,
+               "6:27", "'L' must not be negative");
   // In range, conductors and glass build.
-  EXPECT_EQ(build_error(kHeader + kLight + "Material \"conductor\" \"rgb eta\" [ 0.2 0.9 1.1 ] \"rgb k\" [ 0 2 2 ]\n" +
+  EXPECT_EQ(build_error(kHeader + kLight +
+                        "Material \"conductor\" \"rgb eta\" [ 0.2 0.9 1.1 ] \"rgb k\" [ 0 2 2 ]\n" +
                         kTriangle),
             "");
-  EXPECT_EQ(build_error(kHeader + kLight + "Material \"dielectric\" \"float eta\" [ 1.33 ]\n" + kTriangle), "");
+  EXPECT_EQ(build_error(kHeader + kLight + "Material \"dielectric\" \"float eta\" [ 1.33 ]\n" +
+                        kTriangle),
+            "");
 }
 
 TEST(SceneValidation, BsdfChecksAreLocatedAndDegenerateEmittersSkipped) {
   // The BSDF's own check, with the material's location.
-  expect_error(kHeader + kLight + "Material \"conductor\" \"float roughness\" [ -0.5 ] \"bool remaproughness\" false\n" +
-                   kTriangle,
-               "6:1", "material 'conductor': microfacet roughness must be finite and >= 0");
+  expect_error(
+      kHeader + kLight +
+          "Material \"conductor\" \"float roughness\" [ -0.5 ] \"bool remaproughness\" false\n" +
+          kTriangle,
+      "6:1", "material 'conductor': microfacet roughness must be finite and >= 0");
   // The pixel filter's own check, with the filter's location.
-  expect_error("LookAt 0 0 -5  0 0 0  0 1 0\nCamera \"perspective\"\nPixelFilter \"box\" \"float xradius\" [ -1 ]\n"
-               "WorldBegin\n" + kLight + kTriangle,
-               "3:1", "filter 'box': filter radius must be positive");
+  expect_error(
+      "LookAt 0 0 -5  0 0 0  0 1 0\nCamera \"perspective\"\nPixelFilter \"box\" \"float xradius\" "
+      "[ -1 ]\n"
+      "WorldBegin\n" +
+          kLight + kTriangle,
+      "3:1", "filter 'box': filter radius must be positive");
   // An emitting mesh with a zero-area triangle: that one emits nothing, with one warning.
   std::vector<std::string> warnings;
   render::BuildOptions b;
@@ -90,14 +110,16 @@ TEST(SceneValidation, BsdfChecksAreLocatedAndDegenerateEmittersSkipped) {
     warnings.push_back(std::to_string(loc.line) + ":" + std::to_string(loc.column) + " " + m);
   };
   const auto scene = render::build_scene(
-      io::parse_pbrt_string(kHeader + "AreaLightSource \"diffuse\" \"rgb L\" [ 1 1 1 ]\n"
-                                "Shape \"trianglemesh\" \"point3 P\" [ -1 -1 0  1 -1 0  0 1 0  2 2 0 ]\n"
-                                "  \"integer indices\" [ 0 1 2  0 1 1 ]\n",
-                            "test.pbrt", "."),
+      io::parse_pbrt_string(
+          kHeader + "AreaLightSource \"diffuse\" \"rgb L\" [ 1 1 1 ]\n"
+                    "Shape \"trianglemesh\" \"point3 P\" [ -1 -1 0  1 -1 0  0 1 0  2 2 0 ]\n"
+                    "  \"integer indices\" [ 0 1 2  0 1 1 ]\n",
+          "test.pbrt", "."),
       b);
   EXPECT_EQ(scene->lights.size(), 1u);
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_EQ(warnings[0], "6:1 shape 'trianglemesh': 1 of 2 emitting triangles have no area and emit nothing");
+  EXPECT_EQ(warnings[0],
+            "6:1 shape 'trianglemesh': 1 of 2 emitting triangles have no area and emit nothing");
 }
 
 TEST(SceneValidation, ReflectanceAboveOneIsClampedWithAWarning) {
@@ -107,12 +129,15 @@ TEST(SceneValidation, ReflectanceAboveOneIsClampedWithAWarning) {
     warnings.push_back(std::to_string(loc.line) + ":" + std::to_string(loc.column) + " " + m);
   };
   const auto scene = render::build_scene(
-      io::parse_pbrt_string(kHeader + kLight + "Material \"diffuse\" \"rgb reflectance\" [ 1.5 0.5 0.5 ]\n" + kTriangle,
+      io::parse_pbrt_string(kHeader + kLight +
+                                "Material \"diffuse\" \"rgb reflectance\" [ 1.5 0.5 0.5 ]\n" +
+                                kTriangle,
                             "test.pbrt", "."),
       b);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("6:20"), std::string::npos) << warnings[0];
-  EXPECT_NE(warnings[0].find("reflectance above 1 clamped to it"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("reflectance above 1 clamped to it"), std::string::npos)
+      << warnings[0];
 }
 
 TEST(SceneValidation, AFarButTraceableSceneRendersWithoutNaN) {
@@ -146,7 +171,8 @@ TEST(SceneValidation, EveryParameterChecksItsValueCountAtItsLocation) {
       {"Material \"diffuse\"", {"reflectance", "displacement", "normalmap"}},
       {"Material \"conductor\"",
        {"eta", "k", "reflectance", "roughness", "uroughness", "vroughness", "remaproughness"}},
-      {"Material \"dielectric\"", {"eta", "roughness", "uroughness", "vroughness", "remaproughness"}},
+      {"Material \"dielectric\"",
+       {"eta", "roughness", "uroughness", "vroughness", "remaproughness"}},
       {"Material \"thindielectric\"", {"eta"}},
       {"LightSource \"point\"", {"I", "scale", "power", "from"}},
       {"LightSource \"distant\"", {"L", "scale", "from", "to"}},
@@ -161,10 +187,18 @@ TEST(SceneValidation, EveryParameterChecksItsValueCountAtItsLocation) {
   };
   // Types whose empty list the parser itself accepts, and one-too-many lists per type.
   const std::vector<std::pair<std::string, std::string>> lists = {
-      {"float", "[ ]"},           {"integer", "[ ]"},       {"bool", "[ ]"},
-      {"string", "[ ]"},          {"point3", "[ ]"},        {"float", "[ 1 2 ]"},
-      {"integer", "[ 1 2 ]"},     {"bool", "[ true false ]"}, {"string", "[ \"a\" \"b\" ]"},
-      {"point3", "[ 0 0 0 1 1 1 ]"}, {"rgb", "[ 1 1 1 1 1 1 ]"}, {"spectrum", "[ ]"},
+      {"float", "[ ]"},
+      {"integer", "[ ]"},
+      {"bool", "[ ]"},
+      {"string", "[ ]"},
+      {"point3", "[ ]"},
+      {"float", "[ 1 2 ]"},
+      {"integer", "[ 1 2 ]"},
+      {"bool", "[ true false ]"},
+      {"string", "[ \"a\" \"b\" ]"},
+      {"point3", "[ 0 0 0 1 1 1 ]"},
+      {"rgb", "[ 1 1 1 1 1 1 ]"},
+      {"spectrum", "[ ]"},
   };
   int refused = 0, cases = 0;
   for (const Site& site : sites)
@@ -173,14 +207,18 @@ TEST(SceneValidation, EveryParameterChecksItsValueCountAtItsLocation) {
         const std::string param = "\"" + type + " " + name + "\" " + list;
         const std::string line = site.directive + " " + param + "\n";
         const std::string column = std::to_string(site.directive.size() + 2);
-        // Line 6 holds the directive: before WorldBegin (line 7) for the options, after it otherwise.
-        const bool camera = site.directive.rfind("Camera", 0) == 0, film = site.directive.rfind("Film", 0) == 0;
+        // Line 6 holds the directive: before WorldBegin (line 7) for the options, after it
+        // otherwise.
+        const bool camera = site.directive.rfind("Camera", 0) == 0,
+                   film = site.directive.rfind("Film", 0) == 0;
         const std::string text =
-            site.before_world
-                ? "LookAt 0 0 -5  0 0 0  0 1 0\n" + std::string(camera ? "#\n" : "Camera \"perspective\"\n") +
-                      (film ? "#\n" : "Film \"rgb\" \"integer xresolution\" [ 4 ] \"integer yresolution\" [ 4 ]\n") +
-                      "#\n#\n" + line + "WorldBegin\n" + kLight + kTriangle
-                : kHeader + "#\n" + line + kTriangle + kLight;
+            site.before_world ? "LookAt 0 0 -5  0 0 0  0 1 0\n" +
+                                    std::string(camera ? "#\n" : "Camera \"perspective\"\n") +
+                                    (film ? "#\n"
+                                          : "Film \"rgb\" \"integer xresolution\" [ 4 ] \"integer "
+                                            "yresolution\" [ 4 ]\n") +
+                                    "#\n#\n" + line + "WorldBegin\n" + kLight + kTriangle
+                              : kHeader + "#\n" + line + kTriangle + kLight;
         ++cases;
         std::string what;
         bool warned_here = false;

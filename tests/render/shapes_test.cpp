@@ -64,9 +64,13 @@ TEST(TriangleMeshShape, ConstantShadingFrameAgreesWithPerHitComputation) {
     for (int uvs = 0; uvs < 2; ++uvs)
       for (int flip = 0; flip < 2; ++flip) {
         auto m = one_triangle_mesh({0.1, -0.2, 0.3}, {2.0, 0.1, -0.4}, {0.3, 1.7, 0.5}, flip == 1);
-        if (normals == 1) m.normals = {0.1f, 0.2f, 0.9f, 0.1f, 0.2f, 0.9f, 0.1f, 0.2f, 0.9f};     // equal, not unit
-        if (normals == 2) m.normals = {-0.1f, 0.2f, -0.9f, -0.1f, 0.2f, -0.9f, -0.1f, 0.2f, -0.9f};  // equal, flipped side
-        if (normals == 3) m.normals = {0.1f, 0.2f, 0.9f, 0.0f, 0.0f, 1.0f, 0.1f, 0.2f, 0.9f};     // varying
+        if (normals == 1)
+          m.normals = {0.1f, 0.2f, 0.9f, 0.1f, 0.2f, 0.9f, 0.1f, 0.2f, 0.9f};  // equal, not unit
+        if (normals == 2)
+          m.normals = {-0.1f, 0.2f,  -0.9f, -0.1f, 0.2f,
+                       -0.9f, -0.1f, 0.2f,  -0.9f};  // equal, flipped side
+        if (normals == 3)
+          m.normals = {0.1f, 0.2f, 0.9f, 0.0f, 0.0f, 1.0f, 0.1f, 0.2f, 0.9f};  // varying
         if (uvs == 1) m.uvs = {0.0f, 0.0f, 0.7f, 0.1f, 0.2f, 0.9f};
         const render::TriangleFrame fast = render::triangle_frame(m, 0);
         EXPECT_EQ(fast.constant_shading, normals != 3);
@@ -78,9 +82,15 @@ TEST(TriangleMeshShape, ConstantShadingFrameAgreesWithPerHitComputation) {
           const Ray ray{{0.5, 0.4, 3.0}, {0.1, -0.2, -1.0}, render::kInfinity};
           const SurfaceInteraction a = render::triangle_interaction(m, fast, 0, b, ray);
           const SurfaceInteraction g = render::triangle_interaction(m, general, 0, b, ray);
-          for (const auto& [x, y] : {std::pair{a.p, g.p}, {a.ng, g.ng}, {a.ns, g.ns}, {a.wo, g.wo}, {a.shading.s, g.shading.s},
-                                     {a.shading.t, g.shading.t}, {a.shading.n, g.shading.n}})
-            EXPECT_LT(length(x - y), 1e-14) << "normals " << normals << " uvs " << uvs << " flip " << flip;
+          for (const auto& [x, y] : {std::pair{a.p, g.p},
+                                     {a.ng, g.ng},
+                                     {a.ns, g.ns},
+                                     {a.wo, g.wo},
+                                     {a.shading.s, g.shading.s},
+                                     {a.shading.t, g.shading.t},
+                                     {a.shading.n, g.shading.n}})
+            EXPECT_LT(length(x - y), 1e-14)
+                << "normals " << normals << " uvs " << uvs << " flip " << flip;
           EXPECT_NEAR(a.uv.x, g.uv.x, 1e-15);
           EXPECT_NEAR(a.uv.y, g.uv.y, 1e-15);
           EXPECT_EQ(a.t, g.t);
@@ -95,8 +105,10 @@ TEST(TriangleMeshShape, ConstantShadingFrameAgreesWithPerHitComputation) {
 TEST(TriangleMeshShape, PreparedTriangleBarycentricsAndOrientation) {
   auto m = one_triangle_mesh({0.1, -0.2, 0.3}, {2.0, 0.1, -0.4}, {0.3, 1.7, 0.5}, true);
   for (int normals = 0; normals < 3; ++normals) {
-    if (normals == 1) m.normals = {0.1f, 0.2f, 0.9f, 0.0f, 0.1f, 1.0f, 0.2f, 0.0f, 0.8f};   // one side
-    if (normals == 2) m.normals = {0.1f, 0.2f, 0.9f, 0.0f, 0.1f, -1.0f, 0.2f, 0.0f, 0.8f};  // both sides
+    if (normals == 1)
+      m.normals = {0.1f, 0.2f, 0.9f, 0.0f, 0.1f, 1.0f, 0.2f, 0.0f, 0.8f};  // one side
+    if (normals == 2)
+      m.normals = {0.1f, 0.2f, 0.9f, 0.0f, 0.1f, -1.0f, 0.2f, 0.0f, 0.8f};  // both sides
     const Triangle tri = render::triangle(m, 0);
     const render::PreparedTriangle pt = render::prepare_triangle(tri);
     EXPECT_EQ(pt.constant_normal, normals != 2);
@@ -131,10 +143,12 @@ TEST(TriangleSampling, RegimeDecisionMatchesSolidAngleThresholds) {
     const double area_pdf = d2 / (1.0 * tri.area());  // cos θ_l = 1 at the centroid below ref
     const bool by_area = render::triangle_samples_by_area(pt, ref);
     far += by_area;
-    if (by_area || omega < 0.999 * render::kMinSphericalSolidAngle || omega > 1.001 * render::kMaxSphericalSolidAngle) {
+    if (by_area || omega < 0.999 * render::kMinSphericalSolidAngle ||
+        omega > 1.001 * render::kMaxSphericalSolidAngle) {
       EXPECT_NEAR(pdf, area_pdf, 1e-9 * area_pdf) << "h " << h;
       ++area;
-    } else if (omega > 1.001 * render::kMinSphericalSolidAngle && omega < 0.999 * render::kMaxSphericalSolidAngle) {
+    } else if (omega > 1.001 * render::kMinSphericalSolidAngle &&
+               omega < 0.999 * render::kMaxSphericalSolidAngle) {
       EXPECT_NEAR(pdf, 1.0 / omega, 1e-12 / omega) << "h " << h;
       ++spherical;
     }
@@ -143,7 +157,8 @@ TEST(TriangleSampling, RegimeDecisionMatchesSolidAngleThresholds) {
     ASSERT_TRUE(s) << "h " << h;
     const auto si = hit_triangle(m, ref, s->p - ref);
     ASSERT_TRUE(si);
-    EXPECT_NEAR(s->pdf, render::triangle_pdf_solid_angle(tri, ref, si->p), 1e-9 * s->pdf) << "h " << h;
+    EXPECT_NEAR(s->pdf, render::triangle_pdf_solid_angle(tri, ref, si->p), 1e-9 * s->pdf)
+        << "h " << h;
     // Spherical samples carry their direction and distance (DiffuseAreaLight uses them).
     if (s->distance > 0.0) {
       EXPECT_NEAR(length(s->wi), 1.0, 1e-12);
@@ -169,16 +184,20 @@ TEST(TriangleSampling, AreaSamplingBoundNeverExceedsItsSolidAngle) {
   int decided = 0;
   for (int k = 0; k < 20000; ++k) {
     const double scale = std::pow(10.0, 4.0 * rng.uniform() - 2.0);
-    auto point = [&] { return Vec3{rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5} * scale; };
+    auto point = [&] {
+      return Vec3{rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5} * scale;
+    };
     const auto m = one_triangle_mesh(point(), point(), point());
     const Triangle tri = render::triangle(m, 0);
     if (!(tri.area() > 1e-6 * scale * scale)) continue;
     const render::PreparedTriangle pt = render::prepare_triangle(tri);
     const Vec3 dir = normalize(Vec3{rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5});
-    const Vec3 ref = pt.centroid + dir * (std::sqrt(pt.area_sampling_distance2) * (0.5 + 1.5 * rng.uniform()));
+    const Vec3 ref =
+        pt.centroid + dir * (std::sqrt(pt.area_sampling_distance2) * (0.5 + 1.5 * rng.uniform()));
     if (!render::triangle_samples_by_area(pt, ref)) continue;
     ++decided;
-    EXPECT_LT(render::triangle_solid_angle(tri, ref), render::kAreaSamplingSolidAngle) << "case " << k;
+    EXPECT_LT(render::triangle_solid_angle(tri, ref), render::kAreaSamplingSolidAngle)
+        << "case " << k;
   }
   EXPECT_GT(decided, 5000);
 }
@@ -195,7 +214,8 @@ TEST(TriangleMeshShape, ValidateRejectsBadMeshes) {
 TEST(TriangleMeshShape, SolidAngleFormulaMatchesOctant) {
   // The octant triangle (1,0,0), (0,1,0), (0,0,1) seen from the origin: Ω = 4π/8.
   auto m = one_triangle_mesh({1, 0, 0}, {0, 1, 0}, {0, 0, 1});
-  EXPECT_NEAR(render::triangle_solid_angle(render::triangle(m, 0), {0, 0, 0}), render::kPi / 2, 1e-14);
+  EXPECT_NEAR(render::triangle_solid_angle(render::triangle(m, 0), {0, 0, 0}), render::kPi / 2,
+              1e-14);
 }
 
 // Chi-square of the direction wi = normalize(p − ref) of triangle_sample_solid_angle against
@@ -235,7 +255,8 @@ TEST(TriangleSampling, SolidAngleChiSquareFromSeveralPoints) {
   };
   for (Vec3 ref : refs) {
     const auto r = triangle_direction_test(m, ref, static_cast<double>(refs.size()));
-    EXPECT_TRUE(r.passed()) << "ref (" << ref.x << "," << ref.y << "," << ref.z << ")\n" << r.report();
+    EXPECT_TRUE(r.passed()) << "ref (" << ref.x << "," << ref.y << "," << ref.z << ")\n"
+                            << r.report();
   }
 }
 
@@ -250,7 +271,8 @@ TEST(TriangleSampling, AreaSamplingIsUniformInBarycentrics) {
         EXPECT_NEAR(s.pdf * A, 1.0, 1e-12);
         // Barycentrics of s.p by least squares on the two edges.
         const Vec3 e0 = tri.p0 - tri.p2, e1 = tri.p1 - tri.p2, d = s.p - tri.p2;
-        const double a = dot(e0, e0), b = dot(e0, e1), c = dot(e1, e1), x = dot(d, e0), y = dot(d, e1);
+        const double a = dot(e0, e0), b = dot(e0, e1), c = dot(e1, e1), x = dot(d, e0),
+                     y = dot(d, e1);
         const double det = a * c - b * b;
         return Vec2{(c * x - b * y) / det, (a * y - b * x) / det};
       },
@@ -290,10 +312,12 @@ TEST(Sphere, SegmentTestAgreesWithIntersection) {
                                     (s.radius * (1.0 + 4.0 * rng.uniform()) + 1e-3 * scale);
       const auto smp = render::sphere_sample_solid_angle(s, o, {rng.uniform(), rng.uniform()});
       ASSERT_TRUE(smp);
-      const Vec3 end = smp->p + smp->n * smp->offset;  // a shadow ray's end, as sample_li offsets it
+      const Vec3 end =
+          smp->p + smp->n * smp->offset;  // a shadow ray's end, as sample_li offsets it
       const double k = rng.uniform();
       const Vec3 target = k < 0.5 ? end : s.center + (end - s.center) * (0.2 + 1.6 * rng.uniform());
-      for (const Ray& r : {Ray{o, end - o, 1.0 - 1e-6}, Ray{o, target - o, 1.0 - 1e-6}, Ray{o, target - o, 3.0}}) {
+      for (const Ray& r :
+           {Ray{o, end - o, 1.0 - 1e-6}, Ray{o, target - o, 1.0 - 1e-6}, Ray{o, target - o, 3.0}}) {
         const bool expected = render::intersect(s, r).has_value();
         ASSERT_EQ(render::segment_meets_sphere(s, r), expected) << "scale " << scale << " i " << i;
         (expected ? hits : misses) += 1;
@@ -353,7 +377,8 @@ TEST(SphereSampling, ConeAndInsideChiSquare) {
   };
   for (Vec3 ref : refs) {
     const auto r = sphere_direction_test(s, ref, static_cast<double>(refs.size()));
-    EXPECT_TRUE(r.passed()) << "ref (" << ref.x << "," << ref.y << "," << ref.z << ")\n" << r.report();
+    EXPECT_TRUE(r.passed()) << "ref (" << ref.x << "," << ref.y << "," << ref.z << ")\n"
+                            << r.report();
   }
 }
 

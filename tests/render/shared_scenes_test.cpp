@@ -68,8 +68,10 @@ TEST(SharedScenes, IntegratorsAgreeOnCornellBox) {
     const char* integrator;
     render::Strategy strategy;
   };
-  const Variant variants[] = {{"randomwalk", render::Strategy::bsdf}, {"path", render::Strategy::bsdf},
-                              {"path", render::Strategy::light}, {"path", render::Strategy::mis}};
+  const Variant variants[] = {{"randomwalk", render::Strategy::bsdf},
+                              {"path", render::Strategy::bsdf},
+                              {"path", render::Strategy::light},
+                              {"path", render::Strategy::mis}};
   std::vector<std::vector<RegionMean>> regions;
   for (const Variant& v : variants) {
     render::IntegratorSettings s;
@@ -78,14 +80,17 @@ TEST(SharedScenes, IntegratorsAgreeOnCornellBox) {
     const auto r = render_scene(*scene, v.integrator, 256, s, 7);
     std::vector<RegionMean> rm;
     for (int j = 0; j < 4; ++j)
-      for (int i = 0; i < 4; ++i) rm.push_back(region_mean(*r.film, i * 8, j * 8, i * 8 + 8, j * 8 + 8));
+      for (int i = 0; i < 4; ++i)
+        rm.push_back(region_mean(*r.film, i * 8, j * 8, i * 8 + 8, j * 8 + 8));
     rm.push_back(region_mean(*r.film, 0, 0, 32, 32));
     regions.push_back(rm);
   }
   // randomwalk, path bsdf and path light against path mis: 3 × 17 z-tests, 1e-6 in all.
-  expect_regions_agree(regions, 3, {"randomwalk", "path bsdf", "path light", "path mis"}, [](std::size_t k) {
-    return k == 16 ? std::string("whole image") : "region " + std::to_string(k % 4) + "," + std::to_string(k / 4);
-  });
+  expect_regions_agree(
+      regions, 3, {"randomwalk", "path bsdf", "path light", "path mis"}, [](std::size_t k) {
+        return k == 16 ? std::string("whole image")
+                       : "region " + std::to_string(k % 4) + "," + std::to_string(k / 4);
+      });
 }
 
 TEST(SharedScenes, VeachScenesRenderWithoutNaN) {

@@ -90,7 +90,8 @@ struct SquareDomain {
       : lower(lo), upper(hi), nx(nx_), ny(ny_) {}
   Grid grid() const { return {lower, upper, nx, ny}; }
   std::optional<Vec2> parameter(Vec2 p) const {
-    if (!(p.x >= lower.x && p.x <= upper.x && p.y >= lower.y && p.y <= upper.y)) return std::nullopt;
+    if (!(p.x >= lower.x && p.x <= upper.x && p.y >= lower.y && p.y <= upper.y))
+      return std::nullopt;
     return p;
   }
   Vec2 point(Vec2 s) const { return s; }
@@ -162,7 +163,9 @@ struct SphereDomain {
   }
   double jacobian(Vec2) const { return 1.0; }
   std::string name() const {
-    return (z_min == -1.0 && z_max == 1.0) ? "sphere" : (z_min == 0.0 && z_max == 1.0) ? "hemisphere" : "spherical zone";
+    return (z_min == -1.0 && z_max == 1.0)  ? "sphere"
+           : (z_min == 0.0 && z_max == 1.0) ? "hemisphere"
+                                            : "spherical zone";
   }
 };
 
@@ -171,10 +174,10 @@ struct SphereDomain {
 struct ChiSquareOptions {
   std::uint64_t samples = 1'000'000;
   std::uint64_t seed = 1;
-  double alpha = 1e-6;          // false-alarm rate of the whole test case
-  double subtests = 1;          // runs in this test case: each uses the Šidák-corrected level
-  double min_expected = 5.0;    // pool cells whose expected count is below this
-  bool discrete_part = false;   // nullopt samples are a delta part of mass 1 − ∫p (see top)
+  double alpha = 1e-6;         // false-alarm rate of the whole test case
+  double subtests = 1;         // runs in this test case: each uses the Šidák-corrected level
+  double min_expected = 5.0;   // pool cells whose expected count is below this
+  bool discrete_part = false;  // nullopt samples are a delta part of mass 1 − ∫p (see top)
   // |∫p dμ − 1| allowed. The quadrature targets an absolute error of 1e−9 in probability
   // (spread over the cells); at a jump of the pdf inside a cell the bisection stops at depth
   // 40 (inner) / 30 (outer), leaving ≲ 2⁻³⁰ of that cell's mass. 1e−5 is far above both, and
@@ -193,10 +196,10 @@ struct ChiSquareResult {
   std::vector<double> observed, expected;
   std::uint64_t hits_in_empty_cells = 0;  // samples in cells with expected count 0
   double pdf_integral = 0.0;
-  double quadrature_error = 0.0;  // estimate (Richardson differences), in probability
+  double quadrature_error = 0.0;             // estimate (Richardson differences), in probability
   std::uint64_t quadrature_evaluations = 0;  // pdf calls spent on the expected counts
-  std::uint64_t bad_pdf_values = 0;  // negative or NaN pdf values met by the quadrature
-  std::size_t groups = 0;            // cells after pooling
+  std::uint64_t bad_pdf_values = 0;          // negative or NaN pdf values met by the quadrature
+  std::size_t groups = 0;                    // cells after pooling
   double statistic = 0.0, dof = 0.0, p_value = 1.0, alpha_test = 1e-6;
   std::vector<std::string> failures;
 
@@ -219,7 +222,7 @@ struct Simpson {
   int depth = 40;
   std::uint64_t budget = 400000;  // evaluations per call of integrate()
   std::uint64_t evaluations = 0;  // in total, over all calls
-  double error = 0.0;  // Σ |S₂ − S₁|/15 of the accepted intervals (an estimate)
+  double error = 0.0;             // Σ |S₂ − S₁|/15 of the accepted intervals (an estimate)
 
   // ∫_a^b f with absolute tolerance tol: 4 panels first (so narrow features are seen), each
   // refined adaptively. The outer end points are moved inwards by 1e−10 of the width, so a
@@ -250,8 +253,8 @@ struct Simpson {
 
  private:
   template <class F>
-  double recurse(F& f, double a, double b, double fa, double fm, double fb, double whole, double tol,
-                 int level) {
+  double recurse(F& f, double a, double b, double fa, double fm, double fb, double whole,
+                 double tol, int level) {
     const double m = 0.5 * (a + b), lm = 0.5 * (a + m), rm = 0.5 * (m + b);
     const double flm = f(lm), frm = f(rm);
     evaluations += 2;
@@ -279,17 +282,19 @@ inline std::string format(const char* fmt, double a, double b = 0.0, double c = 
 inline void finish(ChiSquareResult& r, const ChiSquareOptions& opt) {
   r.alpha_test = mc::sidak_alpha(opt.alpha, std::max(1.0, opt.subtests));
   if (r.outside > 0)
-    r.failures.push_back(std::to_string(r.outside) + " samples fell outside the domain (or were NaN)");
+    r.failures.push_back(std::to_string(r.outside) +
+                         " samples fell outside the domain (or were NaN)");
   if (r.bad_pdf_values > 0)
-    r.failures.push_back(std::to_string(r.bad_pdf_values) + " pdf evaluations were negative or NaN");
+    r.failures.push_back(std::to_string(r.bad_pdf_values) +
+                         " pdf evaluations were negative or NaN");
   if (r.hits_in_empty_cells > 0)
     r.failures.push_back(std::to_string(r.hits_in_empty_cells) +
                          " samples landed in cells where the pdf integrates to 0");
   const double tol = opt.integral_tolerance;
   if (opt.discrete_part ? !(r.pdf_integral <= 1.0 + tol && r.pdf_integral >= -tol)
                         : !(std::abs(r.pdf_integral - 1.0) <= tol))
-    r.failures.push_back(format("the pdf integrates to %.9g over the domain (tolerance %.1g)",
-                                r.pdf_integral, tol));
+    r.failures.push_back(
+        format("the pdf integrates to %.9g over the domain (tolerance %.1g)", r.pdf_integral, tol));
   if (!opt.discrete_part && r.absorbed > 0)
     r.failures.push_back(std::to_string(r.absorbed) +
                          " samples returned no point (set discrete_part if that is a delta part)");
@@ -333,11 +338,12 @@ inline void finish(ChiSquareResult& r, const ChiSquareOptions& opt) {
   }
   r.p_value = mc::chi_square_survival(r.statistic, r.dof);
   if (!(r.p_value > r.alpha_test))
-    r.failures.push_back(format("chi-square rejects the pdf: X² = %.6g with %.0f dof, p = %.3g", r.statistic,
-                                r.dof, r.p_value) +
+    r.failures.push_back(format("chi-square rejects the pdf: X² = %.6g with %.0f dof, p = %.3g",
+                                r.statistic, r.dof, r.p_value) +
                          format(" < α = %.3g", r.alpha_test));
   if (const char* v = std::getenv("RULETA_CHI2_VERBOSE"); v && *v && *v != '0')
-    std::fprintf(stderr, "[chi2] %-14s %s  X²=%.1f dof=%.0f p=%.3g  ∫p=%.10f  quadrature evals=%.0f\n",
+    std::fprintf(stderr,
+                 "[chi2] %-14s %s  X²=%.1f dof=%.0f p=%.3g  ∫p=%.10f  quadrature evals=%.0f\n",
                  r.name.c_str(), r.passed() ? "pass" : "FAIL", r.statistic, r.dof, r.p_value,
                  r.pdf_integral, static_cast<double>(r.quadrature_evaluations));
 }
@@ -375,9 +381,11 @@ void integrate_cells(const Domain& domain, Pdf&& pdf, ChiSquareResult& r) {
   inner.budget = 2000;  // pdf evaluations per inner integral
   double total = 0.0;
   for (std::size_t j = 0; j < g.ny; ++j) {
-    const double y0 = g.lower.y + hy * static_cast<double>(j), y1 = (j + 1 == g.ny) ? g.upper.y : y0 + hy;
+    const double y0 = g.lower.y + hy * static_cast<double>(j),
+                 y1 = (j + 1 == g.ny) ? g.upper.y : y0 + hy;
     for (std::size_t i = 0; i < g.nx; ++i) {
-      const double x0 = g.lower.x + hx * static_cast<double>(i), x1 = (i + 1 == g.nx) ? g.upper.x : x0 + hx;
+      const double x0 = g.lower.x + hx * static_cast<double>(i),
+                   x1 = (i + 1 == g.nx) ? g.upper.x : x0 + hx;
       auto along_x = [&](double y) {
         return inner.integrate([&](double x) { return density(x, y); }, x0, x1,
                                0.1 * tol_cell / (y1 - y0));
@@ -531,16 +539,20 @@ inline std::string ChiSquareResult::report() const {
       out << "\n";
     }
   } else if (nx <= 160) {
-    out << "  standardised residuals (O−E)/√E: '.' |z|<3, '+'/'-' 3..6, '#'/'=' >6, '!' O>0 with E=0\n";
+    out << "  standardised residuals (O−E)/√E: '.' |z|<3, '+'/'-' 3..6, '#'/'=' >6, '!' O>0 with "
+           "E=0\n";
     for (std::size_t j = 0; j < ny; ++j) {
       out << "  |";
       for (std::size_t i = 0; i < nx; ++i) {
         const std::size_t c = j * nx + i;
         const double v = z(c);
         char ch = '.';
-        if (expected[c] == 0.0) ch = observed[c] > 0.0 ? '!' : ' ';
-        else if (std::abs(v) >= 6.0) ch = v > 0 ? '#' : '=';
-        else if (std::abs(v) >= 3.0) ch = v > 0 ? '+' : '-';
+        if (expected[c] == 0.0)
+          ch = observed[c] > 0.0 ? '!' : ' ';
+        else if (std::abs(v) >= 6.0)
+          ch = v > 0 ? '#' : '=';
+        else if (std::abs(v) >= 3.0)
+          ch = v > 0 ? '+' : '-';
         out << ch;
       }
       out << "|\n";
@@ -549,12 +561,13 @@ inline std::string ChiSquareResult::report() const {
   std::vector<std::size_t> worst(cells);
   for (std::size_t c = 0; c < cells; ++c) worst[c] = c;
   const std::size_t shown = std::min<std::size_t>(10, cells);
-  std::partial_sort(worst.begin(), worst.begin() + static_cast<std::ptrdiff_t>(shown), worst.end(),
-                    [&](std::size_t a, std::size_t b) {
-                      const double za = expected[a] > 0 ? std::abs(z(a)) : (observed[a] > 0 ? 1e300 : 0);
-                      const double zb = expected[b] > 0 ? std::abs(z(b)) : (observed[b] > 0 ? 1e300 : 0);
-                      return za > zb;
-                    });
+  std::partial_sort(
+      worst.begin(), worst.begin() + static_cast<std::ptrdiff_t>(shown), worst.end(),
+      [&](std::size_t a, std::size_t b) {
+        const double za = expected[a] > 0 ? std::abs(z(a)) : (observed[a] > 0 ? 1e300 : 0);
+        const double zb = expected[b] > 0 ? std::abs(z(b)) : (observed[b] > 0 ? 1e300 : 0);
+        return za > zb;
+      });
   const double hx = (grid.upper.x - grid.lower.x) / static_cast<double>(nx);
   const double hy = (grid.upper.y - grid.lower.y) / static_cast<double>(ny);
   out << "  largest deviations:\n";
@@ -566,7 +579,8 @@ inline std::string ChiSquareResult::report() const {
         << format(": observed %.0f, expected %.2f, z = %.2f\n", observed[c], expected[c], z(c));
   }
   if (residual_cell)
-    out << format("  discrete part: observed %.0f, expected %.2f\n", observed.back(), expected.back());
+    out << format("  discrete part: observed %.0f, expected %.2f\n", observed.back(),
+                  expected.back());
   return out.str();
 }
 

@@ -21,7 +21,8 @@ inline std::string name_part(double v) {
 inline std::string name_part(const char* label) {
   std::string s;
   for (const char* c = label; *c; ++c) {
-    const bool ok = (*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9');
+    const bool ok =
+        (*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9');
     s += ok ? *c : '_';
   }
   return s;

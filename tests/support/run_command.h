@@ -44,7 +44,9 @@ inline CommandResult run_command(const std::string& command) {
 }
 
 // Runs `ruleta <args>`.
-inline CommandResult ruleta(const std::string& args) { return run_command(std::string(RULETA_EXE) + " " + args); }
+inline CommandResult ruleta(const std::string& args) {
+  return run_command(std::string(RULETA_EXE) + " " + args);
+}
 
 // The number after "key": in a one-line JSON object (enough for the flat objects we print).
 inline double json_number(const std::string& json, const std::string& key) {

@@ -24,9 +24,9 @@ struct SourceLocation {
   int line = 0;                             // 1-based; 0 = no position (a built-in default)
   int column = 0;                           // 1-based, in bytes
 
-  const std::string& filename() const;      // "" when unknown
+  const std::string& filename() const;  // "" when unknown
   bool known() const { return line > 0; }
-  std::string str() const;                  // "file:line:column"
+  std::string str() const;  // "file:line:column"
 };
 
 // Located error: what() == location.str() + ": " + message, always a single line.
@@ -61,8 +61,9 @@ struct Diagnostics {
   // One sink for both kinds (a WarningSink or any callable of its signature); implicit, so a
   // function that takes Diagnostics also takes a plain sink.
   template <class Sink>
-    requires std::is_invocable_v<const Sink&, const SourceLocation&, const std::string&>
-  Diagnostics(Sink both) : warn(both), unsupported(std::move(both)) {}  // NOLINT(google-explicit-constructor)
+  requires std::is_invocable_v<const Sink&, const SourceLocation&, const std::string&> Diagnostics(
+      Sink both)
+      : warn(both), unsupported(std::move(both)) {}  // NOLINT(google-explicit-constructor)
   Diagnostics(WarningSink notes, WarningSink not_supported)
       : warn(std::move(notes)), unsupported(std::move(not_supported)) {}
   void note(const SourceLocation& where, const std::string& message) const {
@@ -76,7 +77,8 @@ struct Diagnostics {
 // The candidate closest to `name` by edit distance (insertions, deletions, substitutions and
 // transpositions of adjacent letters, case-insensitive), if it is close enough to be a typo:
 // at most 1 edit for names of up to 4 letters, 2 up to 8, 3 beyond. For "did you mean" hints.
-std::optional<std::string> closest_name(std::string_view name, const std::vector<std::string>& candidates);
+std::optional<std::string> closest_name(std::string_view name,
+                                        const std::vector<std::string>& candidates);
 // " (did you mean 'X'?)" for the closest candidate, or "".
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates);
 

@@ -45,8 +45,8 @@ int to_integer(const Token& t) {
   auto [p, ec] = std::from_chars(b, e, v);
   if (ec == std::errc() && p == e && b != e) {
     if (v > std::numeric_limits<int>::max() || v < std::numeric_limits<int>::min())
-      throw ParseError(t.loc, "integer '" + quote_for_message(t.text) +
-                                  "' does not fit in 32 bits");
+      throw ParseError(t.loc,
+                       "integer '" + quote_for_message(t.text) + "' does not fit in 32 bits");
     return static_cast<int>(v);
   }
   if (ec == std::errc::result_out_of_range)
@@ -69,7 +69,7 @@ Param take_param(Tokenizer& in, const Token& decl, const Diagnostics& diag) {
       if (type_name == old) {
         type = t;
         diag.note(decl.loc, "parameter type '" + type_name + "' is pbrt-v3 spelling; read as '" +
-                           param_type_name(t) + "'");
+                                param_type_name(t) + "'");
       }
     if (!type)
       throw ParseError(decl.loc, "unknown parameter type '" + quote_for_message(type_name) +
@@ -83,8 +83,8 @@ Param take_param(Tokenizer& in, const Token& decl, const Diagnostics& diag) {
 
   auto add_value = [&](const Token& t) {
     const auto wrong = [&](const char* expected) {
-      throw ParseError(t.loc, "parameter '" + name + "' (" + type_name + ") expects " +
-                                  expected + ", found " + t.describe());
+      throw ParseError(t.loc, "parameter '" + name + "' (" + type_name + ") expects " + expected +
+                                  ", found " + t.describe());
     };
     switch (p.type) {
       case ParamType::Integer:
@@ -123,18 +123,17 @@ Param take_param(Tokenizer& in, const Token& decl, const Diagnostics& diag) {
     while (true) {
       Token v = in.next();
       if (v.kind == TokenKind::RightBracket) break;
-      if (v.kind == TokenKind::End ||
-          (v.kind == TokenKind::Word && is_directive(v.text)))
-        throw ParseError(open.loc, "missing ']' for the list opened here (found " +
-                                       v.describe() + " at " + v.loc.str() + ")");
+      if (v.kind == TokenKind::End || (v.kind == TokenKind::Word && is_directive(v.text)))
+        throw ParseError(open.loc, "missing ']' for the list opened here (found " + v.describe() +
+                                       " at " + v.loc.str() + ")");
       if (v.kind == TokenKind::LeftBracket)
         throw ParseError(v.loc, "unexpected '[' inside the list opened at " + open.loc.str());
       add_value(v);
     }
   } else if (t.kind == TokenKind::String || t.kind == TokenKind::Word) {
     if (t.kind == TokenKind::Word && is_directive(t.text))
-      throw ParseError(t.loc, "parameter '" + name + "' has no value (found directive " +
-                                  t.describe() + ")");
+      throw ParseError(
+          t.loc, "parameter '" + name + "' has no value (found directive " + t.describe() + ")");
     add_value(t);
   } else {
     throw ParseError(t.loc, "parameter '" + name + "' has no value (found " + t.describe() + ")");
@@ -145,8 +144,8 @@ Param take_param(Tokenizer& in, const Token& decl, const Diagnostics& diag) {
                         : p.type == ParamType::Bool  ? values->bools.size()
                                                      : values->numbers.size();
   const auto arity_error = [&](const std::string& rule) {
-    throw ParseError(decl.loc, "parameter '" + name + "' (" + type_name + ") " + rule +
-                                   ", found " + std::to_string(n));
+    throw ParseError(decl.loc, "parameter '" + name + "' (" + type_name + ") " + rule + ", found " +
+                                   std::to_string(n));
   };
   switch (p.type) {
     case ParamType::Point2:
@@ -174,7 +173,8 @@ Param take_param(Tokenizer& in, const Token& decl, const Diagnostics& diag) {
       if (values->strings.size() != 1)
         throw ParseError(decl.loc, "parameter '" + name + "' (texture) takes one texture name");
       break;
-    default: break;
+    default:
+      break;
   }
   p.values = std::move(values);
   return p;
@@ -193,8 +193,8 @@ Token take_token(Tokenizer& in, const std::string& what, const Token& directive)
 std::string take_string(Tokenizer& in, const std::string& what, const Token& directive) {
   Token t = take_token(in, what, directive);
   if (t.kind != TokenKind::String)
-    throw ParseError(t.loc, directive.text + " needs " + what + " (a quoted string), found " +
-                                t.describe());
+    throw ParseError(
+        t.loc, directive.text + " needs " + what + " (a quoted string), found " + t.describe());
   return t.text;
 }
 
@@ -217,24 +217,22 @@ std::vector<double> take_numbers(Tokenizer& in, const Token& directive, int n) {
 Matrix4 take_matrix(Tokenizer& in, const Token& directive) {
   Token open = take_token(in, "'[' and 16 numbers", directive);
   if (open.kind != TokenKind::LeftBracket)
-    throw ParseError(open.loc, directive.text + " needs '[' followed by 16 numbers, found " +
-                                   open.describe());
+    throw ParseError(
+        open.loc, directive.text + " needs '[' followed by 16 numbers, found " + open.describe());
   double v[16];
   for (int i = 0; i < 16; ++i) {
     Token t = in.next();
     if (t.kind == TokenKind::RightBracket)
       throw ParseError(t.loc, directive.text + " needs 16 numbers, found " + std::to_string(i));
-    if (t.kind == TokenKind::End ||
-        (t.kind == TokenKind::Word && is_directive(t.text)))
-      throw ParseError(open.loc, "missing ']' for the list opened here (found " +
-                                     t.describe() + " at " + t.loc.str() + ")");
+    if (t.kind == TokenKind::End || (t.kind == TokenKind::Word && is_directive(t.text)))
+      throw ParseError(open.loc, "missing ']' for the list opened here (found " + t.describe() +
+                                     " at " + t.loc.str() + ")");
     v[i] = to_number(t);
   }
   Token close = in.next();
-  if (close.kind == TokenKind::End ||
-      (close.kind == TokenKind::Word && is_directive(close.text)))
-    throw ParseError(open.loc, "missing ']' for the list opened here (found " +
-                                   close.describe() + " at " + close.loc.str() + ")");
+  if (close.kind == TokenKind::End || (close.kind == TokenKind::Word && is_directive(close.text)))
+    throw ParseError(open.loc, "missing ']' for the list opened here (found " + close.describe() +
+                                   " at " + close.loc.str() + ")");
   if (close.kind != TokenKind::RightBracket)
     throw ParseError(close.loc, directive.text + " takes exactly 16 numbers; expected ']', found " +
                                     close.describe());

@@ -11,11 +11,11 @@ struct TypeName {
   const char* name;
 };
 constexpr TypeName kTypeNames[] = {
-    {ParamType::Integer, "integer"}, {ParamType::Float, "float"},
-    {ParamType::Point2, "point2"},   {ParamType::Vector2, "vector2"},
-    {ParamType::Point3, "point3"},   {ParamType::Vector3, "vector3"},
-    {ParamType::Normal, "normal"},   {ParamType::Bool, "bool"},
-    {ParamType::String, "string"},   {ParamType::Rgb, "rgb"},
+    {ParamType::Integer, "integer"},   {ParamType::Float, "float"},
+    {ParamType::Point2, "point2"},     {ParamType::Vector2, "vector2"},
+    {ParamType::Point3, "point3"},     {ParamType::Vector3, "vector3"},
+    {ParamType::Normal, "normal"},     {ParamType::Bool, "bool"},
+    {ParamType::String, "string"},     {ParamType::Rgb, "rgb"},
     {ParamType::Spectrum, "spectrum"}, {ParamType::Blackbody, "blackbody"},
     {ParamType::Texture, "texture"},
 };
@@ -57,12 +57,17 @@ std::optional<ParamType> param_type_from_name(std::string_view name) {
 std::size_t Param::size() const {
   if (!values) return 0;
   switch (type) {
-    case ParamType::Integer: return values->integers.size();
-    case ParamType::Bool: return values->bools.size();
+    case ParamType::Integer:
+      return values->integers.size();
+    case ParamType::Bool:
+      return values->bools.size();
     case ParamType::String:
-    case ParamType::Texture: return values->strings.size();
-    case ParamType::Spectrum: return values->numbers.size() + values->strings.size();
-    default: return values->numbers.size();
+    case ParamType::Texture:
+      return values->strings.size();
+    case ParamType::Spectrum:
+      return values->numbers.size() + values->strings.size();
+    default:
+      return values->numbers.size();
   }
 }
 
@@ -71,29 +76,35 @@ std::size_t Param::count() const {
   const std::size_t n = values->numbers.size();
   switch (type) {
     case ParamType::Point2:
-    case ParamType::Vector2: return n / 2;
+    case ParamType::Vector2:
+      return n / 2;
     case ParamType::Point3:
     case ParamType::Vector3:
     case ParamType::Normal:
-    case ParamType::Rgb: return n / 3;
+    case ParamType::Rgb:
+      return n / 3;
     case ParamType::Spectrum:
       if (values->strings.size() == 1 && n == 0) return 1;
       return values->strings.empty() && n >= 2 && n % 2 == 0 ? 1 : 0;
-    default: return size();
+    default:
+      return size();
   }
 }
 
 void Param::require_single() const {
   if (count() == 1) return;
   const std::size_t n = size();
-  const char* what = type == ParamType::Rgb ? "one rgb triple (r g b)"
-                     : type == ParamType::Point2 || type == ParamType::Vector2 ? "one pair"
-                     : type == ParamType::Point3 || type == ParamType::Vector3 || type == ParamType::Normal
-                         ? "one triple"
-                     : type == ParamType::Spectrum ? "one spectrum (a name, or wavelength-value pairs)"
-                                                   : "exactly one value";
-  throw ParseError(loc, "parameter '" + quote_for_message(name) + "' (" + param_type_name(type) + ") needs " +
-                            what + ", found " + (n == 0 ? std::string("an empty list") : std::to_string(n) + " values"));
+  const char* what =
+      type == ParamType::Rgb                                    ? "one rgb triple (r g b)"
+      : type == ParamType::Point2 || type == ParamType::Vector2 ? "one pair"
+      : type == ParamType::Point3 || type == ParamType::Vector3 || type == ParamType::Normal
+          ? "one triple"
+      : type == ParamType::Spectrum ? "one spectrum (a name, or wavelength-value pairs)"
+                                    : "exactly one value";
+  throw ParseError(
+      loc, "parameter '" + quote_for_message(name) + "' (" + param_type_name(type) + ") needs " +
+               what + ", found " +
+               (n == 0 ? std::string("an empty list") : std::to_string(n) + " values"));
 }
 
 std::string Param::declaration() const { return std::string(param_type_name(type)) + " " + name; }
@@ -135,8 +146,7 @@ const Param* ParamSet::find_single(std::string_view name) const {
   return p;
 }
 
-const Param* ParamSet::typed(std::string_view name,
-                             std::initializer_list<ParamType> types) const {
+const Param* ParamSet::typed(std::string_view name, std::initializer_list<ParamType> types) const {
   const Param* p = find(name);
   if (!p) return nullptr;
   for (ParamType t : types)
@@ -247,8 +257,8 @@ void ParamSet::report_unused(const WarningSink& warn, const std::string& what) c
   if (!warn) return;
   for (const auto& p : params_)
     if (!p.looked_up && !p.from_attribute)
-      warn(p.loc, "unknown parameter '" + quote_for_message(p.name) + "' (" + param_type_name(p.type) + ") for " +
-                      what + did_you_mean(p.name, asked_));
+      warn(p.loc, "unknown parameter '" + quote_for_message(p.name) + "' (" +
+                      param_type_name(p.type) + ") for " + what + did_you_mean(p.name, asked_));
 }
 
 }  // namespace ruleta::io

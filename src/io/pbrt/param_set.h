@@ -22,8 +22,19 @@
 namespace ruleta::io {
 
 enum class ParamType {
-  Integer, Float, Point2, Vector2, Point3, Vector3, Normal, Bool, String,
-  Rgb, Spectrum, Blackbody, Texture
+  Integer,
+  Float,
+  Point2,
+  Vector2,
+  Point3,
+  Vector3,
+  Normal,
+  Bool,
+  String,
+  Rgb,
+  Spectrum,
+  Blackbody,
+  Texture
 };
 
 // The pbrt-v4 spelling ("normal" for Normal; "normal3" is also accepted on input).
@@ -84,7 +95,7 @@ class ParamSet {
   std::string get_string(std::string_view name, const std::string& fallback) const;
   Double3 get_point3(std::string_view name, const Double3& fallback) const;
   Double3 get_vector3(std::string_view name, const Double3& fallback) const;
-  std::optional<Double3> get_rgb(std::string_view name) const;       // "rgb" only
+  std::optional<Double3> get_rgb(std::string_view name) const;          // "rgb" only
   std::optional<std::string> get_texture(std::string_view name) const;  // "texture" only
   // A "string" file name, resolved as pbrt-v4 does: an absolute path stays; a relative one is
   // taken relative to the search directory (the folder of the top-level scene file). If it

@@ -58,7 +58,7 @@ struct Frame {
   std::string canonical;  // for include-cycle detection
   SourceLocation opened_at;
   bool is_import = false;
-  GraphicsState saved;         // Import: restored at its end
+  GraphicsState saved;          // Import: restored at its end
   std::size_t saved_depth = 0;  // Import: attribute depth at its start
 };
 
@@ -99,7 +99,9 @@ class Parser {
   Tokenizer& cur() { return *files_.back().tokens; }
 
   Token take(const std::string& what, const Token& d) { return take_token(cur(), what, d); }
-  std::string take_string(const std::string& what, const Token& d) { return io::take_string(cur(), what, d); }
+  std::string take_string(const std::string& what, const Token& d) {
+    return io::take_string(cur(), what, d);
+  }
   std::vector<double> take_numbers(const Token& d, int n) { return io::take_numbers(cur(), d, n); }
   Matrix4 take_matrix(const Token& d) { return io::take_matrix(cur(), d); }
   ParamSet take_params() { return io::take_params(cur(), search_dir_, diag_); }
@@ -131,14 +133,15 @@ class Parser {
   }
   void world_only(const Token& d) {
     if (!world_)
-      throw ParseError(d.loc, "'" + d.text +
-                                  "' is scene description and must come after WorldBegin");
+      throw ParseError(d.loc,
+                       "'" + d.text + "' is scene description and must come after WorldBegin");
   }
 
   void warn_if_animated(const SourceLocation& loc) {
     if (!(gs_.ctm[0] == gs_.ctm[1]) && !warned_animated_) {
       warned_animated_ = true;
-      diag_.not_supported(loc, "animated transforms are not supported; the start transform is used");
+      diag_.not_supported(loc,
+                          "animated transforms are not supported; the start transform is used");
     }
   }
 
@@ -150,8 +153,8 @@ class Parser {
 
   void push_state(char kind, const SourceLocation& loc) {
     if (stack_.size() >= kMaxAttributeDepth)
-      throw ParseError(loc, "attribute blocks nested deeper than " +
-                                std::to_string(kMaxAttributeDepth));
+      throw ParseError(loc,
+                       "attribute blocks nested deeper than " + std::to_string(kMaxAttributeDepth));
     stack_.push_back({gs_, kind, loc});
   }
 
@@ -198,7 +201,8 @@ class Parser {
       std::string name = take_string("a name", d);
       auto it = named_ctms_.find(name);
       if (it == named_ctms_.end())
-        diag_.note(d.loc, "unknown coordinate system '" + quote_for_message(name) + "' (ignored, as pbrt-v4 does)");
+        diag_.note(d.loc, "unknown coordinate system '" + quote_for_message(name) +
+                              "' (ignored, as pbrt-v4 does)");
       else {
         gs_.ctm[0] = it->second.first;
         gs_.ctm[1] = it->second.second;
@@ -217,11 +221,12 @@ class Parser {
       else if (a.is_word("EndTime"))
         gs_.active = 2;
       else
-        throw ParseError(a.loc, "ActiveTransform needs All, StartTime or EndTime, found " +
-                                    a.describe());
+        throw ParseError(a.loc,
+                         "ActiveTransform needs All, StartTime or EndTime, found " + a.describe());
       if (gs_.active != 3)
-        diag_.not_supported(d.loc, "ActiveTransform " + a.text +
-                        ": animated transforms are not supported; the start transform is used");
+        diag_.not_supported(
+            d.loc, "ActiveTransform " + a.text +
+                       ": animated transforms are not supported; the start transform is used");
     } else if (n == "ReverseOrientation") {
       world_only(d);
       gs_.reverse_orientation = !gs_.reverse_orientation;
@@ -245,7 +250,8 @@ class Parser {
       std::string cs = take_string("a color space name", d);
       static const std::vector<std::string> known = {"srgb", "aces2065-1", "rec2020", "dci-p3"};
       if (std::find(known.begin(), known.end(), cs) == known.end())
-        throw ParseError(d.loc, "unknown color space '" + quote_for_message(cs) + "'" + did_you_mean(cs, known) +
+        throw ParseError(d.loc, "unknown color space '" + quote_for_message(cs) + "'" +
+                                    did_you_mean(cs, known) +
                                     " (pbrt-v4 knows srgb, aces2065-1, rec2020, dci-p3)");
       if (cs != "srgb") diag_.not_supported(d.loc, "color space '" + cs + "' is rendered as srgb");
       gs_.color_space = scene_.color_space = cs;
@@ -339,7 +345,7 @@ class Parser {
           throw ParseError(d.loc, "named medium '" + quote_for_message(m.name) +
                                       "' redefined (first at " + other.loc.str() + ")");
       diag_.not_supported(d.loc, "participating media are not supported; medium '" +
-                      quote_for_message(m.name) + "' is ignored");
+                                     quote_for_message(m.name) + "' is ignored");
       scene_.media.push_back(std::move(m));
     } else if (n == "MediumInterface") {
       gs_.inside_medium = take_string("a medium name", d);
@@ -361,8 +367,8 @@ class Parser {
       world_only(d);
       if (!in_definition_) throw ParseError(d.loc, "ObjectEnd without a matching ObjectBegin");
       if (stack_.size() <= import_floor() || stack_.back().kind != 'o')
-        throw ParseError(d.loc, "ObjectEnd while the AttributeBegin at " +
-                                    stack_.back().loc.str() + " is still open");
+        throw ParseError(d.loc, "ObjectEnd while the AttributeBegin at " + stack_.back().loc.str() +
+                                    " is still open");
       gs_ = std::move(stack_.back().state);
       stack_.pop_back();
       in_definition_ = false;
@@ -376,7 +382,8 @@ class Parser {
       warn_if_animated(d.loc);
       shapes_.instance(name, gs_.ctm[0], d.loc);
     } else if (!is_directive(n)) {
-      throw ParseError(d.loc, "unknown directive '" + quote_for_message(n) + "'" + did_you_mean(n, directive_names()));
+      throw ParseError(d.loc, "unknown directive '" + quote_for_message(n) + "'" +
+                                  did_you_mean(n, directive_names()));
     } else {
       throw ParseError(d.loc, "internal: unhandled directive '" + n + "'");
     }
@@ -470,7 +477,8 @@ class Parser {
     s.outside_medium = gs_.outside_medium;
     if (gs_.area_light >= 0) {
       if (in_definition_)
-        diag_.not_supported(d.loc, "area lights are not supported with object instancing (light dropped)");
+        diag_.not_supported(d.loc,
+                            "area lights are not supported with object instancing (light dropped)");
       else
         s.area_light = gs_.area_light;
     }
@@ -486,8 +494,8 @@ class Parser {
     std::string name = take_string("a file name", d);
     if (is_import) world_only(d);
     if (files_.size() >= kMaxIncludeDepth)
-      throw ParseError(d.loc, d.text + " nested deeper than " + std::to_string(kMaxIncludeDepth) +
-                                  " files");
+      throw ParseError(
+          d.loc, d.text + " nested deeper than " + std::to_string(kMaxIncludeDepth) + " files");
     fs::path path(name);
     if (!path.is_absolute()) {
       fs::path primary = fs::path(*search_dir_) / path;
@@ -499,8 +507,8 @@ class Parser {
     const std::string canonical = canonical_or_same(resolved);
     for (const auto& f : files_)
       if (f.canonical == canonical)
-        throw ParseError(d.loc, "include cycle: '" + quote_for_message(name, 200) +
-                                    "' is already being read");
+        throw ParseError(
+            d.loc, "include cycle: '" + quote_for_message(name, 200) + "' is already being read");
     std::string error;
     std::optional<std::string> text = read_whole_file(resolved, error);
     if (!text)
@@ -521,10 +529,9 @@ class Parser {
   // pbrt-v4 parses an Import with a copy of the graphics state: its changes stay inside.
   void end_import(Frame& f, const SourceLocation& end) {
     if (stack_.size() > f.saved_depth)
-      throw ParseError(stack_.back().loc, "imported file ends before the matching " +
-                                              std::string(stack_.back().kind == 'o'
-                                                              ? "ObjectEnd"
-                                                              : "AttributeEnd"));
+      throw ParseError(stack_.back().loc,
+                       "imported file ends before the matching " +
+                           std::string(stack_.back().kind == 'o' ? "ObjectEnd" : "AttributeEnd"));
     gs_ = std::move(f.saved);
   }
 
@@ -574,8 +581,9 @@ class Parser {
 SceneDescription parse_pbrt_file(const std::string& path, const Diagnostics& diag) {
   std::string error;
   std::optional<std::string> text = read_whole_file(path, error);
-  if (!text) throw ParseError(SourceLocation{std::make_shared<const std::string>(path), 1, 1},
-                              "cannot read scene file: " + error);
+  if (!text)
+    throw ParseError(SourceLocation{std::make_shared<const std::string>(path), 1, 1},
+                     "cannot read scene file: " + error);
   const std::string dir = fs::path(path).parent_path().string();
   Parser parser(diag, dir);
   return parser.run(std::move(*text), path, canonical_or_same(path));

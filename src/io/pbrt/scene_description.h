@@ -111,12 +111,12 @@ struct OptionDescription {  // `Option "name" value`
 
 struct SceneDescription {
   // Rendering options, with pbrt-v4's default types when absent.
-  CameraDescription camera;      // default "perspective"
-  Entity film;                   // default "rgb"
-  Entity sampler;                // default "zsobol"
-  Entity filter;                 // default "gaussian"
-  Entity integrator;             // default "volpath"
-  Entity accelerator;            // default "bvh"
+  CameraDescription camera;          // default "perspective"
+  Entity film;                       // default "rgb"
+  Entity sampler;                    // default "zsobol"
+  Entity filter;                     // default "gaussian"
+  Entity integrator;                 // default "volpath"
+  Entity accelerator;                // default "bvh"
   std::string color_space = "srgb";  // the last ColorSpace directive
   std::vector<OptionDescription> options;
 
@@ -125,7 +125,7 @@ struct SceneDescription {
   std::map<std::string, int> named_materials;  // name -> index into materials
   std::vector<TextureDescription> textures;    // in file order
   std::vector<AreaLightDescription> area_lights;
-  std::vector<ShapeDescription> shapes;        // file order; instances flattened in place
+  std::vector<ShapeDescription> shapes;  // file order; instances flattened in place
   std::vector<LightDescription> lights;
   std::vector<MediumDescription> media;
   std::map<std::string, Matrix4> named_coordinate_systems;  // incl. "camera", "world"

@@ -8,7 +8,8 @@ int resolve_material(const PendingShape& p, const SceneDescription& scene) {
   if (p.material_name.empty()) return p.shape.material;
   const auto it = scene.named_materials.find(p.material_name);
   if (it == scene.named_materials.end())
-    throw ParseError(p.material_loc, "named material '" + quote_for_message(p.material_name) + "' is not defined");
+    throw ParseError(p.material_loc,
+                     "named material '" + quote_for_message(p.material_name) + "' is not defined");
   return it->second;
 }
 
@@ -28,7 +29,8 @@ void ShapeList::add_to_prototype(const std::string& name, PendingShape shape) {
   prototypes_[name].push_back(std::move(shape));
 }
 
-void ShapeList::instance(const std::string& name, const Matrix4& world_from_instance, const SourceLocation& loc) {
+void ShapeList::instance(const std::string& name, const Matrix4& world_from_instance,
+                         const SourceLocation& loc) {
   items_.push_back(InstanceUse{name, world_from_instance, loc});
 }
 
@@ -42,8 +44,8 @@ void ShapeList::flatten_into(SceneDescription& scene) {
       throw ParseError(use->loc, "object '" + quote_for_message(use->name) + "' is not defined");
     instanced += it->second.size();
     if (instanced > kMaxInstancedShapes)
-      throw ParseError(use->loc, "object instancing makes more than " + std::to_string(kMaxInstancedShapes) +
-                                     " shapes");
+      throw ParseError(use->loc, "object instancing makes more than " +
+                                     std::to_string(kMaxInstancedShapes) + " shapes");
   }
   for (auto& item : items_) {
     if (auto* p = std::get_if<PendingShape>(&item)) {

@@ -34,7 +34,8 @@ class ShapeList {
   void begin_prototype(const std::string& name, const SourceLocation& loc);
   void add_to_prototype(const std::string& name, PendingShape shape);
   // ObjectInstance (the prototype may be defined later).
-  void instance(const std::string& name, const Matrix4& world_from_instance, const SourceLocation& loc);
+  void instance(const std::string& name, const Matrix4& world_from_instance,
+                const SourceLocation& loc);
 
   // Appends every shape, prototypes copied in place, to scene.shapes with its material
   // resolved; throws ParseError for an undefined object or named material, or when instancing

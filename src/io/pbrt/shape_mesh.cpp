@@ -13,8 +13,9 @@ TriangleMesh inline_mesh(const ShapeDescription& shape, const WarningSink& warn)
   TriangleMesh mesh;
   const Param* p_param = ps.find("P");
   const std::vector<Double3> p = ps.get_point3s("P");
-  if (p.empty()) throw ParseError(p_param ? p_param->loc : shape.loc,
-                                  "trianglemesh needs a non-empty \"point3 P\"");
+  if (p.empty())
+    throw ParseError(p_param ? p_param->loc : shape.loc,
+                     "trianglemesh needs a non-empty \"point3 P\"");
   for (const auto& v : p) {
     const std::array<float, 3> f{static_cast<float>(v[0]), static_cast<float>(v[1]),
                                  static_cast<float>(v[2])};
@@ -26,8 +27,10 @@ TriangleMesh inline_mesh(const ShapeDescription& shape, const WarningSink& warn)
   const std::vector<int> idx = ps.get_ints("indices");
   if (!i_param) {
     if (p.size() != 3)
-      throw ParseError(shape.loc, "trianglemesh without \"integer indices\" needs exactly 3 "
-                                  "vertices, found " + std::to_string(p.size()));
+      throw ParseError(shape.loc,
+                       "trianglemesh without \"integer indices\" needs exactly 3 "
+                       "vertices, found " +
+                           std::to_string(p.size()));
     mesh.indices = {0, 1, 2};
   } else {
     if (idx.empty() || idx.size() % 3)
@@ -45,8 +48,8 @@ TriangleMesh inline_mesh(const ShapeDescription& shape, const WarningSink& warn)
     const std::vector<Double3> n = ps.get_normals("N");
     if (n.size() == p.size()) {
       for (const auto& v : n)
-        mesh.normals.push_back({static_cast<float>(v[0]), static_cast<float>(v[1]),
-                                static_cast<float>(v[2])});
+        mesh.normals.push_back(
+            {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])});
     } else if (warn) {
       warn(n_param->loc, "parameter 'N' has " + std::to_string(n.size()) + " normals for " +
                              std::to_string(p.size()) + " vertices (ignored)");
@@ -62,7 +65,8 @@ TriangleMesh inline_mesh(const ShapeDescription& shape, const WarningSink& warn)
       uv = ps.get_point2s("uv");
     }
     if (uv.size() == p.size()) {
-      for (const auto& v : uv) mesh.uvs.push_back({static_cast<float>(v[0]), static_cast<float>(v[1])});
+      for (const auto& v : uv)
+        mesh.uvs.push_back({static_cast<float>(v[0]), static_cast<float>(v[1])});
     } else if (warn) {
       warn(uv_param->loc, "parameter 'uv' has " + std::to_string(uv.size()) + " entries for " +
                               std::to_string(p.size()) + " vertices (ignored)");

@@ -14,11 +14,16 @@ std::string quoted(char q, const std::string& text) {
 
 std::string Token::describe() const {
   switch (kind) {
-    case TokenKind::End: return "end of file";
-    case TokenKind::LeftBracket: return "'['";
-    case TokenKind::RightBracket: return "']'";
-    case TokenKind::String: return quoted('"', text);
-    case TokenKind::Word: break;
+    case TokenKind::End:
+      return "end of file";
+    case TokenKind::LeftBracket:
+      return "'['";
+    case TokenKind::RightBracket:
+      return "']'";
+    case TokenKind::String:
+      return quoted('"', text);
+    case TokenKind::Word:
+      break;
   }
   return quoted('\'', text);
 }
@@ -84,7 +89,8 @@ Token Tokenizer::scan() {
       while (true) {
         const SourceLocation at = here();
         const int d = get();
-        if (d < 0) throw ParseError(t.loc, "unterminated string: end of file before the closing '\"'");
+        if (d < 0)
+          throw ParseError(t.loc, "unterminated string: end of file before the closing '\"'");
         if (d == '\n' || d == '\r')
           throw ParseError(t.loc, "unterminated string: end of line before the closing '\"'");
         if (d == '"') break;
@@ -94,15 +100,32 @@ Token Tokenizer::scan() {
         }
         const int e = get();
         switch (e) {
-          case 'b': t.text += '\b'; break;
-          case 'f': t.text += '\f'; break;
-          case 'n': t.text += '\n'; break;
-          case 'r': t.text += '\r'; break;
-          case 't': t.text += '\t'; break;
-          case '\\': t.text += '\\'; break;
-          case '\'': t.text += '\''; break;
-          case '"': t.text += '"'; break;
-          case -1: throw ParseError(t.loc, "unterminated string: end of file after '\\'");
+          case 'b':
+            t.text += '\b';
+            break;
+          case 'f':
+            t.text += '\f';
+            break;
+          case 'n':
+            t.text += '\n';
+            break;
+          case 'r':
+            t.text += '\r';
+            break;
+          case 't':
+            t.text += '\t';
+            break;
+          case '\\':
+            t.text += '\\';
+            break;
+          case '\'':
+            t.text += '\'';
+            break;
+          case '"':
+            t.text += '"';
+            break;
+          case -1:
+            throw ParseError(t.loc, "unterminated string: end of file after '\\'");
           default:
             throw ParseError(at, "unknown escape sequence '\\" +
                                      quote_for_message(std::string(1, static_cast<char>(e))) +

@@ -37,8 +37,8 @@ class Tokenizer {
   // `file` names the text in locations (a path, or a virtual name like "<string>").
   Tokenizer(std::string text, std::string file);
 
-  Token next();                // the next token; TokenKind::End forever at the end
-  const Token& peek();         // the token next() will return
+  Token next();         // the next token; TokenKind::End forever at the end
+  const Token& peek();  // the token next() will return
   const std::shared_ptr<const std::string>& file() const { return file_; }
   SourceLocation here() const;  // the current position (end of input once exhausted)
 

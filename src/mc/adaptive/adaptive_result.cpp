@@ -45,7 +45,8 @@ Combination combine(std::span<const IterationEstimate> its, IterationWeighting w
   // predicts nothing); the warm-up's prediction is used for the first kept iteration.
   const auto uses_prediction = [&](std::size_t k) {
     if (weighting == IterationWeighting::predicted_variance) return true;
-    if (weighting != IterationWeighting::automatic || !(its[k].variance_dof < min_variance_dof)) return false;
+    if (weighting != IterationWeighting::automatic || !(its[k].variance_dof < min_variance_dof))
+      return false;
     return k == 0 || its[k - 1].warmup || its[k - 1].hypercubes == its[k].hypercubes;
   };
   bool any_predicted = false;
@@ -62,7 +63,7 @@ Combination combine(std::span<const IterationEstimate> its, IterationWeighting w
     const IterationEstimate& it = its[k];
     if (it.warmup) continue;
     const double var = it.standard_error * it.standard_error;
-    const double w = by_evaluations     ? static_cast<double>(it.evaluations)
+    const double w = by_evaluations       ? static_cast<double>(it.evaluations)
                      : uses_prediction(k) ? 1.0 / predicted(k)
                                           : 1.0 / var;
     sw += w;
@@ -82,14 +83,19 @@ Combination combine(std::span<const IterationEstimate> its, IterationWeighting w
   for (const auto& it : its) {
     if (it.warmup) continue;
     const double d = it.value - c.value;
-    const double rounding = static_cast<double>(std::max<std::uint64_t>(it.evaluations, 100)) * 0x1p-53 * std::abs(c.value);
+    const double rounding = static_cast<double>(std::max<std::uint64_t>(it.evaluations, 100)) *
+                            0x1p-53 * std::abs(c.value);
     const double var = it.standard_error * it.standard_error + rounding * rounding;
-    if (var > 0.0) chi2 += d * d / var;
-    else if (d != 0.0) chi2 = std::numeric_limits<double>::infinity();
+    if (var > 0.0)
+      chi2 += d * d / var;
+    else if (d != 0.0)
+      chi2 = std::numeric_limits<double>::infinity();
   }
   c.chi2_dof = chi2 / (kept - 1);
-  if (std::isnan(chi2)) c.chi2_q = nan;
-  else c.chi2_q = std::isinf(chi2) ? 0.0 : chi_square_survival(chi2, kept - 1);
+  if (std::isnan(chi2))
+    c.chi2_q = nan;
+  else
+    c.chi2_q = std::isinf(chi2) ? 0.0 : chi_square_survival(chi2, kept - 1);
   c.suspect = !(c.chi2_dof < chi2_dof_warning);
   // Birge ratio (the Particle Data Group's scale factor): when the iterations scatter more
   // than their error bars allow (χ²/dof > 1), the σ_k are taken to be underestimated by a
@@ -116,8 +122,9 @@ void combine_iterations(AdaptiveResult& result, IterationWeighting weighting) {
   for (std::size_t k = 0; k < its.size(); ++k) {
     if (its[k].warmup) continue;
     const Combination so_far = k + 1 == its.size() ? all : combine(its.first(k + 1), weighting);
-    result.summary.push_back({k, its[k].value, its[k].standard_error, its[k].evaluations, so_far.value,
-                              so_far.standard_error, so_far.degrees_of_freedom, so_far.chi2_dof, so_far.chi2_q});
+    result.summary.push_back({k, its[k].value, its[k].standard_error, its[k].evaluations,
+                              so_far.value, so_far.standard_error, so_far.degrees_of_freedom,
+                              so_far.chi2_dof, so_far.chi2_q});
   }
 }
 

@@ -45,7 +45,7 @@ struct IterationEstimate {
   double value = 0.0;
   double standard_error = 0.0;
   std::uint64_t evaluations = 0;
-  bool warmup = false;  // discarded from the combined estimate
+  bool warmup = false;           // discarded from the combined estimate
   std::uint64_t hypercubes = 0;  // VEGAS+: hypercubes of the iteration's lattice (M^d)
   // VEGAS+: Ĝ = n·Σσ̃_h²/(Σσ̃_h)² after this iteration (0 when not measured): the factor by
   // which Neyman allocation would beat uniform allocation on this lattice.
@@ -89,10 +89,11 @@ struct AdaptiveResult {
   // Degrees of freedom of χ²: kept iterations − 1. 0: χ² is undefined, and chi2_dof, chi2_q
   // are NaN — no agreement between iterations was tested.
   int chi2_degrees_of_freedom = 0;
-  int iterations = 0;          // iterations run, warm-up included
-  int warmup_iterations = 0;   // of which the schedule's warm-up (discarded). With uniform_fallback the
-                               // adapted iterations after them are discarded too: only the last counts.
-  bool suspect = false;        // chi2_dof ≥ chi2_dof_warning: the error bar is not to be trusted
+  int iterations = 0;  // iterations run, warm-up included
+  int warmup_iterations =
+      0;                 // of which the schedule's warm-up (discarded). With uniform_fallback the
+                         // adapted iterations after them are discarded too: only the last counts.
+  bool suspect = false;  // chi2_dof ≥ chi2_dof_warning: the error bar is not to be trusted
   // VEGAS+: adaptation did not beat plain Monte Carlo with confidence, so the last iteration
   // is uniform stratified sampling and the adapted ones before it are discarded (vegas_fallback.h).
   bool uniform_fallback = false;

@@ -54,14 +54,15 @@ struct LatticeRecording {
 
   // The sample whose first point is x (in the box), drawn in grid increments `bins`: its y,
   // recovered by the grid's inverse within those increments, gives its cube on each lattice.
-  LatticeSample record(const VegasGrid& grid, const Box& box, const double* x, const std::uint32_t* bins,
-                       double value, double weight) const {
+  LatticeSample record(const VegasGrid& grid, const Box& box, const double* x,
+                       const std::uint32_t* bins, double value, double weight) const {
     LatticeSample rec{{0, 0}, value, weight};
     for (std::size_t a = 0; a < box.dim(); ++a) {
       const double y = grid.inverse_in(a, (x[a] - box.lower(a)) / box.width(a), bins[a]);
       for (int r = 0; r < 2; ++r)
         if (strata[r] > 0) {
-          const auto digit = std::min(strata[r] - 1, static_cast<std::size_t>(y * static_cast<double>(strata[r])));
+          const auto digit =
+              std::min(strata[r] - 1, static_cast<std::size_t>(y * static_cast<double>(strata[r])));
           rec.cube[r] += static_cast<std::uint32_t>(digit * stride[r][a]);
         }
     }
@@ -77,6 +78,7 @@ struct LatticeSampleScratch {
 // samples: per chunk, in order; slot: 0 or 1, which recorded lattice; m2/dof: the centre rule's
 // statistics on the new lattice in, the estimate above out.
 void statistics_from_samples(std::span<const std::vector<LatticeSample>> samples, int slot,
-                             std::vector<double>& m2, std::vector<double>& dof, LatticeSampleScratch& t);
+                             std::vector<double>& m2, std::vector<double>& dof,
+                             LatticeSampleScratch& t);
 
 }  // namespace ruleta::mc::vegas_detail

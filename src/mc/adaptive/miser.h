@@ -30,23 +30,23 @@
 #include <tbb/task_arena.h>
 
 #include "mc/adaptive/adaptive_result.h"
-#include "mc/integrand.h"
 #include "mc/box.h"
+#include "mc/integrand.h"
 #include "mc/parallel.h"
 #include "mc/rng.h"
 
 namespace ruleta::mc {
 
 struct MiserOptions {
-  std::uint64_t evaluations = 1'000'000;  // total integrand calls, pre-samples included
-  double estimate_fraction = 0.1;         // p: share of a node's points used to choose the cut
-  std::uint64_t min_calls = 0;            // N_min per pre-sample; 0 = 16·d
+  std::uint64_t evaluations = 1'000'000;      // total integrand calls, pre-samples included
+  double estimate_fraction = 0.1;             // p: share of a node's points used to choose the cut
+  std::uint64_t min_calls = 0;                // N_min per pre-sample; 0 = 16·d
   std::uint64_t min_calls_per_bisection = 0;  // N_bisect; 0 = 32·N_min
-  double alpha = 2.0;                     // variance exponent of the allocation rule
-  double dither = 0.0;                    // random shift of the cut, fraction of half a side
-  bool stratified_leaves = true;          // leaves: m^d sub-cubes of ≥ 2 points (false: plain)
+  double alpha = 2.0;                         // variance exponent of the allocation rule
+  double dither = 0.0;                        // random shift of the cut, fraction of half a side
+  bool stratified_leaves = true;  // leaves: m^d sub-cubes of ≥ 2 points (false: plain)
   std::uint64_t seed = 1;
-  int threads = 0;                        // 0 = all hardware threads
+  int threads = 0;                              // 0 = all hardware threads
   std::uint64_t parallel_threshold = 1u << 15;  // subtrees at least this big run as tasks
 };
 
@@ -84,7 +84,8 @@ void sample_region(F& f, const Config& c, const std::vector<double>& lo,
         us[i * d + a] = u;
         xs[i * d + a] = c.box->lower(a) + c.box->width(a) * u;
       }
-    evaluate_block(f, d, std::span<const double>(xs.data(), m * d), std::span<double>(values.data(), m));
+    evaluate_block(f, d, std::span<const double>(xs.data(), m * d),
+                   std::span<double>(values.data(), m));
     sink(std::span<const double>(us.data(), m * d), std::span<const double>(values.data(), m));
     done += m;
   }
@@ -101,8 +102,11 @@ Result leaf(F& f, const Config& c, const std::vector<double>& lo, const std::vec
   const std::size_t d = c.dim;
   std::size_t m = 1;
   if (c.stratified_leaves && n >= 4) {
-    m = static_cast<std::size_t>(std::floor(std::pow(static_cast<double>(n) / 2.0, 1.0 / static_cast<double>(d)) + 1e-9));
-    while (m > 1 && std::pow(static_cast<double>(m), static_cast<double>(d)) * 2.0 > static_cast<double>(n)) --m;
+    m = static_cast<std::size_t>(
+        std::floor(std::pow(static_cast<double>(n) / 2.0, 1.0 / static_cast<double>(d)) + 1e-9));
+    while (m > 1 &&
+           std::pow(static_cast<double>(m), static_cast<double>(d)) * 2.0 > static_cast<double>(n))
+      --m;
     m = std::max<std::size_t>(m, 1);
   }
   std::uint64_t cubes = 1;
@@ -130,7 +134,8 @@ Result leaf(F& f, const Config& c, const std::vector<double>& lo, const std::vec
   std::size_t filled = 0;
   std::vector<char> closes;  // closes[k]: segment k ends its cube
   auto flush = [&] {
-    evaluate_block(f, d, std::span<const double>(xs.data(), filled * d), std::span<double>(values.data(), filled));
+    evaluate_block(f, d, std::span<const double>(xs.data(), filled * d),
+                   std::span<double>(values.data(), filled));
     for (std::size_t k = 0; k < segments.size(); ++k) {
       const Segment& sgm = segments[k];
       double sum = 0.0;
@@ -151,7 +156,8 @@ Result leaf(F& f, const Config& c, const std::vector<double>& lo, const std::vec
   for (std::uint64_t h = 0; h < cubes; ++h) {
     std::uint64_t left = base + (h < extra ? 1 : 0);
     while (left > 0) {
-      const std::size_t take = static_cast<std::size_t>(std::min<std::uint64_t>(left, block - filled));
+      const std::size_t take =
+          static_cast<std::size_t>(std::min<std::uint64_t>(left, block - filled));
       for (std::size_t i = filled; i < filled + take; ++i)
         for (std::size_t a = 0; a < d; ++a) {
           const double u = lo[a] + side[a] * (static_cast<double>(digits[a]) + rng.uniform());
@@ -208,9 +214,11 @@ Result recurse(F& f, const Config& c, std::vector<double> lo, std::vector<double
     const double nl = s1[2 * a], nr = s1[2 * a + 1];
     if (nl < 2.0 || nr < 2.0) continue;
     const double vl = std::max(0.0, (sf2[2 * a] - sf[2 * a] * sf[2 * a] / nl) / (nl - 1.0));
-    const double vr = std::max(0.0, (sf2[2 * a + 1] - sf[2 * a + 1] * sf[2 * a + 1] / nr) / (nr - 1.0));
+    const double vr =
+        std::max(0.0, (sf2[2 * a + 1] - sf[2 * a + 1] * sf[2 * a + 1] / nr) / (nr - 1.0));
     const double wl = std::pow(std::sqrt(vl), c.exponent), wr = std::pow(std::sqrt(vr), c.exponent);
-    if (wl + wr < best_sum) best_sum = wl + wr, best = static_cast<int>(a), best_l = wl, best_r = wr;
+    if (wl + wr < best_sum)
+      best_sum = wl + wr, best = static_cast<int>(a), best_l = wl, best_r = wr;
   }
   double frac = 0.5;
   if (best < 0) {  // too few points on some side: cut the longest side in half
@@ -222,7 +230,8 @@ Result recurse(F& f, const Config& c, std::vector<double> lo, std::vector<double
     frac = best_l / (best_l + best_r);
   }
   const std::uint64_t rest = n - pre;
-  const std::uint64_t floor_n = std::max<std::uint64_t>(2, std::min<std::uint64_t>(c.min_calls, rest / 2));
+  const std::uint64_t floor_n =
+      std::max<std::uint64_t>(2, std::min<std::uint64_t>(c.min_calls, rest / 2));
   std::uint64_t nl = static_cast<std::uint64_t>(std::llround(frac * static_cast<double>(rest)));
   nl = std::clamp<std::uint64_t>(nl, floor_n, rest - floor_n);
   const std::uint64_t nr = rest - nl;
@@ -235,8 +244,10 @@ Result recurse(F& f, const Config& c, std::vector<double> lo, std::vector<double
   const std::uint64_t node_l = hash_combine(node, 0), node_r = hash_combine(node, 1);
   auto run_l = [&] { left = nl > 0 ? recurse(f, c, lo, hi_l, nl, node_l) : Result{}; };
   auto run_r = [&] { right = nr > 0 ? recurse(f, c, lo_r, hi, nr, node_r) : Result{}; };
-  if (n >= c.parallel_threshold) tbb::parallel_invoke(run_l, run_r);
-  else run_l(), run_r();
+  if (n >= c.parallel_threshold)
+    tbb::parallel_invoke(run_l, run_r);
+  else
+    run_l(), run_r();
   return {left.value + right.value, left.variance + right.variance,
           pre + left.evaluations + right.evaluations, left.samples + right.samples};
 }
@@ -286,10 +297,12 @@ AdaptiveResult miser(F&& f, const Box& box, const MiserOptions& opt) {
     arena.execute([&] { r = miser_detail::recurse(f, c, lo, hi, opt.evaluations, 1); });
   }
   AdaptiveResult result;
-  result.estimate = Estimate{r.value, std::sqrt(r.variance), r.samples, r.evaluations, clock.seconds()};
+  result.estimate =
+      Estimate{r.value, std::sqrt(r.variance), r.samples, r.evaluations, clock.seconds()};
   result.iterations = 1;
   result.per_iteration.push_back({r.value, std::sqrt(r.variance), r.evaluations, false});
-  result.summary.push_back({0, r.value, std::sqrt(r.variance), r.evaluations, r.value, std::sqrt(r.variance)});
+  result.summary.push_back(
+      {0, r.value, std::sqrt(r.variance), r.evaluations, r.value, std::sqrt(r.variance)});
   return result;
 }
 

@@ -10,7 +10,8 @@ Workspace& cached_workspace() {
 
 }  // namespace
 
-WorkspaceLease::WorkspaceLease() : workspace(cached_workspace().busy ? fresh_ : cached_workspace()) {
+WorkspaceLease::WorkspaceLease()
+    : workspace(cached_workspace().busy ? fresh_ : cached_workspace()) {
   workspace.busy = true;
 }
 

@@ -79,8 +79,9 @@ class WorkspaceLease {
 // The defensive points of iteration k (vegas_defensive.h), in chunks of their own; their
 // training goes to training[first_training + c].
 template <AnyIntegrand F>
-void sample_defensive(const F& f, const IterationSetup& s, const VegasOptions& opt, std::size_t increments, int k,
-                      std::vector<VegasTraining>& training, std::uint64_t first_training, IterationSums& sums) {
+void sample_defensive(const F& f, const IterationSetup& s, const VegasOptions& opt,
+                      std::size_t increments, int k, std::vector<VegasTraining>& training,
+                      std::uint64_t first_training, IterationSums& sums) {
   const std::uint64_t n_uniform = s.n_uniform;
   const std::uint64_t chunks = (n_uniform + opt.chunk - 1) / opt.chunk;
   std::vector<Accumulator> stat(chunks);
@@ -89,8 +90,8 @@ void sample_defensive(const F& f, const IterationSetup& s, const VegasOptions& o
     VegasTraining& train = training[first_training + c];
     if (s.train_grid) train.reset(s.box.dim(), increments);
     const std::uint64_t begin = c * opt.chunk, end = std::min(n_uniform, begin + opt.chunk);
-    stat[c] = defensive_points(f, s.box, s.grid, s.lattice.strata(), s.lattice.count(), s.defensive, n_uniform,
-                               begin, end, rng, s.train_grid ? &train : nullptr);
+    stat[c] = defensive_points(f, s.box, s.grid, s.lattice.strata(), s.lattice.count(), s.defensive,
+                               n_uniform, begin, end, rng, s.train_grid ? &train : nullptr);
   });
   if (n_uniform == 0) return;
   Accumulator all;
@@ -107,7 +108,8 @@ void sample_defensive(const F& f, const IterationSetup& s, const VegasOptions& o
 // `trained`, when given, is the grid to start from (a grid trained on a similar integrand;
 // its increments override opt.increments) and receives the final grid.
 template <AnyIntegrand F>
-AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGrid* trained = nullptr) {
+AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options,
+                     VegasGrid* trained = nullptr) {
   using namespace vegas_detail;
   const std::size_t d = box.dim();
   const VegasOptions opt = resolve_schedule(options, d);
@@ -115,7 +117,8 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
   if (trained) {
     if (trained->dim() != d)
       throw std::invalid_argument("vegas: the starting grid has dimension " +
-                                  std::to_string(trained->dim()) + ", the box " + std::to_string(d));
+                                  std::to_string(trained->dim()) + ", the box " +
+                                  std::to_string(d));
     p.increments = trained->increments();
   }
   Stopwatch clock;
@@ -137,7 +140,12 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
     const std::uint64_t nh = lattice.cubes();
     const double cube_volume = 1.0 / static_cast<double>(nh);
     // The grid is refined after every iteration but the last: the last one needs no training.
-    const IterationSetup setup{box, grid, lattice, group, box.volume(), n_uniform,
+    const IterationSetup setup{box,
+                               grid,
+                               lattice,
+                               group,
+                               box.volume(),
+                               n_uniform,
                                DefensiveRule(n_uniform, cube_volume, box.volume(), group),
                                k + 1 < opt.iterations && opt.alpha > 0.0};
     const std::uint64_t chunks = lattice.chunks();
@@ -157,10 +165,10 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
     double second = 0.0;  // estimate of ∫ f² dx over the grid points' region
     for (double m : chunk_second) second += m;
     result.per_iteration.push_back(
-        {sums.value, std::sqrt(sums.variance), (neval - n_uniform) / group * group + n_uniform, k < opt.warmup, nh,
-         gain,
-         sums.a2_over_dof > 0.0 ? sums.variance * sums.variance / sums.a2_over_dof
-                                : std::numeric_limits<double>::infinity(),
+        {sums.value, std::sqrt(sums.variance), (neval - n_uniform) / group * group + n_uniform,
+         k<opt.warmup, nh, gain, sums.a2_over_dof> 0.0
+             ? sums.variance * sums.variance / sums.a2_over_dof
+             : std::numeric_limits<double>::infinity(),
          n_uniform == 0 ? std::max(box.volume() * second - sums.value * sums.value, 0.0) : 0.0});
 
     if (setup.train_grid) {
@@ -170,12 +178,16 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options, VegasGr
     }
     if (may_fall_back && k >= opt.warmup && k + 1 < opt.iterations &&
         adaptation_fails(result.per_iteration.back())) {
-      // The rest of the budget: one uniform iteration (vegas_fallback.h); the adapted ones are discarded.
+      // The rest of the budget: one uniform iteration (vegas_fallback.h); the adapted ones are
+      // discarded.
       for (auto& it : result.per_iteration) it.warmup = true;
       std::uint64_t n = 0;
-      for (std::size_t j = static_cast<std::size_t>(k) + 1; j < p.evaluations.size(); ++j) n += p.evaluations[j];
-      const std::size_t strata_u = automatic_strata(n, static_cast<double>(fallback_points_per_cube), d);
-      result.per_iteration.push_back(uniform_iteration(f, box, n, strata_u, opt.seed, static_cast<std::uint64_t>(k) + 1,
+      for (std::size_t j = static_cast<std::size_t>(k) + 1; j < p.evaluations.size(); ++j)
+        n += p.evaluations[j];
+      const std::size_t strata_u =
+          automatic_strata(n, static_cast<double>(fallback_points_per_cube), d);
+      result.per_iteration.push_back(uniform_iteration(f, box, n, strata_u, opt.seed,
+                                                       static_cast<std::uint64_t>(k) + 1,
                                                        opt.threads, opt.chunk));
       result.uniform_fallback = true;
       iterations_run = k + 2;

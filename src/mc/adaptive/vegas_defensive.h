@@ -34,7 +34,8 @@ struct DefensiveRule {
   double scale = 0.0;  // n_u·V / (V_box·group), so that ρ_u/ρ_grid = scale·J/n_h
 
   DefensiveRule(std::uint64_t n_uniform, double cube_volume, double box_volume, std::size_t group)
-      : scale(static_cast<double>(n_uniform) * cube_volume / (box_volume * static_cast<double>(group))) {}
+      : scale(static_cast<double>(n_uniform) * cube_volume /
+              (box_volume * static_cast<double>(group))) {}
 
   bool uniform_owns(double jacobian, std::uint64_t n_h) const {
     return scale * jacobian / static_cast<double>(n_h) > 1.0;
@@ -47,8 +48,8 @@ struct DefensiveRule {
 template <AnyIntegrand F>
 Accumulator defensive_points(const F& f, const Box& box, const VegasGrid& grid, std::size_t strata,
                              std::span<const std::uint64_t> count, const DefensiveRule& rule,
-                             std::uint64_t n_uniform, std::uint64_t begin, std::uint64_t end, RandomStream& rng,
-                             VegasTraining* train) {
+                             std::uint64_t n_uniform, std::uint64_t begin, std::uint64_t end,
+                             RandomStream& rng, VegasTraining* train) {
   const std::size_t d = box.dim();
   const double box_volume = box.volume();
   const double inv_rho_uniform = box_volume / static_cast<double>(n_uniform);
@@ -68,19 +69,23 @@ Accumulator defensive_points(const F& f, const Box& box, const VegasGrid& grid, 
         std::size_t bin;
         const double y = grid.inverse(a, u, bin, j);
         bins[q * d + a] = static_cast<std::uint32_t>(bin);
-        h += scale * std::min<std::uint64_t>(static_cast<std::uint64_t>(y * static_cast<double>(strata)), strata - 1);
+        h += scale * std::min<std::uint64_t>(
+                         static_cast<std::uint64_t>(y * static_cast<double>(strata)), strata - 1);
         scale *= strata;
       }
       jac[q] = j;
       cube[q] = h;
     }
     if constexpr (Integrand<F>) {
-      for (std::size_t q = 0; q < n; ++q) values[q] = static_cast<double>(f(std::span<const double>(&xs[q * d], d)));
+      for (std::size_t q = 0; q < n; ++q)
+        values[q] = static_cast<double>(f(std::span<const double>(&xs[q * d], d)));
     } else {
-      evaluate_block(f, d, std::span<const double>(xs.data(), n * d), std::span<double>(values.data(), n));
+      evaluate_block(f, d, std::span<const double>(xs.data(), n * d),
+                     std::span<double>(values.data(), n));
     }
     for (std::size_t q = 0; q < n; ++q) {
-      const double v = rule.uniform_owns(jac[q], count[cube[q]]) ? values[q] * inv_rho_uniform : 0.0;
+      const double v =
+          rule.uniform_owns(jac[q], count[cube[q]]) ? values[q] * inv_rho_uniform : 0.0;
       acc.add(v);
       if (train) {
         const double t = v * values[q] * jac[q];

@@ -14,7 +14,8 @@ double chi2_lower_5_percent(double nu) {
 
 bool adaptation_fails(const IterationEstimate& it) {
   if (!(it.plain_variance > 0.0) || !(it.standard_error > 0.0)) return false;
-  const double per_evaluation = it.standard_error * it.standard_error * static_cast<double>(it.evaluations);
+  const double per_evaluation =
+      it.standard_error * it.standard_error * static_cast<double>(it.evaluations);
   const double nu = it.variance_dof;
   const double bound = std::isfinite(nu) ? nu / chi2_lower_5_percent(nu) : 1.0;
   return per_evaluation * bound >= it.plain_variance;

@@ -65,14 +65,17 @@ inline constexpr std::uint64_t fallback_points_per_cube = 16;
 
 template <AnyIntegrand F>
 IterationEstimate uniform_iteration(const F& f, const Box& box, std::uint64_t n, std::size_t strata,
-                                    std::uint64_t seed, std::uint64_t stream, int threads, std::uint64_t chunk) {
+                                    std::uint64_t seed, std::uint64_t stream, int threads,
+                                    std::uint64_t chunk) {
   const std::size_t d = box.dim();
   const std::uint64_t m = strata;
   std::uint64_t cubes = 1;
   for (std::size_t a = 0; a < d; ++a) cubes *= m;
   const std::uint64_t base = n / cubes, extra = n % cubes;
-  const double cube_volume = box.volume() / static_cast<double>(cubes), inv_m = 1.0 / static_cast<double>(m);
-  const std::uint64_t per_chunk = std::max<std::uint64_t>(1, chunk / std::max<std::uint64_t>(base, 1));
+  const double cube_volume = box.volume() / static_cast<double>(cubes),
+               inv_m = 1.0 / static_cast<double>(m);
+  const std::uint64_t per_chunk =
+      std::max<std::uint64_t>(1, chunk / std::max<std::uint64_t>(base, 1));
   const std::uint64_t chunks = (cubes + per_chunk - 1) / per_chunk;
   std::vector<Accumulator> stat(cubes);
   parallel_for_index(chunks, threads, [&](std::uint64_t c) {
@@ -93,9 +96,11 @@ IterationEstimate uniform_iteration(const F& f, const Box& box, std::uint64_t n,
           for (std::size_t a = 0; a < d; ++a)
             xs[q * d + a] = box.lower(a) + box.width(a) * (corner[a] + rng.uniform() * inv_m);
         if constexpr (Integrand<F>) {
-          for (std::size_t q = 0; q < k; ++q) values[q] = static_cast<double>(f(std::span<const double>(&xs[q * d], d)));
+          for (std::size_t q = 0; q < k; ++q)
+            values[q] = static_cast<double>(f(std::span<const double>(&xs[q * d], d)));
         } else {
-          evaluate_block(f, d, std::span<const double>(xs.data(), k * d), std::span<double>(values.data(), k));
+          evaluate_block(f, d, std::span<const double>(xs.data(), k * d),
+                         std::span<double>(values.data(), k));
         }
         for (std::size_t q = 0; q < k; ++q) acc.add(values[q]);
       }

@@ -27,7 +27,8 @@ double VegasGrid::density(std::size_t axis, double x) const {
   return dx > 0.0 ? 1.0 / (static_cast<double>(increments_) * dx) : 0.0;
 }
 
-double VegasGrid::inverse(std::size_t axis, double x, std::size_t& increment, double& jacobian) const {
+double VegasGrid::inverse(std::size_t axis, double x, std::size_t& increment,
+                          double& jacobian) const {
   const auto e = edges(axis);
   // The increment i with x_i ≤ x < x_{i+1}; zero-width increments are never chosen.
   auto it = std::upper_bound(e.begin() + 1, e.end() - 1, x);
@@ -51,13 +52,16 @@ struct Run {
 // Runs of one axis, and their shares of the n new increments: one per dead run, the rest to the
 // live runs in proportion to their mass (largest remainder, at least one each; there are at
 // most n runs, so this always fits).
-void share_increments(std::span<const double> raw, std::span<const double> m, std::vector<Run>& runs) {
+void share_increments(std::span<const double> raw, std::span<const double> m,
+                      std::vector<Run>& runs) {
   const std::size_t n = raw.size();
   runs.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const bool dead = raw[i] == 0.0;
-    if (runs.empty() || runs.back().dead != dead) runs.push_back({i, i + 1, dead, 0.0, 0});
-    else runs.back().end = i + 1;
+    if (runs.empty() || runs.back().dead != dead)
+      runs.push_back({i, i + 1, dead, 0.0, 0});
+    else
+      runs.back().end = i + 1;
     if (!dead) runs.back().mass += m[i];
   }
   std::size_t dead_runs = 0;
@@ -80,7 +84,8 @@ void share_increments(std::span<const double> raw, std::span<const double> m, st
     given += r.share;
     remainder.push_back({exact - std::floor(exact), j});
   }
-  std::stable_sort(remainder.begin(), remainder.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  std::stable_sort(remainder.begin(), remainder.end(),
+                   [](const auto& x, const auto& y) { return x.first > y.first; });
   for (std::size_t q = 0; given < live_increments; q = (q + 1) % remainder.size(), ++given)
     ++runs[remainder[q].second].share;
   while (given > live_increments) {  // the "at least one" rounded some runs up
@@ -114,9 +119,12 @@ void VegasGrid::refine(const VegasTraining& training, double alpha) {
     for (std::size_t i = 0; i < n; ++i) {
       const double r = d[i] / sum;
       double w;
-      if (r <= 0.0) w = 0.0;
-      else if (r >= 1.0 - 1e-12) w = 1.0;
-      else w = std::pow((1.0 - r) / -std::log(r), alpha);
+      if (r <= 0.0)
+        w = 0.0;
+      else if (r >= 1.0 - 1e-12)
+        w = 1.0;
+      else
+        w = std::pow((1.0 - r) / -std::log(r), alpha);
       m[i] = w;
       total += w;
     }

@@ -51,7 +51,10 @@ struct IterationSetup {
 class CubeCursor {
  public:
   CubeCursor(std::uint64_t cube, std::size_t dim, std::size_t strata)
-      : strata_(strata), inv_strata_(1.0 / static_cast<double>(strata)), digits_(dim), corner_(dim) {
+      : strata_(strata),
+        inv_strata_(1.0 / static_cast<double>(strata)),
+        digits_(dim),
+        corner_(dim) {
     for (std::size_t a = 0; a < dim; ++a) {
       digits_[a] = static_cast<std::size_t>(cube % strata);
       corner_[a] = static_cast<double>(digits_[a]) * inv_strata_;
@@ -104,8 +107,10 @@ class ChunkSampler {
   // Samples the chunk's cubes into their CubeStat with the numbers of RandomStream(seed,
   // stream); returns Σ w·f·g over its points.
   double run(std::uint64_t seed, std::uint64_t stream) {
-    if (s_.group == 2) run<2>(seed, stream);
-    else run<1>(seed, stream);
+    if (s_.group == 2)
+      run<2>(seed, stream);
+    else
+      run<1>(seed, stream);
     return second_;
   }
 
@@ -114,11 +119,15 @@ class ChunkSampler {
   template <std::size_t Group>
   void run(std::uint64_t seed, std::uint64_t stream) {
     if constexpr (Integrand<F>) {
-      if (recs_) sample_points<true, Group>(seed, stream);
-      else sample_points<false, Group>(seed, stream);
+      if (recs_)
+        sample_points<true, Group>(seed, stream);
+      else
+        sample_points<false, Group>(seed, stream);
     } else {
-      if (recs_) sample_blocks<true, Group>(seed, stream);
-      else sample_blocks<false, Group>(seed, stream);
+      if (recs_)
+        sample_blocks<true, Group>(seed, stream);
+      else
+        sample_blocks<false, Group>(seed, stream);
     }
   }
 
@@ -136,16 +145,19 @@ class ChunkSampler {
     bool train_grid;
   };
   Loop loop() const {
-    return {&s_.box, &s_.grid, d_, inv_strata_, s_.box_volume, s_.n_uniform, s_.defensive, s_.train_grid};
+    return {&s_.box,       &s_.grid,     d_,           inv_strata_,
+            s_.box_volume, s_.n_uniform, s_.defensive, s_.train_grid};
   }
 
-  double weight(std::uint64_t h) const { return cube_volume_ / static_cast<double>(count_[h] * s_.group); }
+  double weight(std::uint64_t h) const {
+    return cube_volume_ / static_cast<double>(count_[h] * s_.group);
+  }
 
   // One sample of the current hypercube: a uniform y in it (x = grid(y), its bins and J·vol)
   // and, antithetic, the reflection 2c_h − y in the second slot.
   template <std::size_t Group>
-  static void draw(const Loop& k, RandomStream& rng, const double* corner, double* x, std::uint32_t* bins,
-                   double* jac) {
+  static void draw(const Loop& k, RandomStream& rng, const double* corner, double* x,
+                   std::uint32_t* bins, double* jac) {
     const std::size_t d = k.d;
     const Box& box = *k.box;
     const VegasGrid& grid = *k.grid;
@@ -156,10 +168,12 @@ class ChunkSampler {
       x[a] = box.lower(a) + box.width(a) * grid.map(a, corner[a] + u * k.inv_strata, bin, j0);
       bins[a] = static_cast<std::uint32_t>(bin);
       if (Group == 2) {
-        x[d + a] = box.lower(a) + box.width(a) * grid.map(a, corner[a] + (1.0 - u) * k.inv_strata, bin, j1);
+        x[d + a] = box.lower(a) +
+                   box.width(a) * grid.map(a, corner[a] + (1.0 - u) * k.inv_strata, bin, j1);
         bins[d + a] = static_cast<std::uint32_t>(bin);
       }
-    }    jac[0] = j0;
+    }
+    jac[0] = j0;
     if (Group == 2) jac[1] = j1;
   }
 
@@ -168,8 +182,9 @@ class ChunkSampler {
   // sums. With defensive sampling, a point where the uniform points own the integrand counts 0.
   // (g₀, g₁ by value: copying a just-written g[2] as one 16-byte load stalls store forwarding.)
   template <std::size_t Group>
-  static double consume(const Loop& k, VegasTraining& train, ShiftedSum& sums, double w, double g0, double g1,
-                        const double* jac, std::uint64_t n_h, const std::uint32_t* bins) {
+  static double consume(const Loop& k, VegasTraining& train, ShiftedSum& sums, double w, double g0,
+                        double g1, const double* jac, std::uint64_t n_h,
+                        const std::uint32_t* bins) {
     const std::size_t d = k.d;
     double gw0 = g0, gw1 = g1;
     if (k.n_uniform > 0) {
@@ -215,7 +230,8 @@ class ChunkSampler {
           g[i] = fx * jac[i];
           fg += fx * g[i];
         }
-        const double sample = consume<Group>(k, train_, sums, w, g[0], g[1], jac, count_[h], bins.data());
+        const double sample =
+            consume<Group>(k, train_, sums, w, g[0], g[1], jac, count_[h], bins.data());
         if constexpr (Record) record(x.data(), bins.data(), sample, w);
       }
       second_ += w * fg;
@@ -231,7 +247,8 @@ class ChunkSampler {
     constexpr std::size_t group = Group;
     const std::size_t d = k.d;
     CubeCursor cube(begin_, d, strata_);
-    std::vector<double> xs(block_samples * group * d), values(block_samples * group), jac(block_samples * group);
+    std::vector<double> xs(block_samples * group * d), values(block_samples * group),
+        jac(block_samples * group);
     std::vector<std::uint32_t> bins(block_samples * group * d);
     std::vector<std::uint64_t> cube_of(block_samples);
     std::size_t filled = 0;  // samples in the block
@@ -255,9 +272,10 @@ class ChunkSampler {
           fg += values[q * group + i] * g[i];
         }
         const double sample =
-            consume<Group>(k, train_, sums, weight(current), g[0], g[1], &jac[q * group], count_[current],
-                           &bins[q * group * d]);
-        if constexpr (Record) record(&xs[q * group * d], &bins[q * group * d], sample, weight(current));
+            consume<Group>(k, train_, sums, weight(current), g[0], g[1], &jac[q * group],
+                           count_[current], &bins[q * group * d]);
+        if constexpr (Record)
+          record(&xs[q * group * d], &bins[q * group * d], sample, weight(current));
       }
       filled = 0;
     };

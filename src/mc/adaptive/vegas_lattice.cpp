@@ -17,23 +17,27 @@ void allocate(std::span<const double> weight, std::uint64_t total, std::vector<s
   for (std::size_t h = 0; h < m; ++h) {
     cum += uniform ? 1.0 : weight[h];
     const double share = cum * inv_sum;
-    std::uint64_t upto = h + 1 == m ? extra
-                                    : std::min<std::uint64_t>(
-                                          extra, static_cast<std::uint64_t>(share * static_cast<double>(extra)));
+    std::uint64_t upto =
+        h + 1 == m ? extra
+                   : std::min<std::uint64_t>(
+                         extra, static_cast<std::uint64_t>(share * static_cast<double>(extra)));
     upto = std::max(upto, given);
     n[h] = min_per_hypercube + (upto - given);
     given = upto;
   }
 }
 
-VegasLattice::VegasLattice(const VegasOptions& options, const Plan& plan, std::size_t dim, LatticeStorage& storage)
+VegasLattice::VegasLattice(const VegasOptions& options, const Plan& plan, std::size_t dim,
+                           LatticeStorage& storage)
     : o_(options),
       plan_(plan),
       dim_(dim),
       s_(storage),
-      may_coarsen_(options.beta > 0.0 && options.redistribution_gain > 0.0 && options.hypercubes_per_axis == 0) {}
+      may_coarsen_(options.beta > 0.0 && options.redistribution_gain > 0.0 &&
+                   options.hypercubes_per_axis == 0) {}
 
-void VegasLattice::begin(int k, std::uint64_t samples, std::size_t group, std::uint64_t chunk_points) {
+void VegasLattice::begin(int k, std::uint64_t samples, std::size_t group,
+                         std::uint64_t chunk_points) {
   const auto ku = static_cast<std::size_t>(k);
   std::size_t m = coarsen_ ? plan_.coarse_strata[ku] : plan_.strata[ku];
   if (hold_) m = std::min(m, strata_);
@@ -51,8 +55,8 @@ void VegasLattice::begin(int k, std::uint64_t samples, std::size_t group, std::u
   // A coarse iteration records each sample's cube on the next iteration's candidate lattices
   // that differ from its own (lattice_samples.h).
   recording_ = LatticeRecording{};
-  if (o_.lattice_samples && coarsen_ && k + 1 < o_.iterations && o_.beta > 0.0 && dim_ <= max_recorded_dim &&
-      samples <= max_lattice_samples) {
+  if (o_.lattice_samples && coarsen_ && k + 1 < o_.iterations && o_.beta > 0.0 &&
+      dim_ <= max_recorded_dim && samples <= max_lattice_samples) {
     const std::size_t next[2] = {plan_.strata[ku + 1], plan_.coarse_strata[ku + 1]};
     for (int r = 0; r < 2; ++r)
       if (next[r] != strata_) {
@@ -98,8 +102,8 @@ void VegasLattice::move_statistics(std::size_t m_new) {
     }
   }
   if (cubes_ > 0 && (recording_.strata[0] == m_new || recording_.strata[1] == m_new))
-    statistics_from_samples(std::span(s_.samples.data(), recorded_chunks_), recording_.strata[0] == m_new ? 0 : 1,
-                            m2_new, dof_new, s_.scratch);
+    statistics_from_samples(std::span(s_.samples.data(), recorded_chunks_),
+                            recording_.strata[0] == m_new ? 0 : 1, m2_new, dof_new, s_.scratch);
   s_.pooled_m2.swap(m2_new);
   s_.pooled_dof.swap(dof_new);
   strata_ = m_new;
@@ -107,7 +111,8 @@ void VegasLattice::move_statistics(std::size_t m_new) {
   s_.sigf.assign(cubes_, 0.0);
   if (o_.beta > 0.0)
     for (std::uint64_t h = 0; h < cubes_; ++h)
-      if (s_.pooled_dof[h] > 0.0) s_.sigf[h] = approx_pow(s_.pooled_m2[h] / s_.pooled_dof[h], 0.5 * o_.beta);
+      if (s_.pooled_dof[h] > 0.0)
+        s_.sigf[h] = approx_pow(s_.pooled_m2[h] / s_.pooled_dof[h], 0.5 * o_.beta);
   s_.count.assign(cubes_, 0);
   s_.stat.assign(cubes_, CubeStat());
 }
@@ -122,7 +127,8 @@ double VegasLattice::finish(int k, IterationSums& sums) {
   double value = sums.value, variance = sums.variance, a2_over_dof = sums.a2_over_dof;
   double sum_sigma = 0.0, sum_var = 0.0;  // Σσ̃_h, Σσ̃_h² for the Neyman gain
   const CubeStat* stat = s_.stat.data();
-  double *pooled_m2 = s_.pooled_m2.data(), *pooled_dof = s_.pooled_dof.data(), *sigf = s_.sigf.data();
+  double *pooled_m2 = s_.pooled_m2.data(), *pooled_dof = s_.pooled_dof.data(),
+         *sigf = s_.sigf.data();
   for (std::uint64_t h = 0; h < cubes_; ++h) {
     const CubeStat& s = stat[h];
     const double var_g = s.n > 1 ? s.m2 / static_cast<double>(s.n - 1) : 0.0;
@@ -141,8 +147,9 @@ double VegasLattice::finish(int k, IterationSums& sums) {
   }
   sums = {value, variance, a2_over_dof};
   // Ĝ = (uniform-allocation variance) / (Neyman-allocation variance) on this lattice.
-  const double gain =
-      measure_gain && sum_sigma > 0.0 ? static_cast<double>(cubes_) * sum_var / (sum_sigma * sum_sigma) : 0.0;
+  const double gain = measure_gain && sum_sigma > 0.0
+                          ? static_cast<double>(cubes_) * sum_var / (sum_sigma * sum_sigma)
+                          : 0.0;
   if (measure_gain) {
     coarsen_ = gain > o_.redistribution_gain;
     hold_ = o_.hold_gain > 0.0 && o_.hold_cubes > 0.0 && gain > o_.hold_gain &&

@@ -45,10 +45,10 @@ namespace ruleta::mc::vegas_detail {
 inline constexpr double allocation_memory = 0.5;
 
 // x^e for x ≥ 0 to ~0.5 % (log2 from the exponent bits and a quadratic in the mantissa, 2^r
-// by a quadratic; 0.52 % at e = 0.375, 0.84 % at e = 1, test Vegas.ApproxPowIsWithinItsStatedError):
-// the allocation weights are a heuristic and need no more, and std::pow per hypercube costs
-// more than the integrand in low dimensions. Inline: it runs once per hypercube in the serial
-// pass of every iteration (VegasLattice::finish).
+// by a quadratic; 0.52 % at e = 0.375, 0.84 % at e = 1, test
+// Vegas.ApproxPowIsWithinItsStatedError): the allocation weights are a heuristic and need no more,
+// and std::pow per hypercube costs more than the integrand in low dimensions. Inline: it runs once
+// per hypercube in the serial pass of every iteration (VegasLattice::finish).
 inline double approx_pow(double x, double e) {
   if (!(x > 0.0)) return 0.0;
   if (!std::isfinite(x)) return x;
@@ -56,16 +56,17 @@ inline double approx_pow(double x, double e) {
   const int biased = static_cast<int>((bits >> 52) & 0x7ff);
   if (biased == 0) return std::pow(x, e);  // subnormal
   // x = (1 + t)·2^E, t ∈ [0, 1): log2(1 + t) ≈ t(1.3465553 − 0.3465553 t), max error ~4e-3.
-  const double t = std::bit_cast<double>((bits & 0x000fffffffffffffull) | 0x3ff0000000000000ull) - 1.0;
+  const double t =
+      std::bit_cast<double>((bits & 0x000fffffffffffffull) | 0x3ff0000000000000ull) - 1.0;
   const double l = static_cast<double>(biased - 1023) + t * (1.3465553 - 0.3465553 * t);
   const double y = e * l;
   const double fl = std::floor(y), r = y - fl;  // 2^r ≈ 1 + r(0.6565 + 0.3435 r) for r ∈ [0, 1)
   const double mantissa = 1.0 + r * (0.6565 + 0.3435 * r);
   if (fl > -1022.0 && fl < 1023.0)
-    return mantissa * std::bit_cast<double>(static_cast<std::uint64_t>(static_cast<int>(fl) + 1023) << 52);
+    return mantissa *
+           std::bit_cast<double>(static_cast<std::uint64_t>(static_cast<int>(fl) + 1023) << 52);
   return std::ldexp(mantissa, static_cast<int>(fl));
 }
-
 
 // One hypercube's samples in an iteration: ḡ, Σ(g − ḡ)² and n, from sums shifted by the first
 // sample (ShiftedSum, accumulator.h), so a cube whose samples all lie near a large value keeps
@@ -100,7 +101,8 @@ struct LatticeStorage {
 class VegasLattice {
  public:
   // `options` resolved (resolve_schedule), `plan` = plan(options, dim).
-  VegasLattice(const VegasOptions& options, const Plan& plan, std::size_t dim, LatticeStorage& storage);
+  VegasLattice(const VegasOptions& options, const Plan& plan, std::size_t dim,
+               LatticeStorage& storage);
 
   // Iteration k of `samples` samples: chooses its lattice (coarse or fine, held), moves the
   // pooled statistics onto it, allocates the samples, cuts the cubes into chunks of about
@@ -118,7 +120,9 @@ class VegasLattice {
   // The lattices this iteration's samples are recorded on, and chunk c's records (null when
   // not recording).
   const LatticeRecording& recording() const { return recording_; }
-  std::vector<LatticeSample>* records(std::uint64_t c) { return recording_.active() ? &s_.samples[c] : nullptr; }
+  std::vector<LatticeSample>* records(std::uint64_t c) {
+    return recording_.active() ? &s_.samples[c] : nullptr;
+  }
 
   // After iteration k, once stat() holds its cubes: adds I_k, σ_k² and Σa²/dof over the cubes to
   // `sums`, pools the statistics into the next allocation's weights, and measures Ĝ for the
@@ -135,11 +139,12 @@ class VegasLattice {
   const Plan& plan_;
   std::size_t dim_;
   LatticeStorage& s_;
-  std::size_t strata_ = 0;  // M of the current iteration
+  std::size_t strata_ = 0;   // M of the current iteration
   std::uint64_t cubes_ = 0;  // M^d
   const bool may_coarsen_;
   bool coarsen_ = false;  // the next iteration uses the coarse lattice (redistribution_gain)
-  bool hold_ = false;     // the next iteration keeps at most the current lattice (hold_gain, hold_cubes)
+  bool hold_ =
+      false;  // the next iteration keeps at most the current lattice (hold_gain, hold_cubes)
   LatticeRecording recording_;  // this iteration's; the previous one's until begin() replaces it
   std::uint64_t recorded_chunks_ = 0;
 };

@@ -18,12 +18,12 @@ struct VegasOptions {
   int warmup = automatic_schedule;        // first iterations that only adapt (discarded);
                                           // automatic: 1 to 3 (vegas_detail::resolve_schedule)
   double warmup_share = 0.1;              // of the evaluations, split evenly over the warm-up
-  double growth = 1.0;                    // evaluations of a main iteration ÷ the previous one's (> 0)
-  double alpha = 0.5;                     // grid damping α ≥ 0 (0: no grid adaptation)
-  double beta = 0.75;                     // stratification damping β ∈ [0,1] (0: classic VEGAS)
-  std::size_t increments = 0;             // per axis; 0 = clamp(1.4·N_main^{1/3}, 20, 1000)
-  std::size_t hypercubes_per_axis = 0;    // M; 0 = ⌊(S_k/ν)^{1/d}⌋ per iteration (S_k samples)
-  double evaluations_per_hypercube = 2.0; // ν: samples per hypercube for the automatic M (≥ 2)
+  double growth = 1.0;         // evaluations of a main iteration ÷ the previous one's (> 0)
+  double alpha = 0.5;          // grid damping α ≥ 0 (0: no grid adaptation)
+  double beta = 0.75;          // stratification damping β ∈ [0,1] (0: classic VEGAS)
+  std::size_t increments = 0;  // per axis; 0 = clamp(1.4·N_main^{1/3}, 20, 1000)
+  std::size_t hypercubes_per_axis = 0;  // M; 0 = ⌊(S_k/ν)^{1/d}⌋ per iteration (S_k samples)
+  double evaluations_per_hypercube = 2.0;  // ν: samples per hypercube for the automatic M (≥ 2)
   // Adaptive lattice (VEGAS+, automatic M only; vegas_lattice.h): when the previous
   // iteration's Neyman gain Ĝ = n_cubes·Σσ̃_h² / (Σσ̃_h)² exceeds this, the next iteration uses
   // 2ν samples per hypercube — half the cubes, half the samples free to follow σ̃_h (Lepage
@@ -62,8 +62,8 @@ struct VegasOptions {
   // adapted iterations are discarded. Off with defensive sampling.
   bool fallback = true;
   std::uint64_t seed = 1;
-  int threads = 0;                        // 0 = all hardware threads
-  std::uint64_t chunk = 8192;             // points per addressed stream (not thread-dependent)
+  int threads = 0;             // 0 = all hardware threads
+  std::uint64_t chunk = 8192;  // points per addressed stream (not thread-dependent)
 };
 
 }  // namespace ruleta::mc

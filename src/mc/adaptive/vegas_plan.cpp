@@ -29,39 +29,48 @@ std::size_t automatic_strata(std::uint64_t n, double nu, std::size_t dim) {
   auto m = static_cast<std::size_t>(
       std::floor(std::pow(std::max(target, 1.0), 1.0 / static_cast<double>(dim)) + 1e-9));
   m = std::max<std::size_t>(m, 1);
-  while (m > 1 && ipow(m, dim, max_hypercubes) * min_per_hypercube > std::min(n, max_hypercubes * 2)) --m;
+  while (m > 1 &&
+         ipow(m, dim, max_hypercubes) * min_per_hypercube > std::min(n, max_hypercubes * 2))
+    --m;
   return m;
 }
 
 std::size_t automatic_increments(std::uint64_t n_main) {
-  return static_cast<std::size_t>(
-      std::clamp<double>(std::round(increments_per_cbrt * std::cbrt(static_cast<double>(n_main))), 20.0, 1000.0));
+  return static_cast<std::size_t>(std::clamp<double>(
+      std::round(increments_per_cbrt * std::cbrt(static_cast<double>(n_main))), 20.0, 1000.0));
 }
 
 VegasOptions resolve_schedule(VegasOptions o, std::size_t dim) {
   if (o.warmup == automatic_schedule) {
-    const int main_iterations =
-        o.iterations == automatic_schedule ? automatic_main_iterations : std::max(o.iterations - 1, 1);
+    const int main_iterations = o.iterations == automatic_schedule ? automatic_main_iterations
+                                                                   : std::max(o.iterations - 1, 1);
     int w = 1;
     const double n = static_cast<double>(o.evaluations);
     if (o.warmup_share > 0.0 && o.warmup_share < 1.0 && o.growth > 0.0 && std::isfinite(o.growth)) {
       // The last (largest) main iteration: its lattice and the automatic increments.
       double weights = 0.0;
       for (int j = 0; j < main_iterations; ++j) weights += std::pow(o.growth, j);
-      const double last = (1.0 - o.warmup_share) * n * std::pow(o.growth, main_iterations - 1) / weights;
+      const double last =
+          (1.0 - o.warmup_share) * n * std::pow(o.growth, main_iterations - 1) / weights;
       const double uniform = o.defensive > 0.0 && o.defensive < 1.0 ? o.defensive * last : 0.0;
-      const auto samples = static_cast<std::uint64_t>(std::max(0.0, (last - uniform) / (o.antithetic ? 2.0 : 1.0)));
-      const std::size_t m = o.hypercubes_per_axis > 0
-                                ? o.hypercubes_per_axis
-                                : automatic_strata(samples, std::max(o.evaluations_per_hypercube, 2.0), dim);
+      const auto samples =
+          static_cast<std::uint64_t>(std::max(0.0, (last - uniform) / (o.antithetic ? 2.0 : 1.0)));
+      const std::size_t m =
+          o.hypercubes_per_axis > 0
+              ? o.hypercubes_per_axis
+              : automatic_strata(samples, std::max(o.evaluations_per_hypercube, 2.0), dim);
       if (m <= coarse_lattice_strata) {
         const double increments = static_cast<double>(
-            o.increments > 0 ? o.increments : automatic_increments(static_cast<std::uint64_t>(last)));
-        const double affordable = std::floor(o.warmup_share * n / (warmup_samples_per_increment * increments));
-        w = static_cast<int>(std::clamp(affordable, 1.0, static_cast<double>(max_automatic_warmup)));
+            o.increments > 0 ? o.increments
+                             : automatic_increments(static_cast<std::uint64_t>(last)));
+        const double affordable =
+            std::floor(o.warmup_share * n / (warmup_samples_per_increment * increments));
+        w = static_cast<int>(
+            std::clamp(affordable, 1.0, static_cast<double>(max_automatic_warmup)));
       }
     }
-    o.warmup = o.iterations == automatic_schedule ? w : std::clamp(w, 0, std::max(o.iterations - 1, 0));
+    o.warmup =
+        o.iterations == automatic_schedule ? w : std::clamp(w, 0, std::max(o.iterations - 1, 0));
   }
   if (o.iterations == automatic_schedule) o.iterations = o.warmup + automatic_main_iterations;
   return o;
@@ -72,7 +81,8 @@ VegasOptions resolve_schedule(VegasOptions o, std::size_t dim) {
 Plan plan(const VegasOptions& options, std::size_t dim) {
   const VegasOptions o = resolve_schedule(options, dim);
   auto bad = [](const std::string& what) { throw std::invalid_argument("vegas: " + what); };
-  if (o.iterations < 1) bad("iterations must be at least 1 (got " + std::to_string(o.iterations) + ")");
+  if (o.iterations < 1)
+    bad("iterations must be at least 1 (got " + std::to_string(o.iterations) + ")");
   if (o.warmup < 0 || o.warmup >= o.iterations)
     bad("warm-up iterations must be in [0, iterations) = [0, " + std::to_string(o.iterations) +
         ") (got " + std::to_string(o.warmup) + ")");
@@ -85,13 +95,16 @@ Plan plan(const VegasOptions& options, std::size_t dim) {
   if (!(o.evaluations_per_hypercube >= 2.0)) bad("evaluations per hypercube must be at least 2");
   if (!(o.redistribution_gain >= 0.0))
     bad("redistribution gain must be >= 0 (got " + std::to_string(o.redistribution_gain) + ")");
-  if (!(o.hold_gain >= 0.0)) bad("hold gain must be >= 0 (got " + std::to_string(o.hold_gain) + ")");
-  if (!(o.hold_cubes >= 0.0)) bad("hold cubes must be >= 0 (got " + std::to_string(o.hold_cubes) + ")");
+  if (!(o.hold_gain >= 0.0))
+    bad("hold gain must be >= 0 (got " + std::to_string(o.hold_gain) + ")");
+  if (!(o.hold_cubes >= 0.0))
+    bad("hold cubes must be >= 0 (got " + std::to_string(o.hold_cubes) + ")");
   if (o.chunk == 0) bad("chunk must be at least 1");
   if (!(o.defensive >= 0.0 && o.defensive < 1.0))
     bad("defensive fraction must be in [0, 1) (got " + std::to_string(o.defensive) + ")");
   if (!(o.growth > 0.0) || !std::isfinite(o.growth))
-    bad("growth (main iteration size ratio) must be a finite number > 0 (got " + std::to_string(o.growth) + ")");
+    bad("growth (main iteration size ratio) must be a finite number > 0 (got " +
+        std::to_string(o.growth) + ")");
   Plan p;
   const auto K = static_cast<std::uint64_t>(o.iterations), W = static_cast<std::uint64_t>(o.warmup);
   const std::uint64_t warm_total =
@@ -103,7 +116,8 @@ Plan plan(const VegasOptions& options, std::size_t dim) {
   const std::uint64_t main_total = o.evaluations - warm_total;
   auto main_share = [&](std::uint64_t j) {
     if (o.growth == 1.0 || j == K - W) return share(main_total, j, K - W);  // exact when even
-    return static_cast<std::uint64_t>(static_cast<double>(main_total) * cumulative[j] / cumulative[K - W]);
+    return static_cast<std::uint64_t>(static_cast<double>(main_total) * cumulative[j] /
+                                      cumulative[K - W]);
   };
   for (std::uint64_t k = 0; k < K; ++k)
     p.evaluations.push_back(k < W ? share(warm_total, k + 1, W) - share(warm_total, k, W)
@@ -112,13 +126,16 @@ Plan plan(const VegasOptions& options, std::size_t dim) {
     // The uniform share: at least 2 points for its variance when defensive sampling is on.
     const std::uint64_t u =
         o.defensive > 0.0
-            ? std::max<std::uint64_t>(min_per_hypercube,
-                                      static_cast<std::uint64_t>(o.defensive * static_cast<double>(p.evaluations[k])))
+            ? std::max<std::uint64_t>(
+                  min_per_hypercube,
+                  static_cast<std::uint64_t>(o.defensive * static_cast<double>(p.evaluations[k])))
             : 0;
     if (u > 0 && u >= p.evaluations[k])
-      bad("evaluations (" + std::to_string(o.evaluations) + ") leave no grid samples beside the defensive share");
+      bad("evaluations (" + std::to_string(o.evaluations) +
+          ") leave no grid samples beside the defensive share");
     p.uniform.push_back(u);
-    const std::uint64_t n = (p.evaluations[k] - u) / (o.antithetic ? 2 : 1);  // samples (pairs or points)
+    const std::uint64_t n =
+        (p.evaluations[k] - u) / (o.antithetic ? 2 : 1);  // samples (pairs or points)
     if (n < min_per_hypercube)
       bad("evaluations (" + std::to_string(o.evaluations) + ") must give at least " +
           std::to_string(min_per_hypercube) + (o.antithetic ? " pairs" : " points") +

@@ -17,8 +17,8 @@ namespace ruleta::mc {
 // addition, up to 2× on cheap integrands. Here the sum is a register; one call per block costs
 // nothing.
 template <AnyIntegrand F>
-[[gnu::noinline]] double add_values(const F& f, const double* points, std::uint64_t nb, std::size_t d,
-                                    double sum, double* scratch) {
+[[gnu::noinline]] double add_values(const F& f, const double* points, std::uint64_t nb,
+                                    std::size_t d, double sum, double* scratch) {
   if constexpr (Integrand<F>) {
     for (std::uint64_t j = 0; j < nb; ++j)
       sum += static_cast<double>(f(std::span<const double>(points + j * d, d)));

@@ -65,7 +65,8 @@ ControlVariateEstimate control_variate(const F& f, const G& g, double integral_g
   const double nn = static_cast<double>(n);
   const double value = a.mean_x() - coefficient * (a.mean_y() - integral_g);
   // Var[Y − cZ] from the centred sums.
-  const double s2 = (a.sxx() - 2.0 * coefficient * a.sxy() + coefficient * coefficient * a.syy()) / (nn - 1.0);
+  const double s2 =
+      (a.sxx() - 2.0 * coefficient * a.sxy() + coefficient * coefficient * a.syy()) / (nn - 1.0);
   return {Estimate{value, std::sqrt(std::max(s2, 0.0) / nn), n, 2 * n, clock.seconds()},
           coefficient, detail::correlation(a)};
 }
@@ -82,7 +83,8 @@ ControlVariateEstimate control_variate_regression(const F& f, const G& g, double
   const double value = a.mean_x() - c * (a.mean_y() - integral_g);
   const double residual = a.sxx() - (a.syy() > 0.0 ? a.sxy() * a.sxy() / a.syy() : 0.0);
   const double s2 = std::max(residual, 0.0) / (nn - 2.0);
-  return {Estimate{value, std::sqrt(s2 / nn), n, 2 * n, clock.seconds()}, c, detail::correlation(a)};
+  return {Estimate{value, std::sqrt(s2 / nn), n, 2 * n, clock.seconds()}, c,
+          detail::correlation(a)};
 }
 
 }  // namespace ruleta::mc

@@ -13,9 +13,9 @@
 
 #include "mc/accumulator.h"
 #include "mc/box.h"
+#include "mc/estimate.h"
 #include "mc/estimators/block_sum.h"
 #include "mc/estimators/require.h"
-#include "mc/estimate.h"
 #include "mc/integrand.h"
 #include "mc/parallel.h"
 #include "mc/rng.h"
@@ -25,8 +25,7 @@ namespace ruleta::mc {
 
 // Draws a uniform point of `box` into x from d consecutive numbers of `rng`.
 inline void uniform_point(const Box& box, RandomStream& rng, std::span<double> x) {
-  for (std::size_t k = 0; k < box.dim(); ++k)
-    x[k] = box.lower(k) + box.width(k) * rng.uniform();
+  for (std::size_t k = 0; k < box.dim(); ++k) x[k] = box.lower(k) + box.width(k) * rng.uniform();
 }
 
 // One primary estimate vol·f(X), X ~ U(box); `x` is scratch space of box.dim() doubles.
@@ -45,7 +44,8 @@ namespace detail {
 // a vectorised f); here they stay in registers.
 template <AnyIntegrand F>
 [[gnu::noinline]] ShiftedSum add_primaries(const F& f, const double* points, std::uint64_t nb,
-                                           std::size_t d, double volume, ShiftedSum sum, double* scratch) {
+                                           std::size_t d, double volume, ShiftedSum sum,
+                                           double* scratch) {
   if constexpr (Integrand<F>) {
     for (std::uint64_t j = 0; j < nb; ++j)
       sum.add(volume * static_cast<double>(f(std::span<const double>(points + j * d, d))));
@@ -81,7 +81,8 @@ Estimate crude(const F& f, const Box& box, std::uint64_t n, const RunOptions& op
           const std::uint64_t nb = std::min<std::uint64_t>(kPointBlock, end - i0);
           uniform_block(rng, std::span<double>(points.data(), nb * d));
           if (!box.is_unit_cube())
-            for (std::uint64_t j = 0; j < nb; ++j) box.map(std::span<double>(points.data() + j * d, d));
+            for (std::uint64_t j = 0; j < nb; ++j)
+              box.map(std::span<double>(points.data() + j * d, d));
           sum = detail::add_primaries(f, points.data(), nb, d, volume, sum, values.data());
         }
         out = sum.to_accumulator();

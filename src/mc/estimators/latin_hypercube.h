@@ -46,7 +46,7 @@ Estimate latin_hypercube(const F& f, const Box& box, std::uint64_t points_per_re
     design.permutations_for_sum(rng, perm);
     constexpr std::uint64_t block = kPointBlock;
     std::vector<double> points(block * d);
-    std::vector<std::uint32_t> cells(block * d);  // the block's intervals, point-major
+    std::vector<std::uint32_t> cells(block * d);           // the block's intervals, point-major
     std::vector<double> scratch(batch_scratch<F>(block));  // a batched f's values
     double sum = 0.0;
     for (std::uint64_t j0 = 0; j0 < n; j0 += block) {

@@ -33,7 +33,8 @@ template <Technique T>
 void check_techniques(std::span<const T> techniques, std::size_t counts, const char* what) {
   if (techniques.empty()) throw std::invalid_argument(std::string(what) + ": no techniques");
   if (counts != techniques.size())
-    throw std::invalid_argument(std::string(what) + ": one sample count (or probability) per technique");
+    throw std::invalid_argument(std::string(what) +
+                                ": one sample count (or probability) per technique");
   for (const T& t : techniques)
     if (t.dim() != techniques[0].dim())
       throw std::invalid_argument(std::string(what) + ": techniques differ in dimension");
@@ -48,12 +49,14 @@ Estimate mis_multi_sample(const F& f, std::span<const T> techniques,
   const std::size_t k = techniques.size(), d = techniques[0].dim();
   std::uint64_t total_n = 0;
   for (std::uint64_t n : counts) {
-    if (n == 1) throw std::invalid_argument("multi-sample MIS: a technique with samples needs at least 2");
+    if (n == 1)
+      throw std::invalid_argument("multi-sample MIS: a technique with samples needs at least 2");
     total_n += n;
   }
   require_samples(total_n, 2, "multi-sample MIS");
   std::vector<double> share(k);
-  for (std::size_t i = 0; i < k; ++i) share[i] = static_cast<double>(counts[i]) / static_cast<double>(total_n);
+  for (std::size_t i = 0; i < k; ++i)
+    share[i] = static_cast<double>(counts[i]) / static_cast<double>(total_n);
 
   const Stopwatch clock;
   double value = 0.0, variance = 0.0;
@@ -68,7 +71,8 @@ Estimate mis_multi_sample(const F& f, std::span<const T> techniques,
           ShiftedSum sum;
           for (std::uint64_t j = begin; j < end; ++j) {
             for (double& v : u) v = rng.uniform();
-            const double pi = techniques[i].sample(std::span<const double>(u), std::span<double>(x));
+            const double pi =
+                techniques[i].sample(std::span<const double>(u), std::span<double>(x));
             const std::span<const double> cx(x);
             for (std::size_t m = 0; m < k; ++m)
               q[m] = static_cast<double>(counts[m]) * (m == i ? pi : techniques[m].pdf(cx));
@@ -92,7 +96,8 @@ Estimate mis_one_sample(const F& f, std::span<const T> techniques,
   const std::size_t k = techniques.size(), d = techniques[0].dim();
   double total_p = 0.0;
   for (double c : probabilities) {
-    if (!(c >= 0.0)) throw std::invalid_argument("one-sample MIS: probabilities must be non-negative");
+    if (!(c >= 0.0))
+      throw std::invalid_argument("one-sample MIS: probabilities must be non-negative");
     total_p += c;
   }
   if (!(std::abs(total_p - 1.0) < 1e-9))
@@ -110,14 +115,15 @@ Estimate mis_one_sample(const F& f, std::span<const T> techniques,
           // Select technique i with probability c_i (inverse CDF of the discrete distribution).
           const double s = rng.uniform();
           std::size_t i = 0;
-          for (double cdf = share[0]; i + 1 < k && !(s < cdf); cdf += share[++i]) {
-          }
+          for (double cdf = share[0]; i + 1 < k && !(s < cdf); cdf += share[++i]) {}
           for (double& v : u) v = rng.uniform();
           const double pi = techniques[i].sample(std::span<const double>(u), std::span<double>(x));
           const std::span<const double> cx(x);
-          for (std::size_t m = 0; m < k; ++m) q[m] = share[m] * (m == i ? pi : techniques[m].pdf(cx));
+          for (std::size_t m = 0; m < k; ++m)
+            q[m] = share[m] * (m == i ? pi : techniques[m].pdf(cx));
           const double w = heuristic.weight(i, q, share);
-          sum.add(w == 0.0 ? 0.0 : w * importance_ratio(static_cast<double>(f(cx)), share[i] * pi, cx));
+          sum.add(w == 0.0 ? 0.0
+                           : w * importance_ratio(static_cast<double>(f(cx)), share[i] * pi, cx));
         }
         out = sum.to_accumulator();
       });

@@ -58,7 +58,8 @@ Estimate quasi_monte_carlo(const F& f, const Box& box, QmcSequence sequence,
             const std::uint64_t nb = std::min<std::uint64_t>(kPointBlock, end - j0);
             if constexpr (requires { cursor.points(std::span<double>(points)); }) {
               cursor.points(std::span<double>(points.data(), nb * d));  // block generation
-              for (std::uint64_t j = 0; j < nb; ++j) box.map(std::span<double>(points.data() + j * d, d));
+              for (std::uint64_t j = 0; j < nb; ++j)
+                box.map(std::span<double>(points.data() + j * d, d));
             } else {
               for (std::uint64_t j = 0; j < nb; ++j, cursor.next()) {
                 const std::span<double> x(points.data() + j * d, d);

@@ -15,8 +15,8 @@
 
 #include "mc/accumulator.h"
 #include "mc/box.h"
-#include "mc/estimators/block_sum.h"
 #include "mc/estimate.h"
+#include "mc/estimators/block_sum.h"
 #include "mc/estimators/replicates.h"
 #include "mc/estimators/require.h"
 #include "mc/integrand.h"
@@ -45,15 +45,17 @@ namespace detail {
 // into `scratch` first (the same values, the same bits). Out of line on purpose, like
 // add_values() (block_sum.h): the sums stay in registers.
 template <AnyIntegrand F>
-[[gnu::noinline]] StrataSums add_strata(const F& f, const double* x, std::uint64_t nb, std::uint32_t m,
-                                        std::size_t d, double inv_m, double inv_mm1, StrataSums sums,
-                                        double* scratch) {
+[[gnu::noinline]] StrataSums add_strata(const F& f, const double* x, std::uint64_t nb,
+                                        std::uint32_t m, std::size_t d, double inv_m,
+                                        double inv_mm1, StrataSums sums, double* scratch) {
   if constexpr (BatchedIntegrand<F>)
     f(std::span<const double>(x, nb * m * d), std::span<double>(scratch, nb * m));
   // The value of point i of the block.
   auto value = [&](std::uint64_t i) -> double {
-    if constexpr (Integrand<F>) return static_cast<double>(f(std::span<const double>(x + i * d, d)));
-    else return scratch[i];
+    if constexpr (Integrand<F>)
+      return static_cast<double>(f(std::span<const double>(x + i * d, d)));
+    else
+      return scratch[i];
   };
   if (m == 2) {
     // The loop below for m = 2 unrolled: with dv = v₁ − v₀ it computes S₁ = 0 + 0 + dv = dv and
@@ -121,8 +123,9 @@ Estimate stratified(const F& f, const Box& box, const StratifiedDesign& design,
           const std::uint64_t strata_per_block = std::max<std::uint64_t>(1, kPointBlock / m);
           std::vector<double> points(strata_per_block * m * d);
           std::vector<std::uint32_t> cells(strata_per_block * m * d);  // each point's digits
-          std::vector<std::uint32_t> k(d);  // digits of the next stratum
-          std::vector<double> values(batch_scratch<F>(strata_per_block * m));  // a batched f's values
+          std::vector<std::uint32_t> k(d);                             // digits of the next stratum
+          std::vector<double> values(
+              batch_scratch<F>(strata_per_block * m));  // a batched f's values
           sampler.cell(begin, k);
           double sum_means = 0.0, sum_variances = 0.0;
           for (std::uint64_t j0 = begin; j0 < end; j0 += strata_per_block) {
@@ -132,9 +135,11 @@ Estimate stratified(const F& f, const Box& box, const StratifiedDesign& design,
             // values from the same numbers, with the generator and the division vectorised.
             jitter_cells(rng, cells.data(), sampler.strata_per_axis(), points.data(), nb * m * d);
             if (!box.is_unit_cube())
-              for (std::uint64_t j = 0; j < nb * m; ++j) box.map(std::span<double>(points.data() + j * d, d));
-            const StrataSums sums = detail::add_strata(f, points.data(), nb, m, d, inv_m, inv_mm1,
-                                                       StrataSums{sum_means, sum_variances}, values.data());
+              for (std::uint64_t j = 0; j < nb * m; ++j)
+                box.map(std::span<double>(points.data() + j * d, d));
+            const StrataSums sums =
+                detail::add_strata(f, points.data(), nb, m, d, inv_m, inv_mm1,
+                                   StrataSums{sum_means, sum_variances}, values.data());
             sum_means = sums.means;
             sum_variances = sums.variances;
           }

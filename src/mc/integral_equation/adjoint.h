@@ -29,8 +29,8 @@ namespace ruleta::mc::integral_equation {
 template <class Problem, PointFunction Weight>
 auto transpose(const Problem& problem, Weight weight) {
   using K = Transposed<decltype(problem.kernel)>;
-  return FredholmProblem<K, Weight, decltype(problem.transition)>{K{problem.kernel}, std::move(weight),
-                                                                  problem.dim, problem.transition};
+  return FredholmProblem<K, Weight, decltype(problem.transition)>{
+      K{problem.kernel}, std::move(weight), problem.dim, problem.transition};
 }
 
 template <class Problem, PointFunction Weight, SourceSampler Sampler>

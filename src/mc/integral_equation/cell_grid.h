@@ -41,7 +41,9 @@ class CellGrid {
   }
 
   // Centre of cell j.
-  void center(std::size_t j, std::span<double> x) const { point_in(j, std::span<const double>{}, x); }
+  void center(std::size_t j, std::span<double> x) const {
+    point_in(j, std::span<const double>{}, x);
+  }
 
   // The point of cell j at local coordinates u ∈ [0,1)^d (u empty: the centre).
   void point_in(std::size_t j, std::span<const double> u, std::span<double> x) const {
@@ -59,7 +61,8 @@ class CellGrid {
 
 // Row x of a kernel tabulated at the cell centres: row[j] = K(x, c_j), j in cell order.
 template <KernelFunction Kernel>
-void kernel_row(const CellGrid& grid, const Kernel& kernel, std::span<const double> x, std::span<double> row) {
+void kernel_row(const CellGrid& grid, const Kernel& kernel, std::span<const double> x,
+                std::span<double> row) {
   Point y{};
   for (std::size_t j = 0; j < grid.size(); ++j) {
     grid.center(j, coords(y, grid.dim()));

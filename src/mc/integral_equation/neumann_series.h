@@ -43,8 +43,8 @@ WalkEstimate neumann_series(const Problem& problem, std::span<const double> x0,
   check_dimension(problem.dim, "neumann_series");
   check_point(x0, problem.dim, "neumann_series");
   if (length > max_series_length)
-    throw std::invalid_argument("neumann_series: length " + std::to_string(length) +
-                                " exceeds " + std::to_string(max_series_length));
+    throw std::invalid_argument("neumann_series: length " + std::to_string(length) + " exceeds " +
+                                std::to_string(max_series_length));
   const Point start = to_point(x0);
   return run_walks(walks, point, run, [&](RandomStream& rng) {
     return neumann_series_score(problem, start, length, rng);

@@ -33,7 +33,8 @@ template <class Problem>
 class NystromSolution {
  public:
   NystromSolution(const Problem& problem, std::size_t nodes_per_axis)
-      : problem_(problem), rule_(tensor_gauss_legendre(problem.dim, nodes_per_axis, max_nystrom_nodes)) {
+      : problem_(problem),
+        rule_(tensor_gauss_legendre(problem.dim, nodes_per_axis, max_nystrom_nodes)) {
     const std::size_t n = rule_.size(), d = rule_.dim;
     Eigen::MatrixXd a(n, n);
     Eigen::VectorXd g(n);
@@ -52,7 +53,8 @@ class NystromSolution {
     const std::size_t d = rule_.dim;
     double s = problem_.source(x);
     for (std::size_t j = 0; j < rule_.size(); ++j)
-      s += rule_.weights[j] * problem_.kernel(x, std::span<const double>(rule_.node(j), d)) * values_(j);
+      s += rule_.weights[j] * problem_.kernel(x, std::span<const double>(rule_.node(j), d)) *
+           values_(j);
     return s;
   }
 
@@ -61,7 +63,8 @@ class NystromSolution {
   double functional(const Weight& weight) const {
     double s = 0.0;
     for (std::size_t j = 0; j < rule_.size(); ++j)
-      s += rule_.weights[j] * weight(std::span<const double>(rule_.node(j), rule_.dim)) * values_(j);
+      s +=
+          rule_.weights[j] * weight(std::span<const double>(rule_.node(j), rule_.dim)) * values_(j);
     return s;
   }
 

@@ -36,7 +36,8 @@ inline std::span<const double> coords(const Point& p, std::size_t dim) { return 
 inline std::span<double> coords(Point& p, std::size_t dim) { return {p.data(), dim}; }
 
 template <class K>
-concept KernelFunction = requires(const K& k, std::span<const double> x, std::span<const double> y) {
+concept KernelFunction = requires(const K& k, std::span<const double> x,
+                                  std::span<const double> y) {
   { k(x, y) } -> std::convertible_to<double>;
 };
 
@@ -54,7 +55,8 @@ concept TransitionSampler = requires(const T& t, std::span<const double> x, std:
 
 // A transition with a state-dependent survival probability (the subcritical roulette).
 template <class T>
-concept SubcriticalTransition = TransitionSampler<T> && requires(const T& t, std::span<const double> x) {
+concept SubcriticalTransition = TransitionSampler<T> &&
+    requires(const T& t, std::span<const double> x) {
   { t.survival(x) } -> std::convertible_to<double>;
 };
 
@@ -67,7 +69,8 @@ struct UniformTransition {
   double pdf(std::span<const double>, std::span<const double>) const { return 1.0; }
 };
 
-template <KernelFunction Kernel, PointFunction Source, TransitionSampler Transition = UniformTransition>
+template <KernelFunction Kernel, PointFunction Source,
+          TransitionSampler Transition = UniformTransition>
 struct FredholmProblem {
   Kernel kernel;
   Source source;
@@ -80,7 +83,8 @@ struct FredholmProblem {
 template <class Kernel, class Source>
 FredholmProblem(Kernel, Source, std::size_t) -> FredholmProblem<Kernel, Source>;
 template <class Kernel, class Source, class Transition>
-FredholmProblem(Kernel, Source, std::size_t, Transition) -> FredholmProblem<Kernel, Source, Transition>;
+FredholmProblem(Kernel, Source, std::size_t, Transition)
+    -> FredholmProblem<Kernel, Source, Transition>;
 
 // Throws std::invalid_argument unless dim ∈ {1, 2, 3}.
 inline void check_dimension(std::size_t dim, const char* who) {
@@ -117,7 +121,9 @@ auto with_transition(const Problem& problem, Transition transition) {
 template <KernelFunction Kernel>
 struct Transposed {
   Kernel kernel;
-  double operator()(std::span<const double> x, std::span<const double> y) const { return kernel(y, x); }
+  double operator()(std::span<const double> x, std::span<const double> y) const {
+    return kernel(y, x);
+  }
 };
 
 }  // namespace ruleta::mc::integral_equation

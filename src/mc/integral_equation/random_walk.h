@@ -1,7 +1,7 @@
 // random_walk: the collision estimator of f(x₀) with Russian roulette (unbiased).
 //
-// A walk x₀ = X₀, X₁, X₂, … with weights W₀ = 1, W_{k+1} = W_k K(X_k, X_{k+1}) / (s_k p(X_{k+1}|X_k))
-// (step.h) scores
+// A walk x₀ = X₀, X₁, X₂, … with weights W₀ = 1, W_{k+1} = W_k K(X_k, X_{k+1}) / (s_k
+// p(X_{k+1}|X_k)) (step.h) scores
 //   ξ(x₀) = Σ_{k=0}^{N} W_k g(X_k),        E[ξ] = Σ_k (T^k g)(x₀) = f(x₀)
 // whenever the Neumann series converges (Spanier & Gelbard 1969; Kalos & Whitlock, ch. 7).
 // A path tracer is this estimator on the rendering equation, with the BSDF sampler as the

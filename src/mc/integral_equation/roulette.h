@@ -40,9 +40,12 @@ struct Roulette {
 
 inline const char* name(Roulette::Kind kind) {
   switch (kind) {
-    case Roulette::Kind::weight: return "weight";
-    case Roulette::Kind::fixed: return "fixed";
-    case Roulette::Kind::subcritical: return "subcritical";
+    case Roulette::Kind::weight:
+      return "weight";
+    case Roulette::Kind::fixed:
+      return "fixed";
+    case Roulette::Kind::subcritical:
+      return "subcritical";
   }
   return "?";
 }
@@ -59,9 +62,10 @@ struct DivergenceError : std::runtime_error {
 
 [[noreturn]] inline void throw_walk_cap(std::uint64_t cap) {
   // A convergent series can get here too: with ||T|| = 1 − ε walks last about 1/ε steps.
-  throw DivergenceError("random walk exceeded " + std::to_string(cap) +
-                        " steps: the Neumann series of this kernel does not converge, or too slowly "
-                        "for walks of that length (||T|| >= 1, or within about 1e-5 of it?)");
+  throw DivergenceError(
+      "random walk exceeded " + std::to_string(cap) +
+      " steps: the Neumann series of this kernel does not converge, or too slowly "
+      "for walks of that length (||T|| >= 1, or within about 1e-5 of it?)");
 }
 
 [[noreturn]] inline void throw_weight_overflow(std::uint64_t step) {

@@ -29,7 +29,9 @@ struct RowNorm {
 
 // Default cells per axis: 64 (d = 1), 16 (d = 2), 8 (d = 3): 4096, 65536 and 262144 kernel
 // evaluations.
-inline std::size_t row_norm_default_cells(std::size_t dim) { return dim == 1 ? 64 : dim == 2 ? 16 : 8; }
+inline std::size_t row_norm_default_cells(std::size_t dim) {
+  return dim == 1 ? 64 : dim == 2 ? 16 : 8;
+}
 
 template <KernelFunction Kernel>
 RowNorm row_norm(const Kernel& kernel, std::size_t dim, std::size_t cells_per_axis = 0) {

@@ -72,8 +72,8 @@ class KernelProportionalTransition {
       if (!(p < 1.0)) {
         std::ostringstream msg;
         msg << "kernel is not subcritical: survival P(x) = integral of K(x,y) dy = " << p
-            << " >= 1 at x = " << describe(x, dim)
-            << (integral_ ? "" : " (tabulated)") << "; the Neumann series may diverge (||T|| >= 1)";
+            << " >= 1 at x = " << describe(x, dim) << (integral_ ? "" : " (tabulated)")
+            << "; the Neumann series may diverge (||T|| >= 1)";
         throw DivergenceError(msg.str());
       }
       if (!(p >= 0.0)) throw std::invalid_argument("subcritical transition: integral of K < 0");
@@ -143,9 +143,9 @@ auto with_subcritical_transition(const Problem& problem,
                                  KernelProportionalTransition::KernelIntegral kernel_integral = {},
                                  std::size_t cells_per_axis = 0) {
   check_dimension(problem.dim, "with_subcritical_transition");
-  return with_transition(problem, KernelProportionalTransition(problem.kernel, problem.dim,
-                                                               std::move(kernel_integral),
-                                                               cells_per_axis));
+  return with_transition(
+      problem, KernelProportionalTransition(problem.kernel, problem.dim, std::move(kernel_integral),
+                                            cells_per_axis));
 }
 
 }  // namespace ruleta::mc::integral_equation

@@ -14,8 +14,8 @@
 
 #include "mc/accumulator.h"
 #include "mc/estimate.h"
-#include "mc/pareto_tail.h"
 #include "mc/parallel.h"
+#include "mc/pareto_tail.h"
 #include "mc/rng.h"
 
 namespace ruleta::mc::integral_equation {

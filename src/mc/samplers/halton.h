@@ -219,12 +219,12 @@ class HaltonSampler::Cursor {
 
  private:
   struct State {
-    std::uint32_t lowest = 0;      // l: the lowest digit group of the index
-    std::uint32_t group_base = 1;  // B
-    std::uint64_t upper_index = 0; // q = index / B
-    std::uint64_t upper = 0;       // U(q)
-    std::uint64_t weight = 1;      // B^(G−1)
-    double scale = 1.0;            // B^G
+    std::uint32_t lowest = 0;              // l: the lowest digit group of the index
+    std::uint32_t group_base = 1;          // B
+    std::uint64_t upper_index = 0;         // q = index / B
+    std::uint64_t upper = 0;               // U(q)
+    std::uint64_t weight = 1;              // B^(G−1)
+    double scale = 1.0;                    // B^G
     const std::uint16_t* table = nullptr;  // T_0
     bool fits = true;
   };
@@ -232,8 +232,8 @@ class HaltonSampler::Cursor {
   std::uint64_t index_;
   bool incremental_;
   std::vector<State> axes_;
-  std::size_t unfit_ = 0;  // axes whose numerator does not fit (State::fits false)
-  std::size_t tile_ = 1;   // points per tile of points()
+  std::size_t unfit_ = 0;                // axes whose numerator does not fit (State::fits false)
+  std::size_t tile_ = 1;                 // points per tile of points()
   std::vector<std::int64_t> numerator_;  // one tile of numerators
   std::vector<double> scale_;            // B^G of each coordinate of a tile
 };

@@ -24,14 +24,22 @@ RULETA_VECTOR_CLONES
 void gather_intervals(const std::uint32_t* perm, std::size_t n, std::size_t d, std::size_t first,
                       std::size_t count, std::uint32_t* cells) {
   switch (d) {
-    case 1: return gather_fixed<1>(perm, n, first, count, cells);
-    case 2: return gather_fixed<2>(perm, n, first, count, cells);
-    case 3: return gather_fixed<3>(perm, n, first, count, cells);
-    case 4: return gather_fixed<4>(perm, n, first, count, cells);
-    case 5: return gather_fixed<5>(perm, n, first, count, cells);
-    case 6: return gather_fixed<6>(perm, n, first, count, cells);
-    case 7: return gather_fixed<7>(perm, n, first, count, cells);
-    case 8: return gather_fixed<8>(perm, n, first, count, cells);
+    case 1:
+      return gather_fixed<1>(perm, n, first, count, cells);
+    case 2:
+      return gather_fixed<2>(perm, n, first, count, cells);
+    case 3:
+      return gather_fixed<3>(perm, n, first, count, cells);
+    case 4:
+      return gather_fixed<4>(perm, n, first, count, cells);
+    case 5:
+      return gather_fixed<5>(perm, n, first, count, cells);
+    case 6:
+      return gather_fixed<6>(perm, n, first, count, cells);
+    case 7:
+      return gather_fixed<7>(perm, n, first, count, cells);
+    case 8:
+      return gather_fixed<8>(perm, n, first, count, cells);
     default:
       for (std::size_t j = 0; j < count; ++j) cells[j * d] = static_cast<std::uint32_t>(first + j);
       for (std::size_t k = 1; k < d; ++k)

@@ -105,7 +105,8 @@ class LatinHypercube {
   // x[t] = (interval[t] + u_t)/n for out.size() uniforms u_t of rng, in order: the jitter of
   // generate(), which gives point i's coordinates intervals π_0(i), …, π_(dim−1)(i); called on
   // consecutive stretches of those, it gives generate()'s points.
-  void jitter(RandomStream& rng, std::span<const std::uint32_t> interval, std::span<double> out) const {
+  void jitter(RandomStream& rng, std::span<const std::uint32_t> interval,
+              std::span<double> out) const {
     detail::check_size(out.size(), interval.size(), "LatinHypercube::jitter");
     jitter_cells(rng, interval.data(), n_, out.data(), out.size());
   }

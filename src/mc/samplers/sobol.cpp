@@ -51,7 +51,8 @@ RULETA_VECTOR_CLONES
 void owen_finish_block(const std::uint64_t* raw, const std::uint64_t* add,
                        const std::uint64_t* multiply, double* out, std::size_t count) {
   for (std::size_t t = 0; t < count; ++t)
-    out[t] = fraction_from_bits(reverse_bits(owen_scramble_reversed(raw[t], {add[t], multiply[t]})));
+    out[t] =
+        fraction_from_bits(reverse_bits(owen_scramble_reversed(raw[t], {add[t], multiply[t]})));
 }
 
 RULETA_VECTOR_CLONES
@@ -64,8 +65,8 @@ void plain_finish_block(const std::uint64_t* raw, double* out, std::size_t count
 SobolSampler::SobolSampler(std::size_t dim, std::uint64_t seed, SobolScrambling s)
     : dim_(dim), scrambling_(s), columns_(detail::sobol_reversed_columns()) {
   if (dim == 0 || dim > detail::kSobolMaxDim)
-    throw std::invalid_argument("SobolSampler: dimension " + std::to_string(dim) +
-                                " outside [1, " + std::to_string(detail::kSobolMaxDim) + "]");
+    throw std::invalid_argument("SobolSampler: dimension " + std::to_string(dim) + " outside [1, " +
+                                std::to_string(detail::kSobolMaxDim) + "]");
   if (s != SobolScrambling::none && s != SobolScrambling::owen)
     throw std::invalid_argument("SobolSampler: unknown scrambling");
   prefix_.resize(static_cast<std::size_t>(detail::kSobolBits) * dim);
@@ -80,7 +81,7 @@ SobolSampler::SobolSampler(std::size_t dim, std::uint64_t seed, SobolScrambling 
     seeds_.resize(dim);
     for (std::size_t j = 0; j < dim; ++j) {
       const std::uint64_t key = hash_combine(seed, j);
-      seeds_[j] = detail::OwenSeeds{mix64(key ^ 0x736f626f6c616464ULL),      // "soboladd"
+      seeds_[j] = detail::OwenSeeds{mix64(key ^ 0x736f626f6c616464ULL),       // "soboladd"
                                     mix64(key + 0x6f77656e6d756c74ULL) | 1};  // "owenmult"
     }
   }

@@ -88,7 +88,8 @@ inline double fraction_from_bits(std::uint64_t bits) {
 
 // The finishing step of count coordinates at once (elementwise, so the loop vectorises; built
 // for AVX-512/AVX2 beside the portable code, see RULETA_VECTOR_CLONES):
-//   out[t] = fraction_from_bits(reverse_bits(owen_scramble_reversed(raw[t], {add[t], multiply[t]}))),
+//   out[t] = fraction_from_bits(reverse_bits(owen_scramble_reversed(raw[t], {add[t],
+//   multiply[t]}))),
 // or without the scramble — the values finish() gives one at a time, bit for bit.
 void owen_finish_block(const std::uint64_t* raw, const std::uint64_t* add,
                        const std::uint64_t* multiply, double* out, std::size_t count);
@@ -196,7 +197,9 @@ class SobolSampler {
 class SobolSampler::Cursor {
  public:
   Cursor(const SobolSampler& sampler, std::uint64_t index)
-      : sampler_(&sampler), index_(index), acc_(sampler.dim_),
+      : sampler_(&sampler),
+        index_(index),
+        acc_(sampler.dim_),
         raw_(sampler.dim_ * sampler.tile_points_) {
     for (std::size_t d = 0; d < sampler.dim_; ++d) acc_[d] = sampler.unscrambled(index, d);
   }
@@ -238,15 +241,24 @@ class SobolSampler::Cursor {
                             " values are not whole points of dimension " + std::to_string(dim));
     const std::size_t count = out.size() / dim;
     switch (dim) {  // few dimensions: the state in registers, the loops unrolled
-      case 1: return points_of<1>(out.data(), count);
-      case 2: return points_of<2>(out.data(), count);
-      case 3: return points_of<3>(out.data(), count);
-      case 4: return points_of<4>(out.data(), count);
-      case 5: return points_of<5>(out.data(), count);
-      case 6: return points_of<6>(out.data(), count);
-      case 7: return points_of<7>(out.data(), count);
-      case 8: return points_of<8>(out.data(), count);
-      default: return points_of<0>(out.data(), count);
+      case 1:
+        return points_of<1>(out.data(), count);
+      case 2:
+        return points_of<2>(out.data(), count);
+      case 3:
+        return points_of<3>(out.data(), count);
+      case 4:
+        return points_of<4>(out.data(), count);
+      case 5:
+        return points_of<5>(out.data(), count);
+      case 6:
+        return points_of<6>(out.data(), count);
+      case 7:
+        return points_of<7>(out.data(), count);
+      case 8:
+        return points_of<8>(out.data(), count);
+      default:
+        return points_of<0>(out.data(), count);
     }
   }
 

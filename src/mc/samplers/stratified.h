@@ -82,14 +82,22 @@ class StratifiedSampler {
              std::uint32_t* out) const {
     detail::check_size(k.size(), dim_, "StratifiedSampler::cells");
     switch (dim_) {
-      case 1: return cells_of<1>(k, repeat, count, out);
-      case 2: return cells_of<2>(k, repeat, count, out);
-      case 3: return cells_of<3>(k, repeat, count, out);
-      case 4: return cells_of<4>(k, repeat, count, out);
-      case 5: return cells_of<5>(k, repeat, count, out);
-      case 6: return cells_of<6>(k, repeat, count, out);
-      case 7: return cells_of<7>(k, repeat, count, out);
-      case 8: return cells_of<8>(k, repeat, count, out);
+      case 1:
+        return cells_of<1>(k, repeat, count, out);
+      case 2:
+        return cells_of<2>(k, repeat, count, out);
+      case 3:
+        return cells_of<3>(k, repeat, count, out);
+      case 4:
+        return cells_of<4>(k, repeat, count, out);
+      case 5:
+        return cells_of<5>(k, repeat, count, out);
+      case 6:
+        return cells_of<6>(k, repeat, count, out);
+      case 7:
+        return cells_of<7>(k, repeat, count, out);
+      case 8:
+        return cells_of<8>(k, repeat, count, out);
       default:
         for (std::uint64_t j = 0; j < count; ++j, next_cell(k))
           for (std::uint32_t i = 0; i < repeat; ++i, out += dim_)

@@ -25,16 +25,21 @@ Transform inverse(const Transform& t) {
   o[2][0] = (m[1][0] * m[2][1] - m[1][1] * m[2][0]) / det;
   o[2][1] = (m[0][1] * m[2][0] - m[0][0] * m[2][1]) / det;
   o[2][2] = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) / det;
-  for (int i = 0; i < 3; ++i) o[i][3] = -(o[i][0] * m[0][3] + o[i][1] * m[1][3] + o[i][2] * m[2][3]);
+  for (int i = 0; i < 3; ++i)
+    o[i][3] = -(o[i][0] * m[0][3] + o[i][1] * m[1][3] + o[i][2] * m[2][3]);
   return r;
 }
 }  // namespace
 
-PerspectiveCamera::PerspectiveCamera(const Transform& world_from_camera, int width, int height, double fov_degrees)
-    : world_from_camera_(world_from_camera), camera_from_world_(inverse(world_from_camera)), width_(width),
+PerspectiveCamera::PerspectiveCamera(const Transform& world_from_camera, int width, int height,
+                                     double fov_degrees)
+    : world_from_camera_(world_from_camera),
+      camera_from_world_(inverse(world_from_camera)),
+      width_(width),
       height_(height) {
   if (width < 1 || height < 1) throw std::invalid_argument("camera: resolution must be positive");
-  if (!(fov_degrees > 0.0 && fov_degrees < 180.0)) throw std::invalid_argument("camera: fov must lie in (0, 180)");
+  if (!(fov_degrees > 0.0 && fov_degrees < 180.0))
+    throw std::invalid_argument("camera: fov must lie in (0, 180)");
   tan_half_ = std::tan(fov_degrees * kPi / 360.0);
   const double aspect = double(width) / double(height);
   if (aspect >= 1.0) {
@@ -54,7 +59,8 @@ std::optional<Vec2> PerspectiveCamera::raster_of_direction(Vec3 w, Vec2 margin) 
   if (!(d.z > 0.0)) return std::nullopt;
   const double sx = d.x / (d.z * tan_half_), sy = d.y / (d.z * tan_half_);
   const double x = (sx - sx0_) / (sx1_ - sx0_) * width_, y = (sy1_ - sy) / (sy1_ - sy0_) * height_;
-  if (!(x >= -margin.x && x < width_ + margin.x && y >= -margin.y && y < height_ + margin.y)) return std::nullopt;
+  if (!(x >= -margin.x && x < width_ + margin.x && y >= -margin.y && y < height_ + margin.y))
+    return std::nullopt;
   return Vec2{x, y};
 }
 

@@ -1,6 +1,6 @@
-// Perspective (pinhole) camera with pbrt-v4's conventions (pbrt-v4 PerspectiveCamera, pbrt.org/fileformat-v4):
-// camera space is left-handed (+x right, +y up, +z forward); `fov` spans the shorter image
-// axis; raster (0,0) is the top-left corner and raster +y runs down the image.
+// Perspective (pinhole) camera with pbrt-v4's conventions (pbrt-v4 PerspectiveCamera,
+// pbrt.org/fileformat-v4): camera space is left-handed (+x right, +y up, +z forward); `fov` spans
+// the shorter image axis; raster (0,0) is the top-left corner and raster +y runs down the image.
 //
 // Screen window: [−a, a] × [−1, 1] for aspect a = W/H ≥ 1 (else [−1, 1] × [−1/a, 1/a]); a raster
 // point (x, y) maps to screen s = (s_x0 + (x/W)(s_x1 − s_x0), s_y1 − (y/H)(s_y1 − s_y0)) and to

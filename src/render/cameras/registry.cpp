@@ -6,7 +6,8 @@ namespace ruleta::render {
 
 const PluginRegistry<CameraFactory>& camera_registry() {
   static const PluginRegistry<CameraFactory> registry(
-      "camera", {{"perspective", create_perspective_camera, "pinhole camera of a field of view 'fov'"}},
+      "camera",
+      {{"perspective", create_perspective_camera, "pinhole camera of a field of view 'fov'"}},
       {"orthographic", "realistic", "spherical"});
   return registry;
 }

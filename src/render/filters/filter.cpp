@@ -9,7 +9,8 @@ namespace ruleta::render {
 
 namespace {
 double gaussian_1d(double x, double sigma, double r) {
-  return std::max(0.0, std::exp(-x * x / (2 * sigma * sigma)) - std::exp(-r * r / (2 * sigma * sigma)));
+  return std::max(0.0,
+                  std::exp(-x * x / (2 * sigma * sigma)) - std::exp(-r * r / (2 * sigma * sigma)));
 }
 std::shared_ptr<const mc::Distribution1D> gaussian_table(double r, double sigma) {
   const int n = 256;
@@ -45,9 +46,12 @@ double Filter::pdf_axis(int axis, double d) const {
   const double r = axis == 0 ? radius_.x : radius_.y;
   if (std::abs(d) > r) return 0.0;
   switch (kind_) {
-    case Kind::box: return 1.0 / (2 * r);
-    case Kind::triangle: return (1 - std::abs(d) / r) / r;
-    case Kind::gaussian: return (axis == 0 ? gx_ : gy_)->pdf(d);
+    case Kind::box:
+      return 1.0 / (2 * r);
+    case Kind::triangle:
+      return (1 - std::abs(d) / r) / r;
+    case Kind::gaussian:
+      return (axis == 0 ? gx_ : gy_)->pdf(d);
   }
   return 0.0;
 }

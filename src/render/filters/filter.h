@@ -30,9 +30,12 @@ class Filter {
   // inline, bench/render_bench).
   Vec2 sample(Vec2 u) const {
     switch (kind_) {
-      case Kind::box: return {(2 * u.x - 1) * radius_.x, (2 * u.y - 1) * radius_.y};
-      case Kind::triangle: return {sample_tent(u.x) * radius_.x, sample_tent(u.y) * radius_.y};
-      case Kind::gaussian: return {gx_->sample_continuous(u.x).x, gy_->sample_continuous(u.y).x};
+      case Kind::box:
+        return {(2 * u.x - 1) * radius_.x, (2 * u.y - 1) * radius_.y};
+      case Kind::triangle:
+        return {sample_tent(u.x) * radius_.x, sample_tent(u.y) * radius_.y};
+      case Kind::gaussian:
+        return {gx_->sample_continuous(u.x).x, gy_->sample_continuous(u.y).x};
     }
     return {};
   }

@@ -27,13 +27,14 @@ class BdptIntegrator final : public Integrator {
 
   Rgb li(const Ray&, PixelSampler&, PathStats&) const override { return {}; }
 
-  Rgb li_with_splats(const CameraSample& cs, const Ray& ray, PixelSampler& sampler, PathStats& stats,
-                     SplatBuffer& splats) const override {
+  Rgb li_with_splats(const CameraSample& cs, const Ray& ray, PixelSampler& sampler,
+                     PathStats& stats, SplatBuffer& splats) const override {
     bdpt::Scratch& scratch = t_scratch;
     bdpt::camera_subpath(ctx_, ray, sampler, stats, scratch.camera);
     bdpt::light_subpath(ctx_, sampler, stats, scratch.light);
     const int nc = int(scratch.camera.size()), nl = int(scratch.light.size());
-    const int smax = s_.max_light_vertices >= 0 ? std::min(s_.max_light_vertices, std::max(nl, 1)) : std::max(nl, 1);
+    const int smax = s_.max_light_vertices >= 0 ? std::min(s_.max_light_vertices, std::max(nl, 1))
+                                                : std::max(nl, 1);
     Rgb L;
     for (int t = 1; t <= nc; ++t) {
       for (int s = 0; s <= smax; ++s) {
@@ -49,7 +50,9 @@ class BdptIntegrator final : public Integrator {
         if (pt.at_infinity()) break;
         // The cheap reasons a strategy contributes nothing, tested before the call: s = 0 needs
         // an emitter at z_{t−1}; s ≥ 1 a vertex that a connection can use on either side.
-        if (s == 0 ? !pt.light : (!pt.connectible() || (s >= 2 && !scratch.light[s - 1].connectible()))) continue;
+        if (s == 0 ? !pt.light
+                   : (!pt.connectible() || (s >= 2 && !scratch.light[s - 1].connectible())))
+          continue;
         add(connect(scratch, s, t, nullptr, sampler, stats, cs), L, splats);
       }
     }
@@ -58,15 +61,19 @@ class BdptIntegrator final : public Integrator {
 
  private:
   std::optional<bdpt::Contribution> connect(bdpt::Scratch& scratch, int s, int t, const Light* inf,
-                                            PixelSampler& sampler, PathStats& stats, const CameraSample& cs) const {
-    return bdpt::connect(ctx_, scratch.light, s, scratch.camera, t, inf, sampler, stats, scratch, s_.recorder, cs);
+                                            PixelSampler& sampler, PathStats& stats,
+                                            const CameraSample& cs) const {
+    return bdpt::connect(ctx_, scratch.light, s, scratch.camera, t, inf, sampler, stats, scratch,
+                         s_.recorder, cs);
   }
 
   static void add(const std::optional<bdpt::Contribution>& c, Rgb& L, SplatBuffer& splats) {
     if (!c || !(c->weight > 0.0)) return;
     const Rgb v = c->unweighted * c->weight;
-    if (c->splat) splats.push_back({c->raster, v});
-    else L += v;
+    if (c->splat)
+      splats.push_back({c->raster, v});
+    else
+      L += v;
   }
 
   const Scene& scene_;
@@ -76,7 +83,8 @@ class BdptIntegrator final : public Integrator {
 
 }  // namespace
 
-std::unique_ptr<Integrator> make_bdpt_integrator(const Scene& scene, const IntegratorSettings& settings) {
+std::unique_ptr<Integrator> make_bdpt_integrator(const Scene& scene,
+                                                 const IntegratorSettings& settings) {
   return std::make_unique<BdptIntegrator>(scene, settings);
 }
 

@@ -33,8 +33,8 @@ double pdf_onward(const PathVertex& v, const BsdfEval& at_v, const PathVertex& p
 
 // A fresh next-event sample seen from vertex `from` (a surface, or the camera), written into `v`
 // (only the fields a light vertex uses). False when there is none.
-bool sample_light_vertex(const Context& ctx, const PathVertex& from, PixelSampler& sampler, PathVertex& v,
-                         Rgb& Le_over_pdf) {
+bool sample_light_vertex(const Context& ctx, const PathVertex& from, PixelSampler& sampler,
+                         PathVertex& v, Rgb& Le_over_pdf) {
   const double u_light = sampler.get1d();
   const Vec2 u = sampler.get2d();
   const auto chosen = ctx.scene.light_sampler->sample(u_light);
@@ -64,7 +64,8 @@ bool sample_light_vertex(const Context& ctx, const PathVertex& from, PixelSample
 
 // The visibility ray between a (surface or camera) vertex and a light sample / other vertex.
 Ray segment(const PathVertex& a, const PathVertex& b) {
-  if (b.at_infinity()) return a.kind == VertexKind::surface ? a.si.spawn_ray(b.w) : Ray{a.p(), b.w, kInfinity};
+  if (b.at_infinity())
+    return a.kind == VertexKind::surface ? a.si.spawn_ray(b.w) : Ray{a.p(), b.w, kInfinity};
   const Vec3 target = b.kind == VertexKind::surface ? b.si.offset_origin(a.p() - b.p()) : b.p();
   if (a.kind == VertexKind::surface) return a.si.spawn_ray_to(target);
   return Ray{a.p(), target - a.p(), 1.0 - 1e-6};
@@ -72,8 +73,8 @@ Ray segment(const PathVertex& a, const PathVertex& b) {
 
 // The full path's densities in `mv` (x_0 … x_{n−1}, n = s + t), as stored by the sub-paths;
 // x_0 is `first` (the next-event sample when s = 1).
-void stored_densities(std::span<const PathVertex> light, int s, std::span<const PathVertex> camera, int t,
-                      const PathVertex* first, std::vector<MisVertex>& mv) {
+void stored_densities(std::span<const PathVertex> light, int s, std::span<const PathVertex> camera,
+                      int t, const PathVertex* first, std::vector<MisVertex>& mv) {
   mv.resize(std::size_t(s + t));
   for (int i = 0; i < s; ++i) {
     const PathVertex& v = i == 0 ? *first : light[i];
@@ -87,9 +88,10 @@ void stored_densities(std::span<const PathVertex> light, int s, std::span<const 
 }  // namespace
 
 std::optional<Contribution> connect(const Context& ctx, std::span<const PathVertex> light, int s,
-                                    std::span<const PathVertex> camera, int t, const Light* escaped_light,
-                                    PixelSampler& sampler, PathStats& stats, Scratch& scratch,
-                                    BdptRecorder* recorder, const CameraSample& cs) {
+                                    std::span<const PathVertex> camera, int t,
+                                    const Light* escaped_light, PixelSampler& sampler,
+                                    PathStats& stats, Scratch& scratch, BdptRecorder* recorder,
+                                    const CameraSample& cs) {
   const Scene& scene = ctx.scene;
   const PerspectiveCamera& cam = *scene.camera;
   const PathVertex& pt = camera[t - 1];
@@ -105,8 +107,9 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
     // z_{t−1} as the light vertex x_0: an emitting surface, or an escaped ray.
     const Light* emitter = pt.at_infinity() ? escaped_light : pt.light;
     if (!emitter) return std::nullopt;
-    c.unweighted = pt.at_infinity() ? pt.beta * emitter->escaped_radiance(Ray{pt.p(), pt.w, kInfinity})
-                                    : pt.beta * emitter->radiance(pt.si, pt.si.wo);
+    c.unweighted = pt.at_infinity()
+                       ? pt.beta * emitter->escaped_radiance(Ray{pt.p(), pt.w, kInfinity})
+                       : pt.beta * emitter->radiance(pt.si, pt.si.wo);
     if (c.unweighted.is_black()) return std::nullopt;
     stored_densities(light, 0, camera, t, nullptr, mv);
     mis.light_at_infinity = pt.at_infinity();
@@ -145,9 +148,10 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
       // From infinity: the origin disk's area density × |cos| at pt; pt → y_0 per sr.
       mv[1].pdf_light = pdf_next(y0, nullptr, pt, cam, ctx.margin, TransportMode::importance);
       // pt → y_0 per sr (no area conversion at infinity); y_0 → pt → z_{t−2} (importance).
-      mv[0].pdf_camera = pt.kind == VertexKind::camera ? pdf_next(pt, ptm, y0, cam, ctx.margin, TransportMode::radiance)
-                         : pt.is_delta()                ? 1.0
-                                                        : at_pt.pdf;
+      mv[0].pdf_camera = pt.kind == VertexKind::camera
+                             ? pdf_next(pt, ptm, y0, cam, ctx.margin, TransportMode::radiance)
+                         : pt.is_delta() ? 1.0
+                                         : at_pt.pdf;
       if (ptm) mv[2].pdf_light = pdf_onward(pt, at_pt, *ptm);
     } else {
       mv[1].pdf_light = pdf_next(y0, nullptr, pt, cam, ctx.margin, TransportMode::importance);
@@ -158,7 +162,9 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
         // contribution (toward the sampled direction wi to y_0).
         const Vec3 d = y0.p() - pt.p();
         const double d2 = length_squared(d);
-        mv[0].pdf_camera = pt.is_delta() ? 1.0 : d2 > 0.0 ? area_density(at_pt.pdf, y0, d, d2) : 0.0;
+        mv[0].pdf_camera = pt.is_delta() ? 1.0
+                           : d2 > 0.0    ? area_density(at_pt.pdf, y0, d, d2)
+                                         : 0.0;
         mv[2].pdf_light = pdf_onward(pt, at_pt, *ptm);
       }
     }
@@ -170,9 +176,11 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
       if (!cc) return std::nullopt;
       c.splat = true;
       c.raster = cc->raster;
-      const Vec3 wq = qs->si.shading.to_local(cc->wi);  // toward the camera (= direction(qs, camera))
+      const Vec3 wq =
+          qs->si.shading.to_local(cc->wi);  // toward the camera (= direction(qs, camera))
       const BsdfEval at_q = scatter(*qs, cc->wi, wq, TransportMode::importance);
-      c.unweighted = qs->beta * at_q.f * (cc->importance * cc->cos_camera / (cc->distance * cc->distance));
+      c.unweighted =
+          qs->beta * at_q.f * (cc->importance * cc->cos_camera / (cc->distance * cc->distance));
       if (c.unweighted.is_black()) return std::nullopt;
       ++stats.rays, ++stats.shadow_rays;
       if (scene.occluded(segment(*qs, pt))) return std::nullopt;
@@ -229,17 +237,22 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
   return c;
 }
 
-MisPath full_path_densities(const Context& ctx, std::span<const PathVertex> x, std::vector<MisVertex>& out) {
+MisPath full_path_densities(const Context& ctx, std::span<const PathVertex> x,
+                            std::vector<MisVertex>& out) {
   const int n = int(x.size());
   const PerspectiveCamera& cam = *ctx.scene.camera;
   out.assign(std::size_t(n), MisVertex{});
   for (int i = 0; i < n; ++i) {
     out[i].delta = i > 0 && i < n - 1 && x[i].is_delta();
-    if (i >= 1) out[i].pdf_light = i == 1 ? emission_density(ctx, x[0], x[1])
-                                          : pdf_next(x[i - 1], &x[i - 2], x[i], cam, ctx.margin, TransportMode::importance);
-    if (i <= n - 2) out[i].pdf_camera = pdf_next(x[i + 1], i + 2 < n ? &x[i + 2] : nullptr, x[i], cam, ctx.margin,
-                                                 TransportMode::radiance);
-    else out[i].pdf_camera = 1.0;
+    if (i >= 1)
+      out[i].pdf_light =
+          i == 1 ? emission_density(ctx, x[0], x[1])
+                 : pdf_next(x[i - 1], &x[i - 2], x[i], cam, ctx.margin, TransportMode::importance);
+    if (i <= n - 2)
+      out[i].pdf_camera = pdf_next(x[i + 1], i + 2 < n ? &x[i + 2] : nullptr, x[i], cam, ctx.margin,
+                                   TransportMode::radiance);
+    else
+      out[i].pdf_camera = 1.0;
   }
   MisPath m;
   m.vertices = out;

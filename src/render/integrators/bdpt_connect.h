@@ -39,12 +39,14 @@ struct Scratch {
 // Strategy (s, t) for this pair of sub-paths; `escaped_light` picks the infinite light when
 // s = 0 and z_{t−1} escaped. nullopt when it contributes nothing. Reports to `recorder` if set.
 std::optional<Contribution> connect(const Context& ctx, std::span<const PathVertex> light, int s,
-                                    std::span<const PathVertex> camera, int t, const Light* escaped_light,
-                                    PixelSampler& sampler, PathStats& stats, Scratch& scratch,
-                                    BdptRecorder* recorder, const CameraSample& cs);
+                                    std::span<const PathVertex> camera, int t,
+                                    const Light* escaped_light, PixelSampler& sampler,
+                                    PathStats& stats, Scratch& scratch, BdptRecorder* recorder,
+                                    const CameraSample& cs);
 
 // For tests and --verbose: the densities of a full path x_0 … x_{n−1} (x_0 a light vertex, or an
 // emitter / escaped vertex seen as one; x_{n−1} the camera) recomputed from its vertices.
-MisPath full_path_densities(const Context& ctx, std::span<const PathVertex> full, std::vector<MisVertex>& out);
+MisPath full_path_densities(const Context& ctx, std::span<const PathVertex> full,
+                            std::vector<MisVertex>& out);
 
 }  // namespace ruleta::render::bdpt

@@ -22,9 +22,13 @@ namespace {
 struct Linear {
   static constexpr double one = 1.0;
   // r·num/den; a zero numerator (a strategy with a zero density) gives 0 for good.
-  static double times(double r, double num, double den) { return num == 0.0 ? 0.0 : r * (num / den); }
+  static double times(double r, double num, double den) {
+    return num == 0.0 ? 0.0 : r * (num / den);
+  }
   static bool is_zero(double r) { return r == 0.0; }
-  static double power(double r, double beta) { return beta == 1.0 ? r : (beta == 2.0 ? r * r : std::pow(r, beta)); }
+  static double power(double r, double beta) {
+    return beta == 1.0 ? r : (beta == 2.0 ? r * r : std::pow(r, beta));
+  }
   // Far from the limits of double, so no intermediate ratio over- or underflowed.
   static bool safe(double r) { return r == 0.0 || (r < 1e200 && r > 1e-200); }
 };
@@ -58,10 +62,14 @@ double weight_sum(const MisPath& path, int s, double beta) {
   int j = s;
   if (s == 0 && n >= 2) {
     add(1, T::times(T::one, path.pdf_nee, v[0].pdf_camera));
-    if (n >= 3) add(2, r = T::times(T::one, path.pdf_origin * v[1].pdf_light, v[0].pdf_camera * v[1].pdf_camera));
+    if (n >= 3)
+      add(2, r = T::times(T::one, path.pdf_origin * v[1].pdf_light,
+                          v[0].pdf_camera * v[1].pdf_camera));
     j = 2;
   } else if (s == 1) {
-    if (n >= 3) add(2, r = T::times(T::one, path.pdf_origin * v[1].pdf_light, path.pdf_nee * v[1].pdf_camera));
+    if (n >= 3)
+      add(2,
+          r = T::times(T::one, path.pdf_origin * v[1].pdf_light, path.pdf_nee * v[1].pdf_camera));
     j = 2;
   }
   for (; j + 1 <= n - 1; ++j) {

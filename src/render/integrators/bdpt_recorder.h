@@ -17,8 +17,8 @@ struct StrategyRecord {
   CameraSample sample;
   bool splat = false;  // t = 1: the contribution goes to `raster`, not to the sample's pixel
   Vec2 raster;
-  Rgb unweighted;      // the strategy's estimate alone
-  double weight = 0.0; // its MIS weight
+  Rgb unweighted;                          // the strategy's estimate alone
+  double weight = 0.0;                     // its MIS weight
   std::span<const bdpt::PathVertex> path;  // x_0 (light) … x_{n−1} (camera)
   const bdpt::MisPath* mis = nullptr;      // the densities the weight was computed from;
                                            // null for light tracing (weight 1, no MIS)
@@ -49,7 +49,8 @@ namespace ruleta::render {
 // strategy used. Thread-safe (one lock).
 class StrategyImages final : public BdptRecorder {
  public:
-  StrategyImages(int width, int height, const Filter& filter) : width_(width), height_(height), filter_(filter) {}
+  StrategyImages(int width, int height, const Filter& filter)
+      : width_(width), height_(height), filter_(filter) {}
   void record(const StrategyRecord& r) override;
   struct Images {
     std::unique_ptr<Film> weighted, unweighted;

@@ -12,8 +12,9 @@ LightSampleContext context_of(const PathVertex& v) {
 
 // Extends `path` (whose last vertex emitted `ray` with solid-angle density pdf_dir) by BSDF
 // sampling until it has max_vertices vertices, a ray escapes, or roulette ends it.
-void random_walk(const Context& ctx, Ray ray, Rgb beta, double pdf_dir, TransportMode mode, std::size_t max_vertices,
-                 PixelSampler& sampler, PathStats& stats, std::vector<PathVertex>& path) {
+void random_walk(const Context& ctx, Ray ray, Rgb beta, double pdf_dir, TransportMode mode,
+                 std::size_t max_vertices, PixelSampler& sampler, PathStats& stats,
+                 std::vector<PathVertex>& path) {
   const Scene& scene = ctx.scene;
   const double beta0 = beta.max_component();
   bool through_delta = false;  // the last vertex sampled a delta lobe: densities through it are 1
@@ -73,8 +74,8 @@ void random_walk(const Context& ctx, Ray ray, Rgb beta, double pdf_dir, Transpor
     if (mode == TransportMode::importance) beta *= shading_normal_correction(cur.si, cur.si.wo, wi);
     if (beta.is_black()) return;
     ray = cur.si.spawn_ray(wi);
-    if (!survives_roulette(beta.max_component() / beta0, int(path.size()) - 2, ctx.settings.roulette_depth, sampler,
-                           beta))
+    if (!survives_roulette(beta.max_component() / beta0, int(path.size()) - 2,
+                           ctx.settings.roulette_depth, sampler, beta))
       return;
   }
 }
@@ -91,11 +92,12 @@ void camera_subpath(const Context& ctx, const Ray& ray, PixelSampler& sampler, P
   path.push_back(z0);
   const double pdf_dir = ctx.scene.camera->pdf_direction(ray.d, ctx.margin);
   if (!(pdf_dir > 0.0)) return;
-  random_walk(ctx, ray, Rgb(1.0), pdf_dir, TransportMode::radiance, std::size_t(ctx.settings.maxdepth) + 2, sampler,
-              stats, path);
+  random_walk(ctx, ray, Rgb(1.0), pdf_dir, TransportMode::radiance,
+              std::size_t(ctx.settings.maxdepth) + 2, sampler, stats, path);
 }
 
-void light_subpath(const Context& ctx, PixelSampler& sampler, PathStats& stats, std::vector<PathVertex>& path) {
+void light_subpath(const Context& ctx, PixelSampler& sampler, PathStats& stats,
+                   std::vector<PathVertex>& path) {
   path.clear();
   const double u_light = sampler.get1d();
   const Vec2 u_pos = sampler.get2d(), u_dir = sampler.get2d();
@@ -118,10 +120,12 @@ void light_subpath(const Context& ctx, PixelSampler& sampler, PathStats& stats, 
   y0.pdf_fwd = chosen->pmf * (at_infinity ? le->pdf_direction : le->pdf_area);
   y0.beta = le->radiance / (chosen->pmf * le->pdf_area);
   path.push_back(y0);
-  // Throughput after the emission: L_e |cos θ_0| / (pmf · p_area · p_dir) (cos θ_0 = 1 on the disk).
+  // Throughput after the emission: L_e |cos θ_0| / (pmf · p_area · p_dir) (cos θ_0 = 1 on the
+  // disk).
   const double cos0 = y0.on_surface() ? std::abs(dot(le->n_light, le->ray.d)) : 1.0;
-  random_walk(ctx, le->ray, y0.beta * (cos0 / le->pdf_direction), le->pdf_direction, TransportMode::importance,
-              std::size_t(ctx.settings.maxdepth) + 1, sampler, stats, path);
+  random_walk(ctx, le->ray, y0.beta * (cos0 / le->pdf_direction), le->pdf_direction,
+              TransportMode::importance, std::size_t(ctx.settings.maxdepth) + 1, sampler, stats,
+              path);
   if (path.size() < 2) return;
   path[0].pdf_nee = nee_density(ctx, path[0], path[1]);
   // y_1 from a vertex at infinity: the disk's area density × |cos θ_1| (the walk converted a
@@ -129,7 +133,8 @@ void light_subpath(const Context& ctx, PixelSampler& sampler, PathStats& stats, 
   if (at_infinity) path[1].pdf_fwd = emission_density(ctx, path[0], path[1]);
 }
 
-double nee_density(const Context& ctx, const Light& light, const PathVertex& x0, const PathVertex& x1) {
+double nee_density(const Context& ctx, const Light& light, const PathVertex& x0,
+                   const PathVertex& x1) {
   const double pmf = ctx.scene.light_sampler->pmf(light);
   if (light.is_delta()) return pmf;
   if (x0.at_infinity()) return pmf * light.pdf_li_escaped(context_of(x1), x0.w);
@@ -142,14 +147,17 @@ double nee_density(const Context& ctx, const Light& light, const PathVertex& x0,
   return pmf * pdf * std::abs(dot(x0.si.ng, d)) / (std::sqrt(d2) * d2);
 }
 
-double origin_density(const Context& ctx, const Light& light, const PathVertex& x0, const PathVertex& x1) {
+double origin_density(const Context& ctx, const Light& light, const PathVertex& x0,
+                      const PathVertex& x1) {
   const double pmf = ctx.scene.light_sampler->pmf(light);
   // At infinity (x0.w toward the light; emitted rays travel −x0.w): the directional density.
-  if (x0.at_infinity()) return pmf * light.pdf_le(Ray{x0.p(), -x0.w, kInfinity}, x0.si.ng).direction;
+  if (x0.at_infinity())
+    return pmf * light.pdf_le(Ray{x0.p(), -x0.w, kInfinity}, x0.si.ng).direction;
   return pmf * light.pdf_le(Ray{x0.p(), direction(x0, x1), kInfinity}, x0.si.ng).area;
 }
 
-double emission_density(const Context& ctx, const Light& light, const PathVertex& x0, const PathVertex& x1) {
+double emission_density(const Context& ctx, const Light& light, const PathVertex& x0,
+                        const PathVertex& x1) {
   if (x0.at_infinity()) {
     // The disk's area density 1/(πr²) → area at x1 by |cos θ_1| (parallel rays).
     double pdf = light.pdf_le(Ray{x0.p(), -x0.w, kInfinity}, x0.si.ng).area;

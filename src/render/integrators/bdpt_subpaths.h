@@ -28,7 +28,8 @@ struct Context {
 void camera_subpath(const Context& ctx, const Ray& ray, PixelSampler& sampler, PathStats& stats,
                     std::vector<PathVertex>& path);
 // y_0 … : at most maxdepth + 1 vertices.
-void light_subpath(const Context& ctx, PixelSampler& sampler, PathStats& stats, std::vector<PathVertex>& path);
+void light_subpath(const Context& ctx, PixelSampler& sampler, PathStats& stats,
+                   std::vector<PathVertex>& path);
 
 // The density (area at x0, or solid angle when x0 is at infinity) of next-event estimation
 // choosing the light point x0 seen from x1 — light pmf × Light::pdf_li (1 for delta lights).
@@ -41,9 +42,12 @@ double origin_density(const Context& ctx, const PathVertex& x0, const PathVertex
 double emission_density(const Context& ctx, const PathVertex& x0, const PathVertex& x1);
 // The same with the light given apart from x0's geometry (x0 then need not be a light vertex:
 // an emitting surface or an escaped vertex serves as it is, without a copy as a light vertex).
-double nee_density(const Context& ctx, const Light& light, const PathVertex& x0, const PathVertex& x1);
-double origin_density(const Context& ctx, const Light& light, const PathVertex& x0, const PathVertex& x1);
-double emission_density(const Context& ctx, const Light& light, const PathVertex& x0, const PathVertex& x1);
+double nee_density(const Context& ctx, const Light& light, const PathVertex& x0,
+                   const PathVertex& x1);
+double origin_density(const Context& ctx, const Light& light, const PathVertex& x0,
+                      const PathVertex& x1);
+double emission_density(const Context& ctx, const Light& light, const PathVertex& x0,
+                        const PathVertex& x1);
 // x as a light: the light vertex itself, or an emitting surface seen as a light vertex.
 PathVertex as_light_vertex(const PathVertex& x, const Light* light);
 

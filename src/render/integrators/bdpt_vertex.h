@@ -32,19 +32,19 @@ enum class VertexKind {
 
 struct PathVertex {
   VertexKind kind = VertexKind::surface;
-  Rgb beta;                        // throughput of the sub-path up to and including this vertex
-  SurfaceInteraction si;           // p always; ng, ns, shading, wo for surfaces and surface lights
-  const Bsdf* bsdf = nullptr;      // surfaces
-  const Light* light = nullptr;    // light vertices: the light; surfaces: their emitter or null
-  Vec3 w;                          // at infinity: the direction from the scene toward it
-  bool delta_light = false;        // light vertex with a delta position or direction
-  bool infinite = false;           // escaped, or a next-event sample of an infinite/distant light
-  double pdf_fwd = 0.0;            // density of this vertex from the side its sub-path started
-  double pdf_rev = 0.0;            // density from the other side
-  double pdf_nee = 0.0;            // light sub-path origin: density of next-event sampling it from y_1
+  Rgb beta;                      // throughput of the sub-path up to and including this vertex
+  SurfaceInteraction si;         // p always; ng, ns, shading, wo for surfaces and surface lights
+  const Bsdf* bsdf = nullptr;    // surfaces
+  const Light* light = nullptr;  // light vertices: the light; surfaces: their emitter or null
+  Vec3 w;                        // at infinity: the direction from the scene toward it
+  bool delta_light = false;      // light vertex with a delta position or direction
+  bool infinite = false;         // escaped, or a next-event sample of an infinite/distant light
+  double pdf_fwd = 0.0;          // density of this vertex from the side its sub-path started
+  double pdf_rev = 0.0;          // density from the other side
+  double pdf_nee = 0.0;  // light sub-path origin: density of next-event sampling it from y_1
   // Cached when a surface vertex is made (set_bsdf), so connections make no virtual calls for them:
-  bool delta = false;              // bsdf->is_specular()
-  bool smooth = false;             // bsdf->has_smooth_part()
+  bool delta = false;   // bsdf->is_specular()
+  bool smooth = false;  // bsdf->has_smooth_part()
   // ω_o of a surface vertex in its shading frame: direction(*this, previous vertex of its own
   // sub-path) — the segment the path really has (si.wo, the ray's direction, starts from the
   // previous vertex's offset origin) — used alike for sampling, f and both densities.
@@ -76,7 +76,8 @@ inline double area_density(double pdf_solid_angle, const PathVertex& to, Vec3 d,
 
 // Directional density at `from` toward `to` (per sr) → density per unit area at `to`
 // (|cos| at `to` if it is on a surface; 1/d² alone for a point; nothing for infinity).
-inline double to_area_density(double pdf_solid_angle, const PathVertex& from, const PathVertex& to) {
+inline double to_area_density(double pdf_solid_angle, const PathVertex& from,
+                              const PathVertex& to) {
   if (to.at_infinity()) return pdf_solid_angle;
   const Vec3 d = to.p() - from.p();
   const double d2 = length_squared(d);
@@ -98,7 +99,9 @@ inline double pdf_next(const PathVertex& v, const PathVertex* prev, const PathVe
   const Vec3 wn = direction(v, next);
   double pdf = 0.0;
   switch (v.kind) {
-    case VertexKind::camera: pdf = camera.pdf_direction(wn, margin); break;
+    case VertexKind::camera:
+      pdf = camera.pdf_direction(wn, margin);
+      break;
     case VertexKind::light:
       if (v.at_infinity()) {
         // An infinite or distant light's origin lies on the disk ⊥ v.w (bounding sphere): rays
@@ -112,9 +115,11 @@ inline double pdf_next(const PathVertex& v, const PathVertex* prev, const PathVe
       break;
     case VertexKind::surface:
       if (v.is_delta()) return 1.0;
-      pdf = v.bsdf->pdf_solid_angle(v.si.shading.to_local(direction(v, *prev)), v.si.shading.to_local(wn), mode);
+      pdf = v.bsdf->pdf_solid_angle(v.si.shading.to_local(direction(v, *prev)),
+                                    v.si.shading.to_local(wn), mode);
       break;
-    case VertexKind::escaped: return 0.0;
+    case VertexKind::escaped:
+      return 0.0;
   }
   return to_area_density(pdf, v, next);
 }

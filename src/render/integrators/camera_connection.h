@@ -14,7 +14,9 @@
 namespace ruleta::render {
 
 // How far outside the image a splat still reaches a pixel through the filter (raster units).
-inline Vec2 splat_margin(const Filter& f) { return {std::max(0.0, f.radius().x - 0.5), std::max(0.0, f.radius().y - 0.5)}; }
+inline Vec2 splat_margin(const Filter& f) {
+  return {std::max(0.0, f.radius().x - 0.5), std::max(0.0, f.radius().y - 0.5)};
+}
 
 // Veach's adjoint BSDF with shading normals: importance transported along a light path sees
 //   f*(wo → wi) · |wo·n_s||wi·n_g| / (|wo·n_g||wi·n_s|)
@@ -34,7 +36,8 @@ struct CameraDirection {
   double importance = 0.0, pdf_direction = 0.0;
 };
 
-inline std::optional<CameraDirection> camera_direction(const PerspectiveCamera& camera, Vec3 w, Vec2 margin) {
+inline std::optional<CameraDirection> camera_direction(const PerspectiveCamera& camera, Vec3 w,
+                                                       Vec2 margin) {
   const auto raster = camera.raster_of_direction(w, margin);
   if (!raster) return std::nullopt;
   const double c = dot(normalize(w), camera.forward()), area = camera.image_plane_area();
@@ -52,7 +55,8 @@ struct CameraConnection {
   double importance = 0.0, pdf_direction = 0.0, cos_camera = 0.0;
 };
 
-inline std::optional<CameraConnection> connect_to_camera(const PerspectiveCamera& camera, Vec3 p, Vec2 margin) {
+inline std::optional<CameraConnection> connect_to_camera(const PerspectiveCamera& camera, Vec3 p,
+                                                         Vec2 margin) {
   const Vec3 d = camera.position() - p;
   const double dist = length(d);
   if (!(dist > 0.0)) return std::nullopt;

@@ -21,9 +21,9 @@
 #include "mc/mis.h"
 #include "mc/russian_roulette.h"
 #include "render/pixel_sampler.h"
+#include "render/plugin_registry.h"
 #include "render/scene.h"
 #include "render/spectrum.h"
-#include "render/plugin_registry.h"
 
 namespace ruleta::render {
 
@@ -32,7 +32,8 @@ namespace ruleta::render {
 // channel of β, relative to the path's start, times η² across refractions — each integrator
 // says which) is below 1 survives with probability m and carries β/m on. One uniform number
 // is drawn only when the game is played. False: the path ends.
-inline bool survives_roulette(double m, int depth, int roulette_depth, PixelSampler& sampler, Rgb& beta) {
+inline bool survives_roulette(double m, int depth, int roulette_depth, PixelSampler& sampler,
+                              Rgb& beta) {
   if (depth < roulette_depth || !(m < 1.0)) return true;
   if (!mc::roulette_survives(m, sampler.get1d())) return false;
   beta *= 1.0 / m;
@@ -41,7 +42,7 @@ inline bool survives_roulette(double m, int depth, int roulette_depth, PixelSamp
 
 // Counters one thread keeps while estimating (merged per tile, then per pass).
 struct PathStats {
-  std::uint64_t rays = 0;          // intersection + shadow queries
+  std::uint64_t rays = 0;  // intersection + shadow queries
   std::uint64_t shadow_rays = 0;
   void merge(const PathStats& o) {
     rays += o.rays;
@@ -68,10 +69,10 @@ struct CameraSample {
 class BdptRecorder;  // integrators/bdpt_recorder.h: per-strategy images, --verbose
 
 struct IntegratorSettings {
-  int maxdepth = 5;           // pbrt's maxdepth: 1 = direct lighting only
+  int maxdepth = 5;  // pbrt's maxdepth: 1 = direct lighting only
   Strategy strategy = Strategy::mis;
   mc::mis::Heuristic heuristic = mc::mis::power(2.0);
-  int roulette_depth = 1;     // Russian roulette from this depth on (pbrt: depth > 1)
+  int roulette_depth = 1;  // Russian roulette from this depth on (pbrt: depth > 1)
   // bdpt: strategies with at most this many light vertices (s ≤ max_light_vertices) are used
   // and weighted; 1 makes bdpt a path tracer with NEE (tests). Negative: no limit.
   int max_light_vertices = -1;
@@ -88,8 +89,8 @@ class Integrator {
   virtual Rgb li(const Ray& ray, PixelSampler& sampler, PathStats& stats) const = 0;
   // What the driver calls: the estimate for camera sample `cs` (its ray `ray`), and any splats
   // to other pixels appended to `splats`. Integrators that do not splat keep this default.
-  virtual Rgb li_with_splats(const CameraSample& cs, const Ray& ray, PixelSampler& sampler, PathStats& stats,
-                             SplatBuffer& splats) const {
+  virtual Rgb li_with_splats(const CameraSample& cs, const Ray& ray, PixelSampler& sampler,
+                             PathStats& stats, SplatBuffer& splats) const {
     return li(ray, sampler, stats);
   }
 };

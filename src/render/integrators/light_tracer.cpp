@@ -30,7 +30,8 @@
 namespace ruleta::render {
 namespace {
 
-thread_local std::vector<bdpt::PathVertex> t_path;  // recording: y_0 … of the light path being traced
+thread_local std::vector<bdpt::PathVertex>
+    t_path;  // recording: y_0 … of the light path being traced
 
 class LightTracer final : public Integrator {
  public:
@@ -41,14 +42,17 @@ class LightTracer final : public Integrator {
 
   Rgb li_with_splats(const CameraSample& cs, const Ray&, PixelSampler& sampler, PathStats& stats,
                      SplatBuffer& splats) const override {
-    if (s_.recorder) trace<true>(cs, sampler, stats, splats);
-    else trace<false>(cs, sampler, stats, splats);
+    if (s_.recorder)
+      trace<true>(cs, sampler, stats, splats);
+    else
+      trace<false>(cs, sampler, stats, splats);
     return {};
   }
 
  private:
   template <bool kRecord>
-  void trace(const CameraSample& cs, PixelSampler& sampler, PathStats& stats, SplatBuffer& splats) const {
+  void trace(const CameraSample& cs, PixelSampler& sampler, PathStats& stats,
+             SplatBuffer& splats) const {
     const PerspectiveCamera& camera = *scene_.camera;
     const double u_light = sampler.get1d();
     const Vec2 u_pos = sampler.get2d(), u_dir = sampler.get2d();
@@ -56,7 +60,8 @@ class LightTracer final : public Integrator {
     if (!chosen) return;
     const Light& light = *chosen->light;
     const auto le = light.sample_le(u_pos, u_dir);
-    if (!le || le->radiance.is_black() || !(le->pdf_area > 0.0) || !(le->pdf_direction > 0.0)) return;
+    if (!le || le->radiance.is_black() || !(le->pdf_area > 0.0) || !(le->pdf_direction > 0.0))
+      return;
     const double p_origin = chosen->pmf * le->pdf_area;
     const bool surface = length_squared(le->n_light) > 0.0;
     if constexpr (kRecord) start_path(light, *le, p_origin);
@@ -81,7 +86,8 @@ class LightTracer final : public Integrator {
       }
     }
 
-    Rgb beta = le->radiance * ((surface ? std::abs(dot(le->n_light, le->ray.d)) : 1.0) / (p_origin * le->pdf_direction));
+    Rgb beta = le->radiance * ((surface ? std::abs(dot(le->n_light, le->ray.d)) : 1.0) /
+                               (p_origin * le->pdf_direction));
     const double beta0 = beta.max_component();
     if (!(beta0 > 0.0)) return;
     Ray ray = le->ray;
@@ -105,13 +111,14 @@ class LightTracer final : public Integrator {
       beta *= bs->weight * shading_normal_correction(si, si.wo, wi);
       if (beta.is_black()) break;
       ray = si.spawn_ray(wi);
-      if (!survives_roulette(beta.max_component() / beta0, depth, s_.roulette_depth, sampler, beta)) break;
+      if (!survives_roulette(beta.max_component() / beta0, depth, s_.roulette_depth, sampler, beta))
+        break;
     }
   }
 
   // Appends the splat of the connection of surface vertex si to the camera; false if there is none.
-  bool connect(const SurfaceInteraction& si, const Bsdf& bsdf, Vec3 wo, const Rgb& beta, PathStats& stats,
-               SplatBuffer& splats) const {
+  bool connect(const SurfaceInteraction& si, const Bsdf& bsdf, Vec3 wo, const Rgb& beta,
+               PathStats& stats, SplatBuffer& splats) const {
     const auto c = connect_to_camera(*scene_.camera, si.p, margin_);
     if (!c) return false;
     const Vec3 wi = si.shading.to_local(c->wi);
@@ -120,7 +127,8 @@ class LightTracer final : public Integrator {
     if (f.is_black()) return false;
     ++stats.rays, ++stats.shadow_rays;
     if (scene_.occluded(si.spawn_ray_to(scene_.camera->position()))) return false;
-    splats.push_back({c->raster, beta * f * (c->importance * c->cos_camera / (c->distance * c->distance))});
+    splats.push_back(
+        {c->raster, beta * f * (c->importance * c->cos_camera / (c->distance * c->distance))});
     return true;
   }
 
@@ -135,7 +143,8 @@ class LightTracer final : public Integrator {
     y0.si.p = le.ray.o;
     y0.si.ng = y0.si.ns = le.n_light;
     y0.delta_light = le.delta_position || le.delta_direction;
-    y0.infinite = light.is_infinite() || le.delta_direction;  // infinite or distant: origin on the far disk
+    y0.infinite =
+        light.is_infinite() || le.delta_direction;  // infinite or distant: origin on the far disk
     y0.w = -le.ray.d;
     y0.beta = le.radiance / p_origin;
     y0.pdf_fwd = p_origin;
@@ -187,7 +196,8 @@ class LightTracer final : public Integrator {
 
 }  // namespace
 
-std::unique_ptr<Integrator> make_light_tracer(const Scene& scene, const IntegratorSettings& settings) {
+std::unique_ptr<Integrator> make_light_tracer(const Scene& scene,
+                                              const IntegratorSettings& settings) {
   return std::make_unique<LightTracer>(scene, settings);
 }
 

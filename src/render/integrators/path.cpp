@@ -27,9 +27,9 @@ class PathIntegrator final : public Integrator {
     bool specular_bounce = false;
     double eta_scale = 1.0, pdf_bsdf = 0.0;
     LightSampleContext previous{};
-    Ray shadow;      // the light sample's shadow ray, and
-    Rgb nee_value;   // what it adds to L (before β) if unoccluded; kept out of the loop, so
-                     // they are not zeroed at every vertex
+    Ray shadow;     // the light sample's shadow ray, and
+    Rgb nee_value;  // what it adds to L (before β) if unoccluded; kept out of the loop, so
+                    // they are not zeroed at every vertex
     const bool use_light = s_.strategy != Strategy::bsdf, use_bsdf = s_.strategy != Strategy::light;
 
     for (int depth = 0;; ++depth) {
@@ -40,29 +40,43 @@ class PathIntegrator final : public Integrator {
         for (const Light* light : scene_.infinite_lights) {
           const Rgb Le = light->escaped_radiance(ray);
           if (Le.is_black()) continue;
-          L += beta * Le * emission_weight(depth, specular_bounce, use_light, use_bsdf, [&] {
-            return scene_.light_sampler->pmf(*light) * light->pdf_li_escaped(previous, ray.d);
-          }, pdf_bsdf);
+          L += beta * Le *
+               emission_weight(
+                   depth, specular_bounce, use_light, use_bsdf,
+                   [&] {
+                     return scene_.light_sampler->pmf(*light) *
+                            light->pdf_li_escaped(previous, ray.d);
+                   },
+                   pdf_bsdf);
         }
         break;
       }
       const SurfaceInteraction& si = *hit;
       if (s_.trace) [[unlikely]]
-        std::fprintf(s_.trace, "  path vertex %d p (%.5g, %.5g, %.5g) ng (%.3f, %.3f, %.3f) pdf_bsdf %.6g%s\n", depth + 1,
-                     si.p.x, si.p.y, si.p.z, si.ng.x, si.ng.y, si.ng.z, pdf_bsdf, specular_bounce ? " (specular)" : "");
+        std::fprintf(
+            s_.trace,
+            "  path vertex %d p (%.5g, %.5g, %.5g) ng (%.3f, %.3f, %.3f) pdf_bsdf %.6g%s\n",
+            depth + 1, si.p.x, si.p.y, si.p.z, si.ng.x, si.ng.y, si.ng.z, pdf_bsdf,
+            specular_bounce ? " (specular)" : "");
       if (si.area_light) {
         const Rgb Le = si.area_light->radiance(si, si.wo);
         if (!Le.is_black())
-          L += beta * Le * emission_weight(depth, specular_bounce, use_light, use_bsdf, [&] {
-            return scene_.light_sampler->pmf(*si.area_light) * si.area_light->pdf_li(previous, ray.d, si);
-          }, pdf_bsdf);
+          L += beta * Le *
+               emission_weight(
+                   depth, specular_bounce, use_light, use_bsdf,
+                   [&] {
+                     return scene_.light_sampler->pmf(*si.area_light) *
+                            si.area_light->pdf_li(previous, ray.d, si);
+                   },
+                   pdf_bsdf);
       }
       if (depth == s_.maxdepth) break;
 
       const Bsdf& bsdf = si.material->bsdf();
       const Vec3 wo = si.shading.to_local(si.wo);
       const LightSampleContext here{si.p, si.ng, si.ns};
-      const bool nee = use_light && bsdf.has_smooth_part() && next_event(si, bsdf, wo, here, sampler, shadow, nee_value);
+      const bool nee = use_light && bsdf.has_smooth_part() &&
+                       next_event(si, bsdf, wo, here, sampler, shadow, nee_value);
 
       // Continue the walk by sampling the BSDF. It needs nothing of the light sample, so it is
       // drawn before the shadow ray is traced, where its arithmetic can overlap the light
@@ -87,7 +101,9 @@ class PathIntegrator final : public Integrator {
       ray = si.spawn_ray(wi);
       previous = here;
 
-      if (!survives_roulette(beta.max_component() * eta_scale, depth, s_.roulette_depth, sampler, beta)) break;
+      if (!survives_roulette(beta.max_component() * eta_scale, depth, s_.roulette_depth, sampler,
+                             beta))
+        break;
     }
     return L;
   }
@@ -95,20 +111,23 @@ class PathIntegrator final : public Integrator {
  private:
   // MIS weight of emission reached by BSDF sampling.
   template <class LightPdf>
-  double emission_weight(int depth, bool specular, bool use_light, bool use_bsdf, LightPdf&& light_pdf,
-                         double pdf_bsdf) const {
+  double emission_weight(int depth, bool specular, bool use_light, bool use_bsdf,
+                         LightPdf&& light_pdf, double pdf_bsdf) const {
     if (depth == 0 || specular) return 1.0;  // no other technique could have found it
     if (!use_bsdf) return 0.0;               // the light strategy estimates it by NEE
     if (!use_light) return 1.0;
     const double pdf_light = light_pdf(), w = mis_weight(s_.heuristic, pdf_bsdf, pdf_light);
-    if (s_.trace) [[unlikely]] std::fprintf(s_.trace, "  emission hit: pdf_bsdf %.6g pdf_light %.6g weight %.6g\n", pdf_bsdf, pdf_light, w);
+    if (s_.trace) [[unlikely]]
+      std::fprintf(s_.trace, "  emission hit: pdf_bsdf %.6g pdf_light %.6g weight %.6g\n", pdf_bsdf,
+                   pdf_light, w);
     return w;
   }
 
   // Next-event estimation: one light chosen ∝ power, one point on it. False when it adds
   // nothing; otherwise the shadow ray, and what it adds to L (before β) if that is unoccluded.
-  bool next_event(const SurfaceInteraction& si, const Bsdf& bsdf, Vec3 wo, const LightSampleContext& here,
-                  PixelSampler& sampler, Ray& shadow, Rgb& value) const {
+  bool next_event(const SurfaceInteraction& si, const Bsdf& bsdf, Vec3 wo,
+                  const LightSampleContext& here, PixelSampler& sampler, Ray& shadow,
+                  Rgb& value) const {
     const double u_light = sampler.get1d();
     const Vec2 u = sampler.get2d();
     const auto chosen = scene_.light_sampler->sample(u_light);
@@ -123,11 +142,14 @@ class PathIntegrator final : public Integrator {
     if (f.is_black()) return false;
     const double p_light = chosen->pmf * ls->pdf_solid_angle;
     const bool weighted = !ls->delta && s_.strategy == Strategy::mis;
-    const double w_over_p = weighted ? mis_weight_over_pdf(s_.heuristic, p_light, e.pdf) : 1.0 / p_light;
+    const double w_over_p =
+        weighted ? mis_weight_over_pdf(s_.heuristic, p_light, e.pdf) : 1.0 / p_light;
     if (s_.trace) [[unlikely]]
-      std::fprintf(s_.trace, "  light sample: p (%.5g, %.5g, %.5g) pdf_light %.6g pdf_bsdf %.6g weight %.6g%s\n",
-                   ls->p_light.x, ls->p_light.y, ls->p_light.z, p_light,
-                   e.pdf, w_over_p * p_light, ls->delta ? " (delta light)" : "");
+      std::fprintf(
+          s_.trace,
+          "  light sample: p (%.5g, %.5g, %.5g) pdf_light %.6g pdf_bsdf %.6g weight %.6g%s\n",
+          ls->p_light.x, ls->p_light.y, ls->p_light.z, p_light, e.pdf, w_over_p * p_light,
+          ls->delta ? " (delta light)" : "");
     shadow = std::isinf(ls->distance) ? si.spawn_ray(ls->wi) : si.spawn_ray_to(ls->p_light);
     value = f * ls->radiance * w_over_p;
     return true;
@@ -139,7 +161,8 @@ class PathIntegrator final : public Integrator {
 
 }  // namespace
 
-std::unique_ptr<Integrator> make_path_integrator(const Scene& scene, const IntegratorSettings& settings) {
+std::unique_ptr<Integrator> make_path_integrator(const Scene& scene,
+                                                 const IntegratorSettings& settings) {
   return std::make_unique<PathIntegrator>(scene, settings);
 }
 

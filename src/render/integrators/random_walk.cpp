@@ -29,7 +29,8 @@ class RandomWalkIntegrator final : public Integrator {
       if (depth == s_.maxdepth) break;
       const Vec3 wo = hit->shading.to_local(hit->wo);
       const double u_lobe = sampler.get1d();
-      const auto bs = hit->material->bsdf().sample(wo, u_lobe, sampler.get2d(), TransportMode::radiance);
+      const auto bs =
+          hit->material->bsdf().sample(wo, u_lobe, sampler.get2d(), TransportMode::radiance);
       if (!bs || bs->weight.is_black()) break;
       beta *= bs->weight;
       ray = hit->spawn_ray(hit->shading.to_world(bs->wi));
@@ -46,7 +47,8 @@ class RandomWalkIntegrator final : public Integrator {
 
 }  // namespace
 
-std::unique_ptr<Integrator> make_random_walk_integrator(const Scene& scene, const IntegratorSettings& settings) {
+std::unique_ptr<Integrator> make_random_walk_integrator(const Scene& scene,
+                                                        const IntegratorSettings& settings) {
   return std::make_unique<RandomWalkIntegrator>(scene, settings);
 }
 

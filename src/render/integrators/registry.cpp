@@ -14,9 +14,12 @@ const PluginRegistry<IntegratorFactory>& integrator_registry() {
   static const PluginRegistry<IntegratorFactory> registry(
       "integrator",
       {
-          {"randomwalk", make_random_walk_integrator, "unidirectional, BSDF sampling only (no light sampling)"},
-          {"path", make_path_integrator, "path tracing with next-event estimation (--strategy, --heuristic)"},
-          {"lighttracer", make_light_tracer, "light tracing: paths from the lights, connected to the camera"},
+          {"randomwalk", make_random_walk_integrator,
+           "unidirectional, BSDF sampling only (no light sampling)"},
+          {"path", make_path_integrator,
+           "path tracing with next-event estimation (--strategy, --heuristic)"},
+          {"lighttracer", make_light_tracer,
+           "light tracing: paths from the lights, connected to the camera"},
           {"lightpath", make_light_tracer, "pbrt-v4's name for lighttracer"},
           {"bdpt", make_bdpt_integrator, "bidirectional path tracing with MIS over all strategies"},
       },

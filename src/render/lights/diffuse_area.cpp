@@ -11,29 +11,42 @@ namespace ruleta::render {
 
 namespace {
 Rgb checked_radiance(Rgb L, double scale) {
-  if (!L.is_finite() || L.r < 0 || L.g < 0 || L.b < 0) throw std::invalid_argument("diffuse area light: L must be finite and non-negative");
-  if (!std::isfinite(scale) || scale < 0) throw std::invalid_argument("diffuse area light: scale must be finite and non-negative");
+  if (!L.is_finite() || L.r < 0 || L.g < 0 || L.b < 0)
+    throw std::invalid_argument("diffuse area light: L must be finite and non-negative");
+  if (!std::isfinite(scale) || scale < 0)
+    throw std::invalid_argument("diffuse area light: scale must be finite and non-negative");
   return L * scale;
 }
 }  // namespace
 
 DiffuseAreaLight::DiffuseAreaLight(const Triangle& triangle, Rgb L, double scale, bool twosided,
                                    TriangleSampling sampling)
-    : is_sphere_(false), triangle_(prepare_triangle(triangle)), sampling_(sampling), Le_(checked_radiance(L, scale)),
-      twosided_(twosided), area_(triangle.area()), inv_area_(1.0 / area_) {
-  if (!(area_ > 0.0) || !std::isfinite(area_)) throw std::invalid_argument("diffuse area light: degenerate triangle");
+    : is_sphere_(false),
+      triangle_(prepare_triangle(triangle)),
+      sampling_(sampling),
+      Le_(checked_radiance(L, scale)),
+      twosided_(twosided),
+      area_(triangle.area()),
+      inv_area_(1.0 / area_) {
+  if (!(area_ > 0.0) || !std::isfinite(area_))
+    throw std::invalid_argument("diffuse area light: degenerate triangle");
   if (!twosided && triangle_.constant_normal) emitting_side_ = triangle_.oriented;
 }
 
 DiffuseAreaLight::DiffuseAreaLight(const SphereShape& sphere, Rgb L, double scale, bool twosided)
-    : is_sphere_(true), sphere_(prepare_sphere(sphere)), Le_(checked_radiance(L, scale)), twosided_(twosided),
-      area_(sphere.area()), inv_area_(1.0 / area_) {
+    : is_sphere_(true),
+      sphere_(prepare_sphere(sphere)),
+      Le_(checked_radiance(L, scale)),
+      twosided_(twosided),
+      area_(sphere.area()),
+      inv_area_(1.0 / area_) {
   sphere.validate();
 }
 
 std::optional<ShapeSample> DiffuseAreaLight::sample_solid_angle(Vec3 ref, Vec2 u) const {
   if (is_sphere_) return sphere_sample_solid_angle(sphere_, ref, u);
-  if (sampling_ == TriangleSampling::solid_angle) return triangle_sample_solid_angle(triangle_, ref, u);
+  if (sampling_ == TriangleSampling::solid_angle)
+    return triangle_sample_solid_angle(triangle_, ref, u);
   ShapeSample s = triangle_sample_area(triangle_, u);
   const Vec3 d = s.p - ref;
   const double d2 = length_squared(d);
@@ -46,7 +59,8 @@ std::optional<ShapeSample> DiffuseAreaLight::sample_solid_angle(Vec3 ref, Vec2 u
 
 double DiffuseAreaLight::pdf_solid_angle(Vec3 ref, Vec3 p_on) const {
   if (is_sphere_) return sphere_pdf_solid_angle(sphere_, ref, p_on);
-  if (sampling_ == TriangleSampling::solid_angle) return triangle_pdf_solid_angle(triangle_, ref, p_on);
+  if (sampling_ == TriangleSampling::solid_angle)
+    return triangle_pdf_solid_angle(triangle_, ref, p_on);
   const Vec3 d = p_on - ref;
   const double d2 = length_squared(d);
   const Vec3 n = triangle_.normal_at({1.0 / 3.0, 1.0 / 3.0});
@@ -66,7 +80,8 @@ double DiffuseAreaLight::pdf_direction(Vec3 n, Vec3 w) const {
   return c > 0.0 ? c * kInvPi : 0.0;
 }
 
-std::optional<LightLiSample> DiffuseAreaLight::sample_li(const LightSampleContext& ref, Vec2 u) const {
+std::optional<LightLiSample> DiffuseAreaLight::sample_li(const LightSampleContext& ref,
+                                                         Vec2 u) const {
   // Behind a one-sided light no sample can emit toward ref (emitted() below would say so).
   if (dot(ref.p - triangle_.tri.p0, emitting_side_) < 0.0) return std::nullopt;
   const std::optional<ShapeSample> s = sample_solid_angle(ref.p, u);
@@ -94,7 +109,8 @@ std::optional<LightLiSample> DiffuseAreaLight::sample_li(const LightSampleContex
   return ls;
 }
 
-double DiffuseAreaLight::pdf_li(const LightSampleContext& ref, Vec3 /*wi*/, const SurfaceInteraction& on_light) const {
+double DiffuseAreaLight::pdf_li(const LightSampleContext& ref, Vec3 /*wi*/,
+                                const SurfaceInteraction& on_light) const {
   return pdf_solid_angle(ref.p, on_light.p);
 }
 
@@ -132,9 +148,11 @@ LightLePdf DiffuseAreaLight::pdf_le(const Ray& ray, Vec3 n_light) const {
 
 Rgb DiffuseAreaLight::power() const { return Le_ * (kPi * area_ * (twosided_ ? 2.0 : 1.0)); }
 
-AreaEmission area_emission_params(const io::AreaLightDescription& light, const io::Diagnostics& diag) {
+AreaEmission area_emission_params(const io::AreaLightDescription& light,
+                                  const io::Diagnostics& diag) {
   if (light.type != "diffuse")
-    throw io::ParseError(light.loc, "unknown area light type '" + io::quote_for_message(light.type) +
+    throw io::ParseError(light.loc, "unknown area light type '" +
+                                        io::quote_for_message(light.type) +
                                         "'; pbrt-v4 and Ruleta have 'diffuse'");
   AreaEmission e;
   e.L = spectrum_param(light.params, "L", "area light", diag).value_or(Rgb(1.0));

@@ -34,7 +34,8 @@ class DiffuseAreaLight final : public Light {
   DiffuseAreaLight(const SphereShape& sphere, Rgb L, double scale = 1.0, bool twosided = false);
 
   std::optional<LightLiSample> sample_li(const LightSampleContext& ref, Vec2 u) const override;
-  double pdf_li(const LightSampleContext& ref, Vec3 wi, const SurfaceInteraction& on_light) const override;
+  double pdf_li(const LightSampleContext& ref, Vec3 wi,
+                const SurfaceInteraction& on_light) const override;
   Rgb radiance(const SurfaceInteraction& on_light, Vec3 w) const override;
   std::optional<LightLeSample> sample_le(Vec2 u_position, Vec2 u_direction) const override;
   LightLePdf pdf_le(const Ray& ray, Vec3 n_light) const override;
@@ -74,6 +75,7 @@ struct AreaEmission {
   double scale = 1.0;
   bool twosided = false;
 };
-AreaEmission area_emission_params(const io::AreaLightDescription& light, const io::Diagnostics& diag);
+AreaEmission area_emission_params(const io::AreaLightDescription& light,
+                                  const io::Diagnostics& diag);
 
 }  // namespace ruleta::render

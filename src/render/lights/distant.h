@@ -18,7 +18,9 @@ class DistantLight final : public Light {
   DistantLight(Vec3 direction_to_light, Rgb L, double scale = 1.0);
 
   std::optional<LightLiSample> sample_li(const LightSampleContext& ref, Vec2 u) const override;
-  double pdf_li(const LightSampleContext&, Vec3, const SurfaceInteraction&) const override { return 0.0; }
+  double pdf_li(const LightSampleContext&, Vec3, const SurfaceInteraction&) const override {
+    return 0.0;
+  }
   std::optional<LightLeSample> sample_le(Vec2 u_position, Vec2 u_direction) const override;
   LightLePdf pdf_le(const Ray& ray, Vec3 n_light) const override;
   Rgb power() const override;

@@ -30,7 +30,7 @@ Vec2 equal_area_sphere_to_square(Vec3 w) {
   const double r = std::sqrt(std::max(0.0, 1.0 - std::abs(w.z)));
   const double phi = std::atan2(std::abs(w.y), std::abs(w.x));
   const double diff = r * (4.0 * phi / kPi - 1.0);  // |b| − |a|
-  const double sum = w.z >= 0.0 ? r : 2.0 - r;       // |a| + |b|
+  const double sum = w.z >= 0.0 ? r : 2.0 - r;      // |a| + |b|
   const double ap = 0.5 * (sum - diff), bp = 0.5 * (sum + diff);
   const double a = std::copysign(ap, w.x), b = std::copysign(bp, w.y);
   return {std::clamp(0.5 * (a + 1.0), 0.0, 1.0), std::clamp(0.5 * (b + 1.0), 0.0, 1.0)};
@@ -47,11 +47,14 @@ InfiniteLight::InfiniteLight(const io::Image& image, double scale, Frame light_t
     : L_(), width_(image.width), height_(image.height), frame_(light_to_world) {
   if (width_ <= 0 || height_ <= 0 || image.rgb.size() != 3u * width_ * height_)
     throw std::invalid_argument("infinite light: empty or inconsistent image");
-  if (width_ == 2 * height_) mapping_ = Mapping::lat_long;
-  else if (width_ == height_) mapping_ = Mapping::equal_area;
+  if (width_ == 2 * height_)
+    mapping_ = Mapping::lat_long;
+  else if (width_ == height_)
+    mapping_ = Mapping::equal_area;
   else
-    throw std::invalid_argument("infinite light: the map must be 2:1 (lat-long) or 1:1 (equal-area), not " +
-                                std::to_string(width_) + "x" + std::to_string(height_));
+    throw std::invalid_argument(
+        "infinite light: the map must be 2:1 (lat-long) or 1:1 (equal-area), not " +
+        std::to_string(width_) + "x" + std::to_string(height_));
   if (!std::isfinite(scale) || scale < 0) throw std::invalid_argument("infinite light: bad scale");
   pixels_.resize(static_cast<std::size_t>(width_) * height_);
   std::vector<double> weights(pixels_.size());
@@ -67,13 +70,16 @@ InfiniteLight::InfiniteLight(const io::Image& image, double scale, Frame light_t
       jac = 2.0 * kPi * (std::cos(t0) - std::cos(t1)) / (1.0 / height_);
     }
     for (int x = 0; x < width_; ++x) {
-      Rgb c{std::max(0.0f, image.at(x, y, 0)), std::max(0.0f, image.at(x, y, 1)), std::max(0.0f, image.at(x, y, 2))};
-      if (!c.is_finite()) throw std::invalid_argument("infinite light: non-finite pixel in the map");
+      Rgb c{std::max(0.0f, image.at(x, y, 0)), std::max(0.0f, image.at(x, y, 1)),
+            std::max(0.0f, image.at(x, y, 2))};
+      if (!c.is_finite())
+        throw std::invalid_argument("infinite light: non-finite pixel in the map");
       c *= scale;
       const std::size_t i = static_cast<std::size_t>(y) * width_ + x;
       pixels_[i] = c;
       integral_ += c * (jac * pixel_area);
-      const double sin_center = mapping_ == Mapping::lat_long ? std::sin(kPi * (y + 0.5) / height_) : 1.0;
+      const double sin_center =
+          mapping_ == Mapping::lat_long ? std::sin(kPi * (y + 0.5) / height_) : 1.0;
       weights[i] = c.luminance() * sin_center;
       any = any || weights[i] > 0.0;
     }
@@ -124,7 +130,8 @@ std::optional<InfiniteLight::DirectionSample> InfiniteLight::sample_direction(Ve
   if (!distribution_) return std::nullopt;
   const mc::Sample2D s = distribution_->sample(u);
   if (mapping_ == Mapping::equal_area) {
-    return DirectionSample{normalize(frame_.to_world(equal_area_square_to_sphere(s.x))), s.pdf / (4.0 * kPi)};
+    return DirectionSample{normalize(frame_.to_world(equal_area_square_to_sphere(s.x))),
+                           s.pdf / (4.0 * kPi)};
   }
   const double theta = kPi * s.x.y, phi = 2.0 * kPi * s.x.x;
   const double sin_theta = std::sin(theta);
@@ -152,9 +159,13 @@ std::optional<LightLiSample> InfiniteLight::sample_li(const LightSampleContext& 
   return ls;
 }
 
-Rgb InfiniteLight::escaped_radiance(const Ray& ray) const { return radiance_from(normalize(ray.d)); }
+Rgb InfiniteLight::escaped_radiance(const Ray& ray) const {
+  return radiance_from(normalize(ray.d));
+}
 
-double InfiniteLight::pdf_li_escaped(const LightSampleContext&, Vec3 wi) const { return pdf_direction(normalize(wi)); }
+double InfiniteLight::pdf_li_escaped(const LightSampleContext&, Vec3 wi) const {
+  return pdf_direction(normalize(wi));
+}
 
 std::optional<LightLeSample> InfiniteLight::sample_le(Vec2 u_position, Vec2 u_direction) const {
   if (!(radius_ > 0.0)) return std::nullopt;
@@ -179,7 +190,8 @@ Rgb InfiniteLight::power() const { return integral_ * (kPi * radius_ * radius_);
 std::unique_ptr<Light> create_infinite_light(const LightContext& ctx) {
   const double scale = light_scale_param(ctx);
   const Transform& t = ctx.light_to_world;
-  const Frame frame{normalize(t.vector({1, 0, 0})), normalize(t.vector({0, 1, 0})), normalize(t.vector({0, 0, 1}))};
+  const Frame frame{normalize(t.vector({1, 0, 0})), normalize(t.vector({0, 1, 0})),
+                    normalize(t.vector({0, 0, 1}))};
   const std::string file = ctx.params.get_filename("filename");
   if (file.empty()) {
     const Rgb L = spectrum_param(ctx.params, "L", "infinite light", ctx.diag).value_or(Rgb(1.0));

@@ -41,7 +41,8 @@ class InfiniteLight final : public Light {
 
   InfiniteLight(Rgb L, double scale = 1.0, Frame light_to_world = identity_frame());
   // Throws std::invalid_argument unless the image is 2:1 or 1:1 and non-empty.
-  InfiniteLight(const io::Image& image, double scale = 1.0, Frame light_to_world = identity_frame());
+  InfiniteLight(const io::Image& image, double scale = 1.0,
+                Frame light_to_world = identity_frame());
   // Reads the map with io::read_image (inline, so only programs that load files need ruleta_io).
   static std::unique_ptr<InfiniteLight> from_file(const std::string& path, double scale = 1.0,
                                                   Frame light_to_world = identity_frame()) {
@@ -49,7 +50,9 @@ class InfiniteLight final : public Light {
   }
 
   std::optional<LightLiSample> sample_li(const LightSampleContext& ref, Vec2 u) const override;
-  double pdf_li(const LightSampleContext&, Vec3, const SurfaceInteraction&) const override { return 0.0; }
+  double pdf_li(const LightSampleContext&, Vec3, const SurfaceInteraction&) const override {
+    return 0.0;
+  }
   Rgb escaped_radiance(const Ray& ray) const override;
   double pdf_li_escaped(const LightSampleContext& ref, Vec3 wi) const override;
   std::optional<LightLeSample> sample_le(Vec2 u_position, Vec2 u_direction) const override;
@@ -76,9 +79,9 @@ class InfiniteLight final : public Light {
   Mapping mapping_;
   Rgb L_;  // constant radiance (Mapping::constant)
   int width_ = 0, height_ = 0;
-  std::vector<Rgb> pixels_;  // scaled, clamped ≥ 0
+  std::vector<Rgb> pixels_;                           // scaled, clamped ≥ 0
   std::unique_ptr<mc::Distribution2D> distribution_;  // null when the map is black
-  Rgb integral_;  // ∫ L dω over the sphere
+  Rgb integral_;                                      // ∫ L dω over the sphere
   Frame frame_;
   Vec3 center_;
   double radius_ = 0.0;

@@ -19,7 +19,8 @@ LightSampler::LightSampler(const std::vector<Light*>& lights, LightSelection sel
     weights.push_back(w);
     any = any || w > 0.0;
   }
-  if (selection_ == LightSelection::power && any) alias_ = std::make_unique<mc::AliasTable>(weights);
+  if (selection_ == LightSelection::power && any)
+    alias_ = std::make_unique<mc::AliasTable>(weights);
 }
 
 std::optional<SampledLight> LightSampler::sample(double u) const {

@@ -12,7 +12,8 @@ const PluginRegistry<LightFactory>& light_registry() {
       {
           {"point", create_point_light, "isotropic point light of intensity I"},
           {"distant", create_distant_light, "directional light of radiance L from 'from' to 'to'"},
-          {"infinite", create_infinite_light, "environment light: constant L or an equal-area image"},
+          {"infinite", create_infinite_light,
+           "environment light: constant L or an equal-area image"},
       },
       {"spot", "goniometric", "projection"});
   return registry;

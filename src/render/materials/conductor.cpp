@@ -58,7 +58,8 @@ RoughTerms rough_terms(const TrowbridgeReitz& d, Vec3 wo, Vec3 wi, Vec3 wm) {
   double lo, li;
   d.lambda_pair(wo, wi, lo, li);
   const double x = 4.0 * d.inv_D(wm);
-  const double a = x * wo.z * wi.z * (1.0 + lo + li), b = x * (1.0 + lo) * wo.z, c = x * (1.0 + li) * wi.z;
+  const double a = x * wo.z * wi.z * (1.0 + lo + li), b = x * (1.0 + lo) * wo.z,
+               c = x * (1.0 + li) * wi.z;
   const double inv_bc = 1.0 / (b * c);
   return {1.0 / a, c * inv_bc, b * inv_bc};
 }
@@ -124,11 +125,13 @@ std::optional<BsdfSample> ConductorBsdf::sample(Vec3 wo, double, Vec2 u, Transpo
 ConductorMaterial::ConductorMaterial(Rgb eta, Rgb k, double alpha_x, double alpha_y)
     : bsdf_(eta, k, TrowbridgeReitz(alpha_x, alpha_y)) {}
 
-ConductorMaterial ConductorMaterial::from_reflectance(Rgb reflectance, double alpha_x, double alpha_y) {
+ConductorMaterial ConductorMaterial::from_reflectance(Rgb reflectance, double alpha_x,
+                                                      double alpha_y) {
   Rgb k;
   double* out[3] = {&k.r, &k.g, &k.b};
   for (int c = 0; c < 3; ++c) {
-    if (std::isnan(reflectance[c])) throw std::invalid_argument("conductor reflectance must not be NaN");
+    if (std::isnan(reflectance[c]))
+      throw std::invalid_argument("conductor reflectance must not be NaN");
     const double r = std::clamp(reflectance[c], 0.0, 0.9999);  // pbrt-v4: avoids k = ∞ at r = 1
     *out[c] = 2.0 * std::sqrt(r) / std::sqrt(1.0 - r);
   }
@@ -138,7 +141,8 @@ ConductorMaterial ConductorMaterial::from_reflectance(Rgb reflectance, double al
 std::unique_ptr<Material> create_conductor_material(const MaterialContext& ctx) {
   const Roughness a = roughness_params(ctx);
   if (const auto r = reflectance_param(ctx, 0.9999))
-    return std::make_unique<ConductorMaterial>(ConductorMaterial::from_reflectance(*r, a.alpha_x, a.alpha_y));
+    return std::make_unique<ConductorMaterial>(
+        ConductorMaterial::from_reflectance(*r, a.alpha_x, a.alpha_y));
   Rgb eta = ConductorMaterial::kCopperEta, k = ConductorMaterial::kCopperK;
   conductor_spectrum_param(ctx, "eta", true, eta);
   conductor_spectrum_param(ctx, "k", false, k);

@@ -13,8 +13,8 @@
 #include <memory>
 
 #include "render/bsdf.h"
-#include "render/materials/material_factory.h"
 #include "render/materials/fresnel.h"
+#include "render/materials/material_factory.h"
 #include "render/materials/microfacet.h"
 
 namespace ruleta::render {
@@ -29,7 +29,8 @@ class ConductorBsdf final : public Bsdf {
   // f and both densities with one D(ωm) and one Λ per direction (the separate calls evaluate
   // D three times and Λ four times); the same expressions, so the same bits.
   BsdfEval evaluate(Vec3 wo, Vec3 wi, TransportMode mode) const override;
-  std::optional<BsdfSample> sample(Vec3 wo, double u_lobe, Vec2 u, TransportMode mode) const override;
+  std::optional<BsdfSample> sample(Vec3 wo, double u_lobe, Vec2 u,
+                                   TransportMode mode) const override;
   bool is_specular() const override { return distribution_.effectively_smooth(); }
 
   const Rgb& eta() const { return eta_; }
@@ -52,11 +53,13 @@ class ConductorMaterial final : public Material {
   static constexpr Rgb kCopperK{3.912949, 2.452848, 2.142188};
 
   // α from roughness_to_alpha; smooth (mirror) when max(αx, αy) < 1e−3.
-  ConductorMaterial(Rgb eta = kCopperEta, Rgb k = kCopperK, double alpha_x = 0.0, double alpha_y = 0.0);
+  ConductorMaterial(Rgb eta = kCopperEta, Rgb k = kCopperK, double alpha_x = 0.0,
+                    double alpha_y = 0.0);
   // pbrt-v4's `reflectance` parameterisation: r clamped to [0, 0.9999] per channel, η = 1 and
   // k = 2√r/√(1 − r), so that the normal-incidence reflectance ((η−1)² + k²)/((η+1)² + k²)
   // equals r.
-  static ConductorMaterial from_reflectance(Rgb reflectance, double alpha_x = 0.0, double alpha_y = 0.0);
+  static ConductorMaterial from_reflectance(Rgb reflectance, double alpha_x = 0.0,
+                                            double alpha_y = 0.0);
 
   const Bsdf& bsdf() const override { return bsdf_; }
   const char* name() const override { return "conductor"; }

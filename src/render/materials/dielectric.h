@@ -37,7 +37,8 @@ class DielectricBsdf final : public Bsdf {
 
   Rgb f(Vec3 wo, Vec3 wi, TransportMode mode) const override;
   double pdf_solid_angle(Vec3 wo, Vec3 wi, TransportMode mode) const override;
-  std::optional<BsdfSample> sample(Vec3 wo, double u_lobe, Vec2 u, TransportMode mode) const override;
+  std::optional<BsdfSample> sample(Vec3 wo, double u_lobe, Vec2 u,
+                                   TransportMode mode) const override;
   bool is_specular() const override { return smooth(); }
 
   double eta() const { return eta_; }

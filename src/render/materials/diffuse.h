@@ -18,7 +18,8 @@ class DiffuseBsdf final : public Bsdf {
   Rgb f(Vec3 wo, Vec3 wi, TransportMode mode) const override;
   BsdfEval evaluate(Vec3 wo, Vec3 wi, TransportMode mode) const override;
   double pdf_solid_angle(Vec3 wo, Vec3 wi, TransportMode mode) const override;
-  std::optional<BsdfSample> sample(Vec3 wo, double u_lobe, Vec2 u, TransportMode mode) const override;
+  std::optional<BsdfSample> sample(Vec3 wo, double u_lobe, Vec2 u,
+                                   TransportMode mode) const override;
 
   const Rgb& reflectance() const { return reflectance_; }
 

@@ -58,8 +58,8 @@ inline double fresnel_complex(double cos_i, std::complex<double> eta) {
     c_i = std::copysign(t, w_i);
   }
   // r_∥ = (η cosθ_i − cosθ_t)/(η cosθ_i + cosθ_t), r_⊥ = (cosθ_i − η cosθ_t)/(cosθ_i + η cosθ_t).
-  const double a_r = n * cos_i, a_i = k * cos_i;                        // η cosθ_i
-  const double b_r = n * c_r - k * c_i, b_i = n * c_i + k * c_r;        // η cosθ_t
+  const double a_r = n * cos_i, a_i = k * cos_i;                  // η cosθ_i
+  const double b_r = n * c_r - k * c_i, b_i = n * c_i + k * c_r;  // η cosθ_t
   const auto norm2 = [](double x, double y) { return x * x + y * y; };
   const double r_parallel = norm2(a_r - c_r, a_i - c_i) / norm2(a_r + c_r, a_i + c_i);
   const double r_perpendicular = norm2(cos_i - b_r, -b_i) / norm2(cos_i + b_r, b_i);
@@ -101,16 +101,16 @@ class ConductorFresnel {
         return {fresnel_complex(c, {eta_.r, k_.r}), fresnel_complex(c, {eta_.g, k_.g}),
                 fresnel_complex(c, {eta_.b, k_.b})};
       const V2 m = sqrt(w_r * w_r + w_i * w_i);
-      const V2 q = 2.0 * sqrt(0.5 * (m + w_r));                              // 2 Re cosθ_t
-      const V2 t_r = 0.5 * q * q, t_i = w_i;                                  // q cosθ_t
-      const V2 a_r = (q * c) * l.n, a_i = (q * c) * l.k;                      // q η cosθ_i
-      const V2 b_r = l.n * t_r - l.k * t_i, b_i = l.n * t_i + l.k * t_r;      // q η cosθ_t
-      const V2 qc = q * c;                                                    // q cosθ_i
+      const V2 q = 2.0 * sqrt(0.5 * (m + w_r));                           // 2 Re cosθ_t
+      const V2 t_r = 0.5 * q * q, t_i = w_i;                              // q cosθ_t
+      const V2 a_r = (q * c) * l.n, a_i = (q * c) * l.k;                  // q η cosθ_i
+      const V2 b_r = l.n * t_r - l.k * t_i, b_i = l.n * t_i + l.k * t_r;  // q η cosθ_t
+      const V2 qc = q * c;                                                // q cosθ_i
       const V2 n1 = (a_r - t_r) * (a_r - t_r) + (a_i - t_i) * (a_i - t_i);
       const V2 d1 = (a_r + t_r) * (a_r + t_r) + (a_i + t_i) * (a_i + t_i);
       const V2 n2 = (qc - b_r) * (qc - b_r) + b_i * b_i;
       const V2 d2 = (qc + b_r) * (qc + b_r) + b_i * b_i;
-      F[h] = 0.5 * (n1 * d2 + n2 * d1) / (d1 * d2);                           // (r_∥ + r_⊥)/2
+      F[h] = 0.5 * (n1 * d2 + n2 * d1) / (d1 * d2);  // (r_∥ + r_⊥)/2
     }
     return {F[0][0], F[0][1], F[1][0]};
   }
@@ -126,6 +126,8 @@ class ConductorFresnel {
 };
 
 // Per channel: F(|cosθ_i|, eta_c + i k_c).
-inline Rgb fresnel_conductor(double cos_i, const Rgb& eta, const Rgb& k) { return ConductorFresnel(eta, k)(cos_i); }
+inline Rgb fresnel_conductor(double cos_i, const Rgb& eta, const Rgb& k) {
+  return ConductorFresnel(eta, k)(cos_i);
+}
 
 }  // namespace ruleta::render

@@ -27,8 +27,9 @@ const std::map<std::string, NamedConductor>& named_conductors() {
 }
 const std::map<std::string, double>& named_glasses() {
   static const std::map<std::string, double> m = {
-      {"glass-BK7", 1.5168}, {"glass-BAF10", 1.67}, {"glass-FK51A", 1.4866}, {"glass-LASF9", 1.85},
-      {"glass-F5", 1.6034},  {"glass-F10", 1.6200}, {"glass-F11", 1.6209},  {"fused-silica", 1.4585},
+      {"glass-BK7", 1.5168}, {"glass-BAF10", 1.67},    {"glass-FK51A", 1.4866},
+      {"glass-LASF9", 1.85}, {"glass-F5", 1.6034},     {"glass-F10", 1.6200},
+      {"glass-F11", 1.6209}, {"fused-silica", 1.4585},
   };
   return m;
 }
@@ -52,20 +53,23 @@ std::optional<Rgb> reflectance_param(const MaterialContext& ctx, double most) {
   return r;
 }
 
-void conductor_spectrum_param(const MaterialContext& ctx, const char* name, bool is_eta, Rgb& value) {
+void conductor_spectrum_param(const MaterialContext& ctx, const char* name, bool is_eta,
+                              Rgb& value) {
   const io::Param* p = ctx.params.find_single(name);
   if (!p) return;
   if (p->type == io::ParamType::Spectrum && !p->values->strings.empty()) {
     const std::string& s = p->values->strings[0];
     const std::string suffix = is_eta ? "-eta" : "-k";
-    if (s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    if (s.size() > suffix.size() &&
+        s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0) {
       const auto c = named_conductors().find(s.substr(0, s.size() - suffix.size()));
       if (c != named_conductors().end()) {
         value = is_eta ? c->second.eta : c->second.k;
         return;
       }
     }
-    ctx.diag.not_supported(p->loc, ctx.what + ": unknown spectrum '" + io::quote_for_message(s) + "'; using copper");
+    ctx.diag.not_supported(
+        p->loc, ctx.what + ": unknown spectrum '" + io::quote_for_message(s) + "'; using copper");
     return;
   }
   if (p->type == io::ParamType::Rgb) {
@@ -73,13 +77,16 @@ void conductor_spectrum_param(const MaterialContext& ctx, const char* name, bool
   } else if (p->type == io::ParamType::Float) {
     value = Rgb(p->values->numbers[0]);
   } else {
-    ctx.diag.not_supported(p->loc, ctx.what + ": '" + std::string(name) + "' must be rgb or a named spectrum; using copper");
+    ctx.diag.not_supported(p->loc, ctx.what + ": '" + std::string(name) +
+                                       "' must be rgb or a named spectrum; using copper");
     return;
   }
   for (double c : {value.r, value.g, value.b})
     if (!((is_eta ? c > 0.0 : c >= 0.0) && c <= kMaxOpticalConstant))
-      throw io::ParseError(p->loc, ctx.what + ": '" + std::string(name) + "' must lie in " + (is_eta ? "(0, " : "[0, ") +
-                                       format_number(kMaxOpticalConstant) + "], got " + format_number(c));
+      throw io::ParseError(p->loc, ctx.what + ": '" + std::string(name) + "' must lie in " +
+                                       (is_eta ? "(0, " : "[0, ") +
+                                       format_number(kMaxOpticalConstant) + "], got " +
+                                       format_number(c));
 }
 
 double dielectric_eta_param(const MaterialContext& ctx) {
@@ -92,14 +99,17 @@ double dielectric_eta_param(const MaterialContext& ctx) {
       if (g != named_glasses().end())
         eta = g->second;
       else
-        ctx.diag.not_supported(p->loc, ctx.what + ": unknown glass '" + io::quote_for_message(p->values->strings[0]) +
+        ctx.diag.not_supported(p->loc, ctx.what + ": unknown glass '" +
+                                           io::quote_for_message(p->values->strings[0]) +
                                            "'; using eta 1.5");
     } else {
-      ctx.diag.not_supported(p->loc, ctx.what + ": eta must be a float or a named spectrum; using 1.5");
+      ctx.diag.not_supported(p->loc,
+                             ctx.what + ": eta must be a float or a named spectrum; using 1.5");
     }
   }
   if (!(eta > 0.0 && eta <= kMaxOpticalConstant))
-    throw io::ParseError(ctx.loc, ctx.what + ": eta must lie in (0, " + format_number(kMaxOpticalConstant) + "], got " +
+    throw io::ParseError(ctx.loc, ctx.what + ": eta must lie in (0, " +
+                                      format_number(kMaxOpticalConstant) + "], got " +
                                       format_number(eta));
   return eta;
 }

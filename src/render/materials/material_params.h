@@ -27,7 +27,8 @@ std::optional<Rgb> reflectance_param(const MaterialContext& ctx, double most);
 // Conductor η ("eta", is_eta) or k ("k"): rgb, a float, or pbrt-v4's named spectra
 // "metal-X-eta" / "metal-X-k" (Cu, Au, Ag, Al, in their RGB forms); `value` keeps its default
 // (copper) when the parameter is absent or names an unknown spectrum (unsupported).
-void conductor_spectrum_param(const MaterialContext& ctx, const char* name, bool is_eta, Rgb& value);
+void conductor_spectrum_param(const MaterialContext& ctx, const char* name, bool is_eta,
+                              Rgb& value);
 
 // A dielectric's "eta": a float or pbrt-v4's named glasses ("glass-BK7", …, their index at
 // 550 nm); 1.5 when absent.

@@ -11,12 +11,15 @@ const PluginRegistry<MaterialFactory>& material_registry() {
       "material",
       {
           {"diffuse", create_diffuse_material, "Lambertian reflection"},
-          {"conductor", create_conductor_material, "metal: Fresnel reflection of eta + i k, smooth or rough"},
-          {"dielectric", create_dielectric_material, "glass: Fresnel reflection and refraction, smooth or rough"},
-          {"thindielectric", create_thin_dielectric_material, "a thin slab, rendered as a dielectric"},
+          {"conductor", create_conductor_material,
+           "metal: Fresnel reflection of eta + i k, smooth or rough"},
+          {"dielectric", create_dielectric_material,
+           "glass: Fresnel reflection and refraction, smooth or rough"},
+          {"thindielectric", create_thin_dielectric_material,
+           "a thin slab, rendered as a dielectric"},
       },
-      {"coateddiffuse", "coatedconductor", "diffusetransmission", "hair", "interface", "measured", "mix",
-       "subsurface"});
+      {"coateddiffuse", "coatedconductor", "diffusetransmission", "hair", "interface", "measured",
+       "mix", "subsurface"});
   return registry;
 }
 

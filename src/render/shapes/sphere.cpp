@@ -27,7 +27,8 @@ Vec3 SphereShape::normal_at(Vec3 p) const {
 double SphereShape::offset() const { return 0x1p-32 * (max_abs_component(center) + radius); }
 
 void SphereShape::validate() const {
-  if (!(radius > 0.0) || !std::isfinite(radius)) throw std::invalid_argument("sphere: radius must be positive and finite");
+  if (!(radius > 0.0) || !std::isfinite(radius))
+    throw std::invalid_argument("sphere: radius must be positive and finite");
   if (!std::isfinite(center.x) || !std::isfinite(center.y) || !std::isfinite(center.z))
     throw std::invalid_argument("sphere: center must be finite");
 }
@@ -93,25 +94,27 @@ SurfaceInteraction sphere_interaction(const SphereShape& s, const Ray& ray, doub
   double phi = std::atan2(outward.y, outward.x);
   if (phi < 0.0) phi += 2.0 * kPi;
   const double theta = std::acos(std::clamp(outward.z, -1.0, 1.0));
-  return SurfaceInteraction{.p = p,
-                            .ng = ng,
-                            .ns = ng,
-                            // dp/du ∝ (−y, x, 0): along increasing φ (undefined at the poles;
-                            // from_normal_tangent falls back to an arbitrary frame there).
-                            .shading = Frame::from_normal_tangent(ng, Vec3{-outward.y, outward.x, 0.0}),
-                            .uv = {phi / (2.0 * kPi), theta / kPi},
-                            .wo = -ray.d * inv_len,
-                            .t = dot(p - ray.o, ray.d) * (inv_len * inv_len),
-                            .offset = s.offset(),
-                            .material = s.material,
-                            .area_light = s.emitter,
-                            .geometry = -1,
-                            .primitive = 0};
+  return SurfaceInteraction{
+      .p = p,
+      .ng = ng,
+      .ns = ng,
+      // dp/du ∝ (−y, x, 0): along increasing φ (undefined at the poles;
+      // from_normal_tangent falls back to an arbitrary frame there).
+      .shading = Frame::from_normal_tangent(ng, Vec3{-outward.y, outward.x, 0.0}),
+      .uv = {phi / (2.0 * kPi), theta / kPi},
+      .wo = -ray.d * inv_len,
+      .t = dot(p - ray.o, ray.d) * (inv_len * inv_len),
+      .offset = s.offset(),
+      .material = s.material,
+      .area_light = s.emitter,
+      .geometry = -1,
+      .primitive = 0};
 }
 
 ShapeSample sphere_sample_area(const SphereShape& s, Vec2 u) {
   const Vec3 w = mc::square_to_uniform_sphere(u);
-  return {s.center + w * s.radius, s.reverse_orientation ? -w : w, s.offset(), 1.0 / s.area(), {}, 0.0};
+  return {
+      s.center + w * s.radius, s.reverse_orientation ? -w : w, s.offset(), 1.0 / s.area(), {}, 0.0};
 }
 
 double sphere_pdf_area(const SphereShape& s) { return 1.0 / s.area(); }
@@ -178,7 +181,8 @@ std::optional<ShapeSample> sphere_sample_solid_angle(const PreparedSphere& ps, V
   const double fa = -d2 * x;
   const Vec3 n = axis * (x * e);
   const double fb = n.x * n.y * fa;
-  const Vec3 ts{1.0 + sign * n.x * n.x * fa, sign * fb, -sign * n.x}, tb{fb, sign + n.y * n.y * fa, -n.y};
+  const Vec3 ts{1.0 + sign * n.x * n.x * fa, sign * fb, -sign * n.x},
+      tb{fb, sign + n.y * n.y * fa, -n.y};
 
   const double t = u.x * h;
   const double z = 1.0 - t;
@@ -191,8 +195,9 @@ std::optional<ShapeSample> sphere_sample_solid_angle(const PreparedSphere& ps, V
   // moves a shadow ray's end off it), so the normal needs no root: (p − c)/r.
   const Vec3 p = ref + w * ds;
   const Vec3 outward = (p - s.center) * ps.inv_radius;
-  return ShapeSample{p, s.reverse_orientation ? -outward : outward, ps.offset, g * ps.inv_two_pi_r2, w,
-                     ds > 0.0 ? ds : 0.0};
+  return ShapeSample{p,         s.reverse_orientation ? -outward : outward,
+                     ps.offset, g * ps.inv_two_pi_r2,
+                     w,         ds > 0.0 ? ds : 0.0};
 }
 
 double sphere_pdf_solid_angle(const PreparedSphere& ps, Vec3 ref, Vec3 p_on) {
@@ -213,14 +218,15 @@ void create_sphere(const ShapeContext& ctx) {
   const io::ShapeDescription& s = ctx.shape;
   const double radius = s.params.get_float("radius", 1.0);
   if (!(radius > 0.0)) throw io::ParseError(s.loc, "sphere: radius must be positive");
-  if (s.params.get_float("zmin", -radius) > -radius || s.params.get_float("zmax", radius) < radius ||
-      s.params.get_float("phimax", 360.0) < 360.0)
+  if (s.params.get_float("zmin", -radius) > -radius ||
+      s.params.get_float("zmax", radius) < radius || s.params.get_float("phimax", 360.0) < 360.0)
     ctx.diag.not_supported(s.loc, "partial spheres (zmin, zmax, phimax) are rendered whole");
   const Transform t = affine(s.object_to_world, s.loc, "shape");
   // A similarity transform keeps a sphere a sphere: the scale is the length of any column.
   const Vec3 cx = t.vector({1, 0, 0}), cy = t.vector({0, 1, 0}), cz = t.vector({0, 0, 1});
   const double sx = length(cx), sy = length(cy), sz = length(cz);
-  if (std::abs(sx - sy) > 1e-6 * sx || std::abs(sx - sz) > 1e-6 * sx || std::abs(dot(cx, cy)) > 1e-6 * sx * sy)
+  if (std::abs(sx - sy) > 1e-6 * sx || std::abs(sx - sz) > 1e-6 * sx ||
+      std::abs(dot(cx, cy)) > 1e-6 * sx * sy)
     ctx.diag.not_supported(s.loc, "sphere under a non-uniform scale is rendered as a sphere");
   SphereShape shape;
   shape.center = t.point({0, 0, 0});
@@ -231,7 +237,9 @@ void create_sphere(const ShapeContext& ctx) {
   shape.material = ctx.material;
   shape.reverse_orientation = s.reverse_orientation != s.object_to_world.swaps_handedness();
   if (const auto& e = ctx.emission) {
-    auto light = located(s.loc, "", [&] { return std::make_unique<DiffuseAreaLight>(shape, e->L, e->scale, e->twosided); });
+    auto light = located(s.loc, "", [&] {
+      return std::make_unique<DiffuseAreaLight>(shape, e->L, e->scale, e->twosided);
+    });
     shape.emitter = light.get();
     ctx.scene.lights.push_back(std::move(light));
   }

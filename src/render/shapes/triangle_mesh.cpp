@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "mc/warps.h"
 #include "io/pbrt/shape_mesh.h"
+#include "mc/warps.h"
 #include "render/factory_support.h"
 #include "render/scene.h"
 #include "render/shapes/shape_factory.h"
@@ -14,8 +14,10 @@
 namespace ruleta::render {
 
 void TriangleMeshShape::validate() const {
-  if (positions.size() % 3 != 0) throw std::invalid_argument("triangle mesh: positions are not xyz triples");
-  if (indices.size() % 3 != 0) throw std::invalid_argument("triangle mesh: index count is not a multiple of 3");
+  if (positions.size() % 3 != 0)
+    throw std::invalid_argument("triangle mesh: positions are not xyz triples");
+  if (indices.size() % 3 != 0)
+    throw std::invalid_argument("triangle mesh: index count is not a multiple of 3");
   const std::size_t nv = vertex_count();
   if (!normals.empty() && normals.size() != positions.size())
     throw std::invalid_argument("triangle mesh: normals must be absent or one per vertex");
@@ -24,7 +26,8 @@ void TriangleMeshShape::validate() const {
   if (!emitters.empty() && emitters.size() != triangle_count())
     throw std::invalid_argument("triangle mesh: emitters must be absent or one per triangle");
   for (std::uint32_t i : indices)
-    if (i >= nv) throw std::invalid_argument("triangle mesh: index " + std::to_string(i) + " out of range");
+    if (i >= nv)
+      throw std::invalid_argument("triangle mesh: index " + std::to_string(i) + " out of range");
   for (float x : positions)
     if (!std::isfinite(x)) throw std::invalid_argument("triangle mesh: non-finite vertex position");
 }
@@ -47,7 +50,8 @@ Frame frame_from_tangent(Vec3 n, Vec3 dpdu) {
 }  // namespace
 
 Triangle triangle(const TriangleMeshShape& mesh, std::size_t i) {
-  const std::uint32_t i0 = mesh.indices[3 * i], i1 = mesh.indices[3 * i + 1], i2 = mesh.indices[3 * i + 2];
+  const std::uint32_t i0 = mesh.indices[3 * i], i1 = mesh.indices[3 * i + 1],
+                      i2 = mesh.indices[3 * i + 2];
   Triangle t;
   t.p0 = vertex(mesh.positions, i0);
   t.p1 = vertex(mesh.positions, i1);
@@ -83,7 +87,8 @@ Vec3 Triangle::oriented_normal(Vec3 n, Vec2 b) const {
 }
 
 double Triangle::offset() const {
-  const double m = std::max(max_abs_component(p0), std::max(max_abs_component(p1), max_abs_component(p2)));
+  const double m =
+      std::max(max_abs_component(p0), std::max(max_abs_component(p1), max_abs_component(p2)));
   return 0x1p-20 * m;
 }
 
@@ -127,7 +132,8 @@ TriangleFrame triangle_frame(const TriangleMeshShape& mesh, std::size_t i) {
   f.n = normalize(cross(tri.p0 - tri.p2, tri.p1 - tri.p2));
   f.offset = tri.offset();
   if (!mesh.uvs.empty()) {
-    const std::uint32_t i0 = mesh.indices[3 * i], i1 = mesh.indices[3 * i + 1], i2 = mesh.indices[3 * i + 2];
+    const std::uint32_t i0 = mesh.indices[3 * i], i1 = mesh.indices[3 * i + 1],
+                        i2 = mesh.indices[3 * i + 2];
     const Vec2 uv0{mesh.uvs[2 * i0], mesh.uvs[2 * i0 + 1]};
     const Vec2 uv1{mesh.uvs[2 * i1], mesh.uvs[2 * i1 + 1]};
     const Vec2 uv2{mesh.uvs[2 * i2], mesh.uvs[2 * i2 + 1]};
@@ -144,9 +150,11 @@ TriangleFrame triangle_frame(const TriangleMeshShape& mesh, std::size_t i) {
   if (!has_normals || (tri.n0.x == tri.n1.x && tri.n0.y == tri.n1.y && tri.n0.z == tri.n1.z &&
                        tri.n0.x == tri.n2.x && tri.n0.y == tri.n2.y && tri.n0.z == tri.n2.z)) {
     f.constant_shading = true;
-    const Vec3 n0 = has_normals ? unit(tri.n0) : Vec3{};  // as triangle_interaction does with N = N0
+    const Vec3 n0 =
+        has_normals ? unit(tri.n0) : Vec3{};  // as triangle_interaction does with N = N0
     orient_normals(f.n, has_normals ? &n0 : nullptr, mesh.flip_normals, f.ng, f.ns);
-    f.shading = (!mesh.uvs.empty() && f.has_dpdu) ? frame_from_tangent(f.ns, f.dpdu) : Frame::from_normal(f.ns);
+    f.shading = (!mesh.uvs.empty() && f.has_dpdu) ? frame_from_tangent(f.ns, f.dpdu)
+                                                  : Frame::from_normal(f.ns);
   }
   return f;
 }
@@ -159,11 +167,13 @@ SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, std::size
 // Every member is initialised once, by designated initialisers: a default-constructed
 // SurfaceInteraction filled in afterwards cost a 136-byte `rep stos` per hit (≈ 20 % of this
 // function), because orient_normals writes through references.
-SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const TriangleFrame& frame, std::size_t i,
-                                        double b0, double b1, const Ray& ray) {
-  const std::uint32_t i0 = mesh.indices[3 * i], i1 = mesh.indices[3 * i + 1], i2 = mesh.indices[3 * i + 2];
+SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const TriangleFrame& frame,
+                                        std::size_t i, double b0, double b1, const Ray& ray) {
+  const std::uint32_t i0 = mesh.indices[3 * i], i1 = mesh.indices[3 * i + 1],
+                      i2 = mesh.indices[3 * i + 2];
   const double b2 = 1.0 - b0 - b1;
-  const Vec3 p = vertex(mesh.positions, i0) * b0 + vertex(mesh.positions, i1) * b1 + vertex(mesh.positions, i2) * b2;
+  const Vec3 p = vertex(mesh.positions, i0) * b0 + vertex(mesh.positions, i1) * b1 +
+                 vertex(mesh.positions, i2) * b2;
   const double inv_len = 1.0 / std::sqrt(dot(ray.d, ray.d));
   // pbrt's default parameterisation without uvs: (0,0), (1,0), (1,1) at p0, p1, p2.
   const Vec2 uv = mesh.uvs.empty() ? Vec2{b1 + b2, b2}
@@ -196,7 +206,8 @@ SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const Tri
     orient_normals(frame.n, nullptr, mesh.flip_normals, ng, ns);
   }
   return make(ng, ns,
-              !mesh.uvs.empty() && frame.has_dpdu ? frame_from_tangent(ns, frame.dpdu) : Frame::from_normal(ns));
+              !mesh.uvs.empty() && frame.has_dpdu ? frame_from_tangent(ns, frame.dpdu)
+                                                  : Frame::from_normal(ns));
 }
 
 ShapeSample triangle_sample_area(const Triangle& tri, Vec2 u) {
@@ -232,8 +243,9 @@ PreparedTriangle prepare_triangle(const Triangle& tri) {
   // D > R from it every point is at least D − R away and Ω ≤ A/(D − R)² < τ once
   // D > √(A/τ) + R.
   t.centroid = (tri.p0 + tri.p1 + tri.p2) / 3.0;
-  const double R = std::sqrt(std::max({length_squared(tri.p0 - t.centroid), length_squared(tri.p1 - t.centroid),
-                                       length_squared(tri.p2 - t.centroid)}));
+  const double R =
+      std::sqrt(std::max({length_squared(tri.p0 - t.centroid), length_squared(tri.p1 - t.centroid),
+                          length_squared(tri.p2 - t.centroid)}));
   const double D = std::sqrt(t.area / kAreaSamplingSolidAngle) + R;
   t.area_sampling_distance2 = D * D;
   return t;
@@ -298,7 +310,8 @@ bool zero_solid_angle(const SolidAngleTerms& t) { return !(t.num > 0.0) && !(t.d
 const double kTanHalfMin = std::tan(0.5 * kMinSphericalSolidAngle);
 const double kTanHalfMaxSupplement = std::tan(kPi - 0.5 * kMaxSphericalSolidAngle);
 bool use_spherical(const SolidAngleTerms& t) {
-  return (t.den <= 0.0 || t.num >= kTanHalfMin * t.den) && (t.den >= 0.0 || t.num >= kTanHalfMaxSupplement * -t.den);
+  return (t.den <= 0.0 || t.num >= kTanHalfMin * t.den) &&
+         (t.den >= 0.0 || t.num >= kTanHalfMaxSupplement * -t.den);
 }
 
 }  // namespace
@@ -307,7 +320,8 @@ std::optional<ShapeSample> triangle_sample_solid_angle(const Triangle& tri, Vec3
   return triangle_sample_solid_angle(prepare_triangle(tri), ref, u);
 }
 
-std::optional<ShapeSample> triangle_sample_solid_angle(const PreparedTriangle& pt, Vec3 ref, Vec2 u) {
+std::optional<ShapeSample> triangle_sample_solid_angle(const PreparedTriangle& pt, Vec3 ref,
+                                                       Vec2 u) {
   if (triangle_samples_by_area(pt, ref)) return area_as_solid_angle(pt, ref, u);
   const Triangle& tri = pt.tri;
   // A, B, C: the unit vectors toward p0, p1, p2 (as triangle_solid_angle forms them).
@@ -375,7 +389,8 @@ double triangle_pdf_solid_angle(const PreparedTriangle& pt, Vec3 ref, Vec3 p_on)
   if (!triangle_samples_by_area(pt, ref)) {
     const SolidAngleTerms terms = solid_angle_terms(pt.tri, ref);
     if (zero_solid_angle(terms)) return 0.0;
-    if (use_spherical(terms)) return 1.0 / (2.0 * std::atan2(terms.num, terms.den));  // 1/Ω, as sampled
+    if (use_spherical(terms))
+      return 1.0 / (2.0 * std::atan2(terms.num, terms.den));  // 1/Ω, as sampled
   }
   return area_density_as_solid_angle(pt, pt.n, p_on - ref);
 }
@@ -413,13 +428,16 @@ void create_triangle_mesh(const ShapeContext& ctx) {
         ++degenerate;
         continue;
       }
-      auto light = located(s.loc, "", [&] { return std::make_unique<DiffuseAreaLight>(tri, e->L, e->scale, e->twosided); });
+      auto light = located(s.loc, "", [&] {
+        return std::make_unique<DiffuseAreaLight>(tri, e->L, e->scale, e->twosided);
+      });
       shape.emitters[i] = light.get();
       ctx.scene.lights.push_back(std::move(light));
     }
     if (degenerate > 0)
       ctx.diag.note(s.loc, "shape '" + s.type + "': " + std::to_string(degenerate) + " of " +
-                               std::to_string(shape.triangle_count()) + " emitting triangles have no area and emit nothing");
+                               std::to_string(shape.triangle_count()) +
+                               " emitting triangles have no area and emit nothing");
   }
   located(s.loc, "", [&] { ctx.scene.accel.add_mesh(std::move(shape)); });
 }

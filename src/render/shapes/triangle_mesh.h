@@ -37,9 +37,9 @@
 namespace ruleta::render {
 
 struct TriangleMeshShape {
-  std::vector<float> positions;  // xyz per vertex, world space
-  std::vector<float> normals;    // empty, or xyz per vertex (world space shading normals)
-  std::vector<float> uvs;        // empty, or uv per vertex
+  std::vector<float> positions;        // xyz per vertex, world space
+  std::vector<float> normals;          // empty, or xyz per vertex (world space shading normals)
+  std::vector<float> uvs;              // empty, or uv per vertex
   std::vector<std::uint32_t> indices;  // 3 per triangle
   const Material* material = nullptr;
   std::vector<const Light*> emitters;  // empty, or one per triangle (nullptr: not emitting)
@@ -105,18 +105,19 @@ struct TriangleFrame {
   double offset = 0.0;
   bool has_dpdu = false;
   bool constant_shading = false;
-  Vec3 ng, ns;     // oriented geometric and shading normals (if constant_shading)
-  Frame shading;   // the shading frame (if constant_shading)
+  Vec3 ng, ns;    // oriented geometric and shading normals (if constant_shading)
+  Frame shading;  // the shading frame (if constant_shading)
 };
 TriangleFrame triangle_frame(const TriangleMeshShape& mesh, std::size_t i);
 // The same interaction as above (which computes the frame and calls this), from the frame of
 // triangle i precomputed.
 // (The barycentrics come as two doubles: g++ spills a by-value Vec2 argument to the stack and
 // reloads it as one 16-byte load, a store-forwarding stall on every hit.)
-SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const TriangleFrame& frame, std::size_t i,
-                                        double b0, double b1, const Ray& ray);
-inline SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const TriangleFrame& frame,
-                                               std::size_t i, Vec2 b, const Ray& ray) {
+SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const TriangleFrame& frame,
+                                        std::size_t i, double b0, double b1, const Ray& ray);
+inline SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh,
+                                               const TriangleFrame& frame, std::size_t i, Vec2 b,
+                                               const Ray& ray) {
   return triangle_interaction(mesh, frame, i, b.x, b.y, ray);
 }
 
@@ -125,13 +126,13 @@ inline SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, co
 // offset, the area and — when it is the same at every point — the oriented normal.
 struct PreparedTriangle {
   Triangle tri;
-  Vec3 n;             // unit normal of the plane, normalize(cross(p1 − p0, p2 − p0)), before orientation
+  Vec3 n;  // unit normal of the plane, normalize(cross(p1 − p0, p2 − p0)), before orientation
   Vec3 g0, g1;        // b0 = (p − p2)·g0, b1 = (p − p2)·g1 for a point p of the plane
   double offset = 0;  // tri.offset()
   double area = 0;    // tri.area()
   bool constant_normal = false;  // no shading normals, or all three on one side of the plane
-  Vec3 oriented;      // tri.oriented_normal(n, b) for every b (if constant_normal)
-  Vec3 centroid;      // (p0 + p1 + p2)/3
+  Vec3 oriented;                 // tri.oriented_normal(n, b) for every b (if constant_normal)
+  Vec3 centroid;                 // (p0 + p1 + p2)/3
   // (√(A/kAreaSamplingSolidAngle) + R)², R = max |p_i − centroid|: beyond this squared
   // distance from the centroid, Ω < kAreaSamplingSolidAngle (triangle_samples_by_area).
   double area_sampling_distance2 = 0;
@@ -143,10 +144,10 @@ PreparedTriangle prepare_triangle(const Triangle& tri);
 
 // A point sampled on a shape.
 struct ShapeSample {
-  Vec3 p;              // on the surface
-  Vec3 n;              // oriented unit geometric normal there
-  double offset = 0;   // self-intersection offset at p
-  double pdf = 0;      // in the measure of the function that returned it
+  Vec3 p;             // on the surface
+  Vec3 n;             // oriented unit geometric normal there
+  double offset = 0;  // self-intersection offset at p
+  double pdf = 0;     // in the measure of the function that returned it
   // The unit direction from the reference point to p and the distance, when the sampler has
   // them at hand (triangle spherical sampling); distance = 0 when not filled.
   Vec3 wi;
@@ -163,7 +164,8 @@ ShapeSample triangle_sample_area(const PreparedTriangle& tri, Vec2 u);
 // pdf per unit solid angle at ref. nullopt when ref lies in the triangle's plane.
 // The Triangle overloads prepare the triangle and call the PreparedTriangle ones.
 std::optional<ShapeSample> triangle_sample_solid_angle(const Triangle& tri, Vec3 ref, Vec2 u);
-std::optional<ShapeSample> triangle_sample_solid_angle(const PreparedTriangle& tri, Vec3 ref, Vec2 u);
+std::optional<ShapeSample> triangle_sample_solid_angle(const PreparedTriangle& tri, Vec3 ref,
+                                                       Vec2 u);
 // Density per unit solid angle at ref of the point p_on (a point of the triangle, e.g. a hit
 // found from ref), as drawn by triangle_sample_solid_angle.
 double triangle_pdf_solid_angle(const Triangle& tri, Vec3 ref, Vec3 p_on);

@@ -25,7 +25,8 @@ TEST(Vegas, FewDegreesOfFreedomSwitchToPredictedWeights) {
   const std::size_t d = 8;
   const Box box(d);
   const double exact = BroadCorners::exact(d);
-  int b = 0, c = 0, auto_covered = 0, iv_covered = 0, auto_unflagged = 0, auto_unflagged_covered = 0;
+  int b = 0, c = 0, auto_covered = 0, iv_covered = 0, auto_unflagged = 0,
+      auto_unflagged_covered = 0;
   for (int r = 0; r < 200; ++r) {
     VegasOptions o = small(2000 + r);
     o.evaluations = 10000;
@@ -35,7 +36,8 @@ TEST(Vegas, FewDegreesOfFreedomSwitchToPredictedWeights) {
     AdaptiveResult automatic = iv;
     combine_iterations(automatic, IterationWeighting::automatic);
     const bool in_iv = std::abs(iv.estimate.value - exact) < 2.0 * iv.estimate.standard_error;
-    const bool in_auto = std::abs(automatic.estimate.value - exact) < 2.0 * automatic.estimate.standard_error;
+    const bool in_auto =
+        std::abs(automatic.estimate.value - exact) < 2.0 * automatic.estimate.standard_error;
     b += in_auto && !in_iv;
     c += in_iv && !in_auto;
     auto_covered += in_auto;
@@ -45,8 +47,10 @@ TEST(Vegas, FewDegreesOfFreedomSwitchToPredictedWeights) {
       auto_unflagged_covered += in_auto;
     }
   }
-  std::printf("within 2 sigma: automatic %d, inverse_variance %d of 200 (b = %d, c = %d); automatic unflagged %d of %d\n",
-              auto_covered, iv_covered, b, c, auto_unflagged_covered, auto_unflagged);
+  std::printf(
+      "within 2 sigma: automatic %d, inverse_variance %d of 200 (b = %d, c = %d); automatic "
+      "unflagged %d of %d\n",
+      auto_covered, iv_covered, b, c, auto_unflagged_covered, auto_unflagged);
   EXPECT_GE(b + c, 25);  // the rule changed enough runs for the test to decide (measured 40)
   EXPECT_GE(b, c + 5.0 * std::sqrt(static_cast<double>(b + c)));
 }
@@ -85,7 +89,8 @@ TEST(AdaptiveResult, CombinesIterationsAndFlagsDisagreement) {
   EXPECT_FALSE(r.suspect);
   EXPECT_NEAR(r.estimate.standard_error, std::sqrt(0.5 * 1.62), 1e-12);
   // Three kept iterations 1, 2, 3 ± 1: χ² = 2 on 2 dof, Q = e^{−χ²/2} = e^{−1}.
-  r.per_iteration = {{5.0, 1.0, 10, true}, {1.0, 1.0, 10, false}, {2.0, 1.0, 10, false}, {3.0, 1.0, 10, false}};
+  r.per_iteration = {
+      {5.0, 1.0, 10, true}, {1.0, 1.0, 10, false}, {2.0, 1.0, 10, false}, {3.0, 1.0, 10, false}};
   combine_iterations(r, IterationWeighting::inverse_variance);
   EXPECT_NEAR(r.chi2_dof, 1.0, 1e-12);
   EXPECT_NEAR(r.chi2_q, std::exp(-1.0), 1e-12);
@@ -105,7 +110,8 @@ TEST(AdaptiveResult, CombinesIterationsAndFlagsDisagreement) {
 // iterations up to it (Lepage's summary()). Hand-made: a warm-up, then 1 ± 1, 2 ± 2, 3 ± 1.
 TEST(AdaptiveResult, SummaryCarriesTheRunningCombination) {
   AdaptiveResult r;
-  r.per_iteration = {{5.0, 1.0, 10, true}, {1.0, 1.0, 10, false}, {2.0, 2.0, 10, false}, {3.0, 1.0, 20, false}};
+  r.per_iteration = {
+      {5.0, 1.0, 10, true}, {1.0, 1.0, 10, false}, {2.0, 2.0, 10, false}, {3.0, 1.0, 20, false}};
   combine_iterations(r, IterationWeighting::inverse_variance);
   ASSERT_EQ(r.summary.size(), 3u);
   const IterationSummary &first = r.summary[0], &second = r.summary[1], &third = r.summary[2];

@@ -76,7 +76,8 @@ TEST(Miser, BatchedIntegrandMatchesPointIntegrand) {
   const Box box({0.0, 0.0}, {2.0, 1.0});
   const auto point = miser(StepAndProduct{}, box, small(4));
   auto batched = [](std::span<const double> xs, std::span<double> values) {
-    for (std::size_t i = 0; i < values.size(); ++i) values[i] = StepAndProduct{}(xs.subspan(i * 2, 2));
+    for (std::size_t i = 0; i < values.size(); ++i)
+      values[i] = StepAndProduct{}(xs.subspan(i * 2, 2));
   };
   const auto batch = miser(batched, box, small(4));
   EXPECT_EQ(point.estimate.value, batch.estimate.value);

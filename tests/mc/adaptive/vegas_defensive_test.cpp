@@ -32,10 +32,14 @@ struct PeakAndBump {
     const double r2 = (x[0] - c) * (x[0] - c) + (x[1] - c) * (x[1] - c);
     return std::exp(-r2 / (width * width)) / (std::numbers::pi * width * width);
   }
-  double operator()(std::span<const double> x) const { return gauss(x, 0.2, w) + gauss(x, 0.75, b); }
+  double operator()(std::span<const double> x) const {
+    return gauss(x, 0.2, w) + gauss(x, 0.75, b);
+  }
   // Per Gaussian: (½[erf((1 − c)/w) + erf(c/w)])² over the unit square.
   static double exact() {
-    auto axis = [](double c, double width) { return 0.5 * (std::erf((1.0 - c) / width) + std::erf(c / width)); };
+    auto axis = [](double c, double width) {
+      return 0.5 * (std::erf((1.0 - c) / width) + std::erf(c / width));
+    };
     return std::pow(axis(0.2, w), 2) + std::pow(axis(0.75, b), 2);
   }
 };
@@ -46,7 +50,8 @@ TEST(Vegas, DefensiveSamplingKeepsAStarvedGridHonest) {
   {
     VegasOptions o = small(77);
     o.iterations = 8;
-    vegas([](std::span<const double> x) { return PeakAndBump::gauss(x, 0.2, PeakAndBump::w); }, box, o, &trained);
+    vegas([](std::span<const double> x) { return PeakAndBump::gauss(x, 0.2, PeakAndBump::w); }, box,
+          o, &trained);
   }
   ASSERT_LT(trained.density(0, 0.75), 0.05);  // the bump is starved (measured 0.029)
   ASSERT_LT(trained.density(1, 0.75), 0.05);
@@ -73,7 +78,8 @@ TEST(Vegas, DefensiveSamplingKeepsAStarvedGridHonest) {
       s2 += err * err;
       if (std::abs(err) < 2.0 * res.estimate.standard_error) ++covered;
     }
-    return Runs{sum_err / std::sqrt(sum_var), (s2 - sum_err * sum_err / runs) / (runs - 1), covered};
+    return Runs{sum_err / std::sqrt(sum_var), (s2 - sum_err * sum_err / runs) / (runs - 1),
+                covered};
   };
   const Runs with = run(0.1), without = run(0.0);
   EXPECT_LT(std::abs(with.z), 5.0);

@@ -53,12 +53,14 @@ TEST(VegasFallback, PlainVarianceIsEstimatedFromAnyGrid) {
 // The fallback's uniform iteration: M^d cubes, M = ⌊(n/16)^{1/d}⌋, and ν within Satterthwaite's
 // bounds (n − 1 for one cube).
 void expect_uniform_iteration(const IterationEstimate& it, std::size_t d) {
-  const auto m = static_cast<std::uint64_t>(std::floor(std::pow(it.evaluations / 16.0, 1.0 / static_cast<double>(d)) + 1e-9));
+  const auto m = static_cast<std::uint64_t>(
+      std::floor(std::pow(it.evaluations / 16.0, 1.0 / static_cast<double>(d)) + 1e-9));
   std::uint64_t cubes = 1;
   for (std::size_t a = 0; a < d; ++a) cubes *= std::max<std::uint64_t>(m, 1);
   EXPECT_EQ(it.hypercubes, cubes);
   if (cubes == 1) {
-    EXPECT_NEAR(it.variance_dof, static_cast<double>(it.evaluations - 1), 1e-9 * static_cast<double>(it.evaluations));
+    EXPECT_NEAR(it.variance_dof, static_cast<double>(it.evaluations - 1),
+                1e-9 * static_cast<double>(it.evaluations));
   }
   EXPECT_GE(it.variance_dof, static_cast<double>(it.evaluations / cubes) - 1.0 - 1e-9);
   EXPECT_LE(it.variance_dof, static_cast<double>(it.evaluations - cubes) + 1e-6);
@@ -67,7 +69,8 @@ void expect_uniform_iteration(const IterationEstimate& it, std::size_t d) {
 
 // One seed's run with the uniform fallback and without it (N = 10⁴, one thread).
 template <class F>
-std::pair<AdaptiveResult, AdaptiveResult> with_and_without_fallback(const F& f, const Box& box, std::uint64_t seed) {
+std::pair<AdaptiveResult, AdaptiveResult> with_and_without_fallback(const F& f, const Box& box,
+                                                                    std::uint64_t seed) {
   VegasOptions o = small(seed);
   o.evaluations = 10000;
   AdaptiveResult with = vegas(f, box, o);
@@ -95,14 +98,15 @@ TEST(Vegas, UniformFallbackReplacesUntrustworthyAdaptation) {
   const std::size_t d = 8;
   const Box box(d);
   const double exact = DiagonalRidge::exact(d);
-  int fallbacks = 0, fallback_covered = 0, with_unflagged = 0, with_unflagged_covered = 0, without_unflagged = 0,
-      without_unflagged_covered = 0, with_covered = 0, without_covered = 0;
+  int fallbacks = 0, fallback_covered = 0, with_unflagged = 0, with_unflagged_covered = 0,
+      without_unflagged = 0, without_unflagged_covered = 0, with_covered = 0, without_covered = 0;
   double sum = 0.0, sum2 = 0.0;
   for (int r = 0; r < 200; ++r) {
     const auto [with, without] = with_and_without_fallback(DiagonalRidge{}, box, 3000 + r);
     EXPECT_FALSE(without.uniform_fallback);
     const bool in_with = std::abs(with.estimate.value - exact) < 2.0 * with.estimate.standard_error;
-    const bool in_without = std::abs(without.estimate.value - exact) < 2.0 * without.estimate.standard_error;
+    const bool in_without =
+        std::abs(without.estimate.value - exact) < 2.0 * without.estimate.standard_error;
     with_covered += in_with;
     without_covered += in_without;
     with_unflagged += !with.suspect;
@@ -124,17 +128,21 @@ TEST(Vegas, UniformFallbackReplacesUntrustworthyAdaptation) {
     const auto& last = with.per_iteration.back();
     EXPECT_FALSE(last.warmup);
     expect_uniform_iteration(last, d);
-    for (std::size_t k = 0; k + 1 < with.per_iteration.size(); ++k) EXPECT_TRUE(with.per_iteration[k].warmup);
+    for (std::size_t k = 0; k + 1 < with.per_iteration.size(); ++k)
+      EXPECT_TRUE(with.per_iteration[k].warmup);
     // It fired after an adapted iteration that failed the test, and not before.
     EXPECT_TRUE(vegas_detail::adaptation_fails(with.per_iteration[with.per_iteration.size() - 2]));
-    for (std::size_t k = static_cast<std::size_t>(with.warmup_iterations); k + 2 < with.per_iteration.size(); ++k)
+    for (std::size_t k = static_cast<std::size_t>(with.warmup_iterations);
+         k + 2 < with.per_iteration.size(); ++k)
       EXPECT_FALSE(vegas_detail::adaptation_fails(with.per_iteration[k]));
   }
   const double n = fallbacks, mean = sum / n, sd = std::sqrt((sum2 - n * mean * mean) / (n - 1.0));
-  std::printf("%d fallbacks of 200, %d of them within 2 sigma, t = %.2f; unflagged runs within 2 sigma: %d of %d "
-              "with the rule, %d of %d without; all runs: %d and %d\n",
-              fallbacks, fallback_covered, mean / (sd / std::sqrt(n)), with_unflagged_covered, with_unflagged,
-              without_unflagged_covered, without_unflagged, with_covered, without_covered);
+  std::printf(
+      "%d fallbacks of 200, %d of them within 2 sigma, t = %.2f; unflagged runs within 2 sigma: %d "
+      "of %d "
+      "with the rule, %d of %d without; all runs: %d and %d\n",
+      fallbacks, fallback_covered, mean / (sd / std::sqrt(n)), with_unflagged_covered,
+      with_unflagged, without_unflagged_covered, without_unflagged, with_covered, without_covered);
   ASSERT_GE(fallbacks, 100);
   EXPECT_LT(std::abs(mean / (sd / std::sqrt(n))), 5.3);
   EXPECT_GE(fallback_covered, 0.7 * n);
@@ -166,8 +174,10 @@ TEST(Vegas, UniformFallbackRescuesImportanceSamplingInHighDimensions) {
   double sum = 0.0, sum2 = 0.0;
   for (int r = 0; r < 200; ++r) {
     const auto [with, without] = with_and_without_fallback(WideCorners{}, box, 4000 + r);
-    const double ew = std::abs(with.estimate.value - exact), eo = std::abs(without.estimate.value - exact);
-    const bool in_with = ew < 2.0 * with.estimate.standard_error, in_without = eo < 2.0 * without.estimate.standard_error;
+    const double ew = std::abs(with.estimate.value - exact),
+                 eo = std::abs(without.estimate.value - exact);
+    const bool in_with = ew < 2.0 * with.estimate.standard_error,
+               in_without = eo < 2.0 * without.estimate.standard_error;
     b += in_with && !in_without;
     c += in_without && !in_with;
     with_covered += in_with;
@@ -184,9 +194,11 @@ TEST(Vegas, UniformFallbackRescuesImportanceSamplingInHighDimensions) {
     }
   }
   const double n = fallbacks, mean = sum / n, sd = std::sqrt((sum2 - n * mean * mean) / (n - 1.0));
-  std::printf("%d fallbacks of 200, t = %.2f; smaller error in %d of %d; within 2 sigma %d with, %d without "
-              "(b = %d, c = %d)\n",
-              fallbacks, mean / (sd / std::sqrt(n)), smaller, differ, with_covered, without_covered, b, c);
+  std::printf(
+      "%d fallbacks of 200, t = %.2f; smaller error in %d of %d; within 2 sigma %d with, %d "
+      "without "
+      "(b = %d, c = %d)\n",
+      fallbacks, mean / (sd / std::sqrt(n)), smaller, differ, with_covered, without_covered, b, c);
   ASSERT_GE(fallbacks, 100);
   EXPECT_LT(std::abs(mean / (sd / std::sqrt(n))), 5.3);
   EXPECT_GE(smaller, 0.5 * differ + 2.5 * std::sqrt(static_cast<double>(differ)));
@@ -200,7 +212,8 @@ TEST(Vegas, UniformFallbackRescuesImportanceSamplingInHighDimensions) {
 // measure a gain V_plain/(σ_k²N_k) of 10–100: 3 of 200 runs fall back (bound: 10), and the median
 // error moves by less than 10 % (measured 3 %).
 TEST(Vegas, UniformFallbackStaysOffWhereAdaptationPays) {
-  for (int r = 0; r < 40; ++r) EXPECT_FALSE(vegas(PeakedProduct{}, Box(3), small(100 + r)).uniform_fallback);
+  for (int r = 0; r < 40; ++r)
+    EXPECT_FALSE(vegas(PeakedProduct{}, Box(3), small(100 + r)).uniform_fallback);
   const double exact = PeakedProduct::exact(8);
   int fallbacks = 0;
   std::vector<double> with_error, without_error;
@@ -212,7 +225,8 @@ TEST(Vegas, UniformFallbackStaysOffWhereAdaptationPays) {
   }
   std::sort(with_error.begin(), with_error.end());
   std::sort(without_error.begin(), without_error.end());
-  const double ratio = (with_error[99] + with_error[100]) / (without_error[99] + without_error[100]);
+  const double ratio =
+      (with_error[99] + with_error[100]) / (without_error[99] + without_error[100]);
   std::printf("%d fallbacks of 200; median error ratio %.3f\n", fallbacks, ratio);
   EXPECT_LE(fallbacks, 10);
   EXPECT_LT(ratio, 1.1);

@@ -44,8 +44,8 @@ TEST(VegasGrid, RefineConcentratesIncrementsWhereTheTrainingDataIs) {
   EXPECT_EQ(e.front(), 0.0);
   EXPECT_EQ(e.back(), 1.0);
   for (std::size_t i = 0; i + 1 < e.size(); ++i) EXPECT_LT(e[i], e[i + 1]);
-  EXPECT_GT(grid.density(0, 0.75), 2.0);   // increment 7 = [0.7, 0.8) got denser
-  EXPECT_LT(grid.density(0, 0.25), 1.0);   // elsewhere sparser
+  EXPECT_GT(grid.density(0, 0.75), 2.0);  // increment 7 = [0.7, 0.8) got denser
+  EXPECT_LT(grid.density(0, 0.25), 1.0);  // elsewhere sparser
   // The map stays a bijection of [0,1): y = 0 → 0, y → 1 → 1, Jacobian = n·Δx.
   std::size_t bin;
   double j = 1.0;

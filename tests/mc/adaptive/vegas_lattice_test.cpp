@@ -64,7 +64,9 @@ TEST(Vegas, CoarsensTheLatticeOnlyWhenRedistributionPays) {
   ASSERT_EQ(peaked.per_iteration.size(), 4u);
   rule_holds(peaked);
   for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(peaked.per_iteration[k].hypercubes, 1000u) << k;
-  auto gentle = [](std::span<const double> x) { return (1.0 + 0.2 * x[0]) * (1.0 + 0.1 * x[1]) * (1.0 + 0.3 * x[2]); };
+  auto gentle = [](std::span<const double> x) {
+    return (1.0 + 0.2 * x[0]) * (1.0 + 0.1 * x[1]) * (1.0 + 0.3 * x[2]);
+  };
   const auto smooth = vegas(gentle, box, even(21));
   rule_holds(smooth);
   for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(smooth.per_iteration[k].hypercubes, 2197u) << k;
@@ -109,16 +111,17 @@ TEST(Vegas, LatticeChangeKeepsTheAllocationOnThePeaks) {
     const auto &last_warm = r.per_iteration[2], &first_main = r.per_iteration[3];
     EXPECT_EQ(last_warm.hypercubes, 256u) << seed;
     EXPECT_EQ(first_main.hypercubes, 6561u) << seed;
-    sweep.ratios.push_back(first_main.standard_error * first_main.standard_error * double(first_main.evaluations) /
-                           (last_warm.standard_error * last_warm.standard_error * double(last_warm.evaluations)));
+    sweep.ratios.push_back(
+        first_main.standard_error * first_main.standard_error * double(first_main.evaluations) /
+        (last_warm.standard_error * last_warm.standard_error * double(last_warm.evaluations)));
   }
   EXPECT_LT(sweep.median(), 4.0) << "per-evaluation variance ratios " << sweep.range();
   EXPECT_LT(std::abs(sweep.z()), 5.0);
 }
 
 // The lattice hold (VegasOptions::hold_gain, hold_cubes). BroadCorners at d = 8, N = 10⁶ with the
-// defaults (3 warm-ups): the warm-ups coarsen to M = 2 with Ĝ ≈ 70 > 32, 256/70 ≈ 3.7 cubes' worth, so the
-// main iterations keep the 256 cubes instead of refining to 6561. Over 4 seeds the median σ̂
+// defaults (3 warm-ups): the warm-ups coarsen to M = 2 with Ĝ ≈ 70 > 32, 256/70 ≈ 3.7 cubes' worth,
+// so the main iterations keep the 256 cubes instead of refining to 6561. Over 4 seeds the median σ̂
 // with the hold must be below 0.75 of the σ̂ without it (measured 0.38–0.56, median 0.52;
 // docs/adaptive.md "Lattice hold"); the runs with the hold are unbiased (|z| < 5 over the 4
 // seeds, false alarm 5.7e-7).
@@ -130,7 +133,8 @@ TEST(Vegas, ConcentratedVarianceHoldsTheLattice) {
     VegasOptions o = small(800 + seed, 1'000'000);
     const auto held = vegas(BroadCorners{}, box, o);
     ASSERT_EQ(held.per_iteration.size(), 6u);
-    for (std::size_t k = 3; k < 6; ++k) EXPECT_EQ(held.per_iteration[k].hypercubes, 256u) << seed << " " << k;
+    for (std::size_t k = 3; k < 6; ++k)
+      EXPECT_EQ(held.per_iteration[k].hypercubes, 256u) << seed << " " << k;
     sweep.add_run(held, exact);
     o.hold_cubes = 0.0;
     const auto refined = vegas(BroadCorners{}, box, o);

@@ -18,7 +18,8 @@ using namespace vegas_testing;
 TEST(Vegas, MainIterationsGrowByTheRatio) {
   auto sizes = [](const VegasOptions& o) {
     std::vector<std::uint64_t> n;
-    for (const auto& it : vegas([](std::span<const double> x) { return x[0]; }, Box(2), o).per_iteration)
+    for (const auto& it :
+         vegas([](std::span<const double> x) { return x[0]; }, Box(2), o).per_iteration)
       n.push_back(it.evaluations);
     return n;
   };
@@ -34,7 +35,8 @@ TEST(Vegas, MainIterationsGrowByTheRatio) {
 // evaluations per grid increment; explicit values are kept, an explicit iteration count caps
 // the automatic warm-up.
 TEST(Vegas, AutomaticScheduleAddsWarmupsWhereTheLatticeIsCoarse) {
-  auto schedule = [](std::size_t d, std::uint64_t n, int iterations = automatic_schedule, int warmup = automatic_schedule) {
+  auto schedule = [](std::size_t d, std::uint64_t n, int iterations = automatic_schedule,
+                     int warmup = automatic_schedule) {
     VegasOptions o;
     o.evaluations = n;
     o.iterations = iterations;

@@ -1,5 +1,6 @@
 // VEGAS+ as a whole: unbiased with honest error bars, classic VEGAS, exactness, determinism across
-// thread counts, batched = point integrand, parameter validation, the variance's degrees of freedom.
+// thread counts, batched = point integrand, parameter validation, the variance's degrees of
+// freedom.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -91,7 +92,8 @@ TEST(Vegas, BitIdenticalAcrossThreadCounts) {
   EXPECT_NE(across_threads(defensive, PeakedProduct{}).estimate.value, one.estimate.value);
   // Dead runs in the refinement (the grid of x₀ gets one increment beyond 0.37) keep the bits.
   across_threads(o, HalfSupport{});
-  // So does the uniform fallback's plain iteration (several chunks of it: 6000 points, 1000 a chunk).
+  // So does the uniform fallback's plain iteration (several chunks of it: 6000 points, 1000 a
+  // chunk).
   VegasOptions peaks = o;
   peaks.evaluations = 10000;
   peaks.chunk = 1000;
@@ -115,13 +117,15 @@ TEST(Vegas, BatchedIntegrandMatchesPointIntegrand) {
   auto batched = [&calls](std::span<const double> xs, std::span<double> values) {
     ++calls;
     const std::size_t d = xs.size() / values.size();
-    for (std::size_t i = 0; i < values.size(); ++i) values[i] = PeakedProduct{}(xs.subspan(i * d, d));
+    for (std::size_t i = 0; i < values.size(); ++i)
+      values[i] = PeakedProduct{}(xs.subspan(i * d, d));
   };
   const auto batch = vegas(batched, box, o);
   EXPECT_EQ(point.estimate.value, batch.estimate.value);
   EXPECT_EQ(point.estimate.standard_error, batch.estimate.standard_error);
   ASSERT_EQ(point.per_iteration.size(), batch.per_iteration.size());
-  for (std::size_t k = 0; k < point.per_iteration.size(); ++k)  // the uniform fallback decides by it
+  for (std::size_t k = 0; k < point.per_iteration.size();
+       ++k)  // the uniform fallback decides by it
     EXPECT_EQ(point.per_iteration[k].plain_variance, batch.per_iteration[k].plain_variance);
   EXPECT_LT(calls, 30000u / 16);  // points arrive in blocks, not one by one
   VegasOptions d = o;
@@ -135,7 +139,8 @@ TEST(Vegas, BatchedIntegrandMatchesPointIntegrand) {
   r.evaluations = 10000;
   auto ridge = [](std::span<const double> xs, std::span<double> values) {
     const std::size_t d = xs.size() / values.size();
-    for (std::size_t i = 0; i < values.size(); ++i) values[i] = DiagonalRidge{}(xs.subspan(i * d, d));
+    for (std::size_t i = 0; i < values.size(); ++i)
+      values[i] = DiagonalRidge{}(xs.subspan(i * d, d));
   };
   const auto point_r = vegas(DiagonalRidge{}, Box(8), r);
   const auto batch_r = vegas(ridge, Box(8), r);
@@ -175,7 +180,8 @@ TEST(Vegas, RejectsBadParameters) {
   bad([](VegasOptions& b) { b.hold_gain = -1.0; }, "hold gain");
   bad([](VegasOptions& b) { b.hold_cubes = -1.0; }, "hold cubes");
   bad([](VegasOptions& b) { b.evaluations = 5; }, "per iteration");  // below 2 per iteration
-  bad([](VegasOptions& b) { b.hypercubes_per_axis = 50; }, "per hypercube");  // 2500 hypercubes, ≤ 4800 evaluations per iteration
+  bad([](VegasOptions& b) { b.hypercubes_per_axis = 50; },
+      "per hypercube");  // 2500 hypercubes, ≤ 4800 evaluations per iteration
   bad([](VegasOptions& b) { b.growth = 0.0; }, "growth");
   bad([](VegasOptions& b) { b.growth = -2.0; }, "growth");
   bad([](VegasOptions& b) { b.growth = std::numeric_limits<double>::infinity(); }, "growth");
@@ -194,14 +200,15 @@ TEST(Vegas, VarianceDegreesOfFreedomObeyTheirBounds) {
   o.warmup = 1;
   const auto one = vegas(PeakedProduct{}, box, o);
   for (const auto& it : one.per_iteration) {
-    const double pairs = static_cast<double>(it.evaluations / 2);  // antithetic pairs are the samples
+    const double pairs =
+        static_cast<double>(it.evaluations / 2);  // antithetic pairs are the samples
     EXPECT_NEAR(it.variance_dof, pairs - 1.0, 1e-9 * pairs);
   }
   o.hypercubes_per_axis = 0;
   const auto many = vegas(PeakedProduct{}, box, o);
   for (const auto& it : many.per_iteration) {
     const double samples = static_cast<double>(it.evaluations / 2);
-    EXPECT_GE(it.variance_dof, 1.0);                                         // n_h ≥ 2
+    EXPECT_GE(it.variance_dof, 1.0);                                                  // n_h ≥ 2
     EXPECT_LE(it.variance_dof, samples - static_cast<double>(it.hypercubes) + 1e-6);  // Σ(n_h − 1)
     EXPECT_LT(it.variance_dof, samples - 1.0);
   }

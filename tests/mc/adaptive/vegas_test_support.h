@@ -22,7 +22,8 @@ struct PeakedProduct {
     return p;
   }
   static double one(double v) {
-    return (1.0 + 0.5 * std::cos(2.0 * std::numbers::pi * v)) * std::exp(-(v - 0.3) * (v - 0.3) / 0.02);
+    return (1.0 + 0.5 * std::cos(2.0 * std::numbers::pi * v)) *
+           std::exp(-(v - 0.3) * (v - 0.3) / 0.02);
   }
   static double exact(std::size_t d) {
     const int n = 200000;
@@ -130,7 +131,8 @@ struct SeedSweep : CoverageTally {
     return n % 2 ? ratios[n / 2] : 0.5 * (ratios[n / 2 - 1] + ratios[n / 2]);
   }
   std::string range() const {
-    return std::to_string(ratios.front()) + " … " + std::to_string(ratios.back());  // after median()
+    return std::to_string(ratios.front()) + " … " +
+           std::to_string(ratios.back());  // after median()
   }
 };
 

@@ -24,7 +24,8 @@ struct BatchedProductExponential {
     ++*calls;
     *points += values.size();
     const std::size_t d = xs.size() / values.size();
-    for (std::size_t i = 0; i < values.size(); ++i) values[i] = ProductExponential{}(xs.subspan(i * d, d));
+    for (std::size_t i = 0; i < values.size(); ++i)
+      values[i] = ProductExponential{}(xs.subspan(i * d, d));
   }
 };
 
@@ -57,7 +58,8 @@ TEST(BatchedIntegrand, SameBitsAsThePointFormInEveryBlockedEstimator) {
     const std::uint64_t n = 1000ull * m * (m == 1 ? 8 : 1);
     expect_same_bits("stratified", n, [&](const auto& f) { return stratified(f, box, design, o); });
   }
-  expect_same_bits("latin hypercube", 8 * 10007, [&](const auto& f) { return latin_hypercube(f, box, 10007, 8, o); });
+  expect_same_bits("latin hypercube", 8 * 10007,
+                   [&](const auto& f) { return latin_hypercube(f, box, 10007, 8, o); });
   expect_same_bits("halton", 8 * 10007, [&](const auto& f) {
     return quasi_monte_carlo(f, box, QmcSequence::halton, 10007, 8, o);
   });
@@ -95,9 +97,11 @@ TEST(BatchedIntegrand, VectorisedIntegrandIsUnbiasedAndDeterministic) {
   EXPECT_LT(std::abs(z_score(a, exact)), kFiveSigma);
   EXPECT_EQ(a.value, b.value);
   EXPECT_EQ(a.standard_error, b.standard_error);
-  const Estimate s = stratified(VectorisedProductExponential{}, box, StratifiedDesign{20, 4, 0}, one);
+  const Estimate s =
+      stratified(VectorisedProductExponential{}, box, StratifiedDesign{20, 4, 0}, one);
   EXPECT_LT(std::abs(z_score(s, exact)), kFiveSigma);
-  const Estimate q = quasi_monte_carlo(VectorisedProductExponential{}, box, QmcSequence::sobol, 8192, 16, one);
+  const Estimate q =
+      quasi_monte_carlo(VectorisedProductExponential{}, box, QmcSequence::sobol, 8192, 16, one);
   EXPECT_LT(std::abs(z_score(q, exact)), kFiveSigma);
 }
 

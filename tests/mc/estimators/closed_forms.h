@@ -60,7 +60,9 @@ inline double threshold(const Estimate& e) {
   const double tail = normal_survival(5.0);  // 2.87e-7 per side
   return e.replicates > 1 ? student_t_quantile(1.0 - tail, double(e.replicates - 1)) : 5.0;
 }
-inline bool agrees(const Estimate& e, double exact) { return std::abs(z_score(e, exact)) < threshold(e); }
+inline bool agrees(const Estimate& e, double exact) {
+  return std::abs(z_score(e, exact)) < threshold(e);
+}
 
 // Test that a measured variance s² of n i.i.d. values equals σ²: under H₀, s² is asymptotically
 // normal with variance (μ₄ − σ⁴)/n (μ₄ the fourth central moment, here in closed form).

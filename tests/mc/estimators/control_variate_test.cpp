@@ -24,7 +24,8 @@ TEST(ControlVariate, UnbiasedAndBetterThanCrude) {
     RunOptions opt;
     opt.seed = 3 + d;
     const auto fixed = control_variate(ProductExponential{}, control, j, box, 100000, opt);
-    const auto fitted = control_variate_regression(ProductExponential{}, control, j, box, 100000, opt);
+    const auto fitted =
+        control_variate_regression(ProductExponential{}, control, j, box, 100000, opt);
     const auto plain = crude(ProductExponential{}, box, 100000, opt);
     EXPECT_LT(std::abs(z_score(fixed.estimate, exact)), kFiveSigma) << d;
     EXPECT_LT(std::abs(z_score(fitted.estimate, exact)), kFiveSigma) << d;
@@ -41,9 +42,9 @@ TEST(ControlVariate, UnbiasedAndBetterThanCrude) {
 // Var(x² − x) = 1/5 − 2/4 + 1/3 − (1/3 − 1/2)² = 1/30 − 1/36 = 1/180.
 TEST(ControlVariate, RegressionCoefficientAndVariance) {
   const std::uint64_t n = 400000;
-  const auto r = control_variate_regression([](std::span<const double> x) { return x[0] * x[0]; },
-                                            [](std::span<const double> x) { return x[0]; }, 0.5,
-                                            Box(1), n);
+  const auto r =
+      control_variate_regression([](std::span<const double> x) { return x[0] * x[0]; },
+                                 [](std::span<const double> x) { return x[0]; }, 0.5, Box(1), n);
   // ĉ has standard error ≈ σ_res/(σ_x √n) = √(1/180)/√(1/12)/√n ≈ 4e-4; 5σ bound.
   EXPECT_NEAR(r.coefficient, 1.0, 5 * std::sqrt((1.0 / 180) / (1.0 / 12) / n));
   EXPECT_LT(std::abs(z_score(r.estimate, 1.0 / 3.0)), kFiveSigma);

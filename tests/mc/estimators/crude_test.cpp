@@ -35,14 +35,16 @@ TEST(Crude, VarianceMatchesClosedForm) {
   const double m1 = 1.0 / 3, m2 = 1.0 / 5, m3 = 1.0 / 7, m4 = 1.0 / 9;
   const double sigma2 = central_variance(m1, m2);  // 4/45
   const double s2 = e.standard_error * e.standard_error * static_cast<double>(n);
-  EXPECT_LT(std::abs(variance_z_score(s2, sigma2, central_fourth(m1, m2, m3, m4), double(n))), kFiveSigma);
+  EXPECT_LT(std::abs(variance_z_score(s2, sigma2, central_fourth(m1, m2, m3, m4), double(n))),
+            kFiveSigma);
 }
 
 TEST(Crude, PrimaryEstimateIsVolumeTimesF) {
   const Box box({0.0, 0.0}, {2.0, 3.0});
   RandomStream rng(1, 2), same(1, 2);
   std::vector<double> x(2), y(2);
-  const double p = primary_estimate([](std::span<const double> v) { return v[0] + v[1]; }, box, rng, x);
+  const double p =
+      primary_estimate([](std::span<const double> v) { return v[0] + v[1]; }, box, rng, x);
   uniform_point(box, same, y);
   EXPECT_DOUBLE_EQ(p, 6.0 * (y[0] + y[1]));
 }
@@ -86,7 +88,8 @@ TEST(Crude, SameBitsAsOnePointAtATime) {
   RandomStream rng(o.seed, 0);
   std::vector<double> x(3);
   ShiftedSum sum;
-  for (std::uint64_t i = 0; i < n; ++i) sum.add(primary_estimate(ProductExponential{}, box, rng, x));
+  for (std::uint64_t i = 0; i < n; ++i)
+    sum.add(primary_estimate(ProductExponential{}, box, rng, x));
   const Estimate reference = sum.to_accumulator().estimate(n, 0.0);
   EXPECT_EQ(blocked.value, reference.value);
   EXPECT_EQ(blocked.standard_error, reference.standard_error);

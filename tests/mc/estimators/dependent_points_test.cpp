@@ -21,7 +21,8 @@ void expect_unbiased_everywhere(Run run, const char* name) {
   for (std::size_t d : {1u, 2u, 5u}) {
     const Box unit(d), wide(std::vector<double>(d, -1.0), std::vector<double>(d, 2.0));
     const auto a = run(SumOfSquares{}, wide, d);
-    EXPECT_TRUE(agrees(a, SumOfSquares::integral(d, -1, 2))) << name << " d=" << d << " z=" << z_score(a, SumOfSquares::integral(d, -1, 2));
+    EXPECT_TRUE(agrees(a, SumOfSquares::integral(d, -1, 2)))
+        << name << " d=" << d << " z=" << z_score(a, SumOfSquares::integral(d, -1, 2));
     const auto b = run(ProductExponential{}, wide, d);
     EXPECT_TRUE(agrees(b, ProductExponential::integral(d, -1, 2))) << name << " d=" << d;
     const auto c = run(ProductSine{}, unit, d);
@@ -31,34 +32,41 @@ void expect_unbiased_everywhere(Run run, const char* name) {
 }
 
 TEST(Stratified, UnbiasedWithWithinStratumVariance) {
-  expect_unbiased_everywhere([](auto f, const Box& box, std::size_t d) {
-    const std::uint32_t k = d == 1 ? 5000 : d == 2 ? 70 : 6;
-    return stratified(f, box, StratifiedDesign{k, 2, 0});
-  }, "stratified m=2");
+  expect_unbiased_everywhere(
+      [](auto f, const Box& box, std::size_t d) {
+        const std::uint32_t k = d == 1 ? 5000 : d == 2 ? 70 : 6;
+        return stratified(f, box, StratifiedDesign{k, 2, 0});
+      },
+      "stratified m=2");
 }
 
 TEST(Stratified, UnbiasedWithReplicates) {
-  expect_unbiased_everywhere([](auto f, const Box& box, std::size_t d) {
-    const std::uint32_t k = d == 1 ? 1000 : d == 2 ? 32 : 4;
-    RunOptions o;
-    o.seed = 4;
-    return stratified(f, box, StratifiedDesign{k, 1, 32}, o);
-  }, "stratified replicates");
+  expect_unbiased_everywhere(
+      [](auto f, const Box& box, std::size_t d) {
+        const std::uint32_t k = d == 1 ? 1000 : d == 2 ? 32 : 4;
+        RunOptions o;
+        o.seed = 4;
+        return stratified(f, box, StratifiedDesign{k, 1, 32}, o);
+      },
+      "stratified replicates");
 }
 
 TEST(LatinHypercube, Unbiased) {
-  expect_unbiased_everywhere([](auto f, const Box& box, std::size_t) {
-    return latin_hypercube(f, box, 2000, 32);
-  }, "lhs");
+  expect_unbiased_everywhere(
+      [](auto f, const Box& box, std::size_t) { return latin_hypercube(f, box, 2000, 32); }, "lhs");
 }
 
 TEST(QuasiMonteCarlo, HaltonAndSobolUnbiased) {
-  expect_unbiased_everywhere([](auto f, const Box& box, std::size_t) {
-    return quasi_monte_carlo(f, box, QmcSequence::halton, 2048, 32);
-  }, "halton");
-  expect_unbiased_everywhere([](auto f, const Box& box, std::size_t) {
-    return quasi_monte_carlo(f, box, QmcSequence::sobol, 2048, 32);
-  }, "sobol");
+  expect_unbiased_everywhere(
+      [](auto f, const Box& box, std::size_t) {
+        return quasi_monte_carlo(f, box, QmcSequence::halton, 2048, 32);
+      },
+      "halton");
+  expect_unbiased_everywhere(
+      [](auto f, const Box& box, std::size_t) {
+        return quasi_monte_carlo(f, box, QmcSequence::sobol, 2048, 32);
+      },
+      "sobol");
 }
 
 // Stratified sampling removes the between-strata variance: for smooth f in 2-D with 32² strata
@@ -84,7 +92,8 @@ TEST(Stratified, VarianceMatchesClosedForm) {
   double sum = 0.0;
   for (int j = 0; j < strata; ++j) {
     const double a = double(j) / strata, b = double(j + 1) / strata, w = b - a;
-    const double mean = (b * b * b - a * a * a) / 3 / w, sq = (std::pow(b, 5) - std::pow(a, 5)) / 5 / w;
+    const double mean = (b * b * b - a * a * a) / 3 / w,
+                 sq = (std::pow(b, 5) - std::pow(a, 5)) / 5 / w;
     sum += sq - mean * mean;
   }
   const double sigma2 = sum / (double(strata) * strata * m);
@@ -94,7 +103,8 @@ TEST(Stratified, VarianceMatchesClosedForm) {
     o.seed = 100 + r;
     o.threads = 1;
     estimates.add(stratified([](std::span<const double> x) { return x[0] * x[0]; }, Box(1),
-                             StratifiedDesign{strata, m, 0}, o).value);
+                             StratifiedDesign{strata, m, 0}, o)
+                      .value);
   }
   const double cdf = variance_chi_square_cdf(estimates, sigma2);
   EXPECT_GT(cdf, kTail);
@@ -121,10 +131,13 @@ TEST(DependentPoints, BitIdenticalAcrossThreadCounts) {
 }
 
 TEST(DependentPoints, BadDesignsThrow) {
-  EXPECT_THROW(stratified(SumOfSquares{}, Box(1), StratifiedDesign{10, 1, 0}), std::invalid_argument);
-  EXPECT_THROW(stratified(SumOfSquares{}, Box(1), StratifiedDesign{10, 0, 0}), std::invalid_argument);
+  EXPECT_THROW(stratified(SumOfSquares{}, Box(1), StratifiedDesign{10, 1, 0}),
+               std::invalid_argument);
+  EXPECT_THROW(stratified(SumOfSquares{}, Box(1), StratifiedDesign{10, 0, 0}),
+               std::invalid_argument);
   EXPECT_THROW(latin_hypercube(SumOfSquares{}, Box(1), 10, 1), std::invalid_argument);
-  EXPECT_THROW(quasi_monte_carlo(SumOfSquares{}, Box(1), QmcSequence::sobol, 0, 8), std::invalid_argument);
+  EXPECT_THROW(quasi_monte_carlo(SumOfSquares{}, Box(1), QmcSequence::sobol, 0, 8),
+               std::invalid_argument);
 }
 
 }  // namespace

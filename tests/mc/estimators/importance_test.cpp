@@ -24,10 +24,12 @@ TEST(Importance, UnbiasedWithAnalyticInverseCdf) {
   opt.seed = 5;
   const auto a = importance([](std::span<const double> x) { return x[0] * x[0]; }, t, 100000, opt);
   EXPECT_LT(std::abs(z_score(a, 1.0 / 3.0)), kFiveSigma);
-  const auto b = importance([](std::span<const double> x) { return std::exp(x[0]); }, t, 100000, opt);
+  const auto b =
+      importance([](std::span<const double> x) { return std::exp(x[0]); }, t, 100000, opt);
   EXPECT_LT(std::abs(z_score(b, std::exp(1.0) - 1.0)), kFiveSigma);
-  const auto c = importance([](std::span<const double> x) { return x[0] * std::sin(std::numbers::pi * x[0]); },
-                            t, 100000, opt);
+  const auto c =
+      importance([](std::span<const double> x) { return x[0] * std::sin(std::numbers::pi * x[0]); },
+                 t, 100000, opt);
   EXPECT_LT(std::abs(z_score(c, 1.0 / std::numbers::pi)), kFiveSigma);
 }
 
@@ -41,12 +43,15 @@ TEST(Importance, UniformTechniqueIsCrudeInFiveDimensions) {
 // E Y^k = 2/((k+2)2^k). z-test on s² at 5σ (false alarm 5.7e-7).
 TEST(Importance, VarianceMatchesClosedForm) {
   const std::uint64_t n = 400000;
-  const auto e = importance([](std::span<const double> x) { return x[0] * x[0]; }, linear_density(), n);
+  const auto e =
+      importance([](std::span<const double> x) { return x[0] * x[0]; }, linear_density(), n);
   auto m = [](int k) { return 2.0 / ((k + 2) * std::pow(2.0, k)); };
   const double sigma2 = central_variance(m(1), m(2));  // 1/8 − 1/9 = 1/72
   EXPECT_NEAR(sigma2, 1.0 / 72.0, 1e-15);
   const double s2 = e.standard_error * e.standard_error * static_cast<double>(n);
-  EXPECT_LT(std::abs(variance_z_score(s2, sigma2, central_fourth(m(1), m(2), m(3), m(4)), double(n))), kFiveSigma);
+  EXPECT_LT(
+      std::abs(variance_z_score(s2, sigma2, central_fourth(m(1), m(2), m(3), m(4)), double(n))),
+      kFiveSigma);
 }
 
 // A density that vanishes where f does not: an error naming the point, not a biased number.

@@ -26,7 +26,8 @@ std::vector<Tech> techniques() {
   return {
       Tech(Fn([](double x) { return (x >= 0 && x <= 1) ? 0.5 + x : 0.0; }),  // (1 + 2x)/2
            Fn([](double u) { return 0.5 * (std::sqrt(1.0 + 8.0 * u) - 1.0); })),
-      Tech(Fn([](double x) { return (x >= 0 && x <= 1) ? 1.0 : 0.0; }), Fn([](double u) { return u; })),
+      Tech(Fn([](double x) { return (x >= 0 && x <= 1) ? 1.0 : 0.0; }),
+           Fn([](double u) { return u; })),
       Tech(Fn([c](double x) { return (x >= 0 && x <= 1) ? std::exp(-x) / c : 0.0; }),
            Fn([c](double u) { return -std::log(1.0 - u * c); })),
   };
@@ -75,7 +76,8 @@ TheoreticalVariance theory(const mis::Heuristic& h, const std::vector<Tech>& t) 
 }
 
 std::vector<mis::Heuristic> all_heuristics() {
-  return {mis::average(), mis::maximum(), mis::balance(), mis::power(2.0), mis::power(3.5), mis::cutoff(0.6)};
+  return {mis::average(),  mis::maximum(),  mis::balance(),
+          mis::power(2.0), mis::power(3.5), mis::cutoff(0.6)};
 }
 
 TEST(MultiSampleMis, UnbiasedAndVarianceMatchesQuadratureForEveryHeuristic) {
@@ -89,8 +91,8 @@ TEST(MultiSampleMis, UnbiasedAndVarianceMatchesQuadratureForEveryHeuristic) {
     EXPECT_LT(std::abs(z_score(e, kI)), kFiveSigma) << mis::name(h.kind);
     const TheoreticalVariance v = theory(h, t);
     const double z = (e.variance_of_mean() - v.of_estimate) / std::sqrt(v.of_variance);
-    EXPECT_LT(std::abs(z), kFiveSigma) << mis::name(h.kind) << " measured " << e.variance_of_mean()
-                                       << " theory " << v.of_estimate;
+    EXPECT_LT(std::abs(z), kFiveSigma)
+        << mis::name(h.kind) << " measured " << e.variance_of_mean() << " theory " << v.of_estimate;
     EXPECT_EQ(e.samples, 180000u);
   }
 }
@@ -135,16 +137,20 @@ TEST(OneSampleMis, BalanceSamplesTheMixtureDensity) {
   const double sigma2 = central_variance(m[1], m[2]);
   const Estimate e = mis_one_sample(f, std::span<const Tech>(t), c, mis::balance(), n);
   const double s2 = e.variance_of_mean() * double(n);
-  EXPECT_LT(std::abs(variance_z_score(s2, sigma2, central_fourth(m[1], m[2], m[3], m[4]), double(n))), kFiveSigma);
+  EXPECT_LT(
+      std::abs(variance_z_score(s2, sigma2, central_fourth(m[1], m[2], m[3], m[4]), double(n))),
+      kFiveSigma);
 }
 
 TEST(MultiSampleMis, BadArguments) {
   const auto t = techniques();
   const auto f = [](std::span<const double> x) { return f1(x[0]); };
   const std::array<std::uint64_t, 2> two = {10, 10};
-  EXPECT_THROW(mis_multi_sample(f, std::span<const Tech>(t), two, mis::balance()), std::invalid_argument);
+  EXPECT_THROW(mis_multi_sample(f, std::span<const Tech>(t), two, mis::balance()),
+               std::invalid_argument);
   const std::array<double, 3> bad = {0.5, 0.5, 0.5};
-  EXPECT_THROW(mis_one_sample(f, std::span<const Tech>(t), bad, mis::balance(), 100), std::invalid_argument);
+  EXPECT_THROW(mis_one_sample(f, std::span<const Tech>(t), bad, mis::balance(), 100),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -27,12 +27,15 @@ TEST(RussianRoulette, UnbiasedInOneTwoFiveDimensions) {
 TEST(RussianRoulette, VarianceAndCostMatchTheory) {
   const double p = 0.3;
   const std::uint64_t n = 400000;
-  const auto e = russian_roulette([](std::span<const double> x) { return x[0] * x[0]; }, Box(1), p, n);
+  const auto e =
+      russian_roulette([](std::span<const double> x) { return x[0] * x[0]; }, Box(1), p, n);
   auto m = [&](int k) { return std::pow(p, 1 - k) / (2 * k + 1); };
   const double sigma2 = central_variance(m(1), m(2));
   EXPECT_NEAR(sigma2, 1.0 / (5 * p) - 1.0 / 9, 1e-12);
   const double s2 = e.variance_of_mean() * double(n);
-  EXPECT_LT(std::abs(variance_z_score(s2, sigma2, central_fourth(m(1), m(2), m(3), m(4)), double(n))), kFiveSigma);
+  EXPECT_LT(
+      std::abs(variance_z_score(s2, sigma2, central_fourth(m(1), m(2), m(3), m(4)), double(n))),
+      kFiveSigma);
   EXPECT_LT(std::abs(double(e.evaluations) - p * n), 5 * std::sqrt(n * p * (1 - p)));
 }
 

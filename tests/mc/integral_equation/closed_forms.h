@@ -52,8 +52,9 @@ struct Separable1D {
   static double g(double x) { return std::cos(M_PI * x / 2.0); }
   RankOne rank_one() const {
     const double k = M_PI / 2.0;
-    const double a = 2.0 - 3.0 / std::exp(1.0);                                  // ∫(1+y)e^{−y}
-    const double b = (std::exp(-1.0) * (k * std::sin(k) - std::cos(k)) + 1.0) / (1.0 + k * k);  // ∫e^{−y}cos ky
+    const double a = 2.0 - 3.0 / std::exp(1.0);  // ∫(1+y)e^{−y}
+    const double b =
+        (std::exp(-1.0) * (k * std::sin(k) - std::cos(k)) + 1.0) / (1.0 + k * k);  // ∫e^{−y}cos ky
     return {lambda, a, b};
   }
   double f(double x) const { return g(x) + rank_one().c() * u(x); }

@@ -42,8 +42,9 @@ TEST(NeumannSeries, EstimatesTheTruncatedSeriesAndShowsItsBias) {
 
 // Zero variance: K ≡ λ, g ≡ 1 with uniform transitions gives W_k = λ^k exactly.
 TEST(NeumannSeries, ConstantKernelIsExact) {
-  const FredholmProblem problem{[](std::span<const double>, std::span<const double>) { return 0.5; },
-                                [](std::span<const double>) { return 1.0; }, 2};
+  const FredholmProblem problem{
+      [](std::span<const double>, std::span<const double>) { return 0.5; },
+      [](std::span<const double>) { return 1.0; }, 2};
   const double p[] = {0.5, 0.5};
   const auto e = neumann_series(problem, p, 4, 100).estimate;
   EXPECT_DOUBLE_EQ(e.value, 1.0 + 0.5 + 0.25 + 0.125 + 0.0625);

@@ -34,7 +34,8 @@ TEST(NextEvent, SeparableAndExponentialKernels) {
     for (double x : {0.0, 0.5, 1.0}) {
       const double p[] = {x};
       EXPECT_TRUE(within(next_event(problem, h, p, kWalks, {}, {}, k++).estimate, c.f(x), z));
-      EXPECT_TRUE(within(next_event(problem, UniformSource{}, p, kWalks, {}, {}, k++).estimate, c.f(x), z));
+      EXPECT_TRUE(
+          within(next_event(problem, UniformSource{}, p, kWalks, {}, {}, k++).estimate, c.f(x), z));
       const NextEventOptions mis{{Roulette::fixed(0.6)}, true};
       EXPECT_TRUE(within(next_event(problem, h, p, kWalks, mis, {}, k++).estimate, c.f(x), z));
     }
@@ -46,8 +47,11 @@ TEST(NextEvent, SeparableAndExponentialKernels) {
     const TabulatedSource h(problem.source, 1);
     for (double x : {0.1, 0.7}) {
       const double p[] = {x};
-      EXPECT_TRUE(within(next_event(sub, h, p, kWalks, {{Roulette::subcritical()}}, {}, k++).estimate, c.f(x), z));
-      EXPECT_TRUE(within(next_event(sub, h, p, kWalks, {{Roulette::subcritical()}, true}, {}, k++).estimate, c.f(x), z));
+      EXPECT_TRUE(within(
+          next_event(sub, h, p, kWalks, {{Roulette::subcritical()}}, {}, k++).estimate, c.f(x), z));
+      EXPECT_TRUE(
+          within(next_event(sub, h, p, kWalks, {{Roulette::subcritical()}, true}, {}, k++).estimate,
+                 c.f(x), z));
     }
   }
 }
@@ -69,16 +73,15 @@ TEST(NextEvent, ProductKernel2D) {
 // The two means must also agree with the Nyström reference and each other (z-tests).
 TEST(NextEvent, LowerVarianceThanRouletteOnANarrowPeak) {
   const double sigma = 0.01;
-  const FredholmProblem problem{
-      [](std::span<const double> x, std::span<const double> y) {
-        const double d = x[0] - y[0];
-        return 0.5 * std::exp(-d * d);
-      },
-      [sigma](std::span<const double> x) {
-        const double d = x[0] - 0.5;
-        return std::exp(-d * d / (2 * sigma * sigma));
-      },
-      1};
+  const FredholmProblem problem{[](std::span<const double> x, std::span<const double> y) {
+                                  const double d = x[0] - y[0];
+                                  return 0.5 * std::exp(-d * d);
+                                },
+                                [sigma](std::span<const double> x) {
+                                  const double d = x[0] - 0.5;
+                                  return std::exp(-d * d / (2 * sigma * sigma));
+                                },
+                                1};
   const TabulatedSource h(problem.source, 1, 1024);
   const Point x0{0.2, 0.0, 0.0};
   const WalkOptions walk{Roulette::from_weight()};
@@ -103,7 +106,8 @@ TEST(NextEvent, LowerVarianceThanRouletteOnANarrowPeak) {
   const double nn = static_cast<double>(n);
   const double z = (std::log(roulette.a.variance()) - std::log(nee.a.variance())) /
                    std::sqrt((roulette.kurtosis() - 1) / nn + (nee.kurtosis() - 1) / nn);
-  EXPECT_GT(z, 4.75) << "variances: roulette " << roulette.a.variance() << ", NEE " << nee.a.variance();
+  EXPECT_GT(z, 4.75) << "variances: roulette " << roulette.a.variance() << ", NEE "
+                     << nee.a.variance();
   // Both unbiased: agree with Nyström (256 nodes resolve the peak: error < 1e-6 ≪ σ̂).
   const double reference = nystrom(problem, 256)(coords(x0, 1));
   const double zz = z_threshold(2);

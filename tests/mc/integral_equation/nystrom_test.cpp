@@ -84,8 +84,9 @@ TEST(Nystrom, TwoDimensionalProductKernel) {
 }
 
 TEST(Nystrom, ThreeDimensionsConstantKernel) {
-  const FredholmProblem problem{[](std::span<const double>, std::span<const double>) { return 0.5; },
-                                [](std::span<const double> x) { return x[0] * x[1] * x[2]; }, 3};
+  const FredholmProblem problem{
+      [](std::span<const double>, std::span<const double>) { return 0.5; },
+      [](std::span<const double> x) { return x[0] * x[1] * x[2]; }, 3};
   // f = g + c with c = λ(⟨1,g⟩ + c) → c = λ/8 / (1 − λ) = 1/8.
   const auto s = nystrom(problem, 3);
   const double p[] = {0.2, 0.5, 0.9};
@@ -94,8 +95,9 @@ TEST(Nystrom, ThreeDimensionsConstantKernel) {
 
 // K ≡ 1: T has the eigenvalue 1 (eigenfunction 1); I − KW is singular.
 TEST(Nystrom, SingularSystemThrows) {
-  const FredholmProblem problem{[](std::span<const double>, std::span<const double>) { return 1.0; },
-                                [](std::span<const double>) { return 1.0; }, 1};
+  const FredholmProblem problem{
+      [](std::span<const double>, std::span<const double>) { return 1.0; },
+      [](std::span<const double>) { return 1.0; }, 1};
   EXPECT_THROW(nystrom(problem, 8), std::runtime_error);
 }
 

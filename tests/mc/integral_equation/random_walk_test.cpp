@@ -10,8 +10,8 @@
 #include "mc/integral_equation/functional.h"
 #include "mc/integral_equation/next_event.h"
 #include "mc/integral_equation/nystrom.h"
-#include "mc/integral_equation/source_sampler.h"
 #include "mc/integral_equation/problem.h"
+#include "mc/integral_equation/source_sampler.h"
 #include "mc/integral_equation/subcritical.h"
 
 namespace ruleta::mc::integral_equation {
@@ -42,10 +42,14 @@ TEST(RandomWalk, ConstantKernelEveryRoulette) {
   std::uint64_t k = 0;
   for (double x : {0.0, 0.37, 1.0}) {
     const double p[] = {x};
-    EXPECT_TRUE(within(random_walk(problem, p, kWalks, {Roulette::from_weight()}, {}, k++).estimate, exact, z));
-    EXPECT_TRUE(within(random_walk(problem, p, kWalks, {Roulette::fixed(0.7)}, {}, k++).estimate, exact, z));
-    EXPECT_TRUE(within(random_walk(problem, p, kWalks, {Roulette::fixed(0.4)}, {}, k++).estimate, exact, z));
-    EXPECT_TRUE(within(random_walk(sub, p, kWalks, {Roulette::subcritical()}, {}, k++).estimate, exact, z));
+    EXPECT_TRUE(within(random_walk(problem, p, kWalks, {Roulette::from_weight()}, {}, k++).estimate,
+                       exact, z));
+    EXPECT_TRUE(within(random_walk(problem, p, kWalks, {Roulette::fixed(0.7)}, {}, k++).estimate,
+                       exact, z));
+    EXPECT_TRUE(within(random_walk(problem, p, kWalks, {Roulette::fixed(0.4)}, {}, k++).estimate,
+                       exact, z));
+    EXPECT_TRUE(
+        within(random_walk(sub, p, kWalks, {Roulette::subcritical()}, {}, k++).estimate, exact, z));
   }
 }
 
@@ -59,10 +63,15 @@ TEST(RandomWalk, SeparableKernel1D) {
   std::uint64_t k = 0;
   for (double x : {0.05, 0.5, 0.95}) {
     const double p[] = {x};
-    EXPECT_TRUE(within(random_walk(problem, p, kWalks, {Roulette::from_weight()}, {}, k++).estimate, c.f(x), z));
-    EXPECT_TRUE(within(random_walk(problem, p, kWalks, {Roulette::fixed(0.6)}, {}, k++).estimate, c.f(x), z));
-    EXPECT_TRUE(within(random_walk(tabulated, p, kWalks, {Roulette::subcritical()}, {}, k++).estimate, c.f(x), z));
-    EXPECT_TRUE(within(random_walk(exact_integral, p, kWalks, {Roulette::subcritical()}, {}, k++).estimate, c.f(x), z));
+    EXPECT_TRUE(within(random_walk(problem, p, kWalks, {Roulette::from_weight()}, {}, k++).estimate,
+                       c.f(x), z));
+    EXPECT_TRUE(within(random_walk(problem, p, kWalks, {Roulette::fixed(0.6)}, {}, k++).estimate,
+                       c.f(x), z));
+    EXPECT_TRUE(within(
+        random_walk(tabulated, p, kWalks, {Roulette::subcritical()}, {}, k++).estimate, c.f(x), z));
+    EXPECT_TRUE(
+        within(random_walk(exact_integral, p, kWalks, {Roulette::subcritical()}, {}, k++).estimate,
+               c.f(x), z));
   }
 }
 
@@ -74,8 +83,10 @@ TEST(RandomWalk, SeparableProductKernel2D) {
   std::uint64_t k = 0;
   for (auto [x1, x2] : {std::pair{0.1, 0.9}, std::pair{0.5, 0.5}, std::pair{1.0, 0.0}}) {
     const double p[] = {x1, x2};
-    EXPECT_TRUE(within(random_walk(problem, p, kWalks, {Roulette::from_weight()}, {}, k++).estimate, c.f(x1, x2), z));
-    EXPECT_TRUE(within(random_walk(sub, p, kWalks, {Roulette::subcritical()}, {}, k++).estimate, c.f(x1, x2), z));
+    EXPECT_TRUE(within(random_walk(problem, p, kWalks, {Roulette::from_weight()}, {}, k++).estimate,
+                       c.f(x1, x2), z));
+    EXPECT_TRUE(within(random_walk(sub, p, kWalks, {Roulette::subcritical()}, {}, k++).estimate,
+                       c.f(x1, x2), z));
   }
 }
 
@@ -87,8 +98,10 @@ TEST(RandomWalk, ExponentialKernel) {
   std::uint64_t k = 0;
   for (double x : {0.0, 0.25, 0.5}) {
     const double p[] = {x};
-    EXPECT_TRUE(within(random_walk(problem, p, kWalks, {Roulette::fixed(0.5)}, {}, k++).estimate, c.f(x), z));
-    EXPECT_TRUE(within(random_walk(sub, p, kWalks, {Roulette::subcritical()}, {}, k++).estimate, c.f(x), z));
+    EXPECT_TRUE(within(random_walk(problem, p, kWalks, {Roulette::fixed(0.5)}, {}, k++).estimate,
+                       c.f(x), z));
+    EXPECT_TRUE(within(random_walk(sub, p, kWalks, {Roulette::subcritical()}, {}, k++).estimate,
+                       c.f(x), z));
   }
 }
 
@@ -99,9 +112,11 @@ TEST(RandomWalk, ThreeDimensions) {
   const double p[] = {0.2, 0.5, 0.9};
   const double exact = 0.2 * 0.5 * 0.9 + 0.125;
   const double z = z_threshold(2);
-  EXPECT_TRUE(within(random_walk(problem, p, kWalks, {Roulette::from_weight()}).estimate, exact, z));
+  EXPECT_TRUE(
+      within(random_walk(problem, p, kWalks, {Roulette::from_weight()}).estimate, exact, z));
   const auto sub = with_subcritical_transition(problem);
-  EXPECT_TRUE(within(random_walk(sub, p, kWalks, {Roulette::subcritical()}, {}, 1).estimate, exact, z));
+  EXPECT_TRUE(
+      within(random_walk(sub, p, kWalks, {Roulette::subcritical()}, {}, 1).estimate, exact, z));
 }
 
 // ⟨w, f⟩ from walks started uniformly (functional.h), w = 1 and w = x.
@@ -147,8 +162,8 @@ TEST(RandomWalk, RouletteVarianceMatchesTheoryOnConstantKernel) {
     EXPECT_TRUE(within(e, mean, z)) << "P = " << P;
     const double s2 = e.standard_error * e.standard_error * static_cast<double>(e.samples);
     const double sd_s2 = std::sqrt((m4 - m2 * m2) / static_cast<double>(e.samples));
-    EXPECT_LE(std::abs(s2 - m2) / sd_s2, z)
-        << "P = " << P << ": sample variance " << s2 << " vs theory " << m2 << " (sd " << sd_s2 << ")";
+    EXPECT_LE(std::abs(s2 - m2) / sd_s2, z) << "P = " << P << ": sample variance " << s2
+                                            << " vs theory " << m2 << " (sd " << sd_s2 << ")";
   };
   check(0.7, random_walk(problem, p0, n, {Roulette::fixed(0.7)}, {}, 1));
   check(0.9, random_walk(problem, p0, n, {Roulette::fixed(0.9)}, {}, 2));
@@ -168,12 +183,16 @@ TEST(RandomWalk, AgreesWithNystromWithoutClosedForm) {
     ASSERT_NEAR(ref, nystrom(problem, nodes - 4)(x0), 1e-9) << "reference not converged";
     const auto sub = with_subcritical_transition(problem);
     const TabulatedSource h(problem.source, problem.dim);
-    EXPECT_TRUE(within(random_walk(problem, x0, kWalks, {Roulette::from_weight()}, {}, k++).estimate, ref, z));
-    EXPECT_TRUE(within(random_walk(sub, x0, kWalks, {Roulette::subcritical()}, {}, k++).estimate, ref, z));
+    EXPECT_TRUE(within(
+        random_walk(problem, x0, kWalks, {Roulette::from_weight()}, {}, k++).estimate, ref, z));
+    EXPECT_TRUE(
+        within(random_walk(sub, x0, kWalks, {Roulette::subcritical()}, {}, k++).estimate, ref, z));
     EXPECT_TRUE(within(next_event(problem, h, x0, kWalks, {}, {}, k++).estimate, ref, z));
   };
   // 1-D: K = 0.5 e^{xy}, g = cos 3x (P(x) = 0.5 (e^x − 1)/x ≤ 0.86).
-  const FredholmProblem p1{[](std::span<const double> x, std::span<const double> y) { return 0.5 * std::exp(x[0] * y[0]); },
+  const FredholmProblem p1{[](std::span<const double> x, std::span<const double> y) {
+                             return 0.5 * std::exp(x[0] * y[0]);
+                           },
                            [](std::span<const double> x) { return std::cos(3 * x[0]); }, 1};
   for (double x : {0.1, 0.8}) {
     const double p[] = {x};

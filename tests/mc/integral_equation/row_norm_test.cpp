@@ -23,14 +23,18 @@ TEST(RowNorm, MidpointSupOfTheRowIntegrals) {
   EXPECT_TRUE(neumann_series_converges(n1));
 
   // 2-D, K = 3·x1·y2 on 16² cells: row = 3·x1/2, sup 1.5·(1 − 1/32) ≥ 1 at x1 = 31/32.
-  const auto k2 = [](std::span<const double> x, std::span<const double> y) { return 3.0 * x[0] * y[1]; };
+  const auto k2 = [](std::span<const double> x, std::span<const double> y) {
+    return 3.0 * x[0] * y[1];
+  };
   const RowNorm n2 = row_norm(k2, 2);
   EXPECT_NEAR(n2.value, 1.5 * (1.0 - 1.0 / 32.0), 1e-14);
   EXPECT_DOUBLE_EQ(n2.at[0], 31.0 / 32.0);
   EXPECT_FALSE(neumann_series_converges(n2));
 
   // 3-D with an explicit grid: K = y1 + y2 + y3 has row integral 3/2 everywhere.
-  const auto k3 = [](std::span<const double>, std::span<const double> y) { return y[0] + y[1] + y[2]; };
+  const auto k3 = [](std::span<const double>, std::span<const double> y) {
+    return y[0] + y[1] + y[2];
+  };
   EXPECT_NEAR(row_norm(k3, 3, 4).value, 1.5, 1e-15);
 }
 

@@ -45,10 +45,16 @@ double chi_square_1d(const Sample& sample, const Pdf& pdf, int n, int bins) {
 }
 
 TEST(TabulatedSource, SamplesItsPdf) {
-  const auto g = [](std::span<const double> x) { return std::exp(-20 * (x[0] - 0.3) * (x[0] - 0.3)) + 0.05; };
+  const auto g = [](std::span<const double> x) {
+    return std::exp(-20 * (x[0] - 0.3) * (x[0] - 0.3)) + 0.05;
+  };
   const TabulatedSource h(g, 1, 32);
   const double chi2 = chi_square_1d(
-      [&](RandomStream& rng) { double y; h.sample(rng, {&y, 1}); return y; },
+      [&](RandomStream& rng) {
+        double y;
+        h.sample(rng, {&y, 1});
+        return y;
+      },
       [&](double y) { return h.pdf(std::span<const double>(&y, 1)); }, 200000, 64);
   EXPECT_LT(chi2, chi2_critical(63));  // false alarm 1e-6
 }
@@ -60,8 +66,14 @@ TEST(KernelProportionalTransition, SamplesItsPdfAndTabulatesTheSurvival) {
   const KernelProportionalTransition t(k, 1, {}, 16);
   const double x = 0.71;
   const double chi2 = chi_square_1d(
-      [&](RandomStream& rng) { double y; t.sample({&x, 1}, rng, {&y, 1}); return y; },
-      [&](double y) { return t.pdf(std::span<const double>(&x, 1), std::span<const double>(&y, 1)); },
+      [&](RandomStream& rng) {
+        double y;
+        t.sample({&x, 1}, rng, {&y, 1});
+        return y;
+      },
+      [&](double y) {
+        return t.pdf(std::span<const double>(&x, 1), std::span<const double>(&y, 1));
+      },
       200000, 64);
   EXPECT_LT(chi2, chi2_critical(63));  // false alarm 1e-6
   // Survival: the midpoint sum of the row, ≈ ∫ K(c, y) dy at the cell centre c = 23/32 to O(h²).
@@ -69,7 +81,9 @@ TEST(KernelProportionalTransition, SamplesItsPdfAndTabulatesTheSurvival) {
   const double exact = 0.8 / 5.0 * (2.0 - std::exp(-5 * c) - std::exp(-5 * (1 - c)));
   EXPECT_NEAR(t.survival({&x, 1}), exact, 0.02);
   // 2-D pdf integrates to 1 over the cell grid.
-  const auto k2 = [](std::span<const double> a, std::span<const double> b) { return 0.3 * (1 + a[0] * b[1]); };
+  const auto k2 = [](std::span<const double> a, std::span<const double> b) {
+    return 0.3 * (1 + a[0] * b[1]);
+  };
   const KernelProportionalTransition t2(k2, 2, {}, 8);
   const double x2[] = {0.4, 0.9};
   double total = 0.0;

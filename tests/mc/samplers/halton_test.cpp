@@ -14,8 +14,8 @@ namespace ruleta::mc {
 namespace {
 
 constexpr HaltonRandomization kAll[] = {HaltonRandomization::none,
-                                    HaltonRandomization::digit_permutation,
-                                    HaltonRandomization::random_shift};
+                                        HaltonRandomization::digit_permutation,
+                                        HaltonRandomization::random_shift};
 
 TEST(HaltonSampler, BasesAreTheFirstPrimes) {
   HaltonSampler h(HaltonSampler::max_dim(), 1, HaltonRandomization::none);
@@ -23,8 +23,8 @@ TEST(HaltonSampler, BasesAreTheFirstPrimes) {
   EXPECT_EQ(h.base(1), 3u);
   EXPECT_EQ(h.base(2), 5u);
   EXPECT_EQ(h.base(9), 29u);
-  EXPECT_EQ(h.base(99), 541u);   // the 100th prime
-  EXPECT_EQ(h.base(255), 1619u); // the 256th prime
+  EXPECT_EQ(h.base(99), 541u);    // the 100th prime
+  EXPECT_EQ(h.base(255), 1619u);  // the 256th prime
   EXPECT_EQ(h.base(1023), 8161u);
   for (std::size_t d = 1; d < h.dim(); ++d) {
     const std::uint32_t b = h.base(d);
@@ -37,8 +37,8 @@ TEST(HaltonSampler, BasesAreTheFirstPrimes) {
 TEST(HaltonSampler, KnownRadicalInverses) {
   HaltonSampler h(2, 0, HaltonRandomization::none);
   const double base2[] = {0, .5, .25, .75, .125, .625, .375, .875, .0625};
-  const double base3[] = {0, 1. / 3, 2. / 3, 1. / 9, 4. / 9, 7. / 9, 2. / 9, 5. / 9, 8. / 9,
-                          1. / 27};
+  const double base3[] = {0,      1. / 3, 2. / 3, 1. / 9, 4. / 9,
+                          7. / 9, 2. / 9, 5. / 9, 8. / 9, 1. / 27};
   for (std::uint64_t i = 0; i < 9; ++i) EXPECT_EQ(h.component(i, 0), base2[i]) << i;
   for (std::uint64_t i = 0; i < 10; ++i) EXPECT_EQ(h.component(i, 1), base3[i]) << i;
   // 10 = 101₃ → 1/3 + 1/27 = 10/27; 100 = 10201₃ → 1/3 + 2/27 + 1/243 = 100/243... reversed:
@@ -85,14 +85,15 @@ void expect_b_adic_stratification(const HaltonSampler& h, std::size_t d, int k) 
 }
 
 TEST(HaltonSampler, FirstPowersOfTheBaseStratify) {
-  for (HaltonRandomization r : {HaltonRandomization::none, HaltonRandomization::digit_permutation}) {
+  for (HaltonRandomization r :
+       {HaltonRandomization::none, HaltonRandomization::digit_permutation}) {
     for (std::uint64_t seed : {3ull, 4ull}) {
       HaltonSampler h(300, seed, r);
       for (int k = 1; k <= 14; ++k) expect_b_adic_stratification(h, 0, k);  // base 2
       for (int k = 1; k <= 8; ++k) expect_b_adic_stratification(h, 1, k);   // base 3
       for (int k = 1; k <= 5; ++k) expect_b_adic_stratification(h, 2, k);   // base 5
       for (int k = 1; k <= 4; ++k) expect_b_adic_stratification(h, 3, k);   // base 7
-      for (std::size_t d : {4u, 5u, 6u, 9u, 20u}) {                       // 11 … 73
+      for (std::size_t d : {4u, 5u, 6u, 9u, 20u}) {                         // 11 … 73
         expect_b_adic_stratification(h, d, 2);
         expect_b_adic_stratification(h, d, 3);
       }
@@ -102,7 +103,8 @@ TEST(HaltonSampler, FirstPowersOfTheBaseStratify) {
 }
 
 TEST(HaltonSampler, RandomShiftIsARotationOfTheSequence) {
-  HaltonSampler plain(16, 0, HaltonRandomization::none), shifted(16, 8, HaltonRandomization::random_shift);
+  HaltonSampler plain(16, 0, HaltonRandomization::none),
+      shifted(16, 8, HaltonRandomization::random_shift);
   for (std::size_t d = 0; d < 16; ++d) {
     const double u = shifted.component(0, d);  // φ(0) = 0, so point 0 is the shift itself
     for (std::uint64_t i = 1; i < 500; ++i) {
@@ -116,7 +118,8 @@ TEST(HaltonSampler, RandomShiftIsARotationOfTheSequence) {
 TEST(HaltonSampler, PointMatchesComponentAndStaysInUnitInterval) {
   for (HaltonRandomization r : kAll) {
     // All 1024 bases; the permutation tables of 1024 dimensions take ~31 MB, so 300 there.
-    HaltonSampler h(r == HaltonRandomization::digit_permutation ? 300 : HaltonSampler::max_dim(), 21, r);
+    HaltonSampler h(r == HaltonRandomization::digit_permutation ? 300 : HaltonSampler::max_dim(),
+                    21, r);
     std::vector<double> p(h.dim());
     for (std::uint64_t i : {0ull, 1ull, 7ull, 123456789ull, (1ull << 53) - 1, ~0ull, ~0ull - 1}) {
       h.point(i, p);
@@ -130,7 +133,8 @@ TEST(HaltonSampler, PointMatchesComponentAndStaysInUnitInterval) {
 }
 
 TEST(HaltonSampler, SeedsAreDeterministicAndDistinct) {
-  for (HaltonRandomization r : {HaltonRandomization::digit_permutation, HaltonRandomization::random_shift}) {
+  for (HaltonRandomization r :
+       {HaltonRandomization::digit_permutation, HaltonRandomization::random_shift}) {
     HaltonSampler a(8, 42, r), b(8, 42, r), c(8, 43, r);
     int differ = 0;
     for (std::uint64_t i = 0; i < 64; ++i)
@@ -161,12 +165,12 @@ TEST(HaltonSampler, RejectsBadArguments) {
 TEST(HaltonSampler, RandomisedPointsAreUniformOverSeeds) {
   const int seeds = 10000;
   const double alpha = test::sidak(1e-6, 8);
-  for (HaltonRandomization r : {HaltonRandomization::digit_permutation, HaltonRandomization::random_shift}) {
+  for (HaltonRandomization r :
+       {HaltonRandomization::digit_permutation, HaltonRandomization::random_shift}) {
     const std::uint64_t indices[2] = {5, 987654321};
-    std::vector<std::vector<std::uint64_t>> hist = {std::vector<std::uint64_t>(256, 0),
-                                                    std::vector<std::uint64_t>(64, 0),
-                                                    std::vector<std::uint64_t>(256, 0),
-                                                    std::vector<std::uint64_t>(64, 0)};
+    std::vector<std::vector<std::uint64_t>> hist = {
+        std::vector<std::uint64_t>(256, 0), std::vector<std::uint64_t>(64, 0),
+        std::vector<std::uint64_t>(256, 0), std::vector<std::uint64_t>(64, 0)};
     for (int s = 0; s < seeds; ++s) {
       HaltonSampler h(8, 500 + static_cast<std::uint64_t>(s), r);
       for (int k = 0; k < 2; ++k) {
@@ -178,7 +182,8 @@ TEST(HaltonSampler, RandomisedPointsAreUniformOverSeeds) {
     for (std::size_t k = 0; k < hist.size(); ++k) {
       const auto c = test::chi_square_uniform(hist[k]);
       EXPECT_GT(c.p_value, alpha) << "mode " << static_cast<int>(r) << " histogram " << k
-                                  << " chi2 " << c.statistic << "\n" << c.histogram;
+                                  << " chi2 " << c.statistic << "\n"
+                                  << c.histogram;
     }
   }
 }
@@ -195,7 +200,8 @@ TEST(HaltonSampler, RandomisedIntegrationIsUnbiasedAndBeatsMonteCarlo) {
   const int replicates = 500;
   const std::uint64_t n = 4096;
   test::SmoothExponential f;
-  for (HaltonRandomization r : {HaltonRandomization::digit_permutation, HaltonRandomization::random_shift}) {
+  for (HaltonRandomization r :
+       {HaltonRandomization::digit_permutation, HaltonRandomization::random_shift}) {
     std::vector<double> estimates(replicates);
     double p[test::SmoothExponential::dim];
     for (int k = 0; k < replicates; ++k) {
@@ -247,8 +253,9 @@ TEST(HaltonSampler, CursorPointsMatchRandomAccess) {
   for (HaltonRandomization r : kAll)
     for (std::size_t dim : {1u, 2u, 3u, 8u, 40u, 70u}) {
       HaltonSampler h(dim, 22, r);
-      test::expect_cursor_points_match_point(h, dim, {0ull, 250ull, 123456ull, (1ull << 53) - 700, (1ull << 63) + 5},
-                                             {1u, 7u, 64u, 65u, 300u, 0u, 400u});
+      test::expect_cursor_points_match_point(
+          h, dim, {0ull, 250ull, 123456ull, (1ull << 53) - 700, (1ull << 63) + 5},
+          {1u, 7u, 64u, 65u, 300u, 0u, 400u});
     }
 }
 

@@ -32,8 +32,12 @@ void expect_latin(const LatinHypercube& lhs, const std::vector<double>& x) {
 }
 
 TEST(LatinHypercube, EveryProjectionHasOnePointPerInterval) {
-  for (auto [dim, n] : {std::pair<std::size_t, std::uint64_t>{1, 1}, {1, 1000}, {2, 7}, {3, 64},
-                        {8, 1000}, {50, 33}}) {
+  for (auto [dim, n] : {std::pair<std::size_t, std::uint64_t>{1, 1},
+                        {1, 1000},
+                        {2, 7},
+                        {3, 64},
+                        {8, 1000},
+                        {50, 33}}) {
     LatinHypercube lhs(dim, n);
     EXPECT_EQ(lhs.dim(), dim);
     EXPECT_EQ(lhs.size(), n);
@@ -125,7 +129,8 @@ TEST(LatinHypercube, PermutationsForSumFixAxisZeroOnly) {
     if (dim > 1) {
       fewer.permutations(rb, plain);
       for (std::size_t j = 1; j < dim; ++j)
-        for (std::uint64_t i = 0; i < n; ++i) ASSERT_EQ(sum_perm[j * n + i], plain[(j - 1) * n + i]) << dim << " " << j;
+        for (std::uint64_t i = 0; i < n; ++i)
+          ASSERT_EQ(sum_perm[j * n + i], plain[(j - 1) * n + i]) << dim << " " << j;
       EXPECT_EQ(ra.next_u32(), rb.next_u32());
     }
   }
@@ -151,7 +156,8 @@ TEST(LatinHypercube, IntervalsForSumTransposeThePermutations) {
           for (std::uint64_t j = 0; j < count; ++j) {
             ASSERT_EQ(cells[j * dim], first + j) << "dim " << dim << " n " << n;
             for (std::size_t k = 1; k < dim; ++k)
-              ASSERT_EQ(cells[j * dim + k], perm[k * n + first + j]) << "dim " << dim << " axis " << k;
+              ASSERT_EQ(cells[j * dim + k], perm[k * n + first + j])
+                  << "dim " << dim << " axis " << k;
           }
         }
     }
@@ -185,11 +191,13 @@ TEST(LatinHypercube, PermutationsAndJitterReproduceGenerate) {
       for (std::size_t j = 0; j < dim; ++j) intervals[i * dim + j] = perm[j * n + i];
     for (std::size_t t0 = 0, len = 1; t0 < n * dim; t0 += len, len = len * 3 % 97 + 1) {
       const std::size_t l = std::min(len, n * dim - t0);
-      lhs.jitter(rb, std::span<const std::uint32_t>(intervals.data() + t0, l), std::span<double>(got.data() + t0, l));
+      lhs.jitter(rb, std::span<const std::uint32_t>(intervals.data() + t0, l),
+                 std::span<double>(got.data() + t0, l));
     }
     EXPECT_EQ(got, expected);
     std::vector<double> wrong(2);
-    EXPECT_THROW(lhs.jitter(rb, std::span<const std::uint32_t>(perm.data(), 3), wrong), std::invalid_argument);
+    EXPECT_THROW(lhs.jitter(rb, std::span<const std::uint32_t>(perm.data(), 3), wrong),
+                 std::invalid_argument);
   }
 }
 
@@ -197,8 +205,8 @@ TEST(LatinHypercube, PermutationsAndJitterReproduceGenerate) {
 // time from the same numbers, for n below and above 2²⁰ (where jittered() guards the rounding)
 // and for powers of two (where the block loop multiplies by the exact 1/n instead of dividing).
 TEST(JitterCells, MatchesJitteredOneAtATime) {
-  for (std::uint64_t n : {1ull, 2ull, 3ull, 1000ull, 4096ull, 1ull << 20, (1ull << 20) + 7, 1ull << 21,
-                          4000000000ull}) {
+  for (std::uint64_t n : {1ull, 2ull, 3ull, 1000ull, 4096ull, 1ull << 20, (1ull << 20) + 7,
+                          1ull << 21, 4000000000ull}) {
     std::vector<std::uint32_t> cells(700);
     RandomStream pick(4, n);
     for (auto& c : cells) c = static_cast<std::uint32_t>(pick.next_u32() % n);

@@ -6,13 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
-#include <string>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "mc/rng.h"
-#include "mc/samplers/sha256.h"
 #include "mc/samplers/cursor_check.h"
+#include "mc/samplers/sha256.h"
 #include "mc/samplers/statistics.h"
 
 namespace ruleta::mc {
@@ -92,8 +92,10 @@ TEST(SobolDirectionNumbers, PolynomialsArePrimitiveAndDistinct) {
 }
 
 TEST(SobolDirectionNumbers, Sha256KnownAnswers) {
-  EXPECT_EQ(test::sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
-  EXPECT_EQ(test::sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(test::sha256_hex(""),
+            "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(test::sha256_hex("abc"),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
 }
 
 // The table re-printed in the upstream layout of new-joe-kuo-6.21201 (columns d, s, a padded
@@ -114,7 +116,8 @@ TEST(SobolDirectionNumbers, TableMatchesThePublishedFile) {
     text += "\n";
   }
   EXPECT_EQ(text.size(), 63469u);
-  EXPECT_EQ(test::sha256_hex(text), "52eeb57738dd69f5e1f593f2085c4efb3fb410c3af241d5396d7a2bef60b9257");
+  EXPECT_EQ(test::sha256_hex(text),
+            "52eeb57738dd69f5e1f593f2085c4efb3fb410c3af241d5396d7a2bef60b9257");
 }
 
 // ---- unscrambled sequence ------------------------------------------------------------------
@@ -137,14 +140,19 @@ TEST(SobolSampler, FirstDimensionIsVanDerCorput) {
 //   dim 4: s=3, a=1, m=(1, 3, 1):                                   v = .5, .75, .125
 TEST(SobolSampler, KnownPoints) {
   SobolSampler s(4, 0, SobolScrambling::none);
-  const double expected[8][4] = {
-      {0, 0, 0, 0},         {.5, .5, .5, .5},         {.25, .75, .75, .75}, {.75, .25, .25, .25},
-      {.125, .625, .375, .125}, {.625, .125, .875, .625}, {.375, .375, .625, .875},
-      {.875, .875, .125, .375}};
+  const double expected[8][4] = {{0, 0, 0, 0},
+                                 {.5, .5, .5, .5},
+                                 {.25, .75, .75, .75},
+                                 {.75, .25, .25, .25},
+                                 {.125, .625, .375, .125},
+                                 {.625, .125, .875, .625},
+                                 {.375, .375, .625, .875},
+                                 {.875, .875, .125, .375}};
   for (int i = 0; i < 8; ++i) {
     double p[4];
     s.point(static_cast<std::uint64_t>(i), p);
-    for (int d = 0; d < 4; ++d) EXPECT_EQ(p[d], expected[i][d]) << "point " << i << " dim " << d + 1;
+    for (int d = 0; d < 4; ++d)
+      EXPECT_EQ(p[d], expected[i][d]) << "point " << i << " dim " << d + 1;
   }
   // Point 1 is 0.5 in every dimension (first column of every generator matrix is 1/2).
   SobolSampler all(SobolSampler::max_dim(), 0, SobolScrambling::none);
@@ -270,7 +278,8 @@ TEST(SobolSampler, OwenScrambledPointsAreUniformOverSeeds) {
     for (auto* h : {&grid, &d64, &d1024}) {
       const auto r = test::chi_square_uniform(*h);
       EXPECT_GT(r.p_value, alpha) << "index " << index << " chi2 " << r.statistic << " dof "
-                                  << r.dof << "\n" << r.histogram;
+                                  << r.dof << "\n"
+                                  << r.histogram;
     }
   }
 }
@@ -294,7 +303,8 @@ TEST(SobolSampler, OwenFlipsOfDifferentNodesAreIndependent) {
     for (int k = 1; k <= 5; ++k)
       for (std::uint64_t i = 0; i < 32; i += 3)
         for (std::uint64_t j = i + 1; j < 32; j += 5) {
-          const std::uint64_t xi = digits(plain.component(i, d)), xj = digits(plain.component(j, d));
+          const std::uint64_t xi = digits(plain.component(i, d)),
+                              xj = digits(plain.component(j, d));
           if ((xi >> (53 - k)) == (xj >> (53 - k))) continue;  // same node at depth k
           int agree = 0;
           for (const SobolSampler& s : scrambled) {
@@ -305,7 +315,8 @@ TEST(SobolSampler, OwenFlipsOfDifferentNodesAreIndependent) {
           const double z = (agree - seeds / 2.0) / std::sqrt(seeds / 4.0);
           worst = std::max(worst, std::abs(z));
           ++pairs;
-          EXPECT_LT(std::abs(z), 6.1) << "dim " << d << " depth " << k << " points " << i << ", " << j;
+          EXPECT_LT(std::abs(z), 6.1)
+              << "dim " << d << " depth " << k << " points " << i << ", " << j;
         }
   EXPECT_GT(pairs, 100);
   EXPECT_LE(pairs, 600);  // the Bonferroni bound above assumes at most 600 pairs
@@ -375,7 +386,8 @@ TEST(SobolSampler, CursorPointsMatchRandomAccess) {
     for (std::size_t dim : {1u, 2u, 3u, 8u, 63u, 64u, 70u}) {
       SobolSampler s(dim, 12, sc);
       EXPECT_EQ(s.tile_points(), dim < 64 ? 64 / dim : 1u);
-      test::expect_cursor_points_match_point(s, dim, {0ull, 5ull, (1ull << 40) - 3}, {1u, 7u, 64u, 65u, 200u, 0u, 3u});
+      test::expect_cursor_points_match_point(s, dim, {0ull, 5ull, (1ull << 40) - 3},
+                                             {1u, 7u, 64u, 65u, 200u, 0u, 3u});
     }
 }
 

@@ -71,9 +71,7 @@ inline ChiSquare chi_square_uniform(const std::vector<std::uint64_t>& counts) {
 }
 
 // Per-test significance α_total split over m tests (Šidák): 1 − (1 − α)^(1/m).
-inline double sidak(double alpha_total, int m) {
-  return -std::expm1(std::log1p(-alpha_total) / m);
-}
+inline double sidak(double alpha_total, int m) { return -std::expm1(std::log1p(-alpha_total) / m); }
 
 // Mean and standard error of the mean of replicate estimates, and their sample variance.
 struct Replicates {

@@ -38,8 +38,8 @@ void expect_point_in_cell(const StratifiedSampler& s, std::uint64_t stratum, con
 }
 
 TEST(StratifiedSampler, EachStratumGetsItsPointInsideItsCell) {
-  for (auto [dim, n] : {std::pair<std::size_t, std::uint32_t>{1, 1000}, {2, 17}, {3, 5}, {5, 3},
-                        {10, 2}}) {
+  for (auto [dim, n] :
+       {std::pair<std::size_t, std::uint32_t>{1, 1000}, {2, 17}, {3, 5}, {5, 3}, {10, 2}}) {
     StratifiedSampler s(dim, n);
     RandomStream rng(3, dim);
     std::vector<double> p(dim);

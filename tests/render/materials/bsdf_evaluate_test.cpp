@@ -27,7 +27,8 @@ void expect_evaluate_matches(const Bsdf& bsdf, const char* name) {
       const Rgb f = bsdf.f(wo, wi, mode);
       EXPECT_TRUE(e.f.r == f.r && e.f.g == f.g && e.f.b == f.b) << name << " " << mode_name(mode);
       EXPECT_EQ(e.pdf, bsdf.pdf_solid_angle(wo, wi, mode)) << name << " " << mode_name(mode);
-      EXPECT_EQ(e.pdf_reverse, bsdf.pdf_solid_angle(wi, wo, adjoint(mode))) << name << " " << mode_name(mode);
+      EXPECT_EQ(e.pdf_reverse, bsdf.pdf_solid_angle(wi, wo, adjoint(mode)))
+          << name << " " << mode_name(mode);
       nonzero += e.pdf > 0.0;
     }
   }
@@ -37,7 +38,9 @@ void expect_evaluate_matches(const Bsdf& bsdf, const char* name) {
 TEST(BsdfEvaluate, EqualsTheSeparateCalls) {
   expect_evaluate_matches(DiffuseMaterial({0.2, 0.5, 0.8}).bsdf(), "diffuse");
   expect_evaluate_matches(
-      ConductorMaterial(ConductorMaterial::kCopperEta, ConductorMaterial::kCopperK, 0.3, 0.2).bsdf(), "rough conductor");
+      ConductorMaterial(ConductorMaterial::kCopperEta, ConductorMaterial::kCopperK, 0.3, 0.2)
+          .bsdf(),
+      "rough conductor");
   expect_evaluate_matches(DielectricMaterial(1.5, 0.3, 0.3).bsdf(), "rough dielectric");
 }
 

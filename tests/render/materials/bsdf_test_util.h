@@ -79,7 +79,8 @@ inline LobeDomain lobe_domain(Vec3 peak, double alpha) {
 
 inline std::string describe(const char* what, Vec3 wo, TransportMode mode) {
   char buf[200];
-  std::snprintf(buf, sizeof buf, "%s wo=(%.4f, %.4f, %.4f) mode=%s", what, wo.x, wo.y, wo.z, mode_name(mode));
+  std::snprintf(buf, sizeof buf, "%s wo=(%.4f, %.4f, %.4f) mode=%s", what, wo.x, wo.y, wo.z,
+                mode_name(mode));
   return buf;
 }
 
@@ -96,8 +97,9 @@ inline bool on_side(Side side, Vec3 wo, Vec3 wi) {
 // on the excluded side are the discrete part (their mass is 1 − ∫ pdf over the side kept).
 // False-alarm rate: opt.alpha (1e−6) per call, divided among opt.subtests.
 template <class Domain>
-test::ChiSquareResult chi_square_bsdf(const Bsdf& bsdf, Vec3 wo, TransportMode mode, const Domain& domain,
-                                      test::ChiSquareOptions opt = {}, Side side = Side::both) {
+test::ChiSquareResult chi_square_bsdf(const Bsdf& bsdf, Vec3 wo, TransportMode mode,
+                                      const Domain& domain, test::ChiSquareOptions opt = {},
+                                      Side side = Side::both) {
   opt.discrete_part = true;
   auto sample = [&](mc::RandomStream& rng) -> std::optional<Vec3> {
     const double ul = rng.uniform();
@@ -106,7 +108,9 @@ test::ChiSquareResult chi_square_bsdf(const Bsdf& bsdf, Vec3 wo, TransportMode m
     if (!s || s->specular || !on_side(side, wo, s->wi)) return std::nullopt;
     return s->wi;
   };
-  auto pdf = [&](Vec3 wi) { return on_side(side, wo, wi) ? bsdf.pdf_solid_angle(wo, wi, mode) : 0.0; };
+  auto pdf = [&](Vec3 wi) {
+    return on_side(side, wo, wi) ? bsdf.pdf_solid_angle(wo, wi, mode) : 0.0;
+  };
   return test::chi_square_test(domain, sample, pdf, opt, describe("bsdf", wo, mode));
 }
 
@@ -132,12 +136,14 @@ inline void expect_consistent_samples(const Bsdf& bsdf, Vec3 wo, TransportMode m
       ok = ok && std::abs(p - b.pdf_solid_angle) <= tol * b.pdf_solid_angle;
       for (int c = 0; c < 3; ++c) {
         const double expected = f[c] * abs_cos_theta(b.wi) / p;
-        ok = ok && std::abs(expected - b.weight[c]) <= tol * std::max(expected, b.weight[c]) + 1e-300;
+        ok = ok &&
+             std::abs(expected - b.weight[c]) <= tol * std::max(expected, b.weight[c]) + 1e-300;
       }
       if (!ok)
-        ADD_FAILURE() << describe("sample", wo, mode) << " wi=(" << b.wi.x << ", " << b.wi.y << ", " << b.wi.z
-                      << ") pdf " << b.pdf_solid_angle << " vs pdf_solid_angle " << p << "; weight.g "
-                      << b.weight.g << " vs f|cos|/pdf " << f.g * abs_cos_theta(b.wi) / p;
+        ADD_FAILURE() << describe("sample", wo, mode) << " wi=(" << b.wi.x << ", " << b.wi.y << ", "
+                      << b.wi.z << ") pdf " << b.pdf_solid_angle << " vs pdf_solid_angle " << p
+                      << "; weight.g " << b.weight.g << " vs f|cos|/pdf "
+                      << f.g * abs_cos_theta(b.wi) / p;
     } else {
       ok = ok && bsdf.pdf_solid_angle(wo, b.wi, mode) == 0.0 && bsdf.f(wo, b.wi, mode).is_black();
       if (!ok) ADD_FAILURE() << describe("specular sample", wo, mode);
@@ -166,8 +172,8 @@ inline Albedo albedo_by_sampling(const Bsdf& bsdf, Vec3 wo, TransportMode mode, 
   return a;
 }
 // The same integral by uniform sphere sampling of f|cosθi| (independent of sample()).
-inline Albedo albedo_by_uniform_sphere(const Bsdf& bsdf, Vec3 wo, TransportMode mode, std::uint64_t n,
-                                       std::uint64_t seed = 13) {
+inline Albedo albedo_by_uniform_sphere(const Bsdf& bsdf, Vec3 wo, TransportMode mode,
+                                       std::uint64_t n, std::uint64_t seed = 13) {
   Albedo a;
   mc::RandomStream rng(seed, 0);
   for (std::uint64_t i = 0; i < n; ++i) {
@@ -184,7 +190,8 @@ inline Albedo albedo_by_uniform_sphere(const Bsdf& bsdf, Vec3 wo, TransportMode 
 inline void expect_albedo_at_most_one(const Albedo& a, const std::string& what) {
   for (int c = 0; c < 3; ++c)
     EXPECT_LE(a.c[c].mean(), 1.0 + 5.0 * a.c[c].standard_error() + 1e-12)
-        << what << " channel " << c << " albedo " << a.c[c].mean() << " ± " << a.c[c].standard_error();
+        << what << " channel " << c << " albedo " << a.c[c].mean() << " ± "
+        << a.c[c].standard_error();
 }
 
 // Two independent estimates of the same albedo agree: |a − b| ≤ 5 √(σa² + σb²) on the channel

@@ -10,10 +10,10 @@
 #include <stdexcept>
 
 #include "bsdf_test_util.h"
-#include "render/materials/fresnel.h"
 #include "render/materials/conductor.h"
 #include "render/materials/dielectric.h"
 #include "render/materials/diffuse.h"
+#include "render/materials/fresnel.h"
 #include "render/materials/microfacet.h"
 #include "support/param_name.h"
 
@@ -44,18 +44,23 @@ TEST_P(RoughConductor, SampleMatchesPdfWeightAndEnergy) {
   const Albedo a = albedo_by_sampling(bsdf, wo, mode, 200000);
   expect_albedo_at_most_one(a, describe("rough conductor", wo, mode));
   if (amin >= 0.1)
-    expect_same_albedo(a, albedo_by_uniform_sphere(bsdf, wo, mode, 1000000), describe("rough conductor", wo, mode));
+    expect_same_albedo(a, albedo_by_uniform_sphere(bsdf, wo, mode, 1000000),
+                       describe("rough conductor", wo, mode));
 }
 
 INSTANTIATE_TEST_SUITE_P(
     All, RoughConductor,
-    ::testing::Combine(::testing::Values(Roughness{0.01, 0.01}, Roughness{0.05, 0.05}, Roughness{0.1, 0.1},
-                                         Roughness{0.3, 0.3}, Roughness{0.7, 0.7}, Roughness{0.1, 0.4}),
+    ::testing::Combine(::testing::Values(Roughness{0.01, 0.01}, Roughness{0.05, 0.05},
+                                         Roughness{0.1, 0.1}, Roughness{0.3, 0.3},
+                                         Roughness{0.7, 0.7}, Roughness{0.1, 0.4}),
                        ::testing::Values(1.0, 45.0, 80.0, 150.0),
                        ::testing::Values(TransportMode::radiance, TransportMode::importance)),
     [](const auto& info) {
-      const auto r = std::get<0>(info.param); const auto deg = std::get<1>(info.param); const auto mode = std::get<2>(info.param);
-      return test::name_parts("ax", r.ax, "ay", r.ay, "deg", deg, mode == TransportMode::radiance ? "radiance" : "importance");
+      const auto r = std::get<0>(info.param);
+      const auto deg = std::get<1>(info.param);
+      const auto mode = std::get<2>(info.param);
+      return test::name_parts("ax", r.ax, "ay", r.ay, "deg", deg,
+                              mode == TransportMode::radiance ? "radiance" : "importance");
     });
 
 TEST(RoughConductor, ReciprocityAndSides) {
@@ -77,7 +82,8 @@ TEST(RoughConductor, ReciprocityAndSides) {
     }
     // Two-sided: mirroring both directions through the surface changes nothing.
     const Vec3 am{a.x, a.y, -a.z}, bm{b.x, b.y, -b.z};
-    EXPECT_NEAR(bsdf.f(a, b, TransportMode::radiance).r, bsdf.f(am, bm, TransportMode::radiance).r, 1e-12);
+    EXPECT_NEAR(bsdf.f(a, b, TransportMode::radiance).r, bsdf.f(am, bm, TransportMode::radiance).r,
+                1e-12);
   }
   EXPECT_GT(nonzero, 10000);
 }
@@ -110,7 +116,8 @@ TEST_P(SmoothConductor, MirrorWithFresnelWeight) {
   EXPECT_GT(s->weight.r, s->weight.b);
 }
 
-INSTANTIATE_TEST_SUITE_P(Angles, SmoothConductor, ::testing::Values(0.0, 1.0, 45.0, 80.0, 150.0, 179.0));
+INSTANTIATE_TEST_SUITE_P(Angles, SmoothConductor,
+                         ::testing::Values(0.0, 1.0, 45.0, 80.0, 150.0, 179.0));
 
 // Just below pbrt-v4's 1e−3 threshold the conductor is a mirror; just above, a microfacet BRDF.
 TEST(Conductor, EffectivelySmoothThreshold) {

@@ -17,7 +17,8 @@
 // ωo's and ωi's sides):
 //   reflection, both modes:  f(ωo, ωi) = f(ωi, ωo)
 //   refraction, radiance:    f(ωo, ωi)/η_o² = f(ωi, ωo)/η_i²     (Veach 1997, eq. 5.14)
-//   refraction, importance:  f*(ωo, ωi) = f(ωi, ωo) (the adjoint), so f*(ωo, ωi)/η_i² = f*(ωi, ωo)/η_o².
+//   refraction, importance:  f*(ωo, ωi) = f(ωi, ωo) (the adjoint), so f*(ωo, ωi)/η_i² = f*(ωi,
+//   ωo)/η_o².
 #include "render/materials/dielectric.h"
 
 #include <gtest/gtest.h>
@@ -58,7 +59,8 @@ TEST_P(RoughDielectric, SampleMatchesPdfWeightAndEnergy) {
   const auto r1 = chi_square_bsdf(bsdf, wo, mode, lobe_domain(mirror, amin), opt, Side::reflection);
   EXPECT_TRUE(r1.passed()) << r1.report();
   if (refracted) {
-    const auto r2 = chi_square_bsdf(bsdf, wo, mode, LobeDomain(*refracted, lobe_exponent(amin)), opt, Side::transmission);
+    const auto r2 = chi_square_bsdf(bsdf, wo, mode, LobeDomain(*refracted, lobe_exponent(amin)),
+                                    opt, Side::transmission);
     EXPECT_TRUE(r2.passed()) << r2.report();
   }
   expect_consistent_samples(bsdf, wo, mode);
@@ -92,22 +94,28 @@ TEST_P(RoughDielectric, SampleMatchesPdfWeightAndEnergy) {
   }
 
   const Albedo a = albedo_by_sampling(bsdf, wo, mode, 200000);
-  if (mode == TransportMode::importance || wo.z > 0.0) {  // radiance from inside may exceed 1 (η'² < 1)
+  if (mode == TransportMode::importance ||
+      wo.z > 0.0) {  // radiance from inside may exceed 1 (η'² < 1)
     expect_albedo_at_most_one(a, describe("rough dielectric", wo, mode));
   }
   if (amin >= 0.1)
-    expect_same_albedo(a, albedo_by_uniform_sphere(bsdf, wo, mode, 600000), describe("rough dielectric", wo, mode));
+    expect_same_albedo(a, albedo_by_uniform_sphere(bsdf, wo, mode, 600000),
+                       describe("rough dielectric", wo, mode));
 }
 
 INSTANTIATE_TEST_SUITE_P(
     All, RoughDielectric,
-    ::testing::Combine(::testing::Values(Roughness{0.01, 0.01}, Roughness{0.05, 0.05}, Roughness{0.1, 0.1},
-                                         Roughness{0.3, 0.3}, Roughness{0.7, 0.7}, Roughness{0.1, 0.4}),
+    ::testing::Combine(::testing::Values(Roughness{0.01, 0.01}, Roughness{0.05, 0.05},
+                                         Roughness{0.1, 0.1}, Roughness{0.3, 0.3},
+                                         Roughness{0.7, 0.7}, Roughness{0.1, 0.4}),
                        ::testing::Values(1.0, 45.0, 80.0, 150.0, 120.0),
                        ::testing::Values(TransportMode::radiance, TransportMode::importance)),
     [](const auto& info) {
-      const auto r = std::get<0>(info.param); const auto deg = std::get<1>(info.param); const auto mode = std::get<2>(info.param);
-      return test::name_parts("ax", r.ax, "ay", r.ay, "deg", deg, mode == TransportMode::radiance ? "radiance" : "importance");
+      const auto r = std::get<0>(info.param);
+      const auto deg = std::get<1>(info.param);
+      const auto mode = std::get<2>(info.param);
+      return test::name_parts("ax", r.ax, "ay", r.ay, "deg", deg,
+                              mode == TransportMode::radiance ? "radiance" : "importance");
     });
 
 TEST(RoughDielectric, Reciprocity) {
@@ -118,12 +126,16 @@ TEST(RoughDielectric, Reciprocity) {
     auto index = [](Vec3 w) { return w.z > 0 ? 1.0 : kEta; };
     // Rounding: 1 − F loses digits where F → 1 (the tiny values of f), so relative 1e−8 plus
     // absolute 1e−10 (f is O(1) here).
-    auto near = [](double x, double y) { return std::abs(x - y) <= 1e-8 * std::max(std::abs(x), std::abs(y)) + 1e-10; };
+    auto near = [](double x, double y) {
+      return std::abs(x - y) <= 1e-8 * std::max(std::abs(x), std::abs(y)) + 1e-10;
+    };
     for (int i = 0; i < 20000; ++i) {
       const Vec3 a = mc::square_to_uniform_sphere({rng.uniform(), rng.uniform()});
       const Vec3 b = mc::square_to_uniform_sphere({rng.uniform(), rng.uniform()});
-      const double rab = bsdf.f(a, b, TransportMode::radiance).g, rba = bsdf.f(b, a, TransportMode::radiance).g;
-      const double iab = bsdf.f(a, b, TransportMode::importance).g, iba = bsdf.f(b, a, TransportMode::importance).g;
+      const double rab = bsdf.f(a, b, TransportMode::radiance).g,
+                   rba = bsdf.f(b, a, TransportMode::radiance).g;
+      const double iab = bsdf.f(a, b, TransportMode::importance).g,
+                   iba = bsdf.f(b, a, TransportMode::importance).g;
       if (same_hemisphere(a, b)) {
         if (rab > 0) ++reflections;
         EXPECT_TRUE(near(rab, rba)) << rab << " vs " << rba;
@@ -213,14 +225,16 @@ TEST_P(SmoothDielectric, FresnelLobesDirectionsAndWeights) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Angles, SmoothDielectric,
-                         ::testing::Values(0.0, 1.0, 30.0, 45.0, 80.0, 89.0, 150.0, 135.0, 120.0, 179.0));
+                         ::testing::Values(0.0, 1.0, 30.0, 45.0, 80.0, 89.0, 150.0, 135.0, 120.0,
+                                           179.0));
 
 TEST(SmoothDielectric, KnownAlbedosAtNormalIncidence) {
   const DielectricBsdf bsdf(kEta, TrowbridgeReitz(0.0, 0.0));
   // From outside: R = 0.04, T/η² = 0.96/2.25; from inside: T·η² = 0.96·2.25.
   const double r_out = bsdf.sample({0, 0, 1}, 0.0, {}, TransportMode::radiance)->pdf_solid_angle;
   EXPECT_NEAR(r_out, 0.04, 1e-15);
-  EXPECT_NEAR(bsdf.sample({0, 0, 1}, 0.5, {}, TransportMode::radiance)->weight.g, 1.0 / 2.25, 1e-15);
+  EXPECT_NEAR(bsdf.sample({0, 0, 1}, 0.5, {}, TransportMode::radiance)->weight.g, 1.0 / 2.25,
+              1e-15);
   EXPECT_NEAR(bsdf.sample({0, 0, -1}, 0.5, {}, TransportMode::radiance)->weight.g, 2.25, 1e-14);
   EXPECT_EQ(bsdf.sample({0, 0, -1}, 0.5, {}, TransportMode::importance)->weight.g, 1.0);
 }

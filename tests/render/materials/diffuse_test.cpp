@@ -36,10 +36,14 @@ TEST_P(DiffuseAngles, SampleMatchesPdfAndWeight) {
 
 INSTANTIATE_TEST_SUITE_P(Angles, DiffuseAngles,
                          ::testing::Combine(::testing::Values(1.0, 45.0, 80.0, 150.0),
-                                            ::testing::Values(TransportMode::radiance, TransportMode::importance)),
+                                            ::testing::Values(TransportMode::radiance,
+                                                              TransportMode::importance)),
                          [](const auto& info) {
-                           const auto deg = std::get<0>(info.param); const auto mode = std::get<1>(info.param);
-                           return test::name_parts("deg", deg, mode == TransportMode::radiance ? "radiance" : "importance");
+                           const auto deg = std::get<0>(info.param);
+                           const auto mode = std::get<1>(info.param);
+                           return test::name_parts(
+                               "deg", deg,
+                               mode == TransportMode::radiance ? "radiance" : "importance");
                          });
 
 TEST(Diffuse, ValueReciprocityAndSides) {

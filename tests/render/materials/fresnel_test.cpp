@@ -61,11 +61,13 @@ TEST(FresnelDielectric, BrewsterAngle) {
 TEST(FresnelDielectric, ObliqueIncidenceBothSides) {
   for (double eta : {1.33, 1.5, 2.42}) {
     for (double deg : {5.0, 15.0, 30.0, 45.0, 60.0, 75.0, 85.0, 89.0}) {
-      EXPECT_NEAR(fresnel_dielectric(std::cos(deg * kDeg), eta), fresnel_trigonometric(deg * kDeg, eta), 1e-13)
+      EXPECT_NEAR(fresnel_dielectric(std::cos(deg * kDeg), eta),
+                  fresnel_trigonometric(deg * kDeg, eta), 1e-13)
           << eta << " " << deg;
       // Inside, below the critical angle.
       const double theta = deg * kDeg * std::asin(1.0 / eta) / (90.0 * kDeg);
-      EXPECT_NEAR(fresnel_dielectric(-std::cos(theta), eta), fresnel_trigonometric(theta, 1.0 / eta), 1e-12)
+      EXPECT_NEAR(fresnel_dielectric(-std::cos(theta), eta),
+                  fresnel_trigonometric(theta, 1.0 / eta), 1e-12)
           << eta << " inside " << theta;
     }
   }
@@ -86,7 +88,9 @@ TEST(FresnelDielectric, TotalInternalReflectionAndGrazing) {
 TEST(FresnelDielectric, Reciprocity) {
   for (double deg = 1.0; deg < 90.0; deg += 7.0) {
     const double ti = deg * kDeg, tt = std::asin(std::sin(ti) / 1.5);
-    EXPECT_NEAR(fresnel_dielectric(std::cos(ti), 1.5), fresnel_dielectric(-std::cos(tt), 1.5), 1e-14) << deg;
+    EXPECT_NEAR(fresnel_dielectric(std::cos(ti), 1.5), fresnel_dielectric(-std::cos(tt), 1.5),
+                1e-14)
+        << deg;
   }
 }
 
@@ -118,13 +122,15 @@ TEST(FresnelConductor, PreparedFormEqualsTheComplexOne) {
     for (int i = 0; i <= 400; ++i) cosines.push_back(i / 400.0);
     for (int c = 0; c < 3; ++c)  // the critical angles of k = 0 channels with η < 1
       if (k[c] == 0.0 && eta[c] < 1.0)
-        for (double delta : {-1e-9, 0.0, 1e-9}) cosines.push_back(std::sqrt((1.0 - eta[c]) * (1.0 + eta[c])) + delta);
+        for (double delta : {-1e-9, 0.0, 1e-9})
+          cosines.push_back(std::sqrt((1.0 - eta[c]) * (1.0 + eta[c])) + delta);
     for (double cos_i : cosines) {
       const Rgb v = F(cos_i);
       for (int c = 0; c < 3; ++c) {
         const double ref = fresnel_complex(cos_i, {eta[c], k[c]});
         ASSERT_TRUE(std::isfinite(v[c])) << cos_i << " channel " << c;
-        EXPECT_NEAR(v[c], ref, 1e-13) << cos_i << " channel " << c << " eta " << eta[c] << " k " << k[c];
+        EXPECT_NEAR(v[c], ref, 1e-13)
+            << cos_i << " channel " << c << " eta " << eta[c] << " k " << k[c];
       }
     }
   }
@@ -133,8 +139,10 @@ TEST(FresnelConductor, PreparedFormEqualsTheComplexOne) {
 TEST(FresnelConductor, ObliqueIncidenceAndDielectricLimit) {
   for (double deg : {0.0, 10.0, 30.0, 45.0, 60.0, 75.0, 85.0, 89.5}) {
     const double c = std::cos(deg * kDeg);
-    for (auto [n, k] : {std::pair{0.2, 3.9}, std::pair{1.1, 2.1}, std::pair{0.14, 4.0}, std::pair{2.5, 0.3}})
-      EXPECT_NEAR(fresnel_complex(c, {n, k}), fresnel_conductor_real(c, n, k), 1e-12) << deg << " " << n << " " << k;
+    for (auto [n, k] :
+         {std::pair{0.2, 3.9}, std::pair{1.1, 2.1}, std::pair{0.14, 4.0}, std::pair{2.5, 0.3}})
+      EXPECT_NEAR(fresnel_complex(c, {n, k}), fresnel_conductor_real(c, n, k), 1e-12)
+          << deg << " " << n << " " << k;
     EXPECT_NEAR(fresnel_complex(c, {1.5, 0.0}), fresnel_dielectric(c, 1.5), 1e-14) << deg;
   }
   // Sign of cosθ does not matter; grazing incidence reflects everything.

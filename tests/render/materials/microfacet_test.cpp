@@ -39,7 +39,8 @@ TEST(TrowbridgeReitz, DistributionIsNormalised) {
   for (const Alphas a : kAlphas) {
     const TrowbridgeReitz d(a.ax, a.ay);
     const double k = lobe_exponent(std::min(a.ax, a.ay));
-    const double I = integrate_sphere({0, 0, 1}, k, [&](Vec3 m) { return d.D(m) * std::max(0.0, m.z); });
+    const double I =
+        integrate_sphere({0, 0, 1}, k, [&](Vec3 m) { return d.D(m) * std::max(0.0, m.z); });
     EXPECT_NEAR(I, 1.0, 1e-6) << a.ax << " x " << a.ay;
   }
 }
@@ -69,7 +70,8 @@ TEST(TrowbridgeReitz, SmithLambdaClosedForm) {
     EXPECT_NEAR(unit.lambda(spherical(t, 1.0)), 0.5 * (1.0 / std::cos(t) - 1.0), 1e-13);
     const double tan2 = std::pow(std::tan(t), 2);
     EXPECT_NEAR(aniso.lambda(spherical(t, 0.0)), 0.5 * (std::sqrt(1.0 + 0.04 * tan2) - 1.0), 1e-13);
-    EXPECT_NEAR(aniso.lambda(spherical(t, kPi / 2)), 0.5 * (std::sqrt(1.0 + 0.36 * tan2) - 1.0), 1e-13);
+    EXPECT_NEAR(aniso.lambda(spherical(t, kPi / 2)), 0.5 * (std::sqrt(1.0 + 0.36 * tan2) - 1.0),
+                1e-13);
     const Vec3 w = spherical(t, 0.3);
     EXPECT_EQ(aniso.lambda(w), aniso.lambda({w.x, w.y, -w.z}));  // both sides
   }
@@ -110,7 +112,8 @@ TEST_P(VisibleNormalSampling, ChiSquare) {
   const Vec3 wo = spherical(radians(deg), 0.7);
   const auto r = test::chi_square_test(
       LobeDomain({0, 0, 1}, lobe_exponent(std::min(a.ax, a.ay))),
-      [&](Vec2 u) { return d.sample_visible(wo, u); }, [&](Vec3 m) { return d.pdf_visible(wo, m); });
+      [&](Vec2 u) { return d.sample_visible(wo, u); },
+      [&](Vec3 m) { return d.pdf_visible(wo, m); });
   EXPECT_TRUE(r.passed()) << r.report();
 }
 
@@ -118,7 +121,8 @@ INSTANTIATE_TEST_SUITE_P(All, VisibleNormalSampling,
                          ::testing::Combine(::testing::ValuesIn(kAlphas),
                                             ::testing::Values(1.0, 45.0, 80.0, 150.0)),
                          [](const auto& info) {
-                           const auto a = std::get<0>(info.param); const auto deg = std::get<1>(info.param);
+                           const auto a = std::get<0>(info.param);
+                           const auto deg = std::get<1>(info.param);
                            return test::name_parts("ax", a.ax, "ay", a.ay, "deg", deg);
                          });
 
@@ -126,11 +130,14 @@ INSTANTIATE_TEST_SUITE_P(All, VisibleNormalSampling,
 double furnace(double alpha, double deg) {
   const TrowbridgeReitz d(alpha, alpha);
   const Vec3 wo = spherical(radians(deg), 0.3);
-  return integrate_sphere({-wo.x, -wo.y, wo.z}, lobe_exponent(alpha), [&](Vec3 wi) {
-    if (!(wi.z > 0.0)) return 0.0;
-    const Vec3 wm = normalize(wo + wi);
-    return d.D(wm) * d.G(wo, wi) / (4.0 * wo.z);
-  }, 12, 24);
+  return integrate_sphere(
+      {-wo.x, -wo.y, wo.z}, lobe_exponent(alpha),
+      [&](Vec3 wi) {
+        if (!(wi.z > 0.0)) return 0.0;
+        const Vec3 wm = normalize(wo + wi);
+        return d.D(wm) * d.G(wo, wi) / (4.0 * wo.z);
+      },
+      12, 24);
 }
 
 class WhiteFurnace : public ::testing::TestWithParam<double> {};

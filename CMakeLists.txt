@@ -46,6 +46,8 @@ find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(PNG REQUIRED)
+# OpenImageIO through pkg-config: Debian's CMake config needs the command-line tools installed.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 # ---- ruleta_mc: the Monte Carlo layer (knows nothing about rendering) ----
 file(GLOB_RECURSE RULETA_MC_SOURCES CONFIGURE_DEPENDS src/mc/*.cpp)
@@ -71,7 +73,7 @@ target_link_libraries(ruleta_io PUBLIC OpenEXR::OpenEXR PNG::PNG)
 file(GLOB_RECURSE RULETA_RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
 add_library(ruleta_render STATIC ${RULETA_RENDER_SOURCES})
 target_include_directories(ruleta_render PUBLIC src)
-target_link_libraries(ruleta_render PUBLIC ruleta_mc ruleta_io embree)
+target_link_libraries(ruleta_render PUBLIC ruleta_mc ruleta_io embree PRIVATE PkgConfig::OIIO)
 
 # ---- ruleta: the command-line tool, one file per subcommand ----
 file(GLOB RULETA_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)

@@ -67,13 +67,4 @@ class Bsdf {
   virtual bool has_smooth_part() const { return !is_specular(); }
 };
 
-// A material turns a surface hit into its BSDF. Ruleta's materials have constant parameters
-// (no textures yet), so a material *is* its BSDF; the indirection leaves room for textures.
-class Material {
- public:
-  virtual ~Material() = default;
-  virtual const Bsdf& bsdf() const = 0;
-  virtual const char* name() const = 0;
-};
-
 }  // namespace ruleta::render

@@ -19,6 +19,7 @@ struct SurfaceInteraction {
   Vec3 ns;              // shading normal (unit; on the same side as ng)
   Frame shading;        // frame around ns, s along dp/du where available
   Vec2 uv;              // surface parameterisation
+  Vec3 dpdu, dpdv;      // ∂p/∂u, ∂p/∂v (texture footprints, bump mapping)
   Vec3 wo;              // direction back toward the ray origin (unit)
   double t = 0.0;       // ray parameter of the hit
   double offset = 0.0;  // self-intersection offset distance along ng

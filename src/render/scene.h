@@ -9,11 +9,12 @@
 #include <vector>
 
 #include "render/accel.h"
-#include "render/bsdf.h"
 #include "render/cameras/perspective.h"
 #include "render/filters/filter.h"
 #include "render/light.h"
 #include "render/lights/light_sampler.h"
+#include "render/material.h"
+#include "render/textures/texture_inputs.h"
 
 namespace ruleta::render {
 
@@ -27,6 +28,7 @@ struct SceneSettings {
 
 struct Scene {
   Accel accel;
+  std::unique_ptr<TextureInputs> textures;  // every texture the materials read (may be null)
   std::vector<std::unique_ptr<Material>> materials;
   std::vector<std::unique_ptr<Light>> lights;
   std::vector<const Light*> infinite_lights;

@@ -14,6 +14,7 @@
 #include "render/materials/diffuse.h"
 #include "render/materials/material_factory.h"
 #include "render/shapes/shape_factory.h"
+#include "render/textures/texture_factory.h"
 
 namespace ruleta::render {
 
@@ -24,9 +25,6 @@ const std::vector<std::string> kPbrtFilms = {"rgb", "gbuffer", "spectral"};
 const std::vector<std::string> kPbrtSamplers = {"halton", "independent", "paddedsobol", "pmj02bn",
                                                 "sobol",  "stratified",  "zsobol"};
 const std::vector<std::string> kPbrtAccelerators = {"bvh", "kdtree"};
-const std::vector<std::string> kPbrtTextures = {
-    "bilerp", "checkerboard", "constant", "directionmix", "dots",  "fbm",     "imagemap",
-    "marble", "mix",          "ptex",     "scale",        "windy", "wrinkled"};
 const std::vector<std::string> kPbrtMedia = {"homogeneous", "uniformgrid", "rgbgrid", "cloud",
                                              "nanovdb"};
 const std::vector<std::string> kPbrtOptions = {"disablepixeljitter",
@@ -69,7 +67,8 @@ class Builder {
     accelerator();
     options();
     camera();
-    textures_and_media();
+    media();
+    textures();
     materials();
     shapes();
     lights();
@@ -122,9 +121,10 @@ class Builder {
       spp = s.params.get_int("pixelsamples", 16);
     }
     if (spp < 1) throw io::ParseError(s.loc, "pixelsamples must be positive");
+    // A note, not an unsupported feature: every pbrt-v4 sampler gives an unbiased estimate of the
+    // same image; only the noise differs.
     if (s.specified() && s.type != "independent")
-      diag_.not_supported(s.loc,
-                          "sampler '" + s.type + "' is rendered with independent uniform samples");
+      diag_.note(s.loc, "sampler '" + s.type + "' is rendered with independent uniform samples");
     report_unused(s.params, "sampler");
   }
 
@@ -181,17 +181,51 @@ class Builder {
     report_unused(c.params, "camera");
   }
 
-  // Textures and media are parsed but not rendered: their type names are checked, and each
-  // parameter that uses a texture, and each medium, is reported unsupported where it is used.
-  void textures_and_media() {
-    for (const io::TextureDescription& t : d_.textures)
-      check_pbrt_name(kPbrtTextures, t.type, "texture", t.loc);
+  // Media are parsed but not rendered: their type names are checked, and each use of a medium
+  // is reported unsupported where it is used.
+  void media() {
     for (const io::MediumDescription& m : d_.media) {
       const std::string type = m.params.get_string("type", "");
       if (type.empty())
         throw io::ParseError(
             m.loc, "medium '" + io::quote_for_message(m.name) + "' has no \"string type\"");
       check_pbrt_name(kPbrtMedia, type, "medium", m.loc);
+    }
+  }
+
+  // Textures in file order, so each may use the ones named before it.
+  void textures() {
+    scene_->textures = std::make_unique<TextureInputs>(diag_);
+    TextureInputs& inputs = *scene_->textures;
+    for (const io::TextureDescription& t : d_.textures) {
+      const std::string what = "texture '" + io::quote_for_message(t.name) + "'";
+      const auto* plugin = resolve(
+          texture_registry(), t.type, t.loc, nullptr,
+          what + ": texture type '" + t.type + "' is not supported; materials use their defaults");
+      const auto inverse = t.object_to_world.inverse();
+      if (!inverse) throw io::ParseError(t.loc, what + ": its transform is singular");
+      const Transform texture_from_world = affine(*inverse, t.loc, "texture");
+      const TextureContext ctx{t.params, t.loc, what, diag_, inputs, texture_from_world, images_};
+      if (t.value_type == "float") {
+        if (!plugin || !plugin->create.make_float) {
+          if (plugin) throw io::ParseError(t.loc, what + ": '" + t.type + "' has no float kind");
+          inputs.add_named(t.name, std::make_unique<ConstantFloatTexture>(1.0), t.loc);
+          continue;
+        }
+        inputs.add_named(
+            t.name, located(t.loc, what + ": ", [&] { return plugin->create.make_float(ctx); }),
+            t.loc);
+      } else {
+        if (!plugin || !plugin->create.make_spectrum) {
+          if (plugin) throw io::ParseError(t.loc, what + ": '" + t.type + "' has no spectrum kind");
+          inputs.add_named(t.name, std::make_unique<ConstantSpectrumTexture>(Rgb(0.5)), t.loc);
+          continue;
+        }
+        inputs.add_named(
+            t.name, located(t.loc, what + ": ", [&] { return plugin->create.make_spectrum(ctx); }),
+            t.loc);
+      }
+      report_unused(t.params, what);
     }
   }
 
@@ -202,7 +236,7 @@ class Builder {
         what + ": material type '" + m.type + "' is not supported; using a diffuse stand-in");
     if (!plugin)
       return std::make_unique<DiffuseMaterial>(Rgb(0.5));  // its parameters are not ours to judge
-    const MaterialContext ctx{m.params, m.loc, what, diag_};
+    const MaterialContext ctx{m.params, m.loc, what, diag_, *scene_->textures};
     auto out = located(m.loc, what + ": ", [&] { return plugin->create(ctx); });
     // Parameters every pbrt-v4 material takes.
     for (const char* name : {"displacement", "normalmap"})
@@ -268,6 +302,7 @@ class Builder {
   std::unique_ptr<Scene> scene_;
   int width_ = 1280, height_ = 720;
   std::map<int, bool> reported_area_lights_;
+  ImageCache images_;
 };
 
 }  // namespace

@@ -40,7 +40,8 @@ std::vector<char> no_specular_in_view(const render::Scene& scene) {
         for (int i = 0; i < 7; ++i) {
           const render::Vec2 p{x + 0.5 + r.x * (i / 3.0 - 1.0), y + 0.5 + r.y * (j / 3.0 - 1.0)};
           const auto hit = scene.intersect(scene.camera->generate_ray(p));
-          if (hit && hit->material->bsdf().is_specular()) mask[std::size_t(y) * kRes + x] = 0;
+          if (hit && hit->material->bsdf(*hit, render::BsdfArena::for_this_thread()).is_specular())
+            mask[std::size_t(y) * kRes + x] = 0;
         }
   return mask;
 }

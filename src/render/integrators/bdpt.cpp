@@ -30,6 +30,7 @@ class BdptIntegrator final : public Integrator {
   Rgb li_with_splats(const CameraSample& cs, const Ray& ray, PixelSampler& sampler,
                      PathStats& stats, SplatBuffer& splats) const override {
     bdpt::Scratch& scratch = t_scratch;
+    BsdfArena::for_this_thread().reset();  // the BSDFs of both sub-paths live until the end
     bdpt::camera_subpath(ctx_, ray, sampler, stats, scratch.camera);
     bdpt::light_subpath(ctx_, sampler, stats, scratch.light);
     const int nc = int(scratch.camera.size()), nl = int(scratch.light.size());

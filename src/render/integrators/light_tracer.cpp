@@ -42,6 +42,7 @@ class LightTracer final : public Integrator {
 
   Rgb li_with_splats(const CameraSample& cs, const Ray&, PixelSampler& sampler, PathStats& stats,
                      SplatBuffer& splats) const override {
+    BsdfArena::for_this_thread().reset();
     if (s_.recorder)
       trace<true>(cs, sampler, stats, splats);
     else
@@ -96,7 +97,7 @@ class LightTracer final : public Integrator {
       ++stats.rays;
       if (!hit) break;
       const SurfaceInteraction& si = *hit;
-      const Bsdf& bsdf = si.material->bsdf();
+      const Bsdf& bsdf = si.material->bsdf(si, BsdfArena::for_this_thread());
       const Vec3 wo = si.shading.to_local(si.wo);
       if constexpr (kRecord) add_vertex(si, bsdf, beta);
       if (bsdf.has_smooth_part() && connect(si, bsdf, wo, beta, stats, splats)) {

@@ -31,6 +31,8 @@ class PathIntegrator final : public Integrator {
     Rgb nee_value;  // what it adds to L (before β) if unoccluded; kept out of the loop, so
                     // they are not zeroed at every vertex
     const bool use_light = s_.strategy != Strategy::bsdf, use_bsdf = s_.strategy != Strategy::light;
+    BsdfArena& arena = BsdfArena::for_this_thread();
+    arena.reset();
 
     for (int depth = 0;; ++depth) {
       const auto hit = scene_.intersect(ray);
@@ -72,7 +74,7 @@ class PathIntegrator final : public Integrator {
       }
       if (depth == s_.maxdepth) break;
 
-      const Bsdf& bsdf = si.material->bsdf();
+      const Bsdf& bsdf = si.material->bsdf(si, arena);
       const Vec3 wo = si.shading.to_local(si.wo);
       const LightSampleContext here{si.p, si.ng, si.ns};
       const bool nee = use_light && bsdf.has_smooth_part() &&

@@ -18,6 +18,8 @@ class RandomWalkIntegrator final : public Integrator {
   Rgb li(const Ray& camera_ray, PixelSampler& sampler, PathStats& stats) const override {
     Rgb L, beta(1.0);
     Ray ray = camera_ray;
+    BsdfArena& arena = BsdfArena::for_this_thread();
+    arena.reset();
     for (int depth = 0;; ++depth) {
       const auto hit = scene_.intersect(ray);
       ++stats.rays;
@@ -29,8 +31,8 @@ class RandomWalkIntegrator final : public Integrator {
       if (depth == s_.maxdepth) break;
       const Vec3 wo = hit->shading.to_local(hit->wo);
       const double u_lobe = sampler.get1d();
-      const auto bs =
-          hit->material->bsdf().sample(wo, u_lobe, sampler.get2d(), TransportMode::radiance);
+      const auto bs = hit->material->bsdf(*hit, arena)
+                          .sample(wo, u_lobe, sampler.get2d(), TransportMode::radiance);
       if (!bs || bs->weight.is_black()) break;
       beta *= bs->weight;
       ray = hit->spawn_ray(hit->shading.to_world(bs->wi));

@@ -11,10 +11,12 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "render/bsdf.h"
 #include "render/materials/fresnel.h"
 #include "render/materials/material_factory.h"
+#include "render/materials/material_inputs.h"
 #include "render/materials/microfacet.h"
 
 namespace ruleta::render {
@@ -43,8 +45,8 @@ class ConductorBsdf final : public Bsdf {
   TrowbridgeReitz distribution_;
 };
 
-// pbrt-v4's `conductor`: η and k ("eta", "k": rgb or metal-*-eta/k; default copper) or
-// "reflectance", with the roughness parameters (material_params.h).
+// pbrt-v4's `conductor`: η and k ("eta", "k": rgb, metal-*-eta/k or textures; default copper)
+// or "reflectance" (a value or a texture), with the roughness inputs (material_inputs.h).
 class ConductorMaterial final : public Material {
  public:
   // Copper in RGB (pbrt-v4's default conductor is copper's measured spectra "metal-Cu-eta",
@@ -61,11 +63,26 @@ class ConductorMaterial final : public Material {
   static ConductorMaterial from_reflectance(Rgb reflectance, double alpha_x = 0.0,
                                             double alpha_y = 0.0);
 
-  const Bsdf& bsdf() const override { return bsdf_; }
+  // Textured inputs: either `reflectance` or (eta, k); the BSDF is built once when all are
+  // constant.
+  struct Inputs {
+    std::optional<ClampedSpectrum> reflectance;
+    const SpectrumTexture* eta = nullptr;
+    const SpectrumTexture* k = nullptr;
+    RoughnessInputs roughness;
+    bool constant() const;
+    ConductorBsdf at(const TextureEvalContext& ctx) const;
+  };
+  ConductorMaterial(Inputs inputs, const TextureFootprint* footprint);
+
+  const Bsdf& bsdf(const SurfaceInteraction& si, BsdfArena& arena) const override;
   const char* name() const override { return "conductor"; }
+  const ConductorBsdf& constant_bsdf() const { return bsdf_; }
 
  private:
   ConductorBsdf bsdf_;
+  std::optional<Inputs> inputs_;  // set when textured
+  const TextureFootprint* footprint_ = nullptr;
 };
 
 std::unique_ptr<Material> create_conductor_material(const MaterialContext& ctx);

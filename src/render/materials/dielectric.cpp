@@ -117,10 +117,26 @@ std::optional<BsdfSample> DielectricBsdf::sample(Vec3 wo, double u_lobe, Vec2 u,
   return s;
 }
 
+DielectricMaterial::DielectricMaterial(double eta, RoughnessInputs roughness,
+                                       const TextureFootprint* footprint)
+    : bsdf_(eta,
+            [&] {
+              const Roughness a = roughness.at(constant_context());
+              return TrowbridgeReitz(a.alpha_x, a.alpha_y);
+            }()),
+      footprint_(footprint) {
+  if (!roughness.constant()) roughness_ = roughness;
+}
+
+const Bsdf& DielectricMaterial::bsdf(const SurfaceInteraction& si, BsdfArena& arena) const {
+  if (!roughness_) return bsdf_;
+  const Roughness a = roughness_->at(texture_context(si, footprint_));
+  return arena.make<DielectricBsdf>(bsdf_.eta(), TrowbridgeReitz(a.alpha_x, a.alpha_y));
+}
+
 std::unique_ptr<Material> create_dielectric_material(const MaterialContext& ctx) {
   const double eta = dielectric_eta_param(ctx);
-  const Roughness a = roughness_params(ctx);
-  return std::make_unique<DielectricMaterial>(eta, a.alpha_x, a.alpha_y);
+  return std::make_unique<DielectricMaterial>(eta, roughness_inputs(ctx), ctx.textures.footprint);
 }
 
 std::unique_ptr<Material> create_thin_dielectric_material(const MaterialContext& ctx) {

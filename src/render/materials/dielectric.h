@@ -23,9 +23,11 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "render/bsdf.h"
 #include "render/materials/material_factory.h"
+#include "render/materials/material_inputs.h"
 #include "render/materials/microfacet.h"
 
 namespace ruleta::render {
@@ -55,18 +57,24 @@ class DielectricBsdf final : public Bsdf {
   TrowbridgeReitz distribution_;
 };
 
-// pbrt-v4's `dielectric`: "eta" (a float or glass-*; default 1.5) and the roughness parameters
-// (material_params.h).
+// pbrt-v4's `dielectric`: "eta" (a float or glass-*; default 1.5) and the roughness inputs
+// (material_inputs.h; textures allowed).
 class DielectricMaterial final : public Material {
  public:
   // eta = η_inside/η_outside (pbrt-v4 default 1.5); smooth when max(αx, αy) < 1e−3.
   explicit DielectricMaterial(double eta = 1.5, double alpha_x = 0.0, double alpha_y = 0.0)
       : bsdf_(eta, TrowbridgeReitz(alpha_x, alpha_y)) {}
-  const Bsdf& bsdf() const override { return bsdf_; }
+  // A textured roughness (a constant one is built once).
+  DielectricMaterial(double eta, RoughnessInputs roughness, const TextureFootprint* footprint);
+
+  const Bsdf& bsdf(const SurfaceInteraction& si, BsdfArena& arena) const override;
   const char* name() const override { return "dielectric"; }
+  const DielectricBsdf& constant_bsdf() const { return bsdf_; }
 
  private:
   DielectricBsdf bsdf_;
+  std::optional<RoughnessInputs> roughness_;  // set when textured
+  const TextureFootprint* footprint_ = nullptr;
 };
 
 std::unique_ptr<Material> create_dielectric_material(const MaterialContext& ctx);

@@ -38,8 +38,20 @@ std::optional<BsdfSample> DiffuseBsdf::sample(Vec3 wo, double, Vec2 u, Transport
   return s;
 }
 
+DiffuseMaterial::DiffuseMaterial(ClampedSpectrum reflectance, const TextureFootprint* footprint)
+    : bsdf_(reflectance.at(constant_context())), footprint_(footprint) {
+  if (!reflectance.constant()) reflectance_ = reflectance;
+}
+
+const Bsdf& DiffuseMaterial::bsdf(const SurfaceInteraction& si, BsdfArena& arena) const {
+  if (!reflectance_) return bsdf_;
+  return arena.make<DiffuseBsdf>(reflectance_->at(texture_context(si, footprint_)));
+}
+
 std::unique_ptr<Material> create_diffuse_material(const MaterialContext& ctx) {
-  return std::make_unique<DiffuseMaterial>(reflectance_param(ctx, 1.0).value_or(Rgb(0.5)));
+  const auto r = reflectance_input(ctx, 1.0);
+  return std::make_unique<DiffuseMaterial>(
+      r ? *r : ClampedSpectrum{ctx.textures.constant(Rgb(0.5)), 1.0}, ctx.textures.footprint);
 }
 
 }  // namespace ruleta::render

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "render/bsdf.h"
 #include "render/materials/material_factory.h"
+#include "render/materials/material_inputs.h"
 
 namespace ruleta::render {
 
@@ -27,15 +29,23 @@ class DiffuseBsdf final : public Bsdf {
   Rgb reflectance_;
 };
 
-// pbrt-v4's `diffuse`: a DiffuseBsdf of "reflectance" (default 0.5).
+// pbrt-v4's `diffuse`: a DiffuseBsdf of "reflectance" (default 0.5; a texture or a value,
+// clamped to [0, 1]).
 class DiffuseMaterial final : public Material {
  public:
   explicit DiffuseMaterial(Rgb reflectance = Rgb(0.5)) : bsdf_(reflectance) {}
-  const Bsdf& bsdf() const override { return bsdf_; }
+  // A textured reflectance (a constant one is built once).
+  DiffuseMaterial(ClampedSpectrum reflectance, const TextureFootprint* footprint);
+
+  const Bsdf& bsdf(const SurfaceInteraction& si, BsdfArena& arena) const override;
   const char* name() const override { return "diffuse"; }
+  // The BSDF of a material with constant inputs (what bsdf() returns at every hit).
+  const DiffuseBsdf& constant_bsdf() const { return bsdf_; }
 
  private:
   DiffuseBsdf bsdf_;
+  std::optional<ClampedSpectrum> reflectance_;  // set when textured
+  const TextureFootprint* footprint_ = nullptr;
 };
 
 std::unique_ptr<Material> create_diffuse_material(const MaterialContext& ctx);

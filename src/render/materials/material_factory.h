@@ -11,8 +11,9 @@
 
 #include "io/pbrt/diagnostics.h"
 #include "io/pbrt/param_set.h"
-#include "render/bsdf.h"
+#include "render/material.h"
 #include "render/plugin_registry.h"
+#include "render/textures/texture_inputs.h"
 
 namespace ruleta::render {
 
@@ -21,6 +22,7 @@ struct MaterialContext {
   const io::SourceLocation& loc;  // the Material or MakeNamedMaterial directive
   const std::string& what;        // "material 'name'", for messages
   const io::Diagnostics& diag;
+  TextureInputs& textures;  // named textures, constants, and the footprint textures filter over
 };
 
 using MaterialFactory = std::unique_ptr<Material> (*)(const MaterialContext&);

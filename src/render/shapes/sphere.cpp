@@ -102,6 +102,11 @@ SurfaceInteraction sphere_interaction(const SphereShape& s, const Ray& ray, doub
       // from_normal_tangent falls back to an arbitrary frame there).
       .shading = Frame::from_normal_tangent(ng, Vec3{-outward.y, outward.x, 0.0}),
       .uv = {phi / (2.0 * kPi), theta / kPi},
+      // p = c + r (sinθ cosφ, sinθ sinφ, cosθ), u = φ/2π, v = θ/π.
+      .dpdu = Vec3{-outward.y, outward.x, 0.0} * (2.0 * kPi * s.radius),
+      .dpdv = Vec3{outward.z * std::cos(phi), outward.z * std::sin(phi),
+                   -std::sqrt(std::max(0.0, 1.0 - outward.z * outward.z))} *
+              (kPi * s.radius),
       .wo = -ray.d * inv_len,
       .t = dot(p - ray.o, ray.d) * (inv_len * inv_len),
       .offset = s.offset(),

@@ -131,18 +131,29 @@ TriangleFrame triangle_frame(const TriangleMeshShape& mesh, std::size_t i) {
   TriangleFrame f;
   f.n = normalize(cross(tri.p0 - tri.p2, tri.p1 - tri.p2));
   f.offset = tri.offset();
-  if (!mesh.uvs.empty()) {
-    const std::uint32_t i0 = mesh.indices[3 * i], i1 = mesh.indices[3 * i + 1],
-                        i2 = mesh.indices[3 * i + 2];
-    const Vec2 uv0{mesh.uvs[2 * i0], mesh.uvs[2 * i0 + 1]};
-    const Vec2 uv1{mesh.uvs[2 * i1], mesh.uvs[2 * i1 + 1]};
-    const Vec2 uv2{mesh.uvs[2 * i2], mesh.uvs[2 * i2 + 1]};
-    // dp/du from p − p2 = (u − u2) dp/du + (v − v2) dp/dv at p0 and p1 (Cramer's rule).
+  {
+    Vec2 uv0{0, 0}, uv1{1, 0}, uv2{1, 1};
+    if (!mesh.uvs.empty()) {
+      const std::uint32_t i0 = mesh.indices[3 * i], i1 = mesh.indices[3 * i + 1],
+                          i2 = mesh.indices[3 * i + 2];
+      uv0 = {mesh.uvs[2 * i0], mesh.uvs[2 * i0 + 1]};
+      uv1 = {mesh.uvs[2 * i1], mesh.uvs[2 * i1 + 1]};
+      uv2 = {mesh.uvs[2 * i2], mesh.uvs[2 * i2 + 1]};
+    }
+    // dp/du, dp/dv from p − p2 = (u − u2) dp/du + (v − v2) dp/dv at p0 and p1 (Cramer's rule).
     const Vec2 d02 = uv0 - uv2, d12 = uv1 - uv2;
+    const Vec3 e02 = tri.p0 - tri.p2, e12 = tri.p1 - tri.p2;
     const double det = d02.x * d12.y - d02.y * d12.x;
     if (std::abs(det) > 1e-12) {
-      f.dpdu = ((tri.p0 - tri.p2) * d12.y - (tri.p1 - tri.p2) * d02.y) / det;
-      f.has_dpdu = true;
+      f.dpdu = (e02 * d12.y - e12 * d02.y) / det;
+      f.dpdv = (e12 * d02.x - e02 * d12.x) / det;
+      f.has_dpdu = !mesh.uvs.empty();
+    }
+    if (!(length_squared(cross(f.dpdu, f.dpdv)) > 0.0)) {
+      // A degenerate parameterisation: any tangent frame of the plane.
+      const Frame fr = Frame::from_normal(f.n);
+      f.dpdu = fr.s;
+      f.dpdv = fr.t;
     }
   }
   // Constant shading: no vertex normals, or three equal ones (then the interpolated N is N0).
@@ -186,6 +197,8 @@ SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const Tri
                               .ns = ns,
                               .shading = shading,
                               .uv = uv,
+                              .dpdu = frame.dpdu,
+                              .dpdv = frame.dpdv,
                               .wo = -ray.d * inv_len,
                               .t = dot(p - ray.o, ray.d) * (inv_len * inv_len),
                               .offset = frame.offset,

@@ -101,7 +101,7 @@ SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, std::size
 // (the interpolated N is then the vertex normal itself), so a hit only interpolates p and uv.
 struct TriangleFrame {
   Vec3 n;
-  Vec3 dpdu;
+  Vec3 dpdu, dpdv;  // of the uv parameterisation (pbrt's (0,0), (1,0), (1,1) without uvs)
   double offset = 0.0;
   bool has_dpdu = false;
   bool constant_shading = false;

@@ -17,52 +17,54 @@ namespace {
 TEST(Materials, Diffuse) {
   const DiffuseMaterial m({0.1, 0.2, 0.3});
   EXPECT_STREQ(m.name(), "diffuse");
-  EXPECT_NEAR(m.bsdf().f({0, 0, 1}, {0, 0, 1}, TransportMode::radiance).b, 0.3 / kPi, 1e-15);
-  EXPECT_NEAR(DiffuseMaterial().bsdf().f({0, 0, 1}, {0, 0, 1}, TransportMode::radiance).g,
+  EXPECT_NEAR(m.constant_bsdf().f({0, 0, 1}, {0, 0, 1}, TransportMode::radiance).b, 0.3 / kPi,
+              1e-15);
+  EXPECT_NEAR(DiffuseMaterial().constant_bsdf().f({0, 0, 1}, {0, 0, 1}, TransportMode::radiance).g,
               0.5 / kPi, 1e-15);
 }
 
 TEST(Materials, ConductorDefaultsToCopperMirror) {
   const ConductorMaterial m;
   EXPECT_STREQ(m.name(), "conductor");
-  EXPECT_TRUE(m.bsdf().is_specular());
-  const auto s = m.bsdf().sample({0, 0, 1}, 0.5, {0.5, 0.5}, TransportMode::radiance);
+  EXPECT_TRUE(m.constant_bsdf().is_specular());
+  const auto s = m.constant_bsdf().sample({0, 0, 1}, 0.5, {0.5, 0.5}, TransportMode::radiance);
   ASSERT_TRUE(s.has_value());
   const Rgb F = fresnel_conductor(1.0, ConductorMaterial::kCopperEta, ConductorMaterial::kCopperK);
   EXPECT_DOUBLE_EQ(s->weight.r, F.r);
   EXPECT_GT(s->weight.r, s->weight.b);
   EXPECT_FALSE(
       ConductorMaterial(ConductorMaterial::kCopperEta, ConductorMaterial::kCopperK, 0.1, 0.2)
-          .bsdf()
+          .constant_bsdf()
           .is_specular());
 }
 
 TEST(Materials, ConductorFromReflectance) {
   const Rgb r{0.9, 0.5, 0.0};
   const ConductorMaterial m = ConductorMaterial::from_reflectance(r);
-  const auto s = m.bsdf().sample({0, 0, 1}, 0.5, {0.5, 0.5}, TransportMode::radiance);
+  const auto s = m.constant_bsdf().sample({0, 0, 1}, 0.5, {0.5, 0.5}, TransportMode::radiance);
   ASSERT_TRUE(s.has_value());
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(s->weight[c], r[c], 1e-12) << c;
   // r = 1 is clamped to 0.9999 (finite k), as pbrt-v4 does.
-  const auto s1 = ConductorMaterial::from_reflectance(Rgb(1.0)).bsdf().sample(
+  const auto s1 = ConductorMaterial::from_reflectance(Rgb(1.0)).constant_bsdf().sample(
       {0, 0, 1}, 0.5, {0.5, 0.5}, TransportMode::radiance);
   EXPECT_NEAR(s1->weight.g, 0.9999, 1e-12);
   // At oblique incidence an η = 1 conductor still reflects more towards grazing.
   const auto g =
-      m.bsdf().sample({std::sqrt(0.99), 0, 0.1}, 0.5, {0.5, 0.5}, TransportMode::radiance);
+      m.constant_bsdf().sample({std::sqrt(0.99), 0, 0.1}, 0.5, {0.5, 0.5}, TransportMode::radiance);
   EXPECT_GT(g->weight.g, 0.5);
   EXPECT_THROW(ConductorMaterial::from_reflectance({std::nan(""), 0.5, 0.5}),
                std::invalid_argument);
-  EXPECT_FALSE(ConductorMaterial::from_reflectance(r, 0.3, 0.3).bsdf().is_specular());
+  EXPECT_FALSE(ConductorMaterial::from_reflectance(r, 0.3, 0.3).constant_bsdf().is_specular());
 }
 
 TEST(Materials, Dielectric) {
   const DielectricMaterial glass;
   EXPECT_STREQ(glass.name(), "dielectric");
-  EXPECT_TRUE(glass.bsdf().is_specular());
-  const auto s = glass.bsdf().sample({0, 0, 1}, 0.0, {0.5, 0.5}, TransportMode::radiance);
+  EXPECT_TRUE(glass.constant_bsdf().is_specular());
+  const auto s = glass.constant_bsdf().sample({0, 0, 1}, 0.0, {0.5, 0.5}, TransportMode::radiance);
   EXPECT_NEAR(s->pdf_solid_angle, 0.04, 1e-15);  // η = 1.5 by default
-  EXPECT_FALSE(DielectricMaterial(1.5, roughness_to_alpha(0.01, true), 0.1).bsdf().is_specular());
+  EXPECT_FALSE(
+      DielectricMaterial(1.5, roughness_to_alpha(0.01, true), 0.1).constant_bsdf().is_specular());
   EXPECT_THROW(DielectricMaterial(-1.0), std::invalid_argument);
   EXPECT_THROW(DielectricMaterial(1.5, -0.1, 0.1), std::invalid_argument);
 }

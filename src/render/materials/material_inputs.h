@@ -1,0 +1,47 @@
+// Texture inputs of pbrt-v4's materials (textures/texture_inputs.h): each parameter a texture
+// may drive is read as a texture — the named one, or a constant of the given value — and
+// evaluated per hit; a material whose inputs are all constant builds its BSDF once.
+//   roughness   "roughness" sets both "uroughness" and "vroughness" (default 0); with
+//               "remaproughness" (default true) α = roughness_to_alpha(r)
+//   reflectance clamped per hit to [0, most] (pbrt-v4 clamps diffuse albedos to 1)
+// A `prefix` reads the same inputs under another name ("interface.", "conductor.").
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "render/materials/material_factory.h"
+#include "render/materials/material_params.h"
+#include "render/textures/texture.h"
+
+namespace ruleta::render {
+
+struct RoughnessInputs {
+  const FloatTexture* u = nullptr;
+  const FloatTexture* v = nullptr;
+  bool remap = true;
+
+  bool constant() const { return u->constant() && v->constant(); }
+  Roughness at(const TextureEvalContext& ctx) const;
+};
+RoughnessInputs roughness_inputs(const MaterialContext& ctx, const std::string& prefix = "");
+
+// A colour input clamped to [0, most] per channel when evaluated (NaN becomes 0).
+struct ClampedSpectrum {
+  const SpectrumTexture* texture = nullptr;
+  double most = 1.0;
+  bool constant() const { return texture->constant().has_value(); }
+  Rgb at(const TextureEvalContext& ctx) const;
+};
+// "reflectance" (or `name`): nullopt when absent.
+std::optional<ClampedSpectrum> reflectance_input(const MaterialContext& ctx, double most,
+                                                 const std::string& name = "reflectance");
+
+// A float input with a fallback (e.g. a coating's "thickness").
+const FloatTexture* float_input(const MaterialContext& ctx, const std::string& name,
+                                double fallback);
+
+// A point-independent evaluation context, for inputs known to be constant.
+inline TextureEvalContext constant_context() { return {}; }
+
+}  // namespace ruleta::render

@@ -1,7 +1,7 @@
 // BDPT's MIS weights on paths the integrator really makes (recorded through BdptRecorder) in
 // test scenes with diffuse, glossy and specular (mirror, glass) surfaces and area, sphere,
-// point (delta position), distant (delta direction) and infinite lights, for the balance and
-// the power heuristic:
+// point and spot (delta position), distant (delta direction) and infinite lights, for the balance
+// and the power heuristic:
 // - the densities the integrator assembled incrementally from its two sub-paths equal those
 //   recomputed from the full path's vertices alone (bdpt::full_path_densities), also when x_0
 //   is at infinity (infinite lights, constant and lat-long image, and distant lights: light
@@ -255,6 +255,7 @@ INSTANTIATE_TEST_SUITE_P(
     Scenes, BdptMis,
     ::testing::Values(MisCase{BidirLight::area, BidirObject::diffuse, "area diffuse"},
                       MisCase{BidirLight::point, BidirObject::mirror, "point mirror"},
+                      MisCase{BidirLight::spot, BidirObject::glossy, "spot glossy"},
                       MisCase{BidirLight::sphere, BidirObject::glass, "sphere glass"},
                       MisCase{BidirLight::area, BidirObject::glossy, "area glossy"},
                       MisCase{BidirLight::area_and_infinite, BidirObject::glass, "infinite glass"},

@@ -7,7 +7,7 @@
 
 namespace ruleta::test {
 
-enum class BidirLight { area, point, sphere, area_and_infinite, distant };
+enum class BidirLight { area, point, sphere, area_and_infinite, distant, spot };
 enum class BidirObject { diffuse, glossy, glass, mirror };
 
 inline std::string bidir_scene(BidirLight light, BidirObject object, int w, int h,
@@ -50,6 +50,10 @@ inline std::string bidir_scene(BidirLight light, BidirObject object, int w, int 
       break;
     case BidirLight::point:
       s += "LightSource \"point\" \"point3 from\" [ 0.2 1.7 -0.1 ] \"rgb I\" [ 2 2 2 ]\n";
+      break;
+    case BidirLight::spot:  // at the point light's place, aimed at the floor left of centre
+      s += "LightSource \"spot\" \"point3 from\" [ 0.2 1.7 -0.1 ] \"point3 to\" [ -0.3 0 0.2 ] "
+           "\"float coneangle\" [ 40 ] \"float conedeltaangle\" [ 15 ] \"rgb I\" [ 4 4 4 ]\n";
       break;
     case BidirLight::sphere:
       s += "AttributeBegin\nAreaLightSource \"diffuse\" \"rgb L\" [ 10 10 10 ]\nTranslate 0.3 1.6 "

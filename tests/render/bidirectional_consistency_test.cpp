@@ -9,10 +9,11 @@
 // MIS) is compared with path the same way. A point light in view is imaged by light tracing and
 // by BDPT's s = 1, t = 1 (a delta light seen by a pinhole gives a finite pixel value), never by
 // a path tracer: pixels within the filter radius of its image are left out of the comparisons.
-// Infinite and distant lights start light sub-paths too: on the scenes lit by them (an area
-// light plus a constant sky, a constant sky alone through the open front of the box, a distant
-// light) the strategies s ≥ 2 from the light vertex at infinity are shown to contribute (a
-// strategy recorder), so the agreement covers their MIS weights; and bdpt's image on the sky
+// A spot light (smooth falloff, emission sampled ∝ its intensity) is compared the same way, on
+// the glossy sphere. Infinite and distant lights start light sub-paths too: on the scenes lit by
+// them (an area light plus a constant sky, a constant sky alone through the open front of the box,
+// a distant light) the strategies s ≥ 2 from the light vertex at infinity are shown to contribute
+// (a strategy recorder), so the agreement covers their MIS weights; and bdpt's image on the sky
 // scene is bit-identical across thread counts.
 #include <gtest/gtest.h>
 
@@ -98,7 +99,7 @@ TEST_P(BidirConsistency, PathLightTracerAndBdptAgree) {
   s.maxdepth = 5;
   const bool specular = c.object == BidirObject::glass || c.object == BidirObject::mirror;
   std::vector<char> all(kRes * kRes, 1);
-  if (c.light == BidirLight::point)
+  if (c.light == BidirLight::point || c.light == BidirLight::spot)
     mask_point_image(*scene, {0.2, 1.7, -0.1}, all);  // bidir_scenes.h
   std::vector<char> mask = specular ? no_specular_in_view(*scene) : all;
   for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = mask[i] && all[i];
@@ -151,6 +152,7 @@ INSTANTIATE_TEST_SUITE_P(
     Scenes, BidirConsistency,
     ::testing::Values(ConsistencyCase{BidirLight::area, BidirObject::diffuse, "area light"},
                       ConsistencyCase{BidirLight::point, BidirObject::diffuse, "point light"},
+                      ConsistencyCase{BidirLight::spot, BidirObject::glossy, "spot light"},
                       ConsistencyCase{BidirLight::sphere, BidirObject::diffuse, "sphere light"},
                       ConsistencyCase{BidirLight::area, BidirObject::glossy, "glossy"},
                       ConsistencyCase{BidirLight::area, BidirObject::glass, "dielectric"},

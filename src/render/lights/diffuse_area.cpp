@@ -155,13 +155,22 @@ AreaEmission area_emission_params(const io::AreaLightDescription& light,
                                         io::quote_for_message(light.type) +
                                         "'; pbrt-v4 and Ruleta have 'diffuse'");
   AreaEmission e;
-  e.L = spectrum_param(light.params, "L", "area light", diag).value_or(Rgb(1.0));
+  e.L = spectrum_param(light.params, "L", "area light", diag, SpectrumType::illuminant)
+            .value_or(Rgb(1.0));
   e.scale = light.params.get_float("scale", 1.0);
   e.twosided = light.params.get_bool("twosided", false);
   if (const io::Param* p = light.params.find("filename"))
     diag.not_supported(p->loc, "area light: image-textured emission is not supported");
-  if (e.L.r < 0 || e.L.g < 0 || e.L.b < 0 || !(e.scale >= 0))
-    throw io::ParseError(light.loc, "area light: L and scale must be non-negative");
+  if (!(e.scale >= 0) || !std::isfinite(e.scale))
+    throw io::ParseError(
+        light.params.find("scale")->loc,
+        "area light: 'scale' must be finite and not negative, got " + format_number(e.scale));
+  const double power = light.params.get_float("power", -1.0);
+  if (power > 0.0) {  // pbrt-v4: absent (−1), zero or negative means none
+    if (!std::isfinite(power))
+      throw io::ParseError(light.params.find("power")->loc, "area light: 'power' must be finite");
+    e.power = power;
+  }
   return e;
 }
 

@@ -67,13 +67,22 @@ class DiffuseAreaLight final : public Light {
   Vec3 emitting_side_{};
 };
 
-// What an `AreaLightSource "diffuse"` gives the shapes of its block: "L" (default 1), "scale"
-// (default 1), "twosided" (default false); an image "filename" is unsupported. ParseError at the
-// directive for a type other than "diffuse" (the only one pbrt-v4 has) or a negative value.
+// What an `AreaLightSource "diffuse"` gives the shapes of its block: "L" (default 1, an
+// illuminant spectrum: light_factory.h), "scale" (default 1), "twosided" (default false),
+// "power" (Φ_v: when > 0 each emitting primitive — each triangle, each sphere, as pbrt-v4
+// makes one light per shape primitive — gets scale · Φ_v / (π A (×2 two-sided)), A its own
+// area; so a mesh of n triangles emits n Φ_v); an image "filename" is unsupported. ParseError
+// at the directive for a type other than "diffuse" (the only one pbrt-v4 has), at the
+// parameter for a negative value.
 struct AreaEmission {
   Rgb L;
   double scale = 1.0;
   bool twosided = false;
+  std::optional<double> power;
+  // The scale of one emitting primitive of area A.
+  double scale_for(double area) const {
+    return power ? scale * *power / (kPi * area * (twosided ? 2.0 : 1.0)) : scale;
+  }
 };
 AreaEmission area_emission_params(const io::AreaLightDescription& light,
                                   const io::Diagnostics& diag);

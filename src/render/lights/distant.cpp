@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #include "mc/warps.h"
-#include "render/spectrum_params.h"
 
 namespace ruleta::render {
 
@@ -54,12 +53,13 @@ LightLePdf DistantLight::pdf_le(const Ray&, Vec3) const {
 Rgb DistantLight::power() const { return L_ * (kPi * radius_ * radius_); }
 
 std::unique_ptr<Light> create_distant_light(const LightContext& ctx) {
-  const double scale = light_scale_param(ctx);
+  // pbrt-v4: a distant light's illuminance on a surface facing it is L·scale (k_e = 1).
+  const double scale = light_scale_param(ctx) * light_illuminance_factor(ctx, 1.0);
   const auto from = ctx.params.get_point3("from", {0, 0, 0}),
              to = ctx.params.get_point3("to", {0, 0, 1});
   const Vec3 toward_light =
       ctx.light_to_world.vector({from[0] - to[0], from[1] - to[1], from[2] - to[2]});
-  const Rgb L = spectrum_param(ctx.params, "L", "distant light", ctx.diag).value_or(Rgb(1.0));
+  const Rgb L = light_spectrum_param(ctx, "L", "distant light");
   return std::make_unique<DistantLight>(normalize(toward_light), L, scale);
 }
 

@@ -37,7 +37,8 @@ class DistantLight final : public Light {
 };
 
 // pbrt-v4's `distant`: "L" (default 1), light arriving along "from" → "to" (default (0,0,0) →
-// (0,0,1)), "scale".
+// (0,0,1)), "scale", "illuminance" (E_v: the scale is multiplied by E_v, the illuminance of a
+// unit light on a surface facing it; light_factory.h).
 std::unique_ptr<Light> create_distant_light(const LightContext& ctx);
 
 }  // namespace ruleta::render

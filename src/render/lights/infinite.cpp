@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "mc/warps.h"
-#include "render/spectrum_params.h"
 
 namespace ruleta::render {
 
@@ -187,21 +186,55 @@ LightLePdf InfiniteLight::pdf_le(const Ray& ray, Vec3) const {
 
 Rgb InfiniteLight::power() const { return integral_ * (kPi * radius_ * radius_); }
 
+double map_illuminance_normalisation(const io::Image& image) {
+  const int w = image.width, h = image.height;
+  const bool lat_long = w == 2 * h;
+  double sum = 0.0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      Vec3 d;
+      double omega = 4.0 * kPi / (double(w) * h);  // an equal-area pixel
+      if (lat_long) {
+        const double theta = kPi * (y + 0.5) / h, phi = 2.0 * kPi * (x + 0.5) / w;
+        d = {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
+        omega = 2.0 * kPi * (std::cos(kPi * y / h) - std::cos(kPi * (y + 1) / h)) / w;
+      } else {
+        d = equal_area_square_to_sphere({(x + 0.5) / w, (y + 0.5) / h});
+      }
+      if (d.z <= 0.0) continue;
+      const Rgb c{std::max(0.0f, image.at(x, y, 0)), std::max(0.0f, image.at(x, y, 1)),
+                  std::max(0.0f, image.at(x, y, 2))};
+      sum += c.luminance() * d.z * omega;
+    }
+  return 0.5 * sum;  // pbrt-v4's weight per pixel, 2π/(w h), is half the pixel's solid angle
+}
+
 std::unique_ptr<Light> create_infinite_light(const LightContext& ctx) {
-  const double scale = light_scale_param(ctx);
   const Transform& t = ctx.light_to_world;
   const Frame frame{normalize(t.vector({1, 0, 0})), normalize(t.vector({0, 1, 0})),
                     normalize(t.vector({0, 0, 1}))};
+  if (const io::Param* p = ctx.params.find("portal"))
+    ctx.diag.not_supported(p->loc,
+                           "infinite light: 'portal' is not supported; the whole sky "
+                           "emits (pbrt-v4 lets light in through the portal only)");
   const std::string file = ctx.params.get_filename("filename");
   if (file.empty()) {
-    const Rgb L = spectrum_param(ctx.params, "L", "infinite light", ctx.diag).value_or(Rgb(1.0));
+    const Rgb L = light_spectrum_param(ctx, "L", "infinite light");
+    // The illuminance of a unit constant sky on an upward-facing patch is π.
+    const double scale = light_scale_param(ctx) * light_illuminance_factor(ctx, kPi);
     return std::make_unique<InfiniteLight>(L, scale, frame);
   }
+  if (const io::Param* p = ctx.params.find("L"))
+    throw io::ParseError(p->loc, "infinite light: give either 'L' or 'filename', not both");
+  io::Image image;
   try {
-    return InfiniteLight::from_file(file, scale, frame);
+    image = io::read_image(file);
   } catch (const io::ImageError& e) {
     throw io::ParseError(ctx.loc, e.what());
   }
+  const double k_e = ctx.params.has("illuminance") ? map_illuminance_normalisation(image) : 1.0;
+  const double scale = light_scale_param(ctx) * light_illuminance_factor(ctx, k_e);
+  return std::make_unique<InfiniteLight>(image, scale, frame);
 }
 
 }  // namespace ruleta::render

@@ -87,7 +87,17 @@ class InfiniteLight final : public Light {
   double radius_ = 0.0;
 };
 
-// pbrt-v4's `infinite`: "filename" (an equal-area or lat-long image) or "L" (default 1), "scale".
+// pbrt-v4's k_e for "illuminance" with an image map: the upper hemisphere's (light-space +z)
+// illuminance Σ_{z > 0} Y(pixel) cos θ · 2π/(w h) over the pixel centres — pbrt-v4 weighs each
+// pixel by 2π/(w h) although it covers 4π/(w h), so this is half the map's true illuminance
+// and the rendered illuminance comes out at twice "illuminance". Ruleta reproduces pbrt-v4's
+// renders; a lat-long map gets the same half (its pixels' exact solid angles, halved).
+double map_illuminance_normalisation(const io::Image& image);
+
+// pbrt-v4's `infinite`: "filename" (an equal-area or lat-long image) or "L" (default 1; not
+// both: an error), "scale", "illuminance" (E_v: the scale is multiplied by E_v/k_e, k_e = π for
+// a constant L — the illuminance of a unit sky on an upward-facing patch — and
+// map_illuminance_normalisation for a map; light_factory.h). "portal" is unsupported.
 std::unique_ptr<Light> create_infinite_light(const LightContext& ctx);
 
 }  // namespace ruleta::render

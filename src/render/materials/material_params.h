@@ -24,14 +24,14 @@ Roughness roughness_params(const MaterialContext& ctx);
 
 std::optional<Rgb> reflectance_param(const MaterialContext& ctx, double most);
 
-// Conductor η ("eta", is_eta) or k ("k"): rgb, a float, or pbrt-v4's named spectra
-// "metal-X-eta" / "metal-X-k" (Cu, Au, Ag, Al, in their RGB forms); `value` keeps its default
-// (copper) when the parameter is absent or names an unknown spectrum (unsupported).
+// Conductor η ("eta", is_eta) or k ("k"): rgb, a float, a named spectrum ("metal-Ag-eta", …)
+// or a sampled one, spectra as unbounded values (spectrum_params.h); `value` keeps its default
+// (copper) when the parameter is absent.
 void conductor_spectrum_param(const MaterialContext& ctx, const char* name, bool is_eta,
                               Rgb& value);
 
-// A dielectric's "eta": a float or pbrt-v4's named glasses ("glass-BK7", …, their index at
-// 550 nm); 1.5 when absent.
+// A dielectric's "eta": a float or a spectrum (pbrt-v4's named glasses "glass-BK7", …), a
+// spectrum as the luminance of its unbounded RGB (spectrum_params.h); 1.5 when absent.
 double dielectric_eta_param(const MaterialContext& ctx);
 
 }  // namespace ruleta::render

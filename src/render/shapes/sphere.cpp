@@ -238,7 +238,8 @@ void create_sphere(const ShapeContext& ctx) {
   shape.reverse_orientation = s.reverse_orientation != s.object_to_world.swaps_handedness();
   if (const auto& e = ctx.emission) {
     auto light = located(s.loc, "", [&] {
-      return std::make_unique<DiffuseAreaLight>(shape, e->L, e->scale, e->twosided);
+      return std::make_unique<DiffuseAreaLight>(shape, e->L, e->scale_for(shape.area()),
+                                                e->twosided);
     });
     shape.emitter = light.get();
     ctx.scene.lights.push_back(std::move(light));

@@ -429,7 +429,7 @@ void create_triangle_mesh(const ShapeContext& ctx) {
         continue;
       }
       auto light = located(s.loc, "", [&] {
-        return std::make_unique<DiffuseAreaLight>(tri, e->L, e->scale, e->twosided);
+        return std::make_unique<DiffuseAreaLight>(tri, e->L, e->scale_for(tri.area()), e->twosided);
       });
       shape.emitters[i] = light.get();
       ctx.scene.lights.push_back(std::move(light));

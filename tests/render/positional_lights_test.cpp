@@ -1,0 +1,355 @@
+// Spot, goniometric and projection lights (render/lights/): emitted directions (sample_le)
+// against pdf_le by chi-square; sample_li's radiance integrated over a plane against the power
+// (the spot's irradiance, z-test); power against independent Monte Carlo estimates (z-tests);
+// pbrt-v4's orientation conventions, defaults and the scene route.
+// False-alarm rates: each chi-square test case α = 1e-6 (Šidák over its subtests); each z-test
+// at 5σ (two-sided 5.7e-7), its relative standard error asserted below a bound first so that it
+// can fail.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "io/image.h"
+#include "io/io_test_util.h"
+#include "mc/rng.h"
+#include "mc/warps.h"
+#include "render/lights/goniometric.h"
+#include "render/lights/projection.h"
+#include "render/lights/spot.h"
+#include "render/render_scene_util.h"
+#include "support/chi_square.h"
+
+namespace ruleta::test {
+namespace {
+
+using render::Frame;
+using render::Ray;
+using render::Rgb;
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Mean and standard error of n draws of f(rng).
+struct Estimate {
+  double mean = 0, se = 0;
+};
+template <class F>
+Estimate estimate(int n, std::uint64_t seed, F f) {
+  mc::RandomStream rng(seed, 0);
+  double s = 0, s2 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double v = f(rng);
+    s += v;
+    s2 += v * v;
+  }
+  const double m = s / n;
+  return {m, std::sqrt(std::max(0.0, s2 / n - m * m) / (n - 1))};
+}
+
+// |estimate − truth| < 5σ, after checking that σ resolves `relative` of the truth.
+void expect_z(const Estimate& e, double truth, double relative, const std::string& what) {
+  EXPECT_LT(e.se, relative * std::abs(truth)) << what << ": the estimate is too noisy to test";
+  EXPECT_LT(std::abs(e.mean - truth), 5.0 * e.se)
+      << what << ": " << e.mean << " ± " << e.se << " vs " << truth;
+}
+
+// 4π · mean Y(I(ω)) over uniform directions: the emitted (luminous) power.
+Estimate sphere_power(const render::PositionalLight& light, int n, std::uint64_t seed) {
+  return estimate(n, seed, [&](mc::RandomStream& rng) {
+    const Vec3 w = mc::square_to_uniform_sphere({rng.uniform(), rng.uniform()});
+    return 4.0 * kPi * light.intensity(w).luminance();
+  });
+}
+
+// ---- spot ------------------------------------------------------------------------------------
+
+TEST(SpotLight, EmissionMatchesPdfChiSquare) {
+  struct Case {
+    double cone, delta;
+    Vec3 axis;
+  };
+  const Case cases[] = {{30, 5, {0, 0, 1}},
+                        {60, 30, {0.3, -0.5, 0.8}},
+                        {20, 0, {0, 1, 0}},
+                        {120, 40, {-1, 0.2, -0.3}}};
+  int run = 0;
+  for (const Case& c : cases) {
+    const render::SpotLight light({1, 2, 3}, c.axis, Rgb{1, 2, 3}, 1.5, c.cone, c.delta);
+    const Frame f = Frame::from_normal(normalize(c.axis));
+    ChiSquareOptions opt;
+    opt.subtests = 4;
+    opt.samples = 400'000;
+    opt.seed = 11 + run++;
+    const auto r = chi_square_test(
+        SphereDomain(48, 24, std::max(-1.0, light.cos_falloff_end() - 1e-9), 1.0),
+        [&](Vec2 u) -> std::optional<Vec3> {
+          const auto le = light.sample_le({0.3, 0.3}, u);
+          if (!le) return std::nullopt;
+          EXPECT_TRUE(le->delta_position);
+          EXPECT_NEAR(le->pdf_direction, light.pdf_le(le->ray, {}).direction,
+                      1e-9 * le->pdf_direction);
+          // Sampling ∝ I(ω): every sample carries the power.
+          EXPECT_NEAR(le->radiance.g / le->pdf_direction, light.power().g, 1e-6 * light.power().g);
+          return f.to_local(le->ray.d);
+        },
+        [&](Vec3 wl) {
+          return light.pdf_le(Ray{{1, 2, 3}, f.to_world(wl)}, {}).direction;
+        },
+        opt, "spot sample_le");
+    EXPECT_TRUE(r.passed()) << "cone " << c.cone << " delta " << c.delta << "\n" << r.report();
+  }
+}
+
+// sample_li from points of the plane z = 0 below a spot at height h pointing down: the
+// irradiance E(r) = I S(cos θ) cos θ / d² (cos θ = h/d), and ∫ E dA over a disk holding the
+// cone's footprint is the power.
+TEST(SpotLight, IrradianceOnAPlaneIntegratesToItsPower) {
+  const double h = 2.0, cone = 35.0;
+  const render::SpotLight light({0.5, -0.2, h}, {0, 0, -1}, Rgb{3, 1, 2}, 2.0, cone, 12.0);
+  const double radius = 1.05 * h * std::tan(cone * kPi / 180.0);
+  const Estimate e = estimate(200'000, 3, [&](mc::RandomStream& rng) {
+    const Vec2 d = mc::square_to_uniform_disk_concentric({rng.uniform(), rng.uniform()});
+    const Vec3 x{0.5 + radius * d.x, -0.2 + radius * d.y, 0.0};
+    const auto s = light.sample_li({x, {0, 0, 1}, {0, 0, 1}}, {rng.uniform(), rng.uniform()});
+    const double dist = std::sqrt(h * h + radius * radius * (d.x * d.x + d.y * d.y));
+    const double closed = 3.0 * 2.0 * light.falloff(h / dist) * (h / dist) / (dist * dist);
+    if (!s) {
+      EXPECT_EQ(closed, 0.0);
+      return 0.0;
+    }
+    EXPECT_TRUE(s->delta);
+    EXPECT_EQ(s->pdf_solid_angle, 1.0);
+    const double irradiance = s->radiance.r * s->wi.z;
+    EXPECT_NEAR(irradiance, closed, 1e-9 * closed);
+    return kPi * radius * radius * irradiance;
+  });
+  expect_z(e, light.power().r, 0.01, "spot: ∫ E dA");
+}
+
+TEST(SpotLight, SceneDefaultsPowerAndErrors) {
+  const std::string head =
+      "LookAt 0 0 -5  0 0 0  0 1 0\nCamera \"perspective\"\n"
+      "Film \"rgb\" \"integer xresolution\" [ 4 ] \"integer yresolution\" [ 4 ]\nWorldBegin\n";
+  const std::string tri = "Shape \"trianglemesh\" \"point3 P\" [ -1 -1 0  1 -1 0  0 1 0 ]\n";
+  {  // pbrt-v4's defaults: from (0,0,0) to (0,0,1), coneangle 30, conedeltaangle 5, I 1.
+    const auto scene = scene_from_text(head + "LightSource \"spot\"\n" + tri);
+    const auto* spot = dynamic_cast<const render::SpotLight*>(scene->lights.at(0).get());
+    ASSERT_TRUE(spot);
+    EXPECT_NEAR(spot->axis().z, 1.0, 1e-15);
+    EXPECT_NEAR(spot->cos_falloff_end(), std::cos(30 * kPi / 180), 1e-15);
+    EXPECT_NEAR(spot->cos_falloff_start(), std::cos(25 * kPi / 180), 1e-15);
+    EXPECT_NEAR(spot->intensity({0, 0, 1}).g, 1.0, 1e-15);
+  }
+  {  // "power": the luminance of the emitted power; an rgb I multiplies on top (pbrt-v4).
+    for (const auto& [I, factor] : std::vector<std::pair<std::string, double>>{
+             {"", 1.0}, {"\"rgb I\" [ 2 2 2 ]", 2.0}, {"\"blackbody I\" [ 3000 ]", 1.0}}) {
+      const auto scene = scene_from_text(
+          head +
+          "Translate 1 2 3\nLightSource \"spot\" \"point3 from\" [ 0 1 0 ] \"point3 to\" "
+          "[ 1 1 0 ] \"float coneangle\" [ 50 ] \"float conedeltaangle\" [ 20 ] "
+          "\"float power\" [ 10 ] \"float scale\" [ 3 ] " +
+          I + "\n" + tri);
+      const auto* spot = dynamic_cast<const render::SpotLight*>(scene->lights.at(0).get());
+      ASSERT_TRUE(spot);
+      EXPECT_NEAR(spot->position().y, 3.0, 1e-15);
+      EXPECT_NEAR(spot->axis().x, 1.0, 1e-15);
+      // (a blackbody's Y is 1; Rgb::luminance's rounded weights are within 1e-4 of Y)
+      EXPECT_NEAR(spot->power().luminance(), 30.0 * factor, 30e-4) << I;
+      expect_z(sphere_power(*spot, 400'000, 5), 30.0 * factor, 0.01, "spot power " + I);
+    }
+  }
+  for (const char* bad : {"\"float coneangle\" [ 200 ]", "\"float conedeltaangle\" [ 40 ]",
+                          "\"float scale\" [ -1 ]"}) {
+    try {
+      scene_from_text(head + "LightSource \"spot\" " + bad + "\n" + tri);
+      ADD_FAILURE() << bad << " built";
+    } catch (const io::ParseError& e) {
+      EXPECT_NE(std::string(e.what()).find("test.pbrt:5:20"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// ---- goniometric -----------------------------------------------------------------------------
+
+io::Image pattern(int w, int h, double base) {
+  io::Image img = io::make_image(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const double fx = (x + 0.5) / w, fy = (y + 0.5) / h;
+      img.at(x, y, 0) = float(base + 3.0 * std::exp(-((fx - 0.3) * (fx - 0.3) + fy * fy) / 0.05));
+      img.at(x, y, 1) = float(base + fx);
+      img.at(x, y, 2) = float(base + 0.5 * fy);
+    }
+  return img;
+}
+
+Frame rotated_frame() {
+  render::Transform t;  // a rotation about (1, 1, 0) by 40°
+  const Vec3 a = normalize(Vec3{1, 1, 0});
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  const double m[3][3] = {
+      {c + a.x * a.x * (1 - c), a.x * a.y * (1 - c) - a.z * s, a.x * a.z * (1 - c) + a.y * s},
+      {a.y * a.x * (1 - c) + a.z * s, c + a.y * a.y * (1 - c), a.y * a.z * (1 - c) - a.x * s},
+      {a.z * a.x * (1 - c) - a.y * s, a.z * a.y * (1 - c) + a.x * s, c + a.z * a.z * (1 - c)}};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) t.m[i][j] = m[i][j];
+  return render::light_frame(t);
+}
+
+TEST(GoniometricLight, OrientationAsPbrtV4) {
+  // One bright pixel at the image's centre: pbrt-v4's image centre is the light's +y.
+  io::Image img = io::make_image(9, 9);
+  for (float& v : img.rgb) v = 0.1f;
+  for (int c = 0; c < 3; ++c) img.at(4, 4, c) = 5.0f;
+  img.at(0, 0, 0) = 0.4f;  // a corner (−y), channels averaged: (0.4 + 0.1 + 0.1)/3
+  const render::GoniometricLight light({0, 0, 0}, Frame{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
+                                       Rgb{1, 2, 3}, 2.0, img);
+  EXPECT_NEAR(light.intensity({0, 1, 0}).r, 2.0 * 5.0, 1e-6);
+  EXPECT_NEAR(light.intensity({0, 1, 0}).b, 6.0 * 5.0, 1e-5);
+  EXPECT_NEAR(light.intensity(normalize(Vec3{-1e-3, -1, -1e-3})).r, 2.0 * 0.2, 1e-6);
+  EXPECT_NEAR(light.intensity({0, 0, 1}).r, 2.0 * 0.1, 1e-6);
+  // Power: 4π I·scale mean(Y).
+  double mean = 0;
+  for (double y : render::goniometric_y(img)) mean += y / 81.0;
+  EXPECT_NEAR(light.power().g, 4 * kPi * 4.0 * mean, 1e-9);
+  expect_z(sphere_power(light, 400'000, 7), light.power().luminance(), 0.01, "goniometric power");
+}
+
+TEST(GoniometricLight, EmissionMatchesPdfChiSquare) {
+  const io::Image img = pattern(16, 16, 0.05);
+  const render::GoniometricLight light({0, 1, 0}, rotated_frame(), Rgb{1, 1, 1}, 1.0, img);
+  ChiSquareOptions opt;
+  opt.samples = 500'000;
+  const auto r = chi_square_test(
+      SphereDomain(32, 64),
+      [&](Vec2 u) -> std::optional<Vec3> {
+        const auto le = light.sample_le({0.5, 0.5}, u);
+        if (!le) return std::nullopt;
+        EXPECT_NEAR(le->pdf_direction, light.pdf_le(le->ray, {}).direction,
+                    1e-9 * le->pdf_direction);
+        return le->ray.d;
+      },
+      [&](Vec3 w) {
+        return light.pdf_le(Ray{{0, 1, 0}, w}, {}).direction;
+      },
+      opt, "goniometric sample_le");
+  EXPECT_TRUE(r.passed()) << r.report();
+}
+
+// ---- projection ------------------------------------------------------------------------------
+
+// Directions through the projection light's image, parameterised by the plane z = 1 of
+// projection space: dω = (1 + X² + Y²)^(−3/2) dX dY.
+struct ProjectionDomain {
+  using Point = Vec3;
+  const render::ProjectionLight* light;
+  std::size_t nx, ny;
+  Grid grid() const { return {{light->x0(), light->y0()}, {light->x1(), light->y1()}, nx, ny}; }
+  std::optional<Vec2> parameter(Vec3 w) const {
+    const Vec3 p = light->to_projection(w);
+    if (!(p.z > 0)) return std::nullopt;
+    const Vec2 s{p.x / p.z, p.y / p.z};
+    if (!(s.x >= light->x0() && s.x <= light->x1() && s.y >= light->y0() && s.y <= light->y1()))
+      return std::nullopt;
+    return s;
+  }
+  Vec3 point(Vec2 s) const { return light->from_projection({s.x, s.y, 1.0}); }
+  double jacobian(Vec2 s) const { return std::pow(1.0 + s.x * s.x + s.y * s.y, -1.5); }
+  std::string name() const { return "projection plane"; }
+};
+
+TEST(ProjectionLight, OrientationAndFieldOfViewAsPbrtV4) {
+  io::Image img = io::make_image(4, 2);  // aspect 2: fov spans the shorter (vertical) side
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 4; ++x) img.at(x, y, 0) = float(1 + x + 4 * y);
+  const render::ProjectionLight light({0, 0, 0}, Frame{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, img, 2.0,
+                                      60.0);
+  const double t = std::tan(30 * kPi / 180);
+  EXPECT_NEAR(light.y1(), t, 1e-15);
+  EXPECT_NEAR(light.x1(), 2 * t, 1e-15);
+  // The image's top-left pixel lies toward light-space (−x, +y); top-right toward (+x, +y).
+  EXPECT_NEAR(light.intensity(normalize(Vec3{-1.9 * t, 0.9 * t, 1})).r, 2.0 * 1, 1e-6);
+  EXPECT_NEAR(light.intensity(normalize(Vec3{1.9 * t, 0.9 * t, 1})).r, 2.0 * 4, 1e-6);
+  EXPECT_NEAR(light.intensity(normalize(Vec3{-1.9 * t, -0.9 * t, 1})).r, 2.0 * 5, 1e-6);
+  EXPECT_EQ(light.intensity(normalize(Vec3{0, 1.01 * t, 1})).r, 0.0);
+  EXPECT_EQ(light.intensity(normalize(Vec3{2.01 * t, 0, 1})).r, 0.0);
+  EXPECT_EQ(light.intensity({0, 0, -1}).r, 0.0);
+}
+
+TEST(ProjectionLight, EmissionMatchesPdfAndPowerIsItsIntegral) {
+  const io::Image img = pattern(12, 7, 0.02);
+  const render::ProjectionLight light({1, 0, 0}, rotated_frame(), img, 1.5, 50.0);
+  ChiSquareOptions opt;
+  opt.samples = 500'000;
+  const auto r = chi_square_test(
+      ProjectionDomain{&light, 30, 20},
+      [&](Vec2 u) -> std::optional<Vec3> {
+        const auto le = light.sample_le({0.5, 0.5}, u);
+        if (!le) return std::nullopt;
+        EXPECT_NEAR(le->pdf_direction, light.pdf_le(le->ray, {}).direction,
+                    1e-9 * le->pdf_direction);
+        return le->ray.d;
+      },
+      [&](Vec3 w) {
+        return light.pdf_le(Ray{{1, 0, 0}, w}, {}).direction;
+      },
+      opt, "projection sample_le");
+  EXPECT_TRUE(r.passed()) << r.report();
+  // Φ = ∫ I dω, estimated by points uniform on the image's plane rectangle (cos³θ dA).
+  const double area = (light.x1() - light.x0()) * (light.y1() - light.y0());
+  for (int c = 0; c < 3; ++c) {
+    const Estimate e = estimate(400'000, 9 + c, [&](mc::RandomStream& rng) {
+      const double x = light.x0() + rng.uniform() * (light.x1() - light.x0());
+      const double y = light.y0() + rng.uniform() * (light.y1() - light.y0());
+      return area * light.intensity(light.from_projection({x, y, 1}))[c] *
+             std::pow(1 + x * x + y * y, -1.5);
+    });
+    expect_z(e, light.power()[c], 0.01, "projection power, channel " + std::to_string(c));
+  }
+}
+
+TEST(ProjectionAndGoniometric, SceneRoutePowerAndErrors) {
+  io::testing::ScratchDir dir;
+  const std::string square = dir.file("gonio.pfm"), wide = dir.file("slide.pfm");
+  io::write_image(square, pattern(8, 8, 0.1));
+  io::write_image(wide, pattern(6, 4, 0.1));
+  const std::string head =
+      "LookAt 0 0 -5  0 0 0  0 1 0\nCamera \"perspective\"\n"
+      "Film \"rgb\" \"integer xresolution\" [ 4 ] \"integer yresolution\" [ 4 ]\nWorldBegin\n";
+  const std::string tri = "Shape \"trianglemesh\" \"point3 P\" [ -1 -1 0  1 -1 0  0 1 0 ]\n";
+  const auto light_of = [&](const std::string& directive) {
+    auto scene = scene_from_text(head + directive + "\n" + tri);
+    return scene;
+  };
+  {
+    const auto scene = light_of("LightSource \"goniometric\" \"string filename\" \"" + square +
+                                "\" \"float power\" [ 7 ]");
+    const auto& l = dynamic_cast<const render::PositionalLight&>(*scene->lights.at(0));
+    EXPECT_NEAR(l.power().luminance(), 7.0, 1e-9);
+    expect_z(sphere_power(l, 400'000, 13), 7.0, 0.01, "goniometric 'power'");
+  }
+  {
+    const auto scene = light_of(
+        "AttributeBegin\nTranslate 0 0 -2\nLightSource \"projection\" "
+        "\"string filename\" \"" +
+        wide + "\" \"float fov\" [ 40 ] \"float power\" [ 3 ]\nAttributeEnd");
+    const auto& l = dynamic_cast<const render::ProjectionLight&>(*scene->lights.at(0));
+    EXPECT_NEAR(l.position().z, -2.0, 1e-15);
+    EXPECT_NEAR(l.power().luminance(), 3.0, 1e-9);
+    EXPECT_NEAR(l.y1(), std::tan(20 * kPi / 180), 1e-15);  // default fov 90, here 40
+  }
+  for (const std::string& bad :
+       {std::string("LightSource \"goniometric\""), std::string("LightSource \"projection\""),
+        "LightSource \"goniometric\" \"string filename\" \"" + wide + "\"",
+        "LightSource \"projection\" \"string filename\" \"" + wide + "\" \"float fov\" [ 180 ]"}) {
+    try {
+      light_of(bad);
+      ADD_FAILURE() << bad << " built";
+    } catch (const io::ParseError& e) {
+      EXPECT_NE(std::string(e.what()).find("test.pbrt:5:"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ruleta::test

@@ -64,7 +64,9 @@ std::optional<Rgb> spectrum_param(const io::ParamSet& params, std::string_view n
   if (!p) return std::nullopt;
   const auto& v = *p->values;
   const std::string param(name);
+  // η and k (unbounded) are range-checked by their readers (material_params.h).
   const auto non_negative = [&](Rgb c) {
+    if (type == SpectrumType::unbounded) return c;
     for (double x : {c.r, c.g, c.b})
       if (x < 0.0)
         throw io::ParseError(
@@ -103,6 +105,8 @@ std::optional<Rgb> spectrum_param(const io::ParamSet& params, std::string_view n
       default:
         throw io::ParseError(p->loc, what + ": '" + param + "' must be rgb, float or spectrum");
     }
+  } catch (const io::ParseError&) {
+    throw;
   } catch (const std::invalid_argument& e) {
     throw io::ParseError(p->loc, what + ": '" + param + "': " + e.what());
   }

@@ -10,6 +10,7 @@
 
 #include "io/image.h"
 #include "io/io_test_util.h"
+#include "light_test_util.h"
 #include "mc/rng.h"
 #include "mc/warps.h"
 #include "render/lights/diffuse_area.h"
@@ -29,27 +30,6 @@ const std::string kHead =
     "LookAt 0 0 -5  0 0 0  0 1 0\nCamera \"perspective\"\n"
     "Film \"rgb\" \"integer xresolution\" [ 4 ] \"integer yresolution\" [ 4 ]\nWorldBegin\n";
 const std::string kTriangle = "Shape \"trianglemesh\" \"point3 P\" [ -1 -1 0  1 -1 0  0 1 0 ]\n";
-
-struct Estimate {
-  double mean = 0, se = 0;
-};
-template <class F>
-Estimate estimate(int n, std::uint64_t seed, F f) {
-  mc::RandomStream rng(seed, 0);
-  double s = 0, s2 = 0;
-  for (int i = 0; i < n; ++i) {
-    const double v = f(rng);
-    s += v;
-    s2 += v * v;
-  }
-  const double m = s / n;
-  return {m, std::sqrt(std::max(0.0, s2 / n - m * m) / (n - 1))};
-}
-void expect_z(const Estimate& e, double truth, const std::string& what) {
-  EXPECT_LT(e.se, 0.01 * std::abs(truth)) << what << ": too noisy to test";
-  EXPECT_LT(std::abs(e.mean - truth), 5.0 * e.se)
-      << what << ": " << e.mean << " ± " << e.se << " vs " << truth;
-}
 
 TEST(LightPower, PointLightPowerAndScale) {
   for (const auto& [params, phi] : std::vector<std::pair<std::string, double>>{
@@ -93,7 +73,7 @@ TEST(LightPower, AreaLightPowerIsPerEmittingPrimitive) {
       const Vec3 p1 = i == 0 ? Vec3{1, 0, 0} : Vec3{1, 1, 0},
                  p2 = i == 0 ? Vec3{1, 1, 0} : Vec3{0, 3, 0};
       ASSERT_NEAR(l.area(), 0.5 * length(cross(p1, p2)), 1e-12);
-      expect_z(area_power(l, {0, 0, 0}, p1, p2, 300'000, 21 + i), 10.0, "area light power");
+      expect_z(area_power(l, {0, 0, 0}, p1, p2, 300'000, 21 + i), 10.0, 0.01, "area light power");
     }
     EXPECT_NEAR(scene->lights[2]->power().luminance(), 10.0, 1e-9);  // 5 × Y(2, 2, 2)
   }
@@ -128,7 +108,7 @@ TEST(LightPower, InfiniteIlluminance) {
                                  kTriangle);
     const auto& sky = dynamic_cast<const render::InfiniteLight&>(*scene->lights.at(0));
     EXPECT_NEAR(sky.radiance_from({0, 1, 0}).luminance(), 3.0 / kPi, 1e-12);
-    expect_z(upward_illuminance(sky, 200'000, 31), 3.0, "constant sky illuminance");
+    expect_z(upward_illuminance(sky, 200'000, 31), 3.0, 0.01, "constant sky illuminance");
   }
   // An equal-area map: pbrt-v4's k_e weighs each pixel by 2π/(w h) where it covers 4π/(w h),
   // so the map's upper hemisphere ends up at twice the illuminance asked for. Ruleta matches.
@@ -145,7 +125,8 @@ TEST(LightPower, InfiniteIlluminance) {
   auto scene = scene_from_text(kHead + "LightSource \"infinite\" \"string filename\" \"" + file +
                                "\" \"float illuminance\" [ 4 ]\n" + kTriangle);
   const auto& map = dynamic_cast<const render::InfiniteLight&>(*scene->lights.at(0));
-  expect_z(upward_illuminance(map, 400'000, 33), 2.0 * 4.0, "image sky illuminance (pbrt-v4: 2E)");
+  expect_z(upward_illuminance(map, 400'000, 33), 2.0 * 4.0, 0.01,
+           "image sky illuminance (pbrt-v4: 2E)");
 }
 
 TEST(LightPower, BadTargetsAreLocatedErrors) {

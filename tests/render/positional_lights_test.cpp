@@ -12,6 +12,7 @@
 
 #include "io/image.h"
 #include "io/io_test_util.h"
+#include "light_test_util.h"
 #include "mc/rng.h"
 #include "mc/warps.h"
 #include "render/lights/goniometric.h"
@@ -28,30 +29,6 @@ using render::Ray;
 using render::Rgb;
 
 constexpr double kPi = 3.14159265358979323846;
-
-// Mean and standard error of n draws of f(rng).
-struct Estimate {
-  double mean = 0, se = 0;
-};
-template <class F>
-Estimate estimate(int n, std::uint64_t seed, F f) {
-  mc::RandomStream rng(seed, 0);
-  double s = 0, s2 = 0;
-  for (int i = 0; i < n; ++i) {
-    const double v = f(rng);
-    s += v;
-    s2 += v * v;
-  }
-  const double m = s / n;
-  return {m, std::sqrt(std::max(0.0, s2 / n - m * m) / (n - 1))};
-}
-
-// |estimate − truth| < 5σ, after checking that σ resolves `relative` of the truth.
-void expect_z(const Estimate& e, double truth, double relative, const std::string& what) {
-  EXPECT_LT(e.se, relative * std::abs(truth)) << what << ": the estimate is too noisy to test";
-  EXPECT_LT(std::abs(e.mean - truth), 5.0 * e.se)
-      << what << ": " << e.mean << " ± " << e.se << " vs " << truth;
-}
 
 // 4π · mean Y(I(ω)) over uniform directions: the emitted (luminous) power.
 Estimate sphere_power(const render::PositionalLight& light, int n, std::uint64_t seed) {
@@ -220,19 +197,7 @@ TEST(GoniometricLight, EmissionMatchesPdfChiSquare) {
   const render::GoniometricLight light({0, 1, 0}, rotated_frame(), Rgb{1, 1, 1}, 1.0, img);
   ChiSquareOptions opt;
   opt.samples = 500'000;
-  const auto r = chi_square_test(
-      SphereDomain(32, 64),
-      [&](Vec2 u) -> std::optional<Vec3> {
-        const auto le = light.sample_le({0.5, 0.5}, u);
-        if (!le) return std::nullopt;
-        EXPECT_NEAR(le->pdf_direction, light.pdf_le(le->ray, {}).direction,
-                    1e-9 * le->pdf_direction);
-        return le->ray.d;
-      },
-      [&](Vec3 w) {
-        return light.pdf_le(Ray{{0, 1, 0}, w}, {}).direction;
-      },
-      opt, "goniometric sample_le");
+  const auto r = emission_chi_square(light, SphereDomain(32, 64), opt, "goniometric sample_le");
   EXPECT_TRUE(r.passed()) << r.report();
 }
 
@@ -281,19 +246,8 @@ TEST(ProjectionLight, EmissionMatchesPdfAndPowerIsItsIntegral) {
   const render::ProjectionLight light({1, 0, 0}, rotated_frame(), img, 1.5, 50.0);
   ChiSquareOptions opt;
   opt.samples = 500'000;
-  const auto r = chi_square_test(
-      ProjectionDomain{&light, 30, 20},
-      [&](Vec2 u) -> std::optional<Vec3> {
-        const auto le = light.sample_le({0.5, 0.5}, u);
-        if (!le) return std::nullopt;
-        EXPECT_NEAR(le->pdf_direction, light.pdf_le(le->ray, {}).direction,
-                    1e-9 * le->pdf_direction);
-        return le->ray.d;
-      },
-      [&](Vec3 w) {
-        return light.pdf_le(Ray{{1, 0, 0}, w}, {}).direction;
-      },
-      opt, "projection sample_le");
+  const auto r =
+      emission_chi_square(light, ProjectionDomain{&light, 30, 20}, opt, "projection sample_le");
   EXPECT_TRUE(r.passed()) << r.report();
   // Φ = ∫ I dω, estimated by points uniform on the image's plane rectangle (cos³θ dA).
   const double area = (light.x1() - light.x0()) * (light.y1() - light.y0());

@@ -10,8 +10,8 @@
 //   sample_le   light tracing / BDPT: an emitted ray, pdf of its origin (per area) and of its
 //               direction (per solid angle)
 //   pdf_le      those two densities for a given emitted ray
-// Delta lights (point, distant) have pdf_li = 0 for any given direction: a BSDF sample can
-// never hit them, and their samples carry `delta`.
+// Delta lights (point, spot, goniometric, projection, distant) have pdf_li = 0 for any given
+// direction: a BSDF sample can never hit them, and their samples carry `delta`.
 #pragma once
 
 #include <optional>

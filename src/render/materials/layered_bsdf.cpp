@@ -144,7 +144,7 @@ Rgb LayeredBsdf<Base>::f(Vec3 wo, Vec3 wi, TransportMode mode) const {
     wo = -wo;
     wi = -wi;
   }
-  if (!(wo.z > 0.0) || !(wi.z > 0.0) || is_specular() || !finite(wo) || !finite(wi)) return {};
+  if (!(wo.z > 0.0) || !(wi.z > 0.0) || all_specular() || !finite(wo) || !finite(wi)) return {};
   return estimate<false>(wo, wi, mode,
                          call_key(layer_.seed, kSaltValue, {wo.x, wo.y, wo.z, wi.x, wi.y, wi.z}));
 }
@@ -155,7 +155,7 @@ double LayeredBsdf<Base>::pdf_solid_angle(Vec3 wo, Vec3 wi, TransportMode mode) 
     wo = -wo;
     wi = -wi;
   }
-  if (!(wo.z > 0.0) || !(wi.z > 0.0) || is_specular() || !finite(wo) || !finite(wi)) return 0.0;
+  if (!(wo.z > 0.0) || !(wi.z > 0.0) || all_specular() || !finite(wo) || !finite(wi)) return 0.0;
   return estimate<true>(wo, wi, mode,
                         call_key(layer_.seed, kSaltDensity, {wo.x, wo.y, wo.z, wi.x, wi.y, wi.z}));
 }
@@ -239,17 +239,21 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
           if (exit) {
             const double p_up = phase_.p(-w, exit->v);
             const double mis = rough_top ? power_heuristic(exit->pdf, p_up) : 1.0;
-            Q up, down;
-            if constexpr (kDensity) {
+            Q up;
+            if constexpr (kDensity)
               up = p_up;
-              down = phase_.p(-w, {exit->v.x, exit->v.y, -exit->v.z});
-            } else {
+            else
               up = layer_.albedo * p_up;
-              down = layer_.albedo * phase_.p(-w, {exit->v.x, exit->v.y, -exit->v.z});
-            }
             sum += beta * up * exit_factor(*exit) * (transmit(thickness - zp, exit->v) * mis);
-            if (!rough_top && specular_base)
+            if (!rough_top && specular_base) {
+              const double p_down = phase_.p(-w, {exit->v.x, exit->v.y, -exit->v.z});
+              Q down;
+              if constexpr (kDensity)
+                down = p_down;
+              else
+                down = layer_.albedo * p_down;
               sum += beta * mirror_tails<kDensity>(*exit, up, down, zp, maxdepth - events, mode);
+            }
           }
           const Vec3 wn = phase_.sample(-w, next2(rng));
           if (wn.z == 0.0) break;
@@ -310,13 +314,13 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
 }
 
 // Over a smooth interface and a delta base, a medium vertex at depth z reaches ωi without
-// further scattering along the chains (extra events j = 1, 2, …, at most events_left)
-//   j odd:  down along v̄ = (v.x, v.y, −v.z), mirrored up at the base, (R C τ²)^{(j−1)/2} more
-//           round trips: down · Tr(z) · C · τ · (R C τ²)^{(j−1)/2}
-//   j even: up along v, reflected back down (R), mirrored up (C), …: up · Tr(th − z) · (R C
-//   τ²)^{j/2}
+// further scattering along the chains of j = 1 … events_left more events:
+//   j odd   down along v̄ = (v.x, v.y, −v.z), mirrored up at the base, then (j − 1)/2 round
+//           trips: down · Tr(z) · C · τ · (R C τ²)^((j−1)/2);
+//   j even  up along v, reflected down (R), mirrored up (C), j/2 times: up · Tr(th − z) ·
+//           (R C τ²)^(j/2);
 // (j = 0, straight up, is the connection itself), with τ = Tr(thickness) along v, R the
-// interface's internal reflectance at v and C the base's mirror weight (value) or 1 (density).
+// interface's internal reflectance at v, C the base's mirror weight (value) or 1 (density).
 // `up` and `down` are the vertex's quantities for v and v̄; the sum is times the exit factor.
 template <class Base>
 template <bool kDensity>

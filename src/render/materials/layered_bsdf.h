@@ -109,7 +109,7 @@ class LayeredBsdf : public Bsdf {
   std::optional<BsdfSample> sample(Vec3 wo, double u_lobe, Vec2 u,
                                    TransportMode mode) const override;
   // Smooth interface, specular base and no scattering in the slab: every path is a delta.
-  bool is_specular() const override { return top_.smooth() && base_.is_specular() && !scatters_; }
+  bool is_specular() const override { return all_specular(); }
 
   const DielectricBsdf& coat() const { return top_; }
   const Base& base() const { return base_; }
@@ -121,6 +121,7 @@ class LayeredBsdf : public Bsdf {
 
  private:
   struct Exit;
+  bool all_specular() const { return top_.smooth() && base_.is_specular() && !scatters_; }
   template <bool kDensity>
   using Quantity = std::conditional_t<kDensity, double, Rgb>;
 

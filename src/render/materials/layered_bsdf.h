@@ -26,7 +26,7 @@
 //  - sample(): one analog walk, as pbrt-v4's Sample_f: reflection at the interface, or
 //    refraction and a walk through the slab until the path leaves through the interface. The
 //    weight is the path's throughput Π f|cosθ|/pdf — an unbiased estimate, not f/pdf of a
-//    closed form: E[weight · g(ωi)] = ∫ f(ωo, ωi) |cosθi| g(ωi) dωi for any g. `specular` is set
+//    closed form: E[weight · h(ωi)] = ∫ f(ωo, ωi) |cosθi| h(ωi) dωi for any h. `specular` is set
 //    when every event was a delta (pdf_solid_angle is then the product of the events' discrete
 //    probabilities). Otherwise pdf_solid_angle is pdf_solid_angle(ωo, ωi) — pbrt-v4's
 //    pdfIsProportional, after which its integrator calls PDF() for MIS; here sample() does that

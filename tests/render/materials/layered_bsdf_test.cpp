@@ -106,6 +106,9 @@ TEST_P(LayeredClosedForm, SmoothCoatOnLambertianMatchesTheSeries) {
         EXPECT_EQ(mean, 0.0) << what;
         continue;
       }
+      if (std::getenv("RULETA_CHI2_VERBOSE"))
+        std::fprintf(stderr, "[layered] %s: f %.6g ± %.2g, closed form %.6g, z = %.2f\n",
+                     what.c_str(), mean, se, expected, se > 0.0 ? (mean - expected) / se : 0.0);
       EXPECT_LT(se, 0.01 * expected) << what;
       EXPECT_LE(std::abs(mean - expected), z * se + 1e-12 * expected)  // + rounding (maxdepth 1)
           << what << ": mean f " << mean << " ± " << se << ", closed form " << expected;

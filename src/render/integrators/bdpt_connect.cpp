@@ -78,11 +78,11 @@ void stored_densities(std::span<const PathVertex> light, int s, std::span<const 
   mv.resize(std::size_t(s + t));
   for (int i = 0; i < s; ++i) {
     const PathVertex& v = i == 0 ? *first : light[i];
-    mv[i] = {v.pdf_fwd, v.pdf_rev, v.delta};
+    mv[i] = {v.pdf_fwd, v.pdf_rev, v.mis_delta()};
   }
   for (int k = 0; k < t; ++k) {
     const PathVertex& v = camera[t - 1 - k];
-    mv[s + k] = {v.pdf_rev, v.pdf_fwd, v.delta};
+    mv[s + k] = {v.pdf_rev, v.pdf_fwd, v.mis_delta()};
   }
 }
 }  // namespace
@@ -243,7 +243,7 @@ MisPath full_path_densities(const Context& ctx, std::span<const PathVertex> x,
   const PerspectiveCamera& cam = *ctx.scene.camera;
   out.assign(std::size_t(n), MisVertex{});
   for (int i = 0; i < n; ++i) {
-    out[i].delta = i > 0 && i < n - 1 && x[i].is_delta();
+    out[i].delta = i > 0 && i < n - 1 && x[i].mis_delta();
     if (i >= 1)
       out[i].pdf_light =
           i == 1 ? emission_density(ctx, x[0], x[1])

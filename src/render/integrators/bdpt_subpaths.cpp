@@ -59,7 +59,8 @@ void random_walk(const Context& ctx, Ray ray, Rgb beta, double pdf_dir, Transpor
     const auto bs = cur.bsdf->sample(wo, u_lobe, sampler.get2d(), mode);
     if (!bs || bs->weight.is_black() || !(bs->pdf_solid_angle > 0.0)) return;
     const Vec3 wi = cur.si.shading.to_world(bs->wi);
-    through_delta = cur.is_delta();
+    cur.sampled_delta = bs->specular;
+    through_delta = cur.is_delta() || bs->specular;
     double pdf_rev = 1.0;
     if (through_delta) {
       pdf_dir = 1.0;

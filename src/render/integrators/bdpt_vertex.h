@@ -45,6 +45,7 @@ struct PathVertex {
   // Cached when a surface vertex is made (set_bsdf), so connections make no virtual calls for them:
   bool delta = false;   // bsdf->is_specular()
   bool smooth = false;  // bsdf->has_smooth_part()
+  bool sampled_delta = false;  // the sampled continuation was a delta lobe (mis_delta)
   // ω_o of a surface vertex in its shading frame: direction(*this, previous vertex of its own
   // sub-path) — the segment the path really has (si.wo, the ray's direction, starts from the
   // previous vertex's offset origin) — used alike for sampling, f and both densities.
@@ -53,6 +54,10 @@ struct PathVertex {
   Vec3 p() const { return si.p; }
   bool on_surface() const { return length_squared(si.ng) > 0.0; }
   bool is_delta() const { return delta; }
+  // For MIS: the walk left this vertex through a delta lobe (always, for a specular BSDF; for a
+  // BSDF with delta and smooth parts — a smooth coat — when that sample chose the delta part).
+  // Connections at the vertex use its smooth part and do not look at this.
+  bool mis_delta() const { return delta || sampled_delta; }
   bool at_infinity() const { return infinite; }
   // Can a connection use this vertex (evaluate its BSDF or emission toward any point)?
   bool connectible() const {

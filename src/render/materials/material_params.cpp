@@ -52,15 +52,15 @@ void conductor_spectrum_param(const MaterialContext& ctx, const char* name, bool
                                        format_number(c));
 }
 
-double dielectric_eta_param(const MaterialContext& ctx) {
+double dielectric_eta_param(const MaterialContext& ctx, const char* name) {
   double eta = 1.5;
-  if (const io::Param* p = ctx.params.find_single("eta")) {
+  if (const io::Param* p = ctx.params.find_single(name)) {
     if (p->type == io::ParamType::Float) {
       eta = p->values->numbers[0];
     } else if (p->type == io::ParamType::Spectrum) {
       // A spectrum (glass-*, or sampled): the luminance-weighted mean of its unbounded RGB
       // (render/spectra/spectrum.h); pbrt-v4 renders the dispersion, one η per wavelength.
-      eta = spectrum_param(ctx.params, "eta", ctx.what, ctx.diag, SpectrumType::unbounded)
+      eta = spectrum_param(ctx.params, name, ctx.what, ctx.diag, SpectrumType::unbounded)
                 .value_or(Rgb(1.5))
                 .luminance();
     } else {
@@ -69,7 +69,7 @@ double dielectric_eta_param(const MaterialContext& ctx) {
     }
   }
   if (!(eta > 0.0 && eta <= kMaxOpticalConstant))
-    throw io::ParseError(ctx.loc, ctx.what + ": eta must lie in (0, " +
+    throw io::ParseError(ctx.loc, ctx.what + ": " + name + " must lie in (0, " +
                                       format_number(kMaxOpticalConstant) + "], got " +
                                       format_number(eta));
   return eta;

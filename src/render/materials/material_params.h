@@ -32,6 +32,6 @@ void conductor_spectrum_param(const MaterialContext& ctx, const char* name, bool
 
 // A dielectric's "eta": a float or a spectrum (pbrt-v4's named glasses "glass-BK7", …), a
 // spectrum as the luminance of its unbounded RGB (spectrum_params.h); 1.5 when absent.
-double dielectric_eta_param(const MaterialContext& ctx);
+double dielectric_eta_param(const MaterialContext& ctx, const char* name = "eta");
 
 }  // namespace ruleta::render

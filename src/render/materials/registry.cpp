@@ -1,4 +1,6 @@
 // The materials by name: one line each.
+#include "render/materials/coated_conductor.h"
+#include "render/materials/coated_diffuse.h"
 #include "render/materials/conductor.h"
 #include "render/materials/dielectric.h"
 #include "render/materials/diffuse.h"
@@ -17,8 +19,12 @@ const PluginRegistry<MaterialFactory>& material_registry() {
            "glass: Fresnel reflection and refraction, smooth or rough"},
           {"thindielectric", create_thin_dielectric_material,
            "a thin slab, rendered as a dielectric"},
+          {"coateddiffuse", create_coated_diffuse_material,
+           "a diffuse base under a dielectric coat (stochastic layered BSDF)"},
+          {"coatedconductor", create_coated_conductor_material,
+           "a conductor under a dielectric coat (stochastic layered BSDF)"},
       },
-      {"coateddiffuse", "coatedconductor", "diffusetransmission", "hair", "interface", "measured",
+      {"diffusetransmission", "hair", "interface", "measured",
        "mix", "subsurface"});
   return registry;
 }

@@ -19,6 +19,7 @@
 #include <complex>
 #include <cstdio>
 
+#include "render/materials/conductor.h"
 #include "render/materials/fresnel.h"
 #include "render/render_scene_util.h"
 

@@ -1,0 +1,85 @@
+#include "render/materials/coated_conductor.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/materials/material_params.h"
+
+namespace ruleta::render {
+
+namespace {
+// η > 0 and k ≥ 0, finite and at most 1e4 (what ConductorBsdf accepts), for texture values.
+Rgb optical(Rgb v, bool is_eta) {
+  const auto c = [&](double x) {
+    if (!std::isfinite(x)) x = is_eta ? 1.0 : 0.0;
+    return std::clamp(x, is_eta ? 1e-4 : 0.0, kMaxOpticalConstant);
+  };
+  return {c(v.r), c(v.g), c(v.b)};
+}
+}  // namespace
+
+bool CoatedConductorMaterial::Inputs::constant() const {
+  if (!interface_roughness.constant() || !conductor_roughness.constant() || !layer.constant())
+    return false;
+  if (reflectance) return reflectance->constant();
+  return conductor_eta->constant() && conductor_k->constant();
+}
+
+CoatedConductorBsdf CoatedConductorMaterial::Inputs::at(const TextureEvalContext& ctx) const {
+  CoatedConductorParams p;
+  const Roughness ia = interface_roughness.at(ctx), ca = conductor_roughness.at(ctx);
+  p.interface_alpha_x = ia.alpha_x;
+  p.interface_alpha_y = ia.alpha_y;
+  p.interface_eta = interface_eta;
+  p.conductor_alpha_x = ca.alpha_x;
+  p.conductor_alpha_y = ca.alpha_y;
+  if (reflectance) {
+    p.reflectance = reflectance->at(ctx);
+  } else {
+    p.conductor_eta = optical(conductor_eta->evaluate(ctx), true);
+    p.conductor_k = optical(conductor_k->evaluate(ctx), false);
+  }
+  p.layer = layer.at(ctx);
+  return CoatedConductorBsdf(p);
+}
+
+CoatedConductorMaterial::CoatedConductorMaterial(const Inputs& inputs,
+                                                 const TextureFootprint* footprint)
+    : inputs_(inputs),
+      bsdf_(inputs.at(constant_context())),
+      textured_(!inputs.constant()),
+      footprint_(footprint) {}
+
+const Bsdf& CoatedConductorMaterial::bsdf(const SurfaceInteraction& si, BsdfArena& arena) const {
+  if (!textured_) return bsdf_;
+  return arena.make<CoatedConductorBsdf>(inputs_.at(texture_context(si, footprint_)));
+}
+
+std::unique_ptr<Material> create_coated_conductor_material(const MaterialContext& ctx) {
+  CoatedConductorMaterial::Inputs in;
+  in.interface_roughness = roughness_inputs(ctx, "interface.");
+  in.conductor_roughness = roughness_inputs(ctx, "conductor.");
+  in.interface_eta = dielectric_eta_param(ctx, "interface.eta");
+  in.reflectance = reflectance_input(ctx, 0.9999);
+  if (in.reflectance) {
+    for (const char* name : {"conductor.eta", "conductor.k"})
+      if (const io::Param* p = ctx.params.find(name))
+        throw io::ParseError(p->loc, ctx.what + ": give either \"reflectance\" or "
+                                                "\"conductor.eta\" and \"conductor.k\", not both");
+  } else {
+    const auto spectrum_or_named = [&](const char* name, bool is_eta, Rgb fallback) {
+      const io::Param* p = ctx.params.find(name);
+      if (p && p->type == io::ParamType::Texture)
+        return ctx.textures.spectrum(ctx.params, name, ctx.what);
+      Rgb v = fallback;
+      conductor_spectrum_param(ctx, name, is_eta, v);
+      return ctx.textures.constant(v);
+    };
+    in.conductor_eta = spectrum_or_named("conductor.eta", true, ConductorMaterial::kCopperEta);
+    in.conductor_k = spectrum_or_named("conductor.k", false, ConductorMaterial::kCopperK);
+  }
+  in.layer = layer_inputs(ctx);
+  return std::make_unique<CoatedConductorMaterial>(in, ctx.textures.footprint);
+}
+
+}  // namespace ruleta::render

@@ -85,7 +85,7 @@ void interleaved(benchmark::State& state) {
     double cost[kCount];
     for (int j = 0; j < kCount; ++j) {
       const int k = iteration % 2 == 0 ? j : kCount - 1 - j;
-      render::Film film(scene->camera->width(), scene->camera->height());
+      render::Film film(scene->camera->width(), scene->camera->height(), scene->sensor);
       render::RenderOptions o;
       o.spp = g_spp;
       o.seed = seed;

@@ -158,7 +158,7 @@ using ruleta::bench::to_rtc;
 // The rays of one 1-spp pass at 1 thread, in issue order.
 render::Accel::RayLog capture(const Case& c, const Variant& v) {
   const auto integ = render::make_integrator(v.integrator, *c.scene, settings_for(c, v));
-  render::Film film(c.scene->camera->width(), c.scene->camera->height());
+  render::Film film(c.scene->camera->width(), c.scene->camera->height(), c.scene->sensor);
   render::RenderOptions o;
   o.spp = 1;
   o.seed = 99;
@@ -230,7 +230,7 @@ void bench_scene(benchmark::State& state, const Case& c, const Variant& v) {
       o.spp = c.spp;
       o.seed = 7;
       o.threads = threads;
-      render::Film film(c.scene->camera->width(), c.scene->camera->height());
+      render::Film film(c.scene->camera->width(), c.scene->camera->height(), c.scene->sensor);
       const double c0 = process_cpu_seconds();
       const render::RenderStats st = render::render(*c.scene, *integ, film, o);
       cpu[threads] += process_cpu_seconds() - c0;

@@ -235,7 +235,7 @@ int run(const Args& a) {
     if (ec || !std::filesystem::is_directory(a.write_strategies))
       throw UsageError("--write-strategies: cannot create directory '" + a.write_strategies + "'");
     strategy_images = std::make_unique<render::StrategyImages>(
-        scene->camera->width(), scene->camera->height(), scene->filter);
+        scene->camera->width(), scene->camera->height(), scene->filter, scene->sensor);
     settings.recorder = strategy_images.get();
   }
   if (a.verbose) {
@@ -249,6 +249,8 @@ int run(const Args& a) {
   std::unique_ptr<render::Integrator> integrator;
   try {
     integrator = render::make_integrator(integrator_name, *scene, settings);
+  } catch (const io::ParseError& e) {  // the scene cannot be rendered so (a located reason)
+    throw LocatedError(e.what());
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--integrator: ") + e.what());
   }
@@ -300,7 +302,7 @@ int run(const Args& a) {
                    cs.x, cs.y, static_cast<unsigned long long>(cs.index), cs.raster.x, cs.raster.y,
                    ray.d.x, ray.d.y, ray.d.z, L.r, L.g, L.b);
     };
-  render::Film film(scene->camera->width(), scene->camera->height());
+  render::Film film(scene->camera->width(), scene->camera->height(), scene->sensor);
   ProgressBar bar(!a.quiet && isatty(STDERR_FILENO));
   options.progress = [&bar](int done, int target, double s) { bar.update(done, target, s); };
   render::RenderStats stats;

@@ -6,14 +6,16 @@
 
 namespace ruleta::render {
 
-Film::Film(int width, int height) : width_(width), height_(height) {
+Film::Film(int width, int height, const Sensor& sensor)
+    : width_(width), height_(height), sensor_(sensor) {
   if (width < 1 || height < 1 || double(width) * height > double(1u << 28))
     throw std::invalid_argument("film: resolution must be positive and at most 2^28 pixels");
   pixels_.resize(static_cast<std::size_t>(width) * height);
   splats_.resize(pixels_.size());
 }
 
-void Film::add_splat(Vec2 raster, const Rgb& value, const Filter& filter, int y0, int y1) {
+void Film::add_splat(Vec2 raster, const Rgb& radiance, const Filter& filter, int y0, int y1) {
+  const Rgb value = sensor_.apply(radiance);
   const Vec2 r = filter.radius();
   // Pixels j with |raster − (j + ½)| ≤ r per axis.
   const int xa = std::max(0, int(std::ceil(raster.x - 0.5 - r.x))),

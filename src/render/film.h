@@ -12,6 +12,10 @@
 // add_splat(raster, …) adds p_f(x − c_j)·C to each pixel j whose filter covers x, and
 // set_splat_normalisation(N/N_pixels) divides by the light paths per pixel.
 //
+// The film's sensor (sensor.h: exposure, white balance) maps every sample and splat as it is
+// added, so the variances are those of the pixel values written; the default sensor is the
+// identity and changes nothing.
+//
 // Every pixel is written by the one task that owns its tile, in sample-index order, so the
 // sums are bit-identical for any thread count. Sums are in double.
 #pragma once
@@ -20,26 +24,30 @@
 #include <vector>
 
 #include "render/filters/filter.h"
+#include "render/sensor.h"
 #include "render/spectrum.h"
 
 namespace ruleta::render {
 
 class Film {
  public:
-  Film(int width, int height);
+  Film(int width, int height, const Sensor& sensor = {});
 
   int width() const { return width_; }
   int height() const { return height_; }
 
-  // Adds one camera sample of radiance L to pixel (x, y).
-  void add_sample(int x, int y, const Rgb& L) {
+  const Sensor& sensor() const { return sensor_; }
+
+  // Adds one camera sample of radiance `radiance` to pixel (x, y).
+  void add_sample(int x, int y, const Rgb& radiance) {
+    const Rgb L = sensor_.apply(radiance);
     Pixel& p = pixels_[index(x, y)];
     p.sum += L;
     p.sum_squares += L * L;
     ++p.samples;
   }
   // Adds a splat (light tracing) to pixel (x, y).
-  void add_splat(int x, int y, const Rgb& value) { splats_[index(x, y)] += value; }
+  void add_splat(int x, int y, const Rgb& value) { splats_[index(x, y)] += sensor_.apply(value); }
   // Adds value·p_f(raster − c_j) to every pixel j of rows [y0, y1) whose filter covers the raster
   // point (c_j = (x_j + ½, y_j + ½)); the driver splits rows between threads.
   void add_splat(Vec2 raster, const Rgb& value, const Filter& filter, int y0, int y1);
@@ -63,6 +71,7 @@ class Film {
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width_ + x; }
 
   int width_, height_;
+  Sensor sensor_;
   std::vector<Pixel> pixels_;
   std::vector<Rgb> splats_;
   double splat_scale_ = 0.0;

@@ -30,7 +30,10 @@ inline void render_sample(const Scene& scene, const Integrator& integrator, Film
   PixelSampler sampler(seed, pixel, sample);
   const Vec2 offset = scene.filter.sample(sampler.get2d());
   const Vec2 raster{x + 0.5 + offset.x, y + 0.5 + offset.y};
-  const Ray ray = scene.camera->generate_ray(raster);
+  // The lens sample is drawn only for a lens: a pinhole's samples keep their numbers.
+  const Camera& camera = *scene.camera;
+  const Ray ray = camera.has_lens() ? camera.generate_ray(raster, sampler.get2d())
+                                    : camera.generate_ray(raster);
   const CameraSample cs{x, y, sample, raster};
   const Rgb L = integrator.li_with_splats(cs, ray, sampler, stats.path, splats);
   if (options.on_sample) options.on_sample(cs, ray, L);

@@ -8,12 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "io/pbrt/diagnostics.h"
 #include "render/accel.h"
 #include "render/bsdf.h"
-#include "render/cameras/perspective.h"
+#include "render/cameras/camera.h"
 #include "render/filters/filter.h"
 #include "render/light.h"
 #include "render/lights/light_sampler.h"
+#include "render/sensor.h"
 
 namespace ruleta::render {
 
@@ -31,7 +33,9 @@ struct Scene {
   std::vector<std::unique_ptr<Light>> lights;
   std::vector<const Light*> infinite_lights;
   std::optional<LightSampler> light_sampler;  // power-proportional; built by finalize()
-  std::optional<PerspectiveCamera> camera;
+  std::optional<Camera> camera;
+  io::SourceLocation camera_loc;  // its Camera directive, for errors found after the build
+  Sensor sensor;                  // the film's exposure and white balance
   Filter filter = Filter::gaussian({1.5, 1.5}, 0.5);
   SceneSettings settings;
 

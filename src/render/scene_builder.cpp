@@ -106,7 +106,32 @@ class Builder {
     if (width_ < 1 || height_ < 1 || width_ > 32768 || height_ > 32768)
       throw io::ParseError(f.loc, "film resolution must lie in [1, 32768]");
     scene_->settings.outfile = f.params.get_string("filename", "pbrt.exr");
+    film_sensor(f);
     report_unused(f.params, "film");
+  }
+
+  // pbrt-v4's PixelSensor parameters (sensor.h); the exposure time comes from the camera.
+  void film_sensor(const io::Entity& f) {
+    iso_ = f.params.get_float("iso", 100.0);
+    if (!(iso_ > 0.0 && iso_ <= 1e30))
+      throw io::ParseError(f.params.find("iso")->loc, "iso must lie in (0, 1e30]");
+    white_balance_ = f.params.get_float("whitebalance", 0.0);
+    const io::Param* wb = f.params.find("whitebalance");
+    if (!(white_balance_ >= 0.0 && white_balance_ <= 1e30))
+      throw io::ParseError(wb->loc,
+                           "whitebalance must be 0 (none) or a temperature in kelvin up to 1e30");
+    const std::string sensor = f.params.get_string("sensor", "cie1931");
+    if (sensor != "cie1931") {
+      diag_.not_supported(f.params.find("sensor")->loc,
+                          "sensor '" + sensor +
+                              "' is rendered as the CIE 1931 observer ('cie1931'): no measured "
+                              "camera responses");
+      if (white_balance_ == 0.0) white_balance_ = 6500.0;  // pbrt-v4's default for a camera
+    }
+    if (white_balance_ > 0.0 && white_balance_ * 1.4388 / 1.4380 < 1667.0)
+      diag_.not_supported(wb ? wb->loc : f.loc,
+                          "whitebalance below 1666 K is rendered with the white of a 1667 K "
+                          "blackbody (the range of the Planckian-locus formula, sensor.h)");
   }
 
   // Ruleta's camera samples are independent uniform numbers (pixel_sampler.h): every other
@@ -178,7 +203,14 @@ class Builder {
     const Transform world_from_camera = affine(c.world_from_camera, c.loc, "camera");
     const CameraContext ctx{c.params, c.loc, world_from_camera, width_, height_, diag_};
     scene_->camera.emplace(located(c.loc, "camera: ", [&] { return plugin->create(ctx); }));
+    scene_->camera_loc = c.loc;
     report_unused(c.params, "camera");
+    // pbrt-v4's imaging ratio of the rgb film: exposure time · ISO / 100.
+    const double ratio = scene_->camera->exposure_time() * iso_ / 100.0;
+    if (!(ratio >= 1e-30 && ratio <= 1e30))
+      throw io::ParseError(d_.film.loc, "the imaging ratio exposure time · iso / 100 = " +
+                                            format_number(ratio) + " must lie in [1e-30, 1e30]");
+    scene_->sensor = Sensor(ratio, white_balance_);
   }
 
   // Textures and media are parsed but not rendered: their type names are checked, and each
@@ -267,6 +299,7 @@ class Builder {
   const io::Diagnostics& diag_;
   std::unique_ptr<Scene> scene_;
   int width_ = 1280, height_ = 720;
+  double iso_ = 100.0, white_balance_ = 0.0;
   std::map<int, bool> reported_area_lights_;
 };
 

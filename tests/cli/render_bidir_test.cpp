@@ -161,5 +161,29 @@ TEST(RenderBidirCli, LightTracerVerbosePrintsStrategiesAndVertices) {
   EXPECT_EQ(r.err.find("sample 8"), std::string::npos) << "only the pixel's 8 samples";
 }
 
+// pbrt-v4 defines the camera's importance for the perspective camera only: light tracing and
+// BDPT of an orthographic camera are one located error line and exit code 2, whether the
+// integrator comes from the scene or from --integrator; path renders it.
+TEST(RenderBidirCli, OrthographicCameraIsALocatedErrorForLightTracingAndBdpt) {
+  std::string text = bidir_scene(BidirLight::area, BidirObject::diffuse, 12, 9);
+  const std::string camera = "Camera \"perspective\" \"float fov\" [ 40 ]";
+  text.replace(text.find(camera), camera.size(),
+               "Camera \"orthographic\" \"float screenwindow\" [ -1.2 1.2 -0.9 0.9 ]");
+  const fs::path p = fs::temp_directory_path() / "ruleta-ortho.pbrt";
+  std::ofstream(p) << text << "Integrator \"bdpt\"\n";
+  const std::string out = (fs::temp_directory_path() / "ruleta-ortho.pfm").string();
+  for (const std::string integrator : {"", " --integrator lighttracer", " --integrator bdpt"}) {
+    const auto r =
+        ruleta("render " + p.string() + integrator + " --spp 1 --quiet --outfile " + out);
+    EXPECT_EQ(r.exit_code, 2) << integrator << "\n" << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_EQ(r.err.rfind(p.string() + ":2:1: integrator '", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("perspective camera only"), std::string::npos) << r.err;
+  }
+  const auto r =
+      ruleta("render " + p.string() + " --integrator path --spp 1 --quiet --outfile " + out);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
 }  // namespace
 }  // namespace ruleta::test

@@ -27,9 +27,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   render::IntegratorSettings settings;
   settings.maxdepth = std::min(scene->settings.maxdepth, 4);
   const char* name = integrators[size % 4];
+  std::unique_ptr<render::Integrator> integrator;
   try {
-    const auto integrator = render::make_integrator(name, *scene, settings);
-    render::Film film(scene->camera->width(), scene->camera->height());
+    integrator = render::make_integrator(name, *scene, settings);
+  } catch (const io::ParseError&) {
+    return 0;  // a located refusal (light tracing with an orthographic camera)
+  } catch (const std::exception& e) {
+    fuzz::defect(e);
+  }
+  try {
+    render::Film film(scene->camera->width(), scene->camera->height(), scene->sensor);
     render::RenderOptions o;
     o.spp = 1;
     o.threads = 1;

@@ -47,7 +47,8 @@ std::vector<char> no_specular_in_view(const render::Scene& scene) {
 
 // Leaves out the pixels whose filter footprint covers the raster point of world point p.
 void mask_point_image(const render::Scene& scene, render::Vec3 p, std::vector<char>& mask) {
-  const auto raster = scene.camera->raster_of_direction(p - scene.camera->position(), {2, 2});
+  const render::Vec3 eye = scene.camera->position();
+  const auto raster = scene.camera->raster_of_ray(eye, p - eye, {2, 2});
   if (!raster) return;
   const render::Vec2 r = scene.filter.radius();
   for (int y = 0; y < kRes; ++y)

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "render/cameras/perspective.h"
+#include "render/cameras/camera.h"
 #include "render/film.h"
 #include "render/filters/filter.h"
 #include "support/chi_square.h"
@@ -15,13 +15,13 @@ namespace {
 Transform look_at_z() { return Transform{}; }  // camera at the origin looking down +z
 
 TEST(Camera, CentreRayLooksForwardAndRasterRoundTrips) {
-  const PerspectiveCamera cam(look_at_z(), 64, 32, 40.0);
+  const Camera cam(look_at_z(), 64, 32, 40.0);
   const Ray r = cam.generate_ray({32, 16});
   EXPECT_NEAR(r.d.x, 0.0, 1e-12);
   EXPECT_NEAR(r.d.y, 0.0, 1e-12);
   EXPECT_NEAR(r.d.z, 1.0, 1e-12);
   for (Vec2 p : {Vec2{0.5, 0.5}, Vec2{63.2, 1.7}, Vec2{10, 30}}) {
-    const auto back = cam.raster_of_direction(cam.generate_ray(p).d);
+    const auto back = cam.raster_of_ray(cam.position(), cam.generate_ray(p).d);
     ASSERT_TRUE(back.has_value());
     EXPECT_NEAR(back->x, p.x, 1e-9);
     EXPECT_NEAR(back->y, p.y, 1e-9);
@@ -33,7 +33,7 @@ TEST(Camera, CentreRayLooksForwardAndRasterRoundTrips) {
 
 TEST(Camera, FovSpansTheShorterAxis) {
   for (auto [w, h] : {std::pair{64, 32}, std::pair{32, 64}}) {
-    const PerspectiveCamera cam(look_at_z(), w, h, 60.0);
+    const Camera cam(look_at_z(), w, h, 60.0);
     // The middle of the shorter axis' edge is 30° off axis.
     const Ray r = w > h ? cam.generate_ray({w / 2.0, 0.0}) : cam.generate_ray({0.0, h / 2.0});
     EXPECT_NEAR(std::acos(r.d.z) * 180.0 / kPi, 30.0, 1e-9);
@@ -43,7 +43,7 @@ TEST(Camera, FovSpansTheShorterAxis) {
 // The camera's direction pdf integrates to 1 over the image: ∫ pdf dω = Σ over raster cells
 // of pdf·(dω/dA_raster)·dA. Checked by a fine midpoint sum in raster space.
 TEST(Camera, DirectionPdfIsNormalised) {
-  const PerspectiveCamera cam(look_at_z(), 40, 30, 50.0);
+  const Camera cam(look_at_z(), 40, 30, 50.0);
   double total = 0.0;
   const int n = 400;
   for (int j = 0; j < n; ++j)
@@ -52,7 +52,7 @@ TEST(Camera, DirectionPdfIsNormalised) {
       const Vec3 d = cam.generate_ray(p).d;
       // dω = cos³θ dA_plane for the plane at z = 1; dA_plane per raster area = A/(W H).
       const double c = d.z;
-      total += cam.pdf_direction(d) * c * c * c * cam.image_plane_area() / (n * n);
+      total += cam.pdf_direction(cam.position(), d) * c * c * c * cam.image_plane_area() / (n * n);
     }
   EXPECT_NEAR(total, 1.0, 1e-9);
 }

@@ -43,7 +43,8 @@ inline Rendered render_scene(const render::Scene& scene, const std::string& inte
                              int threads = 0, int tile_size = 16) {
   const auto integ = render::make_integrator(integrator, scene, settings);
   Rendered r;
-  r.film = std::make_unique<render::Film>(scene.camera->width(), scene.camera->height());
+  r.film =
+      std::make_unique<render::Film>(scene.camera->width(), scene.camera->height(), scene.sensor);
   render::RenderOptions o;
   o.spp = spp;
   o.seed = seed;

@@ -1,5 +1,6 @@
 // The cameras by name: one line each.
 #include "render/cameras/camera_factory.h"
+#include "render/cameras/orthographic.h"
 #include "render/cameras/perspective.h"
 
 namespace ruleta::render {
@@ -7,8 +8,11 @@ namespace ruleta::render {
 const PluginRegistry<CameraFactory>& camera_registry() {
   static const PluginRegistry<CameraFactory> registry(
       "camera",
-      {{"perspective", create_perspective_camera, "pinhole camera of a field of view 'fov'"}},
-      {"orthographic", "realistic", "spherical"});
+      {{"perspective", create_perspective_camera,
+        "pinhole or thin-lens camera of a field of view 'fov'"},
+       {"orthographic", create_orthographic_camera,
+        "parallel projection of the screen window, pinhole or thin lens"}},
+      {"realistic", "spherical"});
   return registry;
 }
 

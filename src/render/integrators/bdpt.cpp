@@ -85,6 +85,7 @@ class BdptIntegrator final : public Integrator {
 
 std::unique_ptr<Integrator> make_bdpt_integrator(const Scene& scene,
                                                  const IntegratorSettings& settings) {
+  require_camera_importance(scene, "bdpt");
   return std::make_unique<BdptIntegrator>(scene, settings);
 }
 

@@ -93,8 +93,12 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
                                     PathStats& stats, Scratch& scratch, BdptRecorder* recorder,
                                     const CameraSample& cs) {
   const Scene& scene = ctx.scene;
-  const PerspectiveCamera& cam = *scene.camera;
-  const PathVertex& pt = camera[t - 1];
+  const Camera& cam = *scene.camera;
+  // t = 1 joins the light sub-path to a point on the lens of its own (pbrt-v4 samples one per
+  // connection): z_0 moved to it; a pinhole's only point is z_0 itself.
+  const bool fresh_lens_point = t == 1 && cam.has_lens();
+  if (fresh_lens_point) scratch.lens = camera[0];
+  const PathVertex& pt = fresh_lens_point ? scratch.lens : camera[t - 1];
   const PathVertex* ptm = t >= 2 ? &camera[t - 2] : nullptr;
   const PathVertex* qs = nullptr;
   const PathVertex* qsm = s >= 2 ? &light[s - 2] : nullptr;
@@ -121,12 +125,13 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
     if (!pt.connectible() || pt.kind == VertexKind::light) return std::nullopt;
     Rgb Le_over_pdf;
     PathVertex& y0 = scratch.nee;
+    if (fresh_lens_point) scratch.lens.si.p = cam.lens_point(lens_sample(cam, sampler));
     if (!sample_light_vertex(ctx, pt, sampler, y0, Le_over_pdf)) return std::nullopt;
     qs = &y0;
     const Vec3 wi = y0.w;  // unit, from pt toward the light
     BsdfEval at_pt;
     if (t == 1) {
-      const auto dir = camera_direction(cam, wi, ctx.margin);
+      const auto dir = camera_direction(cam, pt.p(), wi, ctx.margin);
       if (!dir) return std::nullopt;
       c.splat = true;
       c.raster = dir->raster;
@@ -172,8 +177,9 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
     qs = &light[s - 1];
     if (!qs->connectible() || !pt.connectible() || pt.at_infinity()) return std::nullopt;
     if (t == 1) {
-      const auto cc = connect_to_camera(cam, qs->p(), ctx.margin);
+      const auto cc = connect_to_camera(cam, qs->p(), lens_sample(cam, sampler), ctx.margin);
       if (!cc) return std::nullopt;
+      if (fresh_lens_point) scratch.lens.si.p = cc->p_lens;
       c.splat = true;
       c.raster = cc->raster;
       const Vec3 wq =
@@ -225,7 +231,7 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
     auto& full = scratch.full;
     full.clear();
     for (int i = 0; i < s; ++i) full.push_back((i == 0 && s == 1) ? *qs : light[i]);
-    for (int k = 0; k < t; ++k) full.push_back(camera[t - 1 - k]);
+    for (int k = 0; k < t; ++k) full.push_back(t == 1 ? pt : camera[t - 1 - k]);
     if (s == 0) full[0] = as_light_vertex(pt, escaped_light);
     StrategyRecord r;
     r.s = s, r.t = t, r.sample = cs, r.splat = c.splat, r.raster = c.raster;
@@ -240,7 +246,7 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
 MisPath full_path_densities(const Context& ctx, std::span<const PathVertex> x,
                             std::vector<MisVertex>& out) {
   const int n = int(x.size());
-  const PerspectiveCamera& cam = *ctx.scene.camera;
+  const Camera& cam = *ctx.scene.camera;
   out.assign(std::size_t(n), MisVertex{});
   for (int i = 0; i < n; ++i) {
     out[i].delta = i > 0 && i < n - 1 && x[i].is_delta();

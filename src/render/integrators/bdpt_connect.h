@@ -33,7 +33,8 @@ struct Contribution {
 struct Scratch {
   std::vector<PathVertex> camera, light, full;
   std::vector<MisVertex> mis;
-  PathVertex nee;  // s = 1: the next-event sample of the current connection
+  PathVertex nee;   // s = 1: the next-event sample of the current connection
+  PathVertex lens;  // t = 1 with a lens: the camera vertex at the connection's lens point
 };
 
 // Strategy (s, t) for this pair of sub-paths; `escaped_light` picks the infinite light when

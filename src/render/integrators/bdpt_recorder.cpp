@@ -6,8 +6,8 @@ void StrategyImages::record(const StrategyRecord& r) {
   std::lock_guard<std::mutex> lock(mutex_);
   Images& im = images_[{r.s, r.t}];
   if (!im.weighted) {
-    im.weighted = std::make_unique<Film>(width_, height_);
-    im.unweighted = std::make_unique<Film>(width_, height_);
+    im.weighted = std::make_unique<Film>(width_, height_, sensor_);
+    im.unweighted = std::make_unique<Film>(width_, height_, sensor_);
   }
   if (!r.unweighted.is_finite()) return;
   if (r.splat) {

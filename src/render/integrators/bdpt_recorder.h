@@ -49,8 +49,9 @@ namespace ruleta::render {
 // strategy used. Thread-safe (one lock).
 class StrategyImages final : public BdptRecorder {
  public:
-  StrategyImages(int width, int height, const Filter& filter)
-      : width_(width), height_(height), filter_(filter) {}
+  // `sensor`: the film's (sensor.h), so the images are on the scale of the render's.
+  StrategyImages(int width, int height, const Filter& filter, const Sensor& sensor = {})
+      : width_(width), height_(height), filter_(filter), sensor_(sensor) {}
   void record(const StrategyRecord& r) override;
   struct Images {
     std::unique_ptr<Film> weighted, unweighted;
@@ -61,6 +62,7 @@ class StrategyImages final : public BdptRecorder {
  private:
   int width_, height_;
   Filter filter_;
+  Sensor sensor_;
   std::mutex mutex_;
   std::map<std::pair<int, int>, Images> images_;
 };

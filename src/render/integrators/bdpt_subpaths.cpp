@@ -86,11 +86,13 @@ void camera_subpath(const Context& ctx, const Ray& ray, PixelSampler& sampler, P
   path.clear();
   PathVertex z0;
   z0.kind = VertexKind::camera;
-  z0.si.p = ctx.scene.camera->position();
+  z0.si.p = ray.o;  // the lens point (the pinhole)
   z0.beta = Rgb(1.0);
-  z0.pdf_fwd = 1.0;  // a pinhole: the position is a delta
+  // The lens point's density (1/L, a delta for a pinhole) is the same for every strategy that
+  // has it (t ≥ 1; t = 0, hitting the lens, is not used), so it cancels from every MIS ratio.
+  z0.pdf_fwd = 1.0;
   path.push_back(z0);
-  const double pdf_dir = ctx.scene.camera->pdf_direction(ray.d, ctx.margin);
+  const double pdf_dir = ctx.scene.camera->pdf_direction(ray.o, ray.d, ctx.margin);
   if (!(pdf_dir > 0.0)) return;
   random_walk(ctx, ray, Rgb(1.0), pdf_dir, TransportMode::radiance,
               std::size_t(ctx.settings.maxdepth) + 2, sampler, stats, path);

@@ -1,5 +1,5 @@
-// BDPT sub-paths: the camera sub-path z_0 (pinhole) … and the light sub-path y_0 (on a light) …,
-// each a random walk by BSDF sampling (radiance from the camera, importance from the lights)
+// BDPT sub-paths: the camera sub-path z_0 (on the lens) … and the light sub-path y_0 (on a light)
+// …, each a random walk by BSDF sampling (radiance from the camera, importance from the lights)
 // that stores, at every vertex, its density from its own side (pdf_fwd) and — once the walk
 // has gone one step further — from the other side (pdf_rev), both per unit area.
 //

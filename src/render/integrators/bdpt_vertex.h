@@ -16,7 +16,7 @@
 #include <cmath>
 
 #include "render/bsdf.h"
-#include "render/cameras/perspective.h"
+#include "render/cameras/camera.h"
 #include "render/interaction.h"
 #include "render/light.h"
 #include "render/spectrum.h"
@@ -24,7 +24,7 @@
 namespace ruleta::render::bdpt {
 
 enum class VertexKind {
-  camera,   // the pinhole
+  camera,   // a point on the lens (the pinhole)
   light,    // a point sampled on a light (light sub-path origin, or next-event sample)
   surface,  // a scattering surface (may also emit: si.area_light)
   escaped,  // a camera ray that left the scene toward the infinite lights (direction `w`)
@@ -95,12 +95,12 @@ inline Vec3 direction(const PathVertex& a, const PathVertex& b) {
 // `prev` (ignored for the sub-path origins: camera and light). `mode` is the transport of
 // the side generating: radiance from the camera, importance from the lights.
 inline double pdf_next(const PathVertex& v, const PathVertex* prev, const PathVertex& next,
-                       const PerspectiveCamera& camera, Vec2 margin, TransportMode mode) {
+                       const Camera& camera, Vec2 margin, TransportMode mode) {
   const Vec3 wn = direction(v, next);
   double pdf = 0.0;
   switch (v.kind) {
     case VertexKind::camera:
-      pdf = camera.pdf_direction(wn, margin);
+      pdf = camera.pdf_direction(v.p(), wn, margin);
       break;
     case VertexKind::light:
       if (v.at_infinity()) {

@@ -1,5 +1,5 @@
 // Light tracing (`--integrator lighttracer`): particles from the lights, each vertex connected
-// to the pinhole camera and splatted to the film — the adjoint of the random walk.
+// to the camera and splatted to the film — the adjoint of the random walk.
 //
 // One light path per camera sample (the camera ray itself is not used): a light chosen by the
 // scene's light sampler (∝ power, pmf P), an emitted ray by Light::sample_le (origin density
@@ -7,7 +7,9 @@
 // vertex the BSDF is sampled in TransportMode::importance with the shading-normal correction
 // (camera_connection.h). Vertex y_i (y_0 on the light) reaches the camera through
 //   C = β_i f*(y_i; y_{i−1} → camera) |cos_s| · W_e cos θ_cam / d²    (visibility tested),
-// a path of depth i as pbrt counts it (so i ≤ maxdepth). Splats are divided by the light paths
+// a path of depth i as pbrt counts it (so i ≤ maxdepth); with a thin lens each connection
+// goes to a lens point of its own, chosen uniformly (density 1/L, so W_e/p_lens = 1/(A cos⁴θ):
+// camera_connection.h). Splats are divided by the light paths
 // per pixel (Film). Specular (delta) vertices cannot be connected: a camera that sees a point
 // only through a mirror or glass gets nothing there — use bdpt or path for those. Distant and
 // infinite lights emit from a far disk: their first vertex is not connected (it is not in
@@ -20,6 +22,7 @@
 // StrategyRecord::mis is null). The path is kept only when a recorder is set: li_with_splats
 // dispatches to trace<true> or trace<false>, so the plain render runs the code without it.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "render/integrators/bdpt_recorder.h"
@@ -53,7 +56,7 @@ class LightTracer final : public Integrator {
   template <bool kRecord>
   void trace(const CameraSample& cs, PixelSampler& sampler, PathStats& stats,
              SplatBuffer& splats) const {
-    const PerspectiveCamera& camera = *scene_.camera;
+    const Camera& camera = *scene_.camera;
     const double u_light = sampler.get1d();
     const Vec2 u_pos = sampler.get2d(), u_dir = sampler.get2d();
     const auto chosen = scene_.light_sampler->sample(u_light);
@@ -68,7 +71,8 @@ class LightTracer final : public Integrator {
 
     // y_0 seen by the camera (emitters in view): L_e toward the camera / (P p_A) · camera terms.
     if (!light.is_infinite() && !le->delta_direction && s_.maxdepth >= 0) {
-      if (const auto c = connect_to_camera(camera, le->ray.o, margin_)) {
+      if (const auto c =
+              connect_to_camera(camera, le->ray.o, lens_sample(camera, sampler), margin_)) {
         Rgb Le = le->radiance;  // point lights: the same intensity every way
         double cos_light = 1.0;
         if (surface) {
@@ -78,10 +82,10 @@ class LightTracer final : public Integrator {
           Le = light.radiance(on_light, c->wi);
           cos_light = std::abs(dot(le->n_light, c->wi));
         }
-        if (!Le.is_black() && seen_by_camera(light, le->ray.o, surface, stats)) {
+        if (!Le.is_black() && seen_by_camera(light, le->ray.o, surface, c->p_lens, stats)) {
           splats.push_back({c->raster, Le * (cos_light * c->importance * c->cos_camera /
                                              (c->distance * c->distance * p_origin))});
-          if constexpr (kRecord) record(cs, splats.back());
+          if constexpr (kRecord) record(cs, splats.back(), c->p_lens);
         }
       }
     }
@@ -99,8 +103,10 @@ class LightTracer final : public Integrator {
       const Bsdf& bsdf = si.material->bsdf();
       const Vec3 wo = si.shading.to_local(si.wo);
       if constexpr (kRecord) add_vertex(si, bsdf, beta);
-      if (bsdf.has_smooth_part() && connect(si, bsdf, wo, beta, stats, splats)) {
-        if constexpr (kRecord) record(cs, splats.back());
+      if (bsdf.has_smooth_part()) {
+        if (const auto p_lens = connect(si, bsdf, wo, beta, sampler, stats, splats)) {
+          if constexpr (kRecord) record(cs, splats.back(), *p_lens);
+        }
       }
       if (depth == s_.maxdepth) break;
 
@@ -116,20 +122,23 @@ class LightTracer final : public Integrator {
     }
   }
 
-  // Appends the splat of the connection of surface vertex si to the camera; false if there is none.
-  bool connect(const SurfaceInteraction& si, const Bsdf& bsdf, Vec3 wo, const Rgb& beta,
-               PathStats& stats, SplatBuffer& splats) const {
-    const auto c = connect_to_camera(*scene_.camera, si.p, margin_);
-    if (!c) return false;
+  // Appends the splat of the connection of surface vertex si to the camera and returns the lens
+  // point it reached; nullopt if there is none.
+  std::optional<Vec3> connect(const SurfaceInteraction& si, const Bsdf& bsdf, Vec3 wo,
+                              const Rgb& beta, PixelSampler& sampler, PathStats& stats,
+                              SplatBuffer& splats) const {
+    const Camera& camera = *scene_.camera;
+    const auto c = connect_to_camera(camera, si.p, lens_sample(camera, sampler), margin_);
+    if (!c) return std::nullopt;
     const Vec3 wi = si.shading.to_local(c->wi);
     const Rgb f = bsdf.f(wo, wi, TransportMode::importance) *
                   (std::abs(wi.z) * shading_normal_correction(si, si.wo, c->wi));
-    if (f.is_black()) return false;
+    if (f.is_black()) return std::nullopt;
     ++stats.rays, ++stats.shadow_rays;
-    if (scene_.occluded(si.spawn_ray_to(scene_.camera->position()))) return false;
+    if (scene_.occluded(si.spawn_ray_to(c->p_lens))) return std::nullopt;
     splats.push_back(
         {c->raster, beta * f * (c->importance * c->cos_camera / (c->distance * c->distance))});
-    return true;
+    return c->p_lens;
   }
 
   // Recording only (kRecord): y_0 on the light, then each surface vertex, then per splat the
@@ -159,14 +168,14 @@ class LightTracer final : public Integrator {
     v.beta = beta;
   }
 
-  void record(const CameraSample& cs, const Splat& splat) const {
+  void record(const CameraSample& cs, const Splat& splat, Vec3 p_lens) const {
     std::vector<bdpt::PathVertex>& path = t_path;
     StrategyRecord r;
     r.s = int(path.size());
     r.t = 1;
     bdpt::PathVertex& camera = path.emplace_back();
     camera.kind = bdpt::VertexKind::camera;
-    camera.si.p = scene_.camera->position();
+    camera.si.p = p_lens;
     r.sample = cs;
     r.splat = true;
     r.raster = splat.raster;
@@ -177,11 +186,10 @@ class LightTracer final : public Integrator {
     path.pop_back();
   }
 
-  // Whether the camera sees the emission origin p. A surface light's origin is offset to the
-  // side it emits to, which need not be the camera's (two-sided lights), so the test is a ray
-  // from the camera that must first hit this light at p (within the offset's scale).
-  bool seen_by_camera(const Light& light, Vec3 p, bool surface, PathStats& stats) const {
-    const Vec3 cam = scene_.camera->position();
+  // Whether the lens point `cam` sees the emission origin p. A surface light's origin is offset
+  // to the side it emits to, which need not be the camera's (two-sided lights), so the test is a
+  // ray from the camera that must first hit this light at p (within the offset's scale).
+  bool seen_by_camera(const Light& light, Vec3 p, bool surface, Vec3 cam, PathStats& stats) const {
     ++stats.rays, ++stats.shadow_rays;
     if (!surface) return !scene_.occluded(Ray{p, cam - p, 1.0 - 1e-6});
     const auto hit = scene_.intersect(Ray{cam, normalize(p - cam), kInfinity});
@@ -198,6 +206,7 @@ class LightTracer final : public Integrator {
 
 std::unique_ptr<Integrator> make_light_tracer(const Scene& scene,
                                               const IntegratorSettings& settings) {
+  require_camera_importance(scene, "lighttracer");
   return std::make_unique<LightTracer>(scene, settings);
 }
 

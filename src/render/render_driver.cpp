@@ -32,8 +32,8 @@ inline void render_sample(const Scene& scene, const Integrator& integrator, Film
   const Vec2 raster{x + 0.5 + offset.x, y + 0.5 + offset.y};
   // The lens sample is drawn only for a lens: a pinhole's samples keep their numbers.
   const Camera& camera = *scene.camera;
-  const Ray ray = camera.has_lens() ? camera.generate_ray(raster, sampler.get2d())
-                                    : camera.generate_ray(raster);
+  const Vec2 u_lens = camera.has_lens() ? sampler.get2d() : Vec2{0.5, 0.5};
+  const Ray ray = camera.generate_ray(raster, u_lens);
   const CameraSample cs{x, y, sample, raster};
   const Rgb L = integrator.li_with_splats(cs, ray, sampler, stats.path, splats);
   if (options.on_sample) options.on_sample(cs, ray, L);

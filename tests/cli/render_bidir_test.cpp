@@ -170,14 +170,14 @@ TEST(RenderBidirCli, OrthographicCameraIsALocatedErrorForLightTracingAndBdpt) {
   text.replace(text.find(camera), camera.size(),
                "Camera \"orthographic\" \"float screenwindow\" [ -1.2 1.2 -0.9 0.9 ]");
   const fs::path p = fs::temp_directory_path() / "ruleta-ortho.pbrt";
-  std::ofstream(p) << text << "Integrator \"bdpt\"\n";
+  std::ofstream(p) << "Integrator \"bdpt\"\n" << text;  // the camera on line 3
   const std::string out = (fs::temp_directory_path() / "ruleta-ortho.pfm").string();
   for (const std::string integrator : {"", " --integrator lighttracer", " --integrator bdpt"}) {
     const auto r =
         ruleta("render " + p.string() + integrator + " --spp 1 --quiet --outfile " + out);
     EXPECT_EQ(r.exit_code, 2) << integrator << "\n" << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << r.err;
-    EXPECT_EQ(r.err.rfind(p.string() + ":2:1: integrator '", 0), 0u) << r.err;
+    EXPECT_EQ(r.err.rfind(p.string() + ":3:1: integrator '", 0), 0u) << r.err;
     EXPECT_NE(r.err.find("perspective camera only"), std::string::npos) << r.err;
   }
   const auto r =

@@ -110,30 +110,35 @@ TEST(CameraScene, RealisticAndSphericalAreReportedStandIns) {
 }
 
 TEST(CameraScene, ImpossibleValuesAreLocatedErrors) {
-  expect_error(scene_with("Camera \"perspective\" \"float lensradius\" [ -0.5 ]"), "2:22",
-               "lensradius must be 0 (a pinhole) or at least 1e-100");
-  expect_error(scene_with("Camera \"perspective\" \"float focaldistance\" [ 0 ]"), "2:22",
-               "focaldistance must lie in (0, 1e30]");
-  expect_error(scene_with("Camera \"orthographic\" \"float frameaspectratio\" [ -1 ]"), "2:23",
+  struct Case {
+    const char* camera;  // parameters after the type, line 2
+    const char* film;    // parameters after the resolution, line 3
+    const char* where;
+    const char* message;
+  };
+  const std::string p = "Camera \"perspective\" ", o = "Camera \"orthographic\" ";
+  const Case cases[] = {
+      {"\"float lensradius\" [ -0.5 ]", "", "2:22",
+       "lensradius must be 0 (a pinhole) or at least 1e-100"},
+      {"\"float focaldistance\" [ 0 ]", "", "2:22", "focaldistance must lie in (0, 1e30]"},
+      {"\"float screenwindow\" [ -1 1 0 ]", "", "2:22",
+       "screenwindow needs four values (x0 x1 y0 y1), got 3"},
+      {"\"float screenwindow\" [ 1 1 0 1 ]", "", "2:22", "screenwindow is empty"},
+      {"\"float shutteropen\" [ 2 ] \"float shutterclose\" [ 1 ]", "", "2:1",
+       "the shutter times imply that the shutter does not open"},
+      {"\"float fov\" [ 180 ]", "", "2:22", "fov must lie in (0, 180)"},
+      {"\"float fov\" [ 1e-150 ]", "", "2:1",
+       "camera: the image spans too small or too large a field of view"},
+      {"\"float lensradius\" [ 1e16 ]", "", "2:1", "camera: the rim of its lens lies at"},
+      {"", "\"float iso\" [ 0 ]", "3:68", "iso must lie in (0, 1e30]"},
+      {"", "\"float whitebalance\" [ -10 ]", "3:68", "whitebalance must be 0 (none)"},
+  };
+  for (const Case& c : cases) expect_error(scene_with(p + c.camera, c.film), c.where, c.message);
+  expect_error(scene_with(o + "\"float frameaspectratio\" [ -1 ]"), "2:23",
                "frameaspectratio must be positive");
-  expect_error(scene_with("Camera \"perspective\" \"float screenwindow\" [ -1 1 0 ]"), "2:22",
-               "screenwindow needs four values (x0 x1 y0 y1), got 3");
-  expect_error(scene_with("Camera \"perspective\" \"float screenwindow\" [ 1 1 0 1 ]"), "2:22",
-               "screenwindow is empty");
-  expect_error(scene_with("Camera \"perspective\" \"float shutteropen\" [ 2 ] "
-                          "\"float shutterclose\" [ 1 ]"),
-               "2:1", "the shutter times imply that the shutter does not open");
-  expect_error(scene_with("Camera \"perspective\" \"float fov\" [ 180 ]"), "2:22",
-               "fov must lie in (0, 180)");
-  expect_error(scene_with("Camera \"perspective\" \"float lensradius\" [ 1e16 ]"), "2:1",
-               "camera: the rim of its lens lies at");
-  expect_error(scene_with("Camera \"orthographic\" \"float screenwindow\" [ -1e15 1e15 -1 1 ] "
-                          "\"float lensradius\" [ 10 ]"),
-               "2:1", "camera: a corner of its screen window or lens lies at");
-  expect_error(scene_with("Camera \"perspective\"", "\"float iso\" [ 0 ]"), "3:68",
-               "iso must lie in (0, 1e30]");
-  expect_error(scene_with("Camera \"perspective\"", "\"float whitebalance\" [ -10 ]"), "3:68",
-               "whitebalance must be 0 (none)");
+  expect_error(
+      scene_with(o + "\"float screenwindow\" [ -1e15 1e15 -1 1 ] \"float lensradius\" [ 10 ]"),
+      "2:1", "camera: a corner of its screen window or lens lies at");
 }
 
 TEST(CameraScene, OrthographicCamerasRefuseLightTracingAndBdpt) {

@@ -196,7 +196,7 @@ TEST(Camera, LensSamplingMatchesItsPdf) {
         [&](Vec2 u) -> std::optional<Vec3> {
           const auto s = cam.sample_wi(ref, u);
           if (!s) return std::nullopt;
-          worst = std::max(worst, std::abs(s->pdf - cam.pdf_wi(ref, s->wi)) / s->pdf);
+          worst = std::max(worst, std::abs(s->pdf() - cam.pdf_wi(ref, s->wi)) / s->pdf());
           return s->wi;
         },
         [&](Vec3 wi) { return cam.pdf_wi(ref, wi); });
@@ -212,7 +212,7 @@ TEST(Camera, PinholeSampleWiIsThePinhole) {
   ASSERT_TRUE(s.has_value());
   EXPECT_EQ(s->p_lens, cam.position());
   EXPECT_EQ(cam.lens_area(), 1.0);
-  EXPECT_NEAR(s->pdf, s->distance * s->distance / dot(-s->wi, cam.forward()), 1e-12 * s->pdf);
+  EXPECT_NEAR(s->pdf(), s->distance * s->distance / dot(-s->wi, cam.forward()), 1e-12 * s->pdf());
   EXPECT_EQ(cam.pdf_wi({0.1, 0.2, 3.0}, s->wi), 0.0) << "a delta: no density";
 }
 

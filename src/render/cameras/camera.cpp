@@ -52,26 +52,29 @@ Camera::Camera(const Transform& world_from_camera, int width, int height, const 
       width_(width),
       height_(height),
       projection_(model.projection) {
-  if (width < 1 || height < 1) throw std::invalid_argument("camera: resolution must be positive");
+  if (width < 1 || height < 1) throw std::invalid_argument("resolution must be positive");
   const bool perspective = projection_ == Projection::perspective;
   if (perspective && !(model.fov_degrees > 0.0 && model.fov_degrees < 180.0))
-    throw std::invalid_argument("camera: fov must lie in (0, 180)");
+    throw std::invalid_argument("fov must lie in (0, 180)");
   if (!(model.lens_radius >= 0.0 && std::isfinite(model.lens_radius)))
-    throw std::invalid_argument("camera: the lens radius must be finite and at least 0");
+    throw std::invalid_argument("the lens radius must be finite and at least 0");
   if (!(model.focal_distance > 0.0 && std::isfinite(model.focal_distance)))
-    throw std::invalid_argument("camera: the focal distance must be finite and positive");
+    throw std::invalid_argument("the focal distance must be finite and positive");
   exposure_time_ = model.shutter_close - model.shutter_open;
   if (!(exposure_time_ > 0.0 && std::isfinite(exposure_time_)))
-    throw std::invalid_argument("camera: the shutter times imply that the shutter does not open");
+    throw std::invalid_argument("the shutter times imply that the shutter does not open");
   const ScreenWindow s =
       model.screen ? *model.screen : default_screen_window(double(width) / double(height));
   for (double v : {s.x0, s.x1, s.y0, s.y1})
-    if (!std::isfinite(v)) throw std::invalid_argument("camera: the screen window is not finite");
-  if (s.x0 == s.x1 || s.y0 == s.y1)
-    throw std::invalid_argument("camera: the screen window is empty");
+    if (!std::isfinite(v)) throw std::invalid_argument("the screen window is not finite");
+  if (s.x0 == s.x1 || s.y0 == s.y1) throw std::invalid_argument("the screen window is empty");
   sx0_ = s.x0, sx1_ = s.x1, sy0_ = s.y0, sy1_ = s.y1;
   tan_half_ = perspective ? std::tan(model.fov_degrees * kPi / 360.0) : 1.0;
   image_area_ = std::abs((sx1_ - sx0_) * (sy1_ - sy0_) * tan_half_ * tan_half_);
+  // W_e = 1/(A L cos⁴θ) must stay finite (light tracing, BDPT).
+  if (perspective && !(image_area_ >= 1e-200 && image_area_ <= 1e200))
+    throw std::invalid_argument(
+        "the image spans too small or too large a field of view (fov, screenwindow)");
   x0_ = sx0_ * tan_half_, kx_ = (sx1_ - sx0_) * tan_half_ / width_;
   y0_ = sy1_ * tan_half_, ky_ = (sy1_ - sy0_) * tan_half_ / height_;
   lens_radius_ = model.lens_radius;
@@ -83,36 +86,6 @@ Camera::Camera(const Transform& world_from_camera, int width, int height, const 
   find_minimum_differentials();
 }
 
-std::optional<Vec2> Camera::raster_of_ray(Vec3 p_lens, Vec3 w, Vec2 margin) const {
-  if (!supports_importance()) return std::nullopt;
-  const Vec3 d = camera_from_world_.vector(w);
-  if (!(d.z > 0.0)) return std::nullopt;
-  double sx, sy;
-  if (lens_radius_ > 0.0) {
-    // Every ray through the focus point f lands where the lens-centre ray through f does.
-    const Vec3 f = camera_from_world_.point(p_lens) + d * (focal_distance_ / d.z);
-    sx = f.x / (f.z * tan_half_), sy = f.y / (f.z * tan_half_);
-  } else {
-    sx = d.x / (d.z * tan_half_), sy = d.y / (d.z * tan_half_);
-  }
-  const double x = (sx - sx0_) / (sx1_ - sx0_) * width_, y = (sy1_ - sy) / (sy1_ - sy0_) * height_;
-  if (!(x >= -margin.x && x < width_ + margin.x && y >= -margin.y && y < height_ + margin.y))
-    return std::nullopt;
-  return Vec2{x, y};
-}
-
-std::optional<CameraImportance> Camera::importance_of(Vec3 p_lens, Vec3 w, Vec2 margin) const {
-  const auto raster = raster_of_ray(p_lens, w, margin);
-  if (!raster) return std::nullopt;
-  CameraImportance r;
-  r.raster = *raster;
-  const double c = dot(normalize(w), forward_);
-  r.cos_theta = c;
-  r.importance = 1.0 / (image_area_ * lens_area_ * c * c * c * c);
-  r.pdf_direction = 1.0 / (image_area_ * c * c * c);
-  return r;
-}
-
 double Camera::importance(Vec3 p_lens, Vec3 w, Vec2 margin) const {
   const auto r = importance_of(p_lens, w, margin);
   return r ? r->importance : 0.0;
@@ -121,22 +94,6 @@ double Camera::importance(Vec3 p_lens, Vec3 w, Vec2 margin) const {
 double Camera::pdf_direction(Vec3 p_lens, Vec3 w, Vec2 margin) const {
   const auto r = importance_of(p_lens, w, margin);
   return r ? r->pdf_direction : 0.0;
-}
-
-std::optional<CameraWiSample> Camera::sample_wi(Vec3 p, Vec2 u, Vec2 margin) const {
-  if (!supports_importance()) return std::nullopt;
-  CameraWiSample s;
-  s.p_lens = lens_point(u);
-  const Vec3 d = s.p_lens - p;
-  s.distance = length(d);
-  if (!(s.distance > 0.0)) return std::nullopt;
-  s.wi = d / s.distance;
-  const auto c = importance_of(s.p_lens, -s.wi, margin);
-  if (!c) return std::nullopt;
-  s.camera = *c;
-  // Area 1/L on the lens → solid angle at p: d²/(|cos θ| L), cos θ at the lens (normal = axis).
-  s.pdf = s.distance * s.distance / (std::abs(dot(s.wi, forward_)) * lens_area_);
-  return s;
 }
 
 double Camera::pdf_wi(Vec3 p, Vec3 wi) const {

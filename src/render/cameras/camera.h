@@ -65,7 +65,11 @@ struct CameraWiSample {
   Vec3 wi;                  // unit, from the reference point toward p_lens
   double distance = 0.0;    // |p_lens − reference point|
   CameraImportance camera;  // of the ray from p_lens toward the reference point (−wi)
-  double pdf = 0.0;         // solid-angle density at the reference point: d²/(cos θ · L)
+  double lens_area = 1.0;   // L
+
+  // The solid-angle density at the reference point, d²/(cos θ · L) (on demand: light tracing
+  // does not need it).
+  double pdf() const { return distance * distance / (std::abs(camera.cos_theta) * lens_area); }
 };
 
 // How far a surface point moves for one pixel step in x and in y (pbrt-v4's dp/dx, dp/dy).
@@ -154,7 +158,8 @@ class Camera {
   // its diagonal, at the lens centre: pbrt-v4's FindMinimumDifferentials) are given to rays
   // from the camera toward p, intersected with p's tangent plane, and scaled by
   // max(1/8, 1/√spp) — samples that close together filter that much less. Zero vectors where
-  // the tangent plane is edge-on to those rays (or p is at the camera).
+  // that breaks down (p at the camera's position, a ray parallel to the tangent plane).
+  // For texture filtering at every intersection: a few dozen multiplications, no allocation.
   PositionDifferentials approximate_dp_dxy(Vec3 p, Vec3 n, int samples_per_pixel) const;
   // The smallest differentials themselves (camera-space position offsets; direction offsets in
   // the frame of the ray, +z along it), for tests.
@@ -181,5 +186,52 @@ class Camera {
   Vec3 origin_, forward_;
   Vec3 min_pos_dx_, min_pos_dy_, min_dir_dx_, min_dir_dy_;
 };
+
+// Inline, as the connection to the camera of every light-tracing vertex is made of them.
+inline std::optional<Vec2> Camera::raster_of_ray(Vec3 p_lens, Vec3 w, Vec2 margin) const {
+  if (!supports_importance()) return std::nullopt;
+  const Vec3 d = camera_from_world_.vector(w);
+  if (!(d.z > 0.0)) return std::nullopt;
+  double sx, sy;
+  if (lens_radius_ > 0.0) {
+    // Every ray through the focus point f lands where the lens-centre ray through f does.
+    const Vec3 f = camera_from_world_.point(p_lens) + d * (focal_distance_ / d.z);
+    sx = f.x / (f.z * tan_half_), sy = f.y / (f.z * tan_half_);
+  } else {
+    sx = d.x / (d.z * tan_half_), sy = d.y / (d.z * tan_half_);
+  }
+  const double x = (sx - sx0_) / (sx1_ - sx0_) * width_, y = (sy1_ - sy) / (sy1_ - sy0_) * height_;
+  if (!(x >= -margin.x && x < width_ + margin.x && y >= -margin.y && y < height_ + margin.y))
+    return std::nullopt;
+  return Vec2{x, y};
+}
+
+inline std::optional<CameraImportance> Camera::importance_of(Vec3 p_lens, Vec3 w,
+                                                             Vec2 margin) const {
+  const auto raster = raster_of_ray(p_lens, w, margin);
+  if (!raster) return std::nullopt;
+  CameraImportance r;
+  r.raster = *raster;
+  const double c = dot(normalize(w), forward_);
+  r.cos_theta = c;
+  r.importance = 1.0 / (image_area_ * lens_area_ * c * c * c * c);
+  r.pdf_direction = 1.0 / (image_area_ * c * c * c);
+  return r;
+}
+
+inline std::optional<CameraWiSample> Camera::sample_wi(Vec3 p, Vec2 u, Vec2 margin) const {
+  if (!supports_importance()) return std::nullopt;
+  CameraWiSample s;
+  s.p_lens = lens_point(u);
+  const Vec3 d = s.p_lens - p;
+  s.distance = length(d);
+  if (!(s.distance > 0.0)) return std::nullopt;
+  s.wi = d / s.distance;
+  const auto c = importance_of(s.p_lens, -s.wi, margin);
+  if (!c) return std::nullopt;
+  s.camera = *c;
+  s.lens_area = lens_area_;
+  return s;
+}
 
 }  // namespace ruleta::render

@@ -76,17 +76,22 @@ struct CameraConnection {
   double importance = 0.0, pdf_direction = 0.0, cos_camera = 0.0;
 };
 
-inline std::optional<CameraConnection> connect_to_camera(const Camera& camera, Vec3 p, Vec2 u_lens,
-                                                         Vec2 margin) {
-  const auto s = camera.sample_wi(p, u_lens, margin);
-  if (!s) return std::nullopt;
+// Always inlined, as it was when it was smaller: out of line, passing the result through memory
+// costs light tracing 3 % of its instructions (callgrind, Cornell box).
+[[gnu::always_inline]] inline std::optional<CameraConnection> connect_to_camera(
+    const Camera& camera, Vec3 p, Vec2 u_lens, Vec2 margin) {
+  // Camera::sample_wi's lens point and direction, without its density (not needed here).
   CameraConnection c;
-  c.p_lens = s->p_lens;
-  c.wi = s->wi;
-  c.distance = s->distance;
-  c.raster = s->camera.raster;
-  c.importance = s->camera.importance * camera.lens_area();
-  c.pdf_direction = s->camera.pdf_direction;
+  c.p_lens = camera.lens_point(u_lens);
+  const Vec3 d = c.p_lens - p;
+  c.distance = length(d);
+  if (!(c.distance > 0.0)) return std::nullopt;
+  c.wi = d / c.distance;
+  const auto dir = camera_direction(camera, c.p_lens, -c.wi, margin);
+  if (!dir) return std::nullopt;
+  c.raster = dir->raster;
+  c.importance = dir->importance;
+  c.pdf_direction = dir->pdf_direction;
   c.cos_camera = dot(-c.wi, camera.forward());
   if (!(c.importance > 0.0 && c.cos_camera > 0.0)) return std::nullopt;
   return c;

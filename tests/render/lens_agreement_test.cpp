@@ -9,6 +9,7 @@
 // critical value. And renders with a lens are bit-identical with one and two threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "render/bidir_scenes.h"
@@ -50,6 +51,12 @@ TEST_P(LensAgreement, LightTracerAndBdptAgreeWithPath) {
   const int tests = 2 * int(path.mean.size());
   const double z = replicate_critical_value(1e-6, tests, kReplicates, kReplicates);
   auto check = [&](const ReplicateRegions& a, const char* name) {
+    double worst = 0.0;
+    for (std::size_t k = 0; k < a.mean.size(); ++k)
+      worst = std::max(worst, std::abs(a.mean[k] - path.mean[k]) /
+                                  std::hypot(a.standard_error[k], path.standard_error[k]));
+    std::printf("  %s: %s against path, largest region difference %.2f sigma\n", c.label, name,
+                worst);
     for (std::size_t k = 0; k < a.mean.size(); ++k)
       EXPECT_LT(std::abs(a.mean[k] - path.mean[k]),
                 z * std::hypot(a.standard_error[k], path.standard_error[k]))

@@ -30,7 +30,10 @@ inline void render_sample(const Scene& scene, const Integrator& integrator, Film
   PixelSampler sampler(seed, pixel, sample);
   const Vec2 offset = scene.filter.sample(sampler.get2d());
   const Vec2 raster{x + 0.5 + offset.x, y + 0.5 + offset.y};
-  const Ray ray = scene.camera->generate_ray(raster);
+  // The lens sample is drawn only for a lens: a pinhole's samples keep their numbers.
+  const Camera& camera = *scene.camera;
+  const Vec2 u_lens = camera.has_lens() ? sampler.get2d() : Vec2{0.5, 0.5};
+  const Ray ray = camera.generate_ray(raster, u_lens);
   const CameraSample cs{x, y, sample, raster};
   const Rgb L = integrator.li_with_splats(cs, ray, sampler, stats.path, splats);
   if (options.on_sample) options.on_sample(cs, ray, L);
@@ -78,6 +81,8 @@ RenderStats render(const Scene& scene, const Integrator& integrator, Film& film,
     throw std::invalid_argument("render: film and camera resolutions differ");
   if (options.spp < 0 || (options.spp == 0 && !(options.time_limit > 0)))
     throw std::invalid_argument("render: need spp > 0 or a time limit");
+  if (scene.footprint)
+    scene.footprint->set_samples_per_pixel(options.spp > 0 ? options.spp : scene.settings.spp);
   const mc::Stopwatch clock;
   RenderStats total;
 

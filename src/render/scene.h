@@ -31,7 +31,7 @@ struct SceneSettings {
 
 struct Scene {
   Accel accel;
-  std::unique_ptr<TextureInputs> textures;  // every texture the materials read (may be null)
+  std::unique_ptr<TextureInputs> textures;     // every texture the materials read (may be null)
   std::unique_ptr<CameraFootprint> footprint;  // what textures filter over (with a camera)
   std::vector<std::unique_ptr<Material>> materials;
   std::vector<std::unique_ptr<Light>> lights;

@@ -90,12 +90,12 @@ TEST(SceneValidation, OpticalConstantsAndColours) {
 }
 
 TEST(SceneValidation, BsdfChecksAreLocatedAndDegenerateEmittersSkipped) {
-  // The BSDF's own check, with the material's location.
+  // A constant roughness is checked at its parameter.
   expect_error(
       kHeader + kLight +
           "Material \"conductor\" \"float roughness\" [ -0.5 ] \"bool remaproughness\" false\n" +
           kTriangle,
-      "6:1", "material 'conductor': microfacet roughness must be finite and >= 0");
+      "6:22", "material 'conductor': 'roughness' must be finite and non-negative");
   // The pixel filter's own check, with the filter's location.
   expect_error(
       "LookAt 0 0 -5  0 0 0  0 1 0\nCamera \"perspective\"\nPixelFilter \"box\" \"float xradius\" "

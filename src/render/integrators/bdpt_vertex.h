@@ -43,8 +43,8 @@ struct PathVertex {
   double pdf_rev = 0.0;          // density from the other side
   double pdf_nee = 0.0;  // light sub-path origin: density of next-event sampling it from y_1
   // Cached when a surface vertex is made (set_bsdf), so connections make no virtual calls for them:
-  bool delta = false;   // bsdf->is_specular()
-  bool smooth = false;  // bsdf->has_smooth_part()
+  bool delta = false;          // bsdf->is_specular()
+  bool smooth = false;         // bsdf->has_smooth_part()
   bool sampled_delta = false;  // the sampled continuation was a delta lobe (mis_delta)
   // ω_o of a surface vertex in its shading frame: direction(*this, previous vertex of its own
   // sub-path) — the segment the path really has (si.wo, the ray's direction, starts from the

@@ -64,8 +64,9 @@ std::unique_ptr<Material> create_coated_conductor_material(const MaterialContext
   if (in.reflectance) {
     for (const char* name : {"conductor.eta", "conductor.k"})
       if (const io::Param* p = ctx.params.find(name))
-        throw io::ParseError(p->loc, ctx.what + ": give either \"reflectance\" or "
-                                                "\"conductor.eta\" and \"conductor.k\", not both");
+        throw io::ParseError(p->loc, ctx.what +
+                                         ": give either \"reflectance\" or "
+                                         "\"conductor.eta\" and \"conductor.k\", not both");
   } else {
     const auto spectrum_or_named = [&](const char* name, bool is_eta, Rgb fallback) {
       const io::Param* p = ctx.params.find(name);

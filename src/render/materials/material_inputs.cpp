@@ -29,8 +29,8 @@ RoughnessInputs roughness_inputs(const MaterialContext& ctx, const std::string& 
     if (const io::Param* p = ctx.params.find(prefix + name); p && p->type == io::ParamType::Float) {
       const double x = ctx.params.get_float(prefix + name, 0.0);
       if (!(x >= 0.0 && std::isfinite(x)))
-        throw io::ParseError(p->loc, ctx.what + ": '" + prefix + name +
-                                         "' must be finite and non-negative");
+        throw io::ParseError(
+            p->loc, ctx.what + ": '" + prefix + name + "' must be finite and non-negative");
     }
   return r;
 }

@@ -24,8 +24,7 @@ const PluginRegistry<MaterialFactory>& material_registry() {
           {"coatedconductor", create_coated_conductor_material,
            "a conductor under a dielectric coat (stochastic layered BSDF)"},
       },
-      {"diffusetransmission", "hair", "interface", "measured",
-       "mix", "subsurface"});
+      {"diffusetransmission", "hair", "interface", "measured", "mix", "subsurface"});
   return registry;
 }
 

@@ -97,8 +97,7 @@ class DirectionMix final : public TextureOf<V> {
     const Vec3 c0{m[0][0], m[1][0], m[2][0]}, c1{m[0][1], m[1][1], m[2][1]},
         c2{m[0][2], m[1][2], m[2][2]};
     // Cramer's rule.
-    return Vec3{dot(d, cross(c1, c2)), dot(c0, cross(d, c2)), dot(c0, cross(c1, d))} *
-           (1.0 / det);
+    return Vec3{dot(d, cross(c1, c2)), dot(c0, cross(d, c2)), dot(c0, cross(c1, d))} * (1.0 / det);
   }
   const TextureOf<V>*t1_, *t2_;
   Vec3 dir_;

@@ -64,7 +64,8 @@ class Checkerboard final : public TextureOf<V> {
       throw io::ParseError(ctx.params.find("dimension")->loc,
                            ctx.what + ": checkerboard \"dimension\" must be 2 or 3");
     TextureMapping2D m2 = TextureMapping2D::uv();
-    if (dimension == 2) m2 = TextureMapping2D::from_params(ctx.params, ctx.texture_from_world, ctx.what);
+    if (dimension == 2)
+      m2 = TextureMapping2D::from_params(ctx.params, ctx.texture_from_world, ctx.what);
     return std::make_unique<Checkerboard>(dimension, m2, TextureMapping3D(ctx.texture_from_world),
                                           texture_input<V>(ctx, "tex1", V(1.0)),
                                           texture_input<V>(ctx, "tex2", V(0.0)));

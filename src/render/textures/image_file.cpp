@@ -68,7 +68,7 @@ std::shared_ptr<const MIPMap> ImageCache::mipmap(const std::string& path,
   ++files_read_;
   // As pbrt-v4 decodes: PNG by the requested encoding, other 8-bit formats (TGA, JPEG, BMP, …)
   // as sRGB whatever was requested, and deeper formats as linear values.
-  const ColorEncoding effective = !file.eight_bit       ? ColorEncoding{ColorEncoding::Kind::linear}
+  const ColorEncoding effective = !file.eight_bit ? ColorEncoding{ColorEncoding::Kind::linear}
                                   : file.format == "png" ? encoding
                                                          : ColorEncoding{ColorEncoding::Kind::srgb};
   auto m = std::make_shared<const MIPMap>(std::move(file.image), effective);

@@ -47,7 +47,8 @@ ColorEncoding encoding_param(const TextureContext& ctx) {
 
 ImageLookup image_lookup(const TextureContext& ctx) {
   const std::string file = ctx.params.get_filename("filename");
-  if (file.empty()) throw io::ParseError(ctx.loc, ctx.what + ": imagemap needs a \"string filename\"");
+  if (file.empty())
+    throw io::ParseError(ctx.loc, ctx.what + ": imagemap needs a \"string filename\"");
   ImageLookup l;
   l.filter = choice<MipFilter>(ctx, "filter", "bilinear",
                                {{"point", MipFilter::point},
@@ -79,15 +80,14 @@ Rgb ImageSpectrumTexture::evaluate(const TextureEvalContext& ctx) const {
   Rgb v = l_.mipmap->filter_rgb({c.st.x, 1.0 - c.st.y}, flipped_footprint(c), l_.filter, l_.wrap,
                                 l_.max_anisotropy) *
           l_.scale;
-  if (l_.invert)
-    v = {std::max(0.0, 1.0 - v.r), std::max(0.0, 1.0 - v.g), std::max(0.0, 1.0 - v.b)};
+  if (l_.invert) v = {std::max(0.0, 1.0 - v.r), std::max(0.0, 1.0 - v.g), std::max(0.0, 1.0 - v.b)};
   return v;
 }
 
 double ImageFloatTexture::evaluate(const TextureEvalContext& ctx) const {
   const TexCoord2D c = l_.mapping.map(ctx);
-  const double v = l_.mipmap->filter_scalar({c.st.x, 1.0 - c.st.y}, flipped_footprint(c),
-                                            l_.filter, l_.wrap, l_.max_anisotropy) *
+  const double v = l_.mipmap->filter_scalar({c.st.x, 1.0 - c.st.y}, flipped_footprint(c), l_.filter,
+                                            l_.wrap, l_.max_anisotropy) *
                    l_.scale;
   return l_.invert ? std::max(0.0, 1.0 - v) : v;
 }

@@ -65,8 +65,8 @@ TexCoord2D TextureMapping2D::map(const TextureEvalContext& ctx) const {
       if (phi < 0.0) phi += 2.0 * kPi;
       // s = θ/π with θ = acos(z/r): ∂θ/∂p = (xz/√(x²+y²), yz/√(x²+y²), −√(x²+y²))/r²;
       // t = φ/2π: ∂φ/∂p = (−y, x, 0)/(x² + y²).
-      const Vec3 dsdp = sxy > 0.0 ? Vec3{p.x * p.z / sxy, p.y * p.z / sxy, -sxy} * (1.0 / (kPi * r2))
-                                  : Vec3{};
+      const Vec3 dsdp =
+          sxy > 0.0 ? Vec3{p.x * p.z / sxy, p.y * p.z / sxy, -sxy} * (1.0 / (kPi * r2)) : Vec3{};
       const Vec3 dtdp = x2y2 > 0.0 ? Vec3{-p.y, p.x, 0.0} * (1.0 / (2.0 * kPi * x2y2)) : Vec3{};
       return {{std::acos(std::clamp(p.z / r, -1.0, 1.0)) / kPi, phi / (2.0 * kPi)},
               dot(dsdp, dpdx),

@@ -27,8 +27,8 @@ class TextureMapping2D {
 
   static TextureMapping2D uv(double su = 1, double sv = 1, double du = 0, double dv = 0);
   // Reads "mapping" and its parameters; `texture_from_world` maps world to texture space.
-  static TextureMapping2D from_params(const io::ParamSet& params, const Transform& texture_from_world,
-                                      const std::string& what);
+  static TextureMapping2D from_params(const io::ParamSet& params,
+                                      const Transform& texture_from_world, const std::string& what);
 
   TexCoord2D map(const TextureEvalContext& ctx) const;
 

@@ -231,13 +231,12 @@ template <class T>
 T MIPMap::filter(Vec2 st, const Footprint& d, MipFilter f, WrapMode wrap, double aniso) const {
   if (f == MipFilter::point) {
     const TexelImage& img = levels_[0];
-    return texel<T>(0, int(std::floor(st.x * img.width)), int(std::floor(st.y * img.height)),
-                    wrap);
+    return texel<T>(0, int(std::floor(st.x * img.width)), int(std::floor(st.y * img.height)), wrap);
   }
   if (f == MipFilter::bilinear) return bilerp<T>(0, st, wrap);
   if (f == MipFilter::trilinear) {
-    const double width = 2.0 * std::max({std::abs(d.dsdx), std::abs(d.dsdy), std::abs(d.dtdx),
-                                         std::abs(d.dtdy)});
+    const double width =
+        2.0 * std::max({std::abs(d.dsdx), std::abs(d.dsdy), std::abs(d.dtdx), std::abs(d.dtdy)});
     // The level whose texel spacing matches the width: level L − 1 is one texel across.
     const double level = levels() - 1 + std::log2(std::max(width, 1e-8));
     if (level <= 0.0) return bilerp<T>(0, st, wrap);

@@ -42,9 +42,9 @@ struct ColorEncoding {
 struct TexelImage {
   int width = 0, height = 0, channels = 0;  // channels 1–4
   TexelFormat format = TexelFormat::f32;
-  std::vector<std::uint8_t> u8;   // format u8: width·height·channels bytes
-  std::vector<std::uint16_t> f16; // format f16: IEEE half bits
-  std::vector<float> f32;         // format f32
+  std::vector<std::uint8_t> u8;    // format u8: width·height·channels bytes
+  std::vector<std::uint16_t> f16;  // format f16: IEEE half bits
+  std::vector<float> f32;          // format f32
 };
 
 class MIPMap {

@@ -10,7 +10,8 @@ const PluginRegistry<TextureFactory>& texture_registry() {
   static const PluginRegistry<TextureFactory> registry(
       "texture",
       {
-          {"imagemap", {create_imagemap_float_texture, create_imagemap_spectrum_texture},
+          {"imagemap",
+           {create_imagemap_float_texture, create_imagemap_spectrum_texture},
            "an image file, MIP-mapped and filtered over the pixel footprint"},
           {"checkerboard", checkerboard_texture_factory(), "two textures in squares, antialiased"},
           {"constant", constant_texture_factory(), "one value"},

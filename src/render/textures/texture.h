@@ -22,7 +22,7 @@ struct SurfaceInteraction;
 // matching du/dx … dv/dy of the surface parameterisation.
 struct TextureEvalContext {
   Vec3 p;
-  Vec3 n;   // shading normal
+  Vec3 n;  // shading normal
   Vec2 uv;
   Vec3 dpdx, dpdy;
   double dudx = 0.0, dudy = 0.0, dvdx = 0.0, dvdy = 0.0;
@@ -40,8 +40,7 @@ class TextureFootprint {
 // The context of `si` with its footprint from `footprint` (may be null). du/dx… solve
 // dp/dx = dp/du·du/dx + dp/dv·dv/dx in the least-squares sense (pbrt-v4's
 // SurfaceInteraction::ComputeDifferentials), clamped to ±1e8.
-TextureEvalContext texture_context(const SurfaceInteraction& si,
-                                   const TextureFootprint* footprint);
+TextureEvalContext texture_context(const SurfaceInteraction& si, const TextureFootprint* footprint);
 
 class FloatTexture {
  public:

@@ -22,10 +22,10 @@ namespace ruleta::render {
 
 struct TextureContext {
   const io::ParamSet& params;
-  const io::SourceLocation& loc;     // the Texture directive
-  const std::string& what;           // "texture 'name'", for messages
+  const io::SourceLocation& loc;  // the Texture directive
+  const std::string& what;        // "texture 'name'", for messages
   const io::Diagnostics& diag;
-  TextureInputs& inputs;             // textures named before this one, and constants
+  TextureInputs& inputs;                // textures named before this one, and constants
   const Transform& texture_from_world;  // the inverse of the directive's CTM
   ImageCache& images;
 };

@@ -46,7 +46,8 @@ const SpectrumTexture* TextureInputs::spectrum(const io::ParamSet& params, std::
     const std::string& tex = p->values->strings[0];
     if (auto it = named_spectra_.find(tex); it != named_spectra_.end()) return it->second;
     if (named_floats_.contains(tex))
-      throw io::ParseError(p->loc, what + ": '" + std::string(name) + "' needs a spectrum texture; '" +
+      throw io::ParseError(p->loc, what + ": '" + std::string(name) +
+                                       "' needs a spectrum texture; '" +
                                        io::quote_for_message(tex) + "' is a float texture");
     std::vector<std::string> known;
     for (const auto& [n, t] : named_spectra_) known.push_back(n);
@@ -70,12 +71,12 @@ const FloatTexture* TextureInputs::scalar(const io::ParamSet& params, std::strin
                                        io::quote_for_message(tex) + "' is a spectrum texture");
     std::vector<std::string> known;
     for (const auto& [n, t] : named_floats_) known.push_back(n);
-    throw io::ParseError(p->loc, what + ": no float texture named '" +
-                                     io::quote_for_message(tex) + "'" +
-                                     io::did_you_mean(tex, known));
+    throw io::ParseError(p->loc, what + ": no float texture named '" + io::quote_for_message(tex) +
+                                     "'" + io::did_you_mean(tex, known));
   }
   if (p->type != io::ParamType::Float)
-    throw io::ParseError(p->loc, what + ": '" + std::string(name) + "' must be a float or a texture");
+    throw io::ParseError(p->loc,
+                         what + ": '" + std::string(name) + "' must be a float or a texture");
   return constant(params.get_float(name, 0.0));
 }
 

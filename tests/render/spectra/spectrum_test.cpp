@@ -142,7 +142,8 @@ TEST(Spectra, MetalAgPlateMatchesTheSpectralFresnelReflectance) {
   for (const auto& m : scene->materials)
     if (std::string(m->name()) == "conductor") conductor = m.get();
   ASSERT_TRUE(conductor);
-  const render::Bsdf& bsdf = static_cast<const render::ConductorMaterial*>(conductor)->constant_bsdf();
+  const render::Bsdf& bsdf =
+      static_cast<const render::ConductorMaterial*>(conductor)->constant_bsdf();
   ASSERT_TRUE(bsdf.is_specular());
   const auto eta = sp::find_named_spectrum("metal-Ag-eta"),
              k = sp::find_named_spectrum("metal-Ag-k");

@@ -24,7 +24,7 @@ TEST(Checkerboard, InsideOneSquareItIsPointSampled) {
 TEST(Checkerboard, BoxFilterIsTheMeanOverTheFootprint) {
   const struct {
     double s, t, ds, dt;
-  } cases[] = {{0.9, 0.2, 0.3, 0.05}, {3.7, -1.2, 1.4, 0.8},  {0.0, 0.0, 0.5, 0.5},
+  } cases[] = {{0.9, 0.2, 0.3, 0.05}, {3.7, -1.2, 1.4, 0.8},   {0.0, 0.0, 0.5, 0.5},
                {-2.3, 5.1, 0.2, 2.7}, {10.25, 0.75, 3.0, 3.0}, {0.95, 0.95, 0.1, 0.1},
                {1.0, 1.0, 0.01, 0.6}, {7.5, 7.5, 0.7, 0.05}};
   mc::RandomStream rng(20261225, 7);

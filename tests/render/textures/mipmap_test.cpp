@@ -81,10 +81,10 @@ TEST(MIPMap, WrapModes) {
 TEST(MIPMap, BilinearHitsTexelCentresAndInterpolatesBetweenThem) {
   const MIPMap m(f32_image(4, 4, [](int x, int y) { return x + 4 * y; }), kLinear);
   const MIPMap::Footprint none;
-  EXPECT_DOUBLE_EQ(m.filter_scalar({1.5 / 4, 2.5 / 4}, none, MipFilter::bilinear, WrapMode::clamp, 8),
-                   1 + 8);
-  EXPECT_DOUBLE_EQ(m.filter_scalar({2.0 / 4, 2.5 / 4}, none, MipFilter::bilinear, WrapMode::clamp, 8),
-                   1.5 + 8);
+  EXPECT_DOUBLE_EQ(
+      m.filter_scalar({1.5 / 4, 2.5 / 4}, none, MipFilter::bilinear, WrapMode::clamp, 8), 1 + 8);
+  EXPECT_DOUBLE_EQ(
+      m.filter_scalar({2.0 / 4, 2.5 / 4}, none, MipFilter::bilinear, WrapMode::clamp, 8), 1.5 + 8);
   EXPECT_DOUBLE_EQ(m.filter_scalar({0.3, 0.6}, none, MipFilter::point, WrapMode::clamp, 8), 1 + 8);
 }
 

@@ -20,15 +20,31 @@ namespace fs = std::filesystem;
 
 // An uncompressed 24-bit TGA, rows top to bottom; pixel (x, y) = (r, g, b) of `rgb`.
 void write_tga(const fs::path& path, int w, int h, auto rgb) {
-  std::vector<unsigned char> bytes = {0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0,
-                                      (unsigned char)(w & 255), (unsigned char)(w >> 8),
-                                      (unsigned char)(h & 255), (unsigned char)(h >> 8), 24, 0x20};
+  std::vector<unsigned char> bytes = {0,
+                                      0,
+                                      2,
+                                      0,
+                                      0,
+                                      0,
+                                      0,
+                                      0,
+                                      0,
+                                      0,
+                                      0,
+                                      0,
+                                      (unsigned char)(w & 255),
+                                      (unsigned char)(w >> 8),
+                                      (unsigned char)(h & 255),
+                                      (unsigned char)(h >> 8),
+                                      24,
+                                      0x20};
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const auto [r, g, b] = rgb(x, y);
       bytes.insert(bytes.end(), {(unsigned char)b, (unsigned char)g, (unsigned char)r});
     }
-  std::ofstream(path, std::ios::binary).write((const char*)bytes.data(), std::streamsize(bytes.size()));
+  std::ofstream(path, std::ios::binary)
+      .write((const char*)bytes.data(), std::streamsize(bytes.size()));
 }
 
 double srgb(int code) {
@@ -50,12 +66,13 @@ class TextureScene : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  std::unique_ptr<Scene> build(const std::string& world) {
+  // `pixels` across: the footprint of one pixel on the quad is 2·5·tan(22.5°)/pixels wide.
+  std::unique_ptr<Scene> build(const std::string& world, int pixels = 8) {
     const std::string text =
         "LookAt 0 0 -5  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" [ 45 ]\n"
-        "Film \"rgb\" \"integer xresolution\" [ 8 ] \"integer yresolution\" [ 8 ]\n"
-        "WorldBegin\n" +
-        world;
+        "Film \"rgb\" \"integer xresolution\" [ " +
+        std::to_string(pixels) + " ] \"integer yresolution\" [ " + std::to_string(pixels) +
+        " ]\nWorldBegin\n" + world;
     BuildOptions b;
     return build_scene(io::parse_pbrt_string(text, "test.pbrt", dir_.string()), b);
   }
@@ -95,16 +112,22 @@ TEST_F(TextureScene, ImageTextureDrivesTheReflectancePerHit) {
 }
 
 TEST_F(TextureScene, ScaleAndCheckerboardComposeNamedTextures) {
-  const auto scene = build(
+  const std::string world =
       "Texture \"c\" \"spectrum\" \"checkerboard\" \"float uscale\" 2 \"float vscale\" 2 "
       "\"rgb tex1\" [ 0.8 0.6 0.4 ] \"rgb tex2\" [ 0.1 0.2 0.3 ]\n"
       "Texture \"half\" \"spectrum\" \"scale\" \"texture tex\" \"c\" \"float scale\" 0.5\n"
       "Material \"diffuse\" \"texture reflectance\" \"half\"\n" +
-      std::string(kQuad));
-  // No camera footprint here: point samples. (s, t) = (2u, 2v): (0.1, 0.1) is square (0, 0).
-  EXPECT_NEAR(reflectance_at(*scene, 0.1, 0.1).r, 0.4, 1e-12);
-  EXPECT_NEAR(reflectance_at(*scene, 0.6, 0.1).b, 0.15, 1e-12);
-  EXPECT_NEAR(reflectance_at(*scene, 0.6, 0.6).g, 0.3, 1e-12);
+      std::string(kQuad);
+  // 1024 pixels: a footprint of ~0.003 in (s, t) = (2u, 2v) at 16 spp, far inside the squares.
+  const auto fine = build(world, 1024);
+  EXPECT_NEAR(reflectance_at(*fine, 0.1, 0.1).r, 0.4, 1e-12);
+  EXPECT_NEAR(reflectance_at(*fine, 0.6, 0.1).b, 0.15, 1e-12);
+  EXPECT_NEAR(reflectance_at(*fine, 0.6, 0.6).g, 0.3, 1e-12);
+  // 8 pixels: each pixel covers about a square, so the board is box-filtered toward the mean
+  // of its two textures (strictly between them).
+  const double r = reflectance_at(*build(world, 8), 0.1, 0.1).r;
+  EXPECT_GT(r, 0.05 + 1e-3);
+  EXPECT_LT(r, 0.4 - 1e-3);
 }
 
 TEST_F(TextureScene, EachFileIsReadOnce) {
@@ -137,15 +160,18 @@ TEST_F(TextureScene, BadTextureInputIsALocatedError) {
                "test.pbrt:5:1", "garbage.png");
   expect_error("Texture \"t\" \"spectrum\" \"imagemapp\" \"string filename\" \"ramp.tga\"\n",
                "test.pbrt:5:1", "did you mean 'imagemap'");
-  expect_error("Texture \"f\" \"float\" \"constant\" \"float value\" 0.5\n"
-               "Material \"diffuse\" \"texture reflectance\" \"f\"\n",
-               "test.pbrt:6:20", "'f' is a float texture");
-  expect_error("Texture \"wood\" \"spectrum\" \"constant\" \"rgb value\" [ 0.5 0.4 0.3 ]\n"
-               "Material \"diffuse\" \"texture reflectance\" \"woood\"\n",
-               "test.pbrt:6:20", "did you mean 'wood'");
-  expect_error("Texture \"t\" \"spectrum\" \"imagemap\" \"string filename\" \"ramp.tga\" "
-               "\"string wrap\" \"mirror\"\n",
-               "test.pbrt:5:", "unknown wrap 'mirror'");
+  expect_error(
+      "Texture \"f\" \"float\" \"constant\" \"float value\" 0.5\n"
+      "Material \"diffuse\" \"texture reflectance\" \"f\"\n",
+      "test.pbrt:6:20", "'f' is a float texture");
+  expect_error(
+      "Texture \"wood\" \"spectrum\" \"constant\" \"rgb value\" [ 0.5 0.4 0.3 ]\n"
+      "Material \"diffuse\" \"texture reflectance\" \"woood\"\n",
+      "test.pbrt:6:20", "did you mean 'wood'");
+  expect_error(
+      "Texture \"t\" \"spectrum\" \"imagemap\" \"string filename\" \"ramp.tga\" "
+      "\"string wrap\" \"mirror\"\n",
+      "test.pbrt:5:", "unknown wrap 'mirror'");
 }
 
 }  // namespace

@@ -55,6 +55,13 @@ class Bsdf {
   virtual BsdfEval evaluate(Vec3 wo, Vec3 wi, TransportMode mode) const {
     return {f(wo, wi, mode), pdf_solid_angle(wo, wi, mode), pdf_solid_angle(wi, wo, adjoint(mode))};
   }
+  // f and the density of wi sampled from wo, without the reverse density (what a path tracer's
+  // light sample needs): pdf_reverse is unspecified. A BSDF whose reverse density costs work of
+  // its own (a Monte Carlo estimate) overrides this; the values are those of f and
+  // pdf_solid_angle.
+  virtual BsdfEval evaluate_forward(Vec3 wo, Vec3 wi, TransportMode mode) const {
+    return evaluate(wo, wi, mode);
+  }
   // f(wo, wi), 0 for a purely specular BSDF.
   virtual Rgb f(Vec3 wo, Vec3 wi, TransportMode mode) const = 0;
   virtual double pdf_solid_angle(Vec3 wo, Vec3 wi, TransportMode mode) const = 0;

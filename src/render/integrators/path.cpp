@@ -139,7 +139,7 @@ class PathIntegrator final : public Integrator {
     const Vec3 wi = si.shading.to_local(ls->wi);
     // f and its density in one call (the BSDFs that override evaluate share D, Λ, … between
     // them; the same values as f and pdf_solid_angle).
-    const BsdfEval e = bsdf.evaluate(wo, wi, TransportMode::radiance);
+    const BsdfEval e = bsdf.evaluate_forward(wo, wi, TransportMode::radiance);
     const Rgb f = e.f * std::abs(wi.z);
     if (f.is_black()) return false;
     const double p_light = chosen->pmf * ls->pdf_solid_angle;

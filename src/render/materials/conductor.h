@@ -31,6 +31,9 @@ class ConductorBsdf final : public Bsdf {
   // f and both densities with one D(ωm) and one Λ per direction (the separate calls evaluate
   // D three times and Λ four times); the same expressions, so the same bits.
   BsdfEval evaluate(Vec3 wo, Vec3 wi, TransportMode mode) const override;
+  BsdfEval evaluate_forward(Vec3 wo, Vec3 wi, TransportMode mode) const override {
+    return ConductorBsdf::evaluate(wo, wi, mode);
+  }
   std::optional<BsdfSample> sample(Vec3 wo, double u_lobe, Vec2 u,
                                    TransportMode mode) const override;
   bool is_specular() const override { return distribution_.effectively_smooth(); }

@@ -19,6 +19,9 @@ class DiffuseBsdf final : public Bsdf {
 
   Rgb f(Vec3 wo, Vec3 wi, TransportMode mode) const override;
   BsdfEval evaluate(Vec3 wo, Vec3 wi, TransportMode mode) const override;
+  BsdfEval evaluate_forward(Vec3 wo, Vec3 wi, TransportMode mode) const override {
+    return DiffuseBsdf::evaluate(wo, wi, mode);
+  }
   double pdf_solid_angle(Vec3 wo, Vec3 wi, TransportMode mode) const override;
   std::optional<BsdfSample> sample(Vec3 wo, double u_lobe, Vec2 u,
                                    TransportMode mode) const override;

@@ -108,6 +108,13 @@ class LayeredBsdf : public Bsdf {
   double pdf_solid_angle(Vec3 wo, Vec3 wi, TransportMode mode) const override;
   std::optional<BsdfSample> sample(Vec3 wo, double u_lobe, Vec2 u,
                                    TransportMode mode) const override;
+  // f, and the density only where f is not black: each is a walk of its own.
+  BsdfEval evaluate_forward(Vec3 wo, Vec3 wi, TransportMode mode) const override {
+    BsdfEval e;
+    e.f = f(wo, wi, mode);
+    if (!e.f.is_black()) e.pdf = pdf_solid_angle(wo, wi, mode);
+    return e;
+  }
   // Smooth interface, specular base and no scattering in the slab: every path is a delta.
   bool is_specular() const override { return all_specular(); }
 

@@ -11,6 +11,7 @@
 #include "render/materials/conductor.h"
 #include "render/materials/dielectric.h"
 #include "render/materials/diffuse.h"
+#include "render/materials/layered_bsdf.h"
 #include "render/materials/microfacet.h"
 
 namespace ruleta::render::testing {
@@ -29,6 +30,9 @@ void expect_evaluate_matches(const Bsdf& bsdf, const char* name) {
       EXPECT_EQ(e.pdf, bsdf.pdf_solid_angle(wo, wi, mode)) << name << " " << mode_name(mode);
       EXPECT_EQ(e.pdf_reverse, bsdf.pdf_solid_angle(wi, wo, adjoint(mode)))
           << name << " " << mode_name(mode);
+      const BsdfEval forward = bsdf.evaluate_forward(wo, wi, mode);
+      EXPECT_TRUE(forward.f.r == f.r && forward.f.g == f.g && forward.f.b == f.b) << name;
+      if (!f.is_black()) EXPECT_EQ(forward.pdf, e.pdf) << name << " " << mode_name(mode);
       nonzero += e.pdf > 0.0;
     }
   }
@@ -42,6 +46,9 @@ TEST(BsdfEvaluate, EqualsTheSeparateCalls) {
           .constant_bsdf(),
       "rough conductor");
   expect_evaluate_matches(DielectricMaterial(1.5, 0.3, 0.3).constant_bsdf(), "rough dielectric");
+  CoatedDiffuseParams coated;
+  coated.alpha_x = coated.alpha_y = 0.2;
+  expect_evaluate_matches(CoatedDiffuseBsdf(coated), "rough coated diffuse");
 }
 
 TEST(BsdfEvaluate, AdjointSwapsTheModes) {

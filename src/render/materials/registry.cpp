@@ -4,6 +4,7 @@
 #include "render/materials/conductor.h"
 #include "render/materials/dielectric.h"
 #include "render/materials/diffuse.h"
+#include "render/materials/diffuse_transmission.h"
 #include "render/materials/material_factory.h"
 
 namespace ruleta::render {
@@ -23,8 +24,10 @@ const PluginRegistry<MaterialFactory>& material_registry() {
            "a diffuse base under a dielectric coat (stochastic layered BSDF)"},
           {"coatedconductor", create_coated_conductor_material,
            "a conductor under a dielectric coat (stochastic layered BSDF)"},
+          {"diffusetransmission", create_diffuse_transmission_material,
+           "Lambertian reflection and transmission"},
       },
-      {"diffusetransmission", "hair", "interface", "measured", "mix", "subsurface"});
+      {"hair", "interface", "measured", "mix", "subsurface"});
   return registry;
 }
 

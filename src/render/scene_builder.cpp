@@ -272,7 +272,20 @@ class Builder {
         what + ": material type '" + m.type + "' is not supported; using a diffuse stand-in");
     if (!plugin)
       return std::make_unique<DiffuseMaterial>(Rgb(0.5));  // its parameters are not ours to judge
-    const MaterialContext ctx{m.params, m.loc, what, diag_, *scene_->textures};
+    const MaterialContext ctx{m.params,
+                              m.loc,
+                              what,
+                              diag_,
+                              *scene_->textures,
+                              [&](const std::string& name) -> const Material* {
+                                const auto it = named_materials_.find(name);
+                                return it == named_materials_.end() ? nullptr : it->second;
+                              },
+                              [&] {
+                                std::vector<std::string> names;
+                                for (const auto& [n, mat] : named_materials_) names.push_back(n);
+                                return names;
+                              }};
     auto out = located(m.loc, what + ": ", [&] { return plugin->create(ctx); });
     // Parameters every pbrt-v4 material takes.
     for (const char* name : {"displacement", "normalmap"})
@@ -284,7 +297,10 @@ class Builder {
   }
 
   void materials() {
-    for (const io::MaterialDescription& m : d_.materials) scene_->materials.push_back(material(m));
+    for (const io::MaterialDescription& m : d_.materials) {
+      scene_->materials.push_back(material(m));
+      if (!m.name.empty()) named_materials_[m.name] = scene_->materials.back().get();
+    }
   }
 
   void shapes() {
@@ -340,6 +356,7 @@ class Builder {
   double iso_ = 100.0, white_balance_ = 0.0;
   std::map<int, bool> reported_area_lights_;
   ImageCache images_;
+  std::map<std::string, const Material*> named_materials_;
 };
 
 }  // namespace

@@ -78,12 +78,11 @@ std::unique_ptr<Material> create_diffuse_transmission_material(const MaterialCon
   };
   const double scale = ctx.params.get_float("scale", 1.0);
   if (!(scale >= 0.0 && std::isfinite(scale)))
-    throw io::ParseError(ctx.params.find("scale")->loc,
-                         ctx.what + ": scale must be finite and non-negative, got " +
-                             format_number(scale));
-  return std::make_unique<DiffuseTransmissionMaterial>(input("reflectance"),
-                                                       input("transmittance"), scale,
-                                                       ctx.textures.footprint);
+    throw io::ParseError(
+        ctx.params.find("scale")->loc,
+        ctx.what + ": scale must be finite and non-negative, got " + format_number(scale));
+  return std::make_unique<DiffuseTransmissionMaterial>(input("reflectance"), input("transmittance"),
+                                                       scale, ctx.textures.footprint);
 }
 
 }  // namespace ruleta::render

@@ -6,8 +6,10 @@
 // in registry.cpp, and its test (docs/architecture.md, "Adding a plugin").
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "io/pbrt/diagnostics.h"
 #include "io/pbrt/param_set.h"
@@ -23,6 +25,9 @@ struct MaterialContext {
   const std::string& what;        // "material 'name'", for messages
   const io::Diagnostics& diag;
   TextureInputs& textures;  // named textures, constants, and the footprint textures filter over
+  // The materials made before this one (for `mix`): by name, nullptr when there is none.
+  std::function<const Material*(const std::string&)> named_material = {};
+  std::function<std::vector<std::string>()> material_names = {};
 };
 
 using MaterialFactory = std::unique_ptr<Material> (*)(const MaterialContext&);

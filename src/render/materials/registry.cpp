@@ -6,6 +6,7 @@
 #include "render/materials/diffuse.h"
 #include "render/materials/diffuse_transmission.h"
 #include "render/materials/material_factory.h"
+#include "render/materials/mix.h"
 
 namespace ruleta::render {
 
@@ -26,8 +27,9 @@ const PluginRegistry<MaterialFactory>& material_registry() {
            "a conductor under a dielectric coat (stochastic layered BSDF)"},
           {"diffusetransmission", create_diffuse_transmission_material,
            "Lambertian reflection and transmission"},
+          {"mix", create_mix_material, "one of two materials per hit, chosen by amount"},
       },
-      {"hair", "interface", "measured", "mix", "subsurface"});
+      {"hair", "interface", "measured", "subsurface"});
   return registry;
 }
 

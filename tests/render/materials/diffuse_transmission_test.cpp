@@ -42,11 +42,10 @@ INSTANTIATE_TEST_SUITE_P(Angles, DiffuseTransmissionAngles,
                                             ::testing::Values(TransportMode::radiance,
                                                               TransportMode::importance)),
                          [](const auto& info) {
-                           return test::name_parts("deg", std::get<0>(info.param),
-                                                   std::get<1>(info.param) ==
-                                                           TransportMode::radiance
-                                                       ? "radiance"
-                                                       : "importance");
+                           return test::name_parts(
+                               "deg", std::get<0>(info.param),
+                               std::get<1>(info.param) == TransportMode::radiance ? "radiance"
+                                                                                  : "importance");
                          });
 
 TEST(DiffuseTransmission, ValueReciprocityAndSides) {
@@ -55,7 +54,8 @@ TEST(DiffuseTransmission, ValueReciprocityAndSides) {
   for (int i = 0; i < 1000; ++i) {
     const Vec3 a = mc::square_to_uniform_sphere({rng.uniform(), rng.uniform()});
     const Vec3 b = mc::square_to_uniform_sphere({rng.uniform(), rng.uniform()});
-    const Rgb fab = bsdf.f(a, b, TransportMode::radiance), fba = bsdf.f(b, a, TransportMode::importance);
+    const Rgb fab = bsdf.f(a, b, TransportMode::radiance),
+              fba = bsdf.f(b, a, TransportMode::importance);
     EXPECT_EQ(fab.r, fba.r);
     EXPECT_DOUBLE_EQ(fab.r, (same_hemisphere(a, b) ? 0.25 : 0.5) / kPi);
   }
@@ -81,8 +81,7 @@ TEST(DiffuseTransmission, SceneDefaultsAndScale) {
   const std::string quad = "Shape \"trianglemesh\" \"point3 P\" [ -1 -1 0  1 -1 0  0 1 0 ]\n";
   const auto value_of = [&](const std::string& material) {
     const auto scene = test::scene_from_text(head + material + quad);
-    const auto* m =
-        dynamic_cast<const DiffuseTransmissionMaterial*>(scene->materials.back().get());
+    const auto* m = dynamic_cast<const DiffuseTransmissionMaterial*>(scene->materials.back().get());
     EXPECT_NE(m, nullptr);
     const auto& b = m->constant_bsdf();
     return std::pair{b.f({0, 0, 1}, {0, 0, 1}, TransportMode::radiance) * kPi,

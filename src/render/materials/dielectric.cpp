@@ -139,9 +139,4 @@ std::unique_ptr<Material> create_dielectric_material(const MaterialContext& ctx)
   return std::make_unique<DielectricMaterial>(eta, roughness_inputs(ctx), ctx.textures.footprint);
 }
 
-std::unique_ptr<Material> create_thin_dielectric_material(const MaterialContext& ctx) {
-  ctx.diag.not_supported(ctx.loc, ctx.what + ": thindielectric is rendered as a dielectric");
-  return create_dielectric_material(ctx);
-}
-
 }  // namespace ruleta::render

@@ -78,8 +78,5 @@ class DielectricMaterial final : public Material {
 };
 
 std::unique_ptr<Material> create_dielectric_material(const MaterialContext& ctx);
-// pbrt-v4's `thindielectric` (a slab whose two interfaces are one surface), rendered as a
-// dielectric of the same "eta" (unsupported).
-std::unique_ptr<Material> create_thin_dielectric_material(const MaterialContext& ctx);
 
 }  // namespace ruleta::render

@@ -32,7 +32,7 @@ struct MaterialContext {
 
 using MaterialFactory = std::unique_ptr<Material> (*)(const MaterialContext&);
 
-// diffuse, conductor, dielectric, thindielectric; pbrt-v4's other materials are rendered with a
+// The materials of registry.cpp; pbrt-v4's other materials are rendered with a
 // diffuse stand-in (unsupported).
 const PluginRegistry<MaterialFactory>& material_registry();
 

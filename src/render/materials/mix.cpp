@@ -11,7 +11,8 @@ namespace {
 // A uniform number in [0, 1) from the bits of p and ω_o.
 double hash_unit(Vec3 p, Vec3 w) {
   std::uint64_t h = 0x4d69784d6174ULL;
-  for (double v : {p.x, p.y, p.z, w.x, w.y, w.z}) h = mc::hash_combine(h, std::bit_cast<std::uint64_t>(v));
+  for (double v : {p.x, p.y, p.z, w.x, w.y, w.z})
+    h = mc::hash_combine(h, std::bit_cast<std::uint64_t>(v));
   return double(h >> 11) * 0x1p-53;
 }
 }  // namespace
@@ -38,10 +39,11 @@ std::unique_ptr<Material> create_mix_material(const MaterialContext& ctx) {
   for (int i = 0; i < 2; ++i) {
     m[i] = ctx.named_material ? ctx.named_material(names[i]) : nullptr;
     if (!m[i])
-      throw io::ParseError(p->loc, ctx.what + ": no material named '" +
-                                       io::quote_for_message(names[i]) + "' before it" +
-                                       (ctx.material_names ? io::did_you_mean(names[i], ctx.material_names())
-                                                           : std::string()));
+      throw io::ParseError(
+          p->loc, ctx.what + ": no material named '" + io::quote_for_message(names[i]) +
+                      "' before it" +
+                      (ctx.material_names ? io::did_you_mean(names[i], ctx.material_names())
+                                          : std::string()));
   }
   return std::make_unique<MixMaterial>(m[0], m[1], float_input(ctx, "amount", 0.5),
                                        ctx.textures.footprint);

@@ -7,6 +7,7 @@
 #include "render/materials/diffuse_transmission.h"
 #include "render/materials/material_factory.h"
 #include "render/materials/mix.h"
+#include "render/materials/thin_dielectric.h"
 
 namespace ruleta::render {
 
@@ -20,7 +21,7 @@ const PluginRegistry<MaterialFactory>& material_registry() {
           {"dielectric", create_dielectric_material,
            "glass: Fresnel reflection and refraction, smooth or rough"},
           {"thindielectric", create_thin_dielectric_material,
-           "a thin slab, rendered as a dielectric"},
+           "a thin slab: Fresnel reflection and straight transmission, interreflections summed"},
           {"coateddiffuse", create_coated_diffuse_material,
            "a diffuse base under a dielectric coat (stochastic layered BSDF)"},
           {"coatedconductor", create_coated_conductor_material,

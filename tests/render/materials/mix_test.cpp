@@ -40,11 +40,14 @@ double light_fraction(const Scene& scene, int n, std::uint64_t seed) {
     EXPECT_TRUE(hit.has_value());
     if (!hit) continue;
     arena.reset();
-    const double r = hit->material->bsdf(*hit, arena).f({0, 0, 1}, {0, 0, 1}, TransportMode::radiance).g * kPi;
+    const double r =
+        hit->material->bsdf(*hit, arena).f({0, 0, 1}, {0, 0, 1}, TransportMode::radiance).g * kPi;
     light += r > 0.5;
     // The same hit chooses the same material again.
-    EXPECT_EQ(hit->material->bsdf(*hit, arena).f({0, 0, 1}, {0, 0, 1}, TransportMode::radiance).g * kPi > 0.5,
-              r > 0.5);
+    EXPECT_EQ(
+        hit->material->bsdf(*hit, arena).f({0, 0, 1}, {0, 0, 1}, TransportMode::radiance).g * kPi >
+            0.5,
+        r > 0.5);
   }
   return double(light) / n;
 }
@@ -71,9 +74,10 @@ TEST(MixMaterial, NamesAreCheckedAtTheParameter) {
     EXPECT_NE(msg.find("test.pbrt:7:16"), std::string::npos) << msg;
     EXPECT_NE(msg.find("did you mean 'light'"), std::string::npos) << msg;
   }
-  EXPECT_THROW(test::scene_from_text(kHead + kMaterials +
-                                     "Material \"mix\" \"string materials\" [ \"dark\" ]\n" + kQuad),
-               io::ParseError);
+  EXPECT_THROW(
+      test::scene_from_text(kHead + kMaterials +
+                            "Material \"mix\" \"string materials\" [ \"dark\" ]\n" + kQuad),
+      io::ParseError);
 }
 
 }  // namespace

@@ -45,7 +45,6 @@ class LightTracer final : public Integrator {
 
   Rgb li_with_splats(const CameraSample& cs, const Ray&, PixelSampler& sampler, PathStats& stats,
                      SplatBuffer& splats) const override {
-    BsdfArena::for_this_thread().reset();
     if (s_.recorder)
       trace<true>(cs, sampler, stats, splats);
     else
@@ -57,6 +56,8 @@ class LightTracer final : public Integrator {
   template <bool kRecord>
   void trace(const CameraSample& cs, PixelSampler& sampler, PathStats& stats,
              SplatBuffer& splats) const {
+    BsdfArena& arena = BsdfArena::for_this_thread();  // the path's BSDFs, until the next sample
+    arena.reset();
     const Camera& camera = *scene_.camera;
     const double u_light = sampler.get1d();
     const Vec2 u_pos = sampler.get2d(), u_dir = sampler.get2d();
@@ -101,7 +102,7 @@ class LightTracer final : public Integrator {
       ++stats.rays;
       if (!hit) break;
       const SurfaceInteraction& si = *hit;
-      const Bsdf& bsdf = si.material->bsdf(si, BsdfArena::for_this_thread());
+      const Bsdf& bsdf = si.material->bsdf(si, arena);
       const Vec3 wo = si.shading.to_local(si.wo);
       if constexpr (kRecord) add_vertex(si, bsdf, beta);
       if (bsdf.has_smooth_part()) {

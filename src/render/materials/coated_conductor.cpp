@@ -7,17 +7,6 @@
 
 namespace ruleta::render {
 
-namespace {
-// η > 0 and k ≥ 0, finite and at most 1e4 (what ConductorBsdf accepts), for texture values.
-Rgb optical(Rgb v, bool is_eta) {
-  const auto c = [&](double x) {
-    if (!std::isfinite(x)) x = is_eta ? 1.0 : 0.0;
-    return std::clamp(x, is_eta ? 1e-4 : 0.0, kMaxOpticalConstant);
-  };
-  return {c(v.r), c(v.g), c(v.b)};
-}
-}  // namespace
-
 bool CoatedConductorMaterial::Inputs::constant() const {
   if (!interface_roughness.constant() || !conductor_roughness.constant() || !layer.constant())
     return false;
@@ -36,8 +25,8 @@ CoatedConductorBsdf CoatedConductorMaterial::Inputs::at(const TextureEvalContext
   if (reflectance) {
     p.reflectance = reflectance->at(ctx);
   } else {
-    p.conductor_eta = optical(conductor_eta->evaluate(ctx), true);
-    p.conductor_k = optical(conductor_k->evaluate(ctx), false);
+    p.conductor_eta = clamp_optical_constant(conductor_eta->evaluate(ctx), true);
+    p.conductor_k = clamp_optical_constant(conductor_k->evaluate(ctx), false);
   }
   p.layer = layer.at(ctx);
   return CoatedConductorBsdf(p);
@@ -68,16 +57,10 @@ std::unique_ptr<Material> create_coated_conductor_material(const MaterialContext
                                          ": give either \"reflectance\" or "
                                          "\"conductor.eta\" and \"conductor.k\", not both");
   } else {
-    const auto spectrum_or_named = [&](const char* name, bool is_eta, Rgb fallback) {
-      const io::Param* p = ctx.params.find(name);
-      if (p && p->type == io::ParamType::Texture)
-        return ctx.textures.spectrum(ctx.params, name, ctx.what);
-      Rgb v = fallback;
-      conductor_spectrum_param(ctx, name, is_eta, v);
-      return ctx.textures.constant(v);
-    };
-    in.conductor_eta = spectrum_or_named("conductor.eta", true, ConductorMaterial::kCopperEta);
-    in.conductor_k = spectrum_or_named("conductor.k", false, ConductorMaterial::kCopperK);
+    in.conductor_eta =
+        conductor_spectrum_input(ctx, "conductor.eta", true, ConductorMaterial::kCopperEta);
+    in.conductor_k =
+        conductor_spectrum_input(ctx, "conductor.k", false, ConductorMaterial::kCopperK);
   }
   in.layer = layer_inputs(ctx);
   return std::make_unique<CoatedConductorMaterial>(in, ctx.textures.footprint);

@@ -125,9 +125,7 @@ std::optional<BsdfSample> ConductorBsdf::sample(Vec3 wo, double, Vec2 u, Transpo
 ConductorMaterial::ConductorMaterial(Rgb eta, Rgb k, double alpha_x, double alpha_y)
     : bsdf_(eta, k, TrowbridgeReitz(alpha_x, alpha_y)) {}
 
-namespace {
-// k = 2√r/√(1 − r) for r clamped to [0, 0.9999]: normal-incidence reflectance r with η = 1.
-Rgb k_of_reflectance(Rgb reflectance) {
+Rgb conductor_k_from_reflectance(Rgb reflectance) {
   Rgb k;
   double* out[3] = {&k.r, &k.g, &k.b};
   for (int c = 0; c < 3; ++c) {
@@ -138,19 +136,10 @@ Rgb k_of_reflectance(Rgb reflectance) {
   }
   return k;
 }
-// η or k of a texture, kept where the BSDF accepts it (η > 0, k ≥ 0, both ≤ 1e4).
-Rgb optical_constant(Rgb v, bool is_eta) {
-  const auto c = [&](double x) {
-    if (!std::isfinite(x)) x = is_eta ? 1.0 : 0.0;
-    return std::clamp(x, is_eta ? 1e-4 : 0.0, 1e4);
-  };
-  return {c(v.r), c(v.g), c(v.b)};
-}
-}  // namespace
 
 ConductorMaterial ConductorMaterial::from_reflectance(Rgb reflectance, double alpha_x,
                                                       double alpha_y) {
-  return ConductorMaterial(Rgb(1.0), k_of_reflectance(reflectance), alpha_x, alpha_y);
+  return ConductorMaterial(Rgb(1.0), conductor_k_from_reflectance(reflectance), alpha_x, alpha_y);
 }
 
 bool ConductorMaterial::Inputs::constant() const {
@@ -162,9 +151,10 @@ bool ConductorMaterial::Inputs::constant() const {
 ConductorBsdf ConductorMaterial::Inputs::at(const TextureEvalContext& ctx) const {
   const Roughness a = roughness.at(ctx);
   const TrowbridgeReitz d(a.alpha_x, a.alpha_y);
-  if (reflectance) return ConductorBsdf(Rgb(1.0), k_of_reflectance(reflectance->at(ctx)), d);
-  return ConductorBsdf(optical_constant(eta->evaluate(ctx), true),
-                       optical_constant(k->evaluate(ctx), false), d);
+  if (reflectance)
+    return ConductorBsdf(Rgb(1.0), conductor_k_from_reflectance(reflectance->at(ctx)), d);
+  return ConductorBsdf(clamp_optical_constant(eta->evaluate(ctx), true),
+                       clamp_optical_constant(k->evaluate(ctx), false), d);
 }
 
 ConductorMaterial::ConductorMaterial(Inputs inputs, const TextureFootprint* footprint)
@@ -189,17 +179,8 @@ std::unique_ptr<Material> create_conductor_material(const MaterialContext& ctx) 
                                          "\"k\", not both (pbrt-v4 refuses both)");
     return std::make_unique<ConductorMaterial>(in, ctx.textures.footprint);
   }
-  // eta and k: textures when given as textures, else values (named spectra, rgb, float).
-  const auto spectrum_or_named = [&](const char* name, bool is_eta, Rgb fallback) {
-    const io::Param* p = ctx.params.find(name);
-    if (p && p->type == io::ParamType::Texture)
-      return ctx.textures.spectrum(ctx.params, name, ctx.what);
-    Rgb v = fallback;
-    conductor_spectrum_param(ctx, name, is_eta, v);
-    return ctx.textures.constant(v);
-  };
-  in.eta = spectrum_or_named("eta", true, ConductorMaterial::kCopperEta);
-  in.k = spectrum_or_named("k", false, ConductorMaterial::kCopperK);
+  in.eta = conductor_spectrum_input(ctx, "eta", true, ConductorMaterial::kCopperEta);
+  in.k = conductor_spectrum_input(ctx, "k", false, ConductorMaterial::kCopperK);
   return std::make_unique<ConductorMaterial>(in, ctx.textures.footprint);
 }
 

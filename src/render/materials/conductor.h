@@ -48,6 +48,11 @@ class ConductorBsdf final : public Bsdf {
   TrowbridgeReitz distribution_;
 };
 
+// pbrt-v4's `reflectance` parameterisation of a conductor (η = 1): k = 2√r/√(1 − r) with r
+// clamped to [0, 0.9999] per channel, so that the normal-incidence reflectance is r
+// (std::invalid_argument for a NaN channel).
+Rgb conductor_k_from_reflectance(Rgb reflectance);
+
 // pbrt-v4's `conductor`: η and k ("eta", "k": rgb, metal-*-eta/k or textures; default copper)
 // or "reflectance" (a value or a texture), with the roughness inputs (material_inputs.h).
 class ConductorMaterial final : public Material {

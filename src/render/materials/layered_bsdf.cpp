@@ -92,19 +92,10 @@ double lobe_pdf(const DielectricBsdf& d, Vec3 wo, Vec3 wi, TransportMode mode) {
   return P > 0.0 ? p / P : 0.0;
 }
 
-// pbrt-v4's reflectance parameterisation of a conductor (η = 1): k = 2√r/√(1 − r).
-Rgb k_from_reflectance(const Rgb& r) {
-  const auto k = [](double x) {
-    if (std::isnan(x)) throw std::invalid_argument("coated conductor reflectance must not be NaN");
-    x = std::clamp(x, 0.0, 0.9999);
-    return 2.0 * std::sqrt(x) / std::sqrt(1.0 - x);
-  };
-  return {k(r.r), k(r.g), k(r.b)};
-}
-
 ConductorBsdf conductor_base(const CoatedConductorParams& p) {
   const TrowbridgeReitz d(p.conductor_alpha_x, p.conductor_alpha_y);
-  if (p.reflectance) return ConductorBsdf(Rgb(1.0), k_from_reflectance(*p.reflectance), d);
+  if (p.reflectance)
+    return ConductorBsdf(Rgb(1.0), conductor_k_from_reflectance(*p.reflectance), d);
   return ConductorBsdf(p.conductor_eta, p.conductor_k, d);
 }
 

@@ -55,6 +55,24 @@ std::optional<ClampedSpectrum> reflectance_input(const MaterialContext& ctx, dou
   return ClampedSpectrum{ctx.textures.spectrum(ctx.params, name, ctx.what), most};
 }
 
+const SpectrumTexture* conductor_spectrum_input(const MaterialContext& ctx, const std::string& name,
+                                                bool is_eta, Rgb fallback) {
+  const io::Param* p = ctx.params.find(name);
+  if (p && p->type == io::ParamType::Texture)
+    return ctx.textures.spectrum(ctx.params, name, ctx.what);
+  Rgb v = fallback;
+  conductor_spectrum_param(ctx, name.c_str(), is_eta, v);
+  return ctx.textures.constant(v);
+}
+
+Rgb clamp_optical_constant(Rgb v, bool is_eta) {
+  const auto c = [&](double x) {
+    if (!std::isfinite(x)) x = is_eta ? 1.0 : 0.0;
+    return std::clamp(x, is_eta ? 1e-4 : 0.0, kMaxOpticalConstant);
+  };
+  return {c(v.r), c(v.g), c(v.b)};
+}
+
 const FloatTexture* float_input(const MaterialContext& ctx, const std::string& name,
                                 double fallback) {
   return ctx.textures.scalar(ctx.params, name, ctx.what, fallback);

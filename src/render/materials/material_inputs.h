@@ -37,6 +37,14 @@ struct ClampedSpectrum {
 std::optional<ClampedSpectrum> reflectance_input(const MaterialContext& ctx, double most,
                                                  const std::string& name = "reflectance");
 
+// A conductor's η (is_eta) or k: the named spectrum texture when given as "texture", else the
+// value conductor_spectrum_param reads (rgb, float, named or sampled spectrum), else `fallback`.
+const SpectrumTexture* conductor_spectrum_input(const MaterialContext& ctx, const std::string& name,
+                                                bool is_eta, Rgb fallback);
+// η or k of a texture, kept where ConductorBsdf accepts it: η ∈ [1e-4, 1e4], k ∈ [0, 1e4];
+// a non-finite channel becomes 1 (η) or 0 (k).
+Rgb clamp_optical_constant(Rgb v, bool is_eta);
+
 // A float input with a fallback (e.g. a coating's "thickness").
 const FloatTexture* float_input(const MaterialContext& ctx, const std::string& name,
                                 double fallback);

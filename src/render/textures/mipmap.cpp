@@ -6,16 +6,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "io/image.h"
+
 namespace ruleta::render {
 
 namespace {
-
-double srgb_to_linear(double v) {
-  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
-}
-double linear_to_srgb(double v) {
-  return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
-}
 
 // The texel of (x, y) after wrapping, or false when it lies outside under WrapMode::black.
 bool wrap_coordinates(int& x, int& y, int w, int h, WrapMode wrap) {
@@ -75,7 +70,7 @@ MIPMap::MIPMap(TexelImage base, ColorEncoding encoding) : encoding_(encoding) {
     throw std::invalid_argument("MIPMap: an image needs a positive size and 1–4 channels");
   for (int i = 0; i < 256; ++i) {
     const double v = i / 255.0;
-    decode_[i] = float(encoding.kind == ColorEncoding::Kind::srgb    ? srgb_to_linear(v)
+    decode_[i] = float(encoding.kind == ColorEncoding::Kind::srgb    ? io::srgb_to_linear(float(v))
                        : encoding.kind == ColorEncoding::Kind::gamma ? std::pow(v, encoding.gamma)
                                                                      : v);
   }
@@ -127,7 +122,7 @@ void MIPMap::push_half_level() {
         const std::size_t i = (std::size_t(y) * dst.width + x) * dst.channels + c;
         if (dst.format == TexelFormat::u8) {
           double e = v;
-          if (encoding_.kind == ColorEncoding::Kind::srgb) e = linear_to_srgb(v);
+          if (encoding_.kind == ColorEncoding::Kind::srgb) e = io::linear_to_srgb(float(v));
           if (encoding_.kind == ColorEncoding::Kind::gamma) e = std::pow(v, 1.0 / encoding_.gamma);
           dst.u8[i] = std::uint8_t(std::clamp(std::lround(e * 255.0), 0L, 255L));
         } else if (dst.format == TexelFormat::f16) {

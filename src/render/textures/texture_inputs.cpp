@@ -16,6 +16,22 @@ void name_texture(Map& named, const std::string& name, const T* t, const io::Sou
                        "' redefined; this definition replaces the earlier one");
   named[name] = t;
 }
+// The texture a "texture" parameter names in `wanted`; a located error when it names one of the
+// other kind or none (with the closest name of the wanted kind).
+template <class Wanted, class Other>
+auto named_texture(const Wanted& wanted, const Other& other, const io::Param& p,
+                   const std::string& what, const char* kind, const char* other_kind) {
+  const std::string& tex = p.values->strings[0];
+  if (auto it = wanted.find(tex); it != wanted.end()) return it->second;
+  if (other.contains(tex))
+    throw io::ParseError(p.loc, what + ": '" + p.name + "' needs a " + kind + " texture; '" +
+                                    io::quote_for_message(tex) + "' is a " + other_kind +
+                                    " texture");
+  std::vector<std::string> known;
+  for (const auto& [n, t] : wanted) known.push_back(n);
+  throw io::ParseError(p.loc, what + ": no " + kind + " texture named '" +
+                                  io::quote_for_message(tex) + "'" + io::did_you_mean(tex, known));
+}
 }  // namespace
 
 void TextureInputs::add_named(const std::string& name, std::unique_ptr<FloatTexture> t,
@@ -42,19 +58,8 @@ const SpectrumTexture* TextureInputs::spectrum(const io::ParamSet& params, std::
                                                const std::string& what) {
   const io::Param* p = params.find_single(name);
   if (!p) return nullptr;
-  if (p->type == io::ParamType::Texture) {
-    const std::string& tex = p->values->strings[0];
-    if (auto it = named_spectra_.find(tex); it != named_spectra_.end()) return it->second;
-    if (named_floats_.contains(tex))
-      throw io::ParseError(p->loc, what + ": '" + std::string(name) +
-                                       "' needs a spectrum texture; '" +
-                                       io::quote_for_message(tex) + "' is a float texture");
-    std::vector<std::string> known;
-    for (const auto& [n, t] : named_spectra_) known.push_back(n);
-    throw io::ParseError(p->loc, what + ": no spectrum texture named '" +
-                                     io::quote_for_message(tex) + "'" +
-                                     io::did_you_mean(tex, known));
-  }
+  if (p->type == io::ParamType::Texture)
+    return named_texture(named_spectra_, named_floats_, *p, what, "spectrum", "float");
   const auto v = spectrum_param(params, name, what, diag_);
   return v ? constant(*v) : nullptr;
 }
@@ -63,17 +68,8 @@ const FloatTexture* TextureInputs::scalar(const io::ParamSet& params, std::strin
                                           const std::string& what) {
   const io::Param* p = params.find_single(name);
   if (!p) return nullptr;
-  if (p->type == io::ParamType::Texture) {
-    const std::string& tex = p->values->strings[0];
-    if (auto it = named_floats_.find(tex); it != named_floats_.end()) return it->second;
-    if (named_spectra_.contains(tex))
-      throw io::ParseError(p->loc, what + ": '" + std::string(name) + "' needs a float texture; '" +
-                                       io::quote_for_message(tex) + "' is a spectrum texture");
-    std::vector<std::string> known;
-    for (const auto& [n, t] : named_floats_) known.push_back(n);
-    throw io::ParseError(p->loc, what + ": no float texture named '" + io::quote_for_message(tex) +
-                                     "'" + io::did_you_mean(tex, known));
-  }
+  if (p->type == io::ParamType::Texture)
+    return named_texture(named_floats_, named_spectra_, *p, what, "float", "spectrum");
   if (p->type != io::ParamType::Float)
     throw io::ParseError(p->loc,
                          what + ": '" + std::string(name) + "' must be a float or a texture");

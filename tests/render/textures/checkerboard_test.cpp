@@ -37,8 +37,10 @@ TEST(Checkerboard, BoxFilterIsTheMeanOverTheFootprint) {
       hits += ((long long)std::floor(s) + (long long)std::floor(t)) & 1 ? 1.0 : 0.0;
     }
     const double mean = hits / n, f = checkerboard_tex2_fraction({c.s, c.t}, c.ds, c.dt);
-    const double se = std::sqrt(std::max(mean * (1 - mean), 1e-12) / n);
-    EXPECT_LT(std::abs(mean - f) / std::max(se, 0.5 / std::sqrt(double(n)) * 1e-3), 5.3)
+    // Under the hypothesis that f is the mean, the sample mean's standard error is
+    // √(f(1 − f)/n); a board that is all one texture (f = 0 or 1) must then be matched exactly.
+    const double se = std::sqrt(f * (1 - f) / n);
+    EXPECT_LE(std::abs(mean - f), 5.3 * se)
         << "s " << c.s << " t " << c.t << ": analytic " << f << ", sampled " << mean;
   }
 }

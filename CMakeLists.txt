@@ -73,7 +73,17 @@ target_link_libraries(ruleta_io PUBLIC OpenEXR::OpenEXR PNG::PNG)
 file(GLOB_RECURSE RULETA_RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
 add_library(ruleta_render STATIC ${RULETA_RENDER_SOURCES})
 target_include_directories(ruleta_render PUBLIC src)
-target_link_libraries(ruleta_render PUBLIC ruleta_mc ruleta_io embree PRIVATE PkgConfig::OIIO)
+target_link_libraries(ruleta_render PUBLIC ruleta_mc ruleta_io embree ${CMAKE_DL_LIBS})
+# OpenImageIO lives in a module ruleta_render loads on its first image read
+# (src/render/textures/image_reader_module.h): a process that reads no image does not load it.
+add_library(ruleta_oiio MODULE src/plugins/oiio_reader.cpp)
+target_include_directories(ruleta_oiio PRIVATE src)
+target_link_libraries(ruleta_oiio PRIVATE PkgConfig::OIIO)
+set_target_properties(ruleta_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_compile_definitions(ruleta_render PRIVATE
+                           RULETA_OIIO_MODULE_BUILD_PATH="$<TARGET_FILE:ruleta_oiio>")
+add_dependencies(ruleta_render ruleta_oiio)
 
 # ---- ruleta: the command-line tool, one file per subcommand ----
 file(GLOB RULETA_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)

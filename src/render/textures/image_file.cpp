@@ -1,13 +1,71 @@
 #include "render/textures/image_file.h"
 
-#include <OpenImageIO/imageio.h>
+#include <dlfcn.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
+#include <vector>
 
 #include "io/files.h"
+#include "render/textures/image_reader_module.h"
 
 namespace ruleta::render {
+
+namespace {
+
+std::vector<std::filesystem::path> module_candidates() {
+  std::vector<std::filesystem::path> out;
+  if (const char* env = std::getenv("RULETA_OIIO_MODULE"); env && *env) return {env};
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    out.push_back(exe.parent_path() / kImageModuleFile);
+    out.push_back(exe.parent_path() / ".." / "lib" / "ruleta" / kImageModuleFile);
+  }
+#ifdef RULETA_OIIO_MODULE_BUILD_PATH
+  out.emplace_back(RULETA_OIIO_MODULE_BUILD_PATH);
+#endif
+  return out;
+}
+
+struct LoadedReader {
+  ReadImageFunction read = nullptr;
+  std::string failure;  // why no module could be loaded
+};
+
+LoadedReader load_reader() {
+  LoadedReader r;
+  std::string tried;
+  for (const std::filesystem::path& p : module_candidates()) {
+    std::error_code ec;
+    if (!std::filesystem::exists(p, ec)) {
+      tried += (tried.empty() ? "" : ", ") + p.string();
+      continue;
+    }
+    void* handle = dlopen(p.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+      const char* why = dlerror();
+      r.failure = "cannot load " + p.string() + ": " + (why ? why : "dlopen failed");
+      return r;
+    }
+    r.read = reinterpret_cast<ReadImageFunction>(dlsym(handle, kReadImageSymbol));
+    if (!r.read) r.failure = p.string() + " has no " + kReadImageSymbol;
+    return r;
+  }
+  r.failure = std::string("the OpenImageIO module ") + kImageModuleFile +
+              " is missing (looked for " + tried + ")";
+  return r;
+}
+
+// Loaded once per process, on the first image read (thread-safe static initialisation).
+const LoadedReader& reader() {
+  static const LoadedReader r = load_reader();
+  return r;
+}
+
+}  // namespace
 
 TextureImageFile read_texture_image(const std::string& path) {
   try {
@@ -15,45 +73,13 @@ TextureImageFile read_texture_image(const std::string& path) {
   } catch (const io::FileError& e) {
     throw std::invalid_argument("image '" + path + "': " + e.what());
   }
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) {
-    std::string why = OIIO::geterror();
-    if (why.empty()) why = "not an image OpenImageIO can read";
-    throw std::invalid_argument("cannot read image '" + path + "': " + why);
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  const long long w = spec.width, h = spec.height;
-  if (w < 1 || h < 1 || w * h > (1LL << 28) || spec.nchannels < 1)
-    throw std::invalid_argument("image '" + path + "' has an implausible size " +
-                                std::to_string(w) + "×" + std::to_string(h) + "×" +
-                                std::to_string(spec.nchannels));
+  const LoadedReader& r = reader();
+  if (!r.read) throw std::invalid_argument("cannot read image '" + path + "': " + r.failure);
   TextureImageFile out;
-  out.format = in->format_name();
-  TexelImage& img = out.image;
-  img.width = int(w);
-  img.height = int(h);
-  img.channels = std::min(spec.nchannels, 4);
-  const std::size_t n = std::size_t(w) * h * img.channels;
-  bool ok = false;
-  if (spec.format == OIIO::TypeDesc::UINT8) {
-    out.eight_bit = true;
-    img.format = TexelFormat::u8;
-    img.u8.resize(n);
-    ok = in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::UINT8, img.u8.data());
-  } else if (spec.format == OIIO::TypeDesc::HALF) {
-    img.format = TexelFormat::f16;
-    img.f16.resize(n);
-    ok = in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::HALF, img.f16.data());
-  } else {
-    img.format = TexelFormat::f32;
-    img.f32.resize(n);
-    ok = in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.f32.data());
-  }
-  if (!ok) {
-    std::string why = in->geterror();
-    if (why.empty()) why = "read failed";
+  std::string why;
+  if (!r.read(path.c_str(), &out, &why))
     throw std::invalid_argument("cannot read image '" + path + "': " + why);
-  }
+  TexelImage& img = out.image;
   if (img.format == TexelFormat::f32)
     for (float& v : img.f32)
       if (!std::isfinite(v)) v = 0.0f;  // a NaN or ∞ texel would poison every filter over it

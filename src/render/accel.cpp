@@ -161,8 +161,9 @@ int Accel::add_mesh(TriangleMeshShape mesh) {
   throw_on_error(device_, "add_mesh");
   if (id != entries_.size()) throw std::logic_error("Accel: unexpected Embree geometry id");
   entries_.push_back({GeometryKind::triangle_mesh, meshes_.size() - 1});
-  std::vector<TriangleFrame> frames(m.triangle_count());
-  for (std::size_t i = 0; i < frames.size(); ++i) frames[i] = triangle_frame(m, i);
+  std::vector<TriangleFrame> frames;  // reserved, not value-initialised: no memset of it first
+  frames.reserve(m.triangle_count());
+  for (std::size_t i = 0; i < m.triangle_count(); ++i) frames.push_back(triangle_frame(m, i));
   frames_.push_back(std::move(frames));
   return static_cast<int>(id);
 }

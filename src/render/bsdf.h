@@ -68,6 +68,18 @@ class Bsdf {
   // u_lobe chooses between lobes (reflection/refraction); u the direction within a lobe.
   virtual std::optional<BsdfSample> sample(Vec3 wo, double u_lobe, Vec2 u,
                                            TransportMode mode) const = 0;
+  // True when f and pdf_solid_angle are Monte Carlo estimates costing a random walk each
+  // (layered BSDFs): a caller evaluates them only where they matter — after its shadow ray is
+  // found unoccluded, the density only when the sampled ray finds emission. Such a BSDF
+  // reflects only: f is 0 when wo and wi lie on opposite sides.
+  virtual bool estimated() const { return false; }
+  // sample() that may leave the density of a non-specular sample to the caller: for an
+  // estimated() BSDF, pdf_solid_angle is then NaN and pdf_solid_angle(wo, wi, mode) gives it
+  // (the value sample() would have returned). Any other BSDF returns sample().
+  virtual std::optional<BsdfSample> sample_without_pdf(Vec3 wo, double u_lobe, Vec2 u,
+                                                       TransportMode mode) const {
+    return sample(wo, u_lobe, u, mode);
+  }
   // True when every lobe is a delta: f and pdf are 0 for any given pair of directions.
   virtual bool is_specular() const { return false; }
   // True when the BSDF has a non-delta (evaluable) part: next-event estimation is useful.

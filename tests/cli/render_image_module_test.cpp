@@ -47,8 +47,9 @@ std::string small_png() {
 
 TEST(ImageModule, ImageTextureRendersThroughTheModule) {
   const std::string scene = textured_scene(small_png());
-  const auto r = ruleta("render " + scene + " --resolution 8x8 --spp 1 --strict --quiet --outfile " +
-                        temp_path("ok.pfm"));
+  const auto r =
+      ruleta("render " + scene + " --resolution 8x8 --spp 1 --strict --quiet --outfile " +
+             temp_path("ok.pfm"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
@@ -68,7 +69,8 @@ TEST(ImageModule, ScenesWithoutImagesDoNotNeedIt) {
                              " render --resolution 16x9 --spp 1 --quiet --outfile " +
                              temp_path("builtin.pfm"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  const auto i = run_command(std::string(kMissing) + RULETA_EXE + " integrate 'x*x' --samples 1000");
+  const auto i =
+      run_command(std::string(kMissing) + RULETA_EXE + " integrate 'x*x' --samples 1000");
   EXPECT_EQ(i.exit_code, 0) << i.err;
 }
 

@@ -47,12 +47,11 @@ class DielectricBsdf final : public Bsdf {
   const TrowbridgeReitz& distribution() const { return distribution_; }
   // Both lobes are deltas (smooth surface, or no index contrast).
   bool smooth() const { return eta_ == 1.0 || distribution_.effectively_smooth(); }
-
- private:
   // The generalized half vector of (ωo, ωi) facing +z and η'; false when the pair cannot be
   // produced by any front-facing microfacet.
   bool half_vector(Vec3 wo, Vec3 wi, Vec3& wm, double& etap) const;
 
+ private:
   double eta_;
   TrowbridgeReitz distribution_;
 };

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <initializer_list>
+#include <limits>
 #include <stdexcept>
 
 #include "mc/rng.h"
@@ -50,46 +51,77 @@ bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::is
 double max_of(double x) { return x; }
 double max_of(const Rgb& x) { return x.max_component(); }
 
-// The interface sampled in one lobe only (pbrt-v4's BxDFReflTransFlags): the dielectric's own
-// sample() with u_lobe forcing the lobe (0: reflection whenever R > 0; 1: refraction whenever
-// T > 0), made conditional on it. `probability` is the chance the unrestricted sample() takes
-// that lobe (R or T, of the sampled microfacet when rough); pdf and weight are conditional:
-// pdf = pdf_unrestricted/probability, weight = f|cosθi|/pdf.
+// The interface sampled in one lobe only (pbrt-v4's BxDFReflTransFlags): the dielectric's
+// sampling with the lobe forced (reflection, or refraction), made conditional on it.
+// `probability` is the chance the unrestricted sample() takes that lobe (R or T of the sampled
+// microfacet, F = F(ωo·ωm, η)); pdf and weight are conditional: pdf = D_ωo(ωm) |dωm/dωi| (the
+// unrestricted density over R or T), weight = f|cosθi|/pdf = P G/G1(ωo) [/η'² for a radiance
+// refraction], with G/G1(ωo) = (1 + Λ(ωo))/(1 + Λ(ωo) + Λ(ωi)). Smooth: the delta lobes, pdf 1.
 struct LobeSample {
   Vec3 wi;
-  Rgb weight;
-  double pdf = 0.0, probability = 0.0;
+  double weight = 0.0, pdf = 0.0, probability = 0.0;
 };
-
-// R or T of the rough interface's microfacet for the pair (wo, wi): the Fresnel term of its
-// generalized half vector (DielectricBsdf's notation), which sample() chose the lobe with.
-double lobe_probability(const DielectricBsdf& d, Vec3 wo, Vec3 wi) {
-  const bool reflection = wo.z * wi.z > 0.0;
-  const double etap = reflection ? 1.0 : (wo.z > 0.0 ? d.eta() : 1.0 / d.eta());
-  const Vec3 h = wi * etap + wo;
-  if (!(length_squared(h) > 0.0)) return 0.0;
-  Vec3 wm = normalize(h);
-  if (wm.z < 0.0) wm = -wm;
-  const double F = fresnel_dielectric(dot(wo, wm), d.eta());
-  return reflection ? F : 1.0 - F;
-}
 
 std::optional<LobeSample> sample_lobe(const DielectricBsdf& d, Vec3 wo, bool reflection, Vec2 u,
                                       TransportMode mode) {
-  const std::optional<BsdfSample> s = d.sample(wo, reflection ? 0.0 : 1.0, u, mode);
-  if (!s || s->transmission == reflection || s->wi.z == 0.0 || !(s->pdf_solid_angle > 0.0))
-    return std::nullopt;
-  const double P = s->specular ? s->pdf_solid_angle : lobe_probability(d, wo, s->wi);
+  if (wo.z == 0.0) return std::nullopt;
+  const bool entering = wo.z > 0.0;
+  const double eta_rel = entering ? d.eta() : 1.0 / d.eta();  // η' of a refraction of ωo
+  const double radiance_scale = mode == TransportMode::radiance ? 1.0 / (eta_rel * eta_rel) : 1.0;
+  if (d.smooth()) {
+    const double R = fresnel_dielectric(wo.z, d.eta());
+    if (reflection) {
+      if (!(R > 0.0)) return std::nullopt;
+      return LobeSample{{-wo.x, -wo.y, wo.z}, R, 1.0, R};
+    }
+    const double T = 1.0 - R;
+    if (!(T > 0.0)) return std::nullopt;
+    const std::optional<Vec3> wt = refract(wo, {0.0, 0.0, entering ? 1.0 : -1.0}, eta_rel);
+    if (!wt || wt->z == 0.0) return std::nullopt;
+    return LobeSample{*wt, T * radiance_scale, 1.0, T};
+  }
+  const TrowbridgeReitz& D = d.distribution();
+  const Vec3 wm = D.sample_visible(wo, u);
+  const double dot_o = dot(wo, wm);
+  if (!(dot_o * wo.z > 0.0)) return std::nullopt;
+  const double F = fresnel_dielectric(dot_o, d.eta());
+  const double P = reflection ? F : 1.0 - F;
   if (!(P > 0.0)) return std::nullopt;
-  return LobeSample{s->wi, s->weight * P, s->specular ? 1.0 : s->pdf_solid_angle / P, P};
+  Vec3 wi;
+  double jacobian;  // |dωm/dωi|
+  if (reflection) {
+    wi = reflect(wo, wm);
+    if (!same_hemisphere(wo, wi)) return std::nullopt;
+    jacobian = 1.0 / (4.0 * std::abs(dot_o));
+  } else {
+    const std::optional<Vec3> wt = refract(wo, dot_o > 0.0 ? wm : -wm, eta_rel);
+    if (!wt || !(wt->z * wo.z < 0.0)) return std::nullopt;
+    wi = *wt;
+    const double dot_i = dot(wi, wm), s = dot_i + dot_o / eta_rel;
+    jacobian = std::abs(dot_i) / (s * s);
+  }
+  if (wi.z == 0.0) return std::nullopt;
+  double lambda_o, lambda_i;
+  D.lambda_pair(wo, wi, lambda_o, lambda_i);
+  // D_ωo(ωm) = G1(ωo) |ωo·ωm| D(ωm)/|cosθo|
+  const double pdf = std::abs(dot_o) * D.D(wm) * jacobian / ((1.0 + lambda_o) * std::abs(wo.z));
+  if (!(pdf > 0.0) || !std::isfinite(pdf)) return std::nullopt;
+  double weight = P * (1.0 + lambda_o) / (1.0 + lambda_o + lambda_i);
+  if (!reflection) weight *= radiance_scale;
+  return LobeSample{wi, weight, pdf, P};
 }
 
-// The conditional density of sample_lobe on a rough interface, as a function of (wo, wi).
-double lobe_pdf(const DielectricBsdf& d, Vec3 wo, Vec3 wi, TransportMode mode) {
-  const double p = d.pdf_solid_angle(wo, wi, mode);
-  if (!(p > 0.0)) return 0.0;
-  const double P = lobe_probability(d, wo, wi);
-  return P > 0.0 ? p / P : 0.0;
+// The conditional density of sample_lobe on a rough interface, as a function of (ωo, ωi):
+// D_ωo(ωm) |dωm/dωi| of the pair's generalized half vector (the lobe is the pair's).
+double lobe_pdf(const DielectricBsdf& d, Vec3 wo, Vec3 wi) {
+  Vec3 wm;
+  double etap;
+  if (!d.half_vector(wo, wi, wm, etap)) return 0.0;
+  const double dot_o = dot(wo, wm);
+  const double p_wm = d.distribution().pdf_visible(wo, wm);
+  if (wo.z * wi.z > 0.0) return p_wm / (4.0 * std::abs(dot_o));
+  const double dot_i = dot(wi, wm), s = dot_i + dot_o / etap;
+  return p_wm * std::abs(dot_i) / (s * s);
 }
 
 ConductorBsdf conductor_base(const CoatedConductorParams& p) {
@@ -199,7 +231,7 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
       Exit e;
       e.v = -x->wi;
       e.pdf = x->pdf;
-      e.value = x->weight * (1.0 / e.v.z);
+      e.value = Rgb(x->weight / e.v.z);
       const double eta = top_.eta();
       e.density = rough_top ? top_.pdf_solid_angle(-e.v, wi, mode) / x->pdf
                             : x->probability * wi.z / (eta * eta * e.v.z);
@@ -209,7 +241,7 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
     if constexpr (kDensity)
       beta = entry->probability;
     else
-      beta = entry->weight;
+      beta = Rgb(entry->weight);
     Vec3 w = entry->wi;
     double z = thickness;
     int events = 0;
@@ -250,7 +282,7 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
           if (wn.z == 0.0) break;
           if constexpr (!kDensity) beta *= layer_.albedo;
           if (rough_top && wn.z > 0.0) {
-            const double mis = power_heuristic(phase_.p(-w, wn), lobe_pdf(top_, wi, -wn, mode));
+            const double mis = power_heuristic(phase_.p(-w, wn), lobe_pdf(top_, wi, -wn));
             sum += beta * arrival(wn) * (transmit(thickness - zp, wn) * mis);
           }
           w = wn;
@@ -291,7 +323,7 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
       w = b->wi;
       if (rough_top) {
         const double mis =
-            specular_base ? 1.0 : power_heuristic(b->pdf_solid_angle, lobe_pdf(top_, wi, -w, mode));
+            specular_base ? 1.0 : power_heuristic(b->pdf_solid_angle, lobe_pdf(top_, wi, -w));
         sum += beta * arrival(w) * (transmit(thickness, w) * mis);
       }
     }
@@ -354,6 +386,14 @@ auto LayeredBsdf<Base>::mirror_tails(const Exit& exit, Quantity<kDensity> up,
 template <class Base>
 std::optional<BsdfSample> LayeredBsdf<Base>::sample(Vec3 wo, double u_lobe, Vec2 u,
                                                     TransportMode mode) const {
+  std::optional<BsdfSample> s = sample_without_pdf(wo, u_lobe, u, mode);
+  if (s && !s->specular) s->pdf_solid_angle = pdf_solid_angle(wo, s->wi, mode);
+  return s;
+}
+
+template <class Base>
+std::optional<BsdfSample> LayeredBsdf<Base>::sample_without_pdf(Vec3 wo, double u_lobe, Vec2 u,
+                                                                TransportMode mode) const {
   if (!(wo.z != 0.0) || !finite(wo)) return std::nullopt;
   const bool flip = wo.z < 0.0;
   const Vec3 w0 = flip ? -wo : wo;
@@ -407,7 +447,7 @@ std::optional<BsdfSample> LayeredBsdf<Base>::sample(Vec3 wo, double u_lobe, Vec2
     out.eta = 1.0;
   }
   if (flip) out.wi = -out.wi;
-  if (!out.specular) out.pdf_solid_angle = pdf_solid_angle(wo, out.wi, mode);
+  if (!out.specular) out.pdf_solid_angle = std::numeric_limits<double>::quiet_NaN();
   return out;
 }
 

@@ -32,8 +32,9 @@
 //    pdfIsProportional, after which its integrator calls PDF() for MIS; here sample() does that
 //    call, so an integrator that weighs emission found by the sample with it (path.cpp) uses
 //    exactly the density its next-event estimation got from evaluate(). It costs `nsamples`
-//    more walks per sample. No Russian roulette in sample(): its density must be a function of
-//    ωi alone (the estimators use roulette on their own weights).
+//    more walks per sample; sample_without_pdf() leaves them to the caller, which path
+//    tracing pays only when the sampled ray finds emission. No Russian roulette in sample(): its
+//    density must be a function of ωi alone (the estimators use roulette on their own weights).
 //
 // Determinism: each call's random numbers come from a PCG stream keyed by a hash of its
 // arguments (after the two-sided flip) and `seed`, so f and pdf are functions of (ωo, ωi) and
@@ -108,6 +109,10 @@ class LayeredBsdf : public Bsdf {
   double pdf_solid_angle(Vec3 wo, Vec3 wi, TransportMode mode) const override;
   std::optional<BsdfSample> sample(Vec3 wo, double u_lobe, Vec2 u,
                                    TransportMode mode) const override;
+  // The walk of sample() without the density walk (pdf_solid_angle NaN unless specular).
+  std::optional<BsdfSample> sample_without_pdf(Vec3 wo, double u_lobe, Vec2 u,
+                                               TransportMode mode) const override;
+  bool estimated() const override { return !all_specular(); }
   // f, and the density only where f is not black: each is a walk of its own.
   BsdfEval evaluate_forward(Vec3 wo, Vec3 wi, TransportMode mode) const override {
     BsdfEval e;

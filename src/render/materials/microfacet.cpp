@@ -85,33 +85,20 @@ double TrowbridgeReitz::pdf_visible(Vec3 w, Vec3 wm, double D_wm, double lambda_
   return (1.0 / (1.0 + lambda_w)) * c * D_wm / up.z;  // G1(ω) c D(ωm)/cosθ
 }
 
+// Visible normals by spherical caps (Dupuy & Benyoub 2023, "Sampling Visible GGX Normals with
+// Spherical Caps", HPG): in the stretched configuration of unit roughness, ωs = the stretched,
+// normalised ω, the visible normals are h/|h| with h = c + ωs and c uniform on the cap of the
+// unit sphere z ∈ [−ωs.z, 1]; unstretching h gives the ellipsoid's normal. One sincos and two
+// normalisations, no frame around ωs.
 Vec3 TrowbridgeReitz::sample_visible(Vec3 w, Vec2 u) const {
   const Vec3 up = w.z >= 0.0 ? w : -w;
-  // 1. Stretch ω to the configuration of the unit-roughness (hemispherical) distribution.
-  // 2. Orthonormal basis (t1, t2, vh), t1 in the tangent plane: t1 ∝ (−v_y, v_x, 0) of the
-  //    stretched v itself, so both normalisations share one division, 1/(|v| |v_xy|).
-  const Vec3 v{ax_ * up.x, ay_ * up.y, up.z};
-  const double lensq = v.x * v.x + v.y * v.y;
-  const double len = std::sqrt(lensq + v.z * v.z), len_xy = std::sqrt(lensq);
-  Vec3 vh, t1{1.0, 0.0, 0.0};
-  if (lensq > 0.0) {
-    const double inv = 1.0 / (len * len_xy);
-    vh = v * (inv * len_xy);
-    t1 = Vec3{-v.y, v.x, 0.0} * (inv * len);
-  } else {
-    vh = v * (1.0 / len);
-  }
-  const Vec3 t2 = cross(vh, t1);
-  // 3. A uniform disk point, its t2 coordinate squeezed onto the projection of the visible
-  //    hemisphere (half disk below t2 = 0 scaled by (1 + vh.z)/2).
-  Vec2 p = mc::square_to_uniform_disk_concentric(u);
-  const double h = std::sqrt(std::max(0.0, 1.0 - p.x * p.x));
-  const double s = 0.5 * (1.0 + vh.z);
-  p.y = (1.0 - s) * h + s * p.y;
-  // 4. Lift to the hemisphere, 5. unstretch to the ellipsoid's normal.
-  const double pz = std::sqrt(std::max(0.0, 1.0 - p.x * p.x - p.y * p.y));
-  const Vec3 nh = t1 * p.x + t2 * p.y + vh * pz;
-  return normalize(Vec3{ax_ * nh.x, ay_ * nh.y, std::max(1e-6, nh.z)});
+  const Vec3 ws = normalize(Vec3{ax_ * up.x, ay_ * up.y, up.z});
+  double s, c;
+  mc::warp_detail::sincos_turn(u.x, s, c);
+  const double z = (1.0 - u.y) * (1.0 + ws.z) - ws.z;
+  const double sin_theta = std::sqrt(std::max(0.0, (1.0 - z) * (1.0 + z)));
+  const Vec3 h{sin_theta * c + ws.x, sin_theta * s + ws.y, z + ws.z};
+  return normalize(Vec3{ax_ * h.x, ay_ * h.y, std::max(1e-6, h.z)});
 }
 
 }  // namespace ruleta::render

@@ -7,8 +7,8 @@
 //   D_ω(ωm) = G1(ω) max(0, ω·ωm) D(ωm) / cosθ      the distribution of normals visible from ω,
 //                                                    ∫ D_ω dωm = 1 (Heitz 2014)
 // sample_visible draws ωm ~ D_ω exactly (Heitz 2018, "Sampling the GGX Distribution of Visible
-// Normals", JCGT 7(4)). Directions below the surface are mirrored to the upper side first, so
-// ωm always has z > 0 and D_ω = D_{−ω}.
+// Normals", JCGT 7(4), by the spherical caps of Dupuy & Benyoub 2023). Directions below the surface
+// are mirrored to the upper side first, so ωm always has z > 0 and D_ω = D_{−ω}.
 //
 // Roughness mapping of pbrt-v4 (`remaproughness`): α = √r when true, α = r when false; a
 // distribution is "effectively smooth" (treated as a perfect mirror/refractor) when

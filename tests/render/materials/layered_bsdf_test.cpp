@@ -299,7 +299,7 @@ class LayeredReciprocity : public ::testing::TestWithParam<LayeredCase> {};
 
 // For 6 direction pairs: f(ωo, ωi) = f(ωi, ωo) in radiance mode, and the adjoint
 // f_importance(ωo, ωi) = f_radiance(ωi, ωo), per channel — 36 two-sided comparisons of means
-// of 4000 independent estimates at z = 5.5 (1e−6 in all). The standard error must be below
+// of 16000 independent estimates at z = 5.5 (1e−6 in all). The standard error must be below
 // 10 % of the mean (plus 1e−4 for tiny values), so the equality is not vacuous.
 TEST_P(LayeredReciprocity, MeanFIsSymmetric) {
   const LayeredCase& c = GetParam();
@@ -311,7 +311,7 @@ TEST_P(LayeredReciprocity, MeanFIsSymmetric) {
                            {spherical(radians(120.0), 0.3), spherical(radians(160.0), 2.0)}};
   const double z = z_threshold(1e-6, 36);
   std::uint64_t seed = 5000;
-  const int n = 4000;
+  const int n = 16000;
   for (const auto& p : pairs) {
     const MeanF ab = mean_f(c, p[0], p[1], TransportMode::radiance, n, seed);
     const MeanF ba = mean_f(c, p[1], p[0], TransportMode::radiance, n, seed + n);

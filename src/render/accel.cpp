@@ -14,7 +14,8 @@
 //   t = T/den has |T| ≳ 2⁻²⁰ M |Ng| against |den| ≲ 2⁻²⁴ L |Ng| for a segment of length L ≤ 4M,
 //   giving t ≥ 4 > tmax = 1 − 1e−6.
 // * Spheres are intersected in double with the unrounded ray (it travels in the extended
-//   context), so their offset only covers double rounding: 2⁻³² (max|c| + r).
+//   context), so their offset only covers double rounding: 2⁻³² (max|c| + r). The analytic
+//   shapes likewise, with 2⁻³² · max |coordinate| of their bounding box (analytic_shape.h).
 #include "render/accel.h"
 
 #include <embree3/rtcore.h>
@@ -31,7 +32,8 @@ namespace ruleta::render {
 
 namespace {
 
-// RTCIntersectContext extended with the double-precision ray and the best sphere hit.
+// RTCIntersectContext extended with the double-precision ray and the best hit of user geometry
+// (a sphere or an analytic shape).
 struct QueryContext {
   RTCIntersectContext context;  // first member: Embree passes &context to the callbacks
   const Ray* ray;
@@ -70,23 +72,35 @@ void sphere_bounds(const RTCBoundsFunctionArguments* args) {
   b->upper_z = std::nextafter(b->upper_z, 1e38f);
 }
 
-void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
-  if (args->N != 1 || !args->valid[0]) return;
-  const auto* s = static_cast<const SphereShape*>(args->geometryUserPtr);
-  auto* qc = reinterpret_cast<QueryContext*>(args->context);
-  auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
+// The double-precision ray of a user-geometry query, cut at the closest hit so far.
+Ray user_ray(const RTCIntersectFunctionNArguments* args) {
+  const auto* qc = reinterpret_cast<const QueryContext*>(args->context);
+  const auto* rh = reinterpret_cast<const RTCRayHit*>(args->rayhit);
   Ray r = *qc->ray;
   r.tmax = std::min(r.tmax, static_cast<double>(rh->ray.tfar));
-  const std::optional<double> t = intersect(*s, r);
-  if (!t) return;
-  rh->ray.tfar = static_cast<float>(*t);
+  return r;
+}
+
+// A user-geometry hit at double-precision distance t: Embree's record (tfar rounded to float,
+// ids) and the exact t in the query context.
+void record_user_hit(const RTCIntersectFunctionNArguments* args, double t) {
+  auto* qc = reinterpret_cast<QueryContext*>(args->context);
+  auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
+  rh->ray.tfar = static_cast<float>(t);
   rh->hit.u = rh->hit.v = 0.0f;
   rh->hit.Ng_x = rh->hit.Ng_y = 0.0f;
   rh->hit.Ng_z = 1.0f;
   rh->hit.primID = args->primID;
   rh->hit.geomID = args->geomID;
   rh->hit.instID[0] = args->context->instID[0];
-  qc->sphere_t = *t;
+  qc->sphere_t = t;
+}
+
+void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
+  if (args->N != 1 || !args->valid[0]) return;
+  const auto* s = static_cast<const SphereShape*>(args->geometryUserPtr);
+  const Ray r = user_ray(args);
+  if (const std::optional<double> t = intersect(*s, r)) record_user_hit(args, *t);
 }
 
 void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
@@ -95,6 +109,53 @@ void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
   auto* qc = reinterpret_cast<QueryContext*>(args->context);
   auto* ray = reinterpret_cast<RTCRay*>(args->ray);
   if (segment_meets_sphere(*s, *qc->ray)) ray->tfar = -std::numeric_limits<float>::infinity();
+}
+
+// An analytic shape's world box, padded by a relative 2⁻²⁰ and rounded outward to float.
+void analytic_bounds(const RTCBoundsFunctionArguments* args) {
+  const auto* s = static_cast<const AnalyticShape*>(args->geometryUserPtr);
+  const Vec3 lo = s->bounds_lower(), hi = s->bounds_upper();
+  const double pad = 0x1p-20 * (std::max(max_abs_component(lo), max_abs_component(hi)) +
+                                max_abs_component(hi - lo));
+  RTCBounds* b = args->bounds_o;
+  b->lower_x = std::nextafter(static_cast<float>(lo.x - pad), -1e38f);
+  b->lower_y = std::nextafter(static_cast<float>(lo.y - pad), -1e38f);
+  b->lower_z = std::nextafter(static_cast<float>(lo.z - pad), -1e38f);
+  b->upper_x = std::nextafter(static_cast<float>(hi.x + pad), 1e38f);
+  b->upper_y = std::nextafter(static_cast<float>(hi.y + pad), 1e38f);
+  b->upper_z = std::nextafter(static_cast<float>(hi.z + pad), 1e38f);
+}
+
+void analytic_intersect(const RTCIntersectFunctionNArguments* args) {
+  if (args->N != 1 || !args->valid[0]) return;
+  const auto* s = static_cast<const AnalyticShape*>(args->geometryUserPtr);
+  const Ray r = user_ray(args);
+  if (const std::optional<double> t = s->intersect(r)) record_user_hit(args, *t);
+}
+
+void analytic_occluded(const RTCOccludedFunctionNArguments* args) {
+  if (args->N != 1 || !args->valid[0]) return;
+  const auto* s = static_cast<const AnalyticShape*>(args->geometryUserPtr);
+  auto* qc = reinterpret_cast<QueryContext*>(args->context);
+  auto* ray = reinterpret_cast<RTCRay*>(args->ray);
+  if (s->intersect(*qc->ray)) ray->tfar = -std::numeric_limits<float>::infinity();
+}
+
+// One primitive of user geometry with its callbacks, attached to the scene; its geometry id.
+unsigned attach_user_geometry(RTCDevice device, RTCScene scene, void* data,
+                              RTCBoundsFunction bounds, RTCIntersectFunctionN intersect,
+                              RTCOccludedFunctionN occluded, const char* what) {
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(g, 1);
+  rtcSetGeometryUserData(g, data);
+  rtcSetGeometryBoundsFunction(g, bounds, nullptr);
+  rtcSetGeometryIntersectFunction(g, intersect);
+  rtcSetGeometryOccludedFunction(g, occluded);
+  rtcCommitGeometry(g);
+  const unsigned id = rtcAttachGeometry(scene, g);
+  rtcReleaseGeometry(g);
+  throw_on_error(device, what);
+  return id;
 }
 
 RTCRay to_embree(const Ray& r) {
@@ -172,20 +233,26 @@ int Accel::add_sphere(SphereShape sphere) {
   sphere.validate();
   spheres_.push_back(sphere);
   SphereShape* s = &spheres_.back();
-  RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
-  rtcSetGeometryUserPrimitiveCount(g, 1);
-  rtcSetGeometryUserData(g, s);
-  rtcSetGeometryBoundsFunction(g, sphere_bounds, nullptr);
-  rtcSetGeometryIntersectFunction(g, sphere_intersect);
-  rtcSetGeometryOccludedFunction(g, sphere_occluded);
-  rtcCommitGeometry(g);
-  const unsigned id = rtcAttachGeometry(scene_, g);
-  rtcReleaseGeometry(g);
-  throw_on_error(device_, "add_sphere");
+  const unsigned id = attach_user_geometry(device_, scene_, s, sphere_bounds, sphere_intersect,
+                                           sphere_occluded, "add_sphere");
   if (id != entries_.size()) throw std::logic_error("Accel: unexpected Embree geometry id");
   entries_.push_back({GeometryKind::sphere, spheres_.size() - 1});
   const Vec3 r{s->radius, s->radius, s->radius};
   grow_bounds(s->center - r, s->center + r);
+  return static_cast<int>(id);
+}
+
+int Accel::add_analytic(std::shared_ptr<const AnalyticShape> shape) {
+  if (committed_) throw std::logic_error("Accel: add_analytic after commit");
+  if (!shape) throw std::invalid_argument("Accel: null analytic shape");
+  analytics_.push_back(std::move(shape));
+  const AnalyticShape* s = analytics_.back().get();
+  const unsigned id =
+      attach_user_geometry(device_, scene_, const_cast<AnalyticShape*>(s), analytic_bounds,
+                           analytic_intersect, analytic_occluded, "add_analytic");
+  if (id != entries_.size()) throw std::logic_error("Accel: unexpected Embree geometry id");
+  entries_.push_back({GeometryKind::analytic, analytics_.size() - 1});
+  grow_bounds(s->bounds_lower(), s->bounds_upper());
   return static_cast<int>(id);
 }
 
@@ -216,6 +283,13 @@ const SphereShape& Accel::sphere(int geometry) const {
   return spheres_[e.index];
 }
 
+const AnalyticShape& Accel::analytic(int geometry) const {
+  const Entry& e = entries_.at(geometry);
+  if (e.kind != GeometryKind::analytic)
+    throw std::invalid_argument("Accel: geometry is not an analytic shape");
+  return *analytics_[e.index];
+}
+
 namespace {
 // Builds the interaction of an Embree hit where it is wanted: its conversion returns a prvalue,
 // so std::optional's in_place constructor and std::construct_at initialise their storage from
@@ -225,6 +299,7 @@ struct BuildInteraction {
   const std::deque<TriangleMeshShape>& meshes;
   const std::vector<std::vector<TriangleFrame>>& frames;
   const std::deque<SphereShape>& spheres;
+  const std::vector<std::shared_ptr<const AnalyticShape>>& analytics;
   GeometryKind kind;
   std::size_t index;
   const RTCHit& hit;
@@ -236,7 +311,8 @@ struct BuildInteraction {
             // Embree: p = (1 − u − v) v0 + u v1 + v v2.
             ? triangle_interaction(meshes[index], frames[index][hit.primID], hit.primID,
                                    1.0 - double(hit.u) - double(hit.v), double(hit.u), ray)
-            : sphere_interaction(spheres[index], ray, sphere_t);
+            : kind == GeometryKind::sphere ? sphere_interaction(spheres[index], ray, sphere_t)
+                                           : analytics[index]->interaction(ray, sphere_t);
     si.geometry = static_cast<int>(hit.geomID);
     return si;
   }
@@ -268,8 +344,8 @@ std::optional<SurfaceInteraction> Accel::intersect(const Ray& ray) const {
   if (!closest_hit(ray, rh, sphere_t)) return std::nullopt;
   const Entry& e = entries_[rh.hit.geomID];
   return std::optional<SurfaceInteraction>(
-      std::in_place,
-      BuildInteraction{meshes_, frames_, spheres_, e.kind, e.index, rh.hit, ray, sphere_t});
+      std::in_place, BuildInteraction{meshes_, frames_, spheres_, analytics_, e.kind, e.index,
+                                      rh.hit, ray, sphere_t});
 }
 
 bool Accel::intersect(const Ray& ray, SurfaceInteraction& out) const {
@@ -278,8 +354,8 @@ bool Accel::intersect(const Ray& ray, SurfaceInteraction& out) const {
   if (!closest_hit(ray, rh, sphere_t)) return false;
   const Entry& e = entries_[rh.hit.geomID];
   // SurfaceInteraction is trivially destructible: constructing over `out` ends its lifetime.
-  std::construct_at(
-      &out, BuildInteraction{meshes_, frames_, spheres_, e.kind, e.index, rh.hit, ray, sphere_t});
+  std::construct_at(&out, BuildInteraction{meshes_, frames_, spheres_, analytics_, e.kind, e.index,
+                                           rh.hit, ray, sphere_t});
   return true;
 }
 

@@ -1,19 +1,21 @@
 // Accel: the scene's ray queries through Embree 3 — triangle meshes as Embree triangles, spheres
-// as Embree user geometry with our double-precision intersector — returning double-precision
-// SurfaceInteractions.
+// and the analytic shapes (disk, cylinder) as Embree user geometry with our double-precision
+// intersectors — returning double-precision SurfaceInteractions.
 //
 // Queries are thread-safe after commit(): every call builds its own RTCIntersectContext
-// (extended with the double-precision ray, so sphere hits never see the float rounding of the
-// ray). Self-intersection: SurfaceInteraction::offset carries an error bound (accel.cpp), and
-// spawn_ray / spawn_ray_to move the origin by it.
+// (extended with the double-precision ray, so sphere and analytic-shape hits never see the float
+// rounding of the ray). Self-intersection: SurfaceInteraction::offset carries an error bound
+// (accel.cpp), and spawn_ray / spawn_ray_to move the origin by it.
 #pragma once
 
 #include <deque>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "render/geometry.h"
 #include "render/interaction.h"
+#include "render/shapes/analytic_shape.h"
 #include "render/shapes/sphere.h"
 #include "render/shapes/triangle_mesh.h"
 
@@ -23,7 +25,7 @@ struct RTCRayHit;
 
 namespace ruleta::render {
 
-enum class GeometryKind { triangle_mesh, sphere };
+enum class GeometryKind { triangle_mesh, sphere, analytic };
 
 class Accel {
  public:
@@ -38,6 +40,8 @@ class Accel {
   // are validated (std::invalid_argument) and stored; their addresses stay stable.
   int add_mesh(TriangleMeshShape mesh);
   int add_sphere(SphereShape sphere);
+  // The shape is shared with its area light (DiffuseAreaLight), if it has one.
+  int add_analytic(std::shared_ptr<const AnalyticShape> shape);
   // Builds the BVH. Queries are valid only after commit; adding afterwards throws.
   void commit();
 
@@ -66,6 +70,7 @@ class Accel {
   GeometryKind kind(int geometry) const { return entries_.at(geometry).kind; }
   const TriangleMeshShape& mesh(int geometry) const;
   const SphereShape& sphere(int geometry) const;
+  const AnalyticShape& analytic(int geometry) const;
 
  private:
   struct Entry {
@@ -81,6 +86,7 @@ class Accel {
   std::deque<TriangleMeshShape> meshes_;
   std::vector<std::vector<TriangleFrame>> frames_;  // per mesh, per triangle (triangle_frame)
   std::deque<SphereShape> spheres_;
+  std::vector<std::shared_ptr<const AnalyticShape>> analytics_;
   std::vector<Entry> entries_;
   Vec3 lo_{kInfinity, kInfinity, kInfinity}, hi_{-kInfinity, -kInfinity, -kInfinity};
   Vec3 center_;

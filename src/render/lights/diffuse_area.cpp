@@ -43,11 +43,23 @@ DiffuseAreaLight::DiffuseAreaLight(const SphereShape& sphere, Rgb L, double scal
   sphere.validate();
 }
 
-std::optional<ShapeSample> DiffuseAreaLight::sample_solid_angle(Vec3 ref, Vec2 u) const {
-  if (is_sphere_) return sphere_sample_solid_angle(sphere_, ref, u);
-  if (sampling_ == TriangleSampling::solid_angle)
-    return triangle_sample_solid_angle(triangle_, ref, u);
-  ShapeSample s = triangle_sample_area(triangle_, u);
+DiffuseAreaLight::DiffuseAreaLight(std::shared_ptr<const AnalyticShape> shape, Rgb L, double scale,
+                                   bool twosided)
+    : is_sphere_(false),
+      sampling_(TriangleSampling::area),
+      Le_(checked_radiance(L, scale)),
+      twosided_(twosided),
+      area_(shape ? shape->area() : 0.0),
+      inv_area_(1.0 / area_) {
+  if (!shape) throw std::invalid_argument("diffuse area light: no shape");
+  if (!(area_ > 0.0) || !std::isfinite(area_))
+    throw std::invalid_argument("diffuse area light: the shape has no area");
+  analytic_ = std::move(shape);
+}
+
+namespace {
+// An area sample's density converted to solid angle at ref: p_ω = p_A d²/|cos θ_l|.
+std::optional<ShapeSample> area_sample_as_solid_angle(ShapeSample s, Vec3 ref) {
   const Vec3 d = s.p - ref;
   const double d2 = length_squared(d);
   const double cos_l = std::abs(dot(s.n, d)) / std::sqrt(d2);
@@ -57,20 +69,34 @@ std::optional<ShapeSample> DiffuseAreaLight::sample_solid_angle(Vec3 ref, Vec2 u
   return s;
 }
 
+// The same density for a point p_on with unit normal n.
+double area_density_as_solid_angle(double area, Vec3 n, Vec3 ref, Vec3 p_on) {
+  const Vec3 d = p_on - ref;
+  const double d2 = length_squared(d);
+  const double cos_l = std::abs(dot(n, d)) / std::sqrt(d2);
+  if (!(cos_l > 0.0)) return 0.0;
+  const double pdf = d2 / (cos_l * area);
+  return std::isfinite(pdf) ? pdf : 0.0;
+}
+}  // namespace
+
+std::optional<ShapeSample> DiffuseAreaLight::sample_solid_angle(Vec3 ref, Vec2 u) const {
+  if (analytic_) return area_sample_as_solid_angle(analytic_->sample_area(u), ref);
+  if (is_sphere_) return sphere_sample_solid_angle(sphere_, ref, u);
+  if (sampling_ == TriangleSampling::solid_angle)
+    return triangle_sample_solid_angle(triangle_, ref, u);
+  return area_sample_as_solid_angle(triangle_sample_area(triangle_, u), ref);
+}
+
 double DiffuseAreaLight::pdf_solid_angle(Vec3 ref, Vec3 p_on) const {
   if (is_sphere_) return sphere_pdf_solid_angle(sphere_, ref, p_on);
   if (sampling_ == TriangleSampling::solid_angle)
     return triangle_pdf_solid_angle(triangle_, ref, p_on);
-  const Vec3 d = p_on - ref;
-  const double d2 = length_squared(d);
-  const Vec3 n = triangle_.normal_at({1.0 / 3.0, 1.0 / 3.0});
-  const double cos_l = std::abs(dot(n, d)) / std::sqrt(d2);
-  if (!(cos_l > 0.0)) return 0.0;
-  const double pdf = d2 / (cos_l * area_);
-  return std::isfinite(pdf) ? pdf : 0.0;
+  return area_density_as_solid_angle(area_, triangle_.normal_at({1.0 / 3.0, 1.0 / 3.0}), ref, p_on);
 }
 
 ShapeSample DiffuseAreaLight::sample_area(Vec2 u) const {
+  if (analytic_) return analytic_->sample_area(u);
   return is_sphere_ ? sphere_sample_area(sphere_.shape, u) : triangle_sample_area(triangle_, u);
 }
 
@@ -111,6 +137,8 @@ std::optional<LightLiSample> DiffuseAreaLight::sample_li(const LightSampleContex
 
 double DiffuseAreaLight::pdf_li(const LightSampleContext& ref, Vec3 /*wi*/,
                                 const SurfaceInteraction& on_light) const {
+  // An analytic shape's normal varies over it (a cylinder): the hit's own.
+  if (analytic_) return area_density_as_solid_angle(area_, on_light.ng, ref.p, on_light.p);
   return pdf_solid_angle(ref.p, on_light.p);
 }
 

@@ -1,11 +1,14 @@
 // DiffuseAreaLight (pbrt `AreaLightSource "diffuse"`): constant radiance L·scale leaving one
-// triangle or one sphere, on the side of its oriented surface normal only (both sides when
-// `twosided`). The normal already includes ReverseOrientation (see the shapes' headers).
+// triangle, one sphere or one analytic shape (disk, cylinder), on the side of its oriented surface
+// normal only (both sides when `twosided`). The normal already includes ReverseOrientation (see the
+// shapes' headers).
 //
 //   radiance(p, w)   L·scale if twosided or n·w > 0, else 0
 //   sample_li        a point by the shape's solid-angle sampler (triangles: spherical triangle
 //                    sampling or area sampling, by `TriangleSampling`; spheres: the visible
-//                    cone, area sampling from inside); pdf in solid angle at the reference
+//                    cone, area sampling from inside; analytic shapes: area sampling, as
+//                    pbrt-v4 samples disks and cylinders, its density converted to solid
+//                    angle d²/(|cos θ_l| A)); pdf in solid angle at the reference
 //   pdf_li           the same density, for a point hit by a ray from the reference
 //   sample_le        origin uniform by area (pdf 1/A), direction cosine-weighted about the
 //                    emitting side's normal (pdf |cosθ|/π, halved when twosided: the side is
@@ -13,11 +16,13 @@
 //   power            Φ = π A L·scale (×2 when twosided)
 #pragma once
 
+#include <memory>
 #include <optional>
 
 #include "io/pbrt/diagnostics.h"
 #include "io/pbrt/scene_description.h"
 #include "render/light.h"
+#include "render/shapes/analytic_shape.h"
 #include "render/shapes/sphere.h"
 #include "render/shapes/triangle_mesh.h"
 
@@ -32,6 +37,9 @@ class DiffuseAreaLight final : public Light {
   DiffuseAreaLight(const Triangle& triangle, Rgb L, double scale = 1.0, bool twosided = false,
                    TriangleSampling sampling = TriangleSampling::solid_angle);
   DiffuseAreaLight(const SphereShape& sphere, Rgb L, double scale = 1.0, bool twosided = false);
+  // Throws std::invalid_argument for a null shape or one without a positive finite area.
+  DiffuseAreaLight(std::shared_ptr<const AnalyticShape> shape, Rgb L, double scale = 1.0,
+                   bool twosided = false);
 
   std::optional<LightLiSample> sample_li(const LightSampleContext& ref, Vec2 u) const override;
   double pdf_li(const LightSampleContext& ref, Vec3 wi,
@@ -57,6 +65,7 @@ class DiffuseAreaLight final : public Light {
   bool is_sphere_;
   PreparedTriangle triangle_{};  // the triangle and what sampling it needs (prepare_triangle)
   PreparedSphere sphere_{};
+  std::shared_ptr<const AnalyticShape> analytic_;  // set for a disk or a cylinder
   TriangleSampling sampling_ = TriangleSampling::solid_angle;
   Rgb Le_;
   bool twosided_;

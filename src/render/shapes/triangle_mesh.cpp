@@ -409,8 +409,11 @@ double triangle_pdf_solid_angle(const PreparedTriangle& pt, Vec3 ref, Vec3 p_on)
 }
 
 void create_triangle_mesh(const ShapeContext& ctx) {
+  add_triangle_mesh(ctx, io::shape_triangle_mesh(ctx.shape, ctx.diag.warn));
+}
+
+void add_triangle_mesh(const ShapeContext& ctx, io::TriangleMesh m) {
   const io::ShapeDescription& s = ctx.shape;
-  io::TriangleMesh m = io::shape_triangle_mesh(s, ctx.diag.warn);
   const Transform t = affine(s.object_to_world, s.loc, "shape");
   const auto inv = s.object_to_world.inverse();
   if (!inv) throw io::ParseError(s.loc, "shape: singular transform");
@@ -423,7 +426,10 @@ void create_triangle_mesh(const ShapeContext& ctx) {
     shape.positions.insert(shape.positions.end(), {float(w.x), float(w.y), float(w.z)});
   }
   for (const auto& n : m.normals) {
-    const Vec3 w = normalize(ti.transpose_vector({n[0], n[1], n[2]}));
+    // pbrt-v4 turns the shading normals around under ReverseOrientation (and the geometric
+    // normal follows them).
+    const Vec3 w =
+        normalize(ti.transpose_vector({n[0], n[1], n[2]})) * (s.reverse_orientation ? -1.0 : 1.0);
     shape.normals.insert(shape.normals.end(), {float(w.x), float(w.y), float(w.z)});
   }
   for (const auto& uv : m.uvs) shape.uvs.insert(shape.uvs.end(), {uv[0], uv[1]});

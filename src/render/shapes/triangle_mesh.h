@@ -31,6 +31,7 @@
 #include <optional>
 #include <vector>
 
+#include "io/triangle_mesh.h"
 #include "render/geometry.h"
 #include "render/interaction.h"
 
@@ -190,5 +191,10 @@ struct ShapeContext;
 // pbrt-v4's `trianglemesh` and `plymesh` (io/pbrt/shape_mesh.h reads their vertices); a zero-area
 // emitting triangle emits nothing (a note), since real meshes have some.
 void create_triangle_mesh(const ShapeContext& ctx);
+// The object-space mesh m of the shape being built, placed by its transform, with one
+// DiffuseAreaLight per triangle inside an AreaLightSource block (create_triangle_mesh and the
+// shapes that become triangles, loopsubdiv). Shading normals are turned around under
+// ReverseOrientation, as pbrt-v4 turns them.
+void add_triangle_mesh(const ShapeContext& ctx, io::TriangleMesh m);
 
 }  // namespace ruleta::render

@@ -1,0 +1,80 @@
+// Disk and cylinder lights through every integrator: a floor lit by a downward disk light and a
+// two-sided partial cylinder light, with a diffuse cylinder and a subdivided blob in between.
+// Next-event estimation (sample_li, pdf_li), BSDF-sampled hits (radiance), emission
+// (sample_le, pdf_le) and the MIS weights that combine them must give the same image: region
+// means of path (mis), path (bsdf), lighttracer and bdpt agree by z-tests, Bonferroni-corrected
+// to a false-alarm rate of 1e-6 over all comparisons.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "render/integrators/integrator.h"
+#include "render/render_scene_util.h"
+
+namespace ruleta::test {
+namespace {
+
+const std::string kScene =
+    "LookAt 0 -7 3  0 0 0.6  0 0 1\n"
+    "Camera \"perspective\" \"float fov\" [ 40 ]\n"
+    "Film \"rgb\" \"integer xresolution\" [ 16 ] \"integer yresolution\" [ 12 ]\n"
+    "WorldBegin\n"
+    "AttributeBegin\n"
+    "  AreaLightSource \"diffuse\" \"rgb L\" [ 3 3 3 ]\n"
+    "  Translate 0.5 0 3.5\n"
+    "  ReverseOrientation\n"
+    "  Shape \"disk\" \"float radius\" [ 1 ] \"float innerradius\" [ 0.3 ]\n"
+    "AttributeEnd\n"
+    "AttributeBegin\n"
+    "  AreaLightSource \"diffuse\" \"rgb L\" [ 0.8 0.6 0.4 ] \"bool twosided\" true\n"
+    "  Translate 2 1 0\n"
+    "  Shape \"cylinder\" \"float radius\" [ 0.3 ] \"float zmin\" [ 0 ] \"float zmax\" [ 2 ]\n"
+    "    \"float phimax\" [ 200 ]\n"
+    "AttributeEnd\n"
+    "Material \"diffuse\" \"rgb reflectance\" [ 0.6 0.6 0.6 ]\n"
+    "Shape \"disk\" \"float radius\" [ 6 ]\n"
+    "Material \"diffuse\" \"rgb reflectance\" [ 0.3 0.5 0.7 ]\n"
+    "AttributeBegin\n"
+    "  Translate -1.5 0.5 0\n"
+    "  Shape \"cylinder\" \"float radius\" [ 0.6 ] \"float zmin\" [ 0 ] \"float zmax\" [ 1.5 ]\n"
+    "AttributeEnd\n"
+    "AttributeBegin\n"
+    "  Translate 0.3 -0.5 0.8\n"
+    "  Shape \"loopsubdiv\" \"integer levels\" [ 2 ]\n"
+    "    \"point3 P\" [ 0.6 0.6 0.6  0.6 -0.6 -0.6  -0.6 0.6 -0.6  -0.6 -0.6 0.6 ]\n"
+    "    \"integer indices\" [ 0 1 2  0 3 1  0 2 3  1 3 2 ]\n"
+    "AttributeEnd\n";
+
+TEST(AnalyticLights, IntegratorsAgree) {
+  const auto scene = scene_from_text(kScene);
+  ASSERT_EQ(scene->lights.size(), 2u);
+  struct Variant {
+    std::string name, integrator;
+    render::Strategy strategy;
+    int spp;
+  };
+  const std::vector<Variant> variants = {{"path mis", "path", render::Strategy::mis, 256},
+                                         {"path bsdf", "path", render::Strategy::bsdf, 512},
+                                         {"lighttracer", "lighttracer", render::Strategy::mis, 256},
+                                         {"bdpt", "bdpt", render::Strategy::mis, 128}};
+  std::vector<std::vector<RegionMean>> regions;
+  std::vector<std::string> names;
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    render::IntegratorSettings s;
+    s.maxdepth = 3;
+    s.strategy = variants[v].strategy;
+    const auto r = render_scene(*scene, variants[v].integrator, variants[v].spp, s, 11 + v, 0);
+    std::vector<RegionMean> means;
+    for (int y = 0; y < 12; y += 4)
+      for (int x = 0; x < 16; x += 4) means.push_back(region_mean(*r.film, x, y, x + 4, y + 4));
+    regions.push_back(std::move(means));
+    names.push_back(variants[v].name);
+  }
+  expect_regions_agree(regions, 0, names, [](std::size_t k) {
+    return "region " + std::to_string(k % 4) + "," + std::to_string(k / 4);
+  });
+}
+
+}  // namespace
+}  // namespace ruleta::test

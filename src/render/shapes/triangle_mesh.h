@@ -4,9 +4,10 @@
 //
 // Orientation (pbrt-v4): the geometric normal of triangle (p0, p1, p2) is
 //   n = normalize(cross(p0 − p2, p1 − p2)),
-// flipped to agree with the interpolated shading normal N when the mesh has normals, and
-// otherwise flipped when `flip_normals` (= ReverseOrientation XOR a handedness-swapping
-// transform, decided by the builder). Area lights emit on the side of this n.
+// flipped to agree with the interpolated shading normal N when the mesh has normals (the
+// builder turns N around under ReverseOrientation, as pbrt-v4 does), and otherwise flipped when
+// `flip_normals` (= ReverseOrientation XOR a handedness-swapping transform, decided by the
+// builder). Area lights emit on the side of this n.
 //
 // Sampling a point (each with its pdf in the measure its name says):
 //   sample_area            uniform by area (Heitz's square→triangle map), pdf_area = 1/A

@@ -10,6 +10,7 @@
 #include <map>
 #include <utility>
 
+#include "mc/warps.h"
 #include "render/shapes/loop_subdivision.h"
 #include "render/shapes/shape_test_util.h"
 
@@ -194,6 +195,12 @@ TEST(LoopSubdivision, SceneRoute) {
   // The default of 3 levels.
   const auto d = build_collecting(kHeader + "Shape \"loopsubdiv\" " + kTetra);
   EXPECT_EQ(d.scene->accel.mesh(0).triangle_count(), 256u);
+  // Watertight: every ray from the centre (inside the closed surface) meets it.
+  mc::RandomStream rng(21, 0);
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 w = mc::square_to_uniform_sphere({rng.uniform(), rng.uniform()});
+    ASSERT_TRUE(d.scene->intersect({{0.01, -0.02, 0.03}, w, render::kInfinity})) << "ray " << i;
+  }
   // A ray from outside meets the surface; the hit's normal follows the limit normals.
   const auto si = d.scene->intersect({{0, 0, 6}, {0, 0, -1}, render::kInfinity});
   ASSERT_TRUE(si);
@@ -235,6 +242,11 @@ TEST(LoopSubdivision, BadParametersAreLocatedErrors) {
       located_build_error(kHeader + "Shape \"loopsubdiv\" \"point3 P\" [ 0 0 0  1 0 0  0 1 0 ]\n"
                                     "  \"integer indices\" [ 0 1 2 0 ]\n"),
       "6:3 loopsubdiv: the index count 4 is not a multiple of 3");
+  EXPECT_EQ(located_build_error(kHeader +
+                                "Shape \"loopsubdiv\" \"point3 P\" [ 0 0 0  1 0 0  0 1 0  1 1 0 ]\n"
+                                "  \"integer indices\" [ 0 1 2  1 2 3 ]\n"),
+            "6:3 loopsubdiv: triangles 0 and 1 share an edge in the same direction (inconsistent "
+            "orientation)");
   EXPECT_EQ(located_build_error(kHeader + "Shape \"loopsubdiv\" \"integer indices\" [ 0 1 2 ]\n"),
             "5:1 loopsubdiv: vertex positions \"P\" are missing");
 }

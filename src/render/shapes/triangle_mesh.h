@@ -4,9 +4,10 @@
 //
 // Orientation (pbrt-v4): the geometric normal of triangle (p0, p1, p2) is
 //   n = normalize(cross(p0 − p2, p1 − p2)),
-// flipped to agree with the interpolated shading normal N when the mesh has normals, and
-// otherwise flipped when `flip_normals` (= ReverseOrientation XOR a handedness-swapping
-// transform, decided by the builder). Area lights emit on the side of this n.
+// flipped to agree with the interpolated shading normal N when the mesh has normals (the
+// builder turns N around under ReverseOrientation, as pbrt-v4 does), and otherwise flipped when
+// `flip_normals` (= ReverseOrientation XOR a handedness-swapping transform, decided by the
+// builder). Area lights emit on the side of this n.
 //
 // Sampling a point (each with its pdf in the measure its name says):
 //   sample_area            uniform by area (Heitz's square→triangle map), pdf_area = 1/A
@@ -31,6 +32,7 @@
 #include <optional>
 #include <vector>
 
+#include "io/triangle_mesh.h"
 #include "render/geometry.h"
 #include "render/interaction.h"
 
@@ -190,5 +192,10 @@ struct ShapeContext;
 // pbrt-v4's `trianglemesh` and `plymesh` (io/pbrt/shape_mesh.h reads their vertices); a zero-area
 // emitting triangle emits nothing (a note), since real meshes have some.
 void create_triangle_mesh(const ShapeContext& ctx);
+// The object-space mesh m of the shape being built, placed by its transform, with one
+// DiffuseAreaLight per triangle inside an AreaLightSource block (create_triangle_mesh and the
+// shapes that become triangles, loopsubdiv). Shading normals are turned around under
+// ReverseOrientation, as pbrt-v4 turns them.
+void add_triangle_mesh(const ShapeContext& ctx, io::TriangleMesh m);
 
 }  // namespace ruleta::render

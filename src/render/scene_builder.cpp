@@ -13,6 +13,7 @@
 #include "render/lights/light_factory.h"
 #include "render/materials/diffuse.h"
 #include "render/materials/material_factory.h"
+#include "render/materials/normal_perturbation.h"
 #include "render/shapes/shape_factory.h"
 #include "render/textures/texture_factory.h"
 
@@ -287,11 +288,8 @@ class Builder {
                                 return names;
                               }};
     auto out = located(m.loc, what + ": ", [&] { return plugin->create(ctx); });
-    // Parameters every pbrt-v4 material takes.
-    for (const char* name : {"displacement", "normalmap"})
-      if (const io::Param* p = m.params.find(name))
-        diag_.not_supported(p->loc,
-                            what + ": '" + name + "' (bump and normal mapping) is not supported");
+    // Parameters every pbrt-v4 material but `mix` takes (a mix shades with the chosen one's).
+    if (m.type != "mix") out->set_perturbation(normal_perturbation_input(ctx));
     report_unused(m.params, what);
     return out;
   }

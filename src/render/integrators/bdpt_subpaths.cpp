@@ -37,7 +37,7 @@ void random_walk(const Context& ctx, Ray ray, Rgb beta, double pdf_dir, Transpor
       return;
     }
     cur.kind = VertexKind::surface;
-    cur.set_bsdf(&cur.si.material->bsdf(cur.si, BsdfArena::for_this_thread()));
+    cur.set_bsdf(&surface_bsdf(cur.si, BsdfArena::for_this_thread()));
     cur.light = cur.si.area_light;
     cur.beta = beta;
     // The segment d to the previous vertex, formed once for ω_o and the two densities across

@@ -98,11 +98,11 @@ class LightTracer final : public Integrator {
     if (!(beta0 > 0.0)) return;
     Ray ray = le->ray;
     for (int depth = 1; depth <= s_.maxdepth; ++depth) {
-      const auto hit = scene_.intersect(ray);
+      auto hit = scene_.intersect(ray);
       ++stats.rays;
       if (!hit) break;
-      const SurfaceInteraction& si = *hit;
-      const Bsdf& bsdf = si.material->bsdf(si, arena);
+      SurfaceInteraction& si = *hit;
+      const Bsdf& bsdf = surface_bsdf(si, arena);
       const Vec3 wo = si.shading.to_local(si.wo);
       if constexpr (kRecord) add_vertex(si, bsdf, beta);
       if (bsdf.has_smooth_part()) {

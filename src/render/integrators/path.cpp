@@ -35,7 +35,7 @@ class PathIntegrator final : public Integrator {
     arena.reset();
 
     for (int depth = 0;; ++depth) {
-      const auto hit = scene_.intersect(ray);
+      auto hit = scene_.intersect(ray);
       ++stats.rays;
       // Emission found by the path itself: escaped rays (infinite lights) and emitters hit.
       if (!hit) {
@@ -53,7 +53,7 @@ class PathIntegrator final : public Integrator {
         }
         break;
       }
-      const SurfaceInteraction& si = *hit;
+      SurfaceInteraction& si = *hit;
       if (s_.trace) [[unlikely]]
         std::fprintf(
             s_.trace,
@@ -74,7 +74,7 @@ class PathIntegrator final : public Integrator {
       }
       if (depth == s_.maxdepth) break;
 
-      const Bsdf& bsdf = si.material->bsdf(si, arena);
+      const Bsdf& bsdf = surface_bsdf(si, arena);
       const Vec3 wo = si.shading.to_local(si.wo);
       const LightSampleContext here{si.p, si.ng, si.ns};
       const bool nee = use_light && bsdf.has_smooth_part() &&

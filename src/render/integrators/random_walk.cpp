@@ -21,7 +21,7 @@ class RandomWalkIntegrator final : public Integrator {
     BsdfArena& arena = BsdfArena::for_this_thread();
     arena.reset();
     for (int depth = 0;; ++depth) {
-      const auto hit = scene_.intersect(ray);
+      auto hit = scene_.intersect(ray);
       ++stats.rays;
       if (!hit) {
         for (const Light* light : scene_.infinite_lights) L += beta * light->escaped_radiance(ray);
@@ -29,10 +29,10 @@ class RandomWalkIntegrator final : public Integrator {
       }
       if (hit->area_light) L += beta * hit->area_light->radiance(*hit, hit->wo);
       if (depth == s_.maxdepth) break;
+      const Bsdf& bsdf = surface_bsdf(*hit, arena);  // may perturb hit's shading frame
       const Vec3 wo = hit->shading.to_local(hit->wo);
       const double u_lobe = sampler.get1d();
-      const auto bs = hit->material->bsdf(*hit, arena)
-                          .sample(wo, u_lobe, sampler.get2d(), TransportMode::radiance);
+      const auto bs = bsdf.sample(wo, u_lobe, sampler.get2d(), TransportMode::radiance);
       if (!bs || bs->weight.is_black()) break;
       beta *= bs->weight;
       ray = hit->spawn_ray(hit->shading.to_world(bs->wi));

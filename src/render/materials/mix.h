@@ -22,6 +22,10 @@ class MixMaterial final : public Material {
   const char* name() const override { return "mix"; }
   // The material `si` sees.
   const Material& choose(const SurfaceInteraction& si) const;
+  // The chosen material, itself resolved (a mix of mixes): its bump or normal map applies.
+  const Material& resolve(const SurfaceInteraction& si) const override {
+    return choose(si).resolve(si);
+  }
 
  private:
   const Material* first_;

@@ -12,40 +12,14 @@
 #include "render/materials/diffuse.h"
 #include "render/scene_builder.h"
 #include "render/textures/image_file.h"
+#include "render/textures/texture_test_util.h"
 
 namespace ruleta::render {
 namespace {
 
 namespace fs = std::filesystem;
 
-// An uncompressed 24-bit TGA, rows top to bottom; pixel (x, y) = (r, g, b) of `rgb`.
-void write_tga(const fs::path& path, int w, int h, auto rgb) {
-  std::vector<unsigned char> bytes = {0,
-                                      0,
-                                      2,
-                                      0,
-                                      0,
-                                      0,
-                                      0,
-                                      0,
-                                      0,
-                                      0,
-                                      0,
-                                      0,
-                                      (unsigned char)(w & 255),
-                                      (unsigned char)(w >> 8),
-                                      (unsigned char)(h & 255),
-                                      (unsigned char)(h >> 8),
-                                      24,
-                                      0x20};
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const auto [r, g, b] = rgb(x, y);
-      bytes.insert(bytes.end(), {(unsigned char)b, (unsigned char)g, (unsigned char)r});
-    }
-  std::ofstream(path, std::ios::binary)
-      .write((const char*)bytes.data(), std::streamsize(bytes.size()));
-}
+using test::write_tga;
 
 double srgb(int code) {
   const double v = code / 255.0;
@@ -78,9 +52,7 @@ class TextureScene : public ::testing::Test {
   }
 
   // The unit square z = 0 with uv = (x, y) on [0,1]², facing the camera at z = −5.
-  static constexpr const char* kQuad =
-      "Shape \"trianglemesh\" \"point3 P\" [ 0 0 0  1 0 0  1 1 0  0 1 0 ]\n"
-      "  \"integer indices\" [ 0 1 2  0 2 3 ] \"point2 uv\" [ 0 0  1 0  1 1  0 1 ]\n";
+  static constexpr const char* kQuad = test::kUnitQuad;
 
   // The reflectance at (u, v) of the quad's material, by a ray straight at it.
   static Rgb reflectance_at(const Scene& scene, double u, double v) {
@@ -144,14 +116,7 @@ TEST_F(TextureScene, EachFileIsReadOnce) {
 TEST_F(TextureScene, BadTextureInputIsALocatedError) {
   const auto expect_error = [&](const std::string& world, const std::string& where,
                                 const std::string& what) {
-    try {
-      build(world);
-      ADD_FAILURE() << "accepted: " << world;
-    } catch (const io::ParseError& e) {
-      const std::string msg = e.what();
-      EXPECT_NE(msg.find(where), std::string::npos) << msg;
-      EXPECT_NE(msg.find(what), std::string::npos) << msg;
-    }
+    test::expect_parse_error([&] { build(world); }, where, what);
   };
   expect_error("Texture \"t\" \"spectrum\" \"imagemap\" \"string filename\" \"missing.png\"\n",
                "test.pbrt:5:1", "missing.png");

@@ -1,0 +1,280 @@
+// Bump and normal mapping (materials/normal_perturbation.h): a linear ramp d = a·u tilts the
+// shading normal of a plane by atan(a); the forward-difference step follows the footprint; a
+// constant displacement and the flat normal-map colour (0.5, 0.5, 1) change nothing; a tilted
+// colour gives its normal in the frame of ∂p/∂u; the perturbed normal stays on ng's side with
+// an orthonormal frame; a white bumped sphere in a furnace returns at most 1; the scene route
+// reads "displacement" and "normalmap" without an unsupported finding, and wrong input is a
+// located io::ParseError.
+#include "render/materials/normal_perturbation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "mc/rng.h"
+#include "render/material.h"
+#include "render/render_scene_util.h"
+#include "render/textures/texture_test_util.h"
+
+namespace ruleta::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A hit on the plane z = 0 with uv = (x, y), normal `n` (±z).
+SurfaceInteraction plane_hit(Vec2 uv, Vec3 n = {0, 0, 1}, Vec3 dpdu = {1, 0, 0},
+                             Vec3 dpdv = {0, 1, 0}) {
+  SurfaceInteraction si;
+  si.p = {uv.x, uv.y, 0.0};
+  si.ng = si.ns = n;
+  si.uv = uv;
+  si.dpdu = dpdu;
+  si.dpdv = dpdv;
+  si.shading = Frame::from_normal_tangent(n, dpdu);
+  si.wo = n;
+  return si;
+}
+
+class Polynomial final : public FloatTexture {
+ public:
+  // a·u^k + b·v
+  Polynomial(double a, int k, double b = 0.0) : a_(a), b_(b), k_(k) {}
+  double evaluate(const TextureEvalContext& c) const override {
+    return a_ * std::pow(c.uv.x, k_) + b_ * c.uv.y;
+  }
+
+ private:
+  double a_, b_;
+  int k_;
+};
+
+// dp/dx = (w, 0, 0), dp/dy = (0, w, 0) everywhere.
+class FixedFootprint final : public TextureFootprint {
+ public:
+  explicit FixedFootprint(double w) : w_(w) {}
+  void dp_dxy(Vec3, Vec3, Vec3& dpdx, Vec3& dpdy) const override {
+    dpdx = {w_, 0, 0};
+    dpdy = {0, w_, 0};
+  }
+
+ private:
+  double w_;
+};
+
+void expect_frame_consistent(const SurfaceInteraction& si) {
+  EXPECT_NEAR(length(si.ns), 1.0, 1e-12);
+  EXPECT_GT(dot(si.ns, si.ng), 0.0);
+  EXPECT_NEAR(dot(si.shading.n, si.ns), 1.0, 1e-12);
+  EXPECT_NEAR(dot(si.shading.s, si.shading.t), 0.0, 1e-12);
+  EXPECT_NEAR(dot(si.shading.s, si.ns), 0.0, 1e-12);
+  EXPECT_NEAR(dot(cross(si.shading.s, si.shading.t), si.ns), 1.0, 1e-12);
+}
+
+TEST(BumpMap, LinearRampTiltsTheNormalByAtanOfTheSlope) {
+  for (double a : {0.1, 0.5, 2.0, -3.0}) {
+    const Polynomial ramp(a, 1);
+    SurfaceInteraction si = plane_hit({0.3, 0.4});
+    BumpMap(&ramp, nullptr).apply(si);
+    EXPECT_NEAR(std::acos(std::min(1.0, dot(si.ns, si.ng))), std::atan(std::abs(a)), 1e-9) << a;
+    EXPECT_NEAR(si.ns.x, -a / std::sqrt(1 + a * a), 1e-9) << a;  // away from the rising side
+    EXPECT_NEAR(si.ns.y, 0.0, 1e-12);
+    expect_frame_consistent(si);
+  }
+  // d = b·v tilts about the other axis; a plane facing −z tilts the mirrored way.
+  const Polynomial vramp(0.0, 1, 0.7);
+  SurfaceInteraction si = plane_hit({0.3, 0.4});
+  BumpMap(&vramp, nullptr).apply(si);
+  EXPECT_NEAR(si.ns.y, -0.7 / std::sqrt(1 + 0.49), 1e-9);
+  const Polynomial ramp(0.5, 1);
+  SurfaceInteraction back = plane_hit({0.3, 0.4}, {0, 0, -1});
+  BumpMap(&ramp, nullptr).apply(back);
+  EXPECT_NEAR(back.ns.z, -1.0 / std::sqrt(1.25), 1e-9);
+  EXPECT_NEAR(back.ns.x, -0.5 / std::sqrt(1.25), 1e-9);
+  expect_frame_consistent(back);
+}
+
+// d = a·u²: the forward difference (d(u + Δu) − d(u))/Δu = a(2u + Δu) shows the step Δu:
+// 0.0005 without a footprint, ½(|du/dx| + |du/dy|) = w/2 with one.
+TEST(BumpMap, StepFollowsTheFootprint) {
+  const Polynomial quad(1.0, 2);
+  const double u = 0.3;
+  for (double w : {0.0, 0.02, 0.2}) {
+    const FixedFootprint fp(w);
+    SurfaceInteraction si = plane_hit({u, 0.4});
+    BumpMap(&quad, w > 0 ? &fp : nullptr).apply(si);
+    const double du = w > 0 ? w / 2 : 0.0005;
+    const double slope = 2 * u + du;
+    EXPECT_NEAR(si.ns.x, -slope / std::sqrt(1 + slope * slope), 1e-9) << w;
+  }
+}
+
+TEST(BumpMap, ConstantDisplacementLeavesTheNormal) {
+  const ConstantFloatTexture c(0.3);
+  SurfaceInteraction si = plane_hit({0.3, 0.4}, {0, 0, 1}, {2, 0, 0}, {0.5, 3, 0});
+  BumpMap(&c, nullptr).apply(si);
+  EXPECT_EQ(si.ns.x, 0.0);
+  EXPECT_EQ(si.ns.y, 0.0);
+  EXPECT_EQ(si.ns.z, 1.0);
+  EXPECT_NEAR(si.shading.s.x, 1.0, 1e-15);
+}
+
+// A w×h float image of one colour.
+std::shared_ptr<const MIPMap> flat_image(Rgb c, int w = 2, int h = 2) {
+  TexelImage img;
+  img.width = w;
+  img.height = h;
+  img.channels = 3;
+  img.format = TexelFormat::f32;
+  for (int i = 0; i < w * h; ++i)
+    img.f32.insert(img.f32.end(), {float(c.r), float(c.g), float(c.b)});
+  return std::make_shared<const MIPMap>(std::move(img), ColorEncoding{ColorEncoding::Kind::linear});
+}
+
+TEST(NormalMap, FlatColourLeavesTheNormal) {
+  const NormalMap map(flat_image({0.5, 0.5, 1.0}));
+  SurfaceInteraction si = plane_hit({0.3, 0.4}, {0, 0, 1}, {0.6, 0.8, 0}, {-2, 1.5, 0});
+  map.apply(si);
+  EXPECT_NEAR(si.ns.z, 1.0, 1e-15);
+  EXPECT_NEAR(si.shading.s.x, 0.6, 1e-15);  // s stays along ∂p/∂u
+  expect_frame_consistent(si);
+}
+
+// n_t = (sin θ, 0, cos θ) in the frame x = ∂p/∂u/|∂p/∂u|: the world normal turns by θ towards
+// ∂p/∂u, whichever way ∂p/∂u points in the plane.
+TEST(NormalMap, TiltedColourGivesTheNormalInTheTangentFrame) {
+  for (double theta : {0.2, 0.7, 1.2}) {
+    const NormalMap map(flat_image({(1 + std::sin(theta)) / 2, 0.5, (1 + std::cos(theta)) / 2}));
+    for (const Vec3 dpdu : {Vec3{1, 0, 0}, Vec3{0, 2, 0}, Vec3{-0.6, 0.8, 0}}) {
+      const Vec3 x = normalize(dpdu);
+      SurfaceInteraction si = plane_hit({0.3, 0.4}, {0, 0, 1}, dpdu, cross({0, 0, 1}, dpdu));
+      map.apply(si);
+      EXPECT_NEAR(si.ns.z, std::cos(theta), 1e-6) << theta;
+      EXPECT_NEAR(dot(si.ns, x), std::sin(theta), 1e-6) << theta;
+      expect_frame_consistent(si);
+    }
+  }
+  EXPECT_THROW(NormalMap(nullptr), std::invalid_argument);
+}
+
+// d = 0.2 sin(9u) cos(7v) on a plane, on both sides: the normal is unit, on ng's side, its frame
+// orthonormal, at random points.
+class Wavy final : public FloatTexture {
+ public:
+  double evaluate(const TextureEvalContext& c) const override {
+    return 0.2 * std::sin(9 * c.uv.x) * std::cos(7 * c.uv.y);
+  }
+};
+
+TEST(BumpMap, PerturbedNormalStaysOnTheGeometricSide) {
+  const Wavy wavy;
+  mc::RandomStream rng(5, 0);
+  for (int i = 0; i < 2000; ++i) {
+    SurfaceInteraction si = plane_hit({rng.uniform(), rng.uniform()}, {0, 0, i % 2 ? 1.0 : -1.0});
+    BumpMap(&wavy, nullptr).apply(si);
+    expect_frame_consistent(si);
+  }
+}
+
+const std::string kQuad = test::kUnitQuad;
+
+class BumpScene : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("ruleta-bump-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::unique_ptr<Scene> build(const std::string& world, int* unsupported = nullptr) {
+    return test::build_counting(test::quad_camera(8, 30) + world, dir_.string(), unsupported);
+  }
+
+  // The shading normal surface_bsdf leaves at (u, v) of the quad, hit straight on.
+  static Vec3 shading_normal_at(const Scene& scene, double u, double v) {
+    auto hit = scene.intersect(Ray{{u, v, -1.0}, {0, 0, 1}, kInfinity});
+    EXPECT_TRUE(hit.has_value());
+    if (!hit) return {};
+    BsdfArena arena;
+    surface_bsdf(*hit, arena);
+    return hit->ns;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(BumpScene, DisplacementAndNormalMapParseAndShade) {
+  int unsupported = 0;
+  // bilerp v00 = v01 = 0, v10 = v11 = 0.5: d = 0.5 u, a tilt of atan(0.5) (the quad's ng is +z).
+  const auto bumped = build(
+      "Texture \"ramp\" \"float\" \"bilerp\" \"float v00\" 0 \"float v01\" 0 \"float v10\" 0.5 "
+      "\"float v11\" 0.5\n"
+      "Material \"coateddiffuse\" \"texture displacement\" \"ramp\"\n" +
+          kQuad,
+      &unsupported);
+  EXPECT_EQ(unsupported, 0);
+  const Vec3 n = shading_normal_at(*bumped, 0.4, 0.6);
+  EXPECT_NEAR(n.x, -0.5 / std::sqrt(1.25), 1e-6);
+  EXPECT_NEAR(n.z, 1.0 / std::sqrt(1.25), 1e-6);
+
+  // 8-bit codes read as linear values c/255 (not sRGB-decoded).
+  test::write_tga(dir_ / "tilt.tga", 2, 2, [](int, int) { return std::tuple{200, 128, 230}; });
+  const auto mapped =
+      build("Material \"diffuse\" \"string normalmap\" \"tilt.tga\"\n" + kQuad, &unsupported);
+  EXPECT_EQ(unsupported, 0);
+  const Vec3 t = normalize(Vec3{2 * 200 / 255.0 - 1, 2 * 128 / 255.0 - 1, 2 * 230 / 255.0 - 1});
+  const Vec3 m = shading_normal_at(*mapped, 0.4, 0.6);
+  EXPECT_NEAR(m.x, t.x, 1e-6);
+  EXPECT_NEAR(m.y, t.y, 1e-6);
+  EXPECT_NEAR(m.z, t.z, 1e-6);
+}
+
+// A mix shades with the chosen material's bump map.
+TEST_F(BumpScene, MixUsesTheChosenMaterialsBumpMap) {
+  const auto scene = build(
+      "Texture \"ramp\" \"float\" \"bilerp\" \"float v00\" 0 \"float v01\" 0 \"float v10\" 1 "
+      "\"float v11\" 1\n"
+      "MakeNamedMaterial \"a\" \"string type\" \"diffuse\" \"texture displacement\" \"ramp\"\n"
+      "MakeNamedMaterial \"b\" \"string type\" \"diffuse\"\n"
+      "Material \"mix\" \"string materials\" [ \"a\" \"b\" ] \"float amount\" 0\n" +
+      kQuad);
+  EXPECT_NEAR(shading_normal_at(*scene, 0.5, 0.5).x, -1.0 / std::sqrt(2.0), 1e-6);
+}
+
+TEST_F(BumpScene, WrongInputIsALocatedError) {
+  const auto expect_error = [&](const std::string& world, const std::string& where,
+                                const std::string& what) {
+    test::expect_parse_error([&] { build(world); }, where, what);
+  };
+  expect_error(
+      "Texture \"c\" \"spectrum\" \"constant\" \"rgb value\" [ 1 0 0 ]\n"
+      "Material \"diffuse\" \"texture displacement\" \"c\"\n",
+      "test.pbrt:6:20", "'c' is a spectrum texture");
+  expect_error("Material \"diffuse\" \"string normalmap\" \"missing.png\"\n", "test.pbrt:5:20",
+               "missing.png");
+  std::ofstream(dir_ / "garbage.png") << "not a png";
+  expect_error("Material \"conductor\" \"string normalmap\" \"garbage.png\"\n", "test.pbrt:5:22",
+               "garbage.png");
+}
+
+// A white diffuse sphere with a strong bump map under a uniform environment of radiance 1: the
+// path tracer's pixel means stay ≤ 1 (|z| < 5 per pixel region, false alarm < 3e-7).
+TEST_F(BumpScene, WhiteBumpedSphereInAFurnaceReturnsAtMostOne) {
+  const auto scene = build(
+      "LightSource \"infinite\" \"rgb L\" [ 1 1 1 ]\n"
+      "Texture \"ramp\" \"float\" \"bilerp\" \"float v00\" 0 \"float v01\" 0.3 \"float v10\" 0.2 "
+      "\"float v11\" 0\n"
+      "Material \"diffuse\" \"rgb reflectance\" [ 1 1 1 ] \"texture displacement\" \"ramp\"\n"
+      "Shape \"sphere\" \"float radius\" 1\n");
+  IntegratorSettings settings;
+  settings.maxdepth = 20;
+  const auto r = test::render_scene(*scene, "path", 64, settings, 3);
+  const auto m = test::region_mean(*r.film, 2, 2, 6, 6);
+  EXPECT_LT(m.mean, 1.0 + 5 * m.standard_error + 1e-12) << m.mean;
+  EXPECT_GT(m.mean, 0.5);
+}
+
+}  // namespace
+}  // namespace ruleta::render

@@ -2,6 +2,7 @@
 #include "render/textures/basic_textures.h"
 #include "render/textures/checkerboard.h"
 #include "render/textures/imagemap.h"
+#include "render/textures/noise_textures.h"
 #include "render/textures/texture_factory.h"
 
 namespace ruleta::render {
@@ -20,8 +21,13 @@ const PluginRegistry<TextureFactory>& texture_registry() {
           {"directionmix", directionmix_texture_factory(),
            "two textures blended by the normal's alignment with a direction"},
           {"bilerp", bilerp_texture_factory(), "bilinear between four corner values"},
+          {"dots", dots_texture_factory(), "polka dots of two textures, placed by noise"},
+          {"fbm", fbm_texture_factory(), "fractional Brownian motion of Perlin noise"},
+          {"wrinkled", wrinkled_texture_factory(), "turbulence: a fractal sum of |noise|"},
+          {"windy", windy_texture_factory(), "waves of fbm scaled by a coarser fbm"},
+          {"marble", marble_texture_factory(), "fbm-displaced bands through a colour spline"},
       },
-      {"dots", "fbm", "marble", "ptex", "windy", "wrinkled"});
+      {"ptex"});
   return registry;
 }
 

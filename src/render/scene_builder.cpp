@@ -289,7 +289,7 @@ class Builder {
                               }};
     auto out = located(m.loc, what + ": ", [&] { return plugin->create(ctx); });
     // Parameters every pbrt-v4 material but `mix` takes (a mix shades with the chosen one's).
-    if (m.type != "mix") out->set_perturbation(normal_perturbation_input(ctx));
+    if (m.type != "mix") out->set_perturbation(normal_perturbation_input(ctx, normal_maps_));
     report_unused(m.params, what);
     return out;
   }
@@ -354,6 +354,7 @@ class Builder {
   double iso_ = 100.0, white_balance_ = 0.0;
   std::map<int, bool> reported_area_lights_;
   ImageCache images_;
+  NormalMapImages normal_maps_;  // read once, shared by every material naming one
   std::map<std::string, const Material*> named_materials_;
 };
 

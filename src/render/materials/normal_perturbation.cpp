@@ -70,15 +70,18 @@ void NormalMap::derivatives(const SurfaceInteraction& si, Vec3& dpdu, Vec3& dpdv
   dpdv = normalize(cross(n, u)) * vlen;
 }
 
-std::shared_ptr<const NormalPerturbation> normal_perturbation_input(const MaterialContext& ctx) {
+std::shared_ptr<const NormalPerturbation> normal_perturbation_input(const MaterialContext& ctx,
+                                                                    NormalMapImages& images) {
   const FloatTexture* d = ctx.textures.scalar(ctx.params, "displacement", ctx.what);
   if (const io::Param* p = ctx.params.find("normalmap")) {
     const std::string file = ctx.params.get_filename("normalmap");
     if (file.empty()) throw io::ParseError(p->loc, ctx.what + ": \"normalmap\" needs a file name");
     return located(p->loc, ctx.what + ": normalmap: ", [&] {
-      TextureImageFile f = read_texture_image(file);
-      return std::make_shared<const NormalMap>(std::make_shared<const MIPMap>(
-          std::move(f.image), ColorEncoding{ColorEncoding::Kind::linear}));
+      std::shared_ptr<const MIPMap>& image = images[file];
+      if (!image)
+        image = std::make_shared<const MIPMap>(read_texture_image(file).image,
+                                               ColorEncoding{ColorEncoding::Kind::linear});
+      return std::make_shared<const NormalMap>(image);
     });
   }
   if (!d || d->constant()) return nullptr;

@@ -24,7 +24,9 @@
 // whose cross product is along n′.
 #pragma once
 
+#include <map>
 #include <memory>
+#include <string>
 
 #include "render/interaction.h"
 #include "render/materials/material_factory.h"
@@ -68,15 +70,21 @@ class NormalMap final : public NormalPerturbation {
   void derivatives(const SurfaceInteraction& si, Vec3& dpdu, Vec3& dpdv) const override;
   // The tangent-space normal at uv (unit).
   Vec3 tangent_normal(Vec2 uv) const;
+  const MIPMap& image() const { return *image_; }
 
  private:
   std::shared_ptr<const MIPMap> image_;
 };
 
+// Normal-map images by resolved file name, read once per scene whatever the number of materials
+// naming them.
+using NormalMapImages = std::map<std::string, std::shared_ptr<const MIPMap>>;
+
 // "normalmap" (read as linear values; a missing or unreadable file, or one of fewer than three
 // channels, is an io::ParseError at the parameter) or else "displacement" (a float texture;
 // a spectrum texture is a located error); nullptr when neither is given or the displacement
 // is a constant.
-std::shared_ptr<const NormalPerturbation> normal_perturbation_input(const MaterialContext& ctx);
+std::shared_ptr<const NormalPerturbation> normal_perturbation_input(const MaterialContext& ctx,
+                                                                    NormalMapImages& images);
 
 }  // namespace ruleta::render

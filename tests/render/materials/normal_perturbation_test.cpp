@@ -231,6 +231,20 @@ TEST_F(BumpScene, DisplacementAndNormalMapParseAndShade) {
   EXPECT_NEAR(m.z, t.z, 1e-6);
 }
 
+// Two materials naming one normal map share its image, read once.
+TEST_F(BumpScene, NormalMapFileIsReadOnce) {
+  test::write_tga(dir_ / "n.tga", 2, 2, [](int, int) { return std::tuple{128, 128, 255}; });
+  const auto scene = build(
+      "MakeNamedMaterial \"a\" \"string type\" \"diffuse\" \"string normalmap\" \"n.tga\"\n"
+      "MakeNamedMaterial \"b\" \"string type\" \"conductor\" \"string normalmap\" \"n.tga\"\n");
+  const auto& m = scene->materials;  // the default material, then a and b
+  ASSERT_GE(m.size(), 2u);
+  const auto* a = dynamic_cast<const NormalMap*>(m[m.size() - 2]->perturbation());
+  const auto* b = dynamic_cast<const NormalMap*>(m[m.size() - 1]->perturbation());
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(&a->image(), &b->image());
+}
+
 // A mix shades with the chosen material's bump map.
 TEST_F(BumpScene, MixUsesTheChosenMaterialsBumpMap) {
   const auto scene = build(

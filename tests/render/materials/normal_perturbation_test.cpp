@@ -2,9 +2,9 @@
 // shading normal of a plane by atan(a); the forward-difference step follows the footprint; a
 // constant displacement and the flat normal-map colour (0.5, 0.5, 1) change nothing; a tilted
 // colour gives its normal in the frame of ∂p/∂u; the perturbed normal stays on ng's side with
-// an orthonormal frame; a white bumped sphere in a furnace returns at most 1; the scene route
-// reads "displacement" and "normalmap" without an unsupported finding, and wrong input is a
-// located io::ParseError.
+// an orthonormal frame; path, bdpt and the light tracer render the tilted normal's radiance; a
+// white bumped sphere in a furnace returns at most 1; the scene route reads "displacement" and
+// "normalmap" without an unsupported finding, and wrong input is a located io::ParseError.
 #include "render/materials/normal_perturbation.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "mc/rng.h"
+#include "mc/statistics.h"
 #include "render/material.h"
 #include "render/render_scene_util.h"
 #include "render/textures/texture_test_util.h"
@@ -271,6 +272,46 @@ TEST_F(BumpScene, WrongInputIsALocatedError) {
   std::ofstream(dir_ / "garbage.png") << "not a png";
   expect_error("Material \"conductor\" \"string normalmap\" \"garbage.png\"\n", "test.pbrt:5:22",
                "garbage.png");
+}
+
+// A diffuse plane (R = 0.5) bumped by d = 0.5 u, lit by a distant light of L = 3 from
+// l = (−1, 0, −2)/√5 on the camera's side: every integrator sees the tilted normal
+// ns = (−0.5, 0, 1)/√1.25, so the radiance is R L |l·ns|/π = 0.5·3·0.6/π (untilted it would be
+// 0.5·3·0.894/π). The path tracer's estimate has no variance (float film: 1e-6); bdpt and the light
+// tracer are tested by a Student t-test over 12 replicate renders (two-sided, false alarm 1e-6
+// each).
+TEST_F(BumpScene, EveryIntegratorSeesTheTiltedNormal) {
+  const auto scene = build(
+      "LightSource \"distant\" \"point3 from\" [ -1 0 -2 ] \"point3 to\" [ 0 0 0 ] "
+      "\"rgb L\" [ 3 3 3 ]\n"
+      "Texture \"ramp\" \"float\" \"bilerp\" \"float v00\" 0 \"float v01\" 0 \"float v10\" 0.5 "
+      "\"float v11\" 0.5\n"
+      "Material \"diffuse\" \"rgb reflectance\" [ 0.5 0.5 0.5 ] \"texture displacement\" \"ramp\"\n"
+      "Shape \"trianglemesh\" \"point3 P\" [ -2 -2 0  2 -2 0  2 2 0  -2 2 0 ]\n"
+      "  \"integer indices\" [ 0 1 2  0 2 3 ] \"point2 uv\" [ -2 -2  2 -2  2 2  -2 2 ]\n");
+  const double expected = 0.5 * 3.0 * 0.6 / kPi;
+  IntegratorSettings settings;
+  settings.maxdepth = 1;
+  const auto path = test::render_scene(*scene, "path", 4, settings, 1);
+  EXPECT_NEAR(test::region_mean(*path.film, 0, 0, 8, 8).mean, expected,
+              1e-6 * expected);  // float film
+  for (const char* integrator : {"bdpt", "lighttracer"}) {
+    constexpr int kReplicates = 12;
+    double s = 0.0, s2 = 0.0;
+    for (int k = 0; k < kReplicates; ++k) {
+      const double m =
+          test::region_mean(*test::render_scene(*scene, integrator, 16, settings, 100 + k).film, 1,
+                            1, 7, 7)
+              .mean;
+      s += m;
+      s2 += m * m;
+    }
+    const double mean = s / kReplicates;
+    const double sd = std::sqrt(std::max(0.0, (s2 - s * mean) / (kReplicates - 1)));
+    const double t = (mean - expected) / (sd / std::sqrt(double(kReplicates)));
+    EXPECT_LT(std::abs(t), mc::student_t_quantile(1 - 0.5e-6, kReplicates - 1))
+        << integrator << ": " << mean << " vs " << expected;
+  }
 }
 
 // A white diffuse sphere with a strong bump map under a uniform environment of radiance 1: the

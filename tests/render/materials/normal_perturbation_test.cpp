@@ -181,12 +181,7 @@ const std::string kQuad = test::kUnitQuad;
 
 class BumpScene : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ruleta-bump-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = test::test_folder("ruleta-bump-"); }
   void TearDown() override { fs::remove_all(dir_); }
 
   std::unique_ptr<Scene> build(const std::string& world, int* unsupported = nullptr) {

@@ -29,10 +29,7 @@ double srgb(int code) {
 class TextureScene : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ruleta-texture-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+    dir_ = test::test_folder("ruleta-texture-");
     // 4×2 texels: red ramp along x, green 40 on the top row and 200 on the bottom one.
     write_tga(dir_ / "ramp.tga", 4, 2, [](int x, int y) {
       return std::tuple{60 * x, y == 0 ? 40 : 200, 7};

@@ -16,6 +16,16 @@
 
 namespace ruleta::test {
 
+// A fresh folder for the running test's files (named after the test), removed with it.
+inline std::filesystem::path test_folder(const std::string& prefix) {
+  const auto* t = ::testing::UnitTest::GetInstance();
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      (prefix + std::to_string(t->random_seed()) + "-" + t->current_test_info()->name());
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 // An uncompressed 24-bit TGA, rows top to bottom; pixel (x, y) = (r, g, b) of `rgb(x, y)`, each
 // in 0–255.
 inline void write_tga(const std::filesystem::path& path, int w, int h, auto rgb) {

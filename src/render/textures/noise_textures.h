@@ -12,6 +12,8 @@
 //   marble    spectrum          p′ = "scale" (1) · p, m = p′.y + "variation" (0.2) · fbm(p′) with
 //                               "octaves" (8), "roughness" (0.5); t = ½ + ½ sin m through 1.5 ×
 //                               the cubic Bézier spline of pbrt-v4's nine grey-blue colours
+// "octaves" must lie in [0, 64] and "roughness", "scale", "variation" be finite (a located
+// io::ParseError otherwise).
 #pragma once
 
 #include "render/textures/texture_factory.h"

@@ -111,17 +111,42 @@ std::optional<LobeSample> sample_lobe(const DielectricBsdf& d, Vec3 wo, bool ref
   return LobeSample{wi, weight, pdf, P};
 }
 
-// The conditional density of sample_lobe on a rough interface, as a function of (ωo, ωi):
-// D_ωo(ωm) |dωm/dωi| of the pair's generalized half vector (the lobe is the pair's).
-double lobe_pdf(const DielectricBsdf& d, Vec3 wo, Vec3 wi) {
+// Leaving a rough interface from the inner direction w (w.z > 0, travelling up) towards ωi: the
+// interface's refraction f(−w, ωi) (kDensity false) or its density p(−w → ωi) (true), and the
+// exit strategy's density of −w given ωi — sample_lobe's conditional density D_ωi(ωm) |dωm/dω|
+// (no Fresnel factor) — from one generalized half vector (η ωi + ωo and ωi + ωo/η point the
+// same way), so one D, F and Λ pair.
+struct Arrival {
+  double quantity = 0.0, exit_pdf = 0.0;
+};
+
+template <bool kDensity>
+Arrival arrival_terms(const DielectricBsdf& d, Vec3 w, Vec3 wi, TransportMode mode) {
+  const Vec3 wo = -w;  // below the interface
   Vec3 wm;
   double etap;
-  if (!d.half_vector(wo, wi, wm, etap)) return 0.0;
-  const double dot_o = dot(wo, wm);
-  const double p_wm = d.distribution().pdf_visible(wo, wm);
-  if (wo.z * wi.z > 0.0) return p_wm / (4.0 * std::abs(dot_o));
-  const double dot_i = dot(wi, wm), s = dot_i + dot_o / etap;
-  return p_wm * std::abs(dot_i) / (s * s);
+  if (!d.half_vector(wo, wi, wm, etap)) return {};
+  const TrowbridgeReitz& D = d.distribution();
+  const double dot_o = dot(wo, wm), dot_i = dot(wi, wm);
+  const double Dm = D.D(wm);
+  double lambda_o, lambda_i;
+  D.lambda_pair(wo, wi, lambda_o, lambda_i);
+  const double T = 1.0 - fresnel_dielectric(dot_o, d.eta());
+  const double s = dot_i + dot_o / etap;       // from ωo: η' = 1/η
+  const double s_exit = dot_o + dot_i * etap;  // from ωi: η' = η, s_exit = s η
+  Arrival a;
+  a.exit_pdf = std::abs(dot_i) * Dm / ((1.0 + lambda_i) * std::abs(wi.z)) * std::abs(dot_o) /
+               (s_exit * s_exit);
+  if constexpr (kDensity) {
+    a.quantity =
+        std::abs(dot_o) * Dm / ((1.0 + lambda_o) * std::abs(wo.z)) * T * std::abs(dot_i) / (s * s);
+  } else {
+    double f = Dm * T * std::abs(dot_i * dot_o) /
+               ((1.0 + lambda_o + lambda_i) * std::abs(wo.z * wi.z) * s * s);
+    if (mode == TransportMode::radiance) f /= etap * etap;
+    a.quantity = f;
+  }
+  return a;
 }
 
 ConductorBsdf conductor_base(const CoatedConductorParams& p) {
@@ -207,12 +232,12 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
   const auto transmit = [&](double dz, Vec3 w) {
     return kDensity && !scatters_ ? 1.0 : transmittance(dz, w);
   };
-  // Leaving through a rough interface towards ωi from the inner direction w.
-  const auto arrival = [&](Vec3 w) -> Q {
-    if constexpr (kDensity)
-      return top_.pdf_solid_angle(-w, wi, mode);
-    else
-      return top_.f(-w, wi, mode);
+  // Leaving through a rough interface towards ωi from the inner direction w, weighted by the
+  // power heuristic against the exit strategy (`p_walk`: the density the walk drew w with).
+  const auto arrival = [&](Vec3 w, double p_walk, bool weighted) -> Q {
+    const Arrival a = arrival_terms<kDensity>(top_, w, wi, mode);
+    const double mis = weighted ? power_heuristic(p_walk, a.exit_pdf) : 1.0;
+    return Q(a.quantity * mis);
   };
   const auto exit_factor = [](const Exit& e) -> Q {
     if constexpr (kDensity)
@@ -281,10 +306,8 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
           const Vec3 wn = phase_.sample(-w, next2(rng));
           if (wn.z == 0.0) break;
           if constexpr (!kDensity) beta *= layer_.albedo;
-          if (rough_top && wn.z > 0.0) {
-            const double mis = power_heuristic(phase_.p(-w, wn), lobe_pdf(top_, wi, -wn));
-            sum += beta * arrival(wn) * (transmit(thickness - zp, wn) * mis);
-          }
+          if (rough_top && wn.z > 0.0)
+            sum += beta * arrival(wn, phase_.p(-w, wn), true) * transmit(thickness - zp, wn);
           w = wn;
           z = zp;
           continue;
@@ -321,11 +344,8 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
       if (!b || !(b->wi.z > 0.0)) break;
       if constexpr (!kDensity) beta *= b->weight;
       w = b->wi;
-      if (rough_top) {
-        const double mis =
-            specular_base ? 1.0 : power_heuristic(b->pdf_solid_angle, lobe_pdf(top_, wi, -w));
-        sum += beta * arrival(w) * (transmit(thickness, w) * mis);
-      }
+      if (rough_top)
+        sum += beta * arrival(w, b->pdf_solid_angle, !specular_base) * transmit(thickness, w);
     }
   }
   Q entrance;  // reflection at the interface itself (0 when it is smooth: a delta)

@@ -124,13 +124,9 @@ void expect_matches_pbrt(const std::string& scene, int spp) {
 TEST(InteriorScenes, MaterialTestballMatchesPbrtV4) {
   expect_matches_pbrt("material-testball", 64);
 }
-// Disabled while it fails: the orange plastic (coateddiffuse, reflectance (1, 0.379, 0.013))
-// measures 1.12× pbrt-v4 in regions (1,0), (2,0), (1,1), (2,1) and the red mean 1.09× (256 spp);
-// every other region lies within 4 %. Lowering that red to 0.97 moves the regions to 1.07×, so
-// the excess follows the base albedo's red channel; whether it is pbrt-v4's spectral upsampling
-// of a saturated albedo (whose interreflections under the coat amplify any difference) or the
-// layered BSDF is open (issue 26).
-TEST(InteriorScenes, DISABLED_CoffeeMatchesPbrtV4) { expect_matches_pbrt("coffee", 64); }
+// The orange plastic (coateddiffuse, reflectance (1, 0.379, 0.013)) needs its base's spectral
+// power colours: with rgbⁿ inside the coat its regions measure 1.12× pbrt-v4.
+TEST(InteriorScenes, CoffeeMatchesPbrtV4) { expect_matches_pbrt("coffee", 64); }
 TEST(InteriorScenes, ClassroomMatchesPbrtV4) { expect_matches_pbrt("classroom", 256); }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "render/materials/material_params.h"
+#include "render/spectra/albedo_spectrum.h"
 
 namespace ruleta::render {
 
@@ -46,9 +47,11 @@ bool CoatedDiffuseMaterial::Inputs::constant() const {
          thickness->constant() && g->constant();
 }
 
-CoatedDiffuseBsdf CoatedDiffuseMaterial::Inputs::at(const TextureEvalContext& ctx) const {
+CoatedDiffuseBsdf CoatedDiffuseMaterial::Inputs::at(const TextureEvalContext& ctx,
+                                                    const Rgb* reflectance_powers) const {
   CoatedDiffuseParams p;
   p.reflectance = reflectance.at(ctx);
+  p.reflectance_powers = reflectance_powers;
   const Roughness a = roughness.at(ctx);
   p.alpha_x = a.alpha_x;
   p.alpha_y = a.alpha_y;
@@ -60,13 +63,17 @@ CoatedDiffuseBsdf CoatedDiffuseMaterial::Inputs::at(const TextureEvalContext& ct
 CoatedDiffuseMaterial::CoatedDiffuseMaterial(const Inputs& inputs,
                                              const TextureFootprint* footprint)
     : inputs_(inputs),
-      bsdf_(inputs.at(constant_context())),
+      powers_(inputs.reflectance.constant()
+                  ? spectra::albedo_powers(inputs.reflectance.at(constant_context()),
+                                           inputs.maxdepth + 2)
+                  : std::vector<Rgb>{}),
+      bsdf_(inputs.at(constant_context(), powers())),
       textured_(!inputs.constant()),
       footprint_(footprint) {}
 
 const Bsdf& CoatedDiffuseMaterial::bsdf(const SurfaceInteraction& si, BsdfArena& arena) const {
   if (!textured_) return bsdf_;
-  return arena.make<CoatedDiffuseBsdf>(inputs_.at(texture_context(si, footprint_)));
+  return arena.make<CoatedDiffuseBsdf>(inputs_.at(texture_context(si, footprint_), powers()));
 }
 
 std::unique_ptr<Material> create_coated_diffuse_material(const MaterialContext& ctx) {

@@ -3,11 +3,13 @@
 // estimates. Parameters (pbrt-v4 defaults; textures where pbrt-v4 allows them):
 //   reflectance 0.5 (texture), roughness/uroughness/vroughness 0 (textures), remaproughness
 //   true, thickness 0.01 (texture), eta 1.5 (a float or a spectrum), albedo 0 (texture), g 0
-//   (texture), maxdepth 10, nsamples 1.
+//   (texture), maxdepth 10, nsamples 1. A constant reflectance's repeated reflections inside the
+//   layer take the colours of its spectrum's powers (render/spectra/albedo_spectrum.h).
 #pragma once
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "render/materials/layered_bsdf.h"
 #include "render/materials/material_factory.h"
@@ -25,7 +27,7 @@ class CoatedDiffuseMaterial final : public Material {
     double eta = 1.5;
     int maxdepth = 10, nsamples = 1;
     bool constant() const;
-    CoatedDiffuseBsdf at(const TextureEvalContext& ctx) const;
+    CoatedDiffuseBsdf at(const TextureEvalContext& ctx, const Rgb* reflectance_powers) const;
   };
   CoatedDiffuseMaterial(const Inputs& inputs, const TextureFootprint* footprint);
 
@@ -34,7 +36,12 @@ class CoatedDiffuseMaterial final : public Material {
   const CoatedDiffuseBsdf& constant_bsdf() const { return bsdf_; }
 
  private:
+  const Rgb* powers() const { return powers_.empty() ? nullptr : powers_.data(); }
+
   Inputs inputs_;
+  // The constant reflectance's power colours P_0 … P_{maxdepth+1} (layered_bsdf.h); empty when
+  // the reflectance is a texture (its BSDFs multiply rgb instead).
+  std::vector<Rgb> powers_;
   CoatedDiffuseBsdf bsdf_;
   bool textured_;
   const TextureFootprint* footprint_;

@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 #include "mc/rng.h"
 #include "render/materials/fresnel.h"
@@ -245,6 +246,15 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
     else
       return e.value;
   };
+  // With the base albedo's powers tabulated (value only), the walk scatters off a white base
+  // and a contribution that met the base k times is weighed by P_k (albedo_spectrum.h).
+  const Base& base = walk_base();
+  const auto colour = [&](const Q& x, int k) -> Q {
+    if constexpr (kDensity)
+      return x;
+    else
+      return powers_ ? x * powers_[k] : x;
+  };
 
   mc::RandomStream rng = stream(key);
   Q sum{};
@@ -269,11 +279,12 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
       beta = Rgb(entry->weight);
     Vec3 w = entry->wi;
     double z = thickness;
-    int events = 0;
+    int events = 0, k = 0;  // k: base events so far
     for (int iteration = 0;; ++iteration) {
       // Russian roulette on the estimator's own weight (survivors are divided by 1 − q).
-      if (iteration > 3 && max_of(beta) < 0.25) {
-        const double q = 1.0 - max_of(beta);
+      const double throughput = max_of(colour(beta, k));
+      if (iteration > 3 && throughput < 0.25) {
+        const double q = 1.0 - throughput;
         if (rng.uniform() < q) break;
         beta = beta * (1.0 / (1.0 - q));
       }
@@ -292,7 +303,8 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
               up = p_up;
             else
               up = layer_.albedo * p_up;
-            sum += beta * up * exit_factor(*exit) * (transmit(thickness - zp, exit->v) * mis);
+            sum += colour(beta * up * exit_factor(*exit), k) *
+                   (transmit(thickness - zp, exit->v) * mis);
             if (!rough_top && specular_base) {
               const double p_down = phase_.p(-w, {exit->v.x, exit->v.y, -exit->v.z});
               Q down;
@@ -307,7 +319,8 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
           if (wn.z == 0.0) break;
           if constexpr (!kDensity) beta *= layer_.albedo;
           if (rough_top && wn.z > 0.0)
-            sum += beta * arrival(wn, phase_.p(-w, wn), true) * transmit(thickness - zp, wn);
+            sum += colour(beta * arrival(wn, phase_.p(-w, wn), true), k) *
+                   transmit(thickness - zp, wn);
           w = wn;
           z = zp;
           continue;
@@ -330,22 +343,25 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
         continue;
       }
       if (!specular_base && exit) {  // at the base: connect through v
-        const double p_v = base_.pdf_solid_angle(-w, exit->v, mode);
+        const double p_v = base.pdf_solid_angle(-w, exit->v, mode);
         const double mis = rough_top ? power_heuristic(exit->pdf, p_v) : 1.0;
         Q vertex;
         if constexpr (kDensity)
           vertex = p_v;
         else
-          vertex = base_.f(-w, exit->v, mode) * exit->v.z;
-        sum += beta * vertex * exit_factor(*exit) * (transmit(thickness, exit->v) * mis);
+          vertex = base.f(-w, exit->v, mode) * exit->v.z;
+        sum += colour(beta * vertex * exit_factor(*exit), k + 1) *
+               (transmit(thickness, exit->v) * mis);
       }
       const double u_lobe = rng.uniform();
-      const std::optional<BsdfSample> b = base_.sample(-w, u_lobe, next2(rng), mode);
+      const std::optional<BsdfSample> b = base.sample(-w, u_lobe, next2(rng), mode);
       if (!b || !(b->wi.z > 0.0)) break;
       if constexpr (!kDensity) beta *= b->weight;
+      ++k;
       w = b->wi;
       if (rough_top)
-        sum += beta * arrival(w, b->pdf_solid_angle, !specular_base) * transmit(thickness, w);
+        sum += colour(beta * arrival(w, b->pdf_solid_angle, !specular_base), k) *
+               transmit(thickness, w);
     }
   }
   Q entrance;  // reflection at the interface itself (0 when it is smooth: a delta)
@@ -426,7 +442,7 @@ std::optional<BsdfSample> LayeredBsdf<Base>::sample_without_pdf(Vec3 wo, double 
     const double thickness = layer_.thickness;
     Vec3 w = s->wi;
     double z = thickness;
-    int events = 0;
+    int events = 0, k = 0;  // k: base events
     for (;;) {
       if (scatters_) {
         const double dz = free_path(rng) * std::abs(w.z);
@@ -449,7 +465,8 @@ std::optional<BsdfSample> LayeredBsdf<Base>::sample_without_pdf(Vec3 wo, double 
       const double ul = rng.uniform();
       const Vec2 u2 = next2(rng);
       const std::optional<BsdfSample> e =
-          w.z > 0.0 ? top_.sample(-w, ul, u2, mode) : base_.sample(-w, ul, u2, mode);
+          w.z > 0.0 ? top_.sample(-w, ul, u2, mode) : walk_base().sample(-w, ul, u2, mode);
+      if (w.z < 0.0) ++k;
       if (!e || !(e->pdf_solid_angle > 0.0) || e->wi.z == 0.0) return std::nullopt;
       out.weight *= e->weight;
       out.pdf_solid_angle *= e->pdf_solid_angle;
@@ -462,6 +479,7 @@ std::optional<BsdfSample> LayeredBsdf<Base>::sample_without_pdf(Vec3 wo, double 
       if (events == layer_.maxdepth) return std::nullopt;
       ++events;
     }
+    if (powers_) out.weight *= powers_[k];
     out.wi = w;
     out.transmission = false;
     out.eta = 1.0;
@@ -471,12 +489,23 @@ std::optional<BsdfSample> LayeredBsdf<Base>::sample_without_pdf(Vec3 wo, double 
   return out;
 }
 
+template <class Base>
+const Base& LayeredBsdf<Base>::walk_base() const {
+  if constexpr (std::is_same_v<Base, DiffuseBsdf>) {
+    static const DiffuseBsdf white(Rgb(1.0));
+    if (powers_) return white;
+  }
+  return base_;
+}
+
 template class LayeredBsdf<DiffuseBsdf>;
 template class LayeredBsdf<ConductorBsdf>;
 
 CoatedDiffuseBsdf::CoatedDiffuseBsdf(const CoatedDiffuseParams& p)
     : LayeredBsdf(DielectricBsdf(p.eta, TrowbridgeReitz(p.alpha_x, p.alpha_y)),
-                  DiffuseBsdf(p.reflectance), p.layer) {}
+                  DiffuseBsdf(p.reflectance), p.layer) {
+  powers_ = p.reflectance_powers;
+}
 
 CoatedConductorBsdf::CoatedConductorBsdf(const CoatedConductorParams& p)
     : LayeredBsdf(DielectricBsdf(p.interface_eta,

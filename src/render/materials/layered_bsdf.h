@@ -23,6 +23,10 @@
 //    estimate of the density with which sample() returns ωi off its delta part — unlike
 //    pbrt-v4's PDF(), an approximation blended with a uniform density, which sample() does not
 //    follow.
+//  - Spectral base colour: a coated diffuse with a constant reflectance weighs each
+//    contribution that met the base k times by P_k, the RGB of the reflectance spectrum's k-th
+//    power (render/spectra/albedo_spectrum.h), as pbrt-v4's spectral walk effectively does, not
+//    by rgbᵏ; f and sample() are then estimates of pbrt-v4's spectral BSDF projected to RGB.
 //  - sample(): one analog walk, as pbrt-v4's Sample_f: reflection at the interface, or
 //    refraction and a walk through the slab until the path leaves through the interface. The
 //    weight is the path's throughput Π f|cosθ|/pdf — an unbiased estimate, not f/pdf of a
@@ -82,7 +86,10 @@ struct LayerParams {
 // pbrt-v4's `coateddiffuse`. Roughness is the Trowbridge–Reitz α (the factory applies
 // remaproughness); the interface is smooth when max(αx, αy) < 1e−3.
 struct CoatedDiffuseParams {
-  Rgb reflectance{0.5};                 // of the Lambertian base, in [0, 1]
+  Rgb reflectance{0.5};  // of the Lambertian base, in [0, 1]
+  // P_0 … P_{layer.maxdepth + 1}, the colours of reflectance's spectral powers
+  // (render/spectra/albedo_spectrum.h), owned by the caller; null: rgbⁿ.
+  const Rgb* reflectance_powers = nullptr;
   double alpha_x = 0.0, alpha_y = 0.0;  // interface
   double eta = 1.5;                     // interface: η_coat/η_outside
   LayerParams layer;
@@ -134,6 +141,8 @@ class LayeredBsdf : public Bsdf {
  private:
   struct Exit;
   bool all_specular() const { return top_.smooth() && base_.is_specular() && !scatters_; }
+  // The base the walks scatter from: base_, or a white Lambertian when powers_ is set.
+  const Base& walk_base() const;
   template <bool kDensity>
   using Quantity = std::conditional_t<kDensity, double, Rgb>;
 
@@ -150,6 +159,11 @@ class LayeredBsdf : public Bsdf {
   LayerParams layer_;
   HenyeyGreenstein phase_;
   bool scatters_;  // albedo > 0 in some channel: the slab is a scattering medium
+
+ protected:
+  // The base albedo's power colours P_k (a Lambertian base only): the value walks weigh a
+  // contribution that met the base k times by P_k instead of multiplying the albedo k times.
+  const Rgb* powers_ = nullptr;
 };
 
 class CoatedDiffuseBsdf final : public LayeredBsdf<DiffuseBsdf> {

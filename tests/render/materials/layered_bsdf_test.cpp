@@ -18,6 +18,8 @@
 #include "mc/accumulator.h"
 #include "mc/warps.h"
 #include "render/materials/fresnel.h"
+#include "render/spectra/albedo_spectrum.h"
+#include "render/spectra/spectrum.h"
 #include "support/chi_square.h"
 #include "support/param_name.h"
 
@@ -74,6 +76,49 @@ double coated_lambertian(double eta, double t, double R, int maxdepth, Vec3 wo, 
   double series = 0.0, term = 1.0;
   for (int k = 0; k <= (maxdepth - 1) / 2; ++k, term *= R * r) series += term;
   return To * Ti * tr * R / (kPi * eta * eta) * series;
+}
+
+// The same smooth coat over a saturated orange base (coffee's plastic) with the base's power
+// colours P_n (render/spectra/albedo_spectrum.h): the mean f must equal pbrt-v4's spectral
+// result — the closed form evaluated per wavelength with the base spectrum s(λ) and projected
+// to RGB, albedo_to_rgb(λ ↦ f(s(λ))) — and not the RGB series with rgbⁿ, which lies 15 % above
+// it in red. Red and green, 4 direction pairs, two-sided at z = 5.3 (1e−6 over the 8 checks);
+// blue is left out: sRGB blue of a red spectrum is negative and P_n is clamped at 0.
+TEST(LayeredSpectralBase, SaturatedReflectanceMatchesTheSpectralSeries) {
+  const Rgb orange(1.0, 0.378676, 0.013473);
+  const double eta = 1.5, thickness = 0.0;
+  const int maxdepth = 60;
+  const auto s = spectra::fit_albedo_spectrum(orange);
+  ASSERT_TRUE(s.has_value());
+  const std::vector<Rgb> powers = spectra::albedo_powers(orange, maxdepth + 2);
+  CoatedDiffuseParams params =
+      coated_diffuse(orange, 0.0, 0.0, thickness, Rgb(0.0), 0.0, eta, maxdepth);
+  params.reflectance_powers = powers.data();
+  const LayeredCase c{"orange", params};
+  const Vec3 pairs[][2] = {{spherical(radians(10.0), 0.2), spherical(radians(30.0), 2.0)},
+                           {spherical(radians(60.0), 1.0), spherical(radians(20.0), 4.0)},
+                           {spherical(radians(45.0), 0.0), spherical(radians(70.0), 0.3)},
+                           {spherical(radians(25.0), 0.5), spherical(radians(55.0), 3.0)}};
+  const double z = z_threshold(1e-6, 8);
+  std::uint64_t seed = 90000;
+  for (const auto& p : pairs) {
+    const Rgb spectral = spectra::albedo_to_rgb([&](double nm) {
+      return coated_lambertian(eta, thickness, (*s)(nm), maxdepth, p[0], p[1]);
+    });
+    const MeanF m = mean_f(c, p[0], p[1], TransportMode::radiance, 20000, seed);
+    seed += 20000;
+    for (int ch = 0; ch < 2; ++ch) {
+      const double mean = m.c[ch].mean(), se = m.c[ch].standard_error();
+      const std::string what =
+          describe("orange", p[0], TransportMode::radiance) + " channel " + std::to_string(ch);
+      EXPECT_LT(se, 0.01 * spectral[ch]) << what;
+      EXPECT_LE(std::abs(mean - spectral[ch]), z * se)
+          << what << ": mean f " << mean << " ± " << se << ", spectral " << spectral[ch];
+    }
+    // The RGB series is rejected: the test tells the two apart.
+    const double rgb_red = coated_lambertian(eta, thickness, orange.r, maxdepth, p[0], p[1]);
+    EXPECT_GT(rgb_red - m.c[0].mean(), 10.0 * m.c[0].standard_error());
+  }
 }
 
 struct LambertianCase {

@@ -95,8 +95,10 @@ int main(int argc, char** argv) {
   };
   std::vector<Row> rows;
   for (const InteriorScene& s : kScenes)
-    if (std::filesystem::exists(scenes / s.name / "scene-v4.pbrt")) rows.push_back({&s, {}, {}});
-    else std::printf("skipped %s: no %s\n", s.name, (scenes / s.name).c_str());
+    if (std::filesystem::exists(scenes / s.name / "scene-v4.pbrt"))
+      rows.push_back({&s, {}, {}});
+    else
+      std::printf("skipped %s: no %s\n", s.name, (scenes / s.name).c_str());
   const std::string out = (std::filesystem::temp_directory_path() / "ruleta-interior.exr").string();
   for (int round = 0; round < runs; ++round)
     for (Row& row : rows) {
@@ -119,17 +121,18 @@ int main(int argc, char** argv) {
     const double fastest = *std::min_element(row.wall.begin(), row.wall.end());
     const double med = median(row.wall);
     char line[512];
-    std::snprintf(line, sizeof line, "| %s | %d×%d | %.2f s | %.2f s | %.2f s | %.2f s | %.2f×, %.2f× |\n",
-                  s.name, s.width, s.height, s.pbrt_seconds, fastest, med, median(row.cpu),
+    std::snprintf(line, sizeof line,
+                  "| %s | %d×%d | %.2f s | %.2f s | %.2f s | %.2f s | %.2f×, %.2f× |\n", s.name,
+                  s.width, s.height, s.pbrt_seconds, fastest, med, median(row.cpu),
                   s.pbrt_seconds / fastest, s.pbrt_seconds / med);
     table << line;
   }
   table << "\n64 spp, " << threads << " threads, " << runs
         << " runs per scene, whole process (parse, build, render, write).\n";
   std::fputs(table.str().c_str(), stdout);
-  if (!results.empty()) std::ofstream(results) << "# Bitterli's interiors: Ruleta against pbrt-v4\n\n"
-                                               << "`build/bench/render_interiors_bench --results "
-                                               << results << "`\n\n"
-                                               << table.str();
+  if (!results.empty())
+    std::ofstream(results) << "# Bitterli's interiors: Ruleta against pbrt-v4\n\n"
+                           << "`build/bench/render_interiors_bench --results " << results << "`\n\n"
+                           << table.str();
   return 0;
 }

@@ -73,6 +73,15 @@ class Bsdf {
   // found unoccluded, the density only when the sampled ray finds emission. Such a BSDF
   // reflects only: f is 0 when wo and wi lie on opposite sides.
   virtual bool estimated() const { return false; }
+  // A density for MIS weights. Weights w_t = h(p̃_t)/Σ h(p̃_s) built from any functions
+  // p̃_t ≥ 0 sum to 1 and stay unbiased when every technique's weight is computed from the same
+  // p̃ (Veach 1997, §9.2.2): the true density is the best p̃, not a requirement. Default:
+  // pdf_solid_angle. An estimated() BSDF returns a closed-form approximation of its density, so
+  // that MIS costs no random walk (pdf_solid_angle stays the unbiased estimate of sample()'s
+  // density).
+  virtual double mis_density(Vec3 wo, Vec3 wi, TransportMode mode) const {
+    return pdf_solid_angle(wo, wi, mode);
+  }
   // sample() that may leave the density of a non-specular sample to the caller: for an
   // estimated() BSDF, pdf_solid_angle is then NaN and pdf_solid_angle(wo, wi, mode) gives it
   // (the value sample() would have returned). Any other BSDF returns sample().

@@ -26,14 +26,14 @@ class PathIntegrator final : public Integrator {
     Ray ray = camera_ray;
     bool specular_bounce = false;
     double eta_scale = 1.0, pdf_bsdf = 0.0;
-    // An estimated BSDF's density of the sampled direction, computed only when emission needs
-    // it: the previous vertex's BSDF and directions (pdf_bsdf is NaN until then).
+    // An estimated BSDF's MIS density (Bsdf::mis_density, the same function its light samples
+    // are weighed with) of the sampled direction, computed only when emission needs it: the
+    // previous vertex's BSDF and directions (pdf_bsdf is NaN until then).
     const Bsdf* previous_bsdf = nullptr;
     Vec3 previous_wo, previous_wi;
     const auto bsdf_density = [&] {
       if (std::isnan(pdf_bsdf))
-        pdf_bsdf =
-            previous_bsdf->pdf_solid_angle(previous_wo, previous_wi, TransportMode::radiance);
+        pdf_bsdf = previous_bsdf->mis_density(previous_wo, previous_wi, TransportMode::radiance);
       return pdf_bsdf;
     };
     LightSampleContext previous{};
@@ -198,7 +198,7 @@ class PathIntegrator final : public Integrator {
     BsdfEval e;
     e.f = bsdf.f(wo, r.wi, TransportMode::radiance);
     if (e.f.is_black()) return {};
-    if (r.weighted) e.pdf = bsdf.pdf_solid_angle(wo, r.wi, TransportMode::radiance);
+    if (r.weighted) e.pdf = bsdf.mis_density(wo, r.wi, TransportMode::radiance);
     return weighted_light_sample(e, r);
   }
 

@@ -420,6 +420,27 @@ auto LayeredBsdf<Base>::mirror_tails(const Exit& exit, Quantity<kDensity> up,
 }
 
 template <class Base>
+double LayeredBsdf<Base>::mis_density(Vec3 wo, Vec3 wi, TransportMode mode) const {
+  if (wo.z < 0.0) {
+    wo = -wo;
+    wi = -wi;
+  }
+  if (!(wo.z > 0.0) || !(wi.z > 0.0) || all_specular() || !finite(wo) || !finite(wi)) return 0.0;
+  const double eta = top_.eta();
+  double p = top_.smooth() ? 0.0 : top_.pdf_solid_angle(wo, wi, mode);
+  double exit = wi.z * (1.0 / kPi);
+  if constexpr (std::is_same_v<Base, ConductorBsdf>) {
+    const std::optional<Vec3> vo = refract(wo, {0.0, 0.0, 1.0}, eta);
+    const std::optional<Vec3> vi = refract(wi, {0.0, 0.0, 1.0}, eta);
+    if (vo && vi && vi->z < 0.0)
+      exit =
+          0.5 * exit + 0.5 * base_.pdf_solid_angle(-*vo, -*vi, mode) * wi.z / (eta * eta * -vi->z);
+  }
+  p += (1.0 - fresnel_dielectric(wo.z, eta)) * exit;
+  return p;
+}
+
+template <class Base>
 std::optional<BsdfSample> LayeredBsdf<Base>::sample(Vec3 wo, double u_lobe, Vec2 u,
                                                     TransportMode mode) const {
   std::optional<BsdfSample> s = sample_without_pdf(wo, u_lobe, u, mode);

@@ -120,6 +120,11 @@ class LayeredBsdf : public Bsdf {
   std::optional<BsdfSample> sample_without_pdf(Vec3 wo, double u_lobe, Vec2 u,
                                                TransportMode mode) const override;
   bool estimated() const override { return !all_specular(); }
+  // For MIS weights (Bsdf::mis_density), in closed form: the rough interface's own reflection
+  // density plus T(ωo) times an exit lobe — cosθi/π, and for a conductor base half of it
+  // replaced by the base's density between the smooth refractions of ωo and ωi (with the
+  // refraction's Jacobian cosθi/(η² cosθv)), pbrt-v4's single-bounce approximation.
+  double mis_density(Vec3 wo, Vec3 wi, TransportMode mode) const override;
   // f, and the density only where f is not black: each is a walk of its own.
   BsdfEval evaluate_forward(Vec3 wo, Vec3 wi, TransportMode mode) const override {
     BsdfEval e;

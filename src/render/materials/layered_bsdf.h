@@ -33,12 +33,11 @@
 //    closed form: E[weight · h(ωi)] = ∫ f(ωo, ωi) |cosθi| h(ωi) dωi for any h. `specular` is set
 //    when every event was a delta (pdf_solid_angle is then the product of the events' discrete
 //    probabilities). Otherwise pdf_solid_angle is pdf_solid_angle(ωo, ωi) — pbrt-v4's
-//    pdfIsProportional, after which its integrator calls PDF() for MIS; here sample() does that
-//    call, so an integrator that weighs emission found by the sample with it (path.cpp) uses
-//    exactly the density its next-event estimation got from evaluate(). It costs `nsamples`
-//    more walks per sample; sample_without_pdf() leaves them to the caller, which path
-//    tracing pays only when the sampled ray finds emission. No Russian roulette in sample(): its
-//    density must be a function of ωi alone (the estimators use roulette on their own weights).
+//    pdfIsProportional, after which its integrator calls PDF() — at the cost of `nsamples`
+//    more walks; sample_without_pdf() leaves it out. The path tracer needs neither: it weighs
+//    MIS with mis_density(), a closed form (bsdf.h says why any common density is unbiased).
+//    No Russian roulette in sample(): its density must be a function of ωi alone (the
+//    estimators use roulette on their own weights).
 //
 // Determinism: each call's random numbers come from a PCG stream keyed by a hash of its
 // arguments (after the two-sided flip) and `seed`, so f and pdf are functions of (ωo, ωi) and

@@ -27,16 +27,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "render/accel_embree.h"
+#include "render/alpha.h"
+
 namespace ruleta::render {
 
 namespace {
-
-// RTCIntersectContext extended with the double-precision ray and the best sphere hit.
-struct QueryContext {
-  RTCIntersectContext context;  // first member: Embree passes &context to the callbacks
-  const Ray* ray;
-  double sphere_t;
-};
 
 void throw_on_error(RTCDevice device, const char* what) {
   const RTCError e = rtcGetDeviceError(device);
@@ -49,52 +45,6 @@ float to_float_below(double t) {
   float f = static_cast<float>(t);
   if (static_cast<double>(f) > t) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
   return f;
-}
-
-void sphere_bounds(const RTCBoundsFunctionArguments* args) {
-  const auto* s = static_cast<const SphereShape*>(args->geometryUserPtr);
-  // Enlarged by a relative 2⁻²⁰ so the float boxes never cut off the double sphere.
-  const double pad = s->radius * (1.0 + 0x1p-20) + 0x1p-20 * max_abs_component(s->center);
-  RTCBounds* b = args->bounds_o;
-  b->lower_x = static_cast<float>(s->center.x - pad);
-  b->lower_y = static_cast<float>(s->center.y - pad);
-  b->lower_z = static_cast<float>(s->center.z - pad);
-  b->upper_x = static_cast<float>(s->center.x + pad);
-  b->upper_y = static_cast<float>(s->center.y + pad);
-  b->upper_z = static_cast<float>(s->center.z + pad);
-  b->lower_x = std::nextafter(b->lower_x, -1e38f);
-  b->lower_y = std::nextafter(b->lower_y, -1e38f);
-  b->lower_z = std::nextafter(b->lower_z, -1e38f);
-  b->upper_x = std::nextafter(b->upper_x, 1e38f);
-  b->upper_y = std::nextafter(b->upper_y, 1e38f);
-  b->upper_z = std::nextafter(b->upper_z, 1e38f);
-}
-
-void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
-  if (args->N != 1 || !args->valid[0]) return;
-  const auto* s = static_cast<const SphereShape*>(args->geometryUserPtr);
-  auto* qc = reinterpret_cast<QueryContext*>(args->context);
-  auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
-  Ray r = *qc->ray;
-  r.tmax = std::min(r.tmax, static_cast<double>(rh->ray.tfar));
-  const std::optional<double> t = intersect(*s, r);
-  if (!t) return;
-  rh->ray.tfar = static_cast<float>(*t);
-  rh->hit.u = rh->hit.v = 0.0f;
-  rh->hit.Ng_x = rh->hit.Ng_y = 0.0f;
-  rh->hit.Ng_z = 1.0f;
-  rh->hit.primID = args->primID;
-  rh->hit.geomID = args->geomID;
-  rh->hit.instID[0] = args->context->instID[0];
-  qc->sphere_t = *t;
-}
-
-void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
-  if (args->N != 1 || !args->valid[0]) return;
-  const auto* s = static_cast<const SphereShape*>(args->geometryUserPtr);
-  auto* qc = reinterpret_cast<QueryContext*>(args->context);
-  auto* ray = reinterpret_cast<RTCRay*>(args->ray);
-  if (segment_meets_sphere(*s, *qc->ray)) ray->tfar = -std::numeric_limits<float>::infinity();
 }
 
 RTCRay to_embree(const Ray& r) {
@@ -137,6 +87,7 @@ void Accel::grow_bounds(Vec3 lo, Vec3 hi) {
 int Accel::add_mesh(TriangleMeshShape mesh) {
   if (committed_) throw std::logic_error("Accel: add_mesh after commit");
   mesh.validate();
+  mesh.alpha = alpha_test(mesh.alpha);
   meshes_.push_back(std::move(mesh));
   const TriangleMeshShape& m = meshes_.back();
   RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -151,6 +102,11 @@ int Accel::add_mesh(TriangleMeshShape mesh) {
   }
   std::copy(m.positions.begin(), m.positions.end(), v);
   std::copy(m.indices.begin(), m.indices.end(), ix);
+  if (m.alpha) {  // opaque meshes have no filter: Embree's fast path
+    rtcSetGeometryUserData(g, const_cast<TriangleMeshShape*>(&m));
+    rtcSetGeometryIntersectFilterFunction(g, mesh_alpha_filter);
+    rtcSetGeometryOccludedFilterFunction(g, mesh_alpha_filter);
+  }
   for (std::size_t i = 0; i < m.vertex_count(); ++i) {
     const Vec3 p{m.positions[3 * i], m.positions[3 * i + 1], m.positions[3 * i + 2]};
     grow_bounds(p, p);
@@ -170,6 +126,7 @@ int Accel::add_mesh(TriangleMeshShape mesh) {
 int Accel::add_sphere(SphereShape sphere) {
   if (committed_) throw std::logic_error("Accel: add_sphere after commit");
   sphere.validate();
+  sphere.alpha = alpha_test(sphere.alpha);
   spheres_.push_back(sphere);
   SphereShape* s = &spheres_.back();
   RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);

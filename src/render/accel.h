@@ -6,6 +6,10 @@
 // (extended with the double-precision ray, so sphere hits never see the float rounding of the
 // ray). Self-intersection: SurfaceInteraction::offset carries an error bound (accel.cpp), and
 // spawn_ray / spawn_ray_to move the origin by it.
+//
+// Alpha cut-outs (render/alpha.h): a shape whose `alpha` is set gets Embree intersection and
+// occlusion filters (accel_embree.h) that ignore the hits its alpha test rejects; opaque
+// shapes have none, so their queries cost what they cost without cut-outs.
 #pragma once
 
 #include <deque>
@@ -35,7 +39,8 @@ class Accel {
   Accel& operator=(const Accel&) = delete;
 
   // Add shapes before commit(); each returns its geometry id (0, 1, 2, … in order). The shapes
-  // are validated (std::invalid_argument) and stored; their addresses stay stable.
+  // are validated (std::invalid_argument) and stored; their addresses stay stable. A constant
+  // alpha ≥ 1 is dropped (the shape is opaque).
   int add_mesh(TriangleMeshShape mesh);
   int add_sphere(SphereShape sphere);
   // Builds the BVH. Queries are valid only after commit; adding afterwards throws.

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "render/alpha.h"
 #include "render/cameras/camera_factory.h"
 #include "render/factory_support.h"
 #include "render/filters/filter_factory.h"
@@ -308,21 +309,19 @@ class Builder {
       const auto* plugin = resolve(shape_registry(), s.type, s.loc, nullptr,
                                    "shape '" + s.type + "' is not supported; skipped");
       if (!plugin) continue;
-      const ShapeContext ctx{s, scene_->materials.at(std::size_t(s.material)).get(), emission(s),
-                             diag_, *scene_};
-      alpha(s);
+      const ShapeContext ctx{s,           scene_->materials.at(std::size_t(s.material)).get(),
+                             emission(s), diag_,
+                             *scene_,     alpha(s)};
       plugin->create(ctx);
       report_unused(s.params, "shape '" + s.type + "'");
     }
   }
 
-  // "alpha", which every pbrt-v4 shape takes: 1 (opaque) is what Ruleta renders.
-  void alpha(const io::ShapeDescription& s) const {
-    const io::Param* p = s.params.find("alpha");
-    if (!p) return;
-    if (p->type == io::ParamType::Float && s.params.get_float("alpha", 1.0) == 1.0) return;
-    s.params.get_texture("alpha");
-    diag_.not_supported(p->loc, "shape '" + s.type + "': alpha cut-outs are not supported");
+  // "alpha", which every pbrt-v4 shape takes: a float or a named float texture (pbrt-v4's
+  // getAlphaTexture; an unknown name or a spectrum texture is a located error); nullptr when the
+  // shape is opaque (absent, or a constant ≥ 1).
+  const FloatTexture* alpha(const io::ShapeDescription& s) const {
+    return alpha_test(scene_->textures->scalar(s.params, "alpha", "shape '" + s.type + "'"));
   }
 
   std::optional<AreaEmission> emission(const io::ShapeDescription& s) {

@@ -1,9 +1,11 @@
 #include "render/lights/diffuse_area.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "mc/warps.h"
+#include "render/alpha.h"
 #include "render/factory_support.h"
 #include "render/spectrum_params.h"
 
@@ -41,6 +43,28 @@ DiffuseAreaLight::DiffuseAreaLight(const SphereShape& sphere, Rgb L, double scal
       area_(sphere.area()),
       inv_area_(1.0 / area_) {
   sphere.validate();
+}
+
+void DiffuseAreaLight::set_alpha(const FloatTexture* alpha, const Vec2 uv[3]) {
+  alpha_ = alpha_test(alpha);
+  if (alpha_ && !is_sphere_) {
+    if (!uv) throw std::invalid_argument("diffuse area light: a triangle's alpha needs its uvs");
+    std::copy(uv, uv + 3, uv_);
+  }
+}
+
+double DiffuseAreaLight::alpha_at(Vec3 p, Vec3 n) const {
+  if (!alpha_) return 1.0;
+  Vec2 uv;
+  if (is_sphere_) {
+    uv = sphere_uv(sphere_.shape, p);
+  } else {
+    // The barycentrics of p on the triangle's plane (prepare_triangle's gradients).
+    const Vec3 d = p - triangle_.tri.p2;
+    const double b0 = dot(d, triangle_.g0), b1 = dot(d, triangle_.g1);
+    uv = uv_[0] * b0 + uv_[1] * b1 + uv_[2] * (1.0 - b0 - b1);
+  }
+  return alpha_weight(alpha_value(*alpha_, p, n, uv));
 }
 
 std::optional<ShapeSample> DiffuseAreaLight::sample_solid_angle(Vec3 ref, Vec2 u) const {
@@ -94,8 +118,13 @@ std::optional<LightLiSample> DiffuseAreaLight::sample_li(const LightSampleContex
     if (!(dist > 0.0)) return std::nullopt;
     wi = wi * (1.0 / dist);
   }
-  const Rgb L = emitted(s->n, -wi);
+  Rgb L = emitted(s->n, -wi);
   if (L.is_black()) return std::nullopt;
+  if (alpha_) [[unlikely]] {
+    const double a = alpha_at(s->p, s->n);
+    if (!(a > 0.0)) return std::nullopt;
+    L = L * a;
+  }
   LightLiSample ls;
   ls.wi = wi;
   // Offset toward the reference's side, so a shadow ray to p_light never reaches the light.
@@ -136,6 +165,11 @@ std::optional<LightLeSample> DiffuseAreaLight::sample_le(Vec2 u_position, Vec2 u
   le.ray = Ray{s.p + n_side * s.offset, w, kInfinity};
   le.n_light = s.n;
   le.radiance = Le_;
+  if (alpha_) [[unlikely]] {
+    const double a = alpha_at(s.p, s.n);
+    if (!(a > 0.0)) return std::nullopt;
+    le.radiance = le.radiance * a;
+  }
   le.pdf_area = inv_area_;
   le.pdf_direction = pdf_direction(s.n, w);
   if (!(le.pdf_direction > 0.0)) return std::nullopt;

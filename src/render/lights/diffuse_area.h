@@ -11,6 +11,14 @@
 //                    emitting side's normal (pdf |cosθ|/π, halved when twosided: the side is
 //                    chosen with probability ½)
 //   power            Φ = π A L·scale (×2 when twosided)
+//
+// With an alpha cut-out (render/alpha.h, set_alpha), a sampled point x emits L·a(x), a clamped
+// to [0, 1] and evaluated at x's uv (sample_li, sample_le; no sample where a(x) ≤ 0). A ray hit
+// on the shape counts with probability a(x) (the accelerator's alpha test) and then emits L
+// (radiance), so light sampling and BSDF sampling estimate the same a·L: their MIS weights use
+// the unchanged pdfs. pbrt-v4 (DiffuseAreaLight::AlphaMasked) instead drops a sampled point when
+// HashFloat(x) > a, the same emission in expectation for the light-sampling estimate. power() is
+// the unmasked Φ, as in pbrt-v4.
 #pragma once
 
 #include <optional>
@@ -33,6 +41,10 @@ class DiffuseAreaLight final : public Light {
                    TriangleSampling sampling = TriangleSampling::solid_angle);
   DiffuseAreaLight(const SphereShape& sphere, Rgb L, double scale = 1.0, bool twosided = false);
 
+  // The cut-out of the shape (nullptr: none) and, for a triangle, the uvs of its vertices
+  // (triangle_vertex_uvs) that locate a sampled point in the texture.
+  void set_alpha(const FloatTexture* alpha, const Vec2 uv[3] = nullptr);
+
   std::optional<LightLiSample> sample_li(const LightSampleContext& ref, Vec2 u) const override;
   double pdf_li(const LightSampleContext& ref, Vec3 wi,
                 const SurfaceInteraction& on_light) const override;
@@ -53,6 +65,8 @@ class DiffuseAreaLight final : public Light {
   ShapeSample sample_area(Vec2 u) const;
   // Cosine-weighted emission density of unit direction w from a point with normal n.
   double pdf_direction(Vec3 n, Vec3 w) const;
+  // The alpha weight a(p) ∈ [0, 1] of a point p of the shape with normal n (1 without alpha).
+  double alpha_at(Vec3 p, Vec3 n) const;
 
   bool is_sphere_;
   PreparedTriangle triangle_{};  // the triangle and what sampling it needs (prepare_triangle)
@@ -65,6 +79,8 @@ class DiffuseAreaLight final : public Light {
   // vertex normals all on one side of the plane): that side's unit normal, so sample_li can
   // return at once for a reference point behind the light. Zero otherwise.
   Vec3 emitting_side_{};
+  const FloatTexture* alpha_ = nullptr;
+  Vec2 uv_[3] = {};  // the triangle's vertex uvs (with alpha)
 };
 
 // What an `AreaLightSource "diffuse"` gives the shapes of its block: "L" (default 1, an

@@ -1,7 +1,8 @@
 // Shapes by name (pbrt-v4's `Shape "type" …`). A factory reads its parameters, adds its
 // geometry to the scene's accelerator and, inside an `AreaLightSource "diffuse"` block, one
 // DiffuseAreaLight per emitting primitive to the scene's lights; the scene builder then
-// reports every parameter it did not read, at its location.
+// reports every parameter it did not read, at its location. The builder reads "alpha",
+// which every shape takes, into the context.
 //
 // Adding a shape: its geometry, its sampling and `create_<name>` in one file of this folder,
 // one line in registry.cpp, and its test (docs/architecture.md, "Adding a plugin").
@@ -25,6 +26,10 @@ struct ShapeContext {
   std::optional<AreaEmission> emission;  // set inside an AreaLightSource block
   const io::Diagnostics& diag;
   Scene& scene;
+  // The shape's "alpha" (render/alpha.h): nullptr when opaque. A factory stores it in its shape
+  // for the accelerator (TriangleMeshShape::alpha, SphereShape::alpha) and gives it to its
+  // emitters (DiffuseAreaLight::set_alpha).
+  const FloatTexture* alpha;
 };
 
 using ShapeFactory = void (*)(const ShapeContext&);

@@ -33,7 +33,7 @@ void SphereShape::validate() const {
     throw std::invalid_argument("sphere: center must be finite");
 }
 
-std::optional<double> intersect(const SphereShape& s, const Ray& ray) {
+bool sphere_roots(const SphereShape& s, const Ray& ray, double& t0, double& t1) {
   // |f + t d|² = r² with f = o − c:  a t² + 2h t + c0 = 0, a = d·d, h = f·d, c0 = f·f − r².
   // The discriminant h² − a c0 = a r² − |f × d|² (Lagrange's identity; |f × d|²/a = |m|², m the
   // closest-approach vector), formed as (r√a − |f×d|)(r√a + |f×d|): no cancellation for distant
@@ -45,15 +45,14 @@ std::optional<double> intersect(const SphereShape& s, const Ray& ray) {
   const double h = dot(f, ray.d);
   const Vec3 fd = cross(f, ray.d);
   const double x2 = dot(fd, fd);
-  if (x2 > s.radius * s.radius * a) return std::nullopt;  // the line misses the sphere
+  if (x2 > s.radius * s.radius * a) return false;  // the line misses the sphere
   const double ra = s.radius * std::sqrt(a), x = std::sqrt(x2);
   const double disc = (ra - x) * (ra + x);
-  if (disc < 0.0) return std::nullopt;
+  if (disc < 0.0) return false;
   const double lf = length(f);
   const double c0 = (lf - s.radius) * (lf + s.radius);
   const double root = std::sqrt(disc);
   const double q = h > 0.0 ? -h - root : -h + root;
-  double t0, t1;
   if (q == 0.0) {
     t0 = t1 = -h / a;
   } else {
@@ -62,9 +61,22 @@ std::optional<double> intersect(const SphereShape& s, const Ray& ray) {
     t1 = (c0 * a) * inv;
   }
   if (t0 > t1) std::swap(t0, t1);
+  return true;
+}
+
+std::optional<double> intersect(const SphereShape& s, const Ray& ray) {
+  double t0, t1;
+  if (!sphere_roots(s, ray, t0, t1)) return std::nullopt;
   if (t0 > 0.0 && t0 < ray.tmax) return t0;
   if (t1 > 0.0 && t1 < ray.tmax) return t1;
   return std::nullopt;
+}
+
+Vec2 sphere_uv(const SphereShape& s, Vec3 p) {
+  const Vec3 outward = normalize(p - s.center);
+  double phi = std::atan2(outward.y, outward.x);
+  if (phi < 0.0) phi += 2.0 * kPi;
+  return {phi / (2.0 * kPi), std::acos(std::clamp(outward.z, -1.0, 1.0)) / kPi};
 }
 
 bool segment_meets_sphere(const SphereShape& s, const Ray& ray) {
@@ -240,12 +252,14 @@ void create_sphere(const ShapeContext& ctx) {
   check_traceable(shape.center + corner, s.loc, "sphere: its bounding box");
   check_traceable(shape.center - corner, s.loc, "sphere: its bounding box");
   shape.material = ctx.material;
+  shape.alpha = ctx.alpha;
   shape.reverse_orientation = s.reverse_orientation != s.object_to_world.swaps_handedness();
   if (const auto& e = ctx.emission) {
     auto light = located(s.loc, "", [&] {
       return std::make_unique<DiffuseAreaLight>(shape, e->L, e->scale_for(shape.area()),
                                                 e->twosided);
     });
+    light->set_alpha(ctx.alpha);
     shape.emitter = light.get();
     ctx.scene.lights.push_back(std::move(light));
   }

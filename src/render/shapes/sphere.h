@@ -21,6 +21,7 @@
 #include "render/geometry.h"
 #include "render/interaction.h"
 #include "render/shapes/triangle_mesh.h"  // ShapeSample
+#include "render/textures/texture.h"
 
 namespace ruleta::render {
 
@@ -30,6 +31,7 @@ struct SphereShape {
   const Material* material = nullptr;
   const Light* emitter = nullptr;
   bool reverse_orientation = false;
+  const FloatTexture* alpha = nullptr;  // cut-out test (render/alpha.h), nullptr: opaque
 
   double area() const { return 4.0 * kPi * radius * radius; }
   // Oriented unit normal at a point p on the sphere.
@@ -43,6 +45,10 @@ struct SphereShape {
 
 // Smallest t ∈ (0, ray.tmax) with |o + t d − c| = r, in double.
 std::optional<double> intersect(const SphereShape& s, const Ray& ray);
+// Both roots t0 ≤ t1 of |o + t d − c| = r (false when the line misses the sphere).
+bool sphere_roots(const SphereShape& s, const Ray& ray, double& t0, double& t1);
+// uv = (φ/2π, θ/π) of the point of the sphere in the direction of p from the center.
+Vec2 sphere_uv(const SphereShape& s, Vec3 p);
 // Whether intersect(s, ray) finds a hit (occlusion queries), with a test first that settles
 // most shadow rays without a root or a division: a segment whose point nearest to c is its end
 // (or that moves away from c) and whose end lies outside the sphere misses it.

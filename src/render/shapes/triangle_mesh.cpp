@@ -170,6 +170,20 @@ TriangleFrame triangle_frame(const TriangleMeshShape& mesh, std::size_t i) {
   return f;
 }
 
+void triangle_vertex_uvs(const TriangleMeshShape& mesh, std::size_t i, Vec2 uv[3]) {
+  for (int k = 0; k < 3; ++k) {
+    const std::uint32_t v = mesh.indices[3 * i + k];
+    uv[k] = mesh.uvs.empty() ? Vec2{k == 0 ? 0.0 : 1.0, k == 2 ? 1.0 : 0.0}
+                             : Vec2{mesh.uvs[2 * v], mesh.uvs[2 * v + 1]};
+  }
+}
+
+Vec2 triangle_uv(const TriangleMeshShape& mesh, std::size_t i, double b0, double b1) {
+  Vec2 uv[3];
+  triangle_vertex_uvs(mesh, i, uv);
+  return uv[0] * b0 + uv[1] * b1 + uv[2] * (1.0 - b0 - b1);
+}
+
 SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, std::size_t i, Vec2 b,
                                         const Ray& ray) {
   return triangle_interaction(mesh, triangle_frame(mesh, i), i, b.x, b.y, ray);
@@ -430,8 +444,7 @@ void create_triangle_mesh(const ShapeContext& ctx) {
   shape.indices = std::move(m.indices);
   shape.material = ctx.material;
   shape.flip_normals = s.reverse_orientation != s.object_to_world.swaps_handedness();
-  if (const io::Param* alpha = s.params.find("alpha"))
-    ctx.diag.not_supported(alpha->loc, "shape '" + s.type + "': alpha cut-outs are not supported");
+  shape.alpha = ctx.alpha;
   if (const auto& e = ctx.emission) {
     shape.emitters.assign(shape.triangle_count(), nullptr);
     std::size_t degenerate = 0;
@@ -444,6 +457,11 @@ void create_triangle_mesh(const ShapeContext& ctx) {
       auto light = located(s.loc, "", [&] {
         return std::make_unique<DiffuseAreaLight>(tri, e->L, e->scale_for(tri.area()), e->twosided);
       });
+      if (ctx.alpha) {
+        Vec2 uv[3];
+        triangle_vertex_uvs(shape, i, uv);
+        light->set_alpha(ctx.alpha, uv);
+      }
       shape.emitters[i] = light.get();
       ctx.scene.lights.push_back(std::move(light));
     }

@@ -33,6 +33,7 @@
 
 #include "render/geometry.h"
 #include "render/interaction.h"
+#include "render/textures/texture.h"
 
 namespace ruleta::render {
 
@@ -44,6 +45,7 @@ struct TriangleMeshShape {
   const Material* material = nullptr;
   std::vector<const Light*> emitters;  // empty, or one per triangle (nullptr: not emitting)
   bool flip_normals = false;
+  const FloatTexture* alpha = nullptr;  // cut-out test (render/alpha.h), nullptr: opaque
 
   std::size_t triangle_count() const { return indices.size() / 3; }
   std::size_t vertex_count() const { return positions.size() / 3; }
@@ -88,6 +90,13 @@ std::optional<TriangleHit> intersect(const Triangle& tri, const Ray& ray);
 // area_light, primitive and offset; geometry stays −1 (the accelerator sets it).
 SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, std::size_t i, Vec2 b,
                                         const Ray& ray);
+
+// The uv of triangle i at barycentrics (b0 on p0, b1 on p1): the mesh's uvs interpolated, or
+// pbrt's default parameterisation (0,0), (1,0), (1,1) at p0, p1, p2 without uvs (as
+// triangle_interaction computes it).
+Vec2 triangle_uv(const TriangleMeshShape& mesh, std::size_t i, double b0, double b1);
+// The three vertex uvs of triangle i under the same rule.
+void triangle_vertex_uvs(const TriangleMeshShape& mesh, std::size_t i, Vec2 uv[3]);
 
 // What a hit on triangle i needs that depends on the triangle only, computed once per triangle
 // by the accelerator (Accel::add_mesh) so a hit does not redo it: the unit normal

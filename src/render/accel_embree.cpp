@@ -1,0 +1,110 @@
+#include "render/accel_embree.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "render/alpha.h"
+#include "render/shapes/sphere.h"
+#include "render/shapes/triangle_mesh.h"
+
+namespace ruleta::render {
+
+namespace {
+
+// The nearer root of the sphere in (0, ray.tmax) that passes the alpha test (root k hashed as
+// primitive k, so both roots of one ray decide independently); `hashed` is the query's ray.
+std::optional<double> sphere_alpha_hit(const SphereShape& s, const Ray& ray, const Ray& hashed,
+                                       unsigned geometry, unsigned instance) {
+  double t[2];
+  if (!sphere_roots(s, ray, t[0], t[1])) return std::nullopt;
+  for (unsigned k = 0; k < 2; ++k) {
+    if (!(t[k] > 0.0 && t[k] < ray.tmax)) continue;
+    const Vec3 n = normalize(ray.at(t[k]) - s.center);
+    const Vec3 p = s.center + n * s.radius;
+    const double a = alpha_value(*s.alpha, p, n, sphere_uv(s, p));
+    if (alpha_keeps(a, alpha_hash(hashed, geometry, k, instance))) return t[k];
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+void sphere_bounds(const RTCBoundsFunctionArguments* args) {
+  const auto* s = static_cast<const SphereShape*>(args->geometryUserPtr);
+  // Enlarged by a relative 2⁻²⁰ so the float boxes never cut off the double sphere.
+  const double pad = s->radius * (1.0 + 0x1p-20) + 0x1p-20 * max_abs_component(s->center);
+  RTCBounds* b = args->bounds_o;
+  b->lower_x = static_cast<float>(s->center.x - pad);
+  b->lower_y = static_cast<float>(s->center.y - pad);
+  b->lower_z = static_cast<float>(s->center.z - pad);
+  b->upper_x = static_cast<float>(s->center.x + pad);
+  b->upper_y = static_cast<float>(s->center.y + pad);
+  b->upper_z = static_cast<float>(s->center.z + pad);
+  b->lower_x = std::nextafter(b->lower_x, -1e38f);
+  b->lower_y = std::nextafter(b->lower_y, -1e38f);
+  b->lower_z = std::nextafter(b->lower_z, -1e38f);
+  b->upper_x = std::nextafter(b->upper_x, 1e38f);
+  b->upper_y = std::nextafter(b->upper_y, 1e38f);
+  b->upper_z = std::nextafter(b->upper_z, 1e38f);
+}
+
+void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
+  if (args->N != 1 || !args->valid[0]) return;
+  const auto* s = static_cast<const SphereShape*>(args->geometryUserPtr);
+  auto* qc = reinterpret_cast<QueryContext*>(args->context);
+  auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
+  Ray r = *qc->ray;
+  r.tmax = std::min(r.tmax, static_cast<double>(rh->ray.tfar));
+  const std::optional<double> t =
+      s->alpha ? sphere_alpha_hit(*s, r, *qc->ray, args->geomID, args->context->instID[0])
+               : intersect(*s, r);
+  if (!t) return;
+  rh->ray.tfar = static_cast<float>(*t);
+  rh->hit.u = rh->hit.v = 0.0f;
+  rh->hit.Ng_x = rh->hit.Ng_y = 0.0f;
+  rh->hit.Ng_z = 1.0f;
+  rh->hit.primID = args->primID;
+  rh->hit.geomID = args->geomID;
+  rh->hit.instID[0] = args->context->instID[0];
+  qc->sphere_t = *t;
+}
+
+void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
+  if (args->N != 1 || !args->valid[0]) return;
+  const auto* s = static_cast<const SphereShape*>(args->geometryUserPtr);
+  auto* qc = reinterpret_cast<QueryContext*>(args->context);
+  auto* ray = reinterpret_cast<RTCRay*>(args->ray);
+  const bool hit =
+      s->alpha ? sphere_alpha_hit(*s, *qc->ray, *qc->ray, args->geomID, args->context->instID[0])
+                     .has_value()
+               : segment_meets_sphere(*s, *qc->ray);
+  if (hit) ray->tfar = -std::numeric_limits<float>::infinity();
+}
+
+void mesh_alpha_filter(const RTCFilterFunctionNArguments* args) {
+  const auto* m = static_cast<const TriangleMeshShape*>(args->geometryUserPtr);
+  const auto* qc = reinterpret_cast<const QueryContext*>(args->context);
+  const std::optional<double> constant = m->alpha->constant();
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
+    double a;
+    if (constant) {
+      a = *constant;
+    } else {
+      const double b1 = RTCHitN_u(args->hit, args->N, i), b2 = RTCHitN_v(args->hit, args->N, i);
+      const double b0 = 1.0 - b1 - b2;
+      const Triangle tri = triangle(*m, prim);
+      a = alpha_value(*m->alpha, tri.point({b0, b1}),
+                      normalize(cross(tri.p0 - tri.p2, tri.p1 - tri.p2)),
+                      triangle_uv(*m, prim, b0, b1));
+    }
+    const unsigned geometry = RTCHitN_geomID(args->hit, args->N, i);
+    const unsigned instance = RTCHitN_instID(args->hit, args->N, i, 0);
+    if (!alpha_keeps(a, alpha_hash(*qc->ray, geometry, prim, instance))) args->valid[i] = 0;
+  }
+}
+
+}  // namespace ruleta::render

@@ -1,0 +1,30 @@
+// The Embree callbacks behind Accel (accel.cpp): spheres as user geometry intersected in double
+// precision, and the alpha filters of cut-out shapes (render/alpha.h). Internal to Accel.
+#pragma once
+
+#include <embree3/rtcore.h>
+
+#include "render/geometry.h"
+
+namespace ruleta::render {
+
+// RTCIntersectContext extended with the double-precision world-space ray and the best sphere
+// hit; every Accel query passes one, so the callbacks may cast their context to it.
+struct QueryContext {
+  RTCIntersectContext context;  // first member: Embree passes &context to the callbacks
+  const Ray* ray;
+  double sphere_t;
+};
+
+// User geometry of one SphereShape (geometry user data: the SphereShape). With an alpha
+// texture, a root whose alpha test fails is skipped for the next one.
+void sphere_bounds(const RTCBoundsFunctionArguments* args);
+void sphere_intersect(const RTCIntersectFunctionNArguments* args);
+void sphere_occluded(const RTCOccludedFunctionNArguments* args);
+
+// Intersection and occlusion filter of a triangle mesh with an alpha texture (geometry user
+// data: the TriangleMeshShape): rejects each hit whose alpha test fails, with p and uv of the
+// hit from Embree's barycentrics, p = (1 − u − v) v0 + u v1 + v v2.
+void mesh_alpha_filter(const RTCFilterFunctionNArguments* args);
+
+}  // namespace ruleta::render

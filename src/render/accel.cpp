@@ -34,12 +34,6 @@ namespace ruleta::render {
 
 namespace {
 
-void throw_on_error(RTCDevice device, const char* what) {
-  const RTCError e = rtcGetDeviceError(device);
-  if (e != RTC_ERROR_NONE)
-    throw std::runtime_error(std::string("Embree error ") + std::to_string(e) + " in " + what);
-}
-
 float to_float_below(double t) {
   if (std::isinf(t)) return std::numeric_limits<float>::infinity();
   float f = static_cast<float>(t);
@@ -76,6 +70,7 @@ Accel::Accel(bool robust) {
 
 Accel::~Accel() {
   if (scene_) rtcReleaseScene(scene_);
+  for (Object& o : objects_) rtcReleaseScene(o.scene);
   if (device_) rtcReleaseDevice(device_);
 }
 
@@ -90,36 +85,14 @@ int Accel::add_mesh(TriangleMeshShape mesh) {
   mesh.alpha = alpha_test(mesh.alpha);
   meshes_.push_back(std::move(mesh));
   const TriangleMeshShape& m = meshes_.back();
-  RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.vertex_count()));
-  auto* ix = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.triangle_count()));
-  if (!v || !ix) {
-    rtcReleaseGeometry(g);
-    throw_on_error(device_, "add_mesh");
-    throw std::runtime_error("Embree: cannot allocate mesh buffers");
-  }
-  std::copy(m.positions.begin(), m.positions.end(), v);
-  std::copy(m.indices.begin(), m.indices.end(), ix);
-  if (m.alpha) {  // opaque meshes have no filter: Embree's fast path
-    rtcSetGeometryUserData(g, const_cast<TriangleMeshShape*>(&m));
-    rtcSetGeometryIntersectFilterFunction(g, mesh_alpha_filter);
-    rtcSetGeometryOccludedFilterFunction(g, mesh_alpha_filter);
-  }
+  const unsigned id = attach_triangle_mesh(device_, scene_, m);
   for (std::size_t i = 0; i < m.vertex_count(); ++i) {
     const Vec3 p{m.positions[3 * i], m.positions[3 * i + 1], m.positions[3 * i + 2]};
     grow_bounds(p, p);
   }
-  rtcCommitGeometry(g);
-  const unsigned id = rtcAttachGeometry(scene_, g);
-  rtcReleaseGeometry(g);
-  throw_on_error(device_, "add_mesh");
   if (id != entries_.size()) throw std::logic_error("Accel: unexpected Embree geometry id");
   entries_.push_back({GeometryKind::triangle_mesh, meshes_.size() - 1});
-  std::vector<TriangleFrame> frames(m.triangle_count());
-  for (std::size_t i = 0; i < frames.size(); ++i) frames[i] = triangle_frame(m, i);
-  frames_.push_back(std::move(frames));
+  frames_.push_back(triangle_frames(m));
   return static_cast<int>(id);
 }
 
@@ -223,6 +196,8 @@ std::optional<SurfaceInteraction> Accel::intersect(const Ray& ray) const {
   RTCRayHit rh;
   double sphere_t;
   if (!closest_hit(ray, rh, sphere_t)) return std::nullopt;
+  if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) [[unlikely]]
+    return instance_interaction(rh.hit, ray);
   const Entry& e = entries_[rh.hit.geomID];
   return std::optional<SurfaceInteraction>(
       std::in_place,
@@ -233,6 +208,10 @@ bool Accel::intersect(const Ray& ray, SurfaceInteraction& out) const {
   RTCRayHit rh;
   double sphere_t;
   if (!closest_hit(ray, rh, sphere_t)) return false;
+  if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) [[unlikely]] {
+    out = instance_interaction(rh.hit, ray);
+    return true;
+  }
   const Entry& e = entries_[rh.hit.geomID];
   // SurfaceInteraction is trivially destructible: constructing over `out` ends its lifetime.
   std::construct_at(

@@ -10,6 +10,14 @@
 // Alpha cut-outs (render/alpha.h): a shape whose `alpha` is set gets Embree intersection and
 // occlusion filters (accel_embree.h) that ignore the hits its alpha test rejects; opaque
 // shapes have none, so their queries cost what they cost without cut-outs.
+//
+// Instancing (accel_instances.cpp): an object is an Embree scene of its own holding triangle
+// meshes in object space, committed once, at its first instance; each instance is an Embree
+// instance geometry of the top-level scene with its affine transform, so an instance costs
+// O(1) memory (the triangles are stored once per object). A hit through an instance is built in
+// object space and mapped to world space: p and dp/du, dp/dv by the transform M, the normals by
+// M⁻ᵀ (normalised), the offset from the world positions of the triangle's vertices, as for a
+// world-space mesh. Hits on world-space geometry pay one predictable branch for this.
 #pragma once
 
 #include <deque>
@@ -20,14 +28,16 @@
 #include "render/interaction.h"
 #include "render/shapes/sphere.h"
 #include "render/shapes/triangle_mesh.h"
+#include "render/transform.h"
 
 struct RTCDeviceTy;
 struct RTCSceneTy;
 struct RTCRayHit;
+struct RTCHit;
 
 namespace ruleta::render {
 
-enum class GeometryKind { triangle_mesh, sphere };
+enum class GeometryKind { triangle_mesh, sphere, instance };
 
 class Accel {
  public:
@@ -45,6 +55,20 @@ class Accel {
   int add_sphere(SphereShape sphere);
   // Builds the BVH. Queries are valid only after commit; adding afterwards throws.
   void commit();
+
+  // Objects (pbrt-v4's ObjectBegin … ObjectEnd): add_object returns the object's id (0, 1, …);
+  // add_object_mesh adds a mesh in object space (emitters are not supported in objects and
+  // must be empty); add_instance places the object by world_from_object (object_from_world its
+  // inverse) and returns the instance's geometry id. An object takes no meshes after its first
+  // instance (std::logic_error).
+  int add_object();
+  void add_object_mesh(int object, TriangleMeshShape mesh);
+  int add_instance(int object, const Transform& world_from_object,
+                   const Transform& object_from_world);
+  int object_count() const { return static_cast<int>(objects_.size()); }
+  // Triangles stored in meshes, world and object ones, each counted once whatever the number
+  // of instances.
+  std::size_t stored_triangle_count() const;
 
   // The closest hit in (0, ray.tmax), or nullopt.
   std::optional<SurfaceInteraction> intersect(const Ray& ray) const;
@@ -77,8 +101,21 @@ class Accel {
     GeometryKind kind;
     std::size_t index;
   };
+  struct Object {
+    RTCSceneTy* scene = nullptr;
+    std::deque<TriangleMeshShape> meshes;
+    std::vector<std::vector<TriangleFrame>> frames;
+    Vec3 lo{kInfinity, kInfinity, kInfinity}, hi{-kInfinity, -kInfinity, -kInfinity};
+    bool committed = false;
+  };
+  struct Instance {
+    std::size_t object;
+    Transform world_from_object, object_from_world;
+  };
   void grow_bounds(Vec3 lo, Vec3 hi);
   bool closest_hit(const Ray& ray, RTCRayHit& rh, double& sphere_t) const;
+  // The world-space interaction of a hit through an instance (hit.instID[0] is its geometry).
+  SurfaceInteraction instance_interaction(const RTCHit& hit, const Ray& ray) const;
 
   RTCDeviceTy* device_ = nullptr;
   RTCSceneTy* scene_ = nullptr;
@@ -87,6 +124,8 @@ class Accel {
   std::vector<std::vector<TriangleFrame>> frames_;  // per mesh, per triangle (triangle_frame)
   std::deque<SphereShape> spheres_;
   std::vector<Entry> entries_;
+  std::deque<Object> objects_;
+  std::vector<Instance> instances_;
   Vec3 lo_{kInfinity, kInfinity, kInfinity}, hi_{-kInfinity, -kInfinity, -kInfinity};
   Vec3 center_;
   double radius_ = 0.0;

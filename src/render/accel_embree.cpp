@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "render/alpha.h"
 #include "render/shapes/sphere.h"
@@ -30,6 +32,43 @@ std::optional<double> sphere_alpha_hit(const SphereShape& s, const Ray& ray, con
 }
 
 }  // namespace
+
+void throw_on_error(RTCDevice device, const char* what) {
+  const RTCError e = rtcGetDeviceError(device);
+  if (e != RTC_ERROR_NONE)
+    throw std::runtime_error(std::string("Embree error ") + std::to_string(e) + " in " + what);
+}
+
+unsigned attach_triangle_mesh(RTCDevice device, RTCScene scene, const TriangleMeshShape& m) {
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.vertex_count()));
+  auto* ix = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.triangle_count()));
+  if (!v || !ix) {
+    rtcReleaseGeometry(g);
+    throw_on_error(device, "add_mesh");
+    throw std::runtime_error("Embree: cannot allocate mesh buffers");
+  }
+  std::copy(m.positions.begin(), m.positions.end(), v);
+  std::copy(m.indices.begin(), m.indices.end(), ix);
+  if (m.alpha) {  // opaque meshes have no filter: Embree's fast path
+    rtcSetGeometryUserData(g, const_cast<TriangleMeshShape*>(&m));
+    rtcSetGeometryIntersectFilterFunction(g, mesh_alpha_filter);
+    rtcSetGeometryOccludedFilterFunction(g, mesh_alpha_filter);
+  }
+  rtcCommitGeometry(g);
+  const unsigned id = rtcAttachGeometry(scene, g);
+  rtcReleaseGeometry(g);
+  throw_on_error(device, "add_mesh");
+  return id;
+}
+
+std::vector<TriangleFrame> triangle_frames(const TriangleMeshShape& m) {
+  std::vector<TriangleFrame> frames(m.triangle_count());
+  for (std::size_t i = 0; i < frames.size(); ++i) frames[i] = triangle_frame(m, i);
+  return frames;
+}
 
 void sphere_bounds(const RTCBoundsFunctionArguments* args) {
   const auto* s = static_cast<const SphereShape*>(args->geometryUserPtr);

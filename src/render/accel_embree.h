@@ -4,7 +4,10 @@
 
 #include <embree3/rtcore.h>
 
+#include <vector>
+
 #include "render/geometry.h"
+#include "render/shapes/triangle_mesh.h"
 
 namespace ruleta::render {
 
@@ -15,6 +18,15 @@ struct QueryContext {
   const Ray* ray;
   double sphere_t;
 };
+
+// std::runtime_error naming `what` when Embree reports an error.
+void throw_on_error(RTCDevice device, const char* what);
+
+// Attaches the mesh (validated, at a stable address) to `scene` as Embree triangles, with the
+// alpha filters below when mesh.alpha is set; returns its geometry id.
+unsigned attach_triangle_mesh(RTCDevice device, RTCScene scene, const TriangleMeshShape& mesh);
+// triangle_frame of every triangle.
+std::vector<TriangleFrame> triangle_frames(const TriangleMeshShape& mesh);
 
 // User geometry of one SphereShape (geometry user data: the SphereShape). With an alpha
 // texture, a root whose alpha test fails is skipped for the next one.

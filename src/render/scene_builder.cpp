@@ -305,16 +305,55 @@ class Builder {
   }
 
   void shapes() {
-    for (const io::ShapeDescription& s : d_.shapes) {
-      const auto* plugin = resolve(shape_registry(), s.type, s.loc, nullptr,
-                                   "shape '" + s.type + "' is not supported; skipped");
-      if (!plugin) continue;
-      const ShapeContext ctx{s,           scene_->materials.at(std::size_t(s.material)).get(),
-                             emission(s), diag_,
-                             *scene_,     alpha(s)};
-      plugin->create(ctx);
-      report_unused(s.params, "shape '" + s.type + "'");
+    for (const io::ShapeDescription& s : d_.shapes) shape(s, -1, diag_);
+    instances();
+  }
+
+  // One shape, into the world (object −1) or into Accel object `object` (in object space).
+  void shape(const io::ShapeDescription& s, int object, const io::Diagnostics& diag) {
+    const auto* plugin = resolve(shape_registry(), s.type, s.loc, nullptr,
+                                 "shape '" + s.type + "' is not supported; skipped");
+    if (!plugin) return;
+    const ShapeContext ctx{s,           scene_->materials.at(std::size_t(s.material)).get(),
+                           emission(s), diag,
+                           *scene_,     alpha(s),
+                           object};
+    plugin->create(ctx);
+    report_unused(s.params, "shape '" + s.type + "'");
+  }
+
+  // Objects and their instances (accel.h, "Instancing"): an object's triangle meshes are built
+  // once, in object space, into an Accel object that every instance places by its transform;
+  // its other shapes (spheres, which Accel intersects in world space) are built per instance at
+  // world_from_instance · object_to_world, reported at the first instance only.
+  void instances() {
+    std::vector<int> built(d_.objects.size(), -1);
+    const io::Diagnostics silent;
+    for (const io::InstanceDescription& in : d_.instances) {
+      const io::ObjectDescription& object = d_.objects.at(std::size_t(in.object));
+      const auto inverse = in.world_from_instance.inverse();
+      if (!inverse) throw io::ParseError(in.loc, "ObjectInstance: its transform is singular");
+      int& id = built[std::size_t(in.object)];
+      const bool first = id < 0;
+      if (first) {
+        id = scene_->accel.add_object();
+        for (const io::ShapeDescription& s : object.shapes)
+          if (instanced_in_object_space(s.type)) shape(s, id, diag_);
+      }
+      for (const io::ShapeDescription& s : object.shapes) {
+        if (instanced_in_object_space(s.type) || (!first && !shape_registry().find(s.type)))
+          continue;
+        io::ShapeDescription placed = s;
+        placed.object_to_world = in.world_from_instance * s.object_to_world;
+        shape(placed, -1, first ? diag_ : silent);
+      }
+      scene_->accel.add_instance(id, affine(in.world_from_instance, in.loc, "ObjectInstance"),
+                                 affine(*inverse, in.loc, "ObjectInstance"));
     }
+  }
+
+  static bool instanced_in_object_space(const std::string& type) {
+    return type == "trianglemesh" || type == "plymesh";
   }
 
   // "alpha", which every pbrt-v4 shape takes: a float or a named float texture (pbrt-v4's

@@ -211,7 +211,7 @@ TEST(Parser, IncludeIsTextualAndRelativeToTheSceneFolder) {
   EXPECT_EQ(t.named_materials.count("m"), 1u);
 }
 
-TEST(Parser, ObjectInstancesAreFlattenedWithComposedTransforms) {
+TEST(Parser, ObjectsKeepTheirShapesAndInstancesTheirTransforms) {
   testing::Warnings w;
   SceneDescription s = parse(
       "WorldBegin\n"
@@ -230,19 +230,27 @@ TEST(Parser, ObjectInstancesAreFlattenedWithComposedTransforms) {
       "Scale 2 2 2\n"
       "ObjectInstance \"pair\"\n",
       &w);
-  ASSERT_EQ(s.shapes.size(), 6u);  // early(1), cone, pair ×2 (2 each)
-  EXPECT_EQ(s.shapes[0].instance, "early");
-  EXPECT_EQ(s.shapes[1].type, "cone");
-  EXPECT_EQ(s.materials.at(s.shapes[1].material).type, "diffuse");
-  expect_near(s.shapes[1].object_to_world, Matrix4::identity());
-  EXPECT_EQ(s.shapes[2].instance, "pair");
-  EXPECT_EQ(s.materials.at(s.shapes[2].material).type, "conductor");
-  expect_near(s.shapes[2].object_to_world, Matrix4::translate(1, 10, 0));
-  expect_near(s.shapes[3].object_to_world, Matrix4::translate(2, 10, 0));
-  expect_near(s.shapes[5].object_to_world,
-              Matrix4::translate(0, 10, 0) * Matrix4::scale(2, 2, 2) * Matrix4::translate(2, 0, 0));
-  // Copies share their values.
-  EXPECT_EQ(s.shapes[2].params.params().size(), 0u);
+  ASSERT_EQ(s.shapes.size(), 1u);  // the cone; the objects' shapes are theirs
+  EXPECT_EQ(s.shapes[0].type, "cone");
+  EXPECT_EQ(s.materials.at(s.shapes[0].material).type, "diffuse");
+  expect_near(s.shapes[0].object_to_world, Matrix4::identity());
+  ASSERT_EQ(s.objects.size(), 2u);  // in the order of their ObjectBegin
+  EXPECT_EQ(s.objects[0].name, "pair");
+  EXPECT_EQ(s.objects[1].name, "early");
+  EXPECT_EQ(s.objects[0].loc.str(), "s.pbrt:3:1");
+  ASSERT_EQ(s.objects[0].shapes.size(), 2u);
+  EXPECT_EQ(s.objects[0].shapes[0].instance, "pair");
+  EXPECT_EQ(s.materials.at(s.objects[0].shapes[0].material).type, "conductor");
+  expect_near(s.objects[0].shapes[0].object_to_world, Matrix4::translate(1, 0, 0));
+  expect_near(s.objects[0].shapes[1].object_to_world, Matrix4::translate(2, 0, 0));
+  ASSERT_EQ(s.instances.size(), 3u);  // in file order
+  EXPECT_EQ(s.instances[0].object, 1);
+  EXPECT_EQ(s.instances[1].object, 0);
+  expect_near(s.instances[1].world_from_instance, Matrix4::translate(0, 10, 0));
+  expect_near(s.instances[2].world_from_instance,
+              Matrix4::translate(0, 10, 0) * Matrix4::scale(2, 2, 2));
+  EXPECT_EQ(s.instances[2].loc.str(), "s.pbrt:17:1");
+  EXPECT_EQ(s.objects[0].shapes[1].params.params().size(), 0u);
   EXPECT_EQ(error_of("WorldBegin\nObjectInstance \"x\"\n")
                 .rfind("s.pbrt:2:1: object 'x' is not defined", 0),
             0u);
@@ -261,7 +269,7 @@ TEST(Parser, ObjectInstancesAreFlattenedWithComposedTransforms) {
       "WorldBegin\nAreaLightSource \"diffuse\"\nObjectBegin \"a\"\nShape "
       "\"sphere\"\nObjectEnd\nObjectInstance \"a\"\n",
       &w2);
-  EXPECT_EQ(l.shapes.at(0).area_light, -1);
+  EXPECT_EQ(l.objects.at(0).shapes.at(0).area_light, -1);
   EXPECT_TRUE(
       w2.contains("s.pbrt:4:1: warning: area lights are not supported with object instancing"));
 }

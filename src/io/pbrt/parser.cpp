@@ -549,7 +549,7 @@ class Parser {
       throw ParseError(stack_.back().loc, stack_.back().kind == 'o'
                                               ? "ObjectBegin without a matching ObjectEnd"
                                               : "AttributeBegin without a matching AttributeEnd");
-    shapes_.flatten_into(scene_);
+    shapes_.resolve_into(scene_);
     for (const auto& [name, ctms] : named_ctms_) scene_.named_coordinate_systems[name] = ctms.first;
   }
 

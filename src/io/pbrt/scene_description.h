@@ -13,11 +13,15 @@
 //   defaults are merged into the parameter lists (marked, so never reported as unused).
 // - Named materials are resolved at the end of the file, so `NamedMaterial` may precede its
 //   `MakeNamedMaterial` as in pbrt-v4; an undefined name is a ParseError at the NamedMaterial.
-// - Object instancing is FLATTENED: every `ObjectInstance` appends copies of the prototype's
-//   shapes with object_to_world = (CTM at ObjectInstance) · (CTM at the shape inside
-//   ObjectBegin), and `instance` set to the prototype's name. Copies share their parameter
-//   values (no duplicated vertex arrays). Area lights inside a prototype are dropped with a
-//   warning, as pbrt-v4 does.
+// - Object instancing is kept: the shapes between `ObjectBegin "name"` and `ObjectEnd` form
+//   one ObjectDescription (their object_to_world is the CTM at the shape, in the object's
+//   space; `instance` is the object's name), and every `ObjectInstance "name"` is one
+//   InstanceDescription with the CTM at the directive (world_from_instance), so an instance
+//   costs O(1) whatever its object holds. An instance's shape lies at
+//   world_from_instance · object_to_world. An undefined object name is a ParseError at the
+//   ObjectInstance (also when the ObjectBegin comes later; pbrt-v4 resolves names at the end
+//   too). Area lights inside an object are dropped with an unsupported finding, as pbrt-v4
+//   does ("area lights not supported with object instancing").
 // - Entities keep their parameters un-interpreted (ParamSet) except where the parser needs
 //   them: MakeNamedMaterial's "string type" becomes MaterialDescription::type.
 //
@@ -89,6 +93,20 @@ struct ShapeDescription {
   SourceLocation loc;
 };
 
+// ObjectBegin "name" … ObjectEnd.
+struct ObjectDescription {
+  std::string name;
+  std::vector<ShapeDescription> shapes;  // object space (object_to_world = CTM at the shape)
+  SourceLocation loc;                    // of the ObjectBegin
+};
+
+// ObjectInstance "name".
+struct InstanceDescription {
+  int object = 0;  // index into SceneDescription::objects (always valid)
+  Matrix4 world_from_instance = Matrix4::identity();
+  SourceLocation loc;
+};
+
 struct LightDescription {
   std::string type;  // "point", "distant", "infinite", "spot", ...
   ParamSet params;
@@ -125,7 +143,9 @@ struct SceneDescription {
   std::map<std::string, int> named_materials;  // name -> index into materials
   std::vector<TextureDescription> textures;    // in file order
   std::vector<AreaLightDescription> area_lights;
-  std::vector<ShapeDescription> shapes;  // file order; instances flattened in place
+  std::vector<ShapeDescription> shapes;        // file order, outside objects
+  std::vector<ObjectDescription> objects;      // in the order of their ObjectBegin
+  std::vector<InstanceDescription> instances;  // in file order
   std::vector<LightDescription> lights;
   std::vector<MediumDescription> media;
   std::map<std::string, Matrix4> named_coordinate_systems;  // incl. "camera", "world"

@@ -18,15 +18,14 @@ int resolve_material(const PendingShape& p, const SceneDescription& scene) {
 void ShapeList::add(PendingShape shape) { items_.push_back(std::move(shape)); }
 
 void ShapeList::begin_prototype(const std::string& name, const SourceLocation& loc) {
-  if (prototypes_.count(name))
+  if (const auto it = prototypes_.find(name); it != prototypes_.end())
     throw ParseError(loc, "object '" + quote_for_message(name) + "' redefined (first at " +
-                              prototype_locs_[name].str() + ")");
-  prototypes_[name];
-  prototype_locs_[name] = loc;
+                              it->second.loc.str() + ")");
+  prototypes_[name] = Prototype{{}, loc, int(prototypes_.size())};
 }
 
 void ShapeList::add_to_prototype(const std::string& name, PendingShape shape) {
-  prototypes_[name].push_back(std::move(shape));
+  prototypes_[name].shapes.push_back(std::move(shape));
 }
 
 void ShapeList::instance(const std::string& name, const Matrix4& world_from_instance,
@@ -34,7 +33,7 @@ void ShapeList::instance(const std::string& name, const Matrix4& world_from_inst
   items_.push_back(InstanceUse{name, world_from_instance, loc});
 }
 
-void ShapeList::flatten_into(SceneDescription& scene) {
+void ShapeList::resolve_into(SceneDescription& scene) {
   std::size_t instanced = 0;
   for (const auto& item : items_) {
     const auto* use = std::get_if<InstanceUse>(&item);
@@ -42,10 +41,20 @@ void ShapeList::flatten_into(SceneDescription& scene) {
     const auto it = prototypes_.find(use->name);
     if (it == prototypes_.end())
       throw ParseError(use->loc, "object '" + quote_for_message(use->name) + "' is not defined");
-    instanced += it->second.size();
+    instanced += it->second.shapes.size();
     if (instanced > kMaxInstancedShapes)
       throw ParseError(use->loc, "object instancing makes more than " +
                                      std::to_string(kMaxInstancedShapes) + " shapes");
+  }
+  scene.objects.resize(prototypes_.size());
+  for (auto& [name, proto] : prototypes_) {
+    ObjectDescription& o = scene.objects[std::size_t(proto.index)];
+    o.name = name;
+    o.loc = proto.loc;
+    for (PendingShape& p : proto.shapes) {
+      p.shape.material = resolve_material(p, scene);
+      o.shapes.push_back(std::move(p.shape));
+    }
   }
   for (auto& item : items_) {
     if (auto* p = std::get_if<PendingShape>(&item)) {
@@ -54,12 +63,8 @@ void ShapeList::flatten_into(SceneDescription& scene) {
       continue;
     }
     const InstanceUse& use = std::get<InstanceUse>(item);
-    for (const PendingShape& proto : prototypes_.find(use.name)->second) {
-      ShapeDescription s = proto.shape;
-      s.material = resolve_material(proto, scene);
-      s.object_to_world = use.world_from_instance * proto.shape.object_to_world;
-      scene.shapes.push_back(std::move(s));
-    }
+    scene.instances.push_back(
+        {prototypes_.find(use.name)->second.index, use.world_from_instance, use.loc});
   }
 }
 

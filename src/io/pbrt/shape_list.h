@@ -1,9 +1,8 @@
-// The shapes of a scene in file order, as the parser collects them: shapes of their own, and
-// uses of object prototypes (ObjectBegin … ObjectEnd, then ObjectInstance) that are flattened
-// at the end of the file — every use appends copies of the prototype's shapes with
-// object_to_world = (CTM at ObjectInstance) · (CTM at the shape), sharing their parameter
-// values. Named materials are resolved then too, so a NamedMaterial may precede its
-// MakeNamedMaterial as in pbrt-v4.
+// The shapes of a scene in file order, as the parser collects them: shapes of their own,
+// object prototypes (ObjectBegin … ObjectEnd) and their uses (ObjectInstance), resolved at the
+// end of the file into SceneDescription's shapes, objects and instances (an instance refers to
+// its object by index; nothing is copied). Named materials are resolved then too, so a
+// NamedMaterial may precede its MakeNamedMaterial as in pbrt-v4.
 #pragma once
 
 #include <cstddef>
@@ -26,7 +25,8 @@ struct PendingShape {
 
 class ShapeList {
  public:
-  // More shapes than this made by ObjectInstance is an error (hostile input stays finite).
+  // More instanced shapes than this (the sum over instances of their object's shape count) is
+  // an error: hostile input stays finite for consumers that place shapes per instance.
   static constexpr std::size_t kMaxInstancedShapes = 2'000'000;
 
   void add(PendingShape shape);
@@ -37,10 +37,10 @@ class ShapeList {
   void instance(const std::string& name, const Matrix4& world_from_instance,
                 const SourceLocation& loc);
 
-  // Appends every shape, prototypes copied in place, to scene.shapes with its material
-  // resolved; throws ParseError for an undefined object or named material, or when instancing
-  // would make more than kMaxInstancedShapes shapes (counted before anything is copied).
-  void flatten_into(SceneDescription& scene);
+  // Moves the shapes to scene.shapes and the objects and instances to scene.objects and
+  // scene.instances, every material resolved; throws ParseError for an undefined object or
+  // named material, or when the instances hold more than kMaxInstancedShapes shapes.
+  void resolve_into(SceneDescription& scene);
 
  private:
   struct InstanceUse {
@@ -49,8 +49,12 @@ class ShapeList {
     SourceLocation loc;
   };
   std::vector<std::variant<PendingShape, InstanceUse>> items_;
-  std::map<std::string, std::vector<PendingShape>> prototypes_;
-  std::map<std::string, SourceLocation> prototype_locs_;
+  struct Prototype {
+    std::vector<PendingShape> shapes;
+    SourceLocation loc;
+    int index;  // definition order
+  };
+  std::map<std::string, Prototype> prototypes_;
 };
 
 }  // namespace ruleta::io

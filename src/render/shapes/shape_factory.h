@@ -30,6 +30,10 @@ struct ShapeContext {
   // for the accelerator (TriangleMeshShape::alpha, SphereShape::alpha) and gives it to its
   // emitters (DiffuseAreaLight::set_alpha).
   const FloatTexture* alpha;
+  // −1: the shape is in world space (object_to_world maps to the world); otherwise the Accel
+  // object (accel.h, "Instancing") a triangle mesh goes into, object_to_world mapping to the
+  // object's space. Only `trianglemesh` and `plymesh` are built into objects.
+  int object = -1;
 };
 
 using ShapeFactory = void (*)(const ShapeContext&);

@@ -470,7 +470,12 @@ void create_triangle_mesh(const ShapeContext& ctx) {
                                std::to_string(shape.triangle_count()) +
                                " emitting triangles have no area and emit nothing");
   }
-  located(s.loc, "", [&] { ctx.scene.accel.add_mesh(std::move(shape)); });
+  located(s.loc, "", [&] {
+    if (ctx.object >= 0)
+      ctx.scene.accel.add_object_mesh(ctx.object, std::move(shape));
+    else
+      ctx.scene.accel.add_mesh(std::move(shape));
+  });
 }
 
 }  // namespace ruleta::render

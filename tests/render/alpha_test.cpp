@@ -233,6 +233,21 @@ TEST(Alpha, FractionalAlphaLightSampledAndHitAlike) {
   expect_agree(nee, bsdf, 0.3 * full);
 }
 
+TEST(Alpha, ZeroAlphaLightIsInvisibleButSampled) {
+  // pbrt-v4's invisible area light: no ray hits it, light sampling sees all of it, unweighted.
+  const auto s = scene("AreaLightSource \"diffuse\" \"rgb L\" [1 1 1]\n" +
+                       quad(1.0, 1.0, "\"float alpha\" 0", true));
+  test::Estimate nee, bsdf;
+  irradiance_estimates(*s, 71, nee, bsdf);
+  const double full = polygon_irradiance({{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}});
+  EXPECT_LT(std::abs(nee.mean - full), kZ * nee.se) << nee.mean << " ± " << nee.se;
+  EXPECT_LT(nee.se, 0.01 * full);
+  EXPECT_EQ(bsdf.mean, 0.0);
+  const auto ls = s->lights.at(0)->sample_li({{0, 0, 0}, {0, 0, 1}, {0, 0, 1}}, {0.3, 0.3});
+  ASSERT_TRUE(ls.has_value());
+  EXPECT_TRUE(ls->delta);
+}
+
 TEST(Alpha, SceneFileFormsParseWithoutUnsupportedFindings) {
   int unsupported = 0;
   const auto a = scene(quad(1.0, 0.0, "\"float alpha\" 0.5"), &unsupported);

@@ -47,6 +47,11 @@ DiffuseAreaLight::DiffuseAreaLight(const SphereShape& sphere, Rgb L, double scal
 
 void DiffuseAreaLight::set_alpha(const FloatTexture* alpha, const Vec2 uv[3]) {
   alpha_ = alpha_test(alpha);
+  // pbrt-v4 (DiffuseAreaLight's constructor): a constant alpha of 0 makes an invisible light,
+  // fully emissive for light sampling, which alone finds it (no MIS).
+  const auto c = alpha_ ? alpha_->constant() : std::nullopt;
+  invisible_ = c && *c == 0.0;
+  if (invisible_) alpha_ = nullptr;
   if (alpha_ && !is_sphere_) {
     if (!uv) throw std::invalid_argument("diffuse area light: a triangle's alpha needs its uvs");
     std::copy(uv, uv + 3, uv_);
@@ -135,6 +140,7 @@ std::optional<LightLiSample> DiffuseAreaLight::sample_li(const LightSampleContex
   ls.pdf_solid_angle = s->pdf;
   ls.pdf_emit_area = inv_area_;
   ls.pdf_emit_direction = pdf_direction(s->n, -wi);
+  ls.delta = invisible_;
   return ls;
 }
 

@@ -18,7 +18,10 @@
 // (radiance), so light sampling and BSDF sampling estimate the same a·L: their MIS weights use
 // the unchanged pdfs. pbrt-v4 (DiffuseAreaLight::AlphaMasked) instead drops a sampled point when
 // HashFloat(x) > a, the same emission in expectation for the light-sampling estimate. power() is
-// the unmasked Φ, as in pbrt-v4.
+// the unmasked Φ, as in pbrt-v4. A constant alpha of exactly 0 makes an invisible light, as in
+// pbrt-v4: rays never hit it, light sampling sees it fully emissive and marks its samples
+// `delta`, so the path tracer gives them MIS weight 1 (pbrt-v4's LightType::DeltaPosition for
+// such lights). bdpt's MIS weights still count the strategies that would hit it.
 #pragma once
 
 #include <optional>
@@ -80,7 +83,8 @@ class DiffuseAreaLight final : public Light {
   // return at once for a reference point behind the light. Zero otherwise.
   Vec3 emitting_side_{};
   const FloatTexture* alpha_ = nullptr;
-  Vec2 uv_[3] = {};  // the triangle's vertex uvs (with alpha)
+  bool invisible_ = false;  // constant alpha 0 (set_alpha)
+  Vec2 uv_[3] = {};         // the triangle's vertex uvs (with alpha)
 };
 
 // What an `AreaLightSource "diffuse"` gives the shapes of its block: "L" (default 1, an

@@ -16,6 +16,7 @@
 #include "render/lights/diffuse_area.h"
 #include "render/scene.h"
 #include "render/scene_builder.h"
+#include "render_scene_util.h"
 
 namespace ruleta::render {
 namespace {
@@ -231,6 +232,42 @@ TEST(Alpha, FractionalAlphaLightSampledAndHitAlike) {
   irradiance_estimates(*s, 61, nee, bsdf);
   const double full = polygon_irradiance({{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}});
   expect_agree(nee, bsdf, 0.3 * full);
+}
+
+TEST(Alpha, IntegratorsAgreeUnderCutOutLights) {
+  // A diffuse floor lit by a half-cut-out light (x < −1.5 open) and a light of alpha 0.3, both
+  // facing down, seen through their cut-outs: path (MIS, light sampling only, BSDF sampling
+  // only) and randomwalk agree on 2 × 2 region means (Bonferroni z-tests, 1e-6 in all).
+  const std::string light = "AttributeBegin\nAreaLightSource \"diffuse\" \"rgb L\" [4 4 4]\n";
+  const auto s = test::scene_from_text(
+      "LookAt 0 0 5  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" 70\n"
+      "Film \"rgb\" \"integer xresolution\" 16 \"integer yresolution\" 16\nWorldBegin\n"
+      "Texture \"half\" \"float\" \"checkerboard\" \"float uscale\" 2 \"float vscale\" 1 "
+      "\"float tex1\" 1 \"float tex2\" 0\n" +
+      light + "Translate -1.5 0 0\n" + quad(1.0, 1.5, "\"texture alpha\" \"half\"", true) +
+      "AttributeEnd\n" + light + "Translate 1.5 0 0\n" +
+      quad(1.0, 1.5, "\"float alpha\" 0.3", true) + "AttributeEnd\n" + quad(4.0, 0.0));
+  const std::vector<std::pair<std::string, Strategy>> variants = {{"path", Strategy::mis},
+                                                                  {"path", Strategy::light},
+                                                                  {"path", Strategy::bsdf},
+                                                                  {"randomwalk", Strategy::mis}};
+  std::vector<std::vector<test::RegionMean>> regions;
+  std::vector<std::string> names;
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    IntegratorSettings settings;
+    settings.maxdepth = 3;
+    settings.strategy = variants[v].second;
+    const auto r = test::render_scene(*s, variants[v].first, 2048, settings, 81 + v);
+    auto& rv = regions.emplace_back();
+    for (int k = 0; k < 4; ++k) {
+      rv.push_back(
+          test::region_mean(*r.film, 8 * (k % 2), 8 * (k / 2), 8 * (k % 2) + 8, 8 * (k / 2) + 8));
+      EXPECT_LT(rv.back().standard_error, 0.03 * rv.back().mean) << v << " region " << k;
+    }
+    names.push_back(variants[v].first + " " + std::to_string(v));
+  }
+  test::expect_regions_agree(regions, 0, names,
+                             [](std::size_t k) { return "region " + std::to_string(k); });
 }
 
 TEST(Alpha, ZeroAlphaLightIsInvisibleButSampled) {

@@ -319,7 +319,7 @@ class Builder {
                            *scene_,     alpha(s),
                            object};
     plugin->create(ctx);
-    report_unused(s.params, "shape '" + s.type + "'");
+    s.params.report_unused(diag.unsupported, "shape '" + s.type + "'");
   }
 
   // Objects and their instances (accel.h, "Instancing"): an object's triangle meshes are built

@@ -152,10 +152,15 @@ TEST(Instancing, TrianglesAreStoredOncePerObject) {
 }
 
 TEST(Instancing, SpheresInObjectsArePlacedPerInstance) {
+  // The unread parameter is reported once, at the first instance.
+  int unsupported = 0;
   const auto s = scene(
-      "ObjectBegin \"ball\"\nTranslate 0 0 1\nShape \"sphere\" \"float radius\" 0.5\nObjectEnd\n"
+      "ObjectBegin \"ball\"\nTranslate 0 0 1\n"
+      "Shape \"sphere\" \"float radius\" 0.5 \"float bogus\" 1\nObjectEnd\n"
       "AttributeBegin\nTranslate 2 0 0\nObjectInstance \"ball\"\nAttributeEnd\n"
-      "AttributeBegin\nTranslate -2 0 0\nScale 2 2 2\nObjectInstance \"ball\"\nAttributeEnd\n");
+      "AttributeBegin\nTranslate -2 0 0\nScale 2 2 2\nObjectInstance \"ball\"\nAttributeEnd\n",
+      &unsupported);
+  EXPECT_EQ(unsupported, 1);
   const auto a = s->intersect(Ray{{2, 0, -5}, {0, 0, 1}, kInfinity});
   const auto b = s->intersect(Ray{{-2, 0, -5}, {0, 0, 1}, kInfinity});
   ASSERT_TRUE(a && b);

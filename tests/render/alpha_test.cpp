@@ -270,6 +270,21 @@ TEST(Alpha, IntegratorsAgreeUnderCutOutLights) {
                              [](std::size_t k) { return "region " + std::to_string(k); });
 }
 
+TEST(Alpha, ImagesDoNotDependOnTheThreadCount) {
+  const auto s = test::scene_from_text(
+      "LookAt 0 0 5  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" 70\n"
+      "Film \"rgb\" \"integer xresolution\" 24 \"integer yresolution\" 24\nWorldBegin\n"
+      "LightSource \"infinite\" \"rgb L\" [1 1 1]\n" +
+      std::string(kCheckerAlpha) + quad(1.0, 1.0, "\"texture alpha\" \"holes\"") +
+      "Shape \"sphere\" \"float radius\" 0.8 \"float alpha\" 0.4\n" +
+      quad(3.0, -1.0, "\"float alpha\" 0.6"));
+  IntegratorSettings settings;
+  settings.maxdepth = 4;
+  const auto one = test::render_scene(*s, "path", 8, settings, 5, 1);
+  const auto two = test::render_scene(*s, "path", 8, settings, 5, 2);
+  EXPECT_EQ(one.film->image(), two.film->image());
+}
+
 TEST(Alpha, ZeroAlphaLightIsInvisibleButSampled) {
   // pbrt-v4's invisible area light: no ray hits it, light sampling sees all of it, unweighted.
   const auto s = scene("AreaLightSource \"diffuse\" \"rgb L\" [1 1 1]\n" +

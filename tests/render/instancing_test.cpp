@@ -169,6 +169,28 @@ TEST(Instancing, SpheresInObjectsArePlacedPerInstance) {
   EXPECT_FALSE(s->intersect(Ray{{0, 0, -5}, {0, 0, 1}, kInfinity}).has_value());
 }
 
+TEST(Instancing, AlphaCutOutsWorkThroughInstances) {
+  // Two instances of a quad of alpha 0.3 along the rays: 0.7² of them pass both (binomial
+  // z-test, |z| < 5.3).
+  const auto s = scene(
+      "ObjectBegin \"veil\"\nShape \"trianglemesh\" \"point3 P\" [-1 -1 0  1 -1 0  1 1 0  -1 1 0]"
+      " \"integer indices\" [0 1 2 0 2 3] \"float alpha\" 0.3\nObjectEnd\n"
+      "AttributeBegin\nObjectInstance \"veil\"\nAttributeEnd\n"
+      "AttributeBegin\nTranslate 0 0 1\nScale 2 2 1\nObjectInstance \"veil\"\nAttributeEnd\n");
+  mc::RandomStream rng(17, 0);
+  const long n = 100000;
+  long through = 0, unblocked = 0;
+  for (long i = 0; i < n; ++i) {
+    const Vec3 o{1.6 * rng.uniform53() - 0.8, 1.6 * rng.uniform53() - 0.8, -3.0};
+    const Vec3 d{0.0, 0.0, 1.0};
+    through += !s->intersect(Ray{o, d, kInfinity}).has_value();
+    unblocked += !s->accel.occluded(Ray{o, d, 6.0});
+  }
+  const double p = 0.49, se = std::sqrt(p * (1 - p) / n);
+  EXPECT_LT(std::abs(double(through) / n - p), 5.3 * se) << through;
+  EXPECT_LT(std::abs(double(unblocked) / n - p), 5.3 * se) << unblocked;
+}
+
 TEST(Instancing, AreaLightsInObjectsAreUnsupportedAndDropped) {
   int unsupported = 0;
   std::string first;

@@ -14,7 +14,8 @@
 //   t = T/den has |T| ≳ 2⁻²⁰ M |Ng| against |den| ≲ 2⁻²⁴ L |Ng| for a segment of length L ≤ 4M,
 //   giving t ≥ 4 > tmax = 1 − 1e−6.
 // * Spheres are intersected in double with the unrounded ray (it travels in the extended
-//   context), so their offset only covers double rounding: 2⁻³² (max|c| + r).
+//   context), so their offset only covers double rounding: 2⁻³² (max|c| + r). The analytic
+//   shapes likewise, with 2⁻³² · max |coordinate| of their bounding box (analytic_shape.h).
 #include "render/accel.h"
 
 #include <embree3/rtcore.h>
@@ -102,20 +103,26 @@ int Accel::add_sphere(SphereShape sphere) {
   sphere.alpha = alpha_test(sphere.alpha);
   spheres_.push_back(sphere);
   SphereShape* s = &spheres_.back();
-  RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
-  rtcSetGeometryUserPrimitiveCount(g, 1);
-  rtcSetGeometryUserData(g, s);
-  rtcSetGeometryBoundsFunction(g, sphere_bounds, nullptr);
-  rtcSetGeometryIntersectFunction(g, sphere_intersect);
-  rtcSetGeometryOccludedFunction(g, sphere_occluded);
-  rtcCommitGeometry(g);
-  const unsigned id = rtcAttachGeometry(scene_, g);
-  rtcReleaseGeometry(g);
-  throw_on_error(device_, "add_sphere");
+  const unsigned id = attach_user_geometry(device_, scene_, s, sphere_bounds, sphere_intersect,
+                                           sphere_occluded, "add_sphere");
   if (id != entries_.size()) throw std::logic_error("Accel: unexpected Embree geometry id");
   entries_.push_back({GeometryKind::sphere, spheres_.size() - 1});
   const Vec3 r{s->radius, s->radius, s->radius};
   grow_bounds(s->center - r, s->center + r);
+  return static_cast<int>(id);
+}
+
+int Accel::add_analytic(std::shared_ptr<const AnalyticShape> shape) {
+  if (committed_) throw std::logic_error("Accel: add_analytic after commit");
+  if (!shape) throw std::invalid_argument("Accel: null analytic shape");
+  analytics_.push_back(std::move(shape));
+  const AnalyticShape* s = analytics_.back().get();
+  const unsigned id =
+      attach_user_geometry(device_, scene_, const_cast<AnalyticShape*>(s), analytic_bounds,
+                           analytic_intersect, analytic_occluded, "add_analytic");
+  if (id != entries_.size()) throw std::logic_error("Accel: unexpected Embree geometry id");
+  entries_.push_back({GeometryKind::analytic, analytics_.size() - 1});
+  grow_bounds(s->bounds_lower(), s->bounds_upper());
   return static_cast<int>(id);
 }
 
@@ -146,6 +153,13 @@ const SphereShape& Accel::sphere(int geometry) const {
   return spheres_[e.index];
 }
 
+const AnalyticShape& Accel::analytic(int geometry) const {
+  const Entry& e = entries_.at(geometry);
+  if (e.kind != GeometryKind::analytic)
+    throw std::invalid_argument("Accel: geometry is not an analytic shape");
+  return *analytics_[e.index];
+}
+
 namespace {
 // Builds the interaction of an Embree hit where it is wanted: its conversion returns a prvalue,
 // so std::optional's in_place constructor and std::construct_at initialise their storage from
@@ -155,6 +169,7 @@ struct BuildInteraction {
   const std::deque<TriangleMeshShape>& meshes;
   const std::vector<std::vector<TriangleFrame>>& frames;
   const std::deque<SphereShape>& spheres;
+  const std::vector<std::shared_ptr<const AnalyticShape>>& analytics;
   GeometryKind kind;
   std::size_t index;
   const RTCHit& hit;
@@ -166,7 +181,8 @@ struct BuildInteraction {
             // Embree: p = (1 − u − v) v0 + u v1 + v v2.
             ? triangle_interaction(meshes[index], frames[index][hit.primID], hit.primID,
                                    1.0 - double(hit.u) - double(hit.v), double(hit.u), ray)
-            : sphere_interaction(spheres[index], ray, sphere_t);
+            : kind == GeometryKind::sphere ? sphere_interaction(spheres[index], ray, sphere_t)
+                                           : analytics[index]->interaction(ray, sphere_t);
     si.geometry = static_cast<int>(hit.geomID);
     return si;
   }
@@ -200,8 +216,8 @@ std::optional<SurfaceInteraction> Accel::intersect(const Ray& ray) const {
     return instance_interaction(rh.hit, ray);
   const Entry& e = entries_[rh.hit.geomID];
   return std::optional<SurfaceInteraction>(
-      std::in_place,
-      BuildInteraction{meshes_, frames_, spheres_, e.kind, e.index, rh.hit, ray, sphere_t});
+      std::in_place, BuildInteraction{meshes_, frames_, spheres_, analytics_, e.kind, e.index,
+                                      rh.hit, ray, sphere_t});
 }
 
 bool Accel::intersect(const Ray& ray, SurfaceInteraction& out) const {
@@ -214,8 +230,8 @@ bool Accel::intersect(const Ray& ray, SurfaceInteraction& out) const {
   }
   const Entry& e = entries_[rh.hit.geomID];
   // SurfaceInteraction is trivially destructible: constructing over `out` ends its lifetime.
-  std::construct_at(
-      &out, BuildInteraction{meshes_, frames_, spheres_, e.kind, e.index, rh.hit, ray, sphere_t});
+  std::construct_at(&out, BuildInteraction{meshes_, frames_, spheres_, analytics_, e.kind, e.index,
+                                           rh.hit, ray, sphere_t});
   return true;
 }
 

@@ -1,15 +1,16 @@
 // Accel: the scene's ray queries through Embree 3 — triangle meshes as Embree triangles, spheres
-// as Embree user geometry with our double-precision intersector — returning double-precision
-// SurfaceInteractions.
+// and the analytic shapes (disk, cylinder) as Embree user geometry with our double-precision
+// intersectors — returning double-precision SurfaceInteractions.
 //
 // Queries are thread-safe after commit(): every call builds its own RTCIntersectContext
-// (extended with the double-precision ray, so sphere hits never see the float rounding of the
-// ray). Self-intersection: SurfaceInteraction::offset carries an error bound (accel.cpp), and
-// spawn_ray / spawn_ray_to move the origin by it.
+// (extended with the double-precision ray, so sphere and analytic-shape hits never see the float
+// rounding of the ray). Self-intersection: SurfaceInteraction::offset carries an error bound
+// (accel.cpp), and spawn_ray / spawn_ray_to move the origin by it.
 //
-// Alpha cut-outs (render/alpha.h): a shape whose `alpha` is set gets Embree intersection and
-// occlusion filters (accel_embree.h) that ignore the hits its alpha test rejects; opaque
-// shapes have none, so their queries cost what they cost without cut-outs.
+// Alpha cut-outs (render/alpha.h): a mesh whose `alpha` is set gets Embree intersection and
+// occlusion filters (accel_embree.h) that ignore the hits its alpha test rejects, and a sphere
+// or an analytic shape with one applies it in its intersector; opaque shapes have none, so
+// their queries cost what they cost without cut-outs.
 //
 // Instancing (accel_instances.cpp): an object is an Embree scene of its own holding triangle
 // meshes in object space, committed once, at its first instance; each instance is an Embree
@@ -21,11 +22,13 @@
 #pragma once
 
 #include <deque>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "render/geometry.h"
 #include "render/interaction.h"
+#include "render/shapes/analytic_shape.h"
 #include "render/shapes/sphere.h"
 #include "render/shapes/triangle_mesh.h"
 #include "render/transform.h"
@@ -37,7 +40,7 @@ struct RTCHit;
 
 namespace ruleta::render {
 
-enum class GeometryKind { triangle_mesh, sphere, instance };
+enum class GeometryKind { triangle_mesh, sphere, analytic, instance };
 
 class Accel {
  public:
@@ -53,6 +56,8 @@ class Accel {
   // alpha ≥ 1 is dropped (the shape is opaque).
   int add_mesh(TriangleMeshShape mesh);
   int add_sphere(SphereShape sphere);
+  // The shape is shared with its area light (DiffuseAreaLight), if it has one.
+  int add_analytic(std::shared_ptr<const AnalyticShape> shape);
   // Builds the BVH. Queries are valid only after commit; adding afterwards throws.
   void commit();
 
@@ -95,6 +100,7 @@ class Accel {
   GeometryKind kind(int geometry) const { return entries_.at(geometry).kind; }
   const TriangleMeshShape& mesh(int geometry) const;
   const SphereShape& sphere(int geometry) const;
+  const AnalyticShape& analytic(int geometry) const;
 
  private:
   struct Entry {
@@ -123,6 +129,7 @@ class Accel {
   std::deque<TriangleMeshShape> meshes_;
   std::vector<std::vector<TriangleFrame>> frames_;  // per mesh, per triangle (triangle_frame)
   std::deque<SphereShape> spheres_;
+  std::vector<std::shared_ptr<const AnalyticShape>> analytics_;
   std::vector<Entry> entries_;
   std::deque<Object> objects_;
   std::vector<Instance> instances_;

@@ -31,6 +31,50 @@ std::optional<double> sphere_alpha_hit(const SphereShape& s, const Ray& ray, con
   return std::nullopt;
 }
 
+// The first hit of an analytic shape in (0, ray.tmax) that passes its alpha test (hit k hashed
+// as primitive k): past a rejected hit at t the search goes on from t + ε, ε = 2¹² offset / |d|
+// (2⁻²⁰ of the shape's scale, far below the gap between its two roots and far above rounding).
+std::optional<double> analytic_alpha_hit(const AnalyticShape& s, const Ray& ray, const Ray& hashed,
+                                         unsigned geometry, unsigned instance) {
+  const double eps = 0x1p12 * s.offset() / std::sqrt(dot(ray.d, ray.d));
+  double start = 0.0;
+  for (unsigned k = 0; k < 4; ++k) {
+    const std::optional<double> t = s.intersect(Ray{ray.at(start), ray.d, ray.tmax - start});
+    if (!t) return std::nullopt;
+    const double hit = start + *t;
+    const SurfaceInteraction si = s.interaction(ray, hit);
+    if (alpha_keeps(alpha_value(*s.alpha, si.p, si.ng, si.uv),
+                    alpha_hash(hashed, geometry, k, instance)))
+      return hit;
+    start = hit + eps;
+  }
+  return std::nullopt;
+}
+
+// The double-precision ray of a user-geometry query, cut at the closest hit so far.
+Ray user_ray(const RTCIntersectFunctionNArguments* args) {
+  const auto* qc = reinterpret_cast<const QueryContext*>(args->context);
+  const auto* rh = reinterpret_cast<const RTCRayHit*>(args->rayhit);
+  Ray r = *qc->ray;
+  r.tmax = std::min(r.tmax, static_cast<double>(rh->ray.tfar));
+  return r;
+}
+
+// A user-geometry hit at double-precision distance t: Embree's record (tfar rounded to float,
+// ids) and the exact t in the query context.
+void record_user_hit(const RTCIntersectFunctionNArguments* args, double t) {
+  auto* qc = reinterpret_cast<QueryContext*>(args->context);
+  auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
+  rh->ray.tfar = static_cast<float>(t);
+  rh->hit.u = rh->hit.v = 0.0f;
+  rh->hit.Ng_x = rh->hit.Ng_y = 0.0f;
+  rh->hit.Ng_z = 1.0f;
+  rh->hit.primID = args->primID;
+  rh->hit.geomID = args->geomID;
+  rh->hit.instID[0] = args->context->instID[0];
+  qc->sphere_t = t;
+}
+
 }  // namespace
 
 void throw_on_error(RTCDevice device, const char* what) {
@@ -65,8 +109,9 @@ unsigned attach_triangle_mesh(RTCDevice device, RTCScene scene, const TriangleMe
 }
 
 std::vector<TriangleFrame> triangle_frames(const TriangleMeshShape& m) {
-  std::vector<TriangleFrame> frames(m.triangle_count());
-  for (std::size_t i = 0; i < frames.size(); ++i) frames[i] = triangle_frame(m, i);
+  std::vector<TriangleFrame> frames;  // reserved, not value-initialised: no memset of it first
+  frames.reserve(m.triangle_count());
+  for (std::size_t i = 0; i < m.triangle_count(); ++i) frames.push_back(triangle_frame(m, i));
   return frames;
 }
 
@@ -92,22 +137,12 @@ void sphere_bounds(const RTCBoundsFunctionArguments* args) {
 void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
   if (args->N != 1 || !args->valid[0]) return;
   const auto* s = static_cast<const SphereShape*>(args->geometryUserPtr);
-  auto* qc = reinterpret_cast<QueryContext*>(args->context);
-  auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
-  Ray r = *qc->ray;
-  r.tmax = std::min(r.tmax, static_cast<double>(rh->ray.tfar));
+  const auto* qc = reinterpret_cast<const QueryContext*>(args->context);
+  const Ray r = user_ray(args);
   const std::optional<double> t =
       s->alpha ? sphere_alpha_hit(*s, r, *qc->ray, args->geomID, args->context->instID[0])
                : intersect(*s, r);
-  if (!t) return;
-  rh->ray.tfar = static_cast<float>(*t);
-  rh->hit.u = rh->hit.v = 0.0f;
-  rh->hit.Ng_x = rh->hit.Ng_y = 0.0f;
-  rh->hit.Ng_z = 1.0f;
-  rh->hit.primID = args->primID;
-  rh->hit.geomID = args->geomID;
-  rh->hit.instID[0] = args->context->instID[0];
-  qc->sphere_t = *t;
+  if (t) record_user_hit(args, *t);
 }
 
 void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
@@ -120,6 +155,60 @@ void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
                      .has_value()
                : segment_meets_sphere(*s, *qc->ray);
   if (hit) ray->tfar = -std::numeric_limits<float>::infinity();
+}
+
+void analytic_bounds(const RTCBoundsFunctionArguments* args) {
+  // The world box, padded by a relative 2⁻²⁰ and rounded outward to float.
+  const auto* s = static_cast<const AnalyticShape*>(args->geometryUserPtr);
+  const Vec3 lo = s->bounds_lower(), hi = s->bounds_upper();
+  const double pad = 0x1p-20 * (std::max(max_abs_component(lo), max_abs_component(hi)) +
+                                max_abs_component(hi - lo));
+  RTCBounds* b = args->bounds_o;
+  b->lower_x = std::nextafter(static_cast<float>(lo.x - pad), -1e38f);
+  b->lower_y = std::nextafter(static_cast<float>(lo.y - pad), -1e38f);
+  b->lower_z = std::nextafter(static_cast<float>(lo.z - pad), -1e38f);
+  b->upper_x = std::nextafter(static_cast<float>(hi.x + pad), 1e38f);
+  b->upper_y = std::nextafter(static_cast<float>(hi.y + pad), 1e38f);
+  b->upper_z = std::nextafter(static_cast<float>(hi.z + pad), 1e38f);
+}
+
+void analytic_intersect(const RTCIntersectFunctionNArguments* args) {
+  if (args->N != 1 || !args->valid[0]) return;
+  const auto* s = static_cast<const AnalyticShape*>(args->geometryUserPtr);
+  const auto* qc = reinterpret_cast<const QueryContext*>(args->context);
+  const Ray r = user_ray(args);
+  const std::optional<double> t =
+      s->alpha ? analytic_alpha_hit(*s, r, *qc->ray, args->geomID, args->context->instID[0])
+               : s->intersect(r);
+  if (t) record_user_hit(args, *t);
+}
+
+void analytic_occluded(const RTCOccludedFunctionNArguments* args) {
+  if (args->N != 1 || !args->valid[0]) return;
+  const auto* s = static_cast<const AnalyticShape*>(args->geometryUserPtr);
+  auto* qc = reinterpret_cast<QueryContext*>(args->context);
+  auto* ray = reinterpret_cast<RTCRay*>(args->ray);
+  const bool hit =
+      s->alpha ? analytic_alpha_hit(*s, *qc->ray, *qc->ray, args->geomID, args->context->instID[0])
+                     .has_value()
+               : s->intersect(*qc->ray).has_value();
+  if (hit) ray->tfar = -std::numeric_limits<float>::infinity();
+}
+
+unsigned attach_user_geometry(RTCDevice device, RTCScene scene, void* data,
+                              RTCBoundsFunction bounds, RTCIntersectFunctionN intersect,
+                              RTCOccludedFunctionN occluded, const char* what) {
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(g, 1);
+  rtcSetGeometryUserData(g, data);
+  rtcSetGeometryBoundsFunction(g, bounds, nullptr);
+  rtcSetGeometryIntersectFunction(g, intersect);
+  rtcSetGeometryOccludedFunction(g, occluded);
+  rtcCommitGeometry(g);
+  const unsigned id = rtcAttachGeometry(scene, g);
+  rtcReleaseGeometry(g);
+  throw_on_error(device, what);
+  return id;
 }
 
 void mesh_alpha_filter(const RTCFilterFunctionNArguments* args) {

@@ -1,5 +1,6 @@
-// The Embree callbacks behind Accel (accel.cpp): spheres as user geometry intersected in double
-// precision, and the alpha filters of cut-out shapes (render/alpha.h). Internal to Accel.
+// The Embree side of Accel (accel.cpp): triangle meshes as Embree triangles, spheres and analytic
+// shapes as user geometry intersected in double precision, and the alpha tests of cut-out
+// shapes (render/alpha.h). Internal to Accel.
 #pragma once
 
 #include <embree3/rtcore.h>
@@ -7,12 +8,14 @@
 #include <vector>
 
 #include "render/geometry.h"
+#include "render/shapes/analytic_shape.h"
 #include "render/shapes/triangle_mesh.h"
 
 namespace ruleta::render {
 
-// RTCIntersectContext extended with the double-precision world-space ray and the best sphere
-// hit; every Accel query passes one, so the callbacks may cast their context to it.
+// RTCIntersectContext extended with the double-precision world-space ray and the best hit of
+// user geometry (a sphere or an analytic shape); every Accel query passes one, so the callbacks
+// may cast their context to it.
 struct QueryContext {
   RTCIntersectContext context;  // first member: Embree passes &context to the callbacks
   const Ray* ray;
@@ -33,6 +36,17 @@ std::vector<TriangleFrame> triangle_frames(const TriangleMeshShape& mesh);
 void sphere_bounds(const RTCBoundsFunctionArguments* args);
 void sphere_intersect(const RTCIntersectFunctionNArguments* args);
 void sphere_occluded(const RTCOccludedFunctionNArguments* args);
+
+// One primitive of user geometry with its callbacks, attached to `scene`; its geometry id.
+unsigned attach_user_geometry(RTCDevice device, RTCScene scene, void* data,
+                              RTCBoundsFunction bounds, RTCIntersectFunctionN intersect,
+                              RTCOccludedFunctionN occluded, const char* what);
+
+// User geometry of one AnalyticShape (geometry user data: the shape). With an alpha texture, the
+// search goes on past a hit whose alpha test fails (pbrt-v4 spawns a ray past it).
+void analytic_bounds(const RTCBoundsFunctionArguments* args);
+void analytic_intersect(const RTCIntersectFunctionNArguments* args);
+void analytic_occluded(const RTCOccludedFunctionNArguments* args);
 
 // Intersection and occlusion filter of a triangle mesh with an alpha texture (geometry user
 // data: the TriangleMeshShape): rejects each hit whose alpha test fails, with p and uv of the

@@ -14,6 +14,7 @@
 #include "render/lights/light_factory.h"
 #include "render/materials/diffuse.h"
 #include "render/materials/material_factory.h"
+#include "render/materials/normal_perturbation.h"
 #include "render/shapes/shape_factory.h"
 #include "render/textures/texture_factory.h"
 
@@ -288,11 +289,8 @@ class Builder {
                                 return names;
                               }};
     auto out = located(m.loc, what + ": ", [&] { return plugin->create(ctx); });
-    // Parameters every pbrt-v4 material takes.
-    for (const char* name : {"displacement", "normalmap"})
-      if (const io::Param* p = m.params.find(name))
-        diag_.not_supported(p->loc,
-                            what + ": '" + name + "' (bump and normal mapping) is not supported");
+    // Parameters every pbrt-v4 material but `mix` takes (a mix shades with the chosen one's).
+    if (m.type != "mix") out->set_perturbation(normal_perturbation_input(ctx, normal_maps_));
     report_unused(m.params, what);
     return out;
   }
@@ -324,8 +322,8 @@ class Builder {
 
   // Objects and their instances (accel.h, "Instancing"): an object's triangle meshes are built
   // once, in object space, into an Accel object that every instance places by its transform;
-  // its other shapes (spheres, which Accel intersects in world space) are built per instance at
-  // world_from_instance · object_to_world, reported at the first instance only.
+  // its other shapes (spheres, disks, cylinders: Accel intersects them in world space) are built
+  // per instance at world_from_instance · object_to_world, reported at the first instance only.
   void instances() {
     std::vector<int> built(d_.objects.size(), -1);
     const io::Diagnostics silent;
@@ -353,7 +351,7 @@ class Builder {
   }
 
   static bool instanced_in_object_space(const std::string& type) {
-    return type == "trianglemesh" || type == "plymesh";
+    return type == "trianglemesh" || type == "plymesh" || type == "loopsubdiv";
   }
 
   // "alpha", which every pbrt-v4 shape takes: a float or a named float texture (pbrt-v4's
@@ -394,6 +392,7 @@ class Builder {
   double iso_ = 100.0, white_balance_ = 0.0;
   std::map<int, bool> reported_area_lights_;
   ImageCache images_;
+  NormalMapImages normal_maps_;  // read once, shared by every material naming one
   std::map<std::string, const Material*> named_materials_;
 };
 

@@ -143,6 +143,16 @@ TEST(Alpha, SphereTestsBothOfItsRoots) {
       0.49, 23);
 }
 
+TEST(Alpha, DiskAndCylinderTestTheirHits) {
+  expect_transmission("Shape \"disk\" \"float radius\" 2 \"float alpha\" 0.3\n", 0.7, 24);
+  // A cylinder along x (center z = 1.4, radius 1.35): every ray crosses it twice.
+  expect_transmission(
+      "AttributeBegin\nTranslate 0 0 1.4\nRotate 90 0 1 0\n"
+      "Shape \"cylinder\" \"float radius\" 1.35 \"float zmin\" -2 "
+      "\"float zmax\" 2 \"float alpha\" 0.3\nAttributeEnd\n",
+      0.49, 25);
+}
+
 TEST(Alpha, ZeroAlphaIsInvisibleAndOneIsOpaque) {
   const auto invisible = scene(quad(1.0, 0.0, "\"float alpha\" 0") + backdrop());
   const auto opaque = scene(quad(1.0, 0.0, "\"float alpha\" 1") + backdrop());
@@ -232,6 +242,16 @@ TEST(Alpha, FractionalAlphaLightSampledAndHitAlike) {
   irradiance_estimates(*s, 61, nee, bsdf);
   const double full = polygon_irradiance({{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}});
   expect_agree(nee, bsdf, 0.3 * full);
+}
+
+TEST(Alpha, FractionalDiskLightSampledAndHitAlike) {
+  // A disk of radius 1 at height 1 facing down: E = π R²/(h² + R²) = π/2 without alpha.
+  const auto s = scene(
+      "AttributeBegin\nAreaLightSource \"diffuse\" \"rgb L\" [1 1 1]\nTranslate 0 0 1\n"
+      "Rotate 180 1 0 0\nShape \"disk\" \"float radius\" 1 \"float alpha\" 0.3\nAttributeEnd\n");
+  test::Estimate nee, bsdf;
+  irradiance_estimates(*s, 91, nee, bsdf);
+  expect_agree(nee, bsdf, 0.3 * kPi / 2.0);
 }
 
 TEST(Alpha, IntegratorsAgreeUnderCutOutLights) {

@@ -45,6 +45,20 @@ DiffuseAreaLight::DiffuseAreaLight(const SphereShape& sphere, Rgb L, double scal
   sphere.validate();
 }
 
+DiffuseAreaLight::DiffuseAreaLight(std::shared_ptr<const AnalyticShape> shape, Rgb L, double scale,
+                                   bool twosided)
+    : is_sphere_(false),
+      sampling_(TriangleSampling::area),
+      Le_(checked_radiance(L, scale)),
+      twosided_(twosided),
+      area_(shape ? shape->area() : 0.0),
+      inv_area_(1.0 / area_) {
+  if (!shape) throw std::invalid_argument("diffuse area light: no shape");
+  if (!(area_ > 0.0) || !std::isfinite(area_))
+    throw std::invalid_argument("diffuse area light: the shape has no area");
+  analytic_ = std::move(shape);
+}
+
 void DiffuseAreaLight::set_alpha(const FloatTexture* alpha, const Vec2 uv[3]) {
   alpha_ = alpha_test(alpha);
   // pbrt-v4 (DiffuseAreaLight's constructor): a constant alpha of 0 makes an invisible light,
@@ -52,7 +66,7 @@ void DiffuseAreaLight::set_alpha(const FloatTexture* alpha, const Vec2 uv[3]) {
   const auto c = alpha_ ? alpha_->constant() : std::nullopt;
   invisible_ = c && *c == 0.0;
   if (invisible_) alpha_ = nullptr;
-  if (alpha_ && !is_sphere_) {
+  if (alpha_ && !is_sphere_ && !analytic_) {
     if (!uv) throw std::invalid_argument("diffuse area light: a triangle's alpha needs its uvs");
     std::copy(uv, uv + 3, uv_);
   }
@@ -60,23 +74,25 @@ void DiffuseAreaLight::set_alpha(const FloatTexture* alpha, const Vec2 uv[3]) {
 
 double DiffuseAreaLight::alpha_at(Vec3 p, Vec3 n) const {
   if (!alpha_) return 1.0;
-  Vec2 uv;
-  if (is_sphere_) {
-    uv = sphere_uv(sphere_.shape, p);
+  SurfaceInteraction at;  // p, n and uv of the point
+  if (analytic_) {
+    // The shape's own interaction at p, by a ray that meets it there (t = offset).
+    const double d = analytic_->offset();
+    at = analytic_->interaction(Ray{p + n * d, -n, 2.0 * d}, d);
+  } else if (is_sphere_) {
+    at.uv = sphere_uv(sphere_.shape, p);
   } else {
     // The barycentrics of p on the triangle's plane (prepare_triangle's gradients).
     const Vec3 d = p - triangle_.tri.p2;
     const double b0 = dot(d, triangle_.g0), b1 = dot(d, triangle_.g1);
-    uv = uv_[0] * b0 + uv_[1] * b1 + uv_[2] * (1.0 - b0 - b1);
+    at.uv = uv_[0] * b0 + uv_[1] * b1 + uv_[2] * (1.0 - b0 - b1);
   }
-  return alpha_weight(alpha_value(*alpha_, p, n, uv));
+  return alpha_weight(alpha_value(*alpha_, p, n, at.uv));
 }
 
-std::optional<ShapeSample> DiffuseAreaLight::sample_solid_angle(Vec3 ref, Vec2 u) const {
-  if (is_sphere_) return sphere_sample_solid_angle(sphere_, ref, u);
-  if (sampling_ == TriangleSampling::solid_angle)
-    return triangle_sample_solid_angle(triangle_, ref, u);
-  ShapeSample s = triangle_sample_area(triangle_, u);
+namespace {
+// An area sample's density converted to solid angle at ref: p_ω = p_A d²/|cos θ_l|.
+std::optional<ShapeSample> area_sample_as_solid_angle(ShapeSample s, Vec3 ref) {
   const Vec3 d = s.p - ref;
   const double d2 = length_squared(d);
   const double cos_l = std::abs(dot(s.n, d)) / std::sqrt(d2);
@@ -86,20 +102,34 @@ std::optional<ShapeSample> DiffuseAreaLight::sample_solid_angle(Vec3 ref, Vec2 u
   return s;
 }
 
+// The same density for a point p_on with unit normal n.
+double area_density_as_solid_angle(double area, Vec3 n, Vec3 ref, Vec3 p_on) {
+  const Vec3 d = p_on - ref;
+  const double d2 = length_squared(d);
+  const double cos_l = std::abs(dot(n, d)) / std::sqrt(d2);
+  if (!(cos_l > 0.0)) return 0.0;
+  const double pdf = d2 / (cos_l * area);
+  return std::isfinite(pdf) ? pdf : 0.0;
+}
+}  // namespace
+
+std::optional<ShapeSample> DiffuseAreaLight::sample_solid_angle(Vec3 ref, Vec2 u) const {
+  if (analytic_) return area_sample_as_solid_angle(analytic_->sample_area(u), ref);
+  if (is_sphere_) return sphere_sample_solid_angle(sphere_, ref, u);
+  if (sampling_ == TriangleSampling::solid_angle)
+    return triangle_sample_solid_angle(triangle_, ref, u);
+  return area_sample_as_solid_angle(triangle_sample_area(triangle_, u), ref);
+}
+
 double DiffuseAreaLight::pdf_solid_angle(Vec3 ref, Vec3 p_on) const {
   if (is_sphere_) return sphere_pdf_solid_angle(sphere_, ref, p_on);
   if (sampling_ == TriangleSampling::solid_angle)
     return triangle_pdf_solid_angle(triangle_, ref, p_on);
-  const Vec3 d = p_on - ref;
-  const double d2 = length_squared(d);
-  const Vec3 n = triangle_.normal_at({1.0 / 3.0, 1.0 / 3.0});
-  const double cos_l = std::abs(dot(n, d)) / std::sqrt(d2);
-  if (!(cos_l > 0.0)) return 0.0;
-  const double pdf = d2 / (cos_l * area_);
-  return std::isfinite(pdf) ? pdf : 0.0;
+  return area_density_as_solid_angle(area_, triangle_.normal_at({1.0 / 3.0, 1.0 / 3.0}), ref, p_on);
 }
 
 ShapeSample DiffuseAreaLight::sample_area(Vec2 u) const {
+  if (analytic_) return analytic_->sample_area(u);
   return is_sphere_ ? sphere_sample_area(sphere_.shape, u) : triangle_sample_area(triangle_, u);
 }
 
@@ -146,6 +176,8 @@ std::optional<LightLiSample> DiffuseAreaLight::sample_li(const LightSampleContex
 
 double DiffuseAreaLight::pdf_li(const LightSampleContext& ref, Vec3 /*wi*/,
                                 const SurfaceInteraction& on_light) const {
+  // An analytic shape's normal varies over it (a cylinder): the hit's own.
+  if (analytic_) return area_density_as_solid_angle(area_, on_light.ng, ref.p, on_light.p);
   return pdf_solid_angle(ref.p, on_light.p);
 }
 

@@ -1,11 +1,14 @@
 // DiffuseAreaLight (pbrt `AreaLightSource "diffuse"`): constant radiance L·scale leaving one
-// triangle or one sphere, on the side of its oriented surface normal only (both sides when
-// `twosided`). The normal already includes ReverseOrientation (see the shapes' headers).
+// triangle, one sphere or one analytic shape (disk, cylinder), on the side of its oriented surface
+// normal only (both sides when `twosided`). The normal already includes ReverseOrientation (see the
+// shapes' headers).
 //
 //   radiance(p, w)   L·scale if twosided or n·w > 0, else 0
 //   sample_li        a point by the shape's solid-angle sampler (triangles: spherical triangle
 //                    sampling or area sampling, by `TriangleSampling`; spheres: the visible
-//                    cone, area sampling from inside); pdf in solid angle at the reference
+//                    cone, area sampling from inside; analytic shapes: area sampling, as
+//                    pbrt-v4 samples disks and cylinders, its density converted to solid
+//                    angle d²/(|cos θ_l| A)); pdf in solid angle at the reference
 //   pdf_li           the same density, for a point hit by a ray from the reference
 //   sample_le        origin uniform by area (pdf 1/A), direction cosine-weighted about the
 //                    emitting side's normal (pdf |cosθ|/π, halved when twosided: the side is
@@ -24,11 +27,13 @@
 // such lights). bdpt's MIS weights still count the strategies that would hit it.
 #pragma once
 
+#include <memory>
 #include <optional>
 
 #include "io/pbrt/diagnostics.h"
 #include "io/pbrt/scene_description.h"
 #include "render/light.h"
+#include "render/shapes/analytic_shape.h"
 #include "render/shapes/sphere.h"
 #include "render/shapes/triangle_mesh.h"
 
@@ -43,6 +48,9 @@ class DiffuseAreaLight final : public Light {
   DiffuseAreaLight(const Triangle& triangle, Rgb L, double scale = 1.0, bool twosided = false,
                    TriangleSampling sampling = TriangleSampling::solid_angle);
   DiffuseAreaLight(const SphereShape& sphere, Rgb L, double scale = 1.0, bool twosided = false);
+  // Throws std::invalid_argument for a null shape or one without a positive finite area.
+  DiffuseAreaLight(std::shared_ptr<const AnalyticShape> shape, Rgb L, double scale = 1.0,
+                   bool twosided = false);
 
   // The cut-out of the shape (nullptr: none) and, for a triangle, the uvs of its vertices
   // (triangle_vertex_uvs) that locate a sampled point in the texture.
@@ -74,6 +82,7 @@ class DiffuseAreaLight final : public Light {
   bool is_sphere_;
   PreparedTriangle triangle_{};  // the triangle and what sampling it needs (prepare_triangle)
   PreparedSphere sphere_{};
+  std::shared_ptr<const AnalyticShape> analytic_;  // set for a disk or a cylinder
   TriangleSampling sampling_ = TriangleSampling::solid_angle;
   Rgb Le_;
   bool twosided_;

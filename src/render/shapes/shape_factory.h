@@ -27,18 +27,21 @@ struct ShapeContext {
   const io::Diagnostics& diag;
   Scene& scene;
   // The shape's "alpha" (render/alpha.h): nullptr when opaque. A factory stores it in its shape
-  // for the accelerator (TriangleMeshShape::alpha, SphereShape::alpha) and gives it to its
+  // for the accelerator (TriangleMeshShape::alpha, SphereShape::alpha, AnalyticShape::alpha)
+  // and gives it to its
   // emitters (DiffuseAreaLight::set_alpha).
   const FloatTexture* alpha;
   // −1: the shape is in world space (object_to_world maps to the world); otherwise the Accel
   // object (accel.h, "Instancing") a triangle mesh goes into, object_to_world mapping to the
-  // object's space. Only `trianglemesh` and `plymesh` are built into objects.
+  // object's space. Only the triangle meshes (`trianglemesh`, `plymesh`, `loopsubdiv`) are built
+  // into objects.
   int object = -1;
 };
 
 using ShapeFactory = void (*)(const ShapeContext&);
 
-// sphere, trianglemesh, plymesh; pbrt-v4's other shapes are skipped (unsupported).
+// sphere, trianglemesh, plymesh, disk, cylinder, loopsubdiv; pbrt-v4's other shapes
+// (bilinearmesh, curve) are skipped (unsupported).
 const PluginRegistry<ShapeFactory>& shape_registry();
 
 }  // namespace ruleta::render

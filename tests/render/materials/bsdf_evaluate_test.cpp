@@ -32,7 +32,9 @@ void expect_evaluate_matches(const Bsdf& bsdf, const char* name) {
           << name << " " << mode_name(mode);
       const BsdfEval forward = bsdf.evaluate_forward(wo, wi, mode);
       EXPECT_TRUE(forward.f.r == f.r && forward.f.g == f.g && forward.f.b == f.b) << name;
-      if (!f.is_black()) EXPECT_EQ(forward.pdf, e.pdf) << name << " " << mode_name(mode);
+      if (!f.is_black()) {
+        EXPECT_EQ(forward.pdf, e.pdf) << name << " " << mode_name(mode);
+      }
       nonzero += e.pdf > 0.0;
     }
   }

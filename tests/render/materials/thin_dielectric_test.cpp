@@ -22,7 +22,9 @@ TEST(ThinDielectric, ReflectanceSumsTheInterreflections) {
       for (int k = 0; k < 2000 && bounce > 1e-18; ++k, bounce *= r0 * r0) series += bounce;
       const ThinDielectricBsdf slab(eta);
       EXPECT_NEAR(slab.reflectance(c), series, 1e-12) << eta << " " << c;
-      if (r0 < 1.0) EXPECT_NEAR(slab.reflectance(c), 2.0 * r0 / (1.0 + r0), 1e-12);
+      if (r0 < 1.0) {
+        EXPECT_NEAR(slab.reflectance(c), 2.0 * r0 / (1.0 + r0), 1e-12);
+      }
     }
   EXPECT_NEAR(ThinDielectricBsdf(1.5).reflectance(1.0), 0.08 / 1.04, 1e-12);  // R₀ = 0.04
 }

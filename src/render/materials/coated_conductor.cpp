@@ -8,7 +8,8 @@
 namespace ruleta::render {
 
 bool CoatedConductorMaterial::Inputs::constant() const {
-  if (!interface_roughness.constant() || !conductor_roughness.constant() || !layer.constant())
+  if (!interface_roughness.constant() || !conductor_roughness.constant() || !layer.constant() ||
+      !interface_eta->constant())
     return false;
   if (reflectance) return reflectance->constant();
   return conductor_eta->constant() && conductor_k->constant();
@@ -19,7 +20,7 @@ CoatedConductorBsdf CoatedConductorMaterial::Inputs::at(const TextureEvalContext
   const Roughness ia = interface_roughness.at(ctx), ca = conductor_roughness.at(ctx);
   p.interface_alpha_x = ia.alpha_x;
   p.interface_alpha_y = ia.alpha_y;
-  p.interface_eta = interface_eta;
+  p.interface_eta = eta_at(*interface_eta, ctx);
   p.conductor_alpha_x = ca.alpha_x;
   p.conductor_alpha_y = ca.alpha_y;
   if (reflectance) {
@@ -48,7 +49,7 @@ std::unique_ptr<Material> create_coated_conductor_material(const MaterialContext
   CoatedConductorMaterial::Inputs in;
   in.interface_roughness = roughness_inputs(ctx, "interface.");
   in.conductor_roughness = roughness_inputs(ctx, "conductor.");
-  in.interface_eta = dielectric_eta_param(ctx, "interface.eta");
+  in.interface_eta = eta_input(ctx, "interface.eta");
   in.reflectance = reflectance_input(ctx, 0.9999);
   if (in.reflectance) {
     for (const char* name : {"conductor.eta", "conductor.k"})

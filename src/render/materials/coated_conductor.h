@@ -17,7 +17,7 @@ class CoatedConductorMaterial final : public Material {
  public:
   struct Inputs {
     RoughnessInputs interface_roughness, conductor_roughness;
-    double interface_eta = 1.5;
+    const FloatTexture* interface_eta = nullptr;
     std::optional<ClampedSpectrum> reflectance;
     const SpectrumTexture* conductor_eta = nullptr;
     const SpectrumTexture* conductor_k = nullptr;

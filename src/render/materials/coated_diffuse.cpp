@@ -44,7 +44,7 @@ LayerInputs layer_inputs(const MaterialContext& ctx) {
 
 bool CoatedDiffuseMaterial::Inputs::constant() const {
   return reflectance.constant() && albedo.constant() && roughness.constant() &&
-         thickness->constant() && g->constant();
+         thickness->constant() && g->constant() && eta->constant();
 }
 
 CoatedDiffuseBsdf CoatedDiffuseMaterial::Inputs::at(const TextureEvalContext& ctx,
@@ -55,7 +55,7 @@ CoatedDiffuseBsdf CoatedDiffuseMaterial::Inputs::at(const TextureEvalContext& ct
   const Roughness a = roughness.at(ctx);
   p.alpha_x = a.alpha_x;
   p.alpha_y = a.alpha_y;
-  p.eta = eta;
+  p.eta = eta_at(*eta, ctx);
   p.layer = LayerInputs{albedo, thickness, g, maxdepth, nsamples}.at(ctx);
   return CoatedDiffuseBsdf(p);
 }
@@ -81,7 +81,7 @@ std::unique_ptr<Material> create_coated_diffuse_material(const MaterialContext& 
   const auto r = reflectance_input(ctx, 1.0);
   in.reflectance = r ? *r : ClampedSpectrum{ctx.textures.constant(Rgb(0.5)), 1.0};
   in.roughness = roughness_inputs(ctx);
-  in.eta = dielectric_eta_param(ctx);
+  in.eta = eta_input(ctx);
   const LayerInputs l = layer_inputs(ctx);
   in.albedo = l.albedo;
   in.thickness = l.thickness;

@@ -24,7 +24,7 @@ class CoatedDiffuseMaterial final : public Material {
     RoughnessInputs roughness;
     const FloatTexture* thickness = nullptr;
     const FloatTexture* g = nullptr;
-    double eta = 1.5;
+    const FloatTexture* eta = nullptr;
     int maxdepth = 10, nsamples = 1;
     bool constant() const;
     CoatedDiffuseBsdf at(const TextureEvalContext& ctx, const Rgb* reflectance_powers) const;

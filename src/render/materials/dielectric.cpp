@@ -118,7 +118,8 @@ std::optional<BsdfSample> DielectricBsdf::sample(Vec3 wo, double u_lobe, Vec2 u,
 }
 
 DielectricMaterial::DielectricMaterial(double eta, RoughnessInputs roughness,
-                                       const TextureFootprint* footprint)
+                                       const TextureFootprint* footprint,
+                                       const FloatTexture* eta_texture)
     : bsdf_(eta,
             [&] {
               const Roughness a = roughness.at(constant_context());
@@ -126,17 +127,22 @@ DielectricMaterial::DielectricMaterial(double eta, RoughnessInputs roughness,
             }()),
       footprint_(footprint) {
   if (!roughness.constant()) roughness_ = roughness;
+  if (eta_texture && !eta_texture->constant()) eta_texture_ = eta_texture;
 }
 
 const Bsdf& DielectricMaterial::bsdf(const SurfaceInteraction& si, BsdfArena& arena) const {
-  if (!roughness_) return bsdf_;
-  const Roughness a = roughness_->at(texture_context(si, footprint_));
-  return arena.make<DielectricBsdf>(bsdf_.eta(), TrowbridgeReitz(a.alpha_x, a.alpha_y));
+  if (!roughness_ && !eta_texture_) return bsdf_;
+  const TextureEvalContext ctx = texture_context(si, footprint_);
+  const double eta = eta_texture_ ? eta_at(*eta_texture_, ctx) : bsdf_.eta();
+  if (!roughness_) return arena.make<DielectricBsdf>(eta, bsdf_.distribution());
+  const Roughness a = roughness_->at(ctx);
+  return arena.make<DielectricBsdf>(eta, TrowbridgeReitz(a.alpha_x, a.alpha_y));
 }
 
 std::unique_ptr<Material> create_dielectric_material(const MaterialContext& ctx) {
-  const double eta = dielectric_eta_param(ctx);
-  return std::make_unique<DielectricMaterial>(eta, roughness_inputs(ctx), ctx.textures.footprint);
+  const FloatTexture* eta = eta_input(ctx);
+  return std::make_unique<DielectricMaterial>(eta_at(*eta, constant_context()),
+                                              roughness_inputs(ctx), ctx.textures.footprint, eta);
 }
 
 }  // namespace ruleta::render

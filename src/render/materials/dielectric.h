@@ -63,8 +63,10 @@ class DielectricMaterial final : public Material {
   // eta = η_inside/η_outside (pbrt-v4 default 1.5); smooth when max(αx, αy) < 1e−3.
   explicit DielectricMaterial(double eta = 1.5, double alpha_x = 0.0, double alpha_y = 0.0)
       : bsdf_(eta, TrowbridgeReitz(alpha_x, alpha_y)) {}
-  // A textured roughness (a constant one is built once).
-  DielectricMaterial(double eta, RoughnessInputs roughness, const TextureFootprint* footprint);
+  // Textured η (a float texture; null or constant: `eta`) and roughness (a constant one is
+  // built once).
+  DielectricMaterial(double eta, RoughnessInputs roughness, const TextureFootprint* footprint,
+                     const FloatTexture* eta_texture = nullptr);
 
   const Bsdf& bsdf(const SurfaceInteraction& si, BsdfArena& arena) const override;
   const char* name() const override { return "dielectric"; }
@@ -72,7 +74,8 @@ class DielectricMaterial final : public Material {
 
  private:
   DielectricBsdf bsdf_;
-  std::optional<RoughnessInputs> roughness_;  // set when textured
+  std::optional<RoughnessInputs> roughness_;   // set when textured
+  const FloatTexture* eta_texture_ = nullptr;  // set when textured
   const TextureFootprint* footprint_ = nullptr;
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/materials/material_params.h"
 #include "render/materials/microfacet.h"
 #include "render/spectrum_params.h"
 
@@ -71,6 +72,19 @@ Rgb clamp_optical_constant(Rgb v, bool is_eta) {
     return std::clamp(x, is_eta ? 1e-4 : 0.0, kMaxOpticalConstant);
   };
   return {c(v.r), c(v.g), c(v.b)};
+}
+
+const FloatTexture* eta_input(const MaterialContext& ctx, const char* name) {
+  const io::Param* p = ctx.params.find_single(name);
+  if (p && p->type == io::ParamType::Texture)
+    return ctx.textures.scalar(ctx.params, name, ctx.what);
+  return ctx.textures.constant(dielectric_eta_param(ctx, name));
+}
+
+double eta_at(const FloatTexture& eta, const TextureEvalContext& ctx) {
+  const double v = eta.evaluate(ctx);
+  if (!(v > 0.0) || !std::isfinite(v)) return 1.0;
+  return std::min(v, kMaxOpticalConstant);
 }
 
 const FloatTexture* float_input(const MaterialContext& ctx, const std::string& name,

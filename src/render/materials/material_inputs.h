@@ -45,6 +45,13 @@ const SpectrumTexture* conductor_spectrum_input(const MaterialContext& ctx, cons
 // a non-finite channel becomes 1 (η) or 0 (k).
 Rgb clamp_optical_constant(Rgb v, bool is_eta);
 
+// An interface's η: a float, a spectrum (its luminance: material_params.h) or a float texture
+// (pbrt-v4's FloatTexture eta), as a texture — a constant one unless textured. eta_at is its
+// value at a hit: 1 where the texture is not a positive finite number (pbrt-v4 turns η = 0
+// into 1), at most kMaxOpticalConstant.
+const FloatTexture* eta_input(const MaterialContext& ctx, const char* name = "eta");
+double eta_at(const FloatTexture& eta, const TextureEvalContext& ctx);
+
 // A float input with a fallback (e.g. a coating's "thickness").
 const FloatTexture* float_input(const MaterialContext& ctx, const std::string& name,
                                 double fallback);

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "render/materials/fresnel.h"
+#include "render/materials/material_inputs.h"
 #include "render/materials/material_params.h"
 
 namespace ruleta::render {
@@ -37,8 +38,19 @@ std::optional<BsdfSample> ThinDielectricBsdf::sample(Vec3 wo, double u_lobe, Vec
   return s;
 }
 
+ThinDielectricMaterial::ThinDielectricMaterial(const FloatTexture* eta,
+                                               const TextureFootprint* footprint)
+    : bsdf_(eta_at(*eta, constant_context())),
+      eta_texture_(eta->constant() ? nullptr : eta),
+      footprint_(footprint) {}
+
+const Bsdf& ThinDielectricMaterial::bsdf(const SurfaceInteraction& si, BsdfArena& arena) const {
+  if (!eta_texture_) return bsdf_;
+  return arena.make<ThinDielectricBsdf>(eta_at(*eta_texture_, texture_context(si, footprint_)));
+}
+
 std::unique_ptr<Material> create_thin_dielectric_material(const MaterialContext& ctx) {
-  return std::make_unique<ThinDielectricMaterial>(dielectric_eta_param(ctx));
+  return std::make_unique<ThinDielectricMaterial>(eta_input(ctx), ctx.textures.footprint);
 }
 
 }  // namespace ruleta::render

@@ -12,6 +12,7 @@
 
 #include "render/bsdf.h"
 #include "render/materials/material_factory.h"
+#include "render/textures/texture.h"
 
 namespace ruleta::render {
 
@@ -37,12 +38,16 @@ class ThinDielectricBsdf final : public Bsdf {
 class ThinDielectricMaterial final : public Material {
  public:
   explicit ThinDielectricMaterial(double eta = 1.5) : bsdf_(eta) {}
-  const Bsdf& bsdf(const SurfaceInteraction&, BsdfArena&) const override { return bsdf_; }
+  // η a float texture (a constant one is built once).
+  ThinDielectricMaterial(const FloatTexture* eta, const TextureFootprint* footprint);
+  const Bsdf& bsdf(const SurfaceInteraction& si, BsdfArena& arena) const override;
   const char* name() const override { return "thindielectric"; }
   const ThinDielectricBsdf& constant_bsdf() const { return bsdf_; }
 
  private:
   ThinDielectricBsdf bsdf_;
+  const FloatTexture* eta_texture_ = nullptr;  // set when textured
+  const TextureFootprint* footprint_ = nullptr;
 };
 
 std::unique_ptr<Material> create_thin_dielectric_material(const MaterialContext& ctx);

@@ -59,9 +59,9 @@ std::unique_ptr<Material> create_coated_conductor_material(const MaterialContext
                                          "\"conductor.eta\" and \"conductor.k\", not both");
   } else {
     in.conductor_eta =
-        conductor_spectrum_input(ctx, "conductor.eta", true, ConductorMaterial::kCopperEta);
+        conductor_spectrum_input(ctx, "conductor.eta", true, ConductorMaterial::copper_eta());
     in.conductor_k =
-        conductor_spectrum_input(ctx, "conductor.k", false, ConductorMaterial::kCopperK);
+        conductor_spectrum_input(ctx, "conductor.k", false, ConductorMaterial::copper_k());
   }
   in.layer = layer_inputs(ctx);
   return std::make_unique<CoatedConductorMaterial>(in, ctx.textures.footprint);

@@ -7,6 +7,7 @@
 
 #include "render/materials/fresnel.h"
 #include "render/materials/material_params.h"
+#include "render/spectra/spectrum.h"
 
 namespace ruleta::render {
 
@@ -167,6 +168,24 @@ const Bsdf& ConductorMaterial::bsdf(const SurfaceInteraction& si, BsdfArena& are
   return arena.make<ConductorBsdf>(inputs_->at(texture_context(si, footprint_)));
 }
 
+namespace {
+Rgb named_unbounded(const char* name) {
+  const auto s = spectra::find_named_spectrum(name);
+  if (!s) throw std::logic_error(std::string("missing named spectrum ") + name);
+  return spectra::unbounded_to_rgb([&](double nm) { return s->spectrum->clamped(nm); });
+}
+}  // namespace
+
+Rgb ConductorMaterial::copper_eta() {
+  static const Rgb eta = named_unbounded("metal-Cu-eta");
+  return eta;
+}
+
+Rgb ConductorMaterial::copper_k() {
+  static const Rgb k = named_unbounded("metal-Cu-k");
+  return k;
+}
+
 std::unique_ptr<Material> create_conductor_material(const MaterialContext& ctx) {
   ConductorMaterial::Inputs in;
   in.roughness = roughness_inputs(ctx);
@@ -179,8 +198,8 @@ std::unique_ptr<Material> create_conductor_material(const MaterialContext& ctx) 
                                          "\"k\", not both (pbrt-v4 refuses both)");
     return std::make_unique<ConductorMaterial>(in, ctx.textures.footprint);
   }
-  in.eta = conductor_spectrum_input(ctx, "eta", true, ConductorMaterial::kCopperEta);
-  in.k = conductor_spectrum_input(ctx, "k", false, ConductorMaterial::kCopperK);
+  in.eta = conductor_spectrum_input(ctx, "eta", true, ConductorMaterial::copper_eta());
+  in.k = conductor_spectrum_input(ctx, "k", false, ConductorMaterial::copper_k());
   return std::make_unique<ConductorMaterial>(in, ctx.textures.footprint);
 }
 

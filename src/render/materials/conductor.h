@@ -57,13 +57,14 @@ Rgb conductor_k_from_reflectance(Rgb reflectance);
 // or "reflectance" (a value or a texture), with the roughness inputs (material_inputs.h).
 class ConductorMaterial final : public Material {
  public:
-  // Copper in RGB (pbrt-v4's default conductor is copper's measured spectra "metal-Cu-eta",
-  // "metal-Cu-k"; these are their RGB counterparts).
-  static constexpr Rgb kCopperEta{0.200438, 0.924033, 1.102212};
-  static constexpr Rgb kCopperK{3.912949, 2.452848, 2.142188};
+  // pbrt-v4's default conductor, copper's measured spectra "metal-Cu-eta" and "metal-Cu-k",
+  // in RGB as any named η or k is converted (render/spectra/spectrum.h, "unbounded"):
+  // (0.1045, 0.9782, 1.2047) and (3.2733, 2.5924, 2.3692).
+  static Rgb copper_eta();
+  static Rgb copper_k();
 
   // α from roughness_to_alpha; smooth (mirror) when max(αx, αy) < 1e−3.
-  ConductorMaterial(Rgb eta = kCopperEta, Rgb k = kCopperK, double alpha_x = 0.0,
+  ConductorMaterial(Rgb eta = copper_eta(), Rgb k = copper_k(), double alpha_x = 0.0,
                     double alpha_y = 0.0);
   // pbrt-v4's `reflectance` parameterisation: r clamped to [0, 0.9999] per channel, η = 1 and
   // k = 2√r/√(1 − r), so that the normal-incidence reflectance ((η−1)² + k²)/((η+1)² + k²)

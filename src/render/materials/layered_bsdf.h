@@ -100,8 +100,8 @@ struct CoatedDiffuseParams {
 struct CoatedConductorParams {
   double interface_alpha_x = 0.0, interface_alpha_y = 0.0;
   double interface_eta = 1.5;
-  Rgb conductor_eta = ConductorMaterial::kCopperEta;
-  Rgb conductor_k = ConductorMaterial::kCopperK;
+  Rgb conductor_eta = ConductorMaterial::copper_eta();
+  Rgb conductor_k = ConductorMaterial::copper_k();
   std::optional<Rgb> reflectance;  // when set, replaces conductor_eta and conductor_k
   double conductor_alpha_x = 0.0, conductor_alpha_y = 0.0;
   LayerParams layer;

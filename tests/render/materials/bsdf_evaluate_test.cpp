@@ -44,7 +44,7 @@ void expect_evaluate_matches(const Bsdf& bsdf, const char* name) {
 TEST(BsdfEvaluate, EqualsTheSeparateCalls) {
   expect_evaluate_matches(DiffuseMaterial({0.2, 0.5, 0.8}).constant_bsdf(), "diffuse");
   expect_evaluate_matches(
-      ConductorMaterial(ConductorMaterial::kCopperEta, ConductorMaterial::kCopperK, 0.3, 0.2)
+      ConductorMaterial(ConductorMaterial::copper_eta(), ConductorMaterial::copper_k(), 0.3, 0.2)
           .constant_bsdf(),
       "rough conductor");
   expect_evaluate_matches(DielectricMaterial(1.5, 0.3, 0.3).constant_bsdf(), "rough dielectric");

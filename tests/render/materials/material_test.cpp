@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "render/materials/fresnel.h"
+#include "render/spectra/spectrum.h"
 
 namespace ruleta::render {
 namespace {
@@ -29,13 +30,34 @@ TEST(Materials, ConductorDefaultsToCopperMirror) {
   EXPECT_TRUE(m.constant_bsdf().is_specular());
   const auto s = m.constant_bsdf().sample({0, 0, 1}, 0.5, {0.5, 0.5}, TransportMode::radiance);
   ASSERT_TRUE(s.has_value());
-  const Rgb F = fresnel_conductor(1.0, ConductorMaterial::kCopperEta, ConductorMaterial::kCopperK);
+  const Rgb F =
+      fresnel_conductor(1.0, ConductorMaterial::copper_eta(), ConductorMaterial::copper_k());
   EXPECT_DOUBLE_EQ(s->weight.r, F.r);
   EXPECT_GT(s->weight.r, s->weight.b);
   EXPECT_FALSE(
-      ConductorMaterial(ConductorMaterial::kCopperEta, ConductorMaterial::kCopperK, 0.1, 0.2)
+      ConductorMaterial(ConductorMaterial::copper_eta(), ConductorMaterial::copper_k(), 0.1, 0.2)
           .constant_bsdf()
           .is_specular());
+}
+
+// The default is pbrt-v4's: copper's named spectra, converted as a scene's named η and k are;
+// its normal-incidence reflectance lies within 0.015 of the spectral Fresnel reflectance
+// projected to RGB (0.9553, 0.6376, 0.5382 from metal-Cu-eta/k at every nanometre).
+TEST(Materials, ConductorDefaultIsCoppersNamedSpectra) {
+  const auto eta = spectra::find_named_spectrum("metal-Cu-eta");
+  const auto k = spectra::find_named_spectrum("metal-Cu-k");
+  ASSERT_TRUE(eta && k);
+  const Rgb e = spectra::unbounded_to_rgb([&](double nm) { return eta->spectrum->clamped(nm); });
+  const Rgb kk = spectra::unbounded_to_rgb([&](double nm) { return k->spectrum->clamped(nm); });
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_EQ(ConductorMaterial::copper_eta()[c], e[c]);
+    EXPECT_EQ(ConductorMaterial::copper_k()[c], kk[c]);
+  }
+  const Rgb spectral = spectra::albedo_to_rgb([&](double nm) {
+    return fresnel_complex(1.0, {eta->spectrum->clamped(nm), k->spectrum->clamped(nm)});
+  });
+  const Rgb F = fresnel_conductor(1.0, e, kk);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(F[c], spectral[c], 0.015) << c;
 }
 
 TEST(Materials, ConductorFromReflectance) {

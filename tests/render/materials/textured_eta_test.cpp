@@ -66,8 +66,8 @@ TEST(TexturedEta, CoatedMaterialsTakeTheTexturesEtaForTheirInterface) {
   for (const auto [u, eta] : {std::pair{0.25, 1.2}, std::pair{0.75, 2.0}}) {
     EXPECT_DOUBLE_EQ(dynamic_cast<const CoatedDiffuseBsdf&>(bsdf_at(*d, u, arena)).coat().eta(),
                      eta);
-    EXPECT_DOUBLE_EQ(
-        dynamic_cast<const CoatedConductorBsdf&>(bsdf_at(*c, u, arena)).coat().eta(), eta);
+    EXPECT_DOUBLE_EQ(dynamic_cast<const CoatedConductorBsdf&>(bsdf_at(*c, u, arena)).coat().eta(),
+                     eta);
   }
 }
 

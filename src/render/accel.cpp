@@ -114,7 +114,8 @@ void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
 // An analytic shape's world box, padded by a relative 2⁻²⁰ and rounded outward to float.
 void analytic_bounds(const RTCBoundsFunctionArguments* args) {
   const auto* s = static_cast<const AnalyticShape*>(args->geometryUserPtr);
-  const Vec3 lo = s->bounds_lower(), hi = s->bounds_upper();
+  Vec3 lo, hi;
+  s->primitive_bounds(args->primID, lo, hi);
   const double pad = 0x1p-20 * (std::max(max_abs_component(lo), max_abs_component(hi)) +
                                 max_abs_component(hi - lo));
   RTCBounds* b = args->bounds_o;
@@ -130,7 +131,8 @@ void analytic_intersect(const RTCIntersectFunctionNArguments* args) {
   if (args->N != 1 || !args->valid[0]) return;
   const auto* s = static_cast<const AnalyticShape*>(args->geometryUserPtr);
   const Ray r = user_ray(args);
-  if (const std::optional<double> t = s->intersect(r)) record_user_hit(args, *t);
+  if (const std::optional<double> t = s->intersect_primitive(r, args->primID))
+    record_user_hit(args, *t);
 }
 
 void analytic_occluded(const RTCOccludedFunctionNArguments* args) {
@@ -138,15 +140,18 @@ void analytic_occluded(const RTCOccludedFunctionNArguments* args) {
   const auto* s = static_cast<const AnalyticShape*>(args->geometryUserPtr);
   auto* qc = reinterpret_cast<QueryContext*>(args->context);
   auto* ray = reinterpret_cast<RTCRay*>(args->ray);
-  if (s->intersect(*qc->ray)) ray->tfar = -std::numeric_limits<float>::infinity();
+  if (s->intersect_primitive(*qc->ray, args->primID))
+    ray->tfar = -std::numeric_limits<float>::infinity();
 }
 
-// One primitive of user geometry with its callbacks, attached to the scene; its geometry id.
+// `count` primitives of user geometry with their callbacks, attached to the scene; its
+// geometry id.
 unsigned attach_user_geometry(RTCDevice device, RTCScene scene, void* data,
                               RTCBoundsFunction bounds, RTCIntersectFunctionN intersect,
-                              RTCOccludedFunctionN occluded, const char* what) {
+                              RTCOccludedFunctionN occluded, const char* what,
+                              std::size_t count = 1) {
   RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-  rtcSetGeometryUserPrimitiveCount(g, 1);
+  rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(count));
   rtcSetGeometryUserData(g, data);
   rtcSetGeometryBoundsFunction(g, bounds, nullptr);
   rtcSetGeometryIntersectFunction(g, intersect);
@@ -248,9 +253,9 @@ int Accel::add_analytic(std::shared_ptr<const AnalyticShape> shape) {
   if (!shape) throw std::invalid_argument("Accel: null analytic shape");
   analytics_.push_back(std::move(shape));
   const AnalyticShape* s = analytics_.back().get();
-  const unsigned id =
-      attach_user_geometry(device_, scene_, const_cast<AnalyticShape*>(s), analytic_bounds,
-                           analytic_intersect, analytic_occluded, "add_analytic");
+  const unsigned id = attach_user_geometry(device_, scene_, const_cast<AnalyticShape*>(s),
+                                           analytic_bounds, analytic_intersect, analytic_occluded,
+                                           "add_analytic", s->primitive_count());
   if (id != entries_.size()) throw std::logic_error("Accel: unexpected Embree geometry id");
   entries_.push_back({GeometryKind::analytic, analytics_.size() - 1});
   grow_bounds(s->bounds_lower(), s->bounds_upper());
@@ -312,8 +317,9 @@ struct BuildInteraction {
             // Embree: p = (1 − u − v) v0 + u v1 + v v2.
             ? triangle_interaction(meshes[index], frames[index][hit.primID], hit.primID,
                                    1.0 - double(hit.u) - double(hit.v), double(hit.u), ray)
-            : kind == GeometryKind::sphere ? sphere_interaction(spheres[index], ray, sphere_t)
-                                           : analytics[index]->interaction(ray, sphere_t);
+            : kind == GeometryKind::sphere
+                  ? sphere_interaction(spheres[index], ray, sphere_t)
+                  : analytics[index]->primitive_interaction(ray, sphere_t, hit.primID);
     si.geometry = static_cast<int>(hit.geomID);
     return si;
   }

@@ -57,6 +57,18 @@ DiffuseAreaLight::DiffuseAreaLight(std::shared_ptr<const AnalyticShape> shape, R
   analytic_ = std::move(shape);
 }
 
+DiffuseAreaLight::DiffuseAreaLight(const PreparedPatch& patch, Rgb L, double scale, bool twosided)
+    : is_sphere_(false),
+      is_patch_(true),
+      patch_(patch),
+      Le_(checked_radiance(L, scale)),
+      twosided_(twosided),
+      area_(patch.area),
+      inv_area_(1.0 / area_) {
+  if (!(area_ > 0.0) || !std::isfinite(area_))
+    throw std::invalid_argument("diffuse area light: the patch has no area");
+}
+
 namespace {
 // An area sample's density converted to solid angle at ref: p_ω = p_A d²/|cos θ_l|.
 std::optional<ShapeSample> area_sample_as_solid_angle(ShapeSample s, Vec3 ref) {
@@ -82,6 +94,7 @@ double area_density_as_solid_angle(double area, Vec3 n, Vec3 ref, Vec3 p_on) {
 
 std::optional<ShapeSample> DiffuseAreaLight::sample_solid_angle(Vec3 ref, Vec2 u) const {
   if (analytic_) return area_sample_as_solid_angle(analytic_->sample_area(u), ref);
+  if (is_patch_) return patch_sample_solid_angle(patch_, ref, u);
   if (is_sphere_) return sphere_sample_solid_angle(sphere_, ref, u);
   if (sampling_ == TriangleSampling::solid_angle)
     return triangle_sample_solid_angle(triangle_, ref, u);
@@ -89,6 +102,7 @@ std::optional<ShapeSample> DiffuseAreaLight::sample_solid_angle(Vec3 ref, Vec2 u
 }
 
 double DiffuseAreaLight::pdf_solid_angle(Vec3 ref, Vec3 p_on) const {
+  if (is_patch_) return patch_pdf_solid_angle(patch_, ref, p_on);
   if (is_sphere_) return sphere_pdf_solid_angle(sphere_, ref, p_on);
   if (sampling_ == TriangleSampling::solid_angle)
     return triangle_pdf_solid_angle(triangle_, ref, p_on);
@@ -97,7 +111,13 @@ double DiffuseAreaLight::pdf_solid_angle(Vec3 ref, Vec3 p_on) const {
 
 ShapeSample DiffuseAreaLight::sample_area(Vec2 u) const {
   if (analytic_) return analytic_->sample_area(u);
+  if (is_patch_) return patch_sample_area(patch_, u);
   return is_sphere_ ? sphere_sample_area(sphere_.shape, u) : triangle_sample_area(triangle_, u);
+}
+
+double DiffuseAreaLight::pdf_area(Vec3 p) const {
+  if (!is_patch_ || patch_.rectangle) return inv_area_;
+  return patch_pdf_area(patch_, patch_.patch.parameters_of(p));
 }
 
 double DiffuseAreaLight::pdf_direction(Vec3 n, Vec3 w) const {
@@ -130,7 +150,7 @@ std::optional<LightLiSample> DiffuseAreaLight::sample_li(const LightSampleContex
   ls.distance = dist;
   ls.radiance = L;
   ls.pdf_solid_angle = s->pdf;
-  ls.pdf_emit_area = inv_area_;
+  ls.pdf_emit_area = is_patch_ ? pdf_area(s->p) : inv_area_;
   ls.pdf_emit_direction = pdf_direction(s->n, -wi);
   return ls;
 }
@@ -164,14 +184,14 @@ std::optional<LightLeSample> DiffuseAreaLight::sample_le(Vec2 u_position, Vec2 u
   le.ray = Ray{s.p + n_side * s.offset, w, kInfinity};
   le.n_light = s.n;
   le.radiance = Le_;
-  le.pdf_area = inv_area_;
+  le.pdf_area = is_patch_ ? s.pdf : inv_area_;
   le.pdf_direction = pdf_direction(s.n, w);
   if (!(le.pdf_direction > 0.0)) return std::nullopt;
   return le;
 }
 
 LightLePdf DiffuseAreaLight::pdf_le(const Ray& ray, Vec3 n_light) const {
-  return {inv_area_, pdf_direction(n_light, normalize(ray.d))};
+  return {is_patch_ ? pdf_area(ray.o) : inv_area_, pdf_direction(n_light, normalize(ray.d))};
 }
 
 Rgb DiffuseAreaLight::power() const { return Le_ * (kPi * area_ * (twosided_ ? 2.0 : 1.0)); }

@@ -1,16 +1,19 @@
 // DiffuseAreaLight (pbrt `AreaLightSource "diffuse"`): constant radiance L·scale leaving one
-// triangle, one sphere or one analytic shape (disk, cylinder), on the side of its oriented surface
-// normal only (both sides when `twosided`). The normal already includes ReverseOrientation (see the
-// shapes' headers).
+// triangle, one sphere, one analytic shape (disk, cylinder) or one bilinear patch, on the side of
+// its oriented surface normal only (both sides when `twosided`). The normal already includes
+// ReverseOrientation (see the shapes' headers).
 //
 //   radiance(p, w)   L·scale if twosided or n·w > 0, else 0
 //   sample_li        a point by the shape's solid-angle sampler (triangles: spherical triangle
 //                    sampling or area sampling, by `TriangleSampling`; spheres: the visible
 //                    cone, area sampling from inside; analytic shapes: area sampling, as
 //                    pbrt-v4 samples disks and cylinders, its density converted to solid
-//                    angle d²/(|cos θ_l| A)); pdf in solid angle at the reference
+//                    angle d²/(|cos θ_l| A); bilinear patches: the spherical rectangle for
+//                    rectangles, else area sampling, bilinear_patch.h); pdf in solid angle
+//                    at the reference
 //   pdf_li           the same density, for a point hit by a ray from the reference
-//   sample_le        origin uniform by area (pdf 1/A), direction cosine-weighted about the
+//   sample_le        origin uniform by area (pdf 1/A; a non-rectangular bilinear patch: its
+//                    area sampler's density at the origin), direction cosine-weighted about the
 //                    emitting side's normal (pdf |cosθ|/π, halved when twosided: the side is
 //                    chosen with probability ½)
 //   power            Φ = π A L·scale (×2 when twosided)
@@ -23,6 +26,7 @@
 #include "io/pbrt/scene_description.h"
 #include "render/light.h"
 #include "render/shapes/analytic_shape.h"
+#include "render/shapes/bilinear_patch.h"
 #include "render/shapes/sphere.h"
 #include "render/shapes/triangle_mesh.h"
 
@@ -40,6 +44,8 @@ class DiffuseAreaLight final : public Light {
   // Throws std::invalid_argument for a null shape or one without a positive finite area.
   DiffuseAreaLight(std::shared_ptr<const AnalyticShape> shape, Rgb L, double scale = 1.0,
                    bool twosided = false);
+  // Throws std::invalid_argument for a patch without a positive finite area.
+  DiffuseAreaLight(const PreparedPatch& patch, Rgb L, double scale = 1.0, bool twosided = false);
 
   std::optional<LightLiSample> sample_li(const LightSampleContext& ref, Vec2 u) const override;
   double pdf_li(const LightSampleContext& ref, Vec3 wi,
@@ -59,6 +65,8 @@ class DiffuseAreaLight final : public Light {
   std::optional<ShapeSample> sample_solid_angle(Vec3 ref, Vec2 u) const;
   double pdf_solid_angle(Vec3 ref, Vec3 p_on) const;
   ShapeSample sample_area(Vec2 u) const;
+  // The density per unit area of emission origin p (sample_area's).
+  double pdf_area(Vec3 p) const;
   // Cosine-weighted emission density of unit direction w from a point with normal n.
   double pdf_direction(Vec3 n, Vec3 w) const;
 
@@ -66,6 +74,8 @@ class DiffuseAreaLight final : public Light {
   PreparedTriangle triangle_{};  // the triangle and what sampling it needs (prepare_triangle)
   PreparedSphere sphere_{};
   std::shared_ptr<const AnalyticShape> analytic_;  // set for a disk or a cylinder
+  bool is_patch_ = false;
+  PreparedPatch patch_{};  // a bilinear patch (if is_patch_)
   TriangleSampling sampling_ = TriangleSampling::solid_angle;
   Rgb Le_;
   bool twosided_;

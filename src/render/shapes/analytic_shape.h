@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <memory>
 #include <optional>
 
@@ -51,6 +52,22 @@ class AnalyticShape {
   // World-space area and a point uniform in it (pdf = 1/area()).
   virtual double area() const = 0;
   virtual ShapeSample sample_area(Vec2 u) const = 0;
+
+  // A shape of several primitives (a bilinear patch mesh) is one Embree user geometry of
+  // primitive_count() primitives; these are primitive i's intersection, interaction (its
+  // `primitive` = i) and world box. One primitive: the whole shape.
+  virtual std::size_t primitive_count() const { return 1; }
+  virtual std::optional<double> intersect_primitive(const Ray& ray, std::size_t /*i*/) const {
+    return intersect(ray);
+  }
+  virtual SurfaceInteraction primitive_interaction(const Ray& ray, double t,
+                                                   std::size_t /*i*/) const {
+    return interaction(ray, t);
+  }
+  virtual void primitive_bounds(std::size_t /*i*/, Vec3& lo, Vec3& hi) const {
+    lo = lower_;
+    hi = upper_;
+  }
 
   const ObjectFrame& frame() const { return frame_; }
   Vec3 bounds_lower() const { return lower_; }

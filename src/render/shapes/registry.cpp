@@ -1,4 +1,5 @@
 // The shapes by name: one line each.
+#include "render/shapes/bilinear_patch.h"
 #include "render/shapes/cylinder.h"
 #include "render/shapes/disk.h"
 #include "render/shapes/loop_subdivision.h"
@@ -18,8 +19,10 @@ const PluginRegistry<ShapeFactory>& shape_registry() {
           {"disk", create_disk, "an annulus sector at 'height' (double-precision intersection)"},
           {"cylinder", create_cylinder, "an open tube from 'zmin' to 'zmax' (double precision)"},
           {"loopsubdiv", create_loop_subdivision, "a Loop subdivision surface, as triangles"},
+          {"bilinearmesh", create_bilinear_mesh,
+           "bilinear patches (double-precision intersection)"},
       },
-      {"bilinearmesh", "curve"});
+      {"curve"});
   return registry;
 }
 

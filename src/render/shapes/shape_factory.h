@@ -29,8 +29,8 @@ struct ShapeContext {
 
 using ShapeFactory = void (*)(const ShapeContext&);
 
-// sphere, trianglemesh, plymesh, disk, cylinder, loopsubdiv; pbrt-v4's other shapes
-// (bilinearmesh, curve) are skipped (unsupported).
+// sphere, trianglemesh, plymesh, disk, cylinder, loopsubdiv, bilinearmesh; pbrt-v4's other
+// shape (curve) is skipped (unsupported).
 const PluginRegistry<ShapeFactory>& shape_registry();
 
 }  // namespace ruleta::render

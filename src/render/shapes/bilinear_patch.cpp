@@ -1,0 +1,553 @@
+#include "render/shapes/bilinear_patch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "mc/warps.h"
+#include "render/factory_support.h"
+#include "render/lights/diffuse_area.h"
+#include "render/scene.h"
+#include "render/shapes/shape_factory.h"
+
+namespace ruleta::render {
+
+namespace {
+Vec3 lerp3(double t, Vec3 a, Vec3 b) { return a * (1.0 - t) + b * t; }
+Vec2 lerp2(double t, Vec2 a, Vec2 b) { return a * (1.0 - t) + b * t; }
+Vec3 unit(Vec3 a) {
+  const double l2 = dot(a, a);
+  return l2 > 0.0 ? a * (1.0 / std::sqrt(l2)) : a;
+}
+double max_corner(const BilinearPatch& p) {
+  return std::max({max_abs_component(p.p00), max_abs_component(p.p10), max_abs_component(p.p01),
+                   max_abs_component(p.p11)});
+}
+}  // namespace
+
+Vec3 BilinearPatch::point(Vec2 uv) const {
+  return lerp3(uv.x, lerp3(uv.y, p00, p01), lerp3(uv.y, p10, p11));
+}
+
+Vec3 BilinearPatch::shading_normal(Vec2 uv) const {
+  if (!has_normals) return {};
+  return lerp3(uv.x, lerp3(uv.y, n00, n01), lerp3(uv.y, n10, n11));
+}
+
+Vec3 BilinearPatch::geometric_normal(Vec2 uv) const {
+  Vec3 n = unit(area_normal(uv));
+  if (has_normals) {
+    if (dot(n, shading_normal(uv)) < 0.0) n = -n;
+  } else if (flip_normals) {
+    n = -n;
+  }
+  return n;
+}
+
+std::array<double, 4> BilinearPatch::corner_weights() const {
+  return {length(cross(p10 - p00, p01 - p00)), length(cross(p10 - p00, p11 - p10)),
+          length(cross(p01 - p00, p11 - p01)), length(cross(p11 - p10, p11 - p01))};
+}
+
+bool BilinearPatch::is_rectangle() const {
+  const Vec3 a = p10 - p00, b = p01 - p00;
+  const double la = length(a), lb = length(b);
+  if (!(la > 0.0) || !(lb > 0.0)) return false;
+  const double scale = std::max(la, lb);
+  return length(p11 - (p10 + b)) <= 1e-6 * scale && std::abs(dot(a, b)) <= 1e-6 * la * lb;
+}
+
+double BilinearPatch::area() const {
+  // 8-point Gauss–Legendre nodes and weights on [−1, 1].
+  static constexpr double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                                  0.9602898564975363};
+  static constexpr double w[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                                  0.1012285362903763};
+  constexpr int cells = 4;
+  double sum = 0.0;
+  for (int ci = 0; ci < cells; ++ci)
+    for (int cj = 0; cj < cells; ++cj)
+      for (int i = 0; i < 8; ++i)
+        for (int j = 0; j < 8; ++j) {
+          const double xi = i < 4 ? -x[i] : x[i - 4], wi = i < 4 ? w[i] : w[i - 4];
+          const double xj = j < 4 ? -x[j] : x[j - 4], wj = j < 4 ? w[j] : w[j - 4];
+          const Vec2 uv{(ci + 0.5 * (xi + 1.0)) / cells, (cj + 0.5 * (xj + 1.0)) / cells};
+          sum += wi * wj * length(area_normal(uv));
+        }
+  // Each cell maps [−1, 1]² to a square of side 1/cells: Jacobian (1/(2 cells))².
+  return sum / (4.0 * cells * cells);
+}
+
+double BilinearPatch::offset() const { return 0x1p-28 * max_corner(*this); }
+
+Vec2 BilinearPatch::parameters_of(Vec3 p) const {
+  // Start: p − p00 in the basis (p10 − p00, p01 − p00) of the plane they span.
+  const Vec3 a = p10 - p00, b = p01 - p00, r0 = p - p00;
+  const double aa = dot(a, a), ab = dot(a, b), bb = dot(b, b);
+  const double det0 = aa * bb - ab * ab;
+  Vec2 uv{0.5, 0.5};
+  if (det0 > 0.0) {
+    const double ra = dot(r0, a), rb = dot(r0, b);
+    uv = {std::clamp((ra * bb - rb * ab) / det0, 0.0, 1.0),
+          std::clamp((rb * aa - ra * ab) / det0, 0.0, 1.0)};
+  }
+  for (int k = 0; k < 12; ++k) {
+    const Vec3 r = point(uv) - p, du = dpdu(uv.y), dv = dpdv(uv.x);
+    const double m00 = dot(du, du), m01 = dot(du, dv), m11 = dot(dv, dv);
+    const double det = m00 * m11 - m01 * m01;
+    if (!(det > 0.0)) break;
+    const double g0 = dot(du, r), g1 = dot(dv, r);
+    const Vec2 step{(g0 * m11 - g1 * m01) / det, (g1 * m00 - g0 * m01) / det};
+    uv = {std::clamp(uv.x - step.x, 0.0, 1.0), std::clamp(uv.y - step.y, 0.0, 1.0)};
+    if (std::abs(step.x) + std::abs(step.y) < 1e-15) break;
+  }
+  return uv;
+}
+
+std::optional<PatchHit> intersect(const BilinearPatch& patch, const Ray& ray) {
+  const Vec3 &p00 = patch.p00, &p10 = patch.p10, &p01 = patch.p01, &p11 = patch.p11;
+  const Vec3 o = ray.o, d = ray.d;
+  // A u² + B u + C = 0 (the top of bilinear_patch.h).
+  const double A = dot(cross(p10 - p00, p01 - p11), d);
+  const double C = dot(cross(p00 - o, d), p01 - p00);
+  const double B = dot(cross(p10 - o, d), p11 - p10) - A - C;
+  double roots[2];
+  int n = 0;
+  if (A == 0.0) {
+    if (B == 0.0) return std::nullopt;
+    roots[n++] = -C / B;
+  } else {
+    const double disc = B * B - 4.0 * A * C;
+    if (!(disc >= 0.0)) return std::nullopt;
+    const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
+    roots[n++] = q / A;
+    if (q != 0.0) roots[n++] = C / q;
+  }
+  std::optional<PatchHit> best;
+  double t_best = ray.tmax;
+  for (int k = 0; k < n; ++k) {
+    const double u = roots[k];
+    if (!(u >= 0.0 && u <= 1.0)) continue;
+    const Vec3 uo = lerp3(u, p00, p10);
+    const Vec3 e = lerp3(u, p01, p11) - uo;
+    const Vec3 delta = uo - o;
+    const Vec3 perp = cross(d, e);
+    const double p2 = dot(perp, perp);
+    if (!(p2 > 0.0)) continue;
+    const double v = dot(delta, cross(d, perp)) / p2;
+    const double t = dot(delta, cross(e, perp)) / p2;
+    if (!(v >= 0.0 && v <= 1.0) || !(t > 0.0 && t < t_best)) continue;
+    t_best = t;
+    best = PatchHit{t, {u, v}};
+  }
+  return best;
+}
+
+SurfaceInteraction patch_interaction(const BilinearPatch& patch, Vec2 uv, const Ray& ray,
+                                     double offset) {
+  const Vec3 p = patch.point(uv);
+  Vec3 dpdu = patch.dpdu(uv.y), dpdv = patch.dpdv(uv.x);
+  const Vec3 ng = patch.geometric_normal(uv);
+  Vec3 ns = ng;
+  if (patch.has_normals) {
+    ns = unit(patch.shading_normal(uv));
+    if (!(length_squared(ns) > 0.0)) ns = ng;
+  }
+  Vec2 st = uv;
+  if (patch.has_uvs) {
+    st = lerp2(uv.x, lerp2(uv.y, patch.uv00, patch.uv01), lerp2(uv.y, patch.uv10, patch.uv11));
+    // J = ∂(s,t)/∂(u,v); ∂p/∂s, ∂p/∂t = the columns of ∂p/∂(u,v) · J⁻¹.
+    const Vec2 dstdu = lerp2(uv.y, patch.uv10, patch.uv11) - lerp2(uv.y, patch.uv00, patch.uv01);
+    const Vec2 dstdv = lerp2(uv.x, patch.uv01, patch.uv11) - lerp2(uv.x, patch.uv00, patch.uv10);
+    const double det = dstdu.x * dstdv.y - dstdv.x * dstdu.y;
+    if (std::abs(det) > 1e-12) {
+      const double inv = 1.0 / det;
+      // J⁻¹ = (1/det) [[dt/dv, −ds/dv], [−dt/du, ds/du]].
+      const Vec3 dpds = (dpdu * dstdv.y - dpdv * dstdu.y) * inv;
+      const Vec3 dpdt = (dpdv * dstdu.x - dpdu * dstdv.x) * inv;
+      dpdu = dpds;
+      dpdv = dpdt;
+    }
+  }
+  const double inv_len = 1.0 / std::sqrt(dot(ray.d, ray.d));
+  return SurfaceInteraction{
+      .p = p,
+      .ng = ng,
+      .ns = dot(ns, ng) < 0.0 ? -ns : ns,
+      .shading = Frame::from_normal_tangent(dot(ns, ng) < 0.0 ? -ns : ns, dpdu),
+      .uv = st,
+      .dpdu = dpdu,
+      .dpdv = dpdv,
+      .wo = -ray.d * inv_len,
+      .t = dot(p - ray.o, ray.d) * (inv_len * inv_len),
+      .offset = offset,
+      .material = nullptr,
+      .area_light = nullptr,
+      .geometry = -1,
+      .primitive = 0};
+}
+
+PreparedPatch prepare_patch(const BilinearPatch& patch) {
+  PreparedPatch p;
+  p.patch = patch;
+  p.w = patch.corner_weights();
+  p.rectangle = patch.is_rectangle();
+  p.area =
+      p.rectangle ? length(patch.p10 - patch.p00) * length(patch.p01 - patch.p00) : patch.area();
+  p.offset = patch.offset();
+  return p;
+}
+
+namespace {
+
+// x ∈ [0, 1] with density ∝ (1 − x) a + x b: F⁻¹(u) = u (a + b)/(a + √lerp(u, a², b²)).
+double sample_linear(double u, double a, double b) {
+  if (u == 0.0 && a == 0.0) return 0.0;
+  const double x = u * (a + b) / (a + std::sqrt((1.0 - u) * a * a + u * b * b));
+  return std::min(x, mc::one_minus_epsilon);
+}
+
+// The bilinear density on [0, 1]² of the corner values w = (w00, w10, w01, w11).
+double bilinear_pdf(Vec2 p, const std::array<double, 4>& w) {
+  const double sum = w[0] + w[1] + w[2] + w[3];
+  if (!(sum > 0.0)) return 1.0;
+  return 4.0 *
+         ((1 - p.x) * (1 - p.y) * w[0] + p.x * (1 - p.y) * w[1] + (1 - p.x) * p.y * w[2] +
+          p.x * p.y * w[3]) /
+         sum;
+}
+
+// v from its marginal (linear between w00 + w10 and w01 + w11), then u from the conditional
+// (linear between lerp(v, w00, w01) and lerp(v, w10, w11)).
+Vec2 sample_bilinear(Vec2 u, const std::array<double, 4>& w) {
+  const double sum = w[0] + w[1] + w[2] + w[3];
+  if (!(sum > 0.0)) return u;
+  const double v = sample_linear(u.y, w[0] + w[1], w[2] + w[3]);
+  const double x = sample_linear(u.x, (1 - v) * w[0] + v * w[2], (1 - v) * w[1] + v * w[3]);
+  return {x, v};
+}
+
+// The spherical rectangle of Ureña, Fajardo & King (2013) seen from o: the rectangle with
+// corner s and orthogonal edges ex, ey in the local frame (x, y, z) where the rectangle lies at
+// z = z0 < 0, spanning [x0, x1] × [y0, y1].
+struct SphericalRectangle {
+  Vec3 o, x, y, z;
+  double x0, y0, x1, y1, z0;
+  double b0, b1, k, S;
+};
+
+std::optional<SphericalRectangle> spherical_rectangle(const BilinearPatch& r, Vec3 o) {
+  SphericalRectangle q;
+  const Vec3 ex = r.p10 - r.p00, ey = r.p01 - r.p00;
+  const double lx = length(ex), ly = length(ey);
+  q.o = o;
+  q.x = ex / lx;
+  q.y = ey / ly;
+  q.z = cross(q.x, q.y);
+  const Vec3 d = r.p00 - o;
+  q.z0 = dot(d, q.z);
+  if (q.z0 > 0.0) {
+    q.z = -q.z;
+    q.z0 = -q.z0;
+  }
+  if (!(q.z0 < 0.0)) return std::nullopt;  // o in the rectangle's plane
+  q.x0 = dot(d, q.x);
+  q.y0 = dot(d, q.y);
+  q.x1 = q.x0 + lx;
+  q.y1 = q.y0 + ly;
+  // The planes through o and consecutive edges, their inner normals and the angles between
+  // them; the solid angle is the spherical excess S = Σ γ_i − 2π.
+  const Vec3 v00{q.x0, q.y0, q.z0}, v01{q.x0, q.y1, q.z0}, v10{q.x1, q.y0, q.z0},
+      v11{q.x1, q.y1, q.z0};
+  const Vec3 n0 = unit(cross(v00, v10)), n1 = unit(cross(v10, v11)), n2 = unit(cross(v11, v01)),
+             n3 = unit(cross(v01, v00));
+  const double g0 = std::acos(std::clamp(-dot(n0, n1), -1.0, 1.0));
+  const double g1 = std::acos(std::clamp(-dot(n1, n2), -1.0, 1.0));
+  const double g2 = std::acos(std::clamp(-dot(n2, n3), -1.0, 1.0));
+  const double g3 = std::acos(std::clamp(-dot(n3, n0), -1.0, 1.0));
+  q.b0 = n0.z;
+  q.b1 = n2.z;
+  q.k = 2.0 * kPi - g2 - g3;
+  q.S = g0 + g1 - q.k;
+  if (!(q.S > 0.0) || !std::isfinite(q.S)) return std::nullopt;
+  return q;
+}
+
+// The point of the rectangle for (u1, u2), uniform in solid angle (Ureña et al., section 3).
+Vec3 sample_spherical_rectangle(const SphericalRectangle& q, Vec2 u) {
+  // The x coordinate: the sub-rectangle [x0, xu] subtends u1 S.
+  const double au = u.x * q.S + q.k;
+  const double fu = (std::cos(au) * q.b0 - q.b1) / std::sin(au);
+  double cu = std::copysign(1.0, fu) / std::sqrt(fu * fu + q.b0 * q.b0);
+  cu = std::clamp(cu, -1.0, 1.0);
+  double xu = -(cu * q.z0) / std::sqrt(std::max(1e-300, 1.0 - cu * cu));
+  if (!std::isfinite(xu)) xu = cu > 0.0 ? q.x1 : q.x0;
+  xu = std::clamp(xu, q.x0, q.x1);
+  // The y coordinate: h = y/√(d² + y²) uniform between its values at y0 and y1.
+  const double dd = std::sqrt(xu * xu + q.z0 * q.z0);
+  const double h0 = q.y0 / std::sqrt(dd * dd + q.y0 * q.y0);
+  const double h1 = q.y1 / std::sqrt(dd * dd + q.y1 * q.y1);
+  const double hv = h0 + u.y * (h1 - h0), hv2 = hv * hv;
+  const double yv = hv2 < 1.0 - 1e-12 ? hv * dd / std::sqrt(1.0 - hv2) : q.y1;
+  return q.o + q.x * xu + q.y * std::clamp(yv, q.y0, q.y1) + q.z * q.z0;
+}
+
+// Whether solid-angle sampling uses the spherical rectangle (the same test in the sampler and
+// its pdf).
+std::optional<SphericalRectangle> spherical_for(const PreparedPatch& p, Vec3 ref) {
+  if (!p.rectangle) return std::nullopt;
+  auto q = spherical_rectangle(p.patch, ref);
+  if (!q || q->S < kMinSphericalSolidAngle) return std::nullopt;
+  return q;
+}
+
+double area_as_solid_angle(double pdf_area, Vec3 n, Vec3 ref, Vec3 p) {
+  const Vec3 d = p - ref;
+  const double d2 = length_squared(d);
+  const double cos_l = std::abs(dot(n, d)) / std::sqrt(d2);
+  if (!(cos_l > 0.0)) return 0.0;
+  const double pdf = pdf_area * d2 / cos_l;
+  return std::isfinite(pdf) ? pdf : 0.0;
+}
+
+}  // namespace
+
+double rectangle_solid_angle(const BilinearPatch& rect, Vec3 ref) {
+  const auto q = spherical_rectangle(rect, ref);
+  return q ? q->S : 0.0;
+}
+
+double patch_pdf_area(const PreparedPatch& p, Vec2 uv) {
+  if (p.rectangle) return 1.0 / p.area;
+  const double j = length(p.patch.area_normal(uv));
+  return j > 0.0 ? bilinear_pdf(uv, p.w) / j : 0.0;
+}
+
+ShapeSample patch_sample_area(const PreparedPatch& p, Vec2 u) {
+  const Vec2 uv = p.rectangle ? u : sample_bilinear(u, p.w);
+  return {
+      p.patch.point(uv), p.patch.geometric_normal(uv), p.offset, patch_pdf_area(p, uv), {}, 0.0};
+}
+
+std::optional<ShapeSample> patch_sample_solid_angle(const PreparedPatch& p, Vec3 ref, Vec2 u) {
+  if (const auto q = spherical_for(p, ref)) {
+    const Vec3 x = sample_spherical_rectangle(*q, u);
+    const Vec3 e = p.patch.p10 - p.patch.p00, f = p.patch.p01 - p.patch.p00;
+    const Vec2 uv{std::clamp(dot(x - p.patch.p00, e) / dot(e, e), 0.0, 1.0),
+                  std::clamp(dot(x - p.patch.p00, f) / dot(f, f), 0.0, 1.0)};
+    return ShapeSample{x, p.patch.geometric_normal(uv), p.offset, 1.0 / q->S, {}, 0.0};
+  }
+  ShapeSample s = patch_sample_area(p, u);
+  s.pdf = area_as_solid_angle(s.pdf, s.n, ref, s.p);
+  if (!(s.pdf > 0.0)) return std::nullopt;
+  return s;
+}
+
+double patch_pdf_solid_angle(const PreparedPatch& p, Vec3 ref, Vec3 p_on) {
+  if (const auto q = spherical_for(p, ref)) return 1.0 / q->S;
+  const Vec2 uv = p.patch.parameters_of(p_on);
+  return area_as_solid_angle(patch_pdf_area(p, uv), unit(p.patch.area_normal(uv)), ref, p_on);
+}
+
+BilinearPatchMesh::BilinearPatchMesh(std::vector<BilinearPatch> patches)
+    : AnalyticShape(ObjectFrame{}), patches_(std::move(patches)) {
+  if (patches_.empty()) throw std::invalid_argument("bilinear mesh: no patches");
+  Vec3 lo{kInfinity, kInfinity, kInfinity}, hi = -lo;
+  for (const BilinearPatch& p : patches_) {
+    for (const Vec3& c : {p.p00, p.p10, p.p01, p.p11}) {
+      if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z))
+        throw std::invalid_argument("bilinear mesh: non-finite corner");
+      lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
+      hi = {std::max(hi.x, c.x), std::max(hi.y, c.y), std::max(hi.z, c.z)};
+    }
+    const double a = prepare_patch(p).area;
+    areas_.push_back(a);
+    area_ += a;
+    cdf_.push_back(area_);
+  }
+  set_object_bounds(lo, hi);
+}
+
+std::optional<double> BilinearPatchMesh::intersect_primitive(const Ray& ray, std::size_t i) const {
+  const auto h = render::intersect(patches_[i], ray);
+  if (!h) return std::nullopt;
+  return h->t;
+}
+
+SurfaceInteraction BilinearPatchMesh::primitive_interaction(const Ray& ray, double t,
+                                                            std::size_t i) const {
+  const BilinearPatch& p = patches_[i];
+  // The parameters again from the ray (the hit is exact there), else from the point.
+  Ray r = ray;
+  r.tmax = kInfinity;
+  const auto h = render::intersect(p, r);
+  const Vec2 uv = h && std::abs(h->t - t) <= 1e-9 * std::max(1.0, t)
+                      ? h->uv
+                      : p.parameters_of(ray.o + ray.d * t);
+  SurfaceInteraction si = patch_interaction(p, uv, ray, p.offset());
+  si.material = material;
+  si.area_light = emitters.empty() ? nullptr : emitters[i];
+  si.primitive = static_cast<int>(i);
+  return si;
+}
+
+void BilinearPatchMesh::primitive_bounds(std::size_t i, Vec3& lo, Vec3& hi) const {
+  const BilinearPatch& p = patches_[i];
+  lo = hi = p.p00;
+  for (const Vec3& c : {p.p10, p.p01, p.p11}) {
+    lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
+    hi = {std::max(hi.x, c.x), std::max(hi.y, c.y), std::max(hi.z, c.z)};
+  }
+}
+
+std::optional<double> BilinearPatchMesh::intersect(const Ray& ray) const {
+  Ray r = ray;
+  std::optional<double> best;
+  for (std::size_t i = 0; i < patches_.size(); ++i)
+    if (const auto t = intersect_primitive(r, i)) {
+      best = *t;
+      r.tmax = *t;
+    }
+  return best;
+}
+
+SurfaceInteraction BilinearPatchMesh::interaction(const Ray& ray, double t) const {
+  Ray r = ray;
+  r.tmax = std::nextafter(t, kInfinity) * (1.0 + 1e-12);
+  std::size_t best = 0;
+  double best_err = kInfinity;
+  for (std::size_t i = 0; i < patches_.size(); ++i)
+    if (const auto ti = intersect_primitive(r, i); ti && std::abs(*ti - t) < best_err) {
+      best_err = std::abs(*ti - t);
+      best = i;
+    }
+  return primitive_interaction(ray, t, best);
+}
+
+ShapeSample BilinearPatchMesh::sample_area(Vec2 u) const {
+  const double target = u.x * area_;
+  const std::size_t i = std::min<std::size_t>(
+      std::upper_bound(cdf_.begin(), cdf_.end(), target) - cdf_.begin(), patches_.size() - 1);
+  const double lo = i == 0 ? 0.0 : cdf_[i - 1];
+  const double ux = std::clamp((target - lo) / areas_[i], 0.0, mc::one_minus_epsilon);
+  const PreparedPatch p = prepare_patch(patches_[i]);
+  ShapeSample s = patch_sample_area(p, {ux, u.y});
+  s.pdf *= areas_[i] / area_;
+  return s;
+}
+
+namespace {
+io::SourceLocation where(const io::Param* p, const io::ShapeDescription& s) {
+  return p ? p->loc : s.loc;
+}
+}  // namespace
+
+void create_bilinear_mesh(const ShapeContext& ctx) {
+  const io::ShapeDescription& s = ctx.shape;
+  const io::ParamSet& ps = s.params;
+  const io::Param* p_param = ps.find("P");
+  const std::vector<io::Double3> P = ps.get_point3s("P");
+  if (P.empty())
+    throw io::ParseError(where(p_param, s), "bilinearmesh needs a non-empty \"point3 P\"");
+  const io::Param* i_param = ps.find("indices");
+  std::vector<int> idx = ps.get_ints("indices");
+  if (!i_param) {
+    if (P.size() != 4)
+      throw io::ParseError(s.loc,
+                           "bilinearmesh without \"integer indices\" needs exactly 4 "
+                           "vertices, found " +
+                               std::to_string(P.size()));
+    idx = {0, 1, 2, 3};
+  } else {
+    if (idx.empty() || idx.size() % 4 != 0)
+      throw io::ParseError(
+          i_param->loc,
+          "parameter 'indices' needs a multiple of 4 values, found " + std::to_string(idx.size()));
+    for (int i : idx)
+      if (i < 0 || static_cast<std::size_t>(i) >= P.size())
+        throw io::ParseError(i_param->loc, "parameter 'indices': index " + std::to_string(i) +
+                                               " out of range (" + std::to_string(P.size()) +
+                                               " vertices)");
+  }
+  const io::Param* n_param = ps.find("N");
+  const std::vector<io::Double3> N = ps.get_normals("N");
+  if (n_param && N.size() != P.size())
+    throw io::ParseError(n_param->loc, "parameter 'N' has " + std::to_string(N.size()) +
+                                           " normals for " + std::to_string(P.size()) +
+                                           " vertices");
+  const io::Param* uv_param = ps.find("uv");
+  const std::vector<io::Double2> uv = ps.get_point2s("uv");
+  if (uv_param && uv.size() != P.size())
+    throw io::ParseError(uv_param->loc, "parameter 'uv' has " + std::to_string(uv.size()) +
+                                            " entries for " + std::to_string(P.size()) +
+                                            " vertices");
+  const std::size_t n_patches = idx.size() / 4;
+  if (const io::Param* f = ps.find("faceIndices")) {
+    const std::vector<int> faces = ps.get_ints("faceIndices");
+    if (faces.size() != n_patches)
+      throw io::ParseError(f->loc, "parameter 'faceIndices' has " + std::to_string(faces.size()) +
+                                       " values for " + std::to_string(n_patches) + " patches");
+  }
+  if (const io::Param* e = ps.find("emissionfilename"))
+    ctx.diag.not_supported(e->loc,
+                           "bilinearmesh: image-driven emission sampling "
+                           "('emissionfilename') is not supported");
+  if (const io::Param* alpha = ps.find("alpha"))
+    ctx.diag.not_supported(alpha->loc, "shape 'bilinearmesh': alpha cut-outs are not supported");
+
+  const Transform t = affine(s.object_to_world, s.loc, "shape");
+  const auto inv = s.object_to_world.inverse();
+  if (!inv) throw io::ParseError(s.loc, "shape 'bilinearmesh': singular transform");
+  const Transform ti = affine(*inv, s.loc, "shape");
+  const bool flip = s.reverse_orientation != s.object_to_world.swaps_handedness();
+  auto point = [&](int i) {
+    const Vec3 w = t.point({P[i][0], P[i][1], P[i][2]});
+    if (!traceable(w)) throw untraceable(w, where(p_param, s), "bilinearmesh: a vertex");
+    return w;
+  };
+  // pbrt-v4 turns the shading normals around under ReverseOrientation (the geometric normal
+  // follows them).
+  auto normal = [&](int i) {
+    return normalize(ti.transpose_vector({N[i][0], N[i][1], N[i][2]})) *
+           (s.reverse_orientation ? -1.0 : 1.0);
+  };
+  std::vector<BilinearPatch> patches(n_patches);
+  for (std::size_t k = 0; k < n_patches; ++k) {
+    const int* v = &idx[4 * k];
+    BilinearPatch& b = patches[k];
+    b.p00 = point(v[0]), b.p10 = point(v[1]), b.p01 = point(v[2]), b.p11 = point(v[3]);
+    b.flip_normals = flip;
+    if ((b.has_normals = !N.empty()))
+      b.n00 = normal(v[0]), b.n10 = normal(v[1]), b.n01 = normal(v[2]), b.n11 = normal(v[3]);
+    if ((b.has_uvs = !uv.empty())) {
+      auto at = [&](int i) { return Vec2{uv[i][0], uv[i][1]}; };
+      b.uv00 = at(v[0]), b.uv10 = at(v[1]), b.uv01 = at(v[2]), b.uv11 = at(v[3]);
+    }
+  }
+  auto mesh = located(s.loc, "", [&] { return std::make_shared<BilinearPatchMesh>(patches); });
+  mesh->material = ctx.material;
+  if (const auto& e = ctx.emission) {
+    mesh->emitters.assign(n_patches, nullptr);
+    std::size_t degenerate = 0;
+    for (std::size_t k = 0; k < n_patches; ++k) {
+      const PreparedPatch pp = prepare_patch(mesh->patch(k));
+      if (!(pp.area > 0.0 && std::isfinite(pp.area))) {
+        ++degenerate;
+        continue;
+      }
+      auto light = located(s.loc, "", [&] {
+        return std::make_unique<DiffuseAreaLight>(pp, e->L, e->scale_for(pp.area), e->twosided);
+      });
+      mesh->emitters[k] = light.get();
+      ctx.scene.lights.push_back(std::move(light));
+    }
+    if (degenerate > 0)
+      ctx.diag.note(s.loc, "shape 'bilinearmesh': " + std::to_string(degenerate) + " of " +
+                               std::to_string(n_patches) +
+                               " emitting patches have no area and emit nothing");
+  }
+  located(s.loc, "", [&] { ctx.scene.accel.add_analytic(std::move(mesh)); });
+}
+
+}  // namespace ruleta::render

@@ -69,29 +69,6 @@ DiffuseAreaLight::DiffuseAreaLight(const PreparedPatch& patch, Rgb L, double sca
     throw std::invalid_argument("diffuse area light: the patch has no area");
 }
 
-namespace {
-// An area sample's density converted to solid angle at ref: p_ω = p_A d²/|cos θ_l|.
-std::optional<ShapeSample> area_sample_as_solid_angle(ShapeSample s, Vec3 ref) {
-  const Vec3 d = s.p - ref;
-  const double d2 = length_squared(d);
-  const double cos_l = std::abs(dot(s.n, d)) / std::sqrt(d2);
-  if (!(cos_l > 0.0)) return std::nullopt;
-  s.pdf *= d2 / cos_l;
-  if (!std::isfinite(s.pdf)) return std::nullopt;
-  return s;
-}
-
-// The same density for a point p_on with unit normal n.
-double area_density_as_solid_angle(double area, Vec3 n, Vec3 ref, Vec3 p_on) {
-  const Vec3 d = p_on - ref;
-  const double d2 = length_squared(d);
-  const double cos_l = std::abs(dot(n, d)) / std::sqrt(d2);
-  if (!(cos_l > 0.0)) return 0.0;
-  const double pdf = d2 / (cos_l * area);
-  return std::isfinite(pdf) ? pdf : 0.0;
-}
-}  // namespace
-
 std::optional<ShapeSample> DiffuseAreaLight::sample_solid_angle(Vec3 ref, Vec2 u) const {
   if (analytic_) return area_sample_as_solid_angle(analytic_->sample_area(u), ref);
   if (is_patch_) return patch_sample_solid_angle(patch_, ref, u);

@@ -59,6 +59,9 @@ bool BilinearPatch::is_rectangle() const {
 }
 
 double BilinearPatch::area() const {
+  // A parallelogram (q = 0): N is constant.
+  const Vec3 q = p11 - p10 - p01 + p00;
+  if (q.x == 0.0 && q.y == 0.0 && q.z == 0.0) return length(cross(p10 - p00, p01 - p00));
   // 8-point Gauss–Legendre nodes and weights on [−1, 1].
   static constexpr double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
                                   0.9602898564975363};
@@ -302,15 +305,6 @@ std::optional<SphericalRectangle> spherical_for(const PreparedPatch& p, Vec3 ref
   return q;
 }
 
-double area_as_solid_angle(double pdf_area, Vec3 n, Vec3 ref, Vec3 p) {
-  const Vec3 d = p - ref;
-  const double d2 = length_squared(d);
-  const double cos_l = std::abs(dot(n, d)) / std::sqrt(d2);
-  if (!(cos_l > 0.0)) return 0.0;
-  const double pdf = pdf_area * d2 / cos_l;
-  return std::isfinite(pdf) ? pdf : 0.0;
-}
-
 }  // namespace
 
 double rectangle_solid_angle(const BilinearPatch& rect, Vec3 ref) {
@@ -338,16 +332,15 @@ std::optional<ShapeSample> patch_sample_solid_angle(const PreparedPatch& p, Vec3
                   std::clamp(dot(x - p.patch.p00, f) / dot(f, f), 0.0, 1.0)};
     return ShapeSample{x, p.patch.geometric_normal(uv), p.offset, 1.0 / q->S, {}, 0.0};
   }
-  ShapeSample s = patch_sample_area(p, u);
-  s.pdf = area_as_solid_angle(s.pdf, s.n, ref, s.p);
-  if (!(s.pdf > 0.0)) return std::nullopt;
-  return s;
+  return area_sample_as_solid_angle(patch_sample_area(p, u), ref);
 }
 
 double patch_pdf_solid_angle(const PreparedPatch& p, Vec3 ref, Vec3 p_on) {
   if (const auto q = spherical_for(p, ref)) return 1.0 / q->S;
   const Vec2 uv = p.patch.parameters_of(p_on);
-  return area_as_solid_angle(patch_pdf_area(p, uv), unit(p.patch.area_normal(uv)), ref, p_on);
+  const double pdf_area = patch_pdf_area(p, uv);
+  if (!(pdf_area > 0.0)) return 0.0;
+  return area_density_as_solid_angle(1.0 / pdf_area, unit(p.patch.area_normal(uv)), ref, p_on);
 }
 
 BilinearPatchMesh::BilinearPatchMesh(std::vector<BilinearPatch> patches)
@@ -431,7 +424,12 @@ ShapeSample BilinearPatchMesh::sample_area(Vec2 u) const {
       std::upper_bound(cdf_.begin(), cdf_.end(), target) - cdf_.begin(), patches_.size() - 1);
   const double lo = i == 0 ? 0.0 : cdf_[i - 1];
   const double ux = std::clamp((target - lo) / areas_[i], 0.0, mc::one_minus_epsilon);
-  const PreparedPatch p = prepare_patch(patches_[i]);
+  PreparedPatch p;  // prepare_patch without the quadrature: the area is at hand
+  p.patch = patches_[i];
+  p.w = p.patch.corner_weights();
+  p.area = areas_[i];
+  p.offset = p.patch.offset();
+  p.rectangle = p.patch.is_rectangle();
   ShapeSample s = patch_sample_area(p, {ux, u.y});
   s.pdf *= areas_[i] / area_;
   return s;

@@ -64,7 +64,7 @@ struct BilinearPatch {
   // and (p10 − p00)·(p01 − p00) = 0.
   bool is_rectangle() const;
   // ∫∫ |N(u, v)| du dv by 8 × 8 Gauss–Legendre points on 4 × 4 cells (|N| is smooth unless
-  // N vanishes, which a patch of positive area avoids in its interior).
+  // N vanishes, which a patch of positive area avoids in its interior); |a × b| when q = 0.
   double area() const;
   // Self-intersection offset: 2⁻²⁸ · max |coordinate| of the corners (the intersector runs in
   // double on the unrounded ray; the margin covers the conditioning of the quadratic).

@@ -28,6 +28,7 @@
 //                          with, seen from the reference (the same decision, the same measure)
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -155,6 +156,29 @@ struct ShapeSample {
   Vec3 wi;
   double distance = 0;
 };
+
+// An area sample's density converted to solid angle at ref: p_ω = p_A d²/|cos θ_l|
+// (nullopt where that is zero or not finite).
+inline std::optional<ShapeSample> area_sample_as_solid_angle(ShapeSample s, Vec3 ref) {
+  const Vec3 d = s.p - ref;
+  const double d2 = length_squared(d);
+  const double cos_l = std::abs(dot(s.n, d)) / std::sqrt(d2);
+  if (!(cos_l > 0.0)) return std::nullopt;
+  s.pdf *= d2 / cos_l;
+  if (!std::isfinite(s.pdf)) return std::nullopt;
+  return s;
+}
+
+// The same density for a point p_on with unit normal n drawn with p_A = 1/area (0 where it is
+// not finite).
+inline double area_density_as_solid_angle(double area, Vec3 n, Vec3 ref, Vec3 p_on) {
+  const Vec3 d = p_on - ref;
+  const double d2 = length_squared(d);
+  const double cos_l = std::abs(dot(n, d)) / std::sqrt(d2);
+  if (!(cos_l > 0.0)) return 0.0;
+  const double pdf = d2 / (cos_l * area);
+  return std::isfinite(pdf) ? pdf : 0.0;
+}
 
 // Uniform by area: pdf = 1/A (per unit area).
 ShapeSample triangle_sample_area(const Triangle& tri, Vec2 u);

@@ -11,6 +11,7 @@
 
 #include "render/integrators/integrator.h"
 #include "render/render_scene_util.h"
+#include "render/shapes/shape_test_util.h"
 
 namespace ruleta::test {
 namespace {
@@ -65,15 +66,10 @@ TEST(AnalyticLights, IntegratorsAgree) {
     s.maxdepth = 3;
     s.strategy = variants[v].strategy;
     const auto r = render_scene(*scene, variants[v].integrator, variants[v].spp, s, 11 + v, 0);
-    std::vector<RegionMean> means;
-    for (int y = 0; y < 12; y += 4)
-      for (int x = 0; x < 16; x += 4) means.push_back(region_mean(*r.film, x, y, x + 4, y + 4));
-    regions.push_back(std::move(means));
+    regions.push_back(cell_means(*r.film, 16, 12));
     names.push_back(variants[v].name);
   }
-  expect_regions_agree(regions, 0, names, [](std::size_t k) {
-    return "region " + std::to_string(k % 4) + "," + std::to_string(k / 4);
-  });
+  expect_regions_agree(regions, 0, names, [](std::size_t k) { return cell_name(k, 4); });
 }
 
 }  // namespace

@@ -294,15 +294,11 @@ TEST(BilinearPatch, PlanarQuadRendersAsTwoTriangles) {
     render::IntegratorSettings s;
     s.maxdepth = 3;
     const auto r = render_scene(**scene, "path", 128, s, 5 + regions.size(), 0);
-    std::vector<RegionMean> means;
-    for (int y = 0; y < 12; y += 4)
-      for (int x = 0; x < 16; x += 4) means.push_back(region_mean(*r.film, x, y, x + 4, y + 4));
-    regions.push_back(std::move(means));
+    regions.push_back(cell_means(*r.film, 16, 12));
   }
   EXPECT_GT(regions[0][5].mean, 0.05);  // the quad is lit where the camera looks
-  expect_regions_agree(regions, 0, {"bilinear", "triangles"}, [](std::size_t k) {
-    return "region " + std::to_string(k % 4) + "," + std::to_string(k / 4);
-  });
+  expect_regions_agree(regions, 0, {"bilinear", "triangles"},
+                       [](std::size_t k) { return cell_name(k, 4); });
 }
 
 // A rectangle light and a two-sided non-planar emitting patch over a floor of bilinear patches
@@ -341,15 +337,10 @@ TEST(BilinearPatch, AreaLightsUnderEveryIntegrator) {
     render::IntegratorSettings s;
     s.maxdepth = 3;
     const auto r = render_scene(*scene, variants[v].integrator, variants[v].spp, s, 11 + v, 0);
-    std::vector<RegionMean> means;
-    for (int y = 0; y < 12; y += 4)
-      for (int x = 0; x < 16; x += 4) means.push_back(region_mean(*r.film, x, y, x + 4, y + 4));
-    regions.push_back(std::move(means));
+    regions.push_back(cell_means(*r.film, 16, 12));
     names.push_back(variants[v].name);
   }
-  expect_regions_agree(regions, 0, names, [](std::size_t k) {
-    return "region " + std::to_string(k % 4) + "," + std::to_string(k / 4);
-  });
+  expect_regions_agree(regions, 0, names, [](std::size_t k) { return cell_name(k, 4); });
 }
 
 }  // namespace

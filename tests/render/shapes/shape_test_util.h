@@ -130,6 +130,18 @@ inline Estimate light_estimate(const render::Light& light, Vec3 ref, Vec3 n_ref,
   return {mean, std::sqrt(std::max(0.0, s2 / n - mean * mean) / (n - 1.0))};
 }
 
+// The means of the cell × cell pixel regions of a w × h film, row by row (the integrator
+// agreement tests compare them), and a region's name for their failure messages.
+inline std::vector<RegionMean> cell_means(const render::Film& film, int w, int h, int cell = 4) {
+  std::vector<RegionMean> means;
+  for (int y = 0; y < h; y += cell)
+    for (int x = 0; x < w; x += cell) means.push_back(region_mean(film, x, y, x + cell, y + cell));
+  return means;
+}
+inline std::string cell_name(std::size_t k, int columns) {
+  return "region " + std::to_string(k % columns) + "," + std::to_string(k / columns);
+}
+
 // |z| below this is a two-sided test at α = 1.2e-7 (≤ 1e-6 per test with a few per case).
 inline constexpr double kZThreshold = 5.3;
 

@@ -69,17 +69,17 @@ DiffuseAreaLight::DiffuseAreaLight(const PreparedPatch& patch, Rgb L, double sca
     throw std::invalid_argument("diffuse area light: the patch has no area");
 }
 
-std::optional<ShapeSample> DiffuseAreaLight::sample_solid_angle(Vec3 ref, Vec2 u) const {
+std::optional<ShapeSample> DiffuseAreaLight::sample_solid_angle(Vec3 ref, Vec2 u, Vec3 ns) const {
   if (analytic_) return area_sample_as_solid_angle(analytic_->sample_area(u), ref);
-  if (is_patch_) return patch_sample_solid_angle(patch_, ref, u);
+  if (is_patch_) return patch_sample_solid_angle(patch_, ref, u, ns);
   if (is_sphere_) return sphere_sample_solid_angle(sphere_, ref, u);
   if (sampling_ == TriangleSampling::solid_angle)
     return triangle_sample_solid_angle(triangle_, ref, u);
   return area_sample_as_solid_angle(triangle_sample_area(triangle_, u), ref);
 }
 
-double DiffuseAreaLight::pdf_solid_angle(Vec3 ref, Vec3 p_on) const {
-  if (is_patch_) return patch_pdf_solid_angle(patch_, ref, p_on);
+double DiffuseAreaLight::pdf_solid_angle(Vec3 ref, Vec3 p_on, Vec3 ns) const {
+  if (is_patch_) return patch_pdf_solid_angle(patch_, ref, p_on, ns);
   if (is_sphere_) return sphere_pdf_solid_angle(sphere_, ref, p_on);
   if (sampling_ == TriangleSampling::solid_angle)
     return triangle_pdf_solid_angle(triangle_, ref, p_on);
@@ -107,7 +107,7 @@ std::optional<LightLiSample> DiffuseAreaLight::sample_li(const LightSampleContex
                                                          Vec2 u) const {
   // Behind a one-sided light no sample can emit toward ref (emitted() below would say so).
   if (dot(ref.p - triangle_.tri.p0, emitting_side_) < 0.0) return std::nullopt;
-  const std::optional<ShapeSample> s = sample_solid_angle(ref.p, u);
+  const std::optional<ShapeSample> s = sample_solid_angle(ref.p, u, ref.ns);
   if (!s || !(s->pdf > 0.0)) return std::nullopt;
   Vec3 wi = s->wi;
   double dist = s->distance;
@@ -136,7 +136,7 @@ double DiffuseAreaLight::pdf_li(const LightSampleContext& ref, Vec3 /*wi*/,
                                 const SurfaceInteraction& on_light) const {
   // An analytic shape's normal varies over it (a cylinder): the hit's own.
   if (analytic_) return area_density_as_solid_angle(area_, on_light.ng, ref.p, on_light.p);
-  return pdf_solid_angle(ref.p, on_light.p);
+  return pdf_solid_angle(ref.p, on_light.p, ref.ns);
 }
 
 Rgb DiffuseAreaLight::radiance(const SurfaceInteraction& on_light, Vec3 w) const {

@@ -62,8 +62,9 @@ class DiffuseAreaLight final : public Light {
   bool is_sphere() const { return is_sphere_; }
 
  private:
-  std::optional<ShapeSample> sample_solid_angle(Vec3 ref, Vec2 u) const;
-  double pdf_solid_angle(Vec3 ref, Vec3 p_on) const;
+  // ns: the reference's shading normal (or zero), for the bilinear patch's cosine warp.
+  std::optional<ShapeSample> sample_solid_angle(Vec3 ref, Vec2 u, Vec3 ns = {}) const;
+  double pdf_solid_angle(Vec3 ref, Vec3 p_on, Vec3 ns = {}) const;
   ShapeSample sample_area(Vec2 u) const;
   // The density per unit area of emission origin p (sample_area's).
   double pdf_area(Vec3 p) const;

@@ -240,6 +240,24 @@ struct SphericalRectangle {
   double b0, b1, k, S;
 };
 
+// b0, b1, k and the solid angle S of q's extents: the planes through o and consecutive edges,
+// their inner normals and the angles γ_i between them; S = Σ γ_i − 2π. False for S ≤ 0.
+bool set_solid_angle(SphericalRectangle& q) {
+  const Vec3 v00{q.x0, q.y0, q.z0}, v01{q.x0, q.y1, q.z0}, v10{q.x1, q.y0, q.z0},
+      v11{q.x1, q.y1, q.z0};
+  const Vec3 n0 = unit(cross(v00, v10)), n1 = unit(cross(v10, v11)), n2 = unit(cross(v11, v01)),
+             n3 = unit(cross(v01, v00));
+  const double g0 = std::acos(std::clamp(-dot(n0, n1), -1.0, 1.0));
+  const double g1 = std::acos(std::clamp(-dot(n1, n2), -1.0, 1.0));
+  const double g2 = std::acos(std::clamp(-dot(n2, n3), -1.0, 1.0));
+  const double g3 = std::acos(std::clamp(-dot(n3, n0), -1.0, 1.0));
+  q.b0 = n0.z;
+  q.b1 = n2.z;
+  q.k = 2.0 * kPi - g2 - g3;
+  q.S = g0 + g1 - q.k;
+  return q.S > 0.0 && std::isfinite(q.S);
+}
+
 std::optional<SphericalRectangle> spherical_rectangle(const BilinearPatch& r, Vec3 o) {
   SphericalRectangle q;
   const Vec3 ex = r.p10 - r.p00, ey = r.p01 - r.p00;
@@ -259,21 +277,7 @@ std::optional<SphericalRectangle> spherical_rectangle(const BilinearPatch& r, Ve
   q.y0 = dot(d, q.y);
   q.x1 = q.x0 + lx;
   q.y1 = q.y0 + ly;
-  // The planes through o and consecutive edges, their inner normals and the angles between
-  // them; the solid angle is the spherical excess S = Σ γ_i − 2π.
-  const Vec3 v00{q.x0, q.y0, q.z0}, v01{q.x0, q.y1, q.z0}, v10{q.x1, q.y0, q.z0},
-      v11{q.x1, q.y1, q.z0};
-  const Vec3 n0 = unit(cross(v00, v10)), n1 = unit(cross(v10, v11)), n2 = unit(cross(v11, v01)),
-             n3 = unit(cross(v01, v00));
-  const double g0 = std::acos(std::clamp(-dot(n0, n1), -1.0, 1.0));
-  const double g1 = std::acos(std::clamp(-dot(n1, n2), -1.0, 1.0));
-  const double g2 = std::acos(std::clamp(-dot(n2, n3), -1.0, 1.0));
-  const double g3 = std::acos(std::clamp(-dot(n3, n0), -1.0, 1.0));
-  q.b0 = n0.z;
-  q.b1 = n2.z;
-  q.k = 2.0 * kPi - g2 - g3;
-  q.S = g0 + g1 - q.k;
-  if (!(q.S > 0.0) || !std::isfinite(q.S)) return std::nullopt;
+  if (!set_solid_angle(q)) return std::nullopt;
   return q;
 }
 
@@ -296,6 +300,21 @@ Vec3 sample_spherical_rectangle(const SphericalRectangle& q, Vec2 u) {
   return q.o + q.x * xu + q.y * std::clamp(yv, q.y0, q.y1) + q.z * q.z0;
 }
 
+// The (u1, u2) sample_spherical_rectangle maps to the point x of the rectangle: u1 the solid
+// angle of the sub-rectangle [x0, x_u] over S, u2 where h = y/√(d² + y²) lies between h0, h1.
+Vec2 invert_spherical_rectangle(const SphericalRectangle& q, Vec3 x) {
+  const Vec3 d = x - q.o;
+  const double xu = std::clamp(dot(d, q.x), q.x0, q.x1), yv = std::clamp(dot(d, q.y), q.y0, q.y1);
+  SphericalRectangle sub = q;
+  sub.x1 = xu;
+  const double u1 = xu > q.x0 && set_solid_angle(sub) ? sub.S / q.S : 0.0;
+  const double dd2 = xu * xu + q.z0 * q.z0;
+  const double h0 = q.y0 / std::sqrt(dd2 + q.y0 * q.y0), h1 = q.y1 / std::sqrt(dd2 + q.y1 * q.y1);
+  const double hv = yv / std::sqrt(dd2 + yv * yv);
+  const double u2 = h1 > h0 ? (hv - h0) / (h1 - h0) : 0.0;
+  return {std::clamp(u1, 0.0, 1.0), std::clamp(u2, 0.0, 1.0)};
+}
+
 // Whether solid-angle sampling uses the spherical rectangle (the same test in the sampler and
 // its pdf).
 std::optional<SphericalRectangle> spherical_for(const PreparedPatch& p, Vec3 ref) {
@@ -303,6 +322,16 @@ std::optional<SphericalRectangle> spherical_for(const PreparedPatch& p, Vec3 ref
   auto q = spherical_rectangle(p.patch, ref);
   if (!q || q->S < kMinSphericalSolidAngle) return std::nullopt;
   return q;
+}
+
+// pbrt-v4's warp of the spherical rectangle's square for the cosine at the reference: the
+// bilinear density with corner weights max(0.01, |cos θ|) toward p00, p10, p01, p11 (the
+// corners (0,0), (1,0), (0,1), (1,1) of the square map to them). None without a normal.
+std::optional<std::array<double, 4>> cosine_weights(const BilinearPatch& r, Vec3 ref, Vec3 ns) {
+  if (!(length_squared(ns) > 0.0)) return std::nullopt;
+  const Vec3 n = unit(ns);
+  auto w = [&](Vec3 c) { return std::max(0.01, std::abs(dot(unit(c - ref), n))); };
+  return std::array<double, 4>{w(r.p00), w(r.p10), w(r.p01), w(r.p11)};
 }
 
 }  // namespace
@@ -324,19 +353,28 @@ ShapeSample patch_sample_area(const PreparedPatch& p, Vec2 u) {
       p.patch.point(uv), p.patch.geometric_normal(uv), p.offset, patch_pdf_area(p, uv), {}, 0.0};
 }
 
-std::optional<ShapeSample> patch_sample_solid_angle(const PreparedPatch& p, Vec3 ref, Vec2 u) {
+std::optional<ShapeSample> patch_sample_solid_angle(const PreparedPatch& p, Vec3 ref, Vec2 u,
+                                                    Vec3 ns) {
   if (const auto q = spherical_for(p, ref)) {
+    double pdf = 1.0 / q->S;
+    if (const auto w = cosine_weights(p.patch, ref, ns)) {
+      u = sample_bilinear(u, *w);
+      pdf *= bilinear_pdf(u, *w);
+    }
     const Vec3 x = sample_spherical_rectangle(*q, u);
     const Vec3 e = p.patch.p10 - p.patch.p00, f = p.patch.p01 - p.patch.p00;
     const Vec2 uv{std::clamp(dot(x - p.patch.p00, e) / dot(e, e), 0.0, 1.0),
                   std::clamp(dot(x - p.patch.p00, f) / dot(f, f), 0.0, 1.0)};
-    return ShapeSample{x, p.patch.geometric_normal(uv), p.offset, 1.0 / q->S, {}, 0.0};
+    return ShapeSample{x, p.patch.geometric_normal(uv), p.offset, pdf, {}, 0.0};
   }
   return area_sample_as_solid_angle(patch_sample_area(p, u), ref);
 }
 
-double patch_pdf_solid_angle(const PreparedPatch& p, Vec3 ref, Vec3 p_on) {
-  if (const auto q = spherical_for(p, ref)) return 1.0 / q->S;
+double patch_pdf_solid_angle(const PreparedPatch& p, Vec3 ref, Vec3 p_on, Vec3 ns) {
+  if (const auto q = spherical_for(p, ref)) {
+    const auto w = cosine_weights(p.patch, ref, ns);
+    return (w ? bilinear_pdf(invert_spherical_rectangle(*q, p_on), *w) : 1.0) / q->S;
+  }
   const Vec2 uv = p.patch.parameters_of(p_on);
   const double pdf_area = patch_pdf_area(p, uv);
   if (!(pdf_area > 0.0)) return 0.0;

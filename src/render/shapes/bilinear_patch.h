@@ -24,11 +24,15 @@
 //                         per unit area at every point
 //   patch_sample_solid_angle   for rectangles, uniform in the spherical rectangle the patch
 //                         subtends (Ureña, Fajardo & King 2013, "An Area-Preserving
-//                         Parametrization for Spherical Rectangles"), pdf = 1/Ω; otherwise
+//                         Parametrization for Spherical Rectangles"), pdf = 1/Ω, its square
+//                         first warped, when the reference has a normal n, by the bilinear
+//                         density of max(0.01, |cos θ|) toward the corners (pbrt-v4's
+//                         approximation of the cosine; the pdf inverts the map); otherwise
 //                         (and for Ω < kMinSphericalSolidAngle) area sampling converted to
 //                         solid angle, p_A d²/|cos θ_l|
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -101,11 +105,13 @@ PreparedPatch prepare_patch(const BilinearPatch& patch);
 // Density per unit area of patch_sample_area at parameters uv.
 double patch_pdf_area(const PreparedPatch& patch, Vec2 uv);
 ShapeSample patch_sample_area(const PreparedPatch& patch, Vec2 u);
-// Solid-angle sampling seen from ref; pdf per unit solid angle. nullopt when nothing can be
-// sampled (ref in the plane of a rectangle, a degenerate sample).
-std::optional<ShapeSample> patch_sample_solid_angle(const PreparedPatch& patch, Vec3 ref, Vec2 u);
-// The density patch_sample_solid_angle draws the patch point p_on with, seen from ref.
-double patch_pdf_solid_angle(const PreparedPatch& patch, Vec3 ref, Vec3 p_on);
+// Solid-angle sampling seen from ref with (shading) normal ns, or ns = 0; pdf per unit solid
+// angle. nullopt when nothing can be sampled (ref in the plane of a rectangle, a degenerate
+// sample).
+std::optional<ShapeSample> patch_sample_solid_angle(const PreparedPatch& patch, Vec3 ref, Vec2 u,
+                                                    Vec3 ns = {});
+// The density patch_sample_solid_angle draws the patch point p_on with, seen from ref with ns.
+double patch_pdf_solid_angle(const PreparedPatch& patch, Vec3 ref, Vec3 p_on, Vec3 ns = {});
 // The solid angle of a rectangle seen from ref (the spherical rectangle's area, Ureña et al.).
 double rectangle_solid_angle(const BilinearPatch& rect, Vec3 ref);
 

@@ -157,6 +157,9 @@ BilinearPatch rectangle() {
   return r;
 }
 
+// Without a reference normal the samples are uniform in Ω: density (1/Ω) cos θ_l/d² |e_u||e_v|
+// in the rectangle's (u, v). With one, the cosine warp: the density of the samples is the pdf
+// (patch_pdf_solid_angle, which inverts the warp and the map) times the same Jacobian.
 TEST(BilinearPatch, SphericalRectangleChiSquare) {
   const render::PreparedPatch p = render::prepare_patch(rectangle());
   ASSERT_TRUE(p.rectangle);
@@ -166,23 +169,34 @@ TEST(BilinearPatch, SphericalRectangleChiSquare) {
   ASSERT_GT(omega, 0.1);
   const Vec3 eu = r.p10 - r.p00, ev = r.p01 - r.p00;
   const Vec3 n = normalize(cross(eu, ev));
-  ChiSquareOptions opt;
-  opt.samples = 400'000;
-  const auto result = chi_square_test(
-      SquareDomain({0.0, 0.0}, {1.0, 1.0}, 20, 20),
-      [&](Vec2 u) {
-        const auto s = render::patch_sample_solid_angle(p, ref, u);
-        EXPECT_TRUE(s);
-        EXPECT_NEAR(s->pdf, 1.0 / omega, 1e-12);
-        return Vec2{dot(s->p - r.p00, eu) / dot(eu, eu), dot(s->p - r.p00, ev) / dot(ev, ev)};
-      },
-      [&](Vec2 uv) {
-        const Vec3 d = r.p00 + eu * uv.x + ev * uv.y - ref;
-        const double d2 = length_squared(d);
-        return std::abs(dot(n, d)) / (d2 * std::sqrt(d2)) * length(eu) * length(ev) / omega;
-      },
-      opt, "spherical rectangle");
-  EXPECT_TRUE(result.passed()) << result.report();
+  for (const Vec3 ns : {Vec3{}, normalize(Vec3{1.0, -0.3, 0.4})}) {
+    const bool warped = length_squared(ns) > 0.0;
+    ChiSquareOptions opt;
+    opt.samples = 400'000;
+    opt.subtests = 2;
+    const auto jacobian = [&](Vec3 x) {  // dω/d(u, v) at the rectangle's point x
+      const Vec3 d = x - ref;
+      const double d2 = length_squared(d);
+      return std::abs(dot(n, d)) / (d2 * std::sqrt(d2)) * length(eu) * length(ev);
+    };
+    const auto result = chi_square_test(
+        SquareDomain({0.0, 0.0}, {1.0, 1.0}, 20, 20),
+        [&](Vec2 u) {
+          const auto s = render::patch_sample_solid_angle(p, ref, u, ns);
+          EXPECT_TRUE(s);
+          const double pdf = render::patch_pdf_solid_angle(p, ref, s->p, ns);
+          EXPECT_NEAR(s->pdf, pdf, 1e-6 * pdf);
+          if (!warped) EXPECT_NEAR(s->pdf, 1.0 / omega, 1e-12);
+          return Vec2{dot(s->p - r.p00, eu) / dot(eu, eu), dot(s->p - r.p00, ev) / dot(ev, ev)};
+        },
+        [&](Vec2 uv) {
+          const Vec3 x = r.p00 + eu * uv.x + ev * uv.y;
+          const double pdf = warped ? render::patch_pdf_solid_angle(p, ref, x, ns) : 1.0 / omega;
+          return pdf * jacobian(x);
+        },
+        opt, warped ? "spherical rectangle, cosine warp" : "spherical rectangle");
+    EXPECT_TRUE(result.passed()) << result.report();
+  }
 }
 
 // A point under a corner of an a × b rectangle at height c, facing it: E = π L F with
@@ -219,9 +233,10 @@ TEST(BilinearPatch, PdfLiMatchesTheSamples) {
     const render::DiffuseAreaLight light(render::prepare_patch(b), render::Rgb(1.0), 1.0, true);
     mc::RandomStream rng(3, 0);
     const Vec3 ref{0.4, 0.3, -1.5};
+    const Vec3 nref = normalize(Vec3{0.2, -0.5, 1.0});
     int checked = 0;
     for (int i = 0; i < 200; ++i) {
-      const auto ls = light.sample_li({ref, {}, {}}, {rng.uniform(), rng.uniform()});
+      const auto ls = light.sample_li({ref, nref, nref}, {rng.uniform(), rng.uniform()});
       ASSERT_TRUE(ls);
       const Ray ray{ref, ls->wi, kInfinity};
       const auto h = render::intersect(b, ray);
@@ -229,7 +244,7 @@ TEST(BilinearPatch, PdfLiMatchesTheSamples) {
       if (std::abs(h->t - ls->distance) > 1e-6) continue;  // the saddle, met nearer first
       ++checked;
       const auto si = render::patch_interaction(b, h->uv, ray, 0);
-      const double pdf = light.pdf_li({ref, {}, {}}, ls->wi, si);
+      const double pdf = light.pdf_li({ref, nref, nref}, ls->wi, si);
       EXPECT_NEAR(pdf, ls->pdf_solid_angle, 1e-6 * pdf);
       const auto le = light.pdf_le(Ray{si.p, -ls->wi, kInfinity}, si.ng);
       EXPECT_NEAR(le.area, ls->pdf_emit_area, 1e-6 * le.area);

@@ -12,9 +12,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "render/accel.h"
 #include "render/integrators/integrator.h"
 #include "render/lights/diffuse_area.h"
 #include "render/render_scene_util.h"
@@ -95,6 +97,50 @@ TEST(BilinearPatch, IntersectionAgainstTheSurface) {
   f.has_normals = true;
   f.n00 = f.n10 = f.n01 = f.n11 = n;
   EXPECT_LT(length(render::patch_interaction(f, h->uv, down, 0).ng - n), 1e-12);
+}
+
+// Rays leaving a point of the saddle on either side, offset by the patch's offset along the
+// side's normal, do not find the patch again within 1e-6 (a real second hit of the saddle lies
+// farther).
+TEST(BilinearPatch, SpawnedRaysDoNotReHitThePatch) {
+  const Transform m = similarity(1e3, normalize(Vec3{1, 2, -1}), 0.4, {2e3, -5e2, 1e3});
+  BilinearPatch b = saddle();
+  b.p00 = m.point(b.p00), b.p10 = m.point(b.p10), b.p01 = m.point(b.p01), b.p11 = m.point(b.p11);
+  mc::RandomStream rng(11, 0);
+  for (int i = 0; i < 20000; ++i) {
+    const Vec2 uv{rng.uniform(), rng.uniform()};
+    const Vec3 p = b.point(uv), n = b.geometric_normal(uv);
+    Vec3 w = mc::square_to_uniform_sphere({rng.uniform(), rng.uniform()});
+    const Vec3 side = dot(w, n) > 0.0 ? n : -n;
+    const Ray ray{p + side * b.offset(), w, kInfinity};
+    const auto h = render::intersect(b, ray);
+    if (h) EXPECT_GT(h->t, 1e-6 * 1e3) << i;
+  }
+}
+
+// Two patches in one Accel geometry: each hit names its patch (primitive) and its light.
+TEST(BilinearPatch, MeshIsOneGeometryOfPatches) {
+  BilinearPatch a, c;
+  a.p00 = {0, 0, 0}, a.p10 = {1, 0, 0}, a.p01 = {0, 1, 0}, a.p11 = {1, 1, 0.3};
+  c.p00 = {1, 0, 0}, c.p10 = {2, 0, 0}, c.p01 = {1, 1, 0.3}, c.p11 = {2, 1, 0};
+  auto mesh = std::make_shared<render::BilinearPatchMesh>(std::vector<BilinearPatch>{a, c});
+  const render::DiffuseAreaLight light(render::prepare_patch(c), render::Rgb(1.0));
+  mesh->emitters = {nullptr, &light};
+  render::Accel accel;
+  EXPECT_EQ(accel.add_analytic(mesh), 0);
+  accel.commit();
+  const auto ha = accel.intersect(Ray{{0.5, 0.5, 2}, {0, 0, -1}, kInfinity});
+  const auto hc = accel.intersect(Ray{{1.5, 0.5, 2}, {0, 0, -1}, kInfinity});
+  ASSERT_TRUE(ha && hc);
+  EXPECT_EQ(ha->primitive, 0);
+  EXPECT_EQ(hc->primitive, 1);
+  EXPECT_EQ(ha->area_light, nullptr);
+  EXPECT_EQ(hc->area_light, &light);
+  EXPECT_NEAR(hc->p.z, 2.0 - hc->t, 1e-12);
+  EXPECT_NEAR(hc->p.z, 0.3 * 0.5 * 0.5, 1e-12);  // p(½, ½) of c
+  EXPECT_TRUE(accel.occluded(Ray{{1.5, 0.5, 2}, {0, 0, -1}, 10.0}));
+  EXPECT_FALSE(accel.occluded(Ray{{2.5, 0.5, 2}, {0, 0, -1}, 10.0}));
+  EXPECT_NEAR(mesh->area(), render::prepare_patch(a).area + render::prepare_patch(c).area, 1e-12);
 }
 
 TEST(BilinearPatch, UvAndParametersOf) {

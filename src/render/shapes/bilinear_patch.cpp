@@ -431,7 +431,13 @@ void create_bilinear_mesh(const ShapeContext& ctx) {
                                            " normals for " + std::to_string(P.size()) +
                                            " vertices");
   const io::Param* uv_param = ps.find("uv");
-  const std::vector<io::Double2> uv = ps.get_point2s("uv");
+  std::vector<io::Double2> uv;
+  if (uv_param && uv_param->type == io::ParamType::Float) {  // pbrt-v3's "float uv", in pairs
+    const std::vector<double> f = ps.get_floats("uv");
+    for (std::size_t i = 0; i + 1 < f.size(); i += 2) uv.push_back({f[i], f[i + 1]});
+  } else {
+    uv = ps.get_point2s("uv");
+  }
   if (uv_param && uv.size() != P.size())
     throw io::ParseError(uv_param->loc, "parameter 'uv' has " + std::to_string(uv.size()) +
                                             " entries for " + std::to_string(P.size()) +

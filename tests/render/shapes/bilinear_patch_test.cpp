@@ -323,6 +323,7 @@ TEST(BilinearPatch, BadParametersAreLocatedErrors) {
             "6:3 parameter 'indices': index 4 out of range (4 vertices)");
   EXPECT_EQ(located_build_error(kHeader + shape + "  \"point2 uv\" [ 0 0  1 0  0 1 ]\n"),
             "6:3 parameter 'uv' has 3 entries for 4 vertices");
+  EXPECT_EQ(located_build_error(kHeader + shape + "  \"float uv\" [ 0 0  1 0  0 1  1 1 ]\n"), "");
   EXPECT_EQ(located_build_error(kHeader + shape + "  \"normal N\" [ 0 0 1 ]\n"),
             "6:3 parameter 'N' has 1 normals for 4 vertices");
   EXPECT_EQ(located_build_error(kHeader +
@@ -401,6 +402,8 @@ TEST(BilinearPatch, AreaLightsUnderEveryIntegrator) {
     regions.push_back(cell_means(*r.film, 16, 12));
     names.push_back(variants[v].name);
   }
+  // The floor below the camera is lit by the downward rectangle (ReverseOrientation).
+  for (std::size_t k = 8; k < 12; ++k) EXPECT_GT(regions[0][k].mean, 0.03) << cell_name(k, 4);
   expect_regions_agree(regions, 0, names, [](std::size_t k) { return cell_name(k, 4); });
 }
 

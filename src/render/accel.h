@@ -1,6 +1,6 @@
 // Accel: the scene's ray queries through Embree 3 — triangle meshes as Embree triangles, spheres
-// and the analytic shapes (disk, cylinder) as Embree user geometry with our double-precision
-// intersectors — returning double-precision SurfaceInteractions.
+// and the analytic shapes (disk, cylinder, bilinear patch meshes) as Embree user geometry with
+// our double-precision intersectors — returning double-precision SurfaceInteractions.
 //
 // Queries are thread-safe after commit(): every call builds its own RTCIntersectContext
 // (extended with the double-precision ray, so sphere and analytic-shape hits never see the float

@@ -1,6 +1,8 @@
 // AnalyticShape: a quadric of pbrt-v4 (disk, cylinder) defined in its object space and placed
 // by an affine object-to-world transform M, intersected in closed form in double precision as
-// Embree user geometry (Accel::add_analytic), and sampled uniformly by area.
+// Embree user geometry (Accel::add_analytic), and sampled uniformly by area. A mesh of bilinear
+// patches (bilinear_patch.h) is one too, with world-space corners (M = identity) and one Embree
+// primitive per patch.
 //
 // What every such shape shares lives here:
 //   * rays go to object space (o' = M⁻¹ o, d' = M⁻¹ d, the same parameter t);

@@ -37,7 +37,11 @@ Vec3 BilinearPatch::shading_normal(Vec2 uv) const {
 }
 
 Vec3 BilinearPatch::geometric_normal(Vec2 uv) const {
-  Vec3 n = unit(area_normal(uv));
+  Vec3 N = area_normal(uv);
+  // On a collapsed edge (two corners equal: a triangle-shaped patch) N vanishes; the normal
+  // there is the limit from the interior.
+  if (!(length_squared(N) > 0.0)) N = area_normal(uv * (1.0 - 1e-6) + Vec2{0.5e-6, 0.5e-6});
+  Vec3 n = unit(N);
   if (has_normals) {
     if (dot(n, shading_normal(uv)) < 0.0) n = -n;
   } else if (flip_normals) {

@@ -60,7 +60,8 @@ struct BilinearPatch {
   Vec3 area_normal(Vec2 uv) const { return cross(dpdu(uv.y), dpdv(uv.x)); }
   // The interpolated shading normal at (u, v), not normalised (zero if none).
   Vec3 shading_normal(Vec2 uv) const;
-  // normalize(N(u, v)) oriented as the top of this file says.
+  // normalize(N(u, v)) oriented as the top of this file says (on an edge where N vanishes,
+  // the limit from the interior).
   Vec3 geometric_normal(Vec2 uv) const;
   // The four corner area elements |N(0,0)|, |N(1,0)|, |N(0,1)|, |N(1,1)|.
   std::array<double, 4> corner_weights() const;

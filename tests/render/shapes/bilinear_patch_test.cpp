@@ -143,6 +143,19 @@ TEST(BilinearPatch, MeshIsOneGeometryOfPatches) {
   EXPECT_NEAR(mesh->area(), render::prepare_patch(a).area + render::prepare_patch(c).area, 1e-12);
 }
 
+// A triangle-shaped patch (p00 = p10): N vanishes on the collapsed edge, the normal does not.
+TEST(BilinearPatch, CollapsedEdgeKeepsItsNormal) {
+  BilinearPatch b;
+  b.p00 = b.p10 = {0, 0, 0};
+  b.p01 = {0, 1, 0}, b.p11 = {1, 1, 0};
+  EXPECT_EQ(length(b.area_normal({0.5, 0.0})), 0.0);
+  EXPECT_LT(length(b.geometric_normal({0.5, 0.0}) - Vec3{0, 0, 1}), 1e-12);
+  EXPECT_NEAR(render::prepare_patch(b).area, 0.5, 1e-12);
+  const auto h = render::intersect(b, Ray{{0.2, 0.5, 1}, {0, 0, -1}, kInfinity});
+  ASSERT_TRUE(h);
+  EXPECT_NEAR(h->t, 1.0, 1e-12);
+}
+
 TEST(BilinearPatch, UvAndParametersOf) {
   BilinearPatch b = saddle();
   b.has_uvs = true;

@@ -449,9 +449,11 @@ void create_bilinear_mesh(const ShapeContext& ctx) {
   const std::size_t n_patches = idx.size() / 4;
   if (const io::Param* f = ps.find("faceIndices")) {
     const std::vector<int> faces = ps.get_ints("faceIndices");
+    // Only ptex lookups use them; pbrt-v4 drops a mismatched array with a message.
     if (faces.size() != n_patches)
-      throw io::ParseError(f->loc, "parameter 'faceIndices' has " + std::to_string(faces.size()) +
-                                       " values for " + std::to_string(n_patches) + " patches");
+      ctx.diag.note(f->loc, "parameter 'faceIndices' has " + std::to_string(faces.size()) +
+                                " values for " + std::to_string(n_patches) +
+                                " patches (ignored, as pbrt-v4 ignores them)");
   }
   if (const io::Param* e = ps.find("emissionfilename"))
     ctx.diag.not_supported(e->loc,

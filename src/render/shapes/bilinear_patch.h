@@ -150,8 +150,9 @@ struct ShapeContext;
 // pbrt-v4's `bilinearmesh`: "point3 P", "integer indices" (4 per patch: p00, p10, p01, p11;
 // may be omitted for exactly 4 vertices), "normal N" and "point2 uv" (one per vertex). ParseError
 // at the parameter for an index count that is not a positive multiple of 4, an index out of
-// range, or an N / uv count other than the vertex count; "faceIndices" is read (checked against
-// the patch count) and "emissionfilename" is reported unsupported. Inside an AreaLightSource
+// range, or an N / uv count other than the vertex count; "faceIndices" is read (a note when its
+// count is not the patch count) and "emissionfilename" is reported unsupported. Inside an
+// AreaLightSource
 // block, one DiffuseAreaLight per patch of positive area.
 void create_bilinear_mesh(const ShapeContext& ctx);
 

@@ -337,6 +337,14 @@ TEST(BilinearPatch, BadParametersAreLocatedErrors) {
   EXPECT_EQ(located_build_error(kHeader + shape + "  \"point2 uv\" [ 0 0  1 0  0 1 ]\n"),
             "6:3 parameter 'uv' has 3 entries for 4 vertices");
   EXPECT_EQ(located_build_error(kHeader + shape + "  \"float uv\" [ 0 0  1 0  0 1  1 1 ]\n"), "");
+  const auto b = build_collecting(kHeader + shape + "  \"integer faceIndices\" [ 0 1 ]\n");
+  ASSERT_EQ(b.notes.size(), 1u);
+  EXPECT_EQ(b.notes[0],
+            "6:3 parameter 'faceIndices' has 2 values for 1 patches (ignored, as pbrt-v4 ignores "
+            "them)");
+  EXPECT_TRUE(b.unsupported.empty());
+  const auto e = build_collecting(kHeader + shape + "  \"string emissionfilename\" \"e.exr\"\n");
+  ASSERT_EQ(e.unsupported.size(), 1u);
   EXPECT_EQ(located_build_error(kHeader + shape + "  \"normal N\" [ 0 0 1 ]\n"),
             "6:3 parameter 'N' has 1 normals for 4 vertices");
   EXPECT_EQ(located_build_error(kHeader +

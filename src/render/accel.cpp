@@ -117,9 +117,9 @@ int Accel::add_analytic(std::shared_ptr<const AnalyticShape> shape) {
   if (!shape) throw std::invalid_argument("Accel: null analytic shape");
   analytics_.push_back(std::move(shape));
   const AnalyticShape* s = analytics_.back().get();
-  const unsigned id =
-      attach_user_geometry(device_, scene_, const_cast<AnalyticShape*>(s), analytic_bounds,
-                           analytic_intersect, analytic_occluded, "add_analytic");
+  const unsigned id = attach_user_geometry(device_, scene_, const_cast<AnalyticShape*>(s),
+                                           analytic_bounds, analytic_intersect, analytic_occluded,
+                                           "add_analytic", s->primitive_count());
   if (id != entries_.size()) throw std::logic_error("Accel: unexpected Embree geometry id");
   entries_.push_back({GeometryKind::analytic, analytics_.size() - 1});
   grow_bounds(s->bounds_lower(), s->bounds_upper());
@@ -181,8 +181,9 @@ struct BuildInteraction {
             // Embree: p = (1 − u − v) v0 + u v1 + v v2.
             ? triangle_interaction(meshes[index], frames[index][hit.primID], hit.primID,
                                    1.0 - double(hit.u) - double(hit.v), double(hit.u), ray)
-            : kind == GeometryKind::sphere ? sphere_interaction(spheres[index], ray, sphere_t)
-                                           : analytics[index]->interaction(ray, sphere_t);
+            : kind == GeometryKind::sphere
+                  ? sphere_interaction(spheres[index], ray, sphere_t)
+                  : analytics[index]->primitive_interaction(ray, sphere_t, hit.primID);
     si.geometry = static_cast<int>(hit.geomID);
     return si;
   }

@@ -34,17 +34,18 @@ std::optional<double> sphere_alpha_hit(const SphereShape& s, const Ray& ray, con
 // The first hit of an analytic shape in (0, ray.tmax) that passes its alpha test (hit k hashed
 // as primitive k): past a rejected hit at t the search goes on from t + ε, ε = 2¹² offset / |d|
 // (2⁻²⁰ of the shape's scale, far below the gap between its two roots and far above rounding).
-std::optional<double> analytic_alpha_hit(const AnalyticShape& s, const Ray& ray, const Ray& hashed,
-                                         unsigned geometry, unsigned instance) {
+std::optional<double> analytic_alpha_hit(const AnalyticShape& s, std::size_t prim, const Ray& ray,
+                                         const Ray& hashed, unsigned geometry, unsigned instance) {
   const double eps = 0x1p12 * s.offset() / std::sqrt(dot(ray.d, ray.d));
   double start = 0.0;
   for (unsigned k = 0; k < 4; ++k) {
-    const std::optional<double> t = s.intersect(Ray{ray.at(start), ray.d, ray.tmax - start});
+    const std::optional<double> t =
+        s.intersect_primitive(Ray{ray.at(start), ray.d, ray.tmax - start}, prim);
     if (!t) return std::nullopt;
     const double hit = start + *t;
-    const SurfaceInteraction si = s.interaction(ray, hit);
+    const SurfaceInteraction si = s.primitive_interaction(ray, hit, prim);
     if (alpha_keeps(alpha_value(*s.alpha, si.p, si.ng, si.uv),
-                    alpha_hash(hashed, geometry, k, instance)))
+                    alpha_hash(hashed, geometry, static_cast<unsigned>(4 * prim) + k, instance)))
       return hit;
     start = hit + eps;
   }
@@ -160,7 +161,8 @@ void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
 void analytic_bounds(const RTCBoundsFunctionArguments* args) {
   // The world box, padded by a relative 2⁻²⁰ and rounded outward to float.
   const auto* s = static_cast<const AnalyticShape*>(args->geometryUserPtr);
-  const Vec3 lo = s->bounds_lower(), hi = s->bounds_upper();
+  Vec3 lo, hi;
+  s->primitive_bounds(args->primID, lo, hi);
   const double pad = 0x1p-20 * (std::max(max_abs_component(lo), max_abs_component(hi)) +
                                 max_abs_component(hi - lo));
   RTCBounds* b = args->bounds_o;
@@ -177,9 +179,10 @@ void analytic_intersect(const RTCIntersectFunctionNArguments* args) {
   const auto* s = static_cast<const AnalyticShape*>(args->geometryUserPtr);
   const auto* qc = reinterpret_cast<const QueryContext*>(args->context);
   const Ray r = user_ray(args);
-  const std::optional<double> t =
-      s->alpha ? analytic_alpha_hit(*s, r, *qc->ray, args->geomID, args->context->instID[0])
-               : s->intersect(r);
+  const std::optional<double> t = s->alpha
+                                      ? analytic_alpha_hit(*s, args->primID, r, *qc->ray,
+                                                           args->geomID, args->context->instID[0])
+                                      : s->intersect_primitive(r, args->primID);
   if (t) record_user_hit(args, *t);
 }
 
@@ -188,18 +191,18 @@ void analytic_occluded(const RTCOccludedFunctionNArguments* args) {
   const auto* s = static_cast<const AnalyticShape*>(args->geometryUserPtr);
   auto* qc = reinterpret_cast<QueryContext*>(args->context);
   auto* ray = reinterpret_cast<RTCRay*>(args->ray);
-  const bool hit =
-      s->alpha ? analytic_alpha_hit(*s, *qc->ray, *qc->ray, args->geomID, args->context->instID[0])
-                     .has_value()
-               : s->intersect(*qc->ray).has_value();
+  const bool hit = s->alpha ? analytic_alpha_hit(*s, args->primID, *qc->ray, *qc->ray, args->geomID,
+                                                 args->context->instID[0])
+                                  .has_value()
+                            : s->intersect_primitive(*qc->ray, args->primID).has_value();
   if (hit) ray->tfar = -std::numeric_limits<float>::infinity();
 }
 
 unsigned attach_user_geometry(RTCDevice device, RTCScene scene, void* data,
                               RTCBoundsFunction bounds, RTCIntersectFunctionN intersect,
-                              RTCOccludedFunctionN occluded, const char* what) {
+                              RTCOccludedFunctionN occluded, const char* what, std::size_t count) {
   RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-  rtcSetGeometryUserPrimitiveCount(g, 1);
+  rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(count));
   rtcSetGeometryUserData(g, data);
   rtcSetGeometryBoundsFunction(g, bounds, nullptr);
   rtcSetGeometryIntersectFunction(g, intersect);

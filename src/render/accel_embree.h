@@ -37,13 +37,16 @@ void sphere_bounds(const RTCBoundsFunctionArguments* args);
 void sphere_intersect(const RTCIntersectFunctionNArguments* args);
 void sphere_occluded(const RTCOccludedFunctionNArguments* args);
 
-// One primitive of user geometry with its callbacks, attached to `scene`; its geometry id.
+// `count` primitives of user geometry with their callbacks, attached to `scene`; its geometry
+// id.
 unsigned attach_user_geometry(RTCDevice device, RTCScene scene, void* data,
                               RTCBoundsFunction bounds, RTCIntersectFunctionN intersect,
-                              RTCOccludedFunctionN occluded, const char* what);
+                              RTCOccludedFunctionN occluded, const char* what,
+                              std::size_t count = 1);
 
-// User geometry of one AnalyticShape (geometry user data: the shape). With an alpha texture, the
-// search goes on past a hit whose alpha test fails (pbrt-v4 spawns a ray past it).
+// User geometry of one AnalyticShape, primitive by primitive (geometry user data: the shape). With
+// an alpha texture, the search goes on past a hit whose alpha test fails (pbrt-v4 spawns a ray past
+// it).
 void analytic_bounds(const RTCBoundsFunctionArguments* args);
 void analytic_intersect(const RTCIntersectFunctionNArguments* args);
 void analytic_occluded(const RTCOccludedFunctionNArguments* args);

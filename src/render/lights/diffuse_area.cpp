@@ -81,6 +81,8 @@ double DiffuseAreaLight::alpha_at(Vec3 p, Vec3 n) const {
     at = analytic_->interaction(Ray{p + n * d, -n, 2.0 * d}, d);
   } else if (is_sphere_) {
     at.uv = sphere_uv(sphere_.shape, p);
+  } else if (is_patch_) {
+    return 1.0;  // bilinear patches take no alpha (set_alpha is not called for them)
   } else {
     // The barycentrics of p on the triangle's plane (prepare_triangle's gradients).
     const Vec3 d = p - triangle_.tri.p2;
@@ -90,38 +92,29 @@ double DiffuseAreaLight::alpha_at(Vec3 p, Vec3 n) const {
   return alpha_weight(alpha_value(*alpha_, p, n, at.uv));
 }
 
-namespace {
-// An area sample's density converted to solid angle at ref: p_ω = p_A d²/|cos θ_l|.
-std::optional<ShapeSample> area_sample_as_solid_angle(ShapeSample s, Vec3 ref) {
-  const Vec3 d = s.p - ref;
-  const double d2 = length_squared(d);
-  const double cos_l = std::abs(dot(s.n, d)) / std::sqrt(d2);
-  if (!(cos_l > 0.0)) return std::nullopt;
-  s.pdf *= d2 / cos_l;
-  if (!std::isfinite(s.pdf)) return std::nullopt;
-  return s;
+DiffuseAreaLight::DiffuseAreaLight(const PreparedPatch& patch, Rgb L, double scale, bool twosided)
+    : is_sphere_(false),
+      is_patch_(true),
+      patch_(patch),
+      Le_(checked_radiance(L, scale)),
+      twosided_(twosided),
+      area_(patch.area),
+      inv_area_(1.0 / area_) {
+  if (!(area_ > 0.0) || !std::isfinite(area_))
+    throw std::invalid_argument("diffuse area light: the patch has no area");
 }
 
-// The same density for a point p_on with unit normal n.
-double area_density_as_solid_angle(double area, Vec3 n, Vec3 ref, Vec3 p_on) {
-  const Vec3 d = p_on - ref;
-  const double d2 = length_squared(d);
-  const double cos_l = std::abs(dot(n, d)) / std::sqrt(d2);
-  if (!(cos_l > 0.0)) return 0.0;
-  const double pdf = d2 / (cos_l * area);
-  return std::isfinite(pdf) ? pdf : 0.0;
-}
-}  // namespace
-
-std::optional<ShapeSample> DiffuseAreaLight::sample_solid_angle(Vec3 ref, Vec2 u) const {
+std::optional<ShapeSample> DiffuseAreaLight::sample_solid_angle(Vec3 ref, Vec2 u, Vec3 ns) const {
   if (analytic_) return area_sample_as_solid_angle(analytic_->sample_area(u), ref);
+  if (is_patch_) return patch_sample_solid_angle(patch_, ref, u, ns);
   if (is_sphere_) return sphere_sample_solid_angle(sphere_, ref, u);
   if (sampling_ == TriangleSampling::solid_angle)
     return triangle_sample_solid_angle(triangle_, ref, u);
   return area_sample_as_solid_angle(triangle_sample_area(triangle_, u), ref);
 }
 
-double DiffuseAreaLight::pdf_solid_angle(Vec3 ref, Vec3 p_on) const {
+double DiffuseAreaLight::pdf_solid_angle(Vec3 ref, Vec3 p_on, Vec3 ns) const {
+  if (is_patch_) return patch_pdf_solid_angle(patch_, ref, p_on, ns);
   if (is_sphere_) return sphere_pdf_solid_angle(sphere_, ref, p_on);
   if (sampling_ == TriangleSampling::solid_angle)
     return triangle_pdf_solid_angle(triangle_, ref, p_on);
@@ -130,7 +123,13 @@ double DiffuseAreaLight::pdf_solid_angle(Vec3 ref, Vec3 p_on) const {
 
 ShapeSample DiffuseAreaLight::sample_area(Vec2 u) const {
   if (analytic_) return analytic_->sample_area(u);
+  if (is_patch_) return patch_sample_area(patch_, u);
   return is_sphere_ ? sphere_sample_area(sphere_.shape, u) : triangle_sample_area(triangle_, u);
+}
+
+double DiffuseAreaLight::pdf_area(Vec3 p) const {
+  if (!is_patch_ || patch_.rectangle) return inv_area_;
+  return patch_pdf_area(patch_, patch_.patch.parameters_of(p));
 }
 
 double DiffuseAreaLight::pdf_direction(Vec3 n, Vec3 w) const {
@@ -143,7 +142,7 @@ std::optional<LightLiSample> DiffuseAreaLight::sample_li(const LightSampleContex
                                                          Vec2 u) const {
   // Behind a one-sided light no sample can emit toward ref (emitted() below would say so).
   if (dot(ref.p - triangle_.tri.p0, emitting_side_) < 0.0) return std::nullopt;
-  const std::optional<ShapeSample> s = sample_solid_angle(ref.p, u);
+  const std::optional<ShapeSample> s = sample_solid_angle(ref.p, u, ref.ns);
   if (!s || !(s->pdf > 0.0)) return std::nullopt;
   Vec3 wi = s->wi;
   double dist = s->distance;
@@ -168,7 +167,7 @@ std::optional<LightLiSample> DiffuseAreaLight::sample_li(const LightSampleContex
   ls.distance = dist;
   ls.radiance = L;
   ls.pdf_solid_angle = s->pdf;
-  ls.pdf_emit_area = inv_area_;
+  ls.pdf_emit_area = is_patch_ ? pdf_area(s->p) : inv_area_;
   ls.pdf_emit_direction = pdf_direction(s->n, -wi);
   ls.delta = invisible_;
   return ls;
@@ -178,7 +177,7 @@ double DiffuseAreaLight::pdf_li(const LightSampleContext& ref, Vec3 /*wi*/,
                                 const SurfaceInteraction& on_light) const {
   // An analytic shape's normal varies over it (a cylinder): the hit's own.
   if (analytic_) return area_density_as_solid_angle(area_, on_light.ng, ref.p, on_light.p);
-  return pdf_solid_angle(ref.p, on_light.p);
+  return pdf_solid_angle(ref.p, on_light.p, ref.ns);
 }
 
 Rgb DiffuseAreaLight::radiance(const SurfaceInteraction& on_light, Vec3 w) const {
@@ -208,14 +207,14 @@ std::optional<LightLeSample> DiffuseAreaLight::sample_le(Vec2 u_position, Vec2 u
     if (!(a > 0.0)) return std::nullopt;
     le.radiance = le.radiance * a;
   }
-  le.pdf_area = inv_area_;
+  le.pdf_area = is_patch_ ? s.pdf : inv_area_;
   le.pdf_direction = pdf_direction(s.n, w);
   if (!(le.pdf_direction > 0.0)) return std::nullopt;
   return le;
 }
 
 LightLePdf DiffuseAreaLight::pdf_le(const Ray& ray, Vec3 n_light) const {
-  return {inv_area_, pdf_direction(n_light, normalize(ray.d))};
+  return {is_patch_ ? pdf_area(ray.o) : inv_area_, pdf_direction(n_light, normalize(ray.d))};
 }
 
 Rgb DiffuseAreaLight::power() const { return Le_ * (kPi * area_ * (twosided_ ? 2.0 : 1.0)); }

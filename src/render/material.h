@@ -27,6 +27,8 @@ class Material {
   virtual const char* name() const = 0;
   // The material that shades si: this one, or the one a `mix` chooses there.
   virtual const Material& resolve(const SurfaceInteraction&) const { return *this; }
+  // False for pbrt-v4's `interface` (materials/interface.h): rays cross the surface unchanged.
+  virtual bool has_bsdf() const { return true; }
 
   // The bump or normal map of this material's surfaces (nullptr: none).
   const NormalPerturbation* perturbation() const { return perturbation_.get(); }

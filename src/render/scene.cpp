@@ -14,6 +14,8 @@ void Scene::finalize() {
     all.push_back(l);
   }
   light_sampler.emplace(all, LightSelection::power);
+  has_interfaces = false;
+  for (const auto& m : materials) has_interfaces = has_interfaces || !m->has_bsdf();
 }
 
 }  // namespace ruleta::render

@@ -42,9 +42,12 @@ struct Scene {
   Sensor sensor;                  // the film's exposure and white balance
   Filter filter = Filter::gaussian({1.5, 1.5}, 0.5);
   SceneSettings settings;
+  // Some material has no BSDF (pbrt-v4's `interface`): set by finalize(); the integrators skip
+  // such surfaces (integrators/interface_crossing.h) and need not look when it is false.
+  bool has_interfaces = false;
 
-  // After adding geometry and lights: commits the accelerator, gives lights their index and
-  // the scene bounds, and builds the light sampler.
+  // After adding materials, geometry and lights: commits the accelerator, gives lights their
+  // index and the scene bounds, builds the light sampler and sets has_interfaces.
   void finalize();
 
   std::optional<SurfaceInteraction> intersect(const Ray& ray) const { return accel.intersect(ray); }

@@ -306,8 +306,17 @@ class Builder {
       const auto* plugin = resolve(shape_registry(), s.type, s.loc, nullptr,
                                    "shape '" + s.type + "' is not supported; skipped");
       if (!plugin) continue;
-      const ShapeContext ctx{s, scene_->materials.at(std::size_t(s.material)).get(), emission(s),
-                             diag_, *scene_};
+      const Material* material = scene_->materials.at(std::size_t(s.material)).get();
+      std::optional<AreaEmission> emits = emission(s);
+      if (emits && !material->has_bsdf()) {
+        // pbrt-v4 ignores it too ("Ignoring area light specification for shape with
+        // interface material", scene.cpp): integrators/interface_crossing.h.
+        diag_.note(s.loc, "shape '" + s.type +
+                              "': an area light on an 'interface' surface "
+                              "emits nothing (as in pbrt-v4)");
+        emits.reset();
+      }
+      const ShapeContext ctx{s, material, emits, diag_, *scene_};
       alpha(s);
       plugin->create(ctx);
       report_unused(s.params, "shape '" + s.type + "'");

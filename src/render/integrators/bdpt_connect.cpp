@@ -4,6 +4,7 @@
 
 #include "render/integrators/bdpt_recorder.h"
 #include "render/integrators/camera_connection.h"
+#include "render/integrators/interface_crossing.h"
 
 namespace ruleta::render::bdpt {
 
@@ -141,8 +142,7 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
       c.unweighted = pt.beta * at_pt.f * Le_over_pdf;
     }
     if (c.unweighted.is_black()) return std::nullopt;
-    ++stats.rays, ++stats.shadow_rays;
-    if (scene.occluded(segment(pt, y0))) return std::nullopt;
+    if (crossing_blocked(scene, segment(pt, y0), stats)) return std::nullopt;
     stored_densities(light, 1, camera, t, &y0, mv);
     mis.pdf_origin = y0.pdf_fwd;
     mis.pdf_nee = y0.pdf_nee;
@@ -188,8 +188,7 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
       c.unweighted =
           qs->beta * at_q.f * (cc->importance * cc->cos_camera / (cc->distance * cc->distance));
       if (c.unweighted.is_black()) return std::nullopt;
-      ++stats.rays, ++stats.shadow_rays;
-      if (scene.occluded(segment(*qs, pt))) return std::nullopt;
+      if (crossing_blocked(scene, segment(*qs, pt), stats)) return std::nullopt;
       stored_densities(light, s, camera, t, &light[0], mv);
       mv[s].pdf_light = qs->is_delta() ? 1.0 : to_area_density(at_q.pdf, *qs, pt);
       // The camera's density of y_{s−1}: pdf_dir toward it (−wi, the direction of cc), per area.
@@ -207,8 +206,7 @@ std::optional<Contribution> connect(const Context& ctx, std::span<const PathVert
       const BsdfEval at_p = scatter(pt, -w, wp, TransportMode::radiance);
       c.unweighted = qs->beta * at_q.f * at_p.f * pt.beta * (1.0 / d2);
       if (c.unweighted.is_black()) return std::nullopt;
-      ++stats.rays, ++stats.shadow_rays;
-      if (scene.occluded(segment(*qs, pt))) return std::nullopt;
+      if (crossing_blocked(scene, segment(*qs, pt), stats)) return std::nullopt;
       stored_densities(light, s, camera, t, &light[0], mv);
       // y_{s−1} → z_{t−1} (importance) and z_{t−1} → y_{s−1} (radiance), per area at the end.
       mv[s].pdf_light = qs->is_delta() ? 1.0 : area_density(at_q.pdf, pt, d, d2);

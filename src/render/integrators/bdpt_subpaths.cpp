@@ -1,6 +1,7 @@
 #include "render/integrators/bdpt_subpaths.h"
 
 #include "render/integrators/camera_connection.h"
+#include "render/integrators/interface_crossing.h"
 
 namespace ruleta::render::bdpt {
 
@@ -22,12 +23,12 @@ void random_walk(const Context& ctx, Ray ray, Rgb beta, double pdf_dir, Transpor
     // Built in place (no copy of the large vertex or of its interaction): the hit, its BSDF's
     // flags and ω_o in the shading frame, which every connection at this vertex needs.
     PathVertex& cur = path.emplace_back();
-    ++stats.rays;
-    if (!scene.intersect(ray, cur.si)) {
+    const Vec3 origin = ray.o;
+    if (!next_scattering_hit(scene, ray, cur.si, stats)) {  // interfaces crossed, no bounce
       if (mode == TransportMode::radiance && !scene.infinite_lights.empty()) {
         cur.kind = VertexKind::escaped;
         cur.infinite = true;
-        cur.si.p = ray.o;
+        cur.si.p = origin;
         cur.w = ray.d;
         cur.beta = beta;
         cur.pdf_fwd = through_delta ? 1.0 : pdf_dir;

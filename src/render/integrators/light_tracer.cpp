@@ -29,6 +29,7 @@
 #include "render/integrators/bdpt_vertex.h"
 #include "render/integrators/camera_connection.h"
 #include "render/integrators/integrator.h"
+#include "render/integrators/interface_crossing.h"
 
 namespace ruleta::render {
 namespace {
@@ -98,8 +99,7 @@ class LightTracer final : public Integrator {
     if (!(beta0 > 0.0)) return;
     Ray ray = le->ray;
     for (int depth = 1; depth <= s_.maxdepth; ++depth) {
-      auto hit = scene_.intersect(ray);
-      ++stats.rays;
+      auto hit = next_scattering_hit(scene_, ray, stats);  // interfaces crossed, no bounce
       if (!hit) break;
       SurfaceInteraction& si = *hit;
       const Bsdf& bsdf = surface_bsdf(si, arena);

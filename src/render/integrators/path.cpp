@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "render/integrators/integrator.h"
+#include "render/integrators/interface_crossing.h"
 #include "render/integrators/mis_weight.h"
 
 namespace ruleta::render {
@@ -46,8 +47,9 @@ class PathIntegrator final : public Integrator {
     arena.reset();
 
     for (int depth = 0;; ++depth) {
-      auto hit = scene_.intersect(ray);
-      ++stats.rays;
+      bool crossed = false;  // an interface: the continued ray is specular (interface_crossing.h)
+      auto hit = next_scattering_hit(scene_, ray, stats, &crossed);
+      specular_bounce = specular_bounce || crossed;
       // Emission found by the path itself: escaped rays (infinite lights) and emitters hit.
       if (!hit) {
         for (const Light* light : scene_.infinite_lights) {

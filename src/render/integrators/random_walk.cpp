@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "render/integrators/integrator.h"
+#include "render/integrators/interface_crossing.h"
 
 namespace ruleta::render {
 namespace {
@@ -21,8 +22,7 @@ class RandomWalkIntegrator final : public Integrator {
     BsdfArena& arena = BsdfArena::for_this_thread();
     arena.reset();
     for (int depth = 0;; ++depth) {
-      auto hit = scene_.intersect(ray);
-      ++stats.rays;
+      auto hit = next_scattering_hit(scene_, ray, stats);  // interfaces crossed, no bounce
       if (!hit) {
         for (const Light* light : scene_.infinite_lights) L += beta * light->escaped_radiance(ray);
         break;

@@ -5,6 +5,7 @@
 #include "render/materials/dielectric.h"
 #include "render/materials/diffuse.h"
 #include "render/materials/diffuse_transmission.h"
+#include "render/materials/interface.h"
 #include "render/materials/material_factory.h"
 #include "render/materials/mix.h"
 #include "render/materials/thin_dielectric.h"
@@ -29,8 +30,10 @@ const PluginRegistry<MaterialFactory>& material_registry() {
           {"diffusetransmission", create_diffuse_transmission_material,
            "Lambertian reflection and transmission"},
           {"mix", create_mix_material, "one of two materials per hit, chosen by amount"},
+          {"interface", create_interface_material,
+           "no BSDF: rays cross the surface unchanged (a boundary between media)"},
       },
-      {"hair", "interface", "measured", "subsurface"});
+      {"hair", "measured", "subsurface"});
   return registry;
 }
 

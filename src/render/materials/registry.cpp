@@ -32,6 +32,7 @@ const PluginRegistry<MaterialFactory>& material_registry() {
           {"mix", create_mix_material, "one of two materials per hit, chosen by amount"},
           {"interface", create_interface_material,
            "no BSDF: rays cross the surface unchanged (a boundary between media)"},
+          {"none", create_interface_material, "pbrt-v4's deprecated name for interface"},
       },
       {"hair", "measured", "subsurface"});
   return registry;

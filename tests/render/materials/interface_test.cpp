@@ -85,6 +85,9 @@ TEST(InterfaceMaterial, IsRegisteredWithoutABsdf) {
     }
   EXPECT_EQ(interfaces, 1);
   EXPECT_FALSE(test::scene_from_text(kHead)->has_interfaces);
+  // pbrt-v4's deprecated "none" is the same material.
+  const auto none = test::scene_from_text(kHead + "Material \"none\"\nShape \"sphere\"\n");
+  EXPECT_TRUE(none->has_interfaces);
 }
 
 TEST(InterfaceMaterial, SceneFileHasNoUnsupportedFinding) {

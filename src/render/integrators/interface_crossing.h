@@ -28,42 +28,40 @@ inline bool is_interface(const SurfaceInteraction& si) {
   return si.material && !si.material->resolve(si).has_bsdf();
 }
 
+// The loops through interfaces of the functions below (interface_crossing.cpp), out of line:
+// in a scene without interfaces those cost one test.
+bool cross_interfaces(const Scene& scene, Ray& ray, SurfaceInteraction& hit, PathStats& stats,
+                      bool* crossed);
+bool blocked_across_interfaces(const Scene& scene, Ray ray, PathStats& stats);
+
 // The first hit along `ray` on a surface with a BSDF, crossing interfaces (each crossing is one
 // more ray in stats). `ray` becomes the segment that found it; `crossed` (if given) is set when
 // an interface was crossed. False when the ray escapes.
 inline bool next_scattering_hit(const Scene& scene, Ray& ray, SurfaceInteraction& out,
                                 PathStats& stats, bool* crossed = nullptr) {
-  for (;;) {
-    ++stats.rays;
-    if (!scene.intersect(ray, out)) return false;
-    if (!scene.has_interfaces || !is_interface(out)) return true;
-    if (crossed) *crossed = true;
-    ray = out.spawn_ray(ray.d);
-  }
+  ++stats.rays;
+  if (!scene.intersect(ray, out)) return false;
+  return !scene.has_interfaces || cross_interfaces(scene, ray, out, stats, crossed);
 }
 
 inline std::optional<SurfaceInteraction> next_scattering_hit(const Scene& scene, Ray& ray,
                                                              PathStats& stats,
                                                              bool* crossed = nullptr) {
-  std::optional<SurfaceInteraction> hit(std::in_place);
-  if (!next_scattering_hit(scene, ray, *hit, stats, crossed)) hit.reset();
+  ++stats.rays;
+  // One object, returned on every path (no copy of the interaction).
+  std::optional<SurfaceInteraction> hit = scene.intersect(ray);
+  if (hit && scene.has_interfaces && !cross_interfaces(scene, ray, *hit, stats, crossed))
+    hit.reset();
   return hit;
 }
 
 // Whether a surface with a BSDF blocks the visibility ray `ray` (a segment o + t·d, t < tmax ≈ 1,
 // or a ray to infinity), interfaces crossed (pbrt-v4's Integrator::Tr). Counts one shadow ray,
 // and one more ray per interface crossed.
-inline bool crossing_blocked(const Scene& scene, Ray ray, PathStats& stats) {
+inline bool crossing_blocked(const Scene& scene, const Ray& ray, PathStats& stats) {
   ++stats.rays, ++stats.shadow_rays;
   if (!scene.has_interfaces) return scene.occluded(ray);
-  const bool to_infinity = std::isinf(ray.tmax);
-  const Vec3 end = ray.o + ray.d;  // the segment's target (spawn_ray_to: d = target − o)
-  for (SurfaceInteraction si;;) {
-    if (!scene.intersect(ray, si)) return false;
-    if (!is_interface(si)) return true;
-    ray = to_infinity ? si.spawn_ray(ray.d) : si.spawn_ray_to(end);
-    ++stats.rays;
-  }
+  return blocked_across_interfaces(scene, ray, stats);
 }
 
 }  // namespace ruleta::render

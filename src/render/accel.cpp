@@ -28,134 +28,18 @@
 #include <stdexcept>
 #include <string>
 
+#include "render/accel_embree.h"
+#include "render/alpha.h"
+
 namespace ruleta::render {
 
 namespace {
-
-// RTCIntersectContext extended with the double-precision ray and the best hit of user geometry
-// (a sphere or an analytic shape).
-struct QueryContext {
-  RTCIntersectContext context;  // first member: Embree passes &context to the callbacks
-  const Ray* ray;
-  double sphere_t;
-};
-
-void throw_on_error(RTCDevice device, const char* what) {
-  const RTCError e = rtcGetDeviceError(device);
-  if (e != RTC_ERROR_NONE)
-    throw std::runtime_error(std::string("Embree error ") + std::to_string(e) + " in " + what);
-}
 
 float to_float_below(double t) {
   if (std::isinf(t)) return std::numeric_limits<float>::infinity();
   float f = static_cast<float>(t);
   if (static_cast<double>(f) > t) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
   return f;
-}
-
-void sphere_bounds(const RTCBoundsFunctionArguments* args) {
-  const auto* s = static_cast<const SphereShape*>(args->geometryUserPtr);
-  // Enlarged by a relative 2⁻²⁰ so the float boxes never cut off the double sphere.
-  const double pad = s->radius * (1.0 + 0x1p-20) + 0x1p-20 * max_abs_component(s->center);
-  RTCBounds* b = args->bounds_o;
-  b->lower_x = static_cast<float>(s->center.x - pad);
-  b->lower_y = static_cast<float>(s->center.y - pad);
-  b->lower_z = static_cast<float>(s->center.z - pad);
-  b->upper_x = static_cast<float>(s->center.x + pad);
-  b->upper_y = static_cast<float>(s->center.y + pad);
-  b->upper_z = static_cast<float>(s->center.z + pad);
-  b->lower_x = std::nextafter(b->lower_x, -1e38f);
-  b->lower_y = std::nextafter(b->lower_y, -1e38f);
-  b->lower_z = std::nextafter(b->lower_z, -1e38f);
-  b->upper_x = std::nextafter(b->upper_x, 1e38f);
-  b->upper_y = std::nextafter(b->upper_y, 1e38f);
-  b->upper_z = std::nextafter(b->upper_z, 1e38f);
-}
-
-// The double-precision ray of a user-geometry query, cut at the closest hit so far.
-Ray user_ray(const RTCIntersectFunctionNArguments* args) {
-  const auto* qc = reinterpret_cast<const QueryContext*>(args->context);
-  const auto* rh = reinterpret_cast<const RTCRayHit*>(args->rayhit);
-  Ray r = *qc->ray;
-  r.tmax = std::min(r.tmax, static_cast<double>(rh->ray.tfar));
-  return r;
-}
-
-// A user-geometry hit at double-precision distance t: Embree's record (tfar rounded to float,
-// ids) and the exact t in the query context.
-void record_user_hit(const RTCIntersectFunctionNArguments* args, double t) {
-  auto* qc = reinterpret_cast<QueryContext*>(args->context);
-  auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
-  rh->ray.tfar = static_cast<float>(t);
-  rh->hit.u = rh->hit.v = 0.0f;
-  rh->hit.Ng_x = rh->hit.Ng_y = 0.0f;
-  rh->hit.Ng_z = 1.0f;
-  rh->hit.primID = args->primID;
-  rh->hit.geomID = args->geomID;
-  rh->hit.instID[0] = args->context->instID[0];
-  qc->sphere_t = t;
-}
-
-void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
-  if (args->N != 1 || !args->valid[0]) return;
-  const auto* s = static_cast<const SphereShape*>(args->geometryUserPtr);
-  const Ray r = user_ray(args);
-  if (const std::optional<double> t = intersect(*s, r)) record_user_hit(args, *t);
-}
-
-void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
-  if (args->N != 1 || !args->valid[0]) return;
-  const auto* s = static_cast<const SphereShape*>(args->geometryUserPtr);
-  auto* qc = reinterpret_cast<QueryContext*>(args->context);
-  auto* ray = reinterpret_cast<RTCRay*>(args->ray);
-  if (segment_meets_sphere(*s, *qc->ray)) ray->tfar = -std::numeric_limits<float>::infinity();
-}
-
-// An analytic shape's world box, padded by a relative 2⁻²⁰ and rounded outward to float.
-void analytic_bounds(const RTCBoundsFunctionArguments* args) {
-  const auto* s = static_cast<const AnalyticShape*>(args->geometryUserPtr);
-  const Vec3 lo = s->bounds_lower(), hi = s->bounds_upper();
-  const double pad = 0x1p-20 * (std::max(max_abs_component(lo), max_abs_component(hi)) +
-                                max_abs_component(hi - lo));
-  RTCBounds* b = args->bounds_o;
-  b->lower_x = std::nextafter(static_cast<float>(lo.x - pad), -1e38f);
-  b->lower_y = std::nextafter(static_cast<float>(lo.y - pad), -1e38f);
-  b->lower_z = std::nextafter(static_cast<float>(lo.z - pad), -1e38f);
-  b->upper_x = std::nextafter(static_cast<float>(hi.x + pad), 1e38f);
-  b->upper_y = std::nextafter(static_cast<float>(hi.y + pad), 1e38f);
-  b->upper_z = std::nextafter(static_cast<float>(hi.z + pad), 1e38f);
-}
-
-void analytic_intersect(const RTCIntersectFunctionNArguments* args) {
-  if (args->N != 1 || !args->valid[0]) return;
-  const auto* s = static_cast<const AnalyticShape*>(args->geometryUserPtr);
-  const Ray r = user_ray(args);
-  if (const std::optional<double> t = s->intersect(r)) record_user_hit(args, *t);
-}
-
-void analytic_occluded(const RTCOccludedFunctionNArguments* args) {
-  if (args->N != 1 || !args->valid[0]) return;
-  const auto* s = static_cast<const AnalyticShape*>(args->geometryUserPtr);
-  auto* qc = reinterpret_cast<QueryContext*>(args->context);
-  auto* ray = reinterpret_cast<RTCRay*>(args->ray);
-  if (s->intersect(*qc->ray)) ray->tfar = -std::numeric_limits<float>::infinity();
-}
-
-// One primitive of user geometry with its callbacks, attached to the scene; its geometry id.
-unsigned attach_user_geometry(RTCDevice device, RTCScene scene, void* data,
-                              RTCBoundsFunction bounds, RTCIntersectFunctionN intersect,
-                              RTCOccludedFunctionN occluded, const char* what) {
-  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-  rtcSetGeometryUserPrimitiveCount(g, 1);
-  rtcSetGeometryUserData(g, data);
-  rtcSetGeometryBoundsFunction(g, bounds, nullptr);
-  rtcSetGeometryIntersectFunction(g, intersect);
-  rtcSetGeometryOccludedFunction(g, occluded);
-  rtcCommitGeometry(g);
-  const unsigned id = rtcAttachGeometry(scene, g);
-  rtcReleaseGeometry(g);
-  throw_on_error(device, what);
-  return id;
 }
 
 RTCRay to_embree(const Ray& r) {
@@ -187,6 +71,7 @@ Accel::Accel(bool robust) {
 
 Accel::~Accel() {
   if (scene_) rtcReleaseScene(scene_);
+  for (Object& o : objects_) rtcReleaseScene(o.scene);
   if (device_) rtcReleaseDevice(device_);
 }
 
@@ -198,40 +83,24 @@ void Accel::grow_bounds(Vec3 lo, Vec3 hi) {
 int Accel::add_mesh(TriangleMeshShape mesh) {
   if (committed_) throw std::logic_error("Accel: add_mesh after commit");
   mesh.validate();
+  mesh.alpha = alpha_test(mesh.alpha);
   meshes_.push_back(std::move(mesh));
   const TriangleMeshShape& m = meshes_.back();
-  RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.vertex_count()));
-  auto* ix = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.triangle_count()));
-  if (!v || !ix) {
-    rtcReleaseGeometry(g);
-    throw_on_error(device_, "add_mesh");
-    throw std::runtime_error("Embree: cannot allocate mesh buffers");
-  }
-  std::copy(m.positions.begin(), m.positions.end(), v);
-  std::copy(m.indices.begin(), m.indices.end(), ix);
+  const unsigned id = attach_triangle_mesh(device_, scene_, m);
   for (std::size_t i = 0; i < m.vertex_count(); ++i) {
     const Vec3 p{m.positions[3 * i], m.positions[3 * i + 1], m.positions[3 * i + 2]};
     grow_bounds(p, p);
   }
-  rtcCommitGeometry(g);
-  const unsigned id = rtcAttachGeometry(scene_, g);
-  rtcReleaseGeometry(g);
-  throw_on_error(device_, "add_mesh");
   if (id != entries_.size()) throw std::logic_error("Accel: unexpected Embree geometry id");
   entries_.push_back({GeometryKind::triangle_mesh, meshes_.size() - 1});
-  std::vector<TriangleFrame> frames;  // reserved, not value-initialised: no memset of it first
-  frames.reserve(m.triangle_count());
-  for (std::size_t i = 0; i < m.triangle_count(); ++i) frames.push_back(triangle_frame(m, i));
-  frames_.push_back(std::move(frames));
+  frames_.push_back(triangle_frames(m));
   return static_cast<int>(id);
 }
 
 int Accel::add_sphere(SphereShape sphere) {
   if (committed_) throw std::logic_error("Accel: add_sphere after commit");
   sphere.validate();
+  sphere.alpha = alpha_test(sphere.alpha);
   spheres_.push_back(sphere);
   SphereShape* s = &spheres_.back();
   const unsigned id = attach_user_geometry(device_, scene_, s, sphere_bounds, sphere_intersect,
@@ -343,6 +212,8 @@ std::optional<SurfaceInteraction> Accel::intersect(const Ray& ray) const {
   RTCRayHit rh;
   double sphere_t;
   if (!closest_hit(ray, rh, sphere_t)) return std::nullopt;
+  if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) [[unlikely]]
+    return instance_interaction(rh.hit, ray);
   const Entry& e = entries_[rh.hit.geomID];
   return std::optional<SurfaceInteraction>(
       std::in_place, BuildInteraction{meshes_, frames_, spheres_, analytics_, e.kind, e.index,
@@ -353,6 +224,10 @@ bool Accel::intersect(const Ray& ray, SurfaceInteraction& out) const {
   RTCRayHit rh;
   double sphere_t;
   if (!closest_hit(ray, rh, sphere_t)) return false;
+  if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) [[unlikely]] {
+    out = instance_interaction(rh.hit, ray);
+    return true;
+  }
   const Entry& e = entries_[rh.hit.geomID];
   // SurfaceInteraction is trivially destructible: constructing over `out` ends its lifetime.
   std::construct_at(&out, BuildInteraction{meshes_, frames_, spheres_, analytics_, e.kind, e.index,

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "render/alpha.h"
 #include "render/cameras/camera_factory.h"
 #include "render/factory_support.h"
 #include "render/filters/filter_factory.h"
@@ -302,34 +303,68 @@ class Builder {
   }
 
   void shapes() {
-    for (const io::ShapeDescription& s : d_.shapes) {
-      const auto* plugin = resolve(shape_registry(), s.type, s.loc, nullptr,
-                                   "shape '" + s.type + "' is not supported; skipped");
-      if (!plugin) continue;
-      const Material* material = scene_->materials.at(std::size_t(s.material)).get();
-      std::optional<AreaEmission> emits = emission(s);
-      if (emits && !material->has_bsdf()) {
-        // pbrt-v4 ignores it too ("Ignoring area light specification for shape with
-        // interface material", scene.cpp): integrators/interface_crossing.h.
-        diag_.note(s.loc, "shape '" + s.type +
-                              "': an area light on an 'interface' surface "
-                              "emits nothing (as in pbrt-v4)");
-        emits.reset();
+    for (const io::ShapeDescription& s : d_.shapes) shape(s, -1, diag_);
+    instances();
+  }
+
+  // One shape, into the world (object −1) or into Accel object `object` (in object space).
+  void shape(const io::ShapeDescription& s, int object, const io::Diagnostics& diag) {
+    const auto* plugin = resolve(shape_registry(), s.type, s.loc, nullptr,
+                                 "shape '" + s.type + "' is not supported; skipped");
+    if (!plugin) return;
+    const Material* material = scene_->materials.at(std::size_t(s.material)).get();
+    std::optional<AreaEmission> emits = emission(s);
+    if (emits && !material->has_bsdf()) {
+      // pbrt-v4 ignores it too ("Ignoring area light specification for shape with
+      // interface material", scene.cpp): integrators/interface_crossing.h.
+      diag.note(s.loc, "shape '" + s.type + "': an area light on an 'interface' surface " +
+                           "emits nothing (as in pbrt-v4)");
+      emits.reset();
+    }
+    const ShapeContext ctx{s, material, emits, diag, *scene_, alpha(s), object};
+    plugin->create(ctx);
+    s.params.report_unused(diag.unsupported, "shape '" + s.type + "'");
+  }
+
+  // Objects and their instances (accel.h, "Instancing"): an object's triangle meshes are built
+  // once, in object space, into an Accel object that every instance places by its transform;
+  // its other shapes (spheres, disks, cylinders: Accel intersects them in world space) are built
+  // per instance at world_from_instance · object_to_world, reported at the first instance only.
+  void instances() {
+    std::vector<int> built(d_.objects.size(), -1);
+    const io::Diagnostics silent;
+    for (const io::InstanceDescription& in : d_.instances) {
+      const io::ObjectDescription& object = d_.objects.at(std::size_t(in.object));
+      const auto inverse = in.world_from_instance.inverse();
+      if (!inverse) throw io::ParseError(in.loc, "ObjectInstance: its transform is singular");
+      int& id = built[std::size_t(in.object)];
+      const bool first = id < 0;
+      if (first) {
+        id = scene_->accel.add_object();
+        for (const io::ShapeDescription& s : object.shapes)
+          if (instanced_in_object_space(s.type)) shape(s, id, diag_);
       }
-      const ShapeContext ctx{s, material, emits, diag_, *scene_};
-      alpha(s);
-      plugin->create(ctx);
-      report_unused(s.params, "shape '" + s.type + "'");
+      for (const io::ShapeDescription& s : object.shapes) {
+        if (instanced_in_object_space(s.type) || (!first && !shape_registry().find(s.type)))
+          continue;
+        io::ShapeDescription placed = s;
+        placed.object_to_world = in.world_from_instance * s.object_to_world;
+        shape(placed, -1, first ? diag_ : silent);
+      }
+      scene_->accel.add_instance(id, affine(in.world_from_instance, in.loc, "ObjectInstance"),
+                                 affine(*inverse, in.loc, "ObjectInstance"));
     }
   }
 
-  // "alpha", which every pbrt-v4 shape takes: 1 (opaque) is what Ruleta renders.
-  void alpha(const io::ShapeDescription& s) const {
-    const io::Param* p = s.params.find("alpha");
-    if (!p) return;
-    if (p->type == io::ParamType::Float && s.params.get_float("alpha", 1.0) == 1.0) return;
-    s.params.get_texture("alpha");
-    diag_.not_supported(p->loc, "shape '" + s.type + "': alpha cut-outs are not supported");
+  static bool instanced_in_object_space(const std::string& type) {
+    return type == "trianglemesh" || type == "plymesh" || type == "loopsubdiv";
+  }
+
+  // "alpha", which every pbrt-v4 shape takes: a float or a named float texture (pbrt-v4's
+  // getAlphaTexture; an unknown name or a spectrum texture is a located error); nullptr when the
+  // shape is opaque (absent, or a constant ≥ 1).
+  const FloatTexture* alpha(const io::ShapeDescription& s) const {
+    return alpha_test(scene_->textures->scalar(s.params, "alpha", "shape '" + s.type + "'"));
   }
 
   std::optional<AreaEmission> emission(const io::ShapeDescription& s) {

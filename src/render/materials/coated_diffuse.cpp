@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "render/materials/material_params.h"
+#include "render/spectra/albedo_spectrum.h"
 
 namespace ruleta::render {
 
@@ -43,16 +44,18 @@ LayerInputs layer_inputs(const MaterialContext& ctx) {
 
 bool CoatedDiffuseMaterial::Inputs::constant() const {
   return reflectance.constant() && albedo.constant() && roughness.constant() &&
-         thickness->constant() && g->constant();
+         thickness->constant() && g->constant() && eta->constant();
 }
 
-CoatedDiffuseBsdf CoatedDiffuseMaterial::Inputs::at(const TextureEvalContext& ctx) const {
+CoatedDiffuseBsdf CoatedDiffuseMaterial::Inputs::at(const TextureEvalContext& ctx,
+                                                    const Rgb* reflectance_powers) const {
   CoatedDiffuseParams p;
   p.reflectance = reflectance.at(ctx);
+  p.reflectance_powers = reflectance_powers;
   const Roughness a = roughness.at(ctx);
   p.alpha_x = a.alpha_x;
   p.alpha_y = a.alpha_y;
-  p.eta = eta;
+  p.eta = eta_at(*eta, ctx);
   p.layer = LayerInputs{albedo, thickness, g, maxdepth, nsamples}.at(ctx);
   return CoatedDiffuseBsdf(p);
 }
@@ -60,13 +63,17 @@ CoatedDiffuseBsdf CoatedDiffuseMaterial::Inputs::at(const TextureEvalContext& ct
 CoatedDiffuseMaterial::CoatedDiffuseMaterial(const Inputs& inputs,
                                              const TextureFootprint* footprint)
     : inputs_(inputs),
-      bsdf_(inputs.at(constant_context())),
+      powers_(inputs.reflectance.constant()
+                  ? spectra::albedo_powers(inputs.reflectance.at(constant_context()),
+                                           inputs.maxdepth + 2)
+                  : std::vector<Rgb>{}),
+      bsdf_(inputs.at(constant_context(), powers())),
       textured_(!inputs.constant()),
       footprint_(footprint) {}
 
 const Bsdf& CoatedDiffuseMaterial::bsdf(const SurfaceInteraction& si, BsdfArena& arena) const {
   if (!textured_) return bsdf_;
-  return arena.make<CoatedDiffuseBsdf>(inputs_.at(texture_context(si, footprint_)));
+  return arena.make<CoatedDiffuseBsdf>(inputs_.at(texture_context(si, footprint_), powers()));
 }
 
 std::unique_ptr<Material> create_coated_diffuse_material(const MaterialContext& ctx) {
@@ -74,7 +81,7 @@ std::unique_ptr<Material> create_coated_diffuse_material(const MaterialContext& 
   const auto r = reflectance_input(ctx, 1.0);
   in.reflectance = r ? *r : ClampedSpectrum{ctx.textures.constant(Rgb(0.5)), 1.0};
   in.roughness = roughness_inputs(ctx);
-  in.eta = dielectric_eta_param(ctx);
+  in.eta = eta_input(ctx);
   const LayerInputs l = layer_inputs(ctx);
   in.albedo = l.albedo;
   in.thickness = l.thickness;

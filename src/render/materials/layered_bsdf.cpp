@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 #include "mc/rng.h"
 #include "render/materials/fresnel.h"
@@ -111,17 +112,42 @@ std::optional<LobeSample> sample_lobe(const DielectricBsdf& d, Vec3 wo, bool ref
   return LobeSample{wi, weight, pdf, P};
 }
 
-// The conditional density of sample_lobe on a rough interface, as a function of (ωo, ωi):
-// D_ωo(ωm) |dωm/dωi| of the pair's generalized half vector (the lobe is the pair's).
-double lobe_pdf(const DielectricBsdf& d, Vec3 wo, Vec3 wi) {
+// Leaving a rough interface from the inner direction w (w.z > 0, travelling up) towards ωi: the
+// interface's refraction f(−w, ωi) (kDensity false) or its density p(−w → ωi) (true), and the
+// exit strategy's density of −w given ωi — sample_lobe's conditional density D_ωi(ωm) |dωm/dω|
+// (no Fresnel factor) — from one generalized half vector (η ωi + ωo and ωi + ωo/η point the
+// same way), so one D, F and Λ pair.
+struct Arrival {
+  double quantity = 0.0, exit_pdf = 0.0;
+};
+
+template <bool kDensity>
+Arrival arrival_terms(const DielectricBsdf& d, Vec3 w, Vec3 wi, TransportMode mode) {
+  const Vec3 wo = -w;  // below the interface
   Vec3 wm;
   double etap;
-  if (!d.half_vector(wo, wi, wm, etap)) return 0.0;
-  const double dot_o = dot(wo, wm);
-  const double p_wm = d.distribution().pdf_visible(wo, wm);
-  if (wo.z * wi.z > 0.0) return p_wm / (4.0 * std::abs(dot_o));
-  const double dot_i = dot(wi, wm), s = dot_i + dot_o / etap;
-  return p_wm * std::abs(dot_i) / (s * s);
+  if (!d.half_vector(wo, wi, wm, etap)) return {};
+  const TrowbridgeReitz& D = d.distribution();
+  const double dot_o = dot(wo, wm), dot_i = dot(wi, wm);
+  const double Dm = D.D(wm);
+  double lambda_o, lambda_i;
+  D.lambda_pair(wo, wi, lambda_o, lambda_i);
+  const double T = 1.0 - fresnel_dielectric(dot_o, d.eta());
+  const double s = dot_i + dot_o / etap;       // from ωo: η' = 1/η
+  const double s_exit = dot_o + dot_i * etap;  // from ωi: η' = η, s_exit = s η
+  Arrival a;
+  a.exit_pdf = std::abs(dot_i) * Dm / ((1.0 + lambda_i) * std::abs(wi.z)) * std::abs(dot_o) /
+               (s_exit * s_exit);
+  if constexpr (kDensity) {
+    a.quantity =
+        std::abs(dot_o) * Dm / ((1.0 + lambda_o) * std::abs(wo.z)) * T * std::abs(dot_i) / (s * s);
+  } else {
+    double f = Dm * T * std::abs(dot_i * dot_o) /
+               ((1.0 + lambda_o + lambda_i) * std::abs(wo.z * wi.z) * s * s);
+    if (mode == TransportMode::radiance) f /= etap * etap;
+    a.quantity = f;
+  }
+  return a;
 }
 
 ConductorBsdf conductor_base(const CoatedConductorParams& p) {
@@ -207,18 +233,27 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
   const auto transmit = [&](double dz, Vec3 w) {
     return kDensity && !scatters_ ? 1.0 : transmittance(dz, w);
   };
-  // Leaving through a rough interface towards ωi from the inner direction w.
-  const auto arrival = [&](Vec3 w) -> Q {
-    if constexpr (kDensity)
-      return top_.pdf_solid_angle(-w, wi, mode);
-    else
-      return top_.f(-w, wi, mode);
+  // Leaving through a rough interface towards ωi from the inner direction w, weighted by the
+  // power heuristic against the exit strategy (`p_walk`: the density the walk drew w with).
+  const auto arrival = [&](Vec3 w, double p_walk, bool weighted) -> Q {
+    const Arrival a = arrival_terms<kDensity>(top_, w, wi, mode);
+    const double mis = weighted ? power_heuristic(p_walk, a.exit_pdf) : 1.0;
+    return Q(a.quantity * mis);
   };
   const auto exit_factor = [](const Exit& e) -> Q {
     if constexpr (kDensity)
       return e.density;
     else
       return e.value;
+  };
+  // With the base albedo's powers tabulated (value only), the walk scatters off a white base
+  // and a contribution that met the base k times is weighed by P_k (albedo_spectrum.h).
+  const Base& base = walk_base();
+  const auto colour = [&](const Q& x, int k) -> Q {
+    if constexpr (kDensity)
+      return x;
+    else
+      return powers_ ? x * powers_[k] : x;
   };
 
   mc::RandomStream rng = stream(key);
@@ -244,11 +279,12 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
       beta = Rgb(entry->weight);
     Vec3 w = entry->wi;
     double z = thickness;
-    int events = 0;
+    int events = 0, k = 0;  // k: base events so far
     for (int iteration = 0;; ++iteration) {
       // Russian roulette on the estimator's own weight (survivors are divided by 1 − q).
-      if (iteration > 3 && max_of(beta) < 0.25) {
-        const double q = 1.0 - max_of(beta);
+      const double throughput = max_of(colour(beta, k));
+      if (iteration > 3 && throughput < 0.25) {
+        const double q = 1.0 - throughput;
         if (rng.uniform() < q) break;
         beta = beta * (1.0 / (1.0 - q));
       }
@@ -267,7 +303,8 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
               up = p_up;
             else
               up = layer_.albedo * p_up;
-            sum += beta * up * exit_factor(*exit) * (transmit(thickness - zp, exit->v) * mis);
+            sum += colour(beta * up * exit_factor(*exit), k) *
+                   (transmit(thickness - zp, exit->v) * mis);
             if (!rough_top && specular_base) {
               const double p_down = phase_.p(-w, {exit->v.x, exit->v.y, -exit->v.z});
               Q down;
@@ -281,10 +318,9 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
           const Vec3 wn = phase_.sample(-w, next2(rng));
           if (wn.z == 0.0) break;
           if constexpr (!kDensity) beta *= layer_.albedo;
-          if (rough_top && wn.z > 0.0) {
-            const double mis = power_heuristic(phase_.p(-w, wn), lobe_pdf(top_, wi, -wn));
-            sum += beta * arrival(wn) * (transmit(thickness - zp, wn) * mis);
-          }
+          if (rough_top && wn.z > 0.0)
+            sum += colour(beta * arrival(wn, phase_.p(-w, wn), true), k) *
+                   transmit(thickness - zp, wn);
           w = wn;
           z = zp;
           continue;
@@ -307,25 +343,25 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
         continue;
       }
       if (!specular_base && exit) {  // at the base: connect through v
-        const double p_v = base_.pdf_solid_angle(-w, exit->v, mode);
+        const double p_v = base.pdf_solid_angle(-w, exit->v, mode);
         const double mis = rough_top ? power_heuristic(exit->pdf, p_v) : 1.0;
         Q vertex;
         if constexpr (kDensity)
           vertex = p_v;
         else
-          vertex = base_.f(-w, exit->v, mode) * exit->v.z;
-        sum += beta * vertex * exit_factor(*exit) * (transmit(thickness, exit->v) * mis);
+          vertex = base.f(-w, exit->v, mode) * exit->v.z;
+        sum += colour(beta * vertex * exit_factor(*exit), k + 1) *
+               (transmit(thickness, exit->v) * mis);
       }
       const double u_lobe = rng.uniform();
-      const std::optional<BsdfSample> b = base_.sample(-w, u_lobe, next2(rng), mode);
+      const std::optional<BsdfSample> b = base.sample(-w, u_lobe, next2(rng), mode);
       if (!b || !(b->wi.z > 0.0)) break;
       if constexpr (!kDensity) beta *= b->weight;
+      ++k;
       w = b->wi;
-      if (rough_top) {
-        const double mis =
-            specular_base ? 1.0 : power_heuristic(b->pdf_solid_angle, lobe_pdf(top_, wi, -w));
-        sum += beta * arrival(w) * (transmit(thickness, w) * mis);
-      }
+      if (rough_top)
+        sum += colour(beta * arrival(w, b->pdf_solid_angle, !specular_base), k) *
+               transmit(thickness, w);
     }
   }
   Q entrance;  // reflection at the interface itself (0 when it is smooth: a delta)
@@ -384,6 +420,27 @@ auto LayeredBsdf<Base>::mirror_tails(const Exit& exit, Quantity<kDensity> up,
 }
 
 template <class Base>
+double LayeredBsdf<Base>::mis_density(Vec3 wo, Vec3 wi, TransportMode mode) const {
+  if (wo.z < 0.0) {
+    wo = -wo;
+    wi = -wi;
+  }
+  if (!(wo.z > 0.0) || !(wi.z > 0.0) || all_specular() || !finite(wo) || !finite(wi)) return 0.0;
+  const double eta = top_.eta();
+  double p = top_.smooth() ? 0.0 : top_.pdf_solid_angle(wo, wi, mode);
+  double exit = wi.z * (1.0 / kPi);
+  if constexpr (std::is_same_v<Base, ConductorBsdf>) {
+    const std::optional<Vec3> vo = refract(wo, {0.0, 0.0, 1.0}, eta);
+    const std::optional<Vec3> vi = refract(wi, {0.0, 0.0, 1.0}, eta);
+    if (vo && vi && vi->z < 0.0)
+      exit =
+          0.5 * exit + 0.5 * base_.pdf_solid_angle(-*vo, -*vi, mode) * wi.z / (eta * eta * -vi->z);
+  }
+  p += (1.0 - fresnel_dielectric(wo.z, eta)) * exit;
+  return p;
+}
+
+template <class Base>
 std::optional<BsdfSample> LayeredBsdf<Base>::sample(Vec3 wo, double u_lobe, Vec2 u,
                                                     TransportMode mode) const {
   std::optional<BsdfSample> s = sample_without_pdf(wo, u_lobe, u, mode);
@@ -406,7 +463,7 @@ std::optional<BsdfSample> LayeredBsdf<Base>::sample_without_pdf(Vec3 wo, double 
     const double thickness = layer_.thickness;
     Vec3 w = s->wi;
     double z = thickness;
-    int events = 0;
+    int events = 0, k = 0;  // k: base events
     for (;;) {
       if (scatters_) {
         const double dz = free_path(rng) * std::abs(w.z);
@@ -429,7 +486,8 @@ std::optional<BsdfSample> LayeredBsdf<Base>::sample_without_pdf(Vec3 wo, double 
       const double ul = rng.uniform();
       const Vec2 u2 = next2(rng);
       const std::optional<BsdfSample> e =
-          w.z > 0.0 ? top_.sample(-w, ul, u2, mode) : base_.sample(-w, ul, u2, mode);
+          w.z > 0.0 ? top_.sample(-w, ul, u2, mode) : walk_base().sample(-w, ul, u2, mode);
+      if (w.z < 0.0) ++k;
       if (!e || !(e->pdf_solid_angle > 0.0) || e->wi.z == 0.0) return std::nullopt;
       out.weight *= e->weight;
       out.pdf_solid_angle *= e->pdf_solid_angle;
@@ -442,6 +500,7 @@ std::optional<BsdfSample> LayeredBsdf<Base>::sample_without_pdf(Vec3 wo, double 
       if (events == layer_.maxdepth) return std::nullopt;
       ++events;
     }
+    if (powers_) out.weight *= powers_[k];
     out.wi = w;
     out.transmission = false;
     out.eta = 1.0;
@@ -451,12 +510,23 @@ std::optional<BsdfSample> LayeredBsdf<Base>::sample_without_pdf(Vec3 wo, double 
   return out;
 }
 
+template <class Base>
+const Base& LayeredBsdf<Base>::walk_base() const {
+  if constexpr (std::is_same_v<Base, DiffuseBsdf>) {
+    static const DiffuseBsdf white(Rgb(1.0));
+    if (powers_) return white;
+  }
+  return base_;
+}
+
 template class LayeredBsdf<DiffuseBsdf>;
 template class LayeredBsdf<ConductorBsdf>;
 
 CoatedDiffuseBsdf::CoatedDiffuseBsdf(const CoatedDiffuseParams& p)
     : LayeredBsdf(DielectricBsdf(p.eta, TrowbridgeReitz(p.alpha_x, p.alpha_y)),
-                  DiffuseBsdf(p.reflectance), p.layer) {}
+                  DiffuseBsdf(p.reflectance), p.layer) {
+  powers_ = p.reflectance_powers;
+}
 
 CoatedConductorBsdf::CoatedConductorBsdf(const CoatedConductorParams& p)
     : LayeredBsdf(DielectricBsdf(p.interface_eta,

@@ -23,18 +23,21 @@
 //    estimate of the density with which sample() returns ωi off its delta part — unlike
 //    pbrt-v4's PDF(), an approximation blended with a uniform density, which sample() does not
 //    follow.
+//  - Spectral base colour: a coated diffuse with a constant reflectance weighs each
+//    contribution that met the base k times by P_k, the RGB of the reflectance spectrum's k-th
+//    power (render/spectra/albedo_spectrum.h), as pbrt-v4's spectral walk effectively does, not
+//    by rgbᵏ; f and sample() are then estimates of pbrt-v4's spectral BSDF projected to RGB.
 //  - sample(): one analog walk, as pbrt-v4's Sample_f: reflection at the interface, or
 //    refraction and a walk through the slab until the path leaves through the interface. The
 //    weight is the path's throughput Π f|cosθ|/pdf — an unbiased estimate, not f/pdf of a
 //    closed form: E[weight · h(ωi)] = ∫ f(ωo, ωi) |cosθi| h(ωi) dωi for any h. `specular` is set
 //    when every event was a delta (pdf_solid_angle is then the product of the events' discrete
 //    probabilities). Otherwise pdf_solid_angle is pdf_solid_angle(ωo, ωi) — pbrt-v4's
-//    pdfIsProportional, after which its integrator calls PDF() for MIS; here sample() does that
-//    call, so an integrator that weighs emission found by the sample with it (path.cpp) uses
-//    exactly the density its next-event estimation got from evaluate(). It costs `nsamples`
-//    more walks per sample; sample_without_pdf() leaves them to the caller, which path
-//    tracing pays only when the sampled ray finds emission. No Russian roulette in sample(): its
-//    density must be a function of ωi alone (the estimators use roulette on their own weights).
+//    pdfIsProportional, after which its integrator calls PDF() — at the cost of `nsamples`
+//    more walks; sample_without_pdf() leaves it out. The path tracer needs neither: it weighs
+//    MIS with mis_density(), a closed form (bsdf.h says why any common density is unbiased).
+//    No Russian roulette in sample(): its density must be a function of ωi alone (the
+//    estimators use roulette on their own weights).
 //
 // Determinism: each call's random numbers come from a PCG stream keyed by a hash of its
 // arguments (after the two-sided flip) and `seed`, so f and pdf are functions of (ωo, ωi) and
@@ -82,7 +85,10 @@ struct LayerParams {
 // pbrt-v4's `coateddiffuse`. Roughness is the Trowbridge–Reitz α (the factory applies
 // remaproughness); the interface is smooth when max(αx, αy) < 1e−3.
 struct CoatedDiffuseParams {
-  Rgb reflectance{0.5};                 // of the Lambertian base, in [0, 1]
+  Rgb reflectance{0.5};  // of the Lambertian base, in [0, 1]
+  // P_0 … P_{layer.maxdepth + 1}, the colours of reflectance's spectral powers
+  // (render/spectra/albedo_spectrum.h), owned by the caller; null: rgbⁿ.
+  const Rgb* reflectance_powers = nullptr;
   double alpha_x = 0.0, alpha_y = 0.0;  // interface
   double eta = 1.5;                     // interface: η_coat/η_outside
   LayerParams layer;
@@ -113,6 +119,11 @@ class LayeredBsdf : public Bsdf {
   std::optional<BsdfSample> sample_without_pdf(Vec3 wo, double u_lobe, Vec2 u,
                                                TransportMode mode) const override;
   bool estimated() const override { return !all_specular(); }
+  // For MIS weights (Bsdf::mis_density), in closed form: the rough interface's own reflection
+  // density plus T(ωo) times an exit lobe — cosθi/π, and for a conductor base half of it
+  // replaced by the base's density between the smooth refractions of ωo and ωi (with the
+  // refraction's Jacobian cosθi/(η² cosθv)), pbrt-v4's single-bounce approximation.
+  double mis_density(Vec3 wo, Vec3 wi, TransportMode mode) const override;
   // f, and the density only where f is not black: each is a walk of its own.
   BsdfEval evaluate_forward(Vec3 wo, Vec3 wi, TransportMode mode) const override {
     BsdfEval e;
@@ -134,6 +145,8 @@ class LayeredBsdf : public Bsdf {
  private:
   struct Exit;
   bool all_specular() const { return top_.smooth() && base_.is_specular() && !scatters_; }
+  // The base the walks scatter from: base_, or a white Lambertian when powers_ is set.
+  const Base& walk_base() const;
   template <bool kDensity>
   using Quantity = std::conditional_t<kDensity, double, Rgb>;
 
@@ -150,6 +163,11 @@ class LayeredBsdf : public Bsdf {
   LayerParams layer_;
   HenyeyGreenstein phase_;
   bool scatters_;  // albedo > 0 in some channel: the slab is a scattering medium
+
+ protected:
+  // The base albedo's power colours P_k (a Lambertian base only): the value walks weigh a
+  // contribution that met the base k times by P_k instead of multiplying the albedo k times.
+  const Rgb* powers_ = nullptr;
 };
 
 class CoatedDiffuseBsdf final : public LayeredBsdf<DiffuseBsdf> {

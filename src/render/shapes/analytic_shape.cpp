@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/alpha.h"
 #include "render/factory_support.h"
 #include "render/scene.h"
 #include "render/shapes/shape_factory.h"
@@ -73,16 +74,16 @@ void add_analytic_shape(const ShapeContext& ctx, std::shared_ptr<AnalyticShape> 
   check_traceable(shape->bounds_lower(), s.loc, s.type + ": its bounding box");
   check_traceable(shape->bounds_upper(), s.loc, s.type + ": its bounding box");
   shape->material = ctx.material;
+  shape->alpha = alpha_test(ctx.alpha);
   if (const auto& e = ctx.emission) {
     auto light = located(s.loc, "", [&] {
       return std::make_unique<DiffuseAreaLight>(std::shared_ptr<const AnalyticShape>(shape), e->L,
                                                 e->scale_for(shape->area()), e->twosided);
     });
+    light->set_alpha(ctx.alpha);
     shape->emitter = light.get();
     ctx.scene.lights.push_back(std::move(light));
   }
-  if (const io::Param* alpha = s.params.find("alpha"))
-    ctx.diag.not_supported(alpha->loc, "shape '" + s.type + "': alpha cut-outs are not supported");
   located(s.loc, "", [&] { ctx.scene.accel.add_analytic(std::move(shape)); });
 }
 

@@ -59,6 +59,7 @@ class AnalyticShape {
 
   const Material* material = nullptr;
   const Light* emitter = nullptr;
+  const FloatTexture* alpha = nullptr;  // cut-out test (render/alpha.h), nullptr: opaque
 
  protected:
   // Sets the world bounding box (and the offset) from the object-space box [lo, hi].

@@ -312,10 +312,16 @@ class Builder {
     const auto* plugin = resolve(shape_registry(), s.type, s.loc, nullptr,
                                  "shape '" + s.type + "' is not supported; skipped");
     if (!plugin) return;
-    const ShapeContext ctx{s,           scene_->materials.at(std::size_t(s.material)).get(),
-                           emission(s), diag,
-                           *scene_,     alpha(s),
-                           object};
+    const Material* material = scene_->materials.at(std::size_t(s.material)).get();
+    std::optional<AreaEmission> emits = emission(s);
+    if (emits && !material->has_bsdf()) {
+      // pbrt-v4 ignores it too ("Ignoring area light specification for shape with
+      // interface material", scene.cpp): integrators/interface_crossing.h.
+      diag.note(s.loc, "shape '" + s.type + "': an area light on an 'interface' surface " +
+                           "emits nothing (as in pbrt-v4)");
+      emits.reset();
+    }
+    const ShapeContext ctx{s, material, emits, diag, *scene_, alpha(s), object};
     plugin->create(ctx);
     s.params.report_unused(diag.unsupported, "shape '" + s.type + "'");
   }

@@ -48,7 +48,7 @@ TEST(TexturedEta, ThinDielectricReflectsWithTheTexturesEta) {
   const auto s = scene_with("Material \"thindielectric\" \"texture eta\" \"e\"", &unsupported);
   EXPECT_EQ(unsupported, 0);
   BsdfArena arena;
-  for (const auto [u, eta] : {std::pair{0.25, 1.2}, std::pair{0.75, 2.0}}) {
+  for (const auto& [u, eta] : {std::pair{0.25, 1.2}, std::pair{0.75, 2.0}}) {
     const double r0 = fresnel_dielectric(1.0, eta);
     EXPECT_NEAR(dynamic_cast<const ThinDielectricBsdf&>(bsdf_at(*s, u, arena)).reflectance(1.0),
                 2.0 * r0 / (1.0 + r0), 1e-12)
@@ -63,7 +63,7 @@ TEST(TexturedEta, CoatedMaterialsTakeTheTexturesEtaForTheirInterface) {
       scene_with("Material \"coatedconductor\" \"texture interface.eta\" \"e\"", &unsupported);
   EXPECT_EQ(unsupported, 0);
   BsdfArena arena;
-  for (const auto [u, eta] : {std::pair{0.25, 1.2}, std::pair{0.75, 2.0}}) {
+  for (const auto& [u, eta] : {std::pair{0.25, 1.2}, std::pair{0.75, 2.0}}) {
     EXPECT_DOUBLE_EQ(dynamic_cast<const CoatedDiffuseBsdf&>(bsdf_at(*d, u, arena)).coat().eta(),
                      eta);
     EXPECT_DOUBLE_EQ(dynamic_cast<const CoatedConductorBsdf&>(bsdf_at(*c, u, arena)).coat().eta(),

@@ -114,7 +114,9 @@ TEST(BilinearPatch, SpawnedRaysDoNotReHitThePatch) {
     const Vec3 side = dot(w, n) > 0.0 ? n : -n;
     const Ray ray{p + side * b.offset(), w, kInfinity};
     const auto h = render::intersect(b, ray);
-    if (h) EXPECT_GT(h->t, 1e-6 * 1e3) << i;
+    if (h) {
+      EXPECT_GT(h->t, 1e-6 * 1e3) << i;
+    }
   }
 }
 
@@ -245,7 +247,9 @@ TEST(BilinearPatch, SphericalRectangleChiSquare) {
           EXPECT_TRUE(s);
           const double pdf = render::patch_pdf_solid_angle(p, ref, s->p, ns);
           EXPECT_NEAR(s->pdf, pdf, 1e-6 * pdf);
-          if (!warped) EXPECT_NEAR(s->pdf, 1.0 / omega, 1e-12);
+          if (!warped) {
+            EXPECT_NEAR(s->pdf, 1.0 / omega, 1e-12);
+          }
           return Vec2{dot(s->p - r.p00, eu) / dot(eu, eu), dot(s->p - r.p00, ev) / dot(ev, ev)};
         },
         [&](Vec2 uv) {

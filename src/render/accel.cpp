@@ -167,7 +167,7 @@ namespace {
 // costs a copy of all 224 bytes.
 struct BuildInteraction {
   const std::deque<TriangleMeshShape>& meshes;
-  const std::vector<std::vector<TriangleFrame>>& frames;
+  const std::vector<TriangleFrames>& frames;
   const std::deque<SphereShape>& spheres;
   const std::vector<std::shared_ptr<const AnalyticShape>>& analytics;
   GeometryKind kind;

@@ -110,7 +110,7 @@ class Accel {
   struct Object {
     RTCSceneTy* scene = nullptr;
     std::deque<TriangleMeshShape> meshes;
-    std::vector<std::vector<TriangleFrame>> frames;
+    std::vector<TriangleFrames> frames;
     Vec3 lo{kInfinity, kInfinity, kInfinity}, hi{-kInfinity, -kInfinity, -kInfinity};
     bool committed = false;
   };
@@ -127,7 +127,7 @@ class Accel {
   RTCSceneTy* scene_ = nullptr;
   bool committed_ = false;
   std::deque<TriangleMeshShape> meshes_;
-  std::vector<std::vector<TriangleFrame>> frames_;  // per mesh, per triangle (triangle_frame)
+  std::vector<TriangleFrames> frames_;  // per mesh, per triangle (triangle_frame)
   std::deque<SphereShape> spheres_;
   std::vector<std::shared_ptr<const AnalyticShape>> analytics_;
   std::vector<Entry> entries_;

@@ -109,8 +109,8 @@ unsigned attach_triangle_mesh(RTCDevice device, RTCScene scene, const TriangleMe
   return id;
 }
 
-std::vector<TriangleFrame> triangle_frames(const TriangleMeshShape& m) {
-  std::vector<TriangleFrame> frames;  // reserved, not value-initialised: no memset of it first
+TriangleFrames triangle_frames(const TriangleMeshShape& m) {
+  TriangleFrames frames;  // reserved, not value-initialised: no memset of it first
   frames.reserve(m.triangle_count());
   for (std::size_t i = 0; i < m.triangle_count(); ++i) frames.push_back(triangle_frame(m, i));
   return frames;

@@ -29,7 +29,7 @@ void throw_on_error(RTCDevice device, const char* what);
 // alpha filters below when mesh.alpha is set; returns its geometry id.
 unsigned attach_triangle_mesh(RTCDevice device, RTCScene scene, const TriangleMeshShape& mesh);
 // triangle_frame of every triangle.
-std::vector<TriangleFrame> triangle_frames(const TriangleMeshShape& mesh);
+TriangleFrames triangle_frames(const TriangleMeshShape& mesh);
 
 // User geometry of one SphereShape (geometry user data: the SphereShape). With an alpha
 // texture, a root whose alpha test fails is skipped for the next one.

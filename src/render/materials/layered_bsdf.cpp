@@ -267,9 +267,11 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
       e.v = -x->wi;
       e.pdf = x->pdf;
       e.value = Rgb(x->weight / e.v.z);
-      const double eta = top_.eta();
-      e.density = rough_top ? top_.pdf_solid_angle(-e.v, wi, mode) / x->pdf
-                            : x->probability * wi.z / (eta * eta * e.v.z);
+      if constexpr (kDensity) {
+        const double eta = top_.eta();
+        e.density = rough_top ? top_.pdf_solid_angle(-e.v, wi, mode) / x->pdf
+                              : x->probability * wi.z / (eta * eta * e.v.z);
+      }
       exit = e;
     }
     Q beta;

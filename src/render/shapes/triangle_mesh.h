@@ -35,6 +35,7 @@
 
 #include "io/triangle_mesh.h"
 #include "render/geometry.h"
+#include "render/huge_page_allocator.h"
 #include "render/interaction.h"
 #include "render/textures/texture.h"
 
@@ -120,6 +121,8 @@ struct TriangleFrame {
   Vec3 ng, ns;    // oriented geometric and shading normals (if constant_shading)
   Frame shading;  // the shading frame (if constant_shading)
 };
+// One mesh's frames, in huge pages (they are the largest per-triangle array).
+using TriangleFrames = std::vector<TriangleFrame, HugePageAllocator<TriangleFrame>>;
 TriangleFrame triangle_frame(const TriangleMeshShape& mesh, std::size_t i);
 // The same interaction as above (which computes the frame and calls this), from the frame of
 // triangle i precomputed.

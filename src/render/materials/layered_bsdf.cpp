@@ -172,6 +172,7 @@ struct LayeredBsdf<Base>::Exit {
   double pdf = 1.0;
   Rgb value;
   double density = 0.0;
+  double transmit_full = 1.0;  // the walk's `transmit` across the whole slab along v
 };
 
 template <class Base>
@@ -267,6 +268,7 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
       e.v = -x->wi;
       e.pdf = x->pdf;
       e.value = Rgb(x->weight / e.v.z);
+      e.transmit_full = transmit(thickness, e.v);
       if constexpr (kDensity) {
         const double eta = top_.eta();
         e.density = rough_top ? top_.pdf_solid_angle(-e.v, wi, mode) / x->pdf
@@ -281,7 +283,8 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
       beta = Rgb(entry->weight);
     Vec3 w = entry->wi;
     double z = thickness;
-    int events = 0, k = 0;  // k: base events so far
+    int events = 0, k = 0;     // k: base events so far
+    double segment_tr = -1.0;  // Tr(thickness, w) when already computed for this w, else < 0
     for (int iteration = 0;; ++iteration) {
       // Russian roulette on the estimator's own weight (survivors are divided by 1 − q).
       const double throughput = max_of(colour(beta, k));
@@ -330,8 +333,10 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
         z = w.z > 0.0 ? thickness : 0.0;
       } else {
         z = w.z > 0.0 ? thickness : 0.0;
-        if constexpr (!kDensity) beta *= transmittance(thickness, w);
+        if constexpr (!kDensity)
+          beta *= segment_tr >= 0.0 ? segment_tr : transmittance(thickness, w);
       }
+      segment_tr = -1.0;
       if (events == maxdepth) break;  // what follows is an event inside the slab either way
       ++events;
       if (w.z > 0.0) {  // under the interface
@@ -352,8 +357,7 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
           vertex = p_v;
         else
           vertex = base.f(-w, exit->v, mode) * exit->v.z;
-        sum += colour(beta * vertex * exit_factor(*exit), k + 1) *
-               (transmit(thickness, exit->v) * mis);
+        sum += colour(beta * vertex * exit_factor(*exit), k + 1) * (exit->transmit_full * mis);
       }
       const double u_lobe = rng.uniform();
       const std::optional<BsdfSample> b = base.sample(-w, u_lobe, next2(rng), mode);
@@ -361,9 +365,11 @@ auto LayeredBsdf<Base>::estimate(Vec3 wo, Vec3 wi, TransportMode mode, std::uint
       if constexpr (!kDensity) beta *= b->weight;
       ++k;
       w = b->wi;
-      if (rough_top)
-        sum += colour(beta * arrival(w, b->pdf_solid_angle, !specular_base), k) *
-               transmit(thickness, w);
+      if (rough_top) {
+        const double tr = transmit(thickness, w);
+        if (!scatters_) segment_tr = tr;  // the next segment's, along the same w
+        sum += colour(beta * arrival(w, b->pdf_solid_angle, !specular_base), k) * tr;
+      }
     }
   }
   Q entrance;  // reflection at the interface itself (0 when it is smooth: a delta)

@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <string>
-#include <typeinfo>
 #include <vector>
 
 #include "io/pbrt/parser.h"
@@ -99,7 +98,7 @@ TEST(Instancing, HitsMatchTheGeometryWrittenOut) {
       ++disagreements;
       continue;
     }
-    EXPECT_EQ(typeid(*a->material).name(), typeid(*b->material).name());
+    EXPECT_STREQ(a->material->name(), b->material->name());
     EXPECT_LT(max_difference(a->ng, b->ng), tol);
     EXPECT_LT(max_difference(a->ns, b->ns), tol);
     EXPECT_LT(max_difference(a->shading.s, b->shading.s), tol);

@@ -56,7 +56,9 @@ bool sample_light_vertex(const Context& ctx, const PathVertex& from, PixelSample
   v.pdf_fwd = chosen->pmf * (v.infinite ? ls->pdf_emit_direction : ls->pdf_emit_area);
   v.pdf_rev = 0.0;
   v.pdf_nee = chosen->pmf * ls->pdf_solid_angle;
-  if (!ls->delta && !v.infinite && v.on_surface())
+  // Per area for a light with an area (an invisible area light's sample is `delta` for MIS,
+  // its density still per sr); a delta position keeps its discrete probability.
+  if (!chosen->light->is_delta() && !v.infinite && v.on_surface())
     v.pdf_nee *= std::abs(dot(ls->n_light, ls->wi)) / (ls->distance * ls->distance);
   const double pdf_solid_angle = chosen->pmf * ls->pdf_solid_angle;
   Le_over_pdf = ls->radiance / pdf_solid_angle;

@@ -208,6 +208,10 @@ std::optional<LightLeSample> DiffuseAreaLight::sample_le(Vec2 u_position, Vec2 u
     le.radiance = le.radiance * a;
   }
   le.pdf_area = is_patch_ ? s.pdf : inv_area_;
+  // An invisible light cannot be hit: bidirectional weights leave out the strategies that would
+  // (pbrt-v4's LightType::DeltaPosition for it), as next-event estimation does (sample_li's
+  // `delta`).
+  le.delta_position = invisible_;
   le.pdf_direction = pdf_direction(s.n, w);
   if (!(le.pdf_direction > 0.0)) return std::nullopt;
   return le;

@@ -27,7 +27,8 @@
 // the unmasked Φ, as in pbrt-v4. A constant alpha of exactly 0 makes an invisible light, as in
 // pbrt-v4: rays never hit it, light sampling sees it fully emissive and marks its samples
 // `delta`, so the path tracer gives them MIS weight 1 (pbrt-v4's LightType::DeltaPosition for
-// such lights). bdpt's MIS weights still count the strategies that would hit it.
+// such lights); its emission samples are marked `delta_position`, so bdpt's weights too leave
+// out the strategies that would hit it.
 #pragma once
 
 #include <memory>

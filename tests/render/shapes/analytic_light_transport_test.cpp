@@ -72,5 +72,35 @@ TEST(AnalyticLights, IntegratorsAgree) {
   expect_regions_agree(regions, 0, names, [](std::size_t k) { return cell_name(k, 4); });
 }
 
+// pbrt-v4's invisible area light (a constant alpha of 0): no ray hits it, so its light is found
+// only through the strategies that sample it; bdpt must leave out those that would hit it and
+// keep its light samples' densities per area. path (mis) and bdpt agree by region (the light
+// tracer's splats carry no per-pixel variance for a z-test).
+TEST(AnalyticLights, InvisibleLightThroughPathAndBdpt) {
+  const auto scene = scene_from_text(
+      "LookAt 0 -7 3  0 0 0.6  0 0 1\n"
+      "Camera \"perspective\" \"float fov\" [ 40 ]\n"
+      "Film \"rgb\" \"integer xresolution\" [ 16 ] \"integer yresolution\" [ 12 ]\n"
+      "WorldBegin\n"
+      "AttributeBegin\n"
+      "  AreaLightSource \"diffuse\" \"rgb L\" [ 3 3 3 ]\n"
+      "  Shape \"trianglemesh\" \"point3 P\" [ -1 -1 2.5  -1 1 2.5  1 1 2.5  1 -1 2.5 ]\n"
+      "    \"integer indices\" [ 0 1 2  0 2 3 ] \"float alpha\" 0\n"
+      "AttributeEnd\n"
+      "Material \"diffuse\" \"rgb reflectance\" [ 0.6 0.6 0.6 ]\n"
+      "Shape \"disk\" \"float radius\" [ 6 ]\n");
+  const std::vector<std::pair<std::string, int>> variants = {{"path", 256}, {"bdpt", 128}};
+  std::vector<std::vector<RegionMean>> regions;
+  std::vector<std::string> names;
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    render::IntegratorSettings s;
+    s.maxdepth = 3;
+    const auto r = render_scene(*scene, variants[v].first, variants[v].second, s, 31 + v, 0);
+    regions.push_back(cell_means(*r.film, 16, 12));
+    names.push_back(variants[v].first);
+  }
+  expect_regions_agree(regions, 0, names, [](std::size_t k) { return cell_name(k, 4); });
+}
+
 }  // namespace
 }  // namespace ruleta::test

@@ -50,25 +50,13 @@ const std::string kScene =
 TEST(AnalyticLights, IntegratorsAgree) {
   const auto scene = scene_from_text(kScene);
   ASSERT_EQ(scene->lights.size(), 2u);
-  struct Variant {
-    std::string name, integrator;
-    render::Strategy strategy;
-    int spp;
-  };
-  const std::vector<Variant> variants = {{"path mis", "path", render::Strategy::mis, 256},
-                                         {"path bsdf", "path", render::Strategy::bsdf, 512},
-                                         {"lighttracer", "lighttracer", render::Strategy::mis, 256},
-                                         {"bdpt", "bdpt", render::Strategy::mis, 128}};
-  std::vector<std::vector<RegionMean>> regions;
+  const std::vector<IntegratorVariant> variants = {
+      {"path mis", "path", render::Strategy::mis, 256},
+      {"path bsdf", "path", render::Strategy::bsdf, 512},
+      {"lighttracer", "lighttracer", render::Strategy::mis, 256},
+      {"bdpt", "bdpt", render::Strategy::mis, 128}};
   std::vector<std::string> names;
-  for (std::size_t v = 0; v < variants.size(); ++v) {
-    render::IntegratorSettings s;
-    s.maxdepth = 3;
-    s.strategy = variants[v].strategy;
-    const auto r = render_scene(*scene, variants[v].integrator, variants[v].spp, s, 11 + v, 0);
-    regions.push_back(cell_means(*r.film, 16, 12));
-    names.push_back(variants[v].name);
-  }
+  const auto regions = variant_cell_means(*scene, variants, 3, 11, 16, 12, names);
   expect_regions_agree(regions, 0, names, [](std::size_t k) { return cell_name(k, 4); });
 }
 
@@ -89,16 +77,10 @@ TEST(AnalyticLights, InvisibleLightThroughPathAndBdpt) {
       "AttributeEnd\n"
       "Material \"diffuse\" \"rgb reflectance\" [ 0.6 0.6 0.6 ]\n"
       "Shape \"disk\" \"float radius\" [ 6 ]\n");
-  const std::vector<std::pair<std::string, int>> variants = {{"path", 256}, {"bdpt", 128}};
-  std::vector<std::vector<RegionMean>> regions;
+  const std::vector<IntegratorVariant> variants = {{"path", "path", render::Strategy::mis, 256},
+                                                   {"bdpt", "bdpt", render::Strategy::mis, 128}};
   std::vector<std::string> names;
-  for (std::size_t v = 0; v < variants.size(); ++v) {
-    render::IntegratorSettings s;
-    s.maxdepth = 3;
-    const auto r = render_scene(*scene, variants[v].first, variants[v].second, s, 31 + v, 0);
-    regions.push_back(cell_means(*r.film, 16, 12));
-    names.push_back(variants[v].first);
-  }
+  const auto regions = variant_cell_means(*scene, variants, 3, 31, 16, 12, names);
   expect_regions_agree(regions, 0, names, [](std::size_t k) { return cell_name(k, 4); });
 }
 

@@ -412,21 +412,12 @@ TEST(BilinearPatch, AreaLightsUnderEveryIntegrator) {
       "  \"integer indices\" [ 0 1 3 4  1 2 4 5 ]\n";
   const auto scene = scene_from_text(scene_text);
   ASSERT_EQ(scene->lights.size(), 2u);
-  struct Variant {
-    std::string name, integrator;
-    int spp;
-  };
-  const std::vector<Variant> variants = {
-      {"path mis", "path", 256}, {"lighttracer", "lighttracer", 256}, {"bdpt", "bdpt", 128}};
-  std::vector<std::vector<RegionMean>> regions;
+  const std::vector<IntegratorVariant> variants = {
+      {"path mis", "path", render::Strategy::mis, 256},
+      {"lighttracer", "lighttracer", render::Strategy::mis, 256},
+      {"bdpt", "bdpt", render::Strategy::mis, 128}};
   std::vector<std::string> names;
-  for (std::size_t v = 0; v < variants.size(); ++v) {
-    render::IntegratorSettings s;
-    s.maxdepth = 3;
-    const auto r = render_scene(*scene, variants[v].integrator, variants[v].spp, s, 11 + v, 0);
-    regions.push_back(cell_means(*r.film, 16, 12));
-    names.push_back(variants[v].name);
-  }
+  const auto regions = variant_cell_means(*scene, variants, 3, 11, 16, 12, names);
   // The floor below the camera is lit by the downward rectangle (ReverseOrientation).
   for (std::size_t k = 8; k < 12; ++k) EXPECT_GT(regions[0][k].mean, 0.03) << cell_name(k, 4);
   expect_regions_agree(regions, 0, names, [](std::size_t k) { return cell_name(k, 4); });

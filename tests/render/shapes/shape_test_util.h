@@ -142,6 +142,31 @@ inline std::string cell_name(std::size_t k, int columns) {
   return "region " + std::to_string(k % columns) + "," + std::to_string(k / columns);
 }
 
+// One render of the integrator agreement tests: its name, the integrator, its strategy, spp.
+struct IntegratorVariant {
+  std::string name, integrator;
+  render::Strategy strategy = render::Strategy::mis;
+  int spp = 128;
+};
+
+// The 4 × 4-pixel region means of each variant's render of the w × h `scene` at `maxdepth`
+// (seeds first_seed, first_seed + 1, …), and the variants' names: what expect_regions_agree takes.
+inline std::vector<std::vector<RegionMean>> variant_cell_means(
+    const render::Scene& scene, const std::vector<IntegratorVariant>& variants, int maxdepth,
+    std::uint64_t first_seed, int w, int h, std::vector<std::string>& names) {
+  std::vector<std::vector<RegionMean>> regions;
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    render::IntegratorSettings s;
+    s.maxdepth = maxdepth;
+    s.strategy = variants[v].strategy;
+    const auto r =
+        render_scene(scene, variants[v].integrator, variants[v].spp, s, first_seed + v, 0);
+    regions.push_back(cell_means(*r.film, w, h));
+    names.push_back(variants[v].name);
+  }
+  return regions;
+}
+
 // |z| below this is a two-sided test at α = 1.2e-7 (≤ 1e-6 per test with a few per case).
 inline constexpr double kZThreshold = 5.3;
 

@@ -1,7 +1,8 @@
 // randomwalk, path --strategy bsdf, light and mis (power and balance heuristics) converge to
 // the same image on a glossy scene: rough copper (GGX α = 0.2 on a sphere, α = 0.3 on a tilted
 // plate) in a diffuse room corner, lit by a sphere light and a quad light just out of view,
-// seen in the glossy reflections — the case where the MIS weights and the light pdfs matter.
+// seen in the glossy reflections — the case where the MIS weights and the light pdfs matter;
+// and the same scene with layered BSDFs (a coated conductor plate, a coated diffuse sphere).
 //
 // Each variant is rendered once (its own seed); the mean over the image and over a 3×3 grid
 // of regions carries the standard error of render_scene_util.h's region_mean (per-pixel film
@@ -26,7 +27,9 @@ namespace ruleta::test {
 namespace {
 
 // pbrt-v4 text: a diffuse floor and back wall; camera at (0, 2.2, −6) looking at (0, 0.9, 0); y up.
-const char* kGlossyScene = R"(
+// A plate leaning back against the wall and a sphere on the floor, of the given materials.
+std::string glossy_scene(const std::string& plate_material, const std::string& sphere_material) {
+  return R"(
 LookAt 0 2.2 -6   0 0.9 0   0 1 0
 Camera "perspective" "float fov" [ 45 ]
 Film "rgb" "integer xresolution" [ 48 ] "integer yresolution" [ 32 ] "string filename" [ "glossy.exr" ]
@@ -35,13 +38,11 @@ WorldBegin
 Material "diffuse" "rgb reflectance" [ 0.6 0.6 0.6 ]
 Shape "trianglemesh" "point3 P" [ -12 0 -7   12 0 -7   12 0 4   -12 0 4 ] "integer indices" [ 0 1 2  0 2 3 ]
 Shape "trianglemesh" "point3 P" [ -12 0 4   12 0 4   12 8 4   -12 8 4 ] "integer indices" [ 0 1 2  0 2 3 ]
-# A rough copper plate leaning back against the wall, behind the sphere.
-Material "conductor" "float roughness" [ 0.3 ] "bool remaproughness" false
-  "rgb eta" [ 0.200438 0.924033 1.102212 ] "rgb k" [ 3.912949 2.452848 2.142188 ]
+)" + plate_material +
+         R"(
 Shape "trianglemesh" "point3 P" [ -2.5 0 1.5   2.5 0 1.5   2.5 2 3   -2.5 2 3 ] "integer indices" [ 0 1 2  0 2 3 ]
-# A glossy copper sphere on the floor.
-Material "conductor" "float roughness" [ 0.2 ] "bool remaproughness" false
-  "rgb eta" [ 0.200438 0.924033 1.102212 ] "rgb k" [ 3.912949 2.452848 2.142188 ]
+)" + sphere_material +
+         R"(
 AttributeBegin
   Translate -0.9 0.7 0
   Shape "sphere" "float radius" [ 0.7 ]
@@ -60,6 +61,14 @@ AttributeBegin
   Shape "trianglemesh" "point3 P" [ -2.5 3.6 -2.5   1 3.6 -2.5   1 3.6 1   -2.5 3.6 1 ] "integer indices" [ 0 1 2  0 2 3 ]
 AttributeEnd
 )";
+}
+
+// Rough copper: GGX α = 0.3 on the plate, 0.2 on the sphere.
+std::string copper(double roughness) {
+  return "Material \"conductor\" \"float roughness\" [ " + std::to_string(roughness) +
+         " ] \"bool remaproughness\" false\n"
+         "  \"rgb eta\" [ 0.200438 0.924033 1.102212 ] \"rgb k\" [ 3.912949 2.452848 2.142188 ]";
+}
 
 struct Variant {
   const char* integrator;
@@ -68,8 +77,8 @@ struct Variant {
   const char* name;
 };
 
-TEST(GlossyAgreement, AllIntegratorsAndStrategiesConvergeToTheSameImage) {
-  const auto scene = scene_from_text(kGlossyScene);
+void expect_strategies_agree(const std::string& scene_text) {
+  const auto scene = scene_from_text(scene_text);
   const int w = scene->camera->width(), h = scene->camera->height();
   const Variant variants[] = {{"path", render::Strategy::mis, false, "path mis power"},
                               {"path", render::Strategy::mis, true, "path mis balance"},
@@ -115,6 +124,23 @@ TEST(GlossyAgreement, AllIntegratorsAndStrategiesConvergeToTheSameImage) {
                ? std::string("whole image")
                : "region " + std::to_string(k % grid) + "," + std::to_string(k / grid);
   });
+}
+
+TEST(GlossyAgreement, AllIntegratorsAndStrategiesConvergeToTheSameImage) {
+  expect_strategies_agree(glossy_scene(copper(0.3), copper(0.2)));
+}
+
+// The same with layered BSDFs, whose f and density are random walks: the path tracer weighs
+// them with a closed-form MIS density (Bsdf::mis_density) and evaluates a light sample only
+// once it is unoccluded; randomwalk samples them with their full density estimate. A coated
+// conductor plate (rough coat over rough copper) and an orange coated-diffuse sphere (rough
+// coat; the base's spectral power colours).
+TEST(GlossyAgreement, LayeredBsdfsConvergeToTheSameImage) {
+  expect_strategies_agree(
+      glossy_scene("Material \"coatedconductor\" \"float interface.roughness\" [ 0.15 ]\n"
+                   "  \"float conductor.roughness\" [ 0.3 ] \"bool remaproughness\" false",
+                   "Material \"coateddiffuse\" \"rgb reflectance\" [ 1 0.38 0.013 ]\n"
+                   "  \"float roughness\" [ 0.2 ] \"bool remaproughness\" false"));
 }
 
 }  // namespace

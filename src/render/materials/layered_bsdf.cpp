@@ -189,23 +189,24 @@ LayeredBsdf<Base>::LayeredBsdf(const DielectricBsdf& top, const Base& base,
 }
 
 template <class Base>
-Rgb LayeredBsdf<Base>::f(Vec3 wo, Vec3 wi, TransportMode mode) const {
+bool LayeredBsdf<Base>::upper_pair(Vec3& wo, Vec3& wi) const {
   if (wo.z < 0.0) {
     wo = -wo;
     wi = -wi;
   }
-  if (!(wo.z > 0.0) || !(wi.z > 0.0) || all_specular() || !finite(wo) || !finite(wi)) return {};
+  return wo.z > 0.0 && wi.z > 0.0 && !all_specular() && finite(wo) && finite(wi);
+}
+
+template <class Base>
+Rgb LayeredBsdf<Base>::f(Vec3 wo, Vec3 wi, TransportMode mode) const {
+  if (!upper_pair(wo, wi)) return {};
   return estimate<false>(wo, wi, mode,
                          call_key(layer_.seed, kSaltValue, {wo.x, wo.y, wo.z, wi.x, wi.y, wi.z}));
 }
 
 template <class Base>
 double LayeredBsdf<Base>::pdf_solid_angle(Vec3 wo, Vec3 wi, TransportMode mode) const {
-  if (wo.z < 0.0) {
-    wo = -wo;
-    wi = -wi;
-  }
-  if (!(wo.z > 0.0) || !(wi.z > 0.0) || all_specular() || !finite(wo) || !finite(wi)) return 0.0;
+  if (!upper_pair(wo, wi)) return 0.0;
   return estimate<true>(wo, wi, mode,
                         call_key(layer_.seed, kSaltDensity, {wo.x, wo.y, wo.z, wi.x, wi.y, wi.z}));
 }
@@ -429,11 +430,7 @@ auto LayeredBsdf<Base>::mirror_tails(const Exit& exit, Quantity<kDensity> up,
 
 template <class Base>
 double LayeredBsdf<Base>::mis_density(Vec3 wo, Vec3 wi, TransportMode mode) const {
-  if (wo.z < 0.0) {
-    wo = -wo;
-    wi = -wi;
-  }
-  if (!(wo.z > 0.0) || !(wi.z > 0.0) || all_specular() || !finite(wo) || !finite(wi)) return 0.0;
+  if (!upper_pair(wo, wi)) return 0.0;
   const double eta = top_.eta();
   double p = top_.smooth() ? 0.0 : top_.pdf_solid_angle(wo, wi, mode);
   double exit = wi.z * (1.0 / kPi);

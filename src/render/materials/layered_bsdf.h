@@ -145,6 +145,9 @@ class LayeredBsdf : public Bsdf {
  private:
   struct Exit;
   bool all_specular() const { return top_.smooth() && base_.is_specular() && !scatters_; }
+  // The two-sided flip (ωo below: both negated); false when the pair has no f or density (not
+  // both above, all specular, or not finite).
+  bool upper_pair(Vec3& wo, Vec3& wi) const;
   // The base the walks scatter from: base_, or a white Lambertian when powers_ is set.
   const Base& walk_base() const;
   template <bool kDensity>

@@ -17,10 +17,7 @@ namespace ruleta::test {
 namespace {
 
 const std::string kScene =
-    "LookAt 0 -7 3  0 0 0.6  0 0 1\n"
-    "Camera \"perspective\" \"float fov\" [ 40 ]\n"
-    "Film \"rgb\" \"integer xresolution\" [ 16 ] \"integer yresolution\" [ 12 ]\n"
-    "WorldBegin\n"
+    std::string(kAgreementCamera) +
     "AttributeBegin\n"
     "  AreaLightSource \"diffuse\" \"rgb L\" [ 3 3 3 ]\n"
     "  Translate 0.5 0 3.5\n"
@@ -66,10 +63,7 @@ TEST(AnalyticLights, IntegratorsAgree) {
 // tracer's splats carry no per-pixel variance for a z-test).
 TEST(AnalyticLights, InvisibleLightThroughPathAndBdpt) {
   const auto scene = scene_from_text(
-      "LookAt 0 -7 3  0 0 0.6  0 0 1\n"
-      "Camera \"perspective\" \"float fov\" [ 40 ]\n"
-      "Film \"rgb\" \"integer xresolution\" [ 16 ] \"integer yresolution\" [ 12 ]\n"
-      "WorldBegin\n"
+      std::string(kAgreementCamera) +
       "AttributeBegin\n"
       "  AreaLightSource \"diffuse\" \"rgb L\" [ 3 3 3 ]\n"
       "  Shape \"trianglemesh\" \"point3 P\" [ -1 -1 2.5  -1 1 2.5  1 1 2.5  1 -1 2.5 ]\n"

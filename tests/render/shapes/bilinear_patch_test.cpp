@@ -392,10 +392,7 @@ TEST(BilinearPatch, PlanarQuadRendersAsTwoTriangles) {
 // (one of them curved): path (mis), lighttracer and bdpt agree.
 TEST(BilinearPatch, AreaLightsUnderEveryIntegrator) {
   const std::string scene_text =
-      "LookAt 0 -7 3  0 0 0.6  0 0 1\n"
-      "Camera \"perspective\" \"float fov\" [ 40 ]\n"
-      "Film \"rgb\" \"integer xresolution\" [ 16 ] \"integer yresolution\" [ 12 ]\n"
-      "WorldBegin\n"
+      std::string(kAgreementCamera) +
       "AttributeBegin\n"
       "  AreaLightSource \"diffuse\" \"rgb L\" [ 3 3 3 ]\n"
       "  Translate 0 0 3.5\n"

@@ -142,6 +142,14 @@ inline std::string cell_name(std::size_t k, int columns) {
   return "region " + std::to_string(k % columns) + "," + std::to_string(k / columns);
 }
 
+// The camera of the integrator agreement scenes (16 × 12 pixels, looking down at the origin
+// from (0, −7, 3), z up), up to WorldBegin.
+inline constexpr const char* kAgreementCamera =
+    "LookAt 0 -7 3  0 0 0.6  0 0 1\n"
+    "Camera \"perspective\" \"float fov\" [ 40 ]\n"
+    "Film \"rgb\" \"integer xresolution\" [ 16 ] \"integer yresolution\" [ 12 ]\n"
+    "WorldBegin\n";
+
 // One render of the integrator agreement tests: its name, the integrator, its strategy, spp.
 struct IntegratorVariant {
   std::string name, integrator;

@@ -3,8 +3,13 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdint>
 #include <exception>
+#include <filesystem>
 #include <string>
+#include <system_error>
+#include <utility>
 
 #include "render/textures/image_reader_module.h"
 
@@ -14,8 +19,47 @@ using ruleta::render::TexelFormat;
 using ruleta::render::TexelImage;
 using ruleta::render::TextureImageFile;
 
+// What a file of n bytes can decode to. Deflate (PNG, TIFF, EXR) encodes at most 258 bytes in a
+// length/distance pair of at least 2 bits (1032:1); a palette or 1-bit image expands each stored
+// bit to up to four 32-bit channels (×32 more). LZW, JPEG's 2 bits per 8×8 block and the
+// run-length codes of TGA and HDR stay below that. A header that promises more pixels than this
+// is refused before OpenImageIO or this module allocates them (OpenImageIO's PNG reader
+// allocates the whole image on the first row). Below the floor every image is accepted.
+constexpr std::uint64_t kMaxDecodedPerFileByte = 1032 * 32;
+constexpr std::uint64_t kAlwaysAcceptedBytes = std::uint64_t{64} << 20;
+
+// The OpenImageIO readers this module uses, by extension (lower case). pbrt-v4 picks an image's
+// reader by its extension, and so does this: a file of another format than its name says is an
+// error, not a search through every plugin OpenImageIO has (FFmpeg, GDAL, camera raw, … would be
+// handed whatever a scene names).
+const char* reader_for(std::string ext) {
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  static const std::pair<const char*, const char*> kReaders[] = {
+      {".png", "png"},  {".tga", "targa"}, {".jpg", "jpeg"},  {".jpeg", "jpeg"},
+      {".jpe", "jpeg"}, {".tif", "tiff"},  {".tiff", "tiff"}, {".exr", "openexr"},
+      {".hdr", "hdr"},  {".rgbe", "hdr"},  {".pfm", "pnm"},   {".ppm", "pnm"},
+      {".pgm", "pnm"},  {".bmp", "bmp"},   {".gif", "gif"},   {".webp", "webp"}};
+  for (const auto& [e, reader] : kReaders)
+    if (ext == e) return reader;
+  return nullptr;
+}
+
 bool read(const char* path, TextureImageFile& out, std::string& error) {
-  auto in = OIIO::ImageInput::open(path);
+  const std::string ext = std::filesystem::path(path).extension().string();
+  const char* reader = reader_for(ext);
+  if (!reader) {
+    error = "'" + ext +
+            "' is not an image extension this reads (png, tga, jpg, jpeg, tif, tiff, exr, hdr, "
+            "pfm, ppm, pgm, bmp, gif, webp)";
+    return false;
+  }
+  auto in = OIIO::ImageInput::create(reader);
+  OIIO::ImageSpec opened;
+  if (in && !in->open(path, opened)) {
+    error = in->geterror();
+    if (error.empty()) error = std::string("not a ") + reader + " file";
+    return false;
+  }
   if (!in) {
     error = OIIO::geterror();
     if (error.empty()) error = "not an image OpenImageIO can read";
@@ -26,6 +70,19 @@ bool read(const char* path, TextureImageFile& out, std::string& error) {
   if (w < 1 || h < 1 || w * h > (1LL << 28) || spec.nchannels < 1) {
     error = "implausible size " + std::to_string(w) + "×" + std::to_string(h) + "×" +
             std::to_string(spec.nchannels);
+    return false;
+  }
+  const std::uint64_t texel_bytes = spec.format == OIIO::TypeDesc::UINT8  ? 1
+                                    : spec.format == OIIO::TypeDesc::HALF ? 2
+                                                                          : 4;
+  const std::uint64_t decoded = std::max<std::uint64_t>(
+      spec.image_bytes(true), std::uint64_t(w) * h * std::min(spec.nchannels, 4) * texel_bytes);
+  std::error_code ec;
+  const std::uint64_t file_bytes = std::filesystem::file_size(path, ec);
+  if (ec || decoded > std::max(kAlwaysAcceptedBytes, kMaxDecodedPerFileByte * file_bytes)) {
+    error = "the header's " + std::to_string(w) + "×" + std::to_string(h) + "×" +
+            std::to_string(spec.nchannels) + " pixels need " + std::to_string(decoded) +
+            " bytes, more than a file of " + std::to_string(file_bytes) + " bytes can hold";
     return false;
   }
   out.format = in->format_name();

@@ -15,6 +15,10 @@ foreach(format IN ITEMS exr png pfm hdr)
   target_compile_definitions(fuzz_image_${format} PRIVATE RULETA_FUZZ_DECODER=io::detail::decode_${format})
   target_link_libraries(fuzz_image_${format} PRIVATE OpenEXR::OpenEXR)  # Iex
 endforeach()
+# The OpenImageIO texture reader, its module source compiled in.
+ruleta_fuzz_target(image_texture image_texture.cpp)
+target_sources(fuzz_image_texture PRIVATE ${PROJECT_SOURCE_DIR}/src/plugins/oiio_reader.cpp)
+target_link_libraries(fuzz_image_texture PRIVATE PkgConfig::OIIO)
 
 add_executable(fuzz_make_seeds make_seeds.cpp)
-target_link_libraries(fuzz_make_seeds PRIVATE ruleta_io)
+target_link_libraries(fuzz_make_seeds PRIVATE ruleta_io PkgConfig::OIIO)

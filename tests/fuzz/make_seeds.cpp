@@ -1,7 +1,10 @@
 // Writes the binary seed inputs of the fuzz targets into FOLDER/<target>/: small valid files of
-// every image format and PLY flavour, made with the project's own writers (scripts/fuzz adds
-// the text seeds of tests/fuzz/seeds/ and the scenes).
+// every image format and PLY flavour, made with the project's own writers and, for the formats
+// only OpenImageIO reads (JPEG, TIFF, BMP, TGA), with OpenImageIO's (scripts/fuzz adds the text
+// seeds of tests/fuzz/seeds/ and the scenes).
 //   fuzz_make_seeds FOLDER
+#include <OpenImageIO/imageio.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -55,6 +58,18 @@ std::string binary_quad(bool little) {
   return s;
 }
 
+// A 6×4 8-bit RGB gradient in `file`'s format, written by OpenImageIO with `compression`.
+void write_with_oiio(const fs::path& file, const char* compression) {
+  auto out = OIIO::ImageOutput::create(file.string());
+  if (!out) return;
+  OIIO::ImageSpec spec(6, 4, 3, OIIO::TypeDesc::UINT8);
+  if (*compression) spec.attribute("compression", compression);
+  unsigned char pixels[6 * 4 * 3];
+  for (int i = 0; i < 6 * 4 * 3; ++i) pixels[i] = static_cast<unsigned char>(11 * i);
+  if (out->open(file.string(), spec)) out->write_image(OIIO::TypeDesc::UINT8, pixels);
+  out->close();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -96,5 +111,16 @@ int main(int argc, char** argv) {
       "0 1 0 0 0 1\n3 0 1 2\n4 0 1 2 3\n");
   put(out / "ply" / "little.ply", binary_quad(true));
   put(out / "ply" / "big.ply", binary_quad(false));
+
+  fs::create_directories(out / "image_texture");
+  write_with_oiio(out / "image_texture" / "gradient.jpg", "");
+  write_with_oiio(out / "image_texture" / "gradient-lzw.tif", "lzw");
+  write_with_oiio(out / "image_texture" / "gradient-zip.tif", "zip");
+  write_with_oiio(out / "image_texture" / "gradient.bmp", "");
+  write_with_oiio(out / "image_texture" / "gradient.tga", "");
+  write_with_oiio(out / "image_texture" / "gradient-rle.tga", "rle");
+  for (const char* format : {"image_exr", "image_png", "image_pfm", "image_hdr"})
+    for (const auto& entry : fs::directory_iterator(out / format))
+      fs::copy_file(entry.path(), out / "image_texture" / entry.path().filename());
   return 0;
 }

@@ -22,6 +22,7 @@
 #include "io/ply.h"
 #include "io_test_util.h"
 #include "render/scene_builder.h"
+#include "render/textures/image_file.h"
 
 namespace ruleta::io {
 namespace {
@@ -163,6 +164,40 @@ TEST(HostileFiles, ImageHeadersThatPromiseMoreThanTheDataAllocateNothing) {
   const std::string e = error_of([&] { (void)read_image(dir.write("wide.exr", exr)); });
   EXPECT_TRUE(contains(e, dir.file("wide.exr") + ": ")) << e;
   EXPECT_LT(peak_mib() - before, 256.0) << "peak resident memory grew from " << before << " MiB";
+}
+
+// Textures read through OpenImageIO (every format, libruleta_oiio.so) are bounded the same way:
+// OpenImageIO's PNG and TGA readers allocate the whole image on the first row, so a header that
+// promises more than its file can decode to is refused before that.
+TEST(HostileFiles, TextureHeadersThatPromiseMoreThanTheFileAllocateNothing) {
+  const double before = peak_mib();
+  ScratchDir dir;
+  const auto texture_error = [&](const std::string& name, const std::string& bytes) {
+    return error_of([&] { (void)render::read_texture_image(dir.write(name, bytes)); });
+  };
+  const std::string png =
+      png_header(16384, 16384, 16, 2) + png_chunk("IDAT", "") + png_chunk("IEND", "");
+  std::string e = texture_error("empty.png", png);
+  EXPECT_TRUE(contains(e, "16384×16384×3 pixels need")) << e;
+  // TGA: an 18-byte header, uncompressed 32-bit BGRA 16384×16384, then 4 KB of pixels.
+  std::string tga(18, '\0');
+  tga[2] = 2;  // uncompressed true colour
+  tga[12] = tga[14] = 0;
+  tga[13] = tga[15] = static_cast<char>(16384 >> 8);
+  tga[16] = 32;
+  tga[17] = 8;  // 8 alpha bits
+  e = texture_error("empty.tga", tga + std::string(4096, '\x7f'));
+  EXPECT_TRUE(contains(e, "16384×16384×4 pixels need")) << e;
+  EXPECT_LT(peak_mib() - before, 256.0) << "peak resident memory grew from " << before << " MiB";
+  // A 2048² constant 8-bit TGA (run-length coded in 64 KB) still reads: below the floor.
+  std::string rle(18, '\0');
+  rle[2] = 10;  // run-length true colour
+  rle[13] = rle[15] = static_cast<char>(2048 >> 8);
+  rle[16] = 24;
+  for (int i = 0; i < 2048 * 2048 / 128; ++i) rle += std::string{char(0xff), 10, 20, 30};
+  const render::TextureImageFile flat = render::read_texture_image(dir.write("flat.tga", rle));
+  EXPECT_EQ(flat.image.width, 2048);
+  EXPECT_EQ(flat.image.height, 2048);
 }
 
 // The checks cost nothing real files need: a 16-bit PNG of constant rows (maximally

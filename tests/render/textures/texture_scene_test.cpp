@@ -120,6 +120,14 @@ TEST_F(TextureScene, BadTextureInputIsALocatedError) {
   std::ofstream(dir_ / "garbage.png") << "not a png at all";
   expect_error("Texture \"t\" \"spectrum\" \"imagemap\" \"string filename\" \"garbage.png\"\n",
                "test.pbrt:5:1", "garbage.png");
+  // The extension picks the reader, as in pbrt-v4: a TGA named .png is an error, and so is an
+  // extension no image reader claims.
+  fs::copy_file(dir_ / "ramp.tga", dir_ / "ramp-tga.png");
+  expect_error("Texture \"t\" \"spectrum\" \"imagemap\" \"string filename\" \"ramp-tga.png\"\n",
+               "test.pbrt:5:1", "ramp-tga.png");
+  fs::copy_file(dir_ / "ramp.tga", dir_ / "ramp.mp4");
+  expect_error("Texture \"t\" \"spectrum\" \"imagemap\" \"string filename\" \"ramp.mp4\"\n",
+               "test.pbrt:5:1", "'.mp4' is not an image extension");
   expect_error("Texture \"t\" \"spectrum\" \"imagemapp\" \"string filename\" \"ramp.tga\"\n",
                "test.pbrt:5:1", "did you mean 'imagemap'");
   expect_error(

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <string>
@@ -44,6 +45,25 @@ const char* reader_for(std::string ext) {
   return nullptr;
 }
 
+// OpenImageIO's GIF reader allocates its RGBA canvas, the logical screen of the file's first
+// 10 bytes, when it opens the file: that size is checked first.
+bool gif_screen_fits(const char* path, std::uint64_t most, std::string& error) {
+  unsigned char h[10] = {};
+  if (std::FILE* f = std::fopen(path, "rb")) {
+    const std::size_t n = std::fread(h, 1, sizeof h, f);
+    std::fclose(f);
+    if (n < sizeof h) {
+      error = "truncated GIF header";
+      return false;
+    }
+  }
+  const std::uint64_t w = h[6] | (h[7] << 8), hh = h[8] | (h[9] << 8);
+  if (4 * w * hh <= most) return true;
+  error = "the GIF screen of " + std::to_string(w) + "×" + std::to_string(hh) +
+          " pixels needs more than a file of this size can hold";
+  return false;
+}
+
 bool read(const char* path, TextureImageFile& out, std::string& error) {
   const std::string ext = std::filesystem::path(path).extension().string();
   const char* reader = reader_for(ext);
@@ -53,6 +73,14 @@ bool read(const char* path, TextureImageFile& out, std::string& error) {
             "pfm, ppm, pgm, bmp, gif, webp)";
     return false;
   }
+  std::error_code ec;
+  const std::uint64_t file_bytes = std::filesystem::file_size(path, ec);
+  if (ec) {
+    error = ec.message();
+    return false;
+  }
+  const std::uint64_t most = std::max(kAlwaysAcceptedBytes, kMaxDecodedPerFileByte * file_bytes);
+  if (std::string(reader) == "gif" && !gif_screen_fits(path, most, error)) return false;
   auto in = OIIO::ImageInput::create(reader);
   OIIO::ImageSpec opened;
   if (in && !in->open(path, opened)) {
@@ -77,9 +105,7 @@ bool read(const char* path, TextureImageFile& out, std::string& error) {
                                                                           : 4;
   const std::uint64_t decoded = std::max<std::uint64_t>(
       spec.image_bytes(true), std::uint64_t(w) * h * std::min(spec.nchannels, 4) * texel_bytes);
-  std::error_code ec;
-  const std::uint64_t file_bytes = std::filesystem::file_size(path, ec);
-  if (ec || decoded > std::max(kAlwaysAcceptedBytes, kMaxDecodedPerFileByte * file_bytes)) {
+  if (decoded > most) {
     error = "the header's " + std::to_string(w) + "×" + std::to_string(h) + "×" +
             std::to_string(spec.nchannels) + " pixels need " + std::to_string(decoded) +
             " bytes, more than a file of " + std::to_string(file_bytes) + " bytes can hold";

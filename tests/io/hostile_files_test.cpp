@@ -188,6 +188,9 @@ TEST(HostileFiles, TextureHeadersThatPromiseMoreThanTheFileAllocateNothing) {
   tga[17] = 8;  // 8 alpha bits
   e = texture_error("empty.tga", tga + std::string(4096, '\x7f'));
   EXPECT_TRUE(contains(e, "16384×16384×4 pixels need")) << e;
+  // GIF: OpenImageIO allocates the logical screen (here 16129×18770 RGBA) when it opens the file.
+  e = texture_error("screen.gif", std::string("GIF89a\x01\x3f\x52\x49\x00\x00\x00;", 14));
+  EXPECT_TRUE(contains(e, "16129×18770 pixels needs more")) << e;
   EXPECT_LT(peak_mib() - before, 256.0) << "peak resident memory grew from " << before << " MiB";
   // A 2048² constant 8-bit TGA (run-length coded in 64 KB) still reads: below the floor.
   std::string rle(18, '\0');

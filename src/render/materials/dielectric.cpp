@@ -1,6 +1,7 @@
 #include "render/materials/dielectric.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "render/materials/fresnel.h"
@@ -60,6 +61,17 @@ double DielectricBsdf::pdf_solid_angle(Vec3 wo, Vec3 wi, TransportMode) const {
 
 std::optional<BsdfSample> DielectricBsdf::sample(Vec3 wo, double u_lobe, Vec2 u,
                                                  TransportMode mode) const {
+  return sample_lobe<true>(wo, u_lobe, u, mode);
+}
+
+std::optional<BsdfSample> DielectricBsdf::sample_weight_only(Vec3 wo, double u_lobe, Vec2 u,
+                                                             TransportMode mode) const {
+  return sample_lobe<false>(wo, u_lobe, u, mode);
+}
+
+template <bool kDensity>
+std::optional<BsdfSample> DielectricBsdf::sample_lobe(Vec3 wo, double u_lobe, Vec2 u,
+                                                      TransportMode mode) const {
   if (wo.z == 0.0) return std::nullopt;
   const bool entering = wo.z > 0.0;
   const double eta_rel = entering ? eta_ : 1.0 / eta_;  // η' of a refraction of ωo
@@ -88,15 +100,12 @@ std::optional<BsdfSample> DielectricBsdf::sample(Vec3 wo, double u_lobe, Vec2 u,
   const double dot_o = dot(wo, wm);
   if (!(dot_o * wo.z > 0.0)) return std::nullopt;
   const double R = fresnel_dielectric(dot_o, eta_), T = 1.0 - R;
-  const double p_wm = distribution_.pdf_visible(wo, wm);
-  if (!(p_wm > 0.0)) return std::nullopt;
+  double jacobian;  // |dωm/dωi| times the lobe's probability
   if (u_lobe < R) {
     const Vec3 wi = reflect(wo, wm);
     if (!same_hemisphere(wo, wi)) return std::nullopt;
     s.wi = wi;
-    s.pdf_solid_angle = p_wm * R / (4.0 * std::abs(dot_o));
-    // D G R/(4|cosθo cosθi|) |cosθi| / p = G/G1(ωo)
-    s.weight = Rgb(distribution_.G(wo, wi) / distribution_.G1(wo));
+    jacobian = R / (4.0 * std::abs(dot_o));
   } else {
     const Vec3 n = dot_o > 0.0 ? wm : -wm;  // on ωo's side
     const std::optional<Vec3> wt = refract(wo, n, eta_rel);
@@ -106,14 +115,27 @@ std::optional<BsdfSample> DielectricBsdf::sample(Vec3 wo, double u_lobe, Vec2 u,
     const double dot_i = dot(wi, wm);
     const double d = dot_i + dot_o / eta_rel;
     s.wi = wi;
-    s.pdf_solid_angle = p_wm * T * std::abs(dot_i) / (d * d);
-    double w = distribution_.G(wo, wi) / distribution_.G1(wo);
-    if (mode == TransportMode::radiance) w /= eta_rel * eta_rel;
-    s.weight = Rgb(w);
+    jacobian = T * std::abs(dot_i) / (d * d);
     s.transmission = true;
     s.eta = eta_rel;
   }
-  if (!(s.pdf_solid_angle > 0.0)) return std::nullopt;
+  // D G F/(4|cosθo cosθi|) |cosθi| / p = G/G1(ωo) = (1 + Λo)/(1 + Λo + Λi), likewise for the
+  // refraction (over η'² in radiance mode).
+  double lambda_o, lambda_i;
+  distribution_.lambda_pair(wo, s.wi, lambda_o, lambda_i);
+  double w = (1.0 + lambda_o) / (1.0 + lambda_o + lambda_i);
+  if (s.transmission && mode == TransportMode::radiance) w /= eta_rel * eta_rel;
+  if (!(w > 0.0)) return std::nullopt;
+  s.weight = Rgb(w);
+  if constexpr (kDensity) {
+    const Vec3 up = entering ? wo : -wo;
+    s.pdf_solid_angle =
+        TrowbridgeReitz::pdf_visible(up, wm, distribution_.D(wm), lambda_o) * jacobian;
+    if (!(s.pdf_solid_angle > 0.0)) return std::nullopt;
+  } else {
+    if (!(jacobian > 0.0)) return std::nullopt;
+    s.pdf_solid_angle = std::numeric_limits<double>::quiet_NaN();
+  }
   return s;
 }
 

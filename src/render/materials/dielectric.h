@@ -42,6 +42,10 @@ class DielectricBsdf final : public Bsdf {
   std::optional<BsdfSample> sample(Vec3 wo, double u_lobe, Vec2 u,
                                    TransportMode mode) const override;
   bool is_specular() const override { return smooth(); }
+  // sample() without the density of a rough sample (pdf_solid_angle NaN; a smooth one keeps its
+  // lobe probability): the random walks of layered_bsdf.h, which need only the weight.
+  std::optional<BsdfSample> sample_weight_only(Vec3 wo, double u_lobe, Vec2 u,
+                                               TransportMode mode) const;
 
   double eta() const { return eta_; }
   const TrowbridgeReitz& distribution() const { return distribution_; }
@@ -52,6 +56,9 @@ class DielectricBsdf final : public Bsdf {
   bool half_vector(Vec3 wo, Vec3 wi, Vec3& wm, double& etap) const;
 
  private:
+  template <bool kDensity>
+  std::optional<BsdfSample> sample_lobe(Vec3 wo, double u_lobe, Vec2 u, TransportMode mode) const;
+
   double eta_;
   TrowbridgeReitz distribution_;
 };

@@ -459,8 +459,10 @@ std::optional<BsdfSample> LayeredBsdf<Base>::sample_without_pdf(Vec3 wo, double 
   if (!(wo.z != 0.0) || !finite(wo)) return std::nullopt;
   const bool flip = wo.z < 0.0;
   const Vec3 w0 = flip ? -wo : wo;
-  const std::optional<BsdfSample> s = top_.sample(w0, u_lobe, u, mode);
-  if (!s || s->wi.z == 0.0 || !(s->pdf_solid_angle > 0.0)) return std::nullopt;
+  // The interface's samples carry no density unless specular (sample_weight_only): a rough
+  // vertex makes the whole path's density NaN, which sample() replaces by the estimate.
+  const std::optional<BsdfSample> s = top_.sample_weight_only(w0, u_lobe, u, mode);
+  if (!s || s->wi.z == 0.0 || s->pdf_solid_angle <= 0.0) return std::nullopt;
   BsdfSample out = *s;
   if (s->transmission) {  // the walk through the slab, to the path's exit
     mc::RandomStream rng =
@@ -490,10 +492,10 @@ std::optional<BsdfSample> LayeredBsdf<Base>::sample_without_pdf(Vec3 wo, double 
       }
       const double ul = rng.uniform();
       const Vec2 u2 = next2(rng);
-      const std::optional<BsdfSample> e =
-          w.z > 0.0 ? top_.sample(-w, ul, u2, mode) : walk_base().sample(-w, ul, u2, mode);
+      const std::optional<BsdfSample> e = w.z > 0.0 ? top_.sample_weight_only(-w, ul, u2, mode)
+                                                    : walk_base().sample(-w, ul, u2, mode);
       if (w.z < 0.0) ++k;
-      if (!e || !(e->pdf_solid_angle > 0.0) || e->wi.z == 0.0) return std::nullopt;
+      if (!e || e->pdf_solid_angle <= 0.0 || e->wi.z == 0.0) return std::nullopt;
       out.weight *= e->weight;
       out.pdf_solid_angle *= e->pdf_solid_angle;
       out.specular = out.specular && e->specular;

@@ -26,6 +26,10 @@ struct SurfaceInteraction {
   const Material* material = nullptr;
   const Light* area_light = nullptr;  // the emitter of this surface, or nullptr
   int geometry = -1, primitive = -1;  // ids in the acceleration structure
+  // ns comes from a mesh's vertex normals. Then pbrt-v4's shading ∂p/∂v, which bump mapping
+  // starts from, is ns × ∂p/∂u⊥ (of the length of ∂p/∂u⊥), not ∂p/∂v projected
+  // (Triangle::InteractionFromIntersection).
+  bool vertex_normals = false;
 
   // p moved off the surface by `offset` along ±ng, to the side of w.
   Vec3 offset_origin(Vec3 w) const {

@@ -25,7 +25,7 @@ void set_shading_geometry(SurfaceInteraction& si, Vec3 dpdu, Vec3 dpdv) {
 
 void shading_derivatives(const SurfaceInteraction& si, Vec3& dpdu, Vec3& dpdv) {
   dpdu = si.dpdu - si.ns * dot(si.dpdu, si.ns);
-  dpdv = si.dpdv - si.ns * dot(si.dpdv, si.ns);
+  dpdv = si.vertex_normals ? cross(si.ns, dpdu) : si.dpdv - si.ns * dot(si.dpdv, si.ns);
 }
 
 void BumpMap::derivatives(const SurfaceInteraction& si, Vec3& dpdu, Vec3& dpdv) const {

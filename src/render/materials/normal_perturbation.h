@@ -48,7 +48,9 @@ class NormalPerturbation {
 // degenerate pair leaves si as it is.
 void set_shading_geometry(SurfaceInteraction& si, Vec3 dpdu, Vec3 dpdv);
 
-// si.dpdu and si.dpdv projected onto the plane ⟂ si.ns.
+// pbrt-v4's shading derivatives: ∂p/∂u⊥ = si.dpdu projected onto the plane ⟂ si.ns, and
+// si.dpdv projected likewise, or ns × ∂p/∂u⊥ when ns comes from vertex normals
+// (si.vertex_normals).
 void shading_derivatives(const SurfaceInteraction& si, Vec3& dpdu, Vec3& dpdv);
 
 class BumpMap final : public NormalPerturbation {

@@ -219,7 +219,8 @@ SurfaceInteraction triangle_interaction(const TriangleMeshShape& mesh, const Tri
                               .material = mesh.material,
                               .area_light = mesh.emitters.empty() ? nullptr : mesh.emitters[i],
                               .geometry = -1,
-                              .primitive = static_cast<int>(i)};
+                              .primitive = static_cast<int>(i),
+                              .vertex_normals = !mesh.normals.empty()};
   };
   // Everything but p and uv is the triangle's (triangle_frame).
   if (frame.constant_shading) return make(frame.ng, frame.ns, frame.shading);

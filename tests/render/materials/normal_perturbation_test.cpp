@@ -97,6 +97,25 @@ TEST(BumpMap, LinearRampTiltsTheNormalByAtanOfTheSlope) {
 
 // d = a·u²: the forward difference (d(u + Δu) − d(u))/Δu = a(2u + Δu) shows the step Δu:
 // 0.0005 without a footprint, ½(|du/dx| + |du/dy|) = w/2 with one.
+// pbrt-v4's shading ∂p/∂v: the projected ∂p/∂v, or ns × ∂p/∂u⊥ on a mesh with vertex normals.
+// With |∂p/∂u| = 1 and |∂p/∂v| = 2, a ramp d = a·v tilts the normal by atan(a/2) on its own and by
+// atan(a) when the shading normal comes from vertex normals.
+TEST(BumpMap, VertexNormalsTakeTheShadingDerivativeAlongVFromDpdu) {
+  for (double a : {0.1, 0.5, 2.0, -3.0}) {
+    const Polynomial ramp(0.0, 1, a);
+    for (bool vertex_normals : {false, true}) {
+      SurfaceInteraction si = plane_hit({0.3, 0.4}, {0, 0, 1}, {1, 0, 0}, {0, 2, 0});
+      si.vertex_normals = vertex_normals;
+      BumpMap(&ramp, nullptr).apply(si);
+      const double tilt = std::atan(std::abs(a) / (vertex_normals ? 1.0 : 2.0));
+      EXPECT_NEAR(std::acos(std::min(1.0, dot(si.ns, si.ng))), tilt, 1e-9) << a;
+      EXPECT_NEAR(si.ns.x, 0.0, 1e-12);
+      EXPECT_LT(si.ns.y * a, 0.0);  // tilted against the slope
+      expect_frame_consistent(si);
+    }
+  }
+}
+
 TEST(BumpMap, StepFollowsTheFootprint) {
   const Polynomial quad(1.0, 2);
   const double u = 0.3;

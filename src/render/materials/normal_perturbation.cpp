@@ -78,9 +78,13 @@ std::shared_ptr<const NormalPerturbation> normal_perturbation_input(const Materi
     if (file.empty()) throw io::ParseError(p->loc, ctx.what + ": \"normalmap\" needs a file name");
     return located(p->loc, ctx.what + ": normalmap: ", [&] {
       std::shared_ptr<const MIPMap>& image = images[file];
-      if (!image)
-        image = std::make_shared<const MIPMap>(read_texture_image(file).image,
-                                               ColorEncoding{ColorEncoding::Kind::linear});
+      if (!image) {
+        // pbrt-v4 asks for linear values; its reader still decodes 8-bit non-PNG files as sRGB.
+        TextureImageFile f = read_texture_image(file);
+        const ColorEncoding decoding =
+            texel_decoding(f, ColorEncoding{ColorEncoding::Kind::linear});
+        image = std::make_shared<const MIPMap>(std::move(f.image), decoding);
+      }
       return std::make_shared<const NormalMap>(image);
     });
   }

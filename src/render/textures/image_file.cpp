@@ -86,17 +86,18 @@ TextureImageFile read_texture_image(const std::string& path) {
   return out;
 }
 
+ColorEncoding texel_decoding(const TextureImageFile& file, const ColorEncoding& requested) {
+  if (!file.eight_bit) return ColorEncoding{ColorEncoding::Kind::linear};
+  return file.format == "png" ? requested : ColorEncoding{ColorEncoding::Kind::srgb};
+}
+
 std::shared_ptr<const MIPMap> ImageCache::mipmap(const std::string& path,
                                                  const ColorEncoding& encoding) {
   const std::string key = path + '\n' + encoding.key();
   if (auto it = cache_.find(key); it != cache_.end()) return it->second;
   TextureImageFile file = read_texture_image(path);
   ++files_read_;
-  // As pbrt-v4 decodes: PNG by the requested encoding, other 8-bit formats (TGA, JPEG, BMP, …)
-  // as sRGB whatever was requested, and deeper formats as linear values.
-  const ColorEncoding effective = !file.eight_bit ? ColorEncoding{ColorEncoding::Kind::linear}
-                                  : file.format == "png" ? encoding
-                                                         : ColorEncoding{ColorEncoding::Kind::srgb};
+  const ColorEncoding effective = texel_decoding(file, encoding);
   auto m = std::make_shared<const MIPMap>(std::move(file.image), effective);
   cache_[key] = m;
   return m;

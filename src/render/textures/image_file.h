@@ -22,6 +22,11 @@ struct TextureImageFile {
 // than 2^28 texels, or a channel count outside 1–4 after dropping channels past the fourth).
 TextureImageFile read_texture_image(const std::string& path);
 
+// How pbrt-v4 decodes a file's texels when `requested` is asked for (Image::Read): 8-bit PNG
+// by `requested`, other 8-bit formats (TGA, JPEG, BMP, …, read by stb_image there) as sRGB
+// whatever was requested, and deeper formats as linear values.
+ColorEncoding texel_decoding(const TextureImageFile& file, const ColorEncoding& requested);
+
 class ImageCache {
  public:
   // The pyramid of `path`: 8-bit PNG decoded with `encoding`, other 8-bit files as sRGB, deeper

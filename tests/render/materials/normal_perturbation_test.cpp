@@ -12,10 +12,12 @@
 #include <cmath>
 #include <filesystem>
 
+#include "io/image.h"
 #include "mc/rng.h"
 #include "mc/statistics.h"
 #include "render/material.h"
 #include "render/render_scene_util.h"
+#include "render/textures/image_file.h"
 #include "render/textures/texture_test_util.h"
 
 namespace ruleta::render {
@@ -234,16 +236,40 @@ TEST_F(BumpScene, DisplacementAndNormalMapParseAndShade) {
   EXPECT_NEAR(n.x, -0.5 / std::sqrt(1.25), 1e-6);
   EXPECT_NEAR(n.z, 1.0 / std::sqrt(1.25), 1e-6);
 
-  // 8-bit codes read as linear values c/255 (not sRGB-decoded).
+  // pbrt-v4's decoding (Image::Read, asked for linear values): an 8-bit PNG's codes are c/255;
+  // a TGA's, read by stb_image there, are sRGB-decoded whatever was asked.
   test::write_tga(dir_ / "tilt.tga", 2, 2, [](int, int) { return std::tuple{200, 128, 230}; });
-  const auto mapped =
+  const auto tga =
       build("Material \"diffuse\" \"string normalmap\" \"tilt.tga\"\n" + kQuad, &unsupported);
   EXPECT_EQ(unsupported, 0);
-  const Vec3 t = normalize(Vec3{2 * 200 / 255.0 - 1, 2 * 128 / 255.0 - 1, 2 * 230 / 255.0 - 1});
-  const Vec3 m = shading_normal_at(*mapped, 0.4, 0.6);
+  const auto srgb = [](int c) {
+    const double v = c / 255.0;
+    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+  };
+  const Vec3 t = normalize(Vec3{2 * srgb(200) - 1, 2 * srgb(128) - 1, 2 * srgb(230) - 1});
+  const Vec3 m = shading_normal_at(*tga, 0.4, 0.6);
   EXPECT_NEAR(m.x, t.x, 1e-6);
   EXPECT_NEAR(m.y, t.y, 1e-6);
   EXPECT_NEAR(m.z, t.z, 1e-6);
+
+  io::Image tilt = io::make_image(2, 2);
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 2; ++x)
+      for (int c = 0; c < 3; ++c) tilt.at(x, y, c) = c == 0 ? 0.6f : c == 1 ? 0.2f : 0.8f;
+  io::write_image((dir_ / "tilt.png").string(), tilt);  // 8-bit codes
+  const TexelImage codes = read_texture_image((dir_ / "tilt.png").string()).image;
+  ASSERT_EQ(codes.format, TexelFormat::u8);
+  const auto png =
+      build("Material \"diffuse\" \"string normalmap\" \"tilt.png\"\n" + kQuad, &unsupported);
+  const Vec3 l = normalize(
+      Vec3{2 * codes.u8[0] / 255.0 - 1, 2 * codes.u8[1] / 255.0 - 1, 2 * codes.u8[2] / 255.0 - 1});
+  const Vec3 q = shading_normal_at(*png, 0.4, 0.6);
+  EXPECT_NEAR(q.x, l.x, 1e-6);
+  EXPECT_NEAR(q.y, l.y, 1e-6);
+  EXPECT_NEAR(q.z, l.z, 1e-6);
+  const Vec3 ls = normalize(
+      Vec3{2 * srgb(codes.u8[0]) - 1, 2 * srgb(codes.u8[1]) - 1, 2 * srgb(codes.u8[2]) - 1});
+  EXPECT_GT(std::abs(l.x - ls.x), 0.01);  // the two rules differ on these codes
 }
 
 // Two materials naming one normal map share its image, read once.

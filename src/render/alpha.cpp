@@ -25,4 +25,13 @@ double alpha_value(const FloatTexture& alpha, Vec3 p, Vec3 n, Vec2 uv) {
   return alpha.evaluate(ctx);
 }
 
+double ObjectSpaceAlpha::evaluate(const TextureEvalContext& ctx) const {
+  TextureEvalContext local = ctx;
+  local.p = object_from_world_.point(ctx.p);
+  local.n = normalize(world_from_object_.transpose_vector(ctx.n)) * normal_sign_;
+  local.dpdx = object_from_world_.vector(ctx.dpdx);
+  local.dpdy = object_from_world_.vector(ctx.dpdy);
+  return alpha_->evaluate(local);
+}
+
 }  // namespace ruleta::render

@@ -15,12 +15,21 @@
 // Emission from a cut-out emitter: DiffuseAreaLight weights a sampled point's radiance by a
 // at that point (lights/diffuse_area.h), which a hit found by a ray receives in expectation
 // through the test above, so light sampling and BSDF sampling estimate the same emission.
+//
+// Inside an object instance (ObjectBegin … ObjectInstance) a shape's alpha is evaluated at its
+// point in the object's space — the world space of the ObjectBegin block — not where the
+// instance puts it: pbrt-v4's TransformedPrimitive::Intersect maps the ray into the instance
+// and GeometricPrimitive::Intersect tests alpha on that hit before it is mapped back
+// (cpu/primitive.cpp). Instanced triangle meshes are intersected in object space and see those
+// points directly; a shape that Ruleta places per instance in world space (sphere, disk,
+// cylinder, bilinear mesh) reads its alpha through ObjectSpaceAlpha.
 #pragma once
 
 #include <cstdint>
 
 #include "render/geometry.h"
 #include "render/textures/texture.h"
+#include "render/transform.h"
 
 namespace ruleta::render {
 
@@ -44,5 +53,26 @@ inline const FloatTexture* alpha_test(const FloatTexture* alpha) {
   const auto c = alpha->constant();
   return c && *c >= 1.0 ? nullptr : alpha;
 }
+
+// The alpha texture `alpha` of a shape placed by an instance transform M (object → world),
+// evaluated in object space: p' = M⁻¹ p, dp'/dx = M⁻¹ dp/dx, and the normal
+// n' = ±normalize(Mᵀ n) (normals are covectors), negated when M swaps handedness, since the
+// world-space shape's orientation then flipped with it. uv is the shape's own, unchanged.
+class ObjectSpaceAlpha final : public FloatTexture {
+ public:
+  ObjectSpaceAlpha(const FloatTexture* alpha, const Transform& world_from_object,
+                   const Transform& object_from_world)
+      : alpha_(alpha),
+        world_from_object_(world_from_object),
+        object_from_world_(object_from_world),
+        normal_sign_(world_from_object.determinant() < 0.0 ? -1.0 : 1.0) {}
+  double evaluate(const TextureEvalContext& ctx) const override;
+  std::optional<double> constant() const override { return alpha_->constant(); }
+
+ private:
+  const FloatTexture* alpha_;
+  Transform world_from_object_, object_from_world_;
+  double normal_sign_;
+};
 
 }  // namespace ruleta::render

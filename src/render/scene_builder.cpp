@@ -307,8 +307,16 @@ class Builder {
     instances();
   }
 
-  // One shape, into the world (object −1) or into Accel object `object` (in object space).
-  void shape(const io::ShapeDescription& s, int object, const io::Diagnostics& diag) {
+  // The placement of a shape that an instance puts into the world: its alpha is read in
+  // object space (render/alpha.h, ObjectSpaceAlpha).
+  struct InstancePlacement {
+    Transform world_from_object, object_from_world;
+  };
+
+  // One shape, into the world (object −1) or into Accel object `object` (in object space);
+  // `placement` when an instance puts the shape of an object into the world.
+  void shape(const io::ShapeDescription& s, int object, const io::Diagnostics& diag,
+             const InstancePlacement* placement = nullptr) {
     const auto* plugin = resolve(shape_registry(), s.type, s.loc, nullptr,
                                  "shape '" + s.type + "' is not supported; skipped");
     if (!plugin) return;
@@ -321,15 +329,20 @@ class Builder {
                            "emits nothing (as in pbrt-v4)");
       emits.reset();
     }
-    const ShapeContext ctx{s, material, emits, diag, *scene_, alpha(s), object};
+    const FloatTexture* cut_out = alpha(s);
+    if (cut_out && placement && !cut_out->constant())
+      cut_out = scene_->textures->keep(std::make_unique<ObjectSpaceAlpha>(
+          cut_out, placement->world_from_object, placement->object_from_world));
+    const ShapeContext ctx{s, material, emits, diag, *scene_, cut_out, object};
     plugin->create(ctx);
     s.params.report_unused(diag.unsupported, "shape '" + s.type + "'");
   }
 
   // Objects and their instances (accel.h, "Instancing"): an object's triangle meshes are built
   // once, in object space, into an Accel object that every instance places by its transform;
-  // its other shapes (spheres, disks, cylinders: Accel intersects them in world space) are built
-  // per instance at world_from_instance · object_to_world, reported at the first instance only.
+  // its other shapes (spheres, disks, cylinders, bilinear meshes: Accel intersects them in world
+  // space) are built per instance at world_from_instance · object_to_world, reported at the
+  // first instance only, their alpha read in object space (render/alpha.h).
   void instances() {
     std::vector<int> built(d_.objects.size(), -1);
     const io::Diagnostics silent;
@@ -337,6 +350,8 @@ class Builder {
       const io::ObjectDescription& object = d_.objects.at(std::size_t(in.object));
       const auto inverse = in.world_from_instance.inverse();
       if (!inverse) throw io::ParseError(in.loc, "ObjectInstance: its transform is singular");
+      const InstancePlacement placement{affine(in.world_from_instance, in.loc, "ObjectInstance"),
+                                        affine(*inverse, in.loc, "ObjectInstance")};
       int& id = built[std::size_t(in.object)];
       const bool first = id < 0;
       if (first) {
@@ -349,10 +364,9 @@ class Builder {
           continue;
         io::ShapeDescription placed = s;
         placed.object_to_world = in.world_from_instance * s.object_to_world;
-        shape(placed, -1, first ? diag_ : silent);
+        shape(placed, -1, first ? diag_ : silent, &placement);
       }
-      scene_->accel.add_instance(id, affine(in.world_from_instance, in.loc, "ObjectInstance"),
-                                 affine(*inverse, in.loc, "ObjectInstance"));
+      scene_->accel.add_instance(id, placement.world_from_object, placement.object_from_world);
     }
   }
 

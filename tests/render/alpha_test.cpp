@@ -1,6 +1,7 @@
 // Alpha cut-outs (render/alpha.h): camera, bounce and shadow rays through a checkerboard alpha
-// and a constant fractional alpha on meshes and spheres, light sampling of a cut-out emitter
-// against BSDF sampling and Lambert's closed form, and the scene-file forms of "alpha".
+// and a constant fractional alpha on meshes, bilinear patches and spheres, light sampling of a
+// cut-out emitter (triangles, bilinear patches, a disk) against BSDF sampling and Lambert's
+// closed form, alpha read in object space inside instances, and the scene-file forms of "alpha".
 //
 // The statistical checks are two-sided z-tests at |z| < 5.3 (a false alarm with probability
 // 1.2e-7 each, at most 8 per test: ≤ 1e-6 per test), with fixed seeds.
@@ -32,6 +33,21 @@ std::string quad(double h, double z, const std::string& extra = "", bool face_do
          Z + " " + H + " " + H + " " + Z + " " + M + " " + H + " " + Z + "] \"integer indices\" " +
          idx + " \"point2 uv\" [0 0 1 0 1 1 0 1] " + extra + "\n";
 }
+
+// The same square [-h, h]² at height z as one bilinear patch (p00, p10, p01, p11), with the same
+// uv and orientation (dp/du × dp/dv = +z; face down swaps the roles of u and v).
+std::string patch(double h, double z, const std::string& extra = "", bool face_down = false) {
+  const std::string H = std::to_string(h), M = std::to_string(-h), Z = std::to_string(z);
+  const std::string along_x = H + " " + M + " " + Z + " ", along_y = M + " " + H + " " + Z + " ";
+  const std::string corners = M + " " + M + " " + Z + " " +
+                              (face_down ? along_y + along_x : along_x + along_y) + H + " " + H +
+                              " " + Z;
+  const std::string uv = face_down ? "[0 0 0 1 1 0 1 1]" : "[0 0 1 0 0 1 1 1]";
+  return "Shape \"bilinearmesh\" \"point3 P\" [" + corners + "] \"point2 uv\" " + uv + " " + extra +
+         "\n";
+}
+
+using SquareShape = std::string (*)(double, double, const std::string&, bool);
 
 const char* kHeader =
     "Film \"rgb\" \"integer xresolution\" 8 \"integer yresolution\" 8\n"
@@ -73,9 +89,9 @@ bool open_cell(double x, double y, double& edge) {
 // Rays crossing the checkerboard quad at uniform points (x, y): camera rays straight down,
 // or shadow segments slanted from z = 2 to z = −0.5. Each passes exactly where its crossing
 // lies in an open cell (away from the cell edges), and half of them pass.
-void expect_checkerboard_passes(bool shadow, std::uint64_t seed) {
-  const auto s = scene(std::string(kCheckerAlpha) + quad(1.0, 0.0, "\"texture alpha\" \"holes\"") +
-                       backdrop());
+void expect_checkerboard_passes(SquareShape square, bool shadow, std::uint64_t seed) {
+  const auto s = scene(std::string(kCheckerAlpha) +
+                       square(1.0, 0.0, "\"texture alpha\" \"holes\"", false) + backdrop());
   mc::RandomStream rng(seed, 0);
   const long n = 200000;
   long passed = 0, wrong = 0;
@@ -99,11 +115,16 @@ void expect_checkerboard_passes(bool shadow, std::uint64_t seed) {
 }
 
 TEST(Alpha, CheckerboardPassesCameraRaysThroughItsOpenCells) {
-  expect_checkerboard_passes(false, 11);
+  expect_checkerboard_passes(quad, false, 11);
 }
 
 TEST(Alpha, CheckerboardPassesShadowRaysThroughItsOpenCells) {
-  expect_checkerboard_passes(true, 12);
+  expect_checkerboard_passes(quad, true, 12);
+}
+
+TEST(Alpha, BilinearCheckerboardPassesCameraAndShadowRaysThroughItsOpenCells) {
+  expect_checkerboard_passes(patch, false, 13);
+  expect_checkerboard_passes(patch, true, 14);
 }
 
 // Camera rays and shadow rays through `layers` quads of constant alpha 0.3: each passes with
@@ -132,6 +153,13 @@ TEST(Alpha, ConstantAlphaTransmitsItsComplement) {
 TEST(Alpha, StackedFractionalLayersDecideIndependently) {
   expect_transmission(quad(1.0, 0.0, "\"float alpha\" 0.3") + quad(1.0, 1.0, "\"float alpha\" 0.3"),
                       0.49, 22);
+}
+
+TEST(Alpha, BilinearPatchTransmitsTheComplementOfItsAlpha) {
+  expect_transmission(patch(1.0, 0.0, "\"float alpha\" 0.3"), 0.7, 26);
+  // Two patches along every ray decide independently: 0.7².
+  expect_transmission(
+      patch(1.0, 0.0, "\"float alpha\" 0.3") + patch(1.0, 1.0, "\"float alpha\" 0.3"), 0.49, 27);
 }
 
 TEST(Alpha, SphereTestsBothOfItsRoots) {
@@ -222,26 +250,40 @@ void expect_agree(const test::Estimate& a, const test::Estimate& b, double exact
   EXPECT_LT(b.se, 0.01 * exact);
 }
 
-TEST(Alpha, HalfCutOutLightSampledAndHitAlike) {
-  // The light [-1, 1]² at z = 1 facing down; u < ½ (x < 0) open, the rest cut away.
+// The light [-1, 1]² at z = 1 facing down; u < ½ (x < 0) open, the rest cut away.
+void expect_half_cut_out_light_agrees(SquareShape square, std::uint64_t seed) {
   const auto s = scene(
       "Texture \"half\" \"float\" \"checkerboard\" \"float uscale\" 2 \"float vscale\" 1 "
       "\"float tex1\" 1 \"float tex2\" 0\n"
       "AreaLightSource \"diffuse\" \"rgb L\" [1 1 1]\n" +
-      quad(1.0, 1.0, "\"texture alpha\" \"half\"", true));
+      square(1.0, 1.0, "\"texture alpha\" \"half\"", true));
   test::Estimate nee, bsdf;
-  irradiance_estimates(*s, 51, nee, bsdf);
+  irradiance_estimates(*s, seed, nee, bsdf);
   const double open_half = polygon_irradiance({{-1, -1, 1}, {0, -1, 1}, {0, 1, 1}, {-1, 1, 1}});
   expect_agree(nee, bsdf, open_half);
 }
 
-TEST(Alpha, FractionalAlphaLightSampledAndHitAlike) {
+void expect_fractional_light_agrees(SquareShape square, std::uint64_t seed) {
   const auto s = scene("AreaLightSource \"diffuse\" \"rgb L\" [1 1 1]\n" +
-                       quad(1.0, 1.0, "\"float alpha\" 0.3", true));
+                       square(1.0, 1.0, "\"float alpha\" 0.3", true));
   test::Estimate nee, bsdf;
-  irradiance_estimates(*s, 61, nee, bsdf);
+  irradiance_estimates(*s, seed, nee, bsdf);
   const double full = polygon_irradiance({{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}});
   expect_agree(nee, bsdf, 0.3 * full);
+}
+
+TEST(Alpha, HalfCutOutLightSampledAndHitAlike) { expect_half_cut_out_light_agrees(quad, 51); }
+
+TEST(Alpha, FractionalAlphaLightSampledAndHitAlike) { expect_fractional_light_agrees(quad, 61); }
+
+// A rectangle patch light is sampled by its spherical rectangle (cosine-warped): the alpha of
+// a sampled point is read at its patch parameters.
+TEST(Alpha, HalfCutOutBilinearLightSampledAndHitAlike) {
+  expect_half_cut_out_light_agrees(patch, 53);
+}
+
+TEST(Alpha, FractionalBilinearLightSampledAndHitAlike) {
+  expect_fractional_light_agrees(patch, 63);
 }
 
 TEST(Alpha, FractionalDiskLightSampledAndHitAlike) {
@@ -254,19 +296,19 @@ TEST(Alpha, FractionalDiskLightSampledAndHitAlike) {
   expect_agree(nee, bsdf, 0.3 * kPi / 2.0);
 }
 
-TEST(Alpha, IntegratorsAgreeUnderCutOutLights) {
-  // A diffuse floor lit by a half-cut-out light (x < −1.5 open) and a light of alpha 0.3, both
-  // facing down, seen through their cut-outs: path (MIS, light sampling only, BSDF sampling
-  // only) and randomwalk agree on 2 × 2 region means (Bonferroni z-tests, 1e-6 in all).
+// A diffuse floor lit by a half-cut-out light (x < −1.5 open) and a light of alpha 0.3, both
+// facing down, seen through their cut-outs: path (MIS, light sampling only, BSDF sampling
+// only) and randomwalk agree on 2 × 2 region means (Bonferroni z-tests, 1e-6 in all).
+void expect_integrators_agree_under_cut_out_lights(SquareShape square, std::uint64_t seed) {
   const std::string light = "AttributeBegin\nAreaLightSource \"diffuse\" \"rgb L\" [4 4 4]\n";
   const auto s = test::scene_from_text(
       "LookAt 0 0 5  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" 70\n"
       "Film \"rgb\" \"integer xresolution\" 16 \"integer yresolution\" 16\nWorldBegin\n"
       "Texture \"half\" \"float\" \"checkerboard\" \"float uscale\" 2 \"float vscale\" 1 "
       "\"float tex1\" 1 \"float tex2\" 0\n" +
-      light + "Translate -1.5 0 0\n" + quad(1.0, 1.5, "\"texture alpha\" \"half\"", true) +
+      light + "Translate -1.5 0 0\n" + square(1.0, 1.5, "\"texture alpha\" \"half\"", true) +
       "AttributeEnd\n" + light + "Translate 1.5 0 0\n" +
-      quad(1.0, 1.5, "\"float alpha\" 0.3", true) + "AttributeEnd\n" + quad(4.0, 0.0));
+      square(1.0, 1.5, "\"float alpha\" 0.3", true) + "AttributeEnd\n" + quad(4.0, 0.0));
   const std::vector<std::pair<std::string, Strategy>> variants = {{"path", Strategy::mis},
                                                                   {"path", Strategy::light},
                                                                   {"path", Strategy::bsdf},
@@ -277,7 +319,7 @@ TEST(Alpha, IntegratorsAgreeUnderCutOutLights) {
     IntegratorSettings settings;
     settings.maxdepth = 3;
     settings.strategy = variants[v].second;
-    const auto r = test::render_scene(*s, variants[v].first, 2048, settings, 81 + v);
+    const auto r = test::render_scene(*s, variants[v].first, 2048, settings, seed + v);
     auto& rv = regions.emplace_back();
     for (int k = 0; k < 4; ++k) {
       rv.push_back(
@@ -288,6 +330,14 @@ TEST(Alpha, IntegratorsAgreeUnderCutOutLights) {
   }
   test::expect_regions_agree(regions, 0, names,
                              [](std::size_t k) { return "region " + std::to_string(k); });
+}
+
+TEST(Alpha, IntegratorsAgreeUnderCutOutLights) {
+  expect_integrators_agree_under_cut_out_lights(quad, 81);
+}
+
+TEST(Alpha, IntegratorsAgreeUnderCutOutBilinearLights) {
+  expect_integrators_agree_under_cut_out_lights(patch, 85);
 }
 
 TEST(Alpha, ImagesDoNotDependOnTheThreadCount) {
@@ -305,12 +355,12 @@ TEST(Alpha, ImagesDoNotDependOnTheThreadCount) {
   EXPECT_EQ(one.film->image(), two.film->image());
 }
 
-TEST(Alpha, ZeroAlphaLightIsInvisibleButSampled) {
-  // pbrt-v4's invisible area light: no ray hits it, light sampling sees all of it, unweighted.
+// pbrt-v4's invisible area light: no ray hits it, light sampling sees all of it, unweighted.
+void expect_zero_alpha_light_invisible_but_sampled(SquareShape square, std::uint64_t seed) {
   const auto s = scene("AreaLightSource \"diffuse\" \"rgb L\" [1 1 1]\n" +
-                       quad(1.0, 1.0, "\"float alpha\" 0", true));
+                       square(1.0, 1.0, "\"float alpha\" 0", true));
   test::Estimate nee, bsdf;
-  irradiance_estimates(*s, 71, nee, bsdf);
+  irradiance_estimates(*s, seed, nee, bsdf);
   const double full = polygon_irradiance({{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}});
   EXPECT_LT(std::abs(nee.mean - full), kZ * nee.se) << nee.mean << " ± " << nee.se;
   EXPECT_LT(nee.se, 0.01 * full);
@@ -320,16 +370,84 @@ TEST(Alpha, ZeroAlphaLightIsInvisibleButSampled) {
   EXPECT_TRUE(ls->delta);
 }
 
+TEST(Alpha, ZeroAlphaLightIsInvisibleButSampled) {
+  expect_zero_alpha_light_invisible_but_sampled(quad, 71);
+  expect_zero_alpha_light_invisible_but_sampled(patch, 73);
+}
+
 TEST(Alpha, SceneFileFormsParseWithoutUnsupportedFindings) {
   int unsupported = 0;
   const auto a = scene(quad(1.0, 0.0, "\"float alpha\" 0.5"), &unsupported);
   const auto b = scene(std::string(kCheckerAlpha) + quad(1.0, 0.0, "\"texture alpha\" \"holes\""),
                        &unsupported);
   const auto c = scene("Shape \"sphere\" \"float alpha\" 0.25\n", &unsupported);
+  const auto d = scene(std::string(kCheckerAlpha) + patch(1.0, 0.0, "\"texture alpha\" \"holes\""),
+                       &unsupported);
+  const auto opaque_patch = scene(patch(1.0, 0.0, "\"float alpha\" 1"), &unsupported);
   EXPECT_EQ(unsupported, 0);
   EXPECT_NE(a->accel.mesh(0).alpha, nullptr);
   EXPECT_NE(b->accel.mesh(0).alpha, nullptr);
   EXPECT_NE(c->accel.sphere(0).alpha, nullptr);
+  EXPECT_NE(d->accel.analytic(0).alpha, nullptr);
+  EXPECT_EQ(opaque_patch->accel.analytic(0).alpha, nullptr);  // no test installed
+}
+
+// An alpha that depends on the point, not on uv: stripes of width ½ across x (planar mapping
+// s = 2x, t = 0; the checkerboard keeps the hit where ⌊s⌋ is even and cuts it where ⌊s⌋ is odd).
+const char* kStripeAlpha =
+    "Texture \"stripes\" \"float\" \"checkerboard\" \"string mapping\" \"planar\" "
+    "\"vector v1\" [2 0 0] \"vector v2\" [0 0 0] \"float tex1\" 1 \"float tex2\" 0\n";
+
+// pbrt-v4 tests an instanced shape's alpha at its point in object space (TransformedPrimitive::
+// Intersect maps the ray into the instance, GeometricPrimitive::Intersect tests alpha on that hit
+// before mapping it back: cpu/primitive.cpp). An object of one striped shape, instanced at
+// Translate ½ 0 0, must then pass a ray at world (x, y) exactly where the same shape without
+// instancing, left in object space, passes the ray at (x − ½, y) — camera rays and shadow rays.
+// Read at world points instead, the stripes would not move with the instance: the shape placed
+// at Translate ½ 0 0 without instancing shows that reading, which disagrees wherever the ray
+// meets the shape away from a stripe edge (the stripes move by a whole stripe).
+void expect_instanced_alpha_in_object_space(const std::string& shape, std::uint64_t seed) {
+  const std::string texture(kStripeAlpha);
+  const auto instanced = scene(texture + "ObjectBegin \"card\"\n" + shape +
+                               "ObjectEnd\nAttributeBegin\nTranslate 0.5 0 0\n"
+                               "ObjectInstance \"card\"\nAttributeEnd\n" +
+                               backdrop());
+  const auto in_object_space = scene(texture + shape + backdrop());
+  const auto placed = scene(texture + "AttributeBegin\nTranslate 0.5 0 0\n" + shape +
+                            "AttributeEnd\n" + backdrop());
+  auto passes = [](const Scene& s, double x, double y, bool shadow) {
+    if (shadow) return !s.accel.occluded(Ray{{x, y, 2.0}, {0.0, 0.0, -1.0}, 2.5});
+    const auto si = s.intersect(Ray{{x, y, 2.0}, {0.0, 0.0, -1.0}, kInfinity});
+    return si && si->area_light != nullptr;
+  };
+  mc::RandomStream rng(seed, 0);
+  const long n = 20000;
+  long wrong = 0, world_space_disagrees = 0, cut = 0;
+  for (long i = 0; i < n; ++i) {
+    const double x = 2.0 * rng.uniform53() - 0.5, y = 2.0 * rng.uniform53() - 1.0;
+    const double stripe = 2.0 * (x - 0.5);  // s in object space
+    if (std::min(stripe - std::floor(stripe), std::ceil(stripe) - stripe) < 1e-6) continue;
+    for (bool shadow : {false, true}) {
+      const bool through = passes(*instanced, x, y, shadow);
+      wrong += through != passes(*in_object_space, x - 0.5, y, shadow);
+      world_space_disagrees += through != passes(*placed, x, y, shadow);
+      cut += through && (long(std::floor(stripe)) & 1) != 0;
+    }
+  }
+  EXPECT_EQ(wrong, 0) << "instanced alpha not read in object space";
+  // Most rays meet the shape (the square all, the disk π/4, the sphere 0.81 π/4 of them), and
+  // each of those disagrees.
+  EXPECT_GT(world_space_disagrees, n / 4);
+  EXPECT_GT(cut, n / 4);  // rays through the cut-away stripes
+}
+
+TEST(Alpha, InstancedShapesReadTheirAlphaInObjectSpace) {
+  expect_instanced_alpha_in_object_space(quad(1.0, 0.0, "\"texture alpha\" \"stripes\""), 101);
+  expect_instanced_alpha_in_object_space(patch(1.0, 0.0, "\"texture alpha\" \"stripes\""), 102);
+  expect_instanced_alpha_in_object_space(
+      "Shape \"disk\" \"float radius\" 1 \"texture alpha\" \"stripes\"\n", 103);
+  expect_instanced_alpha_in_object_space(
+      "Shape \"sphere\" \"float radius\" 0.9 \"texture alpha\" \"stripes\"\n", 104);
 }
 
 void expect_located_error(const std::string& world, const std::string& needle) {

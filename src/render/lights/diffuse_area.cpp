@@ -66,7 +66,7 @@ void DiffuseAreaLight::set_alpha(const FloatTexture* alpha, const Vec2 uv[3]) {
   const auto c = alpha_ ? alpha_->constant() : std::nullopt;
   invisible_ = c && *c == 0.0;
   if (invisible_) alpha_ = nullptr;
-  if (alpha_ && !is_sphere_ && !analytic_) {
+  if (alpha_ && !is_sphere_ && !analytic_ && !is_patch_) {
     if (!uv) throw std::invalid_argument("diffuse area light: a triangle's alpha needs its uvs");
     std::copy(uv, uv + 3, uv_);
   }
@@ -82,7 +82,8 @@ double DiffuseAreaLight::alpha_at(Vec3 p, Vec3 n) const {
   } else if (is_sphere_) {
     at.uv = sphere_uv(sphere_.shape, p);
   } else if (is_patch_) {
-    return 1.0;  // bilinear patches take no alpha (set_alpha is not called for them)
+    // The patch parameters of p (Gauss–Newton, BilinearPatch::parameters_of), then its uv.
+    at.uv = patch_.patch.texture_uv(patch_.patch.parameters_of(p));
   } else {
     // The barycentrics of p on the triangle's plane (prepare_triangle's gradients).
     const Vec3 d = p - triangle_.tri.p2;

@@ -60,7 +60,8 @@ class DiffuseAreaLight final : public Light {
   DiffuseAreaLight(const PreparedPatch& patch, Rgb L, double scale = 1.0, bool twosided = false);
 
   // The cut-out of the shape (nullptr: none) and, for a triangle, the uvs of its vertices
-  // (triangle_vertex_uvs) that locate a sampled point in the texture.
+  // (triangle_vertex_uvs) that locate a sampled point in the texture (a bilinear patch locates
+  // it by its parameters, BilinearPatch::parameters_of and texture_uv).
   void set_alpha(const FloatTexture* alpha, const Vec2 uv[3] = nullptr);
 
   std::optional<LightLiSample> sample_li(const LightSampleContext& ref, Vec2 u) const override;

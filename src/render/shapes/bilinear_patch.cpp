@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mc/warps.h"
+#include "render/alpha.h"
 #include "render/factory_support.h"
 #include "render/lights/diffuse_area.h"
 #include "render/scene.h"
@@ -29,6 +30,11 @@ double max_corner(const BilinearPatch& p) {
 
 Vec3 BilinearPatch::point(Vec2 uv) const {
   return lerp3(uv.x, lerp3(uv.y, p00, p01), lerp3(uv.y, p10, p11));
+}
+
+Vec2 BilinearPatch::texture_uv(Vec2 uv) const {
+  if (!has_uvs) return uv;
+  return lerp2(uv.x, lerp2(uv.y, uv00, uv01), lerp2(uv.y, uv10, uv11));
 }
 
 Vec3 BilinearPatch::shading_normal(Vec2 uv) const {
@@ -162,9 +168,8 @@ SurfaceInteraction patch_interaction(const BilinearPatch& patch, Vec2 uv, const 
     ns = unit(patch.shading_normal(uv));
     if (!(length_squared(ns) > 0.0)) ns = ng;
   }
-  Vec2 st = uv;
+  const Vec2 st = patch.texture_uv(uv);
   if (patch.has_uvs) {
-    st = lerp2(uv.x, lerp2(uv.y, patch.uv00, patch.uv01), lerp2(uv.y, patch.uv10, patch.uv11));
     // J = ∂(s,t)/∂(u,v); ∂p/∂s, ∂p/∂t = the columns of ∂p/∂(u,v) · J⁻¹.
     const Vec2 dstdu = lerp2(uv.y, patch.uv10, patch.uv11) - lerp2(uv.y, patch.uv00, patch.uv01);
     const Vec2 dstdv = lerp2(uv.x, patch.uv01, patch.uv11) - lerp2(uv.x, patch.uv00, patch.uv10);
@@ -237,12 +242,15 @@ Vec2 sample_bilinear(Vec2 u, const std::array<double, 4>& w) {
 }
 
 // Whether solid-angle sampling uses the spherical rectangle (the same test in the sampler and
-// its pdf).
+// its pdf). Not for a reference within the patch's offset of its plane (a point found on the
+// patch itself, as a hit on its back): the rectangle subtends Ω → 2π there, all of it at the
+// reference's own foot point, so every sample would land on the reference (d ≈ 0, any
+// direction); area sampling gives such a point its true grazing emission.
 std::optional<SphericalRectangle> spherical_for(const PreparedPatch& p, Vec3 ref) {
   if (!p.rectangle) return std::nullopt;
   auto q =
       spherical_rectangle(p.patch.p00, p.patch.p10 - p.patch.p00, p.patch.p01 - p.patch.p00, ref);
-  if (!q || q->S < kMinSphericalSolidAngle) return std::nullopt;
+  if (!q || q->S < kMinSphericalSolidAngle || -q->z0 <= p.offset) return std::nullopt;
   return q;
 }
 
@@ -459,8 +467,6 @@ void create_bilinear_mesh(const ShapeContext& ctx) {
     ctx.diag.not_supported(e->loc,
                            "bilinearmesh: image-driven emission sampling "
                            "('emissionfilename') is not supported");
-  if (const io::Param* alpha = ps.find("alpha"))
-    ctx.diag.not_supported(alpha->loc, "shape 'bilinearmesh': alpha cut-outs are not supported");
 
   const Transform t = affine(s.object_to_world, s.loc, "shape");
   const auto inv = s.object_to_world.inverse();
@@ -493,6 +499,7 @@ void create_bilinear_mesh(const ShapeContext& ctx) {
   }
   auto mesh = located(s.loc, "", [&] { return std::make_shared<BilinearPatchMesh>(patches); });
   mesh->material = ctx.material;
+  mesh->alpha = alpha_test(ctx.alpha);
   if (const auto& e = ctx.emission) {
     mesh->emitters.assign(n_patches, nullptr);
     std::size_t degenerate = 0;
@@ -505,6 +512,7 @@ void create_bilinear_mesh(const ShapeContext& ctx) {
       auto light = located(s.loc, "", [&] {
         return std::make_unique<DiffuseAreaLight>(pp, e->L, e->scale_for(pp.area), e->twosided);
       });
+      light->set_alpha(ctx.alpha);
       mesh->emitters[k] = light.get();
       ctx.scene.lights.push_back(std::move(light));
     }

@@ -58,6 +58,9 @@ struct BilinearPatch {
   Vec3 dpdv(double u) const { return (p01 - p00) * (1.0 - u) + (p11 - p10) * u; }
   // N(u, v) = dp/du × dp/dv; |N| is the area element.
   Vec3 area_normal(Vec2 uv) const { return cross(dpdu(uv.y), dpdv(uv.x)); }
+  // The texture coordinates at parameters (u, v): the corners' "uv" interpolated bilinearly
+  // when given, else (u, v) itself.
+  Vec2 texture_uv(Vec2 uv) const;
   // The interpolated shading normal at (u, v), not normalised (zero if none).
   Vec3 shading_normal(Vec2 uv) const;
   // normalize(N(u, v)) oriented as the top of this file says (on an edge where N vanishes,
@@ -151,9 +154,10 @@ struct ShapeContext;
 // may be omitted for exactly 4 vertices), "normal N" and "point2 uv" (one per vertex). ParseError
 // at the parameter for an index count that is not a positive multiple of 4, an index out of
 // range, or an N / uv count other than the vertex count; "faceIndices" is read (a note when its
-// count is not the patch count) and "emissionfilename" is reported unsupported. Inside an
-// AreaLightSource
-// block, one DiffuseAreaLight per patch of positive area.
+// count is not the patch count) and "emissionfilename" is reported unsupported. "alpha" cuts
+// the patches out (render/alpha.h; the texture sees p, the oriented geometric normal and
+// texture_uv). Inside an AreaLightSource block, one DiffuseAreaLight per patch of positive area,
+// its emission weighted by the alpha at the sampled point.
 void create_bilinear_mesh(const ShapeContext& ctx);
 
 }  // namespace ruleta::render

@@ -316,6 +316,29 @@ TEST(BilinearPatch, PdfLiMatchesTheSamples) {
   }
 }
 
+// A point on a one-sided rectangle light's back (a hit there, on the patch's own plane up to
+// rounding) sees the light edge-on and receives nothing from it: light sampling's estimate
+// L |cos θ| / pdf is 0 there, as it is a hair behind the plane. (The spherical rectangle from
+// such a point subtends Ω → 2π at the point itself; sampled by it, every sample landed on the
+// point, in any direction, and the estimate was of order L.)
+TEST(BilinearPatch, PointOnTheLightsBackReceivesNothingByLightSampling) {
+  const BilinearPatch b = rectangle();
+  const render::DiffuseAreaLight light(render::prepare_patch(b), render::Rgb(1.0));
+  mc::RandomStream rng(5, 0);
+  for (const Vec2 at : {Vec2{0.3, 0.6}, Vec2{0.71, 0.18}}) {
+    const Vec3 n_back = -b.geometric_normal(at);
+    for (const double behind : {0.0, 1e-12}) {
+      const Vec3 ref = b.point(at) + n_back * behind;
+      double estimate = 0.0;
+      for (int i = 0; i < 1000; ++i) {
+        const auto ls = light.sample_li({ref, n_back, n_back}, {rng.uniform(), rng.uniform()});
+        if (ls) estimate += ls->radiance.r * std::abs(dot(n_back, ls->wi)) / ls->pdf_solid_angle;
+      }
+      EXPECT_LT(estimate / 1000, 1e-6) << at.x << " " << at.y << " behind " << behind;
+    }
+  }
+}
+
 const std::string kHeader =
     "LookAt 0 0 5  0 0 0  0 1 0\n"
     "Camera \"perspective\" \"float fov\" [ 20 ]\n"

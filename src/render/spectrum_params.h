@@ -10,7 +10,7 @@
 // unit luminance (pbrt-v4 normalises every light's spectrum to it), an albedo is its colour
 // under D65, an unbounded value (η, k) its D65-and-CMF-weighted average per channel. A
 // channel a spectrum gives below 0 (outside the sRGB gamut) is clamped to 0 with a note.
-// pbrt-v4 names Ruleta lacks (metal-CuZn-*, camera curves) and spectrum files are unsupported
+// pbrt-v4 names Ruleta lacks (the camera curves) and spectrum files are unsupported
 // (grey 1); any other name is an error at the parameter with the closest known name. A
 // negative rgb or float component, a temperature ≤ 0 or a malformed sampled spectrum is an
 // error at the parameter. Each lookup checks the value count (ParamSet::find_single).

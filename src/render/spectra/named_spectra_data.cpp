@@ -16,7 +16,8 @@
 //   Conductors Ag, Al, Au, Cu: the tables pbrt-v4 ships (src/pbrt/util/spectrum.cpp,
 //     Apache-2.0), sampled every 0.05 eV from 4.15 to 1.40 eV (299-886 nm), the photon-energy
 //     grid of E. D. Palik (ed.), "Handbook of Optical Constants of Solids" (Academic Press,
-//     1985); MgO and TiO2 likewise from pbrt-v4.
+//     1985); MgO and TiO2 likewise from pbrt-v4. Brass (CuZn), pbrt-v4's table every 10 nm from
+//     290 to 890 nm, lives in named_spectra_cuzn.cpp.
 //   Glasses (Schott BK7, BAF10, FK51A, LASF9, SF5, SF10, SF11): pbrt-v4's samples of the
 //     refractiveindex.info database (public domain, CC0), itself from the Schott catalogue's
 //     dispersion formulas. pbrt-v4 names SF5, SF10 and SF11 "glass-F5", "glass-F10",
@@ -1214,6 +1215,8 @@ const std::vector<NamedSpectrumData>& named_spectrum_data() {
       {"metal-Au-k", SpectrumRole::unbounded, kAu_K},
       {"metal-Cu-eta", SpectrumRole::unbounded, kCu_Eta},
       {"metal-Cu-k", SpectrumRole::unbounded, kCu_K},
+      {"metal-CuZn-eta", SpectrumRole::unbounded, kCuZn_Eta},
+      {"metal-CuZn-k", SpectrumRole::unbounded, kCuZn_K},
       {"metal-MgO-eta", SpectrumRole::unbounded, kMgO_Eta},
       {"metal-MgO-k", SpectrumRole::unbounded, kMgO_K},
       {"metal-TiO2-eta", SpectrumRole::unbounded, kTiO2_Eta},

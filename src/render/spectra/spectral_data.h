@@ -27,6 +27,12 @@ struct NamedSpectrumData {
   std::span<const double> interleaved;
 };
 
+// Brass (pbrt-v4's "metal-CuZn-eta", "metal-CuZn-k"): (nm, value) pairs every 10 nm, 290-890 nm
+// (named_spectra_cuzn.cpp).
+inline constexpr int kCuZnSamples = 61;
+extern const double kCuZn_Eta[kCuZnSamples * 2];
+extern const double kCuZn_K[kCuZnSamples * 2];
+
 // pbrt-v4's named spectra that Ruleta has (stdillum-*, illum-acesD60, metal-*-eta/k, glass-*).
 const std::vector<NamedSpectrumData>& named_spectrum_data();
 

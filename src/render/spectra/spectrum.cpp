@@ -191,7 +191,7 @@ std::vector<std::string> pbrt_only_spectrum_names() {
       "canon_eos_5ds",  "canon_eos_m",        "hasselblad_l1d_20c", "nikon_d810",
       "nikon_d850",     "sony_ilce_6400",     "sony_ilce_7m3",      "sony_ilce_7rm3",
       "sony_ilce_9"};
-  std::vector<std::string> out = {"metal-CuZn-eta", "metal-CuZn-k"};
+  std::vector<std::string> out;
   for (const char* c : cameras)
     for (const char* s : {"_r", "_g", "_b"}) out.push_back(std::string(c) + s);
   return out;

@@ -79,7 +79,7 @@ struct NamedSpectrum {
 };
 std::optional<NamedSpectrum> find_named_spectrum(std::string_view name);
 std::vector<std::string> named_spectrum_names();
-// pbrt-v4's named spectra Ruleta does not have (metal-CuZn-*, the camera sensor curves).
+// pbrt-v4's named spectra Ruleta does not have (the camera sensor curves).
 bool is_pbrt_only_spectrum(std::string_view name);
 std::vector<std::string> pbrt_only_spectrum_names();
 

@@ -10,11 +10,13 @@
 //   pbrt-v4's spectral render gives under a white (D65) light — the spectral Fresnel
 //   reflectance of the tabulated η(λ), k(λ) integrated against D65 and the CMFs;
 // - named and sampled spectra through the parser: an unknown name is a located error with the
-//   closest name, pbrt-v4 names Ruleta lacks are unsupported.
+//   closest name, pbrt-v4 names Ruleta lacks are unsupported;
+// - brass (metal-CuZn): pbrt-v4's table, its RGB conversion recomputed by hand, its colour.
 #include "render/spectra/spectrum.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -22,6 +24,7 @@
 #include "render/materials/conductor.h"
 #include "render/materials/fresnel.h"
 #include "render/render_scene_util.h"
+#include "render/spectra/spectral_data.h"
 
 namespace ruleta::test {
 namespace {
@@ -194,13 +197,13 @@ TEST(Spectra, NamedSpectraThroughTheParser) {
   EXPECT_NE(e.find("unknown named spectrum 'metal-Ag-etta' (did you mean 'metal-Ag-eta'?)"),
             std::string::npos)
       << e;
-  // pbrt-v4's brass: unsupported, grey.
+  // A pbrt-v4 camera curve: unsupported, grey.
   std::string said;
   EXPECT_EQ(
-      build_error(material_scene("Material \"conductor\" \"spectrum eta\" \"metal-CuZn-eta\""),
+      build_error(material_scene("Material \"conductor\" \"spectrum eta\" \"canon_eos_5d_r\""),
                   &said),
       "");
-  EXPECT_NE(said.find("metal-CuZn-eta"), std::string::npos) << said;
+  EXPECT_NE(said.find("canon_eos_5d_r"), std::string::npos) << said;
   // Every named spectrum builds where pbrt-v4 scenes use it.
   for (const std::string& name : sp::named_spectrum_names()) {
     const bool k = name.size() > 2 && name.compare(name.size() - 2, 2, "-k") == 0;
@@ -234,6 +237,72 @@ TEST(Spectra, NamedSpectraThroughTheParser) {
   EXPECT_NE(build_error(material_scene("Material \"diffuse\" \"blackbody reflectance\" [ -5 ]"))
                 .find("temperature above 0 K"),
             std::string::npos);
+}
+
+// pbrt-v4's brass ("metal-CuZn-eta", "metal-CuZn-k"): its table, converted to RGB as the
+// documented functional Σ_λ w_c(λ) s(λ) (w_c = (M·(x̄, ȳ, z̄))_c D65 / Σ ȳ D65, 360-830 nm),
+// recomputed here from the raw 10 nm table with this test's own interpolation; the RGB η, k
+// give a brass-coloured (yellow) normal-incidence reflectance, as the spectral Fresnel
+// reflectance of the table is (measured: RGB (0.892, 0.781, 0.412), spectral (0.910, 0.778,
+// 0.423)); a scene reads both names with no unsupported-feature note.
+TEST(Spectra, BrassIsPbrtV4sCuZnTable) {
+  const auto eta = sp::find_named_spectrum("metal-CuZn-eta");
+  const auto k = sp::find_named_spectrum("metal-CuZn-k");
+  ASSERT_TRUE(eta && k);
+  // pbrt-v4's samples, every 10 nm from 290 to 890 nm, linear in between.
+  EXPECT_DOUBLE_EQ((*eta->spectrum)(290), 1.358);
+  EXPECT_DOUBLE_EQ((*eta->spectrum)(555), 0.5 * (0.527 + 0.505));
+  EXPECT_DOUBLE_EQ((*k->spectrum)(700), 4.106);
+  EXPECT_DOUBLE_EQ((*k->spectrum)(890), 5.575);
+  EXPECT_DOUBLE_EQ(k->spectrum->clamped(950), 5.575);
+  const auto table_at = [](const double* t, double nm) {
+    const int i = std::clamp(int((nm - 290.0) / 10.0), 0, sp::kCuZnSamples - 2);
+    const double f = (nm - t[2 * i]) / (t[2 * i + 2] - t[2 * i]);
+    return (1 - f) * t[2 * i + 1] + f * t[2 * i + 3];
+  };
+  const auto d65 = sp::find_named_spectrum("stdillum-D65");
+  const auto by_hand = [&](const double* t) {
+    double x = 0, y = 0, z = 0, n = 0;
+    for (int nm = sp::kCieFirstNm; nm <= sp::kCieLastNm; ++nm) {
+      const int i = nm - sp::kCieFirstNm;
+      const double w = (*d65->spectrum)(nm), v = table_at(t, nm);
+      x += sp::kCieX[i] * w * v;
+      y += sp::kCieY[i] * w * v;
+      z += sp::kCieZ[i] * w * v;
+      n += sp::kCieY[i] * w;
+    }
+    return sp::xyz_to_linear_srgb({x / n, y / n, z / n});
+  };
+  const Rgb e = sp::unbounded_to_rgb([&](double nm) { return eta->spectrum->clamped(nm); });
+  const Rgb kk = sp::unbounded_to_rgb([&](double nm) { return k->spectrum->clamped(nm); });
+  const Rgb e_hand = by_hand(sp::kCuZn_Eta), k_hand = by_hand(sp::kCuZn_K);
+  std::printf("[ brass ] eta (%.5f, %.5f, %.5f), k (%.5f, %.5f, %.5f)\n", e.r, e.g, e.b, kk.r, kk.g,
+              kk.b);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(e[c], e_hand[c], 1e-12) << c;
+    EXPECT_NEAR(kk[c], k_hand[c], 1e-12) << c;
+  }
+  const Rgb F = render::fresnel_conductor(1.0, e, kk);
+  const Rgb spectral = sp::albedo_to_rgb([&](double nm) {
+    return render::fresnel_complex(1.0, {eta->spectrum->clamped(nm), k->spectrum->clamped(nm)});
+  });
+  std::printf("[ brass ] F(0) RGB (%.5f, %.5f, %.5f), spectral (%.5f, %.5f, %.5f)\n", F.r, F.g, F.b,
+              spectral.r, spectral.g, spectral.b);
+  // Brass: yellow — red above green above blue — in the RGB reflectance and in the spectral one
+  // alike, and less red than copper's 0.955.
+  for (const Rgb& r : {F, spectral}) {
+    EXPECT_GT(r.r, r.g);
+    EXPECT_GT(r.g, r.b + 0.1);
+  }
+  EXPECT_LT(F.r, render::fresnel_conductor(1.0, render::ConductorMaterial::copper_eta(),
+                                           render::ConductorMaterial::copper_k())
+                     .r);
+  std::string said;
+  EXPECT_EQ(build_error(material_scene("Material \"conductor\" \"spectrum eta\" "
+                                       "\"metal-CuZn-eta\" \"spectrum k\" \"metal-CuZn-k\""),
+                        &said),
+            "");
+  EXPECT_EQ(said, "");
 }
 
 }  // namespace

@@ -457,6 +457,7 @@ TriangleMesh parse_ply(std::string_view bytes, const std::string& name,
         }
         std::uint32_t idx[3] = {0, 0, 0};
         std::uint32_t first = 0, prev = 0;
+        if (n == 4) mesh.quads.push_back(static_cast<std::uint32_t>(mesh.indices.size() / 3));
         for (std::uint64_t j = 0; j < n; ++j) {
           const double v = in.read(p.type, what);  // an integer of the index type
           if (v < 0 || v >= static_cast<double>(vertex_count))

@@ -8,10 +8,10 @@
 //
 // Used: element `vertex` — x y z, optional nx ny nz, optional u v (also s t, texture_u
 // texture_v, texture_s texture_t); element `face` — the list `vertex_indices` (or
-// `vertex_index`). Triangles are kept, quads split into (0,1,2) and (0,2,3), larger polygons
-// fan-triangulated (with a warning); faces with fewer than 3 vertices are dropped (warning).
-// Everything else — other elements, other properties, lists anywhere — is read past
-// correctly and ignored.
+// `vertex_index`). Triangles are kept, quads split into (0,1,2) and (0,2,3) (listed in
+// TriangleMesh::quads), larger polygons fan-triangulated (with a warning); faces with fewer than 3
+// vertices are dropped (warning). Everything else — other elements, other properties, lists
+// anywhere — is read past correctly and ignored.
 //
 // Validation: every integer-typed value (list lengths and indices among them) is an integer
 // within its declared type, every index addresses a vertex, positions are finite, and a list

@@ -1,12 +1,13 @@
 // pbrt-v4's photometric parameters through the scene route: "power" (point, diffuse area —
-// per emitting primitive — and, in positional_lights_test.cpp, spot, goniometric, projection),
-// "illuminance" (distant, infinite constant and image) and "scale". Each target is checked
-// exactly against the light's own power or radiance, and against an independent Monte Carlo
-// estimate of the emitted power or of the illuminance (z-tests at 5σ, two-sided false-alarm
-// rate 5.7e-7 each, their relative standard error asserted below 1 % first).
+// per emitting primitive: a triangle, a PLY quad — and, in positional_lights_test.cpp, spot,
+// goniometric, projection), "illuminance" (distant, infinite constant and image) and "scale". Each
+// target is checked exactly against the light's own power or radiance, and against an independent
+// Monte Carlo estimate of the emitted power or of the illuminance (z-tests at 5σ, two-sided
+// false-alarm rate 5.7e-7 each, their relative standard error asserted below 1 % first).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "io/image.h"
 #include "io/io_test_util.h"
@@ -77,6 +78,45 @@ TEST(LightPower, AreaLightPowerIsPerEmittingPrimitive) {
     }
     EXPECT_NEAR(scene->lights[2]->power().luminance(), 10.0, 1e-9);  // 5 × Y(2, 2, 2)
   }
+}
+
+// A PLY quad is one emitting primitive in pbrt-v4 (a bilinear patch, its own area light): its
+// two triangles here share `power` by area, the quad emits `power` once; a PLY triangle emits
+// `power`. A trianglemesh has no quads: each of its triangles emits `power` (test above).
+TEST(LightPower, PlyQuadEmitsPowerOnce) {
+  io::testing::ScratchDir dir;
+  const std::string ply = dir.file("quad.ply");
+  {
+    // A planar convex quad split into triangles of areas 1 and 3, and a triangle of area 1/2.
+    std::ofstream out(ply);
+    out << "ply\nformat ascii 1.0\nelement vertex 7\nproperty float x\nproperty float y\n"
+           "property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
+           "end_header\n0 0 0\n2 0 0\n2 1 0\n0 3 0\n0 0 1\n1 0 1\n0 1 1\n"
+           "4 0 1 2 3\n3 4 5 6\n";
+  }
+  const auto scene = scene_from_text(
+      kHead + "AttributeBegin\nAreaLightSource \"diffuse\" \"float power\" [ 5 ]\n" +
+      "Shape \"plymesh\" \"string filename\" \"" + ply + "\"\nAttributeEnd\n");
+  ASSERT_EQ(scene->lights.size(), 3u);
+  const Vec3 tri[3][3] = {{{0, 0, 0}, {2, 0, 0}, {2, 1, 0}},
+                          {{0, 0, 0}, {2, 1, 0}, {0, 3, 0}},
+                          {{0, 0, 1}, {1, 0, 1}, {0, 1, 1}}};
+  const double areas[3] = {1.0, 3.0, 0.5};
+  const double expected[3] = {5.0 * 1.0 / 4.0, 5.0 * 3.0 / 4.0, 5.0};
+  Estimate quad;
+  for (int i = 0; i < 3; ++i) {
+    const auto& l = dynamic_cast<const render::DiffuseAreaLight&>(*scene->lights[i]);
+    ASSERT_NEAR(l.area(), areas[i], 1e-6) << i;
+    EXPECT_NEAR(l.power().luminance(), expected[i], 1e-6 * expected[i]) << "triangle " << i;
+    const Estimate e = area_power(l, tri[i][0], tri[i][1], tri[i][2], 300'000, 41 + i);
+    if (i < 2) {
+      quad.mean += e.mean;
+      quad.se = std::hypot(quad.se, e.se);
+    } else {
+      expect_z(e, 5.0, 0.01, "PLY triangle power");
+    }
+  }
+  expect_z(quad, 5.0, 0.01, "PLY quad power");
 }
 
 TEST(LightPower, DistantIlluminanceAndScale) {

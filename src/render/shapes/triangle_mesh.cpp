@@ -453,6 +453,17 @@ void add_triangle_mesh(const ShapeContext& ctx, io::TriangleMesh m) {
   shape.alpha = ctx.alpha;
   if (const auto& e = ctx.emission) {
     shape.emitters.assign(shape.triangle_count(), nullptr);
+    // The area `power` is spread over, per triangle: pbrt-v4 creates one area light per
+    // triangle (each emits `power`), and per quad of a PLY file (its bilinear patch emits
+    // `power`; the two halves here share it in proportion to their areas).
+    std::vector<double> power_area(shape.triangle_count());
+    for (std::size_t i = 0; i < shape.triangle_count(); ++i)
+      power_area[i] = triangle(shape, i).area();
+    for (const std::uint32_t q : m.quads) {
+      if (q + 1 >= shape.triangle_count()) continue;
+      const double a = power_area[q] + power_area[q + 1];
+      power_area[q] = power_area[q + 1] = a;
+    }
     std::size_t degenerate = 0;
     for (std::size_t i = 0; i < shape.triangle_count(); ++i) {
       const Triangle tri = triangle(shape, i);
@@ -461,7 +472,8 @@ void add_triangle_mesh(const ShapeContext& ctx, io::TriangleMesh m) {
         continue;
       }
       auto light = located(s.loc, "", [&] {
-        return std::make_unique<DiffuseAreaLight>(tri, e->L, e->scale_for(tri.area()), e->twosided);
+        return std::make_unique<DiffuseAreaLight>(tri, e->L, e->scale_for(power_area[i]),
+                                                  e->twosided);
       });
       if (ctx.alpha) {
         Vec2 uv[3];

@@ -1,14 +1,18 @@
 // Spot, goniometric and projection lights (render/lights/): emitted directions (sample_le)
 // against pdf_le by chi-square; sample_li's radiance integrated over a plane against the power
 // (the spot's irradiance, z-test); power against independent Monte Carlo estimates (z-tests);
-// pbrt-v4's orientation conventions, defaults and the scene route.
+// pbrt-v4's orientation conventions, defaults and the scene route; the goniometric and
+// projection lights under the whole light transform (translation, rotation, scale, shear).
 // False-alarm rates: each chi-square test case α = 1e-6 (Šidák over its subtests); each z-test
 // at 5σ (two-sided 5.7e-7), its relative standard error asserted below a bound first so that it
 // can fail.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "io/image.h"
 #include "io/io_test_util.h"
@@ -303,6 +307,122 @@ TEST(ProjectionAndGoniometric, SceneRoutePowerAndErrors) {
       EXPECT_NE(std::string(e.what()).find("test.pbrt:5:"), std::string::npos) << e.what();
     }
   }
+}
+
+// ---- the whole light transform ----------------------------------------------------------------
+
+// pbrt-v4 looks a goniometric or projection light's emission up at normalize(M⁻¹ω), M the light
+// transform's linear part (scale and shear included), and puts the light at its translation.
+// Light-space directions l through a light built in light space (identity transform, at the
+// origin) leave the scene's light along normalize(M l), M built here from the scene's
+// Translate/Rotate/Scale; the scene's light must emit there what the light-space one emits
+// along l, and deliver radiance I/d² to a point along that direction from its position.
+struct TransformCase {
+  std::string ctm;
+  double m[3][3];  // the linear part of ctm
+};
+std::vector<TransformCase> transform_cases() {
+  const double c = std::cos(kPi / 6), s = std::sin(kPi / 6);  // Rotate 30 about z
+  return {{"Translate 1 2 3\nRotate 30 0 0 1\nScale 1 2 0.5\n",
+           {{c, -2 * s, 0}, {s, 2 * c, 0}, {0, 0, 0.5}}},
+          {"Translate -1 0 2\nScale 3 3 3\n", {{3, 0, 0}, {0, 3, 0}, {0, 0, 3}}},
+          {"Translate 0.5 0.5 0.5\nConcatTransform [ 1 0 0 0  0.4 1 0 0  0 0 1 0  0 0 0 1 ]\n",
+           {{1, 0.4, 0}, {0, 1, 0}, {0, 0, 1}}}};  // a shear (pbrt matrices are column-major)
+}
+Vec3 apply(const double m[3][3], Vec3 v) {
+  return {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z,
+          m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
+          m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z};
+}
+Vec3 translation_of(const std::string& ctm) {
+  double x, y, z;
+  EXPECT_EQ(std::sscanf(ctm.c_str(), "Translate %lf %lf %lf", &x, &y, &z), 3);
+  return {x, y, z};
+}
+
+void expect_light_space_emission(const render::PositionalLight& light,
+                                 const render::PositionalLight& reference, const double m[3][3],
+                                 Vec3 position, bool image_cone, const std::string& what) {
+  EXPECT_NEAR(length(light.position() - position), 0.0, 1e-12) << what;
+  mc::RandomStream rng(77, 0);
+  int lit = 0;
+  for (int i = 0; i < 4000; ++i) {
+    Vec3 l = mc::square_to_uniform_sphere({rng.uniform(), rng.uniform()});
+    if (image_cone) l = normalize(Vec3{l.x, l.y, std::abs(l.z) + 1.0});  // toward the slide
+    const Vec3 w = normalize(apply(m, l));
+    const Rgb want = reference.intensity(l), got = light.intensity(w);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 1e-9 * (1 + want[c])) << what;
+    if (want.luminance() > 0) ++lit;
+    const Vec3 ref = position + w * 2.5;  // a point 2.5 away along w
+    const auto li = light.sample_li({ref, {}, {}}, {0.5, 0.5});
+    if (want.luminance() > 0) {
+      ASSERT_TRUE(li) << what;
+      EXPECT_NEAR(li->radiance.g, want.g / (2.5 * 2.5), 1e-9 * (1 + want.g)) << what;
+    }
+  }
+  EXPECT_GT(lit, 1000) << what;
+}
+
+TEST(GoniometricAndProjection, FullLightTransformAsPbrtV4) {
+  io::testing::ScratchDir dir;
+  const std::string square = dir.file("gonio.pfm"), wide = dir.file("slide.pfm");
+  const io::Image gimg = pattern(16, 16, 0.05), pimg = pattern(12, 7, 0.02);
+  io::write_image(square, gimg);
+  io::write_image(wide, pimg);
+  const std::string head =
+      "LookAt 0 0 -5  0 0 0  0 1 0\nCamera \"perspective\"\n"
+      "Film \"rgb\" \"integer xresolution\" [ 4 ] \"integer yresolution\" [ 4 ]\nWorldBegin\n";
+  const std::string tri = "Shape \"trianglemesh\" \"point3 P\" [ -1 -1 0  1 -1 0  0 1 0 ]\n";
+  const Frame id{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const render::GoniometricLight gref({0, 0, 0}, id, Rgb{1, 1, 1}, 1.0, gimg);
+  const render::ProjectionLight pref({0, 0, 0}, id, pimg, 1.0, 70.0);
+  for (const TransformCase& tc : transform_cases()) {
+    const Vec3 pos = translation_of(tc.ctm);
+    {
+      const auto scene = scene_from_text(head + "AttributeBegin\n" + tc.ctm +
+                                         "LightSource \"goniometric\" \"string filename\" \"" +
+                                         square + "\"\nAttributeEnd\n" + tri);
+      expect_light_space_emission(
+          dynamic_cast<const render::PositionalLight&>(*scene->lights.at(0)), gref, tc.m, pos,
+          false, "goniometric under " + tc.ctm);
+    }
+    {
+      const auto scene = scene_from_text(head + "AttributeBegin\n" + tc.ctm +
+                                         "LightSource \"projection\" \"string filename\" \"" +
+                                         wide + "\" \"float fov\" [ 70 ]\nAttributeEnd\n" + tri);
+      expect_light_space_emission(
+          dynamic_cast<const render::PositionalLight&>(*scene->lights.at(0)), pref, tc.m, pos, true,
+          "projection under " + tc.ctm);
+    }
+  }
+  // A singular light transform is an error at the LightSource.
+  try {
+    scene_from_text(head + "Scale 1 0 1\nLightSource \"goniometric\" \"string filename\" \"" +
+                    square + "\"\n" + tri);
+    ADD_FAILURE() << "a singular goniometric light built";
+  } catch (const io::ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("test.pbrt:"), std::string::npos) << e.what();
+  }
+}
+
+// Under a non-uniform scale and a shear, sample_le's directions still follow pdf_le (its
+// light-space density times dω_light/dω_world).
+TEST(GoniometricAndProjection, EmissionMatchesPdfUnderScaleAndShear) {
+  render::Transform t;
+  const double m[3][3] = {{0.8, 0.5, 0.1}, {-0.2, 1.7, 0.3}, {0.3, -0.4, 0.6}};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) t.m[i][j] = m[i][j];
+  const render::LightDirections dirs(t);
+  const render::GoniometricLight gonio({0, 1, 0}, dirs, Rgb{1, 1, 1}, 1.0, pattern(16, 16, 0.05));
+  ChiSquareOptions opt;
+  opt.samples = 500'000;
+  opt.seed = 5;
+  const auto g = emission_chi_square(gonio, SphereDomain(32, 64), opt, "sheared goniometric");
+  EXPECT_TRUE(g.passed()) << g.report();
+  const render::ProjectionLight proj({1, 0, 0}, dirs, pattern(12, 7, 0.02), 1.5, 100.0);
+  opt.seed = 6;
+  const auto p = emission_chi_square(proj, SphereDomain(48, 96), opt, "sheared projection");
+  EXPECT_TRUE(p.passed()) << p.report();
 }
 
 }  // namespace

@@ -23,10 +23,10 @@ std::vector<double> goniometric_y(const io::Image& image) {
   return y;
 }
 
-GoniometricLight::GoniometricLight(Vec3 position, Frame light_to_world, Rgb I, double scale,
-                                   const io::Image& image)
+GoniometricLight::GoniometricLight(Vec3 position, const LightDirections& light_to_world, Rgb I,
+                                   double scale, const io::Image& image)
     : PositionalLight(position),
-      frame_(light_to_world),
+      dirs_(light_to_world),
       I_(checked_emission(I * scale, "goniometric light: I·scale")),
       size_(image.width) {
   if (image.width <= 0 || image.width != image.height ||
@@ -41,13 +41,11 @@ GoniometricLight::GoniometricLight(Vec3 position, Frame light_to_world, Rgb I, d
 }
 
 Vec3 GoniometricLight::to_image_frame(Vec3 w) const {
-  const Vec3 l = frame_.to_local(w);
+  const Vec3 l = dirs_.to_light(w);
   return {l.x, l.z, l.y};
 }
 
-Vec3 GoniometricLight::from_image_frame(Vec3 g) const {
-  return normalize(frame_.to_world({g.x, g.z, g.y}));
-}
+Vec3 GoniometricLight::from_image_frame(Vec3 g) const { return dirs_.to_world({g.x, g.z, g.y}); }
 
 double GoniometricLight::y_at(Vec3 g) const {
   const Vec2 uv = equal_area_sphere_to_square(g);
@@ -70,7 +68,8 @@ std::optional<PositionalLight::DirectionSample> GoniometricLight::sample_directi
 
 double GoniometricLight::direction_pdf(Vec3 w) const {
   if (!distribution_) return 0.0;
-  return distribution_->pdf(equal_area_sphere_to_square(to_image_frame(w))) / (4.0 * kPi);
+  return distribution_->pdf(equal_area_sphere_to_square(to_image_frame(w))) / (4.0 * kPi) *
+         dirs_.light_per_world(w);
 }
 
 Rgb GoniometricLight::power() const { return I_ * (4.0 * kPi * mean_y_); }
@@ -99,8 +98,8 @@ std::unique_ptr<Light> create_goniometric_light(const LightContext& ctx) {
   double mean = 0.0;
   for (double v : y) mean += v / double(y.size());
   const double scale = light_scale_param(ctx) * light_power_factor(ctx, 4.0 * kPi * mean);
-  return std::make_unique<GoniometricLight>(position, light_frame(ctx.light_to_world), I, scale,
-                                            image);
+  return std::make_unique<GoniometricLight>(position, light_directions(ctx, "goniometric light"), I,
+                                            scale, image);
 }
 
 }  // namespace ruleta::render

@@ -4,10 +4,13 @@
 //   I(ω) = I·scale · Y(pixel at equal_area_sphere_to_square(g)),
 // Y the mean of the pixel's three channels (pbrt-v4 averages R, G and B; a grey image is its
 // value), negative values clamped to 0. g is ω in the image's frame: pbrt-v4 swaps the light
-// space's y and z, g = (l.x, l.z, l.y) with l = ω in light space (light_frame), so the image's
-// centre is the light's +y axis and its corners −y.
-//   emission   the pixel by Y (mc::Distribution2D), uniform within it: pdf = p(u, v)/(4π)
-//   power      Φ = 4π · I·scale · mean(Y) (every pixel covers 4π/(w·h) sr)
+// space's y and z, g = (l.x, l.z, l.y) with l = normalize(M⁻¹ω) in light space, M the whole
+// linear part of the light transform (LightDirections: rotation, scale and shear), so the
+// image's centre is the light's +y axis and its corners −y.
+//   emission   the pixel by Y (mc::Distribution2D), uniform within it: pdf = p(u, v)/(4π) per
+//              light-space steradian, times dω_light/dω_world
+//   power      Φ = 4π · I·scale · mean(Y) (every pixel covers 4π/(w·h) sr of light space;
+//              pbrt-v4's Φ and `power` normalisation, exact unless M scales non-uniformly)
 #pragma once
 
 #include <memory>
@@ -23,7 +26,7 @@ namespace ruleta::render {
 class GoniometricLight final : public PositionalLight {
  public:
   // Throws std::invalid_argument unless the image is square, non-empty and finite.
-  GoniometricLight(Vec3 position, Frame light_to_world, Rgb I, double scale,
+  GoniometricLight(Vec3 position, const LightDirections& light_to_world, Rgb I, double scale,
                    const io::Image& image);
 
   Rgb intensity(Vec3 w) const override;
@@ -40,7 +43,7 @@ class GoniometricLight final : public PositionalLight {
  private:
   double y_at(Vec3 g) const;
 
-  Frame frame_;
+  LightDirections dirs_;
   Rgb I_;
   int size_;
   std::vector<double> y_;

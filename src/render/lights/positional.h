@@ -8,17 +8,45 @@
 //   pdf_le       {1, direction_pdf(ω)}
 // light_frame: the orthonormal frame a light transform rotates light space to — its +z axis,
 // +x made orthogonal to it, +y their cross product (negated when the transform mirrors):
-// scale and shear are dropped, so the sampling densities stay exact.
+// scale and shear are dropped.
+// LightDirections: the whole linear part M of a light transform (light → world), as pbrt-v4
+// uses it for the goniometric and projection lights: a world direction ω is looked up in light
+// space at l = normalize(M⁻¹ω), and a light-space direction l leaves along normalize(M l). A
+// rotation (or mirror) keeps angles; a uniform scale changes nothing; a non-uniform scale or a
+// shear bends the emission, and a density over light-space directions becomes one over world
+// directions by dω_light/dω_world = |det M⁻¹| / |M⁻¹ω|³ (1 for a rotation).
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "render/light.h"
+#include "render/lights/light_factory.h"
 #include "render/transform.h"
 
 namespace ruleta::render {
 
 Frame light_frame(const Transform& light_to_world);
+
+class LightDirections {
+ public:
+  // A rotation (or mirror): the frame's axes are light space's x, y, z in world space.
+  LightDirections(const Frame& f);  // NOLINT(google-explicit-constructor): a rotation is one
+  // Throws std::invalid_argument when the linear part is singular or not finite.
+  explicit LightDirections(const Transform& light_to_world);
+
+  Vec3 to_light(Vec3 w) const;  // normalize(M⁻¹ w)
+  Vec3 to_world(Vec3 l) const;  // normalize(M l)
+  // dω_light/dω_world at the unit world direction w.
+  double light_per_world(Vec3 w) const;
+
+ private:
+  double m_[3][3], inv_[3][3];
+  double abs_det_inv_;
+};
+// The light transform's LightDirections; a singular one is an error at the LightSource naming
+// `what`.
+LightDirections light_directions(const LightContext& ctx, const std::string& what);
 
 class PositionalLight : public Light {
  public:

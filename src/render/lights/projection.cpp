@@ -56,12 +56,9 @@ double projection_luminous_power(const io::Image& image, double fov_degrees) {
   return sum;
 }
 
-ProjectionLight::ProjectionLight(Vec3 position, Frame light_to_world, const io::Image& image,
-                                 double scale, double fov_degrees)
-    : PositionalLight(position),
-      frame_(light_to_world),
-      width_(image.width),
-      height_(image.height) {
+ProjectionLight::ProjectionLight(Vec3 position, const LightDirections& light_to_world,
+                                 const io::Image& image, double scale, double fov_degrees)
+    : PositionalLight(position), dirs_(light_to_world), width_(image.width), height_(image.height) {
   if (width_ <= 0 || height_ <= 0 || image.rgb.size() != 3u * width_ * height_)
     throw std::invalid_argument("projection light: empty or inconsistent image");
   if (!(scale >= 0.0) || !std::isfinite(scale))
@@ -84,13 +81,11 @@ ProjectionLight::ProjectionLight(Vec3 position, Frame light_to_world, const io::
 }
 
 Vec3 ProjectionLight::to_projection(Vec3 w) const {
-  const Vec3 l = frame_.to_local(w);
+  const Vec3 l = dirs_.to_light(w);
   return {l.x, -l.y, l.z};
 }
 
-Vec3 ProjectionLight::from_projection(Vec3 p) const {
-  return normalize(frame_.to_world({p.x, -p.y, p.z}));
-}
+Vec3 ProjectionLight::from_projection(Vec3 p) const { return dirs_.to_world({p.x, -p.y, p.z}); }
 
 std::optional<Vec2> ProjectionLight::to_uv(Vec3 p) const {
   if (p.z < kHither) return std::nullopt;
@@ -126,7 +121,7 @@ double ProjectionLight::direction_pdf(Vec3 w) const {
   const auto uv = to_uv(p);
   if (!uv) return 0.0;
   const double area = (x1_ - x0_) * (y1_ - y0_);
-  return distribution_->pdf(*uv) / (area * p.z * p.z * p.z);
+  return distribution_->pdf(*uv) / (area * p.z * p.z * p.z) * dirs_.light_per_world(w);
 }
 
 Rgb ProjectionLight::power() const { return power_; }
@@ -152,8 +147,8 @@ std::unique_ptr<Light> create_projection_light(const LightContext& ctx) {
   }
   const double scale =
       light_scale_param(ctx) * light_power_factor(ctx, projection_luminous_power(image, fov));
-  return std::make_unique<ProjectionLight>(position, light_frame(ctx.light_to_world), image, scale,
-                                           fov);
+  return std::make_unique<ProjectionLight>(position, light_directions(ctx, "projection light"),
+                                           image, scale, fov);
 }
 
 }  // namespace ruleta::render

@@ -61,10 +61,12 @@ TEST(IntegrateAdaptive, OptionsReachTheIntegrator) {
   single.iterations = 1;
   EXPECT_EQ(integrate_adaptive(e, mc::Box(2), single).warmup_iterations, 0);
   // --defensive changes which points are drawn (and so the bits), not the evaluation count.
+  // (On x1 + x2 both are exact to rounding: antithetic pairs integrate a linear f exactly.)
+  const Expression curved("x1 * x2^2", point_variables(2), "EXPR");
   AdaptiveOptions plain = opts("vegas"), defensive = opts("vegas");
   defensive.defensive = 0.1;
-  const auto rp = integrate_adaptive(e, mc::Box(2), plain),
-             rd = integrate_adaptive(e, mc::Box(2), defensive);
+  const auto rp = integrate_adaptive(curved, mc::Box(2), plain),
+             rd = integrate_adaptive(curved, mc::Box(2), defensive);
   EXPECT_NE(rp.estimate.value, rd.estimate.value);
   EXPECT_EQ(rp.estimate.evaluations, rd.estimate.evaluations);
   // --growth: the ratio of consecutive main iterations' evaluations (default 1 = equal).

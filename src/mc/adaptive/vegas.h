@@ -120,6 +120,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options,
                                   std::to_string(trained->dim()) + ", the box " +
                                   std::to_string(d));
     p.increments = trained->increments();
+    if (opt.hypercubes_per_axis == 0) align_strata(p, d);
   }
   Stopwatch clock;
   VegasGrid grid = trained ? *trained : VegasGrid(d, p.increments);
@@ -162,6 +163,15 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options,
     IterationSums sums;
     sample_defensive(f, setup, opt, p.increments, k, training, chunks, sums);
     const double gain = lattice.finish(k, sums);
+    // Nothing to learn: when Σ_h V²s_h²/n_h ≤ (ε·Σ_h V|ḡ_h|)² the iteration is exact up to
+    // rounding — f·J constant in every cube (a constant f on the unrefined grid), or linear in
+    // every cube, which the antithetic pairs integrate exactly (1-D product 2x at 3333 calls:
+    // σ̂ = 2e-18). No map improves on the current one, and a refinement would only follow the
+    // noise in the samples per increment (a constant f in 2-D at 1000 calls: a refined grid
+    // gives σ̂ ≈ 3e-4 about 1, and the fallback picks plain Monte Carlo in some runs only, with
+    // 0 ± 0). The grid is kept.
+    const double rounding = std::numeric_limits<double>::epsilon() * sums.magnitude;
+    const bool exact = sums.variance <= rounding * rounding;
     double second = 0.0;  // estimate of ∫ f² dx over the grid points' region
     for (double m : chunk_second) second += m;
     result.per_iteration.push_back(
@@ -171,7 +181,7 @@ AdaptiveResult vegas(F&& f, const Box& box, const VegasOptions& options,
              : std::numeric_limits<double>::infinity(),
          n_uniform == 0 ? std::max(box.volume() * second - sums.value * sums.value, 0.0) : 0.0});
 
-    if (setup.train_grid) {
+    if (setup.train_grid && !exact) {
       total.reset(d, p.increments);
       for (std::uint64_t c = 0; c < chunks + uniform_chunks; ++c) total.merge(training[c]);
       grid.refine(total, opt.alpha);

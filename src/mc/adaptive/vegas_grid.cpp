@@ -10,7 +10,7 @@
 namespace ruleta::mc {
 
 VegasGrid::VegasGrid(std::size_t dim, std::size_t increments)
-    : dim_(dim), increments_(increments), edges_(dim * (increments + 1)) {
+    : dim_(dim), increments_(increments), edges_(dim * (increments + 1)), uniform_(dim, 1) {
   if (dim == 0) throw std::invalid_argument("vegas grid: dimension must be at least 1");
   if (increments == 0) throw std::invalid_argument("vegas grid: need at least one increment");
   for (std::size_t a = 0; a < dim; ++a)
@@ -23,6 +23,7 @@ double VegasGrid::density(std::size_t axis, double x) const {
   auto it = std::upper_bound(e.begin(), e.end(), x);
   std::size_t i = it == e.begin() ? 0 : static_cast<std::size_t>(it - e.begin()) - 1;
   if (i >= increments_) i = increments_ - 1;
+  if (uniform_[axis]) return 1.0;
   const double dx = e[i + 1] - e[i];
   return dx > 0.0 ? 1.0 / (static_cast<double>(increments_) * dx) : 0.0;
 }
@@ -34,7 +35,7 @@ double VegasGrid::inverse(std::size_t axis, double x, std::size_t& increment,
   auto it = std::upper_bound(e.begin() + 1, e.end() - 1, x);
   const auto i = static_cast<std::size_t>(it - e.begin()) - 1;
   increment = i;
-  jacobian *= static_cast<double>(increments_) * (e[i + 1] - e[i]);
+  if (!uniform_[axis]) jacobian *= static_cast<double>(increments_) * (e[i + 1] - e[i]);
   return inverse_in(axis, x, i);
 }
 
@@ -152,6 +153,7 @@ void VegasGrid::refine(const VegasTraining& training, double alpha) {
     fresh[n] = 1.0;
     for (std::size_t k = 1; k < n; ++k) fresh[k] = std::max(fresh[k], fresh[k - 1]);
     std::copy(fresh.begin(), fresh.end(), e);
+    uniform_[a] = 0;
   }
 }
 

@@ -92,7 +92,7 @@ class VegasGrid {
     const double* e = &edges_[axis * (increments_ + 1)];
     const double dx = e[i + 1] - e[i];
     increment = static_cast<std::size_t>(i);
-    jacobian *= static_cast<double>(n) * dx;
+    if (!uniform_[axis]) jacobian *= static_cast<double>(n) * dx;  // J = 1 exactly if uniform
     return e[i] + (t - static_cast<double>(i)) * dx;
   }
 
@@ -121,6 +121,10 @@ class VegasGrid {
  private:
   std::size_t dim_, increments_;
   std::vector<double> edges_;  // dim × (increments + 1)
+  // Per axis: never refined, edges i/n. map() then takes J = 1 exactly, so that a constant f
+  // gives the same value at every point (n·(x_{i+1} − x_i) rounds to 1 ± 2ε in some increments,
+  // which would make the estimate depend on where the points fell, by ~1e-16).
+  std::vector<char> uniform_;
 };
 
 }  // namespace ruleta::mc

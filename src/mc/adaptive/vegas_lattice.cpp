@@ -124,7 +124,8 @@ double VegasLattice::finish(int k, IterationSums& sums) {
   const double exponent = 0.5 * o_.beta;
   const bool measure_gain = may_coarsen_ && more;
   // Locals, so that the stores into the pooled statistics cannot alias them.
-  double value = sums.value, variance = sums.variance, a2_over_dof = sums.a2_over_dof;
+  double value = sums.value, variance = sums.variance, a2_over_dof = sums.a2_over_dof,
+         magnitude = std::abs(sums.value);
   double sum_sigma = 0.0, sum_var = 0.0;  // Σσ̃_h, Σσ̃_h² for the Neyman gain
   const CubeStat* stat = s_.stat.data();
   double *pooled_m2 = s_.pooled_m2.data(), *pooled_dof = s_.pooled_dof.data(),
@@ -133,6 +134,7 @@ double VegasLattice::finish(int k, IterationSums& sums) {
     const CubeStat& s = stat[h];
     const double var_g = s.n > 1 ? s.m2 / static_cast<double>(s.n - 1) : 0.0;
     value += cube_volume * s.mean;
+    magnitude += cube_volume * std::abs(s.mean);
     const double a = cube_volume * cube_volume * var_g / static_cast<double>(s.n);
     variance += a;
     if (s.n > 1) a2_over_dof += a * a / static_cast<double>(s.n - 1);
@@ -145,7 +147,7 @@ double VegasLattice::finish(int k, IterationSums& sums) {
       sum_sigma += std::sqrt(v);
     }
   }
-  sums = {value, variance, a2_over_dof};
+  sums = {value, variance, a2_over_dof, magnitude};
   // Ĝ = (uniform-allocation variance) / (Neyman-allocation variance) on this lattice.
   const double gain = measure_gain && sum_sigma > 0.0
                           ? static_cast<double>(cubes_) * sum_var / (sum_sigma * sum_sigma)

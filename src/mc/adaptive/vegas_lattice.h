@@ -86,6 +86,7 @@ void allocate(std::span<const double> weight, std::uint64_t total, std::vector<s
 // Welch–Satterthwaite degrees of freedom ν = σ_k⁴ / Σ a²/dof).
 struct IterationSums {
   double value = 0.0, variance = 0.0, a2_over_dof = 0.0;
+  double magnitude = 0.0;  // Σ of |each term of value| (finish(): Σ_h V|ḡ_h| and the uniform share)
 };
 
 // The lattice's storage, reused by the next vegas() call on the same thread (vegas.h). Every

@@ -161,7 +161,31 @@ Plan plan(const VegasOptions& options, std::size_t dim) {
   }
   const std::uint64_t n_main = p.evaluations.back();
   p.increments = o.increments > 0 ? o.increments : automatic_increments(n_main);
+  if (o.increments == 0) {
+    // The first refinement learns from the first iteration alone: below
+    // warmup_samples_per_increment evaluations per increment its histogram is noise (the 1-D
+    // Gaussian of width 0.1 at 298 calls: a 28-evaluation warm-up on 20 increments, and a main
+    // iteration 8.8σ̂ off with ν_k = 1.6). Fewer increments, down to 1 (no adaptation): with
+    // one warm-up of warmup_share = 0.1, below N = 20·50/0.1 = 10⁴ evaluations.
+    const auto affordable = static_cast<std::size_t>(static_cast<double>(p.evaluations.front()) /
+                                                     warmup_samples_per_increment);
+    p.increments = std::clamp<std::size_t>(affordable, 1, p.increments);
+  }
+  if (o.hypercubes_per_axis == 0) align_strata(p, dim);
   return p;
+}
+
+void align_strata(Plan& p, std::size_t dim) {
+  const std::size_t n = p.increments;
+  auto align = [n, dim](std::size_t& m) {
+    if (m < n) return;
+    // The share of cubes holding an edge along some axis, 1 − (1 − (n−1)/M)^d.
+    const double holding = 1.0 - std::pow(1.0 - static_cast<double>(n - 1) / static_cast<double>(m),
+                                          static_cast<double>(dim));
+    if (holding <= 0.25) m = m / n * n;
+  };
+  for (std::size_t& m : p.strata) align(m);
+  for (std::size_t& m : p.coarse_strata) align(m);
 }
 
 }  // namespace ruleta::mc::vegas_detail

@@ -70,4 +70,17 @@ struct Plan {
 // Validates the options (std::invalid_argument with the offending value) and plans the run.
 Plan plan(const VegasOptions& options, std::size_t dim);
 
+// Automatic lattices whose cubes mostly lie inside one grid increment per axis — M ≥ n
+// hypercubes per axis (n = p.increments) and at most a quarter of the cubes holding an edge,
+// 1 − (1 − (n−1)/M)^d ≤ ¼ (d = 1 when M ≥ 4(n−1), d = 2 when M ≥ 7.5(n−1); the 1-D product at
+// 3333 calls: M = 250, n = 20) — are cut to M = ⌊M/n⌋·n, so that no hypercube straddles a grid
+// edge: in y-space increment i is [i/n, (i+1)/n) and the Jacobian is constant on it. Unaligned,
+// f·J is smooth in all but the few cubes holding an edge, where J jumps; antithetic pairs
+// cancel the smooth part, so the iteration's variance sits in those few cubes of 2 samples
+// each, and σ_k rests on a handful of degrees of freedom (1-D product 2x at 3333 calls:
+// ν_k ≈ 1.3–2.5, σ̂ 130× below the spread over seeds). Aligned, f·J is smooth in every cube.
+// Where most cubes hold an edge anyway (d ≥ 2 at the budgets of bench/adaptive_compare) the
+// variance is spread already, and cutting M would cost stratification.
+void align_strata(Plan& p, std::size_t dim);
+
 }  // namespace ruleta::mc::vegas_detail

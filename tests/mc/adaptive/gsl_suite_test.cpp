@@ -1,0 +1,178 @@
+// GSL's acceptance test for its Monte Carlo integrators (monte/test.c, monte/test_main.c), run
+// for crude, miser and vegas: the constant, product, Gaussian, double Gaussian and Tsuda
+// problems on [0,1]^d, d = 1–3, at GSL's call counts, 10 trials per problem. Per trial,
+//   |Î − I| ≤ 5·max(σ̂, 1024ε)               (GSL's result check),
+// and per problem every trial's σ̂ within a factor 5 of the spread s of the 10 estimates, both
+// floored at 1024ε (σ̂ = s = 0 passes: a constant comes out exact, with zero error).
+// False-alarm rate, for honest Gaussian errors: 5.7e-7 per trial for the z bound, and
+// P(χ²₉/9 < 1/25) = 8e-6 per problem for the spread (above 25 never); over the 150 trials and
+// 15 problems of one method ≈ 2e-4 — GSL's criteria at GSL's 10 trials, above the 1e-6 the
+// project asks of a test. The seeds are fixed, so the outcome is deterministic: the rate is the
+// chance that a seed set fails an honest integrator, met once (crude and miser pass).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <numbers>
+#include <span>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mc/adaptive/miser.h"
+#include "mc/adaptive/vegas.h"
+#include "mc/box.h"
+#include "mc/estimators/crude.h"
+
+namespace ruleta::mc {
+namespace {
+
+using Function = std::function<double(std::span<const double>)>;
+
+struct Problem {
+  std::string name;
+  Function f;
+  std::size_t dim;
+  std::uint64_t calls;
+};
+
+// GSL's integrands; every one integrates to 1 on [0,1]^d.
+double constant(std::span<const double>) { return 1.0; }
+double product(std::span<const double> x) {
+  double p = 1.0;
+  for (double v : x) p *= 2.0 * v;
+  return p;
+}
+constexpr double gauss_width = 0.1;
+double gaussian(std::span<const double> x) {
+  double s = 0.0;
+  for (double v : x) s += (v - 0.5) * (v - 0.5);
+  const double norm =
+      std::pow(1.0 / (gauss_width * std::sqrt(std::numbers::pi)), static_cast<double>(x.size()));
+  return norm * std::exp(-s / (gauss_width * gauss_width));
+}
+double double_gaussian(std::span<const double> x) {
+  double s1 = 0.0, s2 = 0.0;
+  for (double v : x) {
+    s1 += (v - 1.0 / 3.0) * (v - 1.0 / 3.0);
+    s2 += (v - 2.0 / 3.0) * (v - 2.0 / 3.0);
+  }
+  const double norm =
+      std::pow(1.0 / (gauss_width * std::sqrt(std::numbers::pi)), static_cast<double>(x.size()));
+  return 0.5 * norm *
+         (std::exp(-s1 / (gauss_width * gauss_width)) +
+          std::exp(-s2 / (gauss_width * gauss_width)));
+}
+double tsuda(std::span<const double> x) {
+  const double c = (1.0 + std::sqrt(10.0)) / 9.0;
+  double p = 1.0;
+  for (double v : x) p *= c / (c + 1.0) * ((c + 1.0) / (c + v)) * ((c + 1.0) / (c + v));
+  return p;
+}
+
+// The problems of monte/test.c with d ≤ 3 (test_main.c skips d > 3), without the step.
+std::vector<Problem> problems() {
+  return {{"constant", constant, 1, 1000},
+          {"constant", constant, 2, 1000},
+          {"constant", constant, 3, 1000},
+          {"product", product, 1, 3333},
+          {"product", product, 2, 7777},
+          {"product", product, 3, 13703},
+          {"gaussian", gaussian, 1, 298},
+          {"gaussian", gaussian, 2, 1492},
+          {"gaussian", gaussian, 3, 6249},
+          {"double gaussian", double_gaussian, 1, 9947},
+          {"double gaussian", double_gaussian, 2, 695},
+          {"double gaussian", double_gaussian, 3, 3074},
+          {"tsuda", tsuda, 1, 4928},
+          {"tsuda", tsuda, 2, 12285},
+          {"tsuda", tsuda, 3, 23268}};
+}
+
+struct Trial {
+  double value, error;
+};
+using Method = std::function<Trial(const Problem&, std::uint64_t seed)>;
+
+constexpr int trials = 10;
+// Errors and spreads below 1024ε (2.3e-13, GSL's floor for the result check) are rounding, not
+// statistics; both checks floor them there (an estimate exact to rounding, like a linear f
+// under antithetic pairs, has σ̂ ~ 1e-18 and a spread of 0 or 1e-16 over seeds).
+constexpr double rounding = 1024.0 * std::numeric_limits<double>::epsilon();
+
+// Runs the suite; returns one line per failed check.
+std::vector<std::string> failures(const Method& method) {
+  std::vector<std::string> out;
+  for (const Problem& p : problems()) {
+    std::vector<Trial> t;
+    for (int i = 0; i < trials; ++i) t.push_back(method(p, 1000 + static_cast<std::uint64_t>(i)));
+    double mean = 0.0;  // exact when all equal (a constant)
+    for (int i = 0; i < trials; ++i) mean += (t[i].value - mean) / (i + 1.0);
+    double ss = 0.0;
+    for (const Trial& r : t) ss += (r.value - mean) * (r.value - mean);
+    const double sd = std::sqrt(ss / (trials - 1.0));
+    std::ostringstream where;
+    where.precision(6);
+    where << p.name << " " << p.dim << "d (" << p.calls << " calls)";
+    for (int i = 0; i < trials; ++i) {
+      const Trial& r = t[i];
+      const double tol = 5.0 * std::max(r.error, rounding);
+      std::ostringstream line;
+      line.precision(6);
+      if (!(std::abs(r.value - 1.0) <= tol)) {
+        line << where.str() << " trial " << i << ": " << r.value << " ± " << r.error
+             << " not within 5σ̂ of 1";
+        out.push_back(line.str());
+      }
+      const double e = std::max(r.error, rounding), s = std::max(sd, rounding);
+      const bool ratio_ok = e / s <= 5.0 && s / e <= 5.0;
+      if (!ratio_ok) {
+        std::ostringstream l2;
+        l2.precision(6);
+        l2 << where.str() << " trial " << i << ": σ̂ = " << r.error << " against spread " << sd;
+        out.push_back(l2.str());
+      }
+    }
+  }
+  return out;
+}
+
+std::string join(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const auto& l : lines) s += l + "\n";
+  return s;
+}
+
+TEST(GslSuite, Crude) {
+  const auto f = failures([](const Problem& p, std::uint64_t seed) {
+    const Estimate e = crude(p.f, Box(p.dim), p.calls, RunOptions{.seed = seed, .threads = 1});
+    return Trial{e.value, e.standard_error};
+  });
+  EXPECT_TRUE(f.empty()) << join(f);
+}
+
+TEST(GslSuite, Miser) {
+  const auto f = failures([](const Problem& p, std::uint64_t seed) {
+    const AdaptiveResult r =
+        miser(p.f, Box(p.dim), MiserOptions{.evaluations = p.calls, .seed = seed, .threads = 1});
+    return Trial{r.estimate.value, r.estimate.standard_error};
+  });
+  EXPECT_TRUE(f.empty()) << join(f);
+}
+
+TEST(GslSuite, Vegas) {
+  const auto f = failures([](const Problem& p, std::uint64_t seed) {
+    VegasOptions o;
+    o.evaluations = p.calls;
+    o.seed = seed;
+    o.threads = 1;
+    const AdaptiveResult r = vegas(p.f, Box(p.dim), o);
+    return Trial{r.estimate.value, r.estimate.standard_error};
+  });
+  EXPECT_TRUE(f.empty()) << join(f);
+}
+
+}  // namespace
+}  // namespace ruleta::mc

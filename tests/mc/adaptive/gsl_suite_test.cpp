@@ -1,7 +1,7 @@
 // GSL's acceptance test for its Monte Carlo integrators (monte/test.c, monte/test_main.c), run
 // for crude, miser and vegas: the constant, product, Gaussian, double Gaussian and Tsuda
 // problems on [0,1]^d, d = 1–3, at GSL's call counts, 10 trials per problem. Per trial,
-//   |Î − I| ≤ 5·max(σ̂, 1024ε)               (GSL's result check),
+//   |Î − I| ≤ 5·max(σ̂, 1024ε)               (GSL's result check, I exact, below),
 // and per problem every trial's σ̂ within a factor 5 of the spread s of the 10 estimates, both
 // floored at 1024ε (σ̂ = s = 0 passes: a constant comes out exact, with zero error).
 // False-alarm rate, for honest Gaussian errors: 5.7e-7 per trial for the z bound, and
@@ -36,9 +36,14 @@ struct Problem {
   Function f;
   std::size_t dim;
   std::uint64_t calls;
+  double exact;
 };
 
-// GSL's integrands; every one integrates to 1 on [0,1]^d.
+// GSL's integrands on [0,1]^d. The constant, the product and Tsuda's function integrate to 1;
+// the Gaussians are normalised on ℝ^d and lose their tails outside the box: per axis
+// ∫₀¹ φ = ½[erf((1 − c)/a) + erf(c/a)] for a centre c and width a = 0.1, so
+// I = erf(1/(2a))^d for the Gaussian and ½[erf(2/(3a)) + erf(1/(3a))]^d for the double Gaussian
+// (GSL compares with 1, which is 1.2e-6 off in 1-D: 4σ̂ of vegas at 9947 calls).
 double constant(std::span<const double>) { return 1.0; }
 double product(std::span<const double> x) {
   double p = 1.0;
@@ -74,21 +79,23 @@ double tsuda(std::span<const double> x) {
 
 // The problems of monte/test.c with d ≤ 3 (test_main.c skips d > 3), without the step.
 std::vector<Problem> problems() {
-  return {{"constant", constant, 1, 1000},
-          {"constant", constant, 2, 1000},
-          {"constant", constant, 3, 1000},
-          {"product", product, 1, 3333},
-          {"product", product, 2, 7777},
-          {"product", product, 3, 13703},
-          {"gaussian", gaussian, 1, 298},
-          {"gaussian", gaussian, 2, 1492},
-          {"gaussian", gaussian, 3, 6249},
-          {"double gaussian", double_gaussian, 1, 9947},
-          {"double gaussian", double_gaussian, 2, 695},
-          {"double gaussian", double_gaussian, 3, 3074},
-          {"tsuda", tsuda, 1, 4928},
-          {"tsuda", tsuda, 2, 12285},
-          {"tsuda", tsuda, 3, 23268}};
+  const double g = std::erf(0.5 / gauss_width), gg = 0.5 * (std::erf(2.0 / (3.0 * gauss_width)) +
+                                                            std::erf(1.0 / (3.0 * gauss_width)));
+  return {{"constant", constant, 1, 1000, 1.0},
+          {"constant", constant, 2, 1000, 1.0},
+          {"constant", constant, 3, 1000, 1.0},
+          {"product", product, 1, 3333, 1.0},
+          {"product", product, 2, 7777, 1.0},
+          {"product", product, 3, 13703, 1.0},
+          {"gaussian", gaussian, 1, 298, g},
+          {"gaussian", gaussian, 2, 1492, g * g},
+          {"gaussian", gaussian, 3, 6249, g * g * g},
+          {"double gaussian", double_gaussian, 1, 9947, gg},
+          {"double gaussian", double_gaussian, 2, 695, gg * gg},
+          {"double gaussian", double_gaussian, 3, 3074, gg * gg * gg},
+          {"tsuda", tsuda, 1, 4928, 1.0},
+          {"tsuda", tsuda, 2, 12285, 1.0},
+          {"tsuda", tsuda, 3, 23268, 1.0}};
 }
 
 struct Trial {
@@ -121,9 +128,9 @@ std::vector<std::string> failures(const Method& method) {
       const double tol = 5.0 * std::max(r.error, rounding);
       std::ostringstream line;
       line.precision(6);
-      if (!(std::abs(r.value - 1.0) <= tol)) {
+      if (!(std::abs(r.value - p.exact) <= tol)) {
         line << where.str() << " trial " << i << ": " << r.value << " ± " << r.error
-             << " not within 5σ̂ of 1";
+             << " not within 5σ̂ of " << p.exact;
         out.push_back(line.str());
       }
       const double e = std::max(r.error, rounding), s = std::max(sd, rounding);

@@ -1,4 +1,4 @@
-// adaptive_compare: the results tables of docs/adaptive.md — Ruleta's VEGAS+ and MISER against
+// adaptive_compare: the results tables of docs/adaptive-measurements.md — Ruleta's VEGAS+ and MISER against
 // GSL's gsl_monte_vegas, gsl_monte_miser and gsl_monte_plain at equal integrand evaluations —
 // and, with --policies, what each VEGAS+ policy buys (adaptive_policies.h).
 //
@@ -243,7 +243,7 @@ int main(int argc, char** argv) {
         }
       }
     }
-  // Summary tables (the ones docs/adaptive.md quotes): error ratios against GSL per cell, the
+  // Summary tables (the ones docs/adaptive-measurements.md quotes): error ratios against GSL per cell, the
   // cells with coverage below 90 %, and the median evaluation rate per method.
   auto has = [&](const std::string& k) { return cells.count(k) > 0; };
   for (const auto& [ours, theirs] :

@@ -1,6 +1,6 @@
 // A dependency-free log–log line plot written as PNG (4-bit palette of at most 16 colours,
 // zlib "stored" blocks: no compression library needed). Used by adaptive_compare --plot for
-// docs/adaptive.md.
+// docs/adaptive-measurements.md.
 //
 // Layout: one panel per integrand (4 columns), x = evaluations N, y = median relative error,
 // both log10; one colour per method, in the order the methods first appear:

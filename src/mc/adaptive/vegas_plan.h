@@ -16,7 +16,7 @@
 // lattice is judged at K − 1 main iterations, i.e. as with the one default warm-up, and W is
 // capped at K − 1: judging it at K − W instead has no fixed point in places (d = 6, N = 3·10⁵,
 // K = 6: M = 4 with one warm-up, M = 5 with the three that affords). What the extra warm-ups
-// buy: docs/adaptive.md, "What each VEGAS+ policy buys", row `warmups`.
+// buy: docs/adaptive-measurements.md, "What each VEGAS+ policy buys", row `warmups`.
 //
 // Lattices: iteration k with S_k samples (pairs when antithetic) uses M = ⌊(S_k/ν)^{1/d}⌋
 // hypercubes per axis (the fine lattice) or ⌊(S_k/2ν)^{1/d}⌋ (the coarse one); which one,

@@ -1,6 +1,6 @@
-// adaptive_compare: the results tables of docs/adaptive-measurements.md — Ruleta's VEGAS+ and MISER against
-// GSL's gsl_monte_vegas, gsl_monte_miser and gsl_monte_plain at equal integrand evaluations —
-// and, with --policies, what each VEGAS+ policy buys (adaptive_policies.h).
+// adaptive_compare: the results tables of docs/adaptive-measurements.md — Ruleta's VEGAS+ and MISER
+// against GSL's gsl_monte_vegas, gsl_monte_miser and gsl_monte_plain at equal integrand evaluations
+// — and, with --policies, what each VEGAS+ policy buys (adaptive_policies.h).
 //
 //   build/bench/adaptive_compare [--seeds 20] [--dims 2,4,8] [--evals 1e4,1e5,1e6]
 //                                [--families all|name,name] [--plot docs/adaptive_error.png]
@@ -243,8 +243,8 @@ int main(int argc, char** argv) {
         }
       }
     }
-  // Summary tables (the ones docs/adaptive-measurements.md quotes): error ratios against GSL per cell, the
-  // cells with coverage below 90 %, and the median evaluation rate per method.
+  // Summary tables (the ones docs/adaptive-measurements.md quotes): error ratios against GSL per
+  // cell, the cells with coverage below 90 %, and the median evaluation rate per method.
   auto has = [&](const std::string& k) { return cells.count(k) > 0; };
   for (const auto& [ours, theirs] :
        {std::pair<std::string, std::string>{"ruleta vegas", "gsl vegas"},

@@ -1,6 +1,7 @@
 // Mat3: a 3×3 matrix (row-major) for the few linear maps the renderer builds once and applies
 // often: the rotation of a camera's differential rays (cameras/camera.h) and the colour
-// matrices of the film's sensor (sensor.h).
+// matrices of the film's sensor (sensor.h), the direction maps of goniometric and projection
+// lights (lights/positional.h).
 #pragma once
 
 #include <array>

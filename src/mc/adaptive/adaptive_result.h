@@ -23,8 +23,8 @@
 // by the variance *predicted before* it ran, σ_{k−1}²·N_{k−1}/N_k from the iteration before it
 // (warm-up included) — a weight independent of its own samples — and the others by 1/σ_k²
 // (also an iteration whose predecessor is a kept iteration on another lattice).
-// σ̄² = Σ w_k² σ_k² / (Σ w_k)² then. What it buys: docs/adaptive-measurements.md, "What each VEGAS+ policy
-// buys", row `weighting`.
+// σ̄² = Σ w_k² σ_k² / (Σ w_k)² then. What it buys: docs/adaptive-measurements.md, "What each VEGAS+
+// policy buys", row `weighting`.
 #pragma once
 
 #include <cstdint>

@@ -24,8 +24,8 @@
 // pairs (a reflection through the centre of a cube maps an f symmetric about it onto itself and
 // doubles the variance per evaluation) — and the adapted iterations are discarded. Those points
 // are independent of everything before them, so their estimate is unbiased whether or not the
-// rule fired. What the fallback buys: docs/adaptive-measurements.md, "What each VEGAS+ policy buys", row
-// `fallback`.
+// rule fired. What the fallback buys: docs/adaptive-measurements.md, "What each VEGAS+ policy
+// buys", row `fallback`.
 #pragma once
 
 #include <algorithm>

@@ -19,49 +19,31 @@ Frame light_frame(const Transform& t) {
   return {x, y, z};
 }
 
-LightDirections::LightDirections(const Frame& f) : abs_det_inv_(1.0) {
+LightDirections::LightDirections(const Frame& f) {
   const Vec3 axes[3] = {f.s, f.t, f.n};
   for (int j = 0; j < 3; ++j) {
     const double a[3] = {axes[j].x, axes[j].y, axes[j].z};
-    for (int i = 0; i < 3; ++i) {
-      m_[i][j] = a[i];
-      inv_[j][i] = a[i];  // orthonormal: the inverse is the transpose
-    }
+    for (int i = 0; i < 3; ++i) m_.m[i][j] = a[i];
   }
+  inv_ = m_.transposed();  // orthonormal: the inverse is the transpose
 }
 
 LightDirections::LightDirections(const Transform& t) {
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m_[i][j] = t.m[i][j];
-  const double det = t.determinant();
+    for (int j = 0; j < 3; ++j) m_.m[i][j] = t.m[i][j];
+  const double det = m_.determinant();
   if (!(std::abs(det) > 0.0) || !std::isfinite(det))
     throw std::invalid_argument("the light transform is singular");
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      // inv[i][j] = cofactor(j, i) / det
-      const int r0 = (j + 1) % 3, r1 = (j + 2) % 3, c0 = (i + 1) % 3, c1 = (i + 2) % 3;
-      inv_[i][j] = (m_[r0][c0] * m_[r1][c1] - m_[r0][c1] * m_[r1][c0]) / det;
-    }
+  inv_ = m_.inverse();
   abs_det_inv_ = 1.0 / std::abs(det);
 }
 
-Vec3 LightDirections::to_light(Vec3 w) const {
-  return normalize(Vec3{inv_[0][0] * w.x + inv_[0][1] * w.y + inv_[0][2] * w.z,
-                        inv_[1][0] * w.x + inv_[1][1] * w.y + inv_[1][2] * w.z,
-                        inv_[2][0] * w.x + inv_[2][1] * w.y + inv_[2][2] * w.z});
-}
+Vec3 LightDirections::to_light(Vec3 w) const { return normalize(inv_ * w); }
 
-Vec3 LightDirections::to_world(Vec3 l) const {
-  return normalize(Vec3{m_[0][0] * l.x + m_[0][1] * l.y + m_[0][2] * l.z,
-                        m_[1][0] * l.x + m_[1][1] * l.y + m_[1][2] * l.z,
-                        m_[2][0] * l.x + m_[2][1] * l.y + m_[2][2] * l.z});
-}
+Vec3 LightDirections::to_world(Vec3 l) const { return normalize(m_ * l); }
 
 double LightDirections::light_per_world(Vec3 w) const {
-  const Vec3 v{inv_[0][0] * w.x + inv_[0][1] * w.y + inv_[0][2] * w.z,
-               inv_[1][0] * w.x + inv_[1][1] * w.y + inv_[1][2] * w.z,
-               inv_[2][0] * w.x + inv_[2][1] * w.y + inv_[2][2] * w.z};
-  const double len = length(v);
+  const double len = length(inv_ * w);
   return abs_det_inv_ / (len * len * len);
 }
 

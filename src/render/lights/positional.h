@@ -22,6 +22,7 @@
 
 #include "render/light.h"
 #include "render/lights/light_factory.h"
+#include "render/matrix3.h"
 #include "render/transform.h"
 
 namespace ruleta::render {
@@ -41,8 +42,8 @@ class LightDirections {
   double light_per_world(Vec3 w) const;
 
  private:
-  double m_[3][3], inv_[3][3];
-  double abs_det_inv_;
+  Mat3 m_, inv_;
+  double abs_det_inv_ = 1.0;
 };
 // The light transform's LightDirections; a singular one is an error at the LightSource naming
 // `what`.

@@ -183,7 +183,8 @@ TEST(GslSuite, Vegas) {
   };
   // The 1-D Gaussian at 298 calls is the one problem VEGAS does not yet pass: in 1 of these 40
   // trials a main iteration lands ~8σ̂ off with ν ≈ 2 degrees of freedom and the χ² inflation
-  // gives σ̂ = 0.024 against a spread of 0.0028 (docs/adaptive-measurements.md, "GSL's acceptance suite").
+  // gives σ̂ = 0.024 against a spread of 0.0028 (docs/adaptive-measurements.md, "GSL's acceptance
+  // suite").
   const auto f = failures(run, [](const Problem& p) { return !(p.dim == 1 && p.calls == 298); });
   EXPECT_TRUE(f.empty()) << join(f);
   const auto open = failures(run, [](const Problem& p) { return p.dim == 1 && p.calls == 298; });
